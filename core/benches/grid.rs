@@ -1,0 +1,41 @@
+//! Grid evaluation speed for every technique at 1024×1024: single-threaded and over rayon's
+//! threads, reported in cells per second. Also colouring a grid through a colour-map table.
+//!
+//! `cargo bench -p terminator-core --bench grid`
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use std::hint::black_box;
+use terminator_core::{Colormap, Field, GridSize, Params, Quantity, Technique};
+
+fn evaluate(c: &mut Criterion) {
+    let size = GridSize::square(1024).unwrap();
+    let mut out = vec![0.0f32; size.cells()];
+    let mut group = c.benchmark_group("grid_1024");
+    group.throughput(Throughput::Elements(size.cells() as u64));
+    for technique in Technique::ALL {
+        let field = Field::new(technique, Params::default(), Quantity::G);
+        group.bench_function(BenchmarkId::new("serial", technique.id()), |b| {
+            b.iter(|| field.evaluate_into(size, black_box(&mut out), false))
+        });
+        group.bench_function(BenchmarkId::new("parallel", technique.id()), |b| {
+            b.iter(|| field.evaluate_into(size, black_box(&mut out), true))
+        });
+    }
+    group.finish();
+}
+
+fn colorize(c: &mut Criterion) {
+    let size = GridSize::square(1024).unwrap();
+    let grid = Field::new(Technique::DreamWorks, Params::default(), Quantity::G).evaluate(size);
+    let lut = Colormap::Viridis.lut();
+    let mut rgb = vec![0u8; size.cells() * 3];
+    let mut group = c.benchmark_group("colorize_1024");
+    group.throughput(Throughput::Elements(size.cells() as u64));
+    group.bench_function("viridis", |b| {
+        b.iter(|| lut.colorize_into(black_box(&grid.values), &mut rgb))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, evaluate, colorize);
+criterion_main!(benches);

@@ -1,0 +1,78 @@
+//! The one error type of the core. Each variant renders as a single line that names the bad value
+//! and what is allowed, ready for the command line or the window's status bar.
+
+use std::path::PathBuf;
+
+/// Everything the core can refuse or fail at.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A technique id or alias that is not known.
+    #[error("unknown technique '{0}': expected one of {list}", list = crate::Technique::id_list())]
+    UnknownTechnique(String),
+    /// A colormap name that is not known.
+    #[error("unknown colormap '{0}': expected one of {list}", list = crate::Colormap::name_list())]
+    UnknownColormap(String),
+    /// A preset name that is not known.
+    #[error("unknown preset '{0}': expected one of paper, moonray, eq3")]
+    UnknownPreset(String),
+    /// A quantity name that is not known.
+    #[error("unknown quantity '{0}': expected one of g, shaded")]
+    UnknownQuantity(String),
+    /// A grid size that cannot be parsed or is out of range.
+    #[error(
+        "invalid size '{0}': expected WxH (or N for a square) with each side from 1 to {max}",
+        max = crate::GridSize::MAX_SIDE
+    )]
+    InvalidSize(String),
+    /// An angle parameter that is negative or not finite.
+    #[error("invalid {name} {value}: expected a finite angle in radians, at least 0")]
+    InvalidAngle {
+        /// Which parameter: "alpha" or "delta".
+        name: &'static str,
+        /// The value given.
+        value: f32,
+    },
+    /// α + δ reaches the tangent plane, where the lerp threshold stops making sense.
+    #[error("alpha + delta = {sum} rad is too large: it must stay below π/2 (1.5708 rad)", sum = alpha + delta)]
+    AngleSumTooLarge {
+        /// α in radians.
+        alpha: f32,
+        /// δ in radians.
+        delta: f32,
+    },
+    /// An output path whose extension names no format this command writes.
+    #[error("unsupported output file '{path}': the extension must be one of {allowed}", path = path.display())]
+    UnsupportedExtension {
+        /// The path given.
+        path: PathBuf,
+        /// The extensions allowed, e.g. ".png, .csv or .exr".
+        allowed: &'static str,
+    },
+    /// Reading or writing a file failed; the target was left as it was.
+    #[error("cannot write '{path}': {source}", path = path.display())]
+    Io {
+        /// The file that was to be written.
+        path: PathBuf,
+        /// What the operating system said.
+        source: std::io::Error,
+    },
+    /// An encoder refused the data (should not happen for valid grids).
+    #[error("cannot encode '{path}': {message}", path = path.display())]
+    Encode {
+        /// The file that was to be written.
+        path: PathBuf,
+        /// What the encoder said.
+        message: String,
+    },
+}
+
+impl Error {
+    /// True for mistakes in what the user asked for (exit code 2), false for failures of the
+    /// file system or encoders (exit code 1).
+    pub fn is_usage(&self) -> bool {
+        !matches!(self, Error::Io { .. } | Error::Encode { .. })
+    }
+}
+
+/// The core's result type.
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,0 +1,53 @@
+//! What an exported file records about how it was made.
+
+use crate::colormap::Colormap;
+use crate::grid::{Field, GridSize};
+
+/// Key–value pairs written into PNG text chunks and EXR header attributes.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Metadata {
+    /// The entries, in order. Keys are short ASCII words.
+    pub entries: Vec<(String, String)>,
+}
+
+impl Metadata {
+    /// The software entry alone.
+    pub fn software() -> Self {
+        let mut m = Self::default();
+        m.push(
+            "Software",
+            concat!("terminator-explorer ", env!("CARGO_PKG_VERSION")),
+        );
+        m
+    }
+
+    /// Everything that decides a heatmap: technique, parameters, quantity, grid and colour map.
+    pub fn for_field(field: &Field, size: GridSize, colormap: Option<Colormap>) -> Self {
+        let mut m = Self::software();
+        m.push("Technique", field.technique.id());
+        m.push("Parameters", &field.params.summary());
+        m.push("Quantity", field.quantity.id());
+        m.push("Grid", &size.to_string());
+        if let Some(c) = colormap {
+            m.push("Colormap", c.name());
+        }
+        m.push(
+            "Convention",
+            "x = angle(Ns, Ng) in [0, pi/2] left to right; y = signed angle(Ns, wi) in [-pi/2, pi/2] top to bottom, negative toward Ng; cell centres",
+        );
+        m
+    }
+
+    /// Adds an entry.
+    pub fn push(&mut self, key: &str, value: &str) {
+        self.entries.push((key.to_owned(), value.to_owned()));
+    }
+
+    /// The value of the first entry with this key.
+    pub fn get(&self, key: &str) -> Option<&str> {
+        self.entries
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
+    }
+}

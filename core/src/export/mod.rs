@@ -1,0 +1,99 @@
+//! Files: an atomic writer, PNG with text chunks, CSV, EXR, the Figure 1 montage and the text
+//! drawing it needs. [`export_grid`] picks the format from the file's extension.
+
+pub mod atomic;
+pub mod csv;
+pub mod exr;
+pub mod metadata;
+pub mod montage;
+pub mod png;
+pub mod text;
+
+use crate::colormap::Colormap;
+use crate::grid::{Field, GridSize};
+use crate::{Error, Result};
+use std::path::Path;
+
+pub use atomic::write_atomic;
+pub use metadata::Metadata;
+pub use montage::Montage;
+
+/// A file format, chosen by extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// 8-bit sRGB, colour-mapped.
+    Png,
+    /// `x,y,<quantity>` rows.
+    Csv,
+    /// 32-bit float values.
+    Exr,
+}
+
+impl Format {
+    /// The allowed extensions of [`export_grid`], for messages.
+    pub const GRID_EXTENSIONS: &'static str = ".png, .csv or .exr";
+
+    /// The format a path's extension names (case-insensitive), or an error naming the path.
+    pub fn from_path(path: &Path) -> Result<Self> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("png") => Ok(Format::Png),
+            Some("csv") => Ok(Format::Csv),
+            Some("exr") => Ok(Format::Exr),
+            _ => Err(Error::UnsupportedExtension {
+                path: path.to_path_buf(),
+                allowed: Self::GRID_EXTENSIONS,
+            }),
+        }
+    }
+}
+
+/// Checks that a path ends in `.png`.
+pub fn require_png(path: &Path) -> Result<()> {
+    match Format::from_path(path) {
+        Ok(Format::Png) => Ok(()),
+        _ => Err(Error::UnsupportedExtension {
+            path: path.to_path_buf(),
+            allowed: ".png",
+        }),
+    }
+}
+
+/// Evaluates a field on a grid and writes it in the format the extension names. The extension
+/// is checked before any work is done; the write is atomic.
+pub fn export_grid(
+    path: &Path,
+    field: &Field,
+    size: GridSize,
+    colormap: Colormap,
+) -> Result<Format> {
+    let format = Format::from_path(path)?;
+    field.params.validate()?;
+    let grid = field.evaluate(size);
+    match format {
+        Format::Png => {
+            let meta = Metadata::for_field(field, size, Some(colormap));
+            png::write_png(path, &colormap.lut().colorize(&grid), &meta)?
+        }
+        Format::Csv => csv::write_csv(path, &grid, field.quantity)?,
+        Format::Exr => exr::write_exr(path, &grid, &Metadata::for_field(field, size, None))?,
+    }
+    Ok(format)
+}
+
+/// Renders a montage and writes it as PNG, with the parameters in text chunks. Atomic.
+pub fn export_montage(path: &Path, montage: &Montage) -> Result<()> {
+    require_png(path)?;
+    montage.params.validate()?;
+    let mut meta = Metadata::software();
+    let ids: Vec<&str> = montage.techniques.iter().map(|t| t.id()).collect();
+    meta.push("Technique", &ids.join(","));
+    meta.push("Parameters", &montage.params.summary());
+    meta.push("Quantity", montage.quantity.id());
+    meta.push("Colormap", montage.colormap.name());
+    meta.push("Title", "Deshmukh & Green 2020, Figure 1");
+    png::write_png(path, &montage.render(), &meta)
+}

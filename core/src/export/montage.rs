@@ -1,0 +1,356 @@
+//! The Figure 1 montage of Deshmukh & Green 2020: one heatmap per technique, side by side, each
+//! labelled "(a) none" etc., with axis ticks in multiples of π, axis titles, a caption naming the
+//! parameters and one shared colour bar.
+
+use super::text::{HAlign, VAlign, draw_text, draw_text_vertical, line_height, text_width};
+use crate::colormap::Colormap;
+use crate::grid::{Field, GridSize};
+use crate::params::{Params, Quantity};
+use crate::technique::Technique;
+use crate::{Error, Result};
+use image::{Rgb, RgbImage};
+use std::f32::consts::PI;
+
+const WHITE: [u8; 3] = [255, 255, 255];
+const INK: [u8; 3] = [20, 20, 20];
+const MUTED: [u8; 3] = [90, 90, 90];
+
+/// Ticks along x: (value in radians, label).
+pub const X_TICKS: [(f32, &str); 5] = [
+    (0.0, "0"),
+    (PI / 8.0, "π/8"),
+    (PI / 4.0, "π/4"),
+    (3.0 * PI / 8.0, "3π/8"),
+    (PI / 2.0, "π/2"),
+];
+
+/// Ticks along y: (value in radians, label).
+pub const Y_TICKS: [(f32, &str); 5] = [
+    (PI / 2.0, "π/2"),
+    (PI / 4.0, "π/4"),
+    (0.0, "0"),
+    (-PI / 4.0, "−π/4"),
+    (-PI / 2.0, "−π/2"),
+];
+
+/// A row of labelled heatmap panels with a shared colour bar.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Montage {
+    /// The panels, left to right.
+    pub techniques: Vec<Technique>,
+    /// Parameters shared by all panels.
+    pub params: Params,
+    /// G or G · cos y.
+    pub quantity: Quantity,
+    /// The colour map.
+    pub colormap: Colormap,
+    /// Each panel's side in pixels; each panel is a grid of that many cells a side.
+    pub panel_size: u32,
+}
+
+impl Montage {
+    /// The smallest panel side accepted.
+    pub const MIN_PANEL: u32 = 32;
+    /// The largest panel side accepted.
+    pub const MAX_PANEL: u32 = 2048;
+
+    /// Figure 1's panels (a)–(e), checked.
+    pub fn figure_1(
+        params: Params,
+        quantity: Quantity,
+        colormap: Colormap,
+        panel_size: u32,
+    ) -> Result<Self> {
+        if !(Self::MIN_PANEL..=Self::MAX_PANEL).contains(&panel_size) {
+            return Err(Error::InvalidSize(format!(
+                "{panel_size} (panel size: {} to {})",
+                Self::MIN_PANEL,
+                Self::MAX_PANEL
+            )));
+        }
+        Ok(Self {
+            techniques: Technique::FIGURE_1.to_vec(),
+            params,
+            quantity,
+            colormap,
+            panel_size,
+        })
+    }
+
+    /// The caption line: quantity and parameters.
+    pub fn caption(&self) -> String {
+        let p = &self.params;
+        let on = |b: bool| if b { "on" } else { "off" };
+        format!(
+            "{}   ·   α = {} rad, δ = {} rad   ·   Chiang smoothing {}   ·   Estevez α² clamp {}",
+            self.quantity.label(),
+            trim(p.alpha),
+            trim(p.delta),
+            on(p.smoothing),
+            on(p.clamp_alpha2)
+        )
+    }
+
+    /// Draws the montage.
+    pub fn render(&self) -> RgbImage {
+        let n = self.panel_size;
+        let l = Layout::new(self);
+        let (nf, f, fl, pad, tick, lh, top, gap, bar_w) =
+            (l.n, l.f, l.fl, l.pad, l.tick, l.lh, l.top, l.gap, l.bar_w);
+        let left = l.left;
+        let panels = self.techniques.len() as f32;
+        let mut img =
+            RgbImage::from_pixel(l.width.ceil() as u32, l.height.ceil() as u32, Rgb(WHITE));
+
+        // Caption, top left.
+        draw_text(
+            &mut img,
+            &self.caption(),
+            (left, pad),
+            f,
+            (HAlign::Left, VAlign::Top),
+            MUTED,
+        );
+
+        let lut = self.colormap.lut();
+        let size = GridSize::square(n).expect("panel size is within grid limits");
+        let x_ticks: Vec<_> = X_TICKS
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| n >= 160 || k % 2 == 0)
+            .map(|(_, t)| *t)
+            .collect();
+        for (p, &technique) in self.techniques.iter().enumerate() {
+            let x0 = (left + p as f32 * (nf + gap)).round();
+            let y0 = top.round();
+            let grid = Field::new(technique, self.params, self.quantity).evaluate(size);
+            let heat = lut.colorize(&grid);
+            image::imageops::replace(&mut img, &heat, x0 as i64, y0 as i64);
+            frame(&mut img, x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
+            // Panel label above.
+            let label = technique.panel_label();
+            draw_text(
+                &mut img,
+                &label,
+                (x0 + nf / 2.0, y0 - pad * 0.3),
+                fl,
+                (HAlign::Center, VAlign::Bottom),
+                INK,
+            );
+            // x ticks and labels below.
+            for &(x, text) in &x_ticks {
+                let u = (x0 + x / (PI / 2.0) * (nf - 1.0)).round() as i64;
+                vline(&mut img, u, y0 as i64 + n as i64 + 1, tick as i64, INK);
+                let ty = y0 + nf + tick + 3.0;
+                draw_text(
+                    &mut img,
+                    text,
+                    (u as f32, ty),
+                    f,
+                    (HAlign::Center, VAlign::Top),
+                    INK,
+                );
+            }
+            draw_text(
+                &mut img,
+                "x = ∠(Ns, Ng)",
+                (x0 + nf / 2.0, y0 + nf + tick + 3.0 + lh),
+                f,
+                (HAlign::Center, VAlign::Top),
+                MUTED,
+            );
+            // y ticks on every panel, labels on the first.
+            for &(y, text) in &Y_TICKS {
+                let v = (y0 + (PI / 2.0 - y) / PI * (nf - 1.0)).round() as i64;
+                hline(&mut img, x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
+                if p == 0 {
+                    let tx = x0 - tick - 4.0;
+                    draw_text(
+                        &mut img,
+                        text,
+                        (tx, v as f32),
+                        f,
+                        (HAlign::Right, VAlign::Middle),
+                        INK,
+                    );
+                }
+            }
+            if p == 0 {
+                let cx = pad + lh / 2.0;
+                draw_text_vertical(&mut img, "y = ∠(Ns, ωi)", (cx, y0 + nf / 2.0), f, MUTED);
+            }
+        }
+
+        // Shared colour bar: 1 at the top, 0 at the bottom.
+        let bx = (left + panels * nf + (panels - 1.0) * gap + gap).round() as i64;
+        let by = top.round() as i64;
+        for r in 0..n {
+            let v = 1.0 - r as f32 / (nf - 1.0);
+            let c = lut.color(v);
+            for c_x in 0..bar_w as i64 {
+                img.put_pixel((bx + c_x) as u32, by as u32 + r, Rgb(c));
+            }
+        }
+        frame(&mut img, bx - 1, by - 1, bar_w as u32 + 2, n + 2, INK);
+        for k in 0..=4 {
+            let v = k as f32 / 4.0;
+            let row = by + ((1.0 - v) * (nf - 1.0)).round() as i64;
+            hline(&mut img, bx + bar_w as i64 + 1, row, tick as i64, INK);
+            let label = ["0", "0.25", "0.5", "0.75", "1"][k];
+            let tx = (bx + bar_w as i64 + 1 + tick as i64 + 3) as f32;
+            draw_text(
+                &mut img,
+                label,
+                (tx, row as f32),
+                f,
+                (HAlign::Left, VAlign::Middle),
+                INK,
+            );
+        }
+        let bar_centre = bx as f32 + bar_w / 2.0;
+        draw_text(
+            &mut img,
+            self.quantity.label(),
+            (bar_centre, top - pad * 0.3),
+            fl,
+            (HAlign::Center, VAlign::Bottom),
+            INK,
+        );
+        img
+    }
+}
+
+/// A number without trailing zeros, at most 4 decimals.
+fn trim(v: f32) -> String {
+    let s = format!("{v:.4}");
+    s.trim_end_matches('0').trim_end_matches('.').to_owned()
+}
+
+fn put(img: &mut RgbImage, x: i64, y: i64, c: [u8; 3]) {
+    if x >= 0 && y >= 0 && (x as u32) < img.width() && (y as u32) < img.height() {
+        img.put_pixel(x as u32, y as u32, Rgb(c));
+    }
+}
+
+fn hline(img: &mut RgbImage, x: i64, y: i64, len: i64, c: [u8; 3]) {
+    (0..len).for_each(|d| put(img, x + d, y, c));
+}
+
+fn vline(img: &mut RgbImage, x: i64, y: i64, len: i64, c: [u8; 3]) {
+    (0..len).for_each(|d| put(img, x, y + d, c));
+}
+
+/// A one-pixel rectangle outline.
+fn frame(img: &mut RgbImage, x: i64, y: i64, w: u32, h: u32, c: [u8; 3]) {
+    hline(img, x, y, w as i64, c);
+    hline(img, x, y + h as i64 - 1, w as i64, c);
+    vline(img, x, y, h as i64, c);
+    vline(img, x + w as i64 - 1, y, h as i64, c);
+}
+
+/// Where each part of a montage goes, in pixels.
+struct Layout {
+    n: f32,
+    f: f32,
+    fl: f32,
+    pad: f32,
+    tick: f32,
+    lh: f32,
+    left: f32,
+    top: f32,
+    gap: f32,
+    bar_w: f32,
+    width: f32,
+    height: f32,
+}
+
+impl Layout {
+    fn new(m: &Montage) -> Self {
+        let n = m.panel_size as f32;
+        let f = (n / 14.0).clamp(11.0, 28.0); // tick-label size
+        let fl = f * 1.2; // panel-label size
+        let pad = f;
+        let tick = (f * 0.4).round().max(3.0);
+        let lh = line_height(f);
+        let y_label_w = Y_TICKS
+            .iter()
+            .map(|t| text_width(t.1, f))
+            .fold(0.0, f32::max);
+        let left = pad + lh + pad * 0.5 + y_label_w + tick + 4.0;
+        let top = pad + lh + pad * 0.6 + line_height(fl) + pad * 0.4;
+        let gap = (pad * 1.6).round();
+        let bar_w = (f * 1.1).round();
+        let panels = m.techniques.len() as f32;
+        let bar_label_w = text_width("0.75", f);
+        let width = left + panels * n + panels * gap + bar_w + tick + 4.0 + bar_label_w + pad;
+        let height = top + n + tick + 4.0 + lh * 2.1 + pad;
+        Self {
+            n,
+            f,
+            fl,
+            pad,
+            tick,
+            lh,
+            left,
+            top,
+            gap,
+            bar_w,
+            width,
+            height,
+        }
+    }
+}
+
+/// The top-left pixel of panel `p`'s heatmap in a rendered montage.
+pub fn panel_origin(m: &Montage, p: usize) -> (u32, u32) {
+    let l = Layout::new(m);
+    (
+        (l.left + p as f32 * (l.n + l.gap)).round() as u32,
+        l.top.round() as u32,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn panels_hold_the_exported_pixels() {
+        let m = Montage::figure_1(Params::default(), Quantity::G, Colormap::Viridis, 64).unwrap();
+        let img = m.render();
+        let lut = m.colormap.lut();
+        let size = GridSize::square(64).unwrap();
+        for (p, &t) in m.techniques.iter().enumerate() {
+            let grid = Field::new(t, m.params, m.quantity).evaluate(size);
+            let (x0, y0) = panel_origin(&m, p);
+            for (i, j) in [(0, 0), (10, 50), (63, 63), (32, 5)] {
+                let want = lut.color(grid.at(i, j));
+                assert_eq!(
+                    img.get_pixel(x0 + i, y0 + j).0,
+                    want,
+                    "panel {p} cell ({i},{j})"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn rejects_bad_panel_sizes() {
+        for n in [0, 31, 2049] {
+            let err = Montage::figure_1(Params::default(), Quantity::G, Colormap::Viridis, n)
+                .unwrap_err();
+            assert!(err.to_string().contains(&n.to_string()), "{err}");
+        }
+    }
+
+    #[test]
+    fn caption_names_the_parameters() {
+        let m =
+            Montage::figure_1(Params::default(), Quantity::Shaded, Colormap::Magma, 64).unwrap();
+        let c = m.caption();
+        assert!(
+            c.contains("α = 0.05 rad") && c.contains("δ = 0.1 rad") && c.contains("cos y"),
+            "{c}"
+        );
+    }
+}

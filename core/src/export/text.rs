@@ -1,0 +1,212 @@
+//! Text for exported figures, drawn without system fonts: the fonts egui ships (Ubuntu Light,
+//! with Hack for any glyph it lacks), embedded through `epaint_default_fonts`, rasterised with
+//! `ab_glyph`.
+
+use ab_glyph::{Font, FontRef, Glyph, GlyphId, PxScale, ScaleFont, point};
+use image::{GrayImage, Luma, Rgb, RgbImage};
+use std::sync::OnceLock;
+
+/// Horizontal anchor of a text run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HAlign {
+    /// `x` is the left edge.
+    Left,
+    /// `x` is the centre.
+    Center,
+    /// `x` is the right edge.
+    Right,
+}
+
+/// Vertical anchor of a text run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VAlign {
+    /// `y` is the top of the line box.
+    Top,
+    /// `y` is the middle of the line box.
+    Middle,
+    /// `y` is the bottom of the line box.
+    Bottom,
+}
+
+fn fonts() -> &'static [FontRef<'static>; 2] {
+    static FONTS: OnceLock<[FontRef<'static>; 2]> = OnceLock::new();
+    FONTS.get_or_init(|| {
+        let load = |bytes: &'static [u8]| FontRef::try_from_slice(bytes).expect("embedded font");
+        [
+            load(epaint_default_fonts::UBUNTU_LIGHT),
+            load(epaint_default_fonts::HACK_REGULAR),
+        ]
+    })
+}
+
+/// The font (index into [`fonts`]) and glyph that draw `c`.
+fn glyph_for(c: char) -> (usize, GlyphId) {
+    for (n, font) in fonts().iter().enumerate() {
+        let id = font.glyph_id(c);
+        if id.0 != 0 {
+            return (n, id);
+        }
+    }
+    (0, fonts()[0].glyph_id(c))
+}
+
+/// Whether every character of `text` has a glyph in the embedded fonts.
+pub fn covers(text: &str) -> bool {
+    text.chars()
+        .all(|c| c.is_whitespace() || glyph_for(c).1.0 != 0)
+}
+
+/// The height of a line box at `px` pixels.
+pub fn line_height(px: f32) -> f32 {
+    fonts()[0].as_scaled(PxScale::from(px)).height()
+}
+
+/// Lays out a single line: glyphs positioned from a baseline at y = ascent, x = 0.
+fn layout(text: &str, px: f32) -> (Vec<(usize, Glyph)>, f32) {
+    let scale = PxScale::from(px);
+    let ascent = fonts()[0].as_scaled(scale).ascent();
+    let mut x = 0.0;
+    let mut last: Option<(usize, GlyphId)> = None;
+    let mut glyphs = Vec::with_capacity(text.len());
+    for c in text.chars() {
+        let (n, id) = glyph_for(c);
+        let font = fonts()[n].as_scaled(scale);
+        if let Some((ln, lid)) = last
+            && ln == n
+        {
+            x += font.kern(lid, id);
+        }
+        glyphs.push((n, id.with_scale_and_position(scale, point(x, ascent))));
+        x += font.h_advance(id);
+        last = Some((n, id));
+    }
+    (glyphs, x)
+}
+
+/// The advance width of a line of text at `px` pixels.
+pub fn text_width(text: &str, px: f32) -> f32 {
+    layout(text, px).1
+}
+
+/// Renders a line of text as coverage in a grey image just big enough to hold it.
+pub fn render_mask(text: &str, px: f32) -> GrayImage {
+    let (glyphs, width) = layout(text, px);
+    let w = width.ceil().max(1.0) as u32 + 2;
+    let h = line_height(px).ceil().max(1.0) as u32 + 2;
+    let mut mask = GrayImage::new(w, h);
+    for (n, glyph) in glyphs {
+        if let Some(outlined) = fonts()[n].outline_glyph(glyph) {
+            let b = outlined.px_bounds();
+            outlined.draw(|gx, gy, cov| {
+                let x = b.min.x as i64 + gx as i64 + 1;
+                let y = b.min.y as i64 + gy as i64 + 1;
+                if x >= 0 && y >= 0 && (x as u32) < w && (y as u32) < h {
+                    let p = mask.get_pixel_mut(x as u32, y as u32);
+                    let v = (p.0[0] as f32 + cov * 255.0).min(255.0);
+                    *p = Luma([v as u8]);
+                }
+            });
+        }
+    }
+    mask
+}
+
+/// Blends a coverage mask onto an image with its top-left corner at (x, y).
+pub fn blend_mask(image: &mut RgbImage, mask: &GrayImage, x: i64, y: i64, color: [u8; 3]) {
+    for (mx, my, cov) in mask.enumerate_pixels() {
+        let (px, py) = (x + mx as i64, y + my as i64);
+        if cov.0[0] == 0 || px < 0 || py < 0 {
+            continue;
+        }
+        let (px, py) = (px as u32, py as u32);
+        if px >= image.width() || py >= image.height() {
+            continue;
+        }
+        let a = cov.0[0] as f32 / 255.0;
+        let dst = image.get_pixel_mut(px, py);
+        let mut out = [0u8; 3];
+        for k in 0..3 {
+            out[k] = (dst.0[k] as f32 * (1.0 - a) + color[k] as f32 * a).round() as u8;
+        }
+        *dst = Rgb(out);
+    }
+}
+
+/// Draws a line of text anchored at (x, y).
+pub fn draw_text(
+    image: &mut RgbImage,
+    text: &str,
+    (x, y): (f32, f32),
+    px: f32,
+    (h, v): (HAlign, VAlign),
+    color: [u8; 3],
+) {
+    let mask = render_mask(text, px);
+    let (w, ht) = (mask.width() as f32, mask.height() as f32);
+    let left = match h {
+        HAlign::Left => x - 1.0,
+        HAlign::Center => x - w / 2.0,
+        HAlign::Right => x - w + 1.0,
+    };
+    let top = match v {
+        VAlign::Top => y - 1.0,
+        VAlign::Middle => y - ht / 2.0,
+        VAlign::Bottom => y - ht + 1.0,
+    };
+    blend_mask(image, &mask, left.round() as i64, top.round() as i64, color);
+}
+
+/// Draws a line of text turned 90° counter-clockwise (reading bottom to top), centred at (x, y).
+pub fn draw_text_vertical(
+    image: &mut RgbImage,
+    text: &str,
+    (x, y): (f32, f32),
+    px: f32,
+    color: [u8; 3],
+) {
+    let mask = image::imageops::rotate270(&render_mask(text, px));
+    let left = x - mask.width() as f32 / 2.0;
+    let top = y - mask.height() as f32 / 2.0;
+    blend_mask(image, &mask, left.round() as i64, top.round() as i64, color);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn embedded_fonts_cover_the_figure_labels() {
+        for s in [
+            "(a) none",
+            "−π/2",
+            "3π/8",
+            "x = ∠(Ns, Ng)",
+            "y = ∠(Ns, ωi)",
+            "α δ · ²",
+        ] {
+            assert!(covers(s), "no glyph for some character of {s:?}");
+        }
+    }
+
+    #[test]
+    fn text_draws_ink_where_asked() {
+        let mut img = RgbImage::from_pixel(100, 40, Rgb([255, 255, 255]));
+        draw_text(
+            &mut img,
+            "Hi",
+            (10.0, 10.0),
+            16.0,
+            (HAlign::Left, VAlign::Top),
+            [0, 0, 0],
+        );
+        let dark = img.pixels().filter(|p| p.0[0] < 128).count();
+        assert!(dark > 20, "only {dark} dark pixels");
+        // Nothing left of the anchor or far to the right.
+        for y in 0..40 {
+            for x in (0..8).chain(40..100) {
+                assert_eq!(img.get_pixel(x, y).0, [255, 255, 255], "ink at ({x},{y})");
+            }
+        }
+        assert!(text_width("Hi", 16.0) > 10.0);
+    }
+}

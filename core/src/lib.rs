@@ -1,0 +1,34 @@
+//! # terminator-core
+//!
+//! The UI-free heart of terminator-explorer: shadow-terminator techniques in the planar framework
+//! of Deshmukh & Green 2020 and in vector form, fast cell-centre grids, colour maps, and atomic
+//! PNG/CSV/EXR export including the Figure 1 montage.
+//!
+//! ```
+//! use terminator_core::{Field, GridSize, Params, Point, Quantity, Technique};
+//!
+//! let p = Params::default(); // the talk's snippet: α = 0.05, δ = 0.1
+//! // Planar form: x = ∠(Ns, Ng), y = signed ∠(Ns, ωi).
+//! let g = Technique::DreamWorks.g_planar(Point::new(1.0, 0.5), &p);
+//! assert!((0.0..=1.0).contains(&g));
+//! // A whole heatmap, 512 × 512 cell centres.
+//! let grid = Field::new(Technique::Chiang, p, Quantity::G).evaluate(GridSize::square(512).unwrap());
+//! assert_eq!(grid.values.len(), 512 * 512);
+//! ```
+
+pub mod colormap;
+pub mod error;
+pub mod export;
+pub mod framework;
+pub mod grid;
+pub mod params;
+pub mod technique;
+pub mod techniques;
+
+pub use colormap::{Colormap, Lut};
+pub use error::{Error, Result};
+pub use framework::{Cosines, Frame, Point};
+pub use glam::Vec3;
+pub use grid::{Field, Grid, GridSize};
+pub use params::{Params, Preset, Quantity};
+pub use technique::{Technique, Uses};

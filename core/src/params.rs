@@ -1,0 +1,288 @@
+//! The parameters every technique reads, the named presets, and the quantity a grid shows.
+
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+use std::f32::consts::FRAC_PI_2;
+use std::fmt;
+use std::str::FromStr;
+
+/// Parameters of the techniques. Each technique reads only the fields it needs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Params {
+    /// α of Deshmukh & Green 2020, Eq. 3 (radians): the softening width at x = 0.
+    pub alpha: f32,
+    /// δ, the lerp threshold (radians): the softening width grows to α + δ as x → π/2.
+    pub delta: f32,
+    /// Chiang et al. 2019's smoothing −g³ + g² + g (on as published; off gives the talk's Eq. 1).
+    pub smoothing: bool,
+    /// Clamp Conty Estevez et al. 2019's α² to [0, 1] (on as in Ray Tracing Gems and MoonRay;
+    /// off gives the talk's Eq. 2).
+    pub clamp_alpha2: bool,
+}
+
+impl Default for Params {
+    /// The `paper` preset with both published options on.
+    fn default() -> Self {
+        Self {
+            alpha: Preset::Paper.alpha(),
+            delta: Preset::Paper.delta(),
+            smoothing: true,
+            clamp_alpha2: true,
+        }
+    }
+}
+
+impl Params {
+    /// The largest α + δ allowed (exclusive): π/2, where the softening band would span the
+    /// whole hemisphere.
+    pub const MAX_ALPHA_PLUS_DELTA: f32 = FRAC_PI_2;
+
+    /// These parameters with α and δ taken from a preset.
+    pub fn with_preset(self, preset: Preset) -> Self {
+        Self {
+            alpha: preset.alpha(),
+            delta: preset.delta(),
+            ..self
+        }
+    }
+
+    /// Checks that α and δ are finite, non-negative and that α + δ < π/2.
+    ///
+    /// Every technique stays finite and in [0, 1] even for parameters that fail this check;
+    /// the check is there so users get told rather than silently clamped.
+    pub fn validate(&self) -> Result<()> {
+        for (name, value) in [("alpha", self.alpha), ("delta", self.delta)] {
+            if !value.is_finite() || value < 0.0 {
+                return Err(Error::InvalidAngle { name, value });
+            }
+        }
+        if self.alpha + self.delta >= Self::MAX_ALPHA_PLUS_DELTA {
+            return Err(Error::AngleSumTooLarge {
+                alpha: self.alpha,
+                delta: self.delta,
+            });
+        }
+        Ok(())
+    }
+
+    /// sin α, the DreamWorks threshold at x = 0.
+    pub fn sin_alpha(&self) -> f32 {
+        self.alpha.sin()
+    }
+
+    /// sin(α + δ), the DreamWorks threshold at x = π/2.
+    pub fn sin_alpha_delta(&self) -> f32 {
+        (self.alpha + self.delta).sin()
+    }
+
+    /// A short human-readable summary, e.g. `alpha=0.05 delta=0.1 smoothing=on clamp_alpha2=on`.
+    pub fn summary(&self) -> String {
+        let on = |b: bool| if b { "on" } else { "off" };
+        format!(
+            "alpha={} delta={} smoothing={} clamp_alpha2={}",
+            self.alpha,
+            self.delta,
+            on(self.smoothing),
+            on(self.clamp_alpha2)
+        )
+    }
+}
+
+/// Named (α, δ) pairs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Preset {
+    /// The talk's code snippet: α = 0.05, δ = 0.1.
+    Paper,
+    /// MoonRay's shipped constants sin α = 0.01999 and sin(α + δ) = 0.14944, i.e. α ≈ 0.02 and
+    /// δ ≈ 0.13 (stored as the exact arcsines so that the thresholds match MoonRay's).
+    MoonRay,
+    /// The talk's Eq. 3: α = 0.05 and no lerp (δ = 0).
+    Eq3,
+}
+
+impl Preset {
+    /// Every preset, in menu order.
+    pub const ALL: [Preset; 3] = [Preset::Paper, Preset::MoonRay, Preset::Eq3];
+
+    /// The id used on the command line.
+    pub fn id(self) -> &'static str {
+        match self {
+            Preset::Paper => "paper",
+            Preset::MoonRay => "moonray",
+            Preset::Eq3 => "eq3",
+        }
+    }
+
+    /// A label for menus.
+    pub fn label(self) -> &'static str {
+        match self {
+            Preset::Paper => "Paper (α 0.05, δ 0.1)",
+            Preset::MoonRay => "MoonRay shipped (α 0.02, δ 0.13)",
+            Preset::Eq3 => "Eq. 3 (α 0.05, δ 0)",
+        }
+    }
+
+    /// α in radians.
+    pub fn alpha(self) -> f32 {
+        match self {
+            Preset::Paper | Preset::Eq3 => 0.05,
+            Preset::MoonRay => 0.01999f32.asin(),
+        }
+    }
+
+    /// δ in radians.
+    pub fn delta(self) -> f32 {
+        match self {
+            Preset::Paper => 0.1,
+            Preset::MoonRay => 0.14944f32.asin() - 0.01999f32.asin(),
+            Preset::Eq3 => 0.0,
+        }
+    }
+
+    /// Whether `params` carry exactly this preset's α and δ.
+    pub fn matches(self, params: &Params) -> bool {
+        params.alpha == self.alpha() && params.delta == self.delta()
+    }
+}
+
+impl FromStr for Preset {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Preset::ALL
+            .into_iter()
+            .find(|p| p.id().eq_ignore_ascii_case(s.trim()))
+            .ok_or_else(|| Error::UnknownPreset(s.to_owned()))
+    }
+}
+
+impl fmt::Display for Preset {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.id())
+    }
+}
+
+/// What a grid cell holds.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Quantity {
+    /// G itself.
+    #[default]
+    G,
+    /// G · cos y: the falloff a Lambertian surface shows with its shading normal. With `none`
+    /// it is Figure 1(a)'s smooth cosine falloff.
+    Shaded,
+}
+
+impl Quantity {
+    /// Both quantities.
+    pub const ALL: [Quantity; 2] = [Quantity::G, Quantity::Shaded];
+
+    /// The id used on the command line and as the CSV column name.
+    pub fn id(self) -> &'static str {
+        match self {
+            Quantity::G => "g",
+            Quantity::Shaded => "shaded",
+        }
+    }
+
+    /// A label for legends.
+    pub fn label(self) -> &'static str {
+        match self {
+            Quantity::G => "G",
+            Quantity::Shaded => "G · cos y",
+        }
+    }
+
+    /// Applies the quantity to a value of G at a point whose cos y is given.
+    pub fn apply(self, g: f32, cos_y: f32) -> f32 {
+        match self {
+            Quantity::G => g,
+            Quantity::Shaded => g * cos_y.clamp(0.0, 1.0),
+        }
+    }
+}
+
+impl FromStr for Quantity {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Quantity::ALL
+            .into_iter()
+            .find(|q| q.id().eq_ignore_ascii_case(s.trim()))
+            .ok_or_else(|| Error::UnknownQuantity(s.to_owned()))
+    }
+}
+
+impl fmt::Display for Quantity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.id())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn moonray_preset_reproduces_the_shipped_sines() {
+        let p = Params::default().with_preset(Preset::MoonRay);
+        assert!((p.sin_alpha() - 0.01999).abs() < 1e-7);
+        assert!((p.sin_alpha_delta() - 0.14944).abs() < 1e-7);
+        // "i.e. α = 0.02, δ = 0.13"
+        assert!((p.alpha - 0.02).abs() < 1e-4);
+        assert!((p.delta - 0.13).abs() < 1e-4);
+    }
+
+    #[test]
+    fn presets_set_both_angles() {
+        let p = Params::default().with_preset(Preset::Eq3);
+        assert_eq!((p.alpha, p.delta), (0.05, 0.0));
+        assert!(Preset::Eq3.matches(&p));
+        assert!(!Preset::Paper.matches(&p));
+        assert_eq!("MoonRay".parse::<Preset>().unwrap(), Preset::MoonRay);
+        assert!("moon".parse::<Preset>().is_err());
+    }
+
+    #[test]
+    fn validate_rejects_bad_angles() {
+        let ok = Params::default();
+        assert!(ok.validate().is_ok());
+        let bad = |alpha, delta| Params { alpha, delta, ..ok }.validate().unwrap_err();
+        assert!(matches!(
+            bad(-0.1, 0.1),
+            Error::InvalidAngle { name: "alpha", .. }
+        ));
+        assert!(matches!(
+            bad(0.1, f32::NAN),
+            Error::InvalidAngle { name: "delta", .. }
+        ));
+        assert!(matches!(
+            bad(f32::INFINITY, 0.0),
+            Error::InvalidAngle { .. }
+        ));
+        assert!(matches!(bad(1.0, 0.6), Error::AngleSumTooLarge { .. }));
+        assert!(matches!(
+            bad(FRAC_PI_2, 0.0),
+            Error::AngleSumTooLarge { .. }
+        ));
+        assert!(
+            Params {
+                alpha: 0.0,
+                delta: 0.0,
+                ..ok
+            }
+            .validate()
+            .is_ok()
+        );
+        let msg = bad(1.0, 0.6).to_string();
+        assert!(msg.contains("1.6") && msg.contains("π/2"), "{msg}");
+    }
+
+    #[test]
+    fn shaded_multiplies_by_cos_y() {
+        assert_eq!(Quantity::Shaded.apply(0.5, 0.5), 0.25);
+        assert_eq!(Quantity::G.apply(0.5, 0.5), 0.5);
+        assert_eq!(Quantity::Shaded.apply(1.0, -0.5), 0.0);
+    }
+}

@@ -1,0 +1,92 @@
+//! (e) Deshmukh & Green 2020, "Predictable and Targeted Softening of the Shadow Terminator"
+//! (SIGGRAPH 2020 Talks), Eq. 3 with the lerp threshold, Figure 1(e). Shipped in MoonRay as
+//! `shadow_terminator_fix` = custom.
+//!
+//! Planar form:
+//!   d = lerp(sin(α + δ), sin α, cos x) = (1 − cos x) · sin(α + δ) + cos x · sin α,
+//!   t = clamp(cos(x + y) / d, 0, 1),   G = t² (3 − 2t)  (a smoothstep).
+//! Vector form: cos x = Ng·Ns and cos(x + y) = Ng·ωi.
+//!
+//! Only a band of width d above the geometric horizon is touched: G = 1 wherever
+//! cos(x + y) ≥ d, and G = 0 wherever cos(x + y) ≤ 0. With δ = 0 it is the talk's Eq. 3
+//! (d = sin α everywhere). If d ≤ 0 (α = δ = 0) there is no band and G = V; d is guarded by the
+//! smallest positive normal f32 to get that.
+
+use crate::framework::Cosines;
+use crate::grid::{Columns, Row};
+use crate::params::Params;
+
+/// The smoothstep t² (3 − 2t) of t = clamp(cos(x + y) / d, 0, 1), given 1 / d.
+#[inline(always)]
+fn smoothstep(cos_xy: f32, inv_d: f32) -> f32 {
+    let t = (cos_xy * inv_d).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// The threshold d = (1 − cos x) · sin(α + δ) + cos x · sin α.
+pub fn threshold(cos_x: f32, p: &Params) -> f32 {
+    let cos_x = cos_x.clamp(0.0, 1.0);
+    (1.0 - cos_x) * p.sin_alpha_delta() + cos_x * p.sin_alpha()
+}
+
+/// G of Deshmukh & Green 2020.
+pub fn g(c: Cosines, p: &Params) -> f32 {
+    smoothstep(c.cos_xy, column(c.cos_x, c.sin_x, p))
+}
+
+/// The per-column factor 1 / d.
+pub(crate) fn column(cos_x: f32, _sin_x: f32, p: &Params) -> f32 {
+    1.0 / threshold(cos_x, p).max(f32::MIN_POSITIVE)
+}
+
+/// Fills one grid row; `cols.k` holds 1 / d.
+pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
+    let iter = out
+        .iter_mut()
+        .zip(&cols.cos_x)
+        .zip(&cols.sin_x)
+        .zip(&cols.k);
+    for (((o, &cx), &sx), &inv_d) in iter {
+        let c = cx * row.cos_y - sx * row.sin_y;
+        *o = smoothstep(c, inv_d);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framework::Point;
+    use std::f32::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_6};
+
+    #[test]
+    fn hand_derived_values() {
+        let p = Params::default(); // α = 0.05, δ = 0.1
+        // d at x = 0 is sin 0.05 = 0.0499792; at x = π/2 it is sin 0.15 = 0.1494381;
+        // at x = π/3 (cos x = 1/2) it is their mean, 0.0997087.
+        assert!((threshold(1.0, &p) - 0.049_979_2).abs() < 1e-6);
+        assert!((threshold(0.0, &p) - 0.149_438_1).abs() < 1e-6);
+        assert!((threshold(0.5, &p) - 0.099_708_7).abs() < 1e-6);
+        // x = π/3, y = π/6 − 0.05: cos(x + y) = cos(π/2 − 0.05) = sin 0.05 = 0.0499792,
+        // t = 0.0499792 / 0.0997087 = 0.5012521, G = t²(3 − 2t) = 0.5018781.
+        let c = Cosines::planar(Point::new(FRAC_PI_3, FRAC_PI_6 - 0.05));
+        assert!((g(c, &p) - 0.501_878_1).abs() < 1e-5);
+        // x = π/3, y = 0: cos(π/3) = 0.5 ≥ d → G = 1.
+        assert_eq!(g(Cosines::planar(Point::new(FRAC_PI_3, 0.0)), &p), 1.0);
+        // Below the horizon: 0.
+        assert_eq!(
+            g(Cosines::planar(Point::new(FRAC_PI_3, FRAC_PI_2)), &p),
+            0.0
+        );
+    }
+
+    #[test]
+    fn zero_width_band_is_the_harsh_cut() {
+        let p = Params {
+            alpha: 0.0,
+            delta: 0.0,
+            ..Params::default()
+        };
+        assert_eq!(g(Cosines::planar(Point::new(1.0, 0.57)), &p), 1.0); // cos(1.57) = 8e-4 > 0
+        assert_eq!(g(Cosines::planar(Point::new(1.0, 0.58)), &p), 0.0);
+    }
+}

@@ -35,12 +35,18 @@ where
         .prefix(&prefix)
         .suffix(".tmp")
         .tempfile_in(dir)
-        .map_err(io_err)?;
+        .map_err(|e| io_err(plain(e)))?;
     write(tmp.as_file_mut()).map_err(io_err)?;
     tmp.as_file().sync_all().map_err(io_err)?;
     set_permissions(path, tmp.as_file()).map_err(io_err)?;
     tmp.persist(path).map_err(|e| io_err(e.error))?;
     Ok(())
+}
+
+/// The operating system's own error without the temporary path tempfile adds to it: the user
+/// asked for `path`, not for the temporary beside it.
+fn plain(e: io::Error) -> io::Error {
+    e.raw_os_error().map(io::Error::from_raw_os_error).unwrap_or(e)
 }
 
 #[cfg(unix)]
@@ -102,7 +108,8 @@ mod tests {
         let path = dir.path().join("no/such/dir/out.png");
         let err = write_atomic(&path, |f| f.write_all(b"x")).unwrap_err();
         assert!(!err.is_usage());
-        assert!(err.to_string().contains("no/such/dir/out.png"), "{err}");
+        let msg = err.to_string();
+        assert!(msg.contains("no/such/dir/out.png") && !msg.contains(".tmp"), "{msg}");
     }
 
     #[test]

@@ -19,3 +19,29 @@ pub fn write_csv(path: &Path, grid: &Grid, quantity: Quantity) -> Result<()> {
         out.flush()
     })
 }
+
+/// Writes several grids of one size as CSV columns: header `x,y,<name>…`, one row per cell.
+/// Atomic.
+///
+/// # Panics
+/// If the grids differ in size or `columns` is empty.
+pub fn write_csv_columns(path: &Path, columns: &[(&str, &Grid)]) -> Result<()> {
+    let size = columns.first().expect("at least one column").1.size;
+    assert!(columns.iter().all(|(_, g)| g.size == size), "grids differ in size");
+    write_atomic(path, |file| {
+        let mut out = BufWriter::new(file);
+        let names: Vec<&str> = columns.iter().map(|(n, _)| *n).collect();
+        writeln!(out, "x,y,{}", names.join(","))?;
+        for j in 0..size.height {
+            let y = size.y(j);
+            for i in 0..size.width {
+                write!(out, "{},{y}", size.x(i))?;
+                for (_, g) in columns {
+                    write!(out, ",{}", g.at(i, j))?;
+                }
+                writeln!(out)?;
+            }
+        }
+        out.flush()
+    })
+}

@@ -1,0 +1,151 @@
+//! The left-hand controls: view, technique, α and δ, presets, options, quantity, colour map,
+//! resolution, overlays, export and reset.
+
+use super::state::{Settings, View};
+use egui::{ComboBox, RichText, Slider, Ui};
+use terminator_core::{Colormap, Params, Preset, Quantity, Technique};
+
+/// What the controls asked the app to do beyond editing settings.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ControlActions {
+    /// Open the export dialog.
+    pub export: bool,
+    /// Restore every setting to its default.
+    pub reset_all: bool,
+}
+
+/// The hover text of a technique: formula, citation and MoonRay name.
+pub fn technique_tooltip(t: Technique) -> String {
+    let moonray = t
+        .moonray_name()
+        .map(|m| format!("\nMoonRay: shadow_terminator_fix = {m}"))
+        .unwrap_or_default();
+    format!("{}\n{}\n{}{}", t.name(), t.formula(), t.citation(), moonray)
+}
+
+/// An angle slider in radians with its value in degrees beside it; double-click resets it.
+fn angle_slider(ui: &mut Ui, value: &mut f32, default: f32, label: &str, hint: &str) {
+    ui.horizontal(|ui| {
+        let r = ui
+            .add(
+                Slider::new(value, Settings::ANGLE_RANGE)
+                    .text(label)
+                    .suffix(" rad")
+                    .max_decimals(4)
+                    .clamping(egui::SliderClamping::Always),
+            )
+            .on_hover_text(format!("{hint}\nDouble-click to reset to {default} rad."));
+        if r.double_clicked() {
+            *value = default;
+        }
+    });
+    ui.label(RichText::new(format!("= {:.2}°", value.to_degrees())).weak());
+}
+
+/// Draws the controls and applies edits to `settings`.
+pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
+    let mut actions = ControlActions::default();
+    ui.heading("Shadow terminator");
+    ui.add_space(4.0);
+
+    ui.horizontal(|ui| {
+        ui.label("View");
+        ui.selectable_value(&mut settings.view, View::Single, "Single");
+        ui.selectable_value(&mut settings.view, View::Figure1, "Figure 1");
+    });
+
+    ui.horizontal(|ui| {
+        ui.label("Technique");
+        ComboBox::from_id_salt("technique")
+            .selected_text(settings.technique.name())
+            .show_ui(ui, |ui| {
+                for t in Technique::ALL {
+                    ui.selectable_value(&mut settings.technique, t, t.name())
+                        .on_hover_text(technique_tooltip(t));
+                }
+            })
+            .response
+            .on_hover_text(technique_tooltip(settings.technique));
+    });
+
+    ui.separator();
+    let uses = settings.technique.uses();
+    let d = Params::default();
+    ui.add_enabled_ui(uses.alpha_delta || settings.view == View::Figure1, |ui| {
+        angle_slider(ui, &mut settings.params.alpha, d.alpha, "α", "Softening width at x = 0 (DreamWorks).");
+        angle_slider(
+            ui,
+            &mut settings.params.delta,
+            d.delta,
+            "δ",
+            "Lerp threshold: the width grows to α + δ as x → π/2.",
+        );
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Preset");
+        for preset in Preset::ALL {
+            let active = preset.matches(&settings.params);
+            let name = match preset {
+                Preset::Paper => "Paper",
+                Preset::MoonRay => "MoonRay shipped",
+                Preset::Eq3 => "Eq. 3",
+            };
+            if ui.selectable_label(active, name).on_hover_text(preset.label()).clicked() {
+                settings.params = settings.params.with_preset(preset);
+            }
+        }
+    });
+    ui.checkbox(&mut settings.params.smoothing, "Chiang smoothing")
+        .on_hover_text("−g³ + g² + g, as published (chiang, sine). Off: the talk's Eq. 1.");
+    ui.checkbox(&mut settings.params.clamp_alpha2, "Estevez α² clamp")
+        .on_hover_text("Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.");
+
+    ui.separator();
+    ui.horizontal(|ui| {
+        ui.label("Quantity");
+        for q in Quantity::ALL {
+            ui.radio_value(&mut settings.quantity, q, q.label());
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.label("Colour map");
+        ComboBox::from_id_salt("colormap")
+            .selected_text(settings.colormap.name())
+            .show_ui(ui, |ui| {
+                for c in Colormap::ALL {
+                    ui.selectable_value(&mut settings.colormap, c, c.name());
+                }
+            });
+    });
+    let r = ui
+        .add(
+            Slider::new(&mut settings.resolution, Settings::RESOLUTION_RANGE)
+                .text("grid")
+                .logarithmic(true)
+                .clamping(egui::SliderClamping::Always),
+        )
+        .on_hover_text("Cells per side of each heatmap. Double-click to reset to 512.");
+    if r.double_clicked() {
+        settings.resolution = Settings::DEFAULT_RESOLUTION;
+    }
+
+    ui.separator();
+    ui.label("Overlays");
+    ui.checkbox(&mut settings.overlays.horizon, "Geometric horizon x + y = π/2");
+    ui.checkbox(&mut settings.overlays.full_curve, "DreamWorks: where G reaches 1");
+    ui.checkbox(&mut settings.overlays.cursor, "Cursor cross");
+    if settings.pinned.is_some() && ui.button("Unpin point").clicked() {
+        settings.pinned = None;
+    }
+
+    ui.separator();
+    ui.horizontal(|ui| {
+        if ui.button("Export…").on_hover_text("Ctrl+E").clicked() {
+            actions.export = true;
+        }
+        if ui.button("Reset all").clicked() {
+            actions.reset_all = true;
+        }
+    });
+    actions
+}

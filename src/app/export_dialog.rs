@@ -1,0 +1,160 @@
+//! Export from the window: a typed path (always available) and a file browser
+//! (egui-file-dialog, drawn inside the window so it works wherever the window does). Writes go
+//! through the core's atomic writer, so a failed export never leaves a partial file.
+
+use super::state::{Settings, View};
+use egui::{Context, RichText};
+use egui_file_dialog::FileDialog;
+use std::path::{Path, PathBuf};
+use terminator_core::export::{self, Format, Montage, csv};
+use terminator_core::{Error, Field, GridSize, Technique};
+
+/// Writes the current view to `path`: the single heatmap (PNG, CSV or EXR by extension) or the
+/// Figure 1 montage (PNG) / all five panels as CSV columns. Returns a one-line summary.
+pub fn export_current(settings: &Settings, path: &Path) -> Result<String, Error> {
+    settings.params.validate()?;
+    let size = GridSize::square(settings.resolution)?;
+    match settings.view {
+        View::Single => {
+            let field = Field::new(settings.technique, settings.params, settings.quantity);
+            let format = export::export_grid(path, &field, size, settings.colormap)?;
+            Ok(format!("Exported {} {format:?} ({size}) to {}", settings.technique, path.display()))
+        }
+        View::Figure1 => match Format::from_path(path)? {
+            Format::Png => {
+                let panel = settings.resolution.clamp(Montage::MIN_PANEL, Montage::MAX_PANEL);
+                let m = Montage::figure_1(settings.params, settings.quantity, settings.colormap, panel)?;
+                export::export_montage(path, &m)?;
+                Ok(format!("Exported the Figure 1 montage to {}", path.display()))
+            }
+            Format::Csv => {
+                let grids: Vec<_> = Technique::FIGURE_1
+                    .iter()
+                    .map(|&t| (t.id(), Field::new(t, settings.params, settings.quantity).evaluate(size)))
+                    .collect();
+                let columns: Vec<(&str, &_)> = grids.iter().map(|(n, g)| (*n, g)).collect();
+                csv::write_csv_columns(path, &columns)?;
+                Ok(format!("Exported panels (a)–(e) as CSV columns to {}", path.display()))
+            }
+            Format::Exr => Err(Error::UnsupportedExtension {
+                path: path.to_path_buf(),
+                allowed: ".png or .csv (for the Figure 1 view)",
+            }),
+        },
+    }
+}
+
+/// The export window.
+#[derive(Default)]
+pub struct ExportDialog {
+    /// Whether the window is shown.
+    pub open: bool,
+    /// The outcome of the last export, shown in the window and the status bar.
+    pub status: Option<Result<String, String>>,
+    browser: Option<FileDialog>,
+}
+
+impl ExportDialog {
+    /// Runs an export and records its outcome.
+    pub fn export(&mut self, settings: &Settings) {
+        let path = PathBuf::from(settings.export_path.trim());
+        self.status = Some(export_current(settings, &path).map_err(|e| e.to_string()));
+    }
+
+    /// Draws the window (and the file browser when it is open).
+    pub fn ui(&mut self, ctx: &Context, settings: &mut Settings) {
+        if let Some(browser) = &mut self.browser {
+            browser.update(ctx);
+            if let Some(path) = browser.take_picked() {
+                settings.export_path = path.display().to_string();
+            }
+        }
+        if !self.open {
+            return;
+        }
+        let mut open = self.open;
+        egui::Window::new("Export")
+            .open(&mut open)
+            .resizable(false)
+            .collapsible(false)
+            .show(ctx, |ui| {
+                let what = match settings.view {
+                    View::Single => format!(
+                        "{} heatmap, {}² cells: .png (colour-mapped), .csv or .exr",
+                        settings.technique.name(),
+                        settings.resolution
+                    ),
+                    View::Figure1 => "Figure 1 montage: .png, or .csv with one column per panel".to_owned(),
+                };
+                ui.label(what);
+                ui.horizontal(|ui| {
+                    ui.label("File");
+                    ui.add(egui::TextEdit::singleline(&mut settings.export_path).desired_width(320.0))
+                        .labelled_by(ui.label("path").id);
+                    if ui.button("Browse…").clicked() {
+                        let browser = self.browser.get_or_insert_with(|| FileDialog::new().title("Export to"));
+                        browser.save_file();
+                    }
+                });
+                ui.horizontal(|ui| {
+                    for ext in ["png", "csv"] {
+                        if ui.small_button(format!(".{ext}")).clicked() {
+                            settings.export_path = with_extension(&settings.export_path, ext);
+                        }
+                    }
+                });
+                if ui.button(RichText::new("Export").strong()).clicked() {
+                    self.export(settings);
+                }
+                match &self.status {
+                    Some(Ok(msg)) => {
+                        ui.colored_label(ui.visuals().hyperlink_color, msg);
+                    }
+                    Some(Err(msg)) => {
+                        ui.colored_label(ui.visuals().error_fg_color, msg);
+                    }
+                    None => {}
+                }
+            });
+        self.open = open;
+    }
+}
+
+/// The path with its extension replaced.
+fn with_extension(path: &str, ext: &str) -> String {
+    let p = PathBuf::from(if path.trim().is_empty() { "terminator" } else { path.trim() });
+    p.with_extension(ext).display().to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn extension_buttons_replace_the_extension() {
+        assert_eq!(with_extension("out/a.png", "csv"), "out/a.csv");
+        assert_eq!(with_extension("", "png"), "terminator.png");
+    }
+
+    #[test]
+    fn figure_view_refuses_exr_without_writing() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("f.exr");
+        let s = Settings { view: View::Figure1, ..Settings::default() };
+        let err = export_current(&s, &path).unwrap_err().to_string();
+        assert!(err.contains("f.exr") && err.contains(".png"), "{err}");
+        assert!(!path.exists());
+    }
+
+    #[test]
+    fn figure_view_csv_has_a_column_per_panel() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("f.csv");
+        let s = Settings { view: View::Figure1, resolution: 128, ..Settings::default() };
+        export_current(&s, &path).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next().unwrap(), "x,y,none,harsh,estevez,chiang,dreamworks");
+        assert_eq!(lines.count(), 128 * 128);
+    }
+}

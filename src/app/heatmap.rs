@@ -1,0 +1,127 @@
+//! The heatmap plots: egui_plot with a `PlotImage` over the cached texture, π-labelled axes,
+//! zoom and pan (double-click resets), overlays and the hover position.
+
+use super::state::Settings;
+use super::textures::Heatmap;
+use super::ticks::{pi_label, pi_marks};
+use egui::{Color32, Id, Ui, Vec2};
+use egui_plot::{HLine, Line, LineStyle, Plot, PlotImage, PlotPoint, PlotPoints, Points, VLine};
+use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+use terminator_core::techniques::dreamworks;
+use terminator_core::{Point, Technique};
+
+/// What the user did on a plot this frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlotEvents {
+    /// The point under the pointer.
+    pub hovered: Option<Point>,
+    /// A point clicked (to pin it).
+    pub clicked: Option<Point>,
+}
+
+impl PlotEvents {
+    /// Combines the events of several plots.
+    pub fn merge(self, other: PlotEvents) -> PlotEvents {
+        PlotEvents {
+            hovered: self.hovered.or(other.hovered),
+            clicked: self.clicked.or(other.clicked),
+        }
+    }
+}
+
+/// Where G reaches 1 for `dreamworks`: y = acos(d(x)) − x, sampled across x.
+pub fn full_curve(settings: &Settings) -> Vec<[f64; 2]> {
+    (0..=128)
+        .map(|k| {
+            let x = k as f32 / 128.0 * FRAC_PI_2;
+            let d = dreamworks::threshold(x.cos(), &settings.params).clamp(0.0, 1.0);
+            [x as f64, (d.acos() - x) as f64]
+        })
+        .collect()
+}
+
+/// Draws one technique's heatmap plot of the given size.
+pub fn heatmap_plot(
+    ui: &mut Ui,
+    id: &str,
+    technique: Technique,
+    heatmap: Option<&Heatmap>,
+    settings: &Settings,
+    cursor: Option<Point>,
+    size: Vec2,
+    link: Option<Id>,
+) -> PlotEvents {
+    let mut plot = Plot::new(id)
+        .width(size.x)
+        .height(size.y)
+        .x_axis_label("x = ∠(Ns, Ng)")
+        .y_axis_label("y = ∠(Ns, ωi)")
+        .x_grid_spacer(pi_marks)
+        .y_grid_spacer(pi_marks)
+        .x_axis_formatter(|m, _| pi_label(m.value))
+        .y_axis_formatter(|m, _| pi_label(m.value))
+        .default_x_bounds(0.0, FRAC_PI_2 as f64)
+        .default_y_bounds(-FRAC_PI_2 as f64, FRAC_PI_2 as f64)
+        .show_grid(false)
+        .show_x(false)
+        .show_y(false)
+        .show_background(false);
+    if let Some(group) = link {
+        plot = plot.link_axis(group, [true, true]).link_cursor(group, [true, true]);
+    }
+    let overlays = settings.overlays;
+    let pinned = settings.pinned_point();
+    let response = plot.show(ui, |plot_ui| {
+        if let Some(h) = heatmap {
+            let image = PlotImage::new(
+                technique.panel_label(),
+                h.texture.id(),
+                PlotPoint::new(FRAC_PI_4, 0.0),
+                Vec2::new(FRAC_PI_2, PI),
+            );
+            plot_ui.image(image);
+        }
+        if overlays.horizon {
+            let pts = PlotPoints::from(vec![[0.0, FRAC_PI_2 as f64], [FRAC_PI_2 as f64, 0.0]]);
+            plot_ui.line(
+                Line::new("horizon x + y = π/2", pts)
+                    .color(Color32::WHITE)
+                    .style(LineStyle::dashed_loose())
+                    .width(1.5),
+            );
+        }
+        if overlays.full_curve && technique == Technique::DreamWorks {
+            plot_ui.line(
+                Line::new("G = 1 from here down", PlotPoints::from(full_curve(settings)))
+                    .color(Color32::from_rgb(255, 120, 80))
+                    .style(LineStyle::dotted_dense())
+                    .width(1.5),
+            );
+        }
+        if overlays.cursor
+            && let Some(p) = cursor
+        {
+            let c = Color32::from_white_alpha(200);
+            plot_ui.vline(VLine::new("cursor x", p.x as f64).color(c).width(1.0));
+            plot_ui.hline(HLine::new("cursor y", p.y as f64).color(c).width(1.0));
+        }
+        if let Some(p) = pinned {
+            plot_ui.points(
+                Points::new("pinned", vec![[p.x as f64, p.y as f64]])
+                    .radius(4.0)
+                    .color(Color32::from_rgb(255, 80, 80)),
+            );
+        }
+        let pointer = plot_ui.pointer_coordinate().filter(|_| plot_ui.response().hovered());
+        let clicked = plot_ui.response().clicked();
+        (pointer, clicked)
+    });
+    let (pointer, clicked) = response.inner;
+    let to_point = |p: PlotPoint| Point::new(p.x as f32, p.y as f32);
+    let inside = |p: &Point| (0.0..=FRAC_PI_2).contains(&p.x) && (-FRAC_PI_2..=FRAC_PI_2).contains(&p.y);
+    let hovered = pointer.map(to_point).filter(inside);
+    PlotEvents {
+        hovered,
+        clicked: if clicked { hovered } else { None },
+    }
+}

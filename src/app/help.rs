@@ -1,0 +1,56 @@
+//! The Help menu's windows: keyboard shortcuts and About (with the three papers).
+
+use egui::{Context, RichText};
+
+/// The keyboard shortcuts, as (keys, action).
+pub const SHORTCUTS: [(&str, &str); 5] = [
+    ("Ctrl+E", "Export the current view…"),
+    ("Ctrl+T", "Next technique"),
+    ("Ctrl+Shift+T", "Previous technique"),
+    ("Ctrl+1 / Ctrl+2", "Single view / Figure 1 view"),
+    ("F1", "This list"),
+];
+
+/// Which help windows are open.
+#[derive(Default)]
+pub struct Help {
+    /// The shortcuts window.
+    pub shortcuts: bool,
+    /// The About window.
+    pub about: bool,
+}
+
+impl Help {
+    /// Draws whichever windows are open.
+    pub fn ui(&mut self, ctx: &Context) {
+        egui::Window::new("Keyboard shortcuts")
+            .open(&mut self.shortcuts)
+            .resizable(false)
+            .show(ctx, |ui| {
+                egui::Grid::new("shortcuts").num_columns(2).striped(true).show(ui, |ui| {
+                    for (keys, action) in SHORTCUTS {
+                        ui.label(RichText::new(keys).monospace());
+                        ui.label(action);
+                        ui.end_row();
+                    }
+                });
+                ui.label("On the heatmap: drag to pan, scroll to zoom, double-click to reset, click to pin a point.");
+            });
+        egui::Window::new("About terminator-explorer")
+            .open(&mut self.about)
+            .resizable(false)
+            .show(ctx, |ui| {
+                ui.label(concat!("terminator-explorer ", env!("CARGO_PKG_VERSION")));
+                ui.label("See, compare and tune shadow-terminator fixes for bump and normal mapping.");
+                ui.separator();
+                ui.label(RichText::new("The framework and the targeted fix").strong());
+                ui.label("Deshmukh & Green 2020, \"Predictable and Targeted Softening of the Shadow Terminator\", SIGGRAPH 2020 Talks (DreamWorks; shipped in MoonRay).");
+                ui.label(RichText::new("Cosine compensation").strong());
+                ui.label("Chiang, Li & Burley 2019, \"Taming the Shadow Terminator\", SIGGRAPH 2019 Talks (Disney).");
+                ui.label(RichText::new("Microfacet shadowing").strong());
+                ui.label("Conty Estevez, Lecocq & Stein 2019, \"A Microfacet-Based Shadowing Function to Solve the Bump Terminator Problem\", Ray Tracing Gems ch. 12 (Sony Imageworks).");
+                ui.separator();
+                ui.label("x = ∠(Ns, Ng), y = signed ∠(Ns, ωi) (negative toward Ng), so ∠(Ng, ωi) = x + y.");
+            });
+    }
+}

@@ -1,0 +1,326 @@
+//! The explorer window: menu bar, controls on the left, heatmaps in the centre, the
+//! cross-section below them, and a status bar with the cost of the last refresh.
+
+pub mod controls;
+pub mod cross_section;
+pub mod export_dialog;
+pub mod heatmap;
+pub mod help;
+pub mod legend;
+pub mod palette;
+pub mod readout;
+pub mod state;
+pub mod textures;
+pub mod ticks;
+
+use egui::{CentralPanel, Context, Id, Key, KeyboardShortcut, Modifiers, Panel, RichText, Ui, vec2};
+use state::{STORAGE_KEY, Settings, View};
+use std::f32::consts::FRAC_PI_4;
+use terminator_core::{Point, Technique};
+use textures::Heatmaps;
+
+/// The application: settings (persisted) and the caches and windows built from them.
+pub struct ExplorerApp {
+    /// Everything the user chose; saved between runs.
+    pub settings: Settings,
+    /// Heatmap textures.
+    pub heatmaps: Heatmaps,
+    /// The export window.
+    pub export: export_dialog::ExportDialog,
+    /// The help windows.
+    pub help: help::Help,
+    /// A note for the user about loading saved state, if something went wrong.
+    pub note: Option<String>,
+    legend: legend::Legend,
+    hovered: Option<Point>,
+    fonts_ready: bool,
+}
+
+impl Default for ExplorerApp {
+    fn default() -> Self {
+        Self::with_settings(Settings::default(), None)
+    }
+}
+
+impl ExplorerApp {
+    /// An app with the given settings and an optional note to show.
+    pub fn with_settings(settings: Settings, note: Option<String>) -> Self {
+        Self {
+            settings: settings.sanitized(),
+            heatmaps: Heatmaps::default(),
+            export: Default::default(),
+            help: Default::default(),
+            note,
+            legend: Default::default(),
+            hovered: None,
+            fonts_ready: false,
+        }
+    }
+
+    /// An app from saved state: defaults when there is none, defaults and a note when it is
+    /// unreadable.
+    pub fn from_saved(saved: Option<&str>) -> Self {
+        match saved.map(Settings::from_json) {
+            None => Self::default(),
+            Some(Ok(settings)) => Self::with_settings(settings, None),
+            Some(Err(note)) => Self::with_settings(Settings::default(), Some(note)),
+        }
+    }
+
+    /// The app as eframe creates it, reading saved state.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let saved = cc.storage.and_then(|s| s.get_string(STORAGE_KEY));
+        Self::from_saved(saved.as_deref())
+    }
+
+    /// The techniques whose heatmaps the current view shows.
+    pub fn visible_techniques(&self) -> Vec<Technique> {
+        match self.settings.view {
+            View::Single => vec![self.settings.technique],
+            View::Figure1 => Technique::FIGURE_1.to_vec(),
+        }
+    }
+
+    /// Brings the visible heatmaps up to date with the settings (no work if nothing changed).
+    pub fn refresh(&mut self, ctx: &Context) {
+        let s = &self.settings;
+        let keys: Vec<_> = self
+            .visible_techniques()
+            .into_iter()
+            .map(|t| textures::Key::new(t, s.params, s.quantity, s.colormap, s.resolution))
+            .collect();
+        self.heatmaps.ensure(ctx, &keys);
+    }
+
+    fn cycle_technique(&mut self, step: isize) {
+        let all = Technique::ALL;
+        let i = all.iter().position(|&t| t == self.settings.technique).unwrap_or(0) as isize;
+        let n = all.len() as isize;
+        self.settings.technique = all[((i + step).rem_euclid(n)) as usize];
+    }
+
+    fn shortcuts(&mut self, ctx: &Context) {
+        let shortcut = |m, k| KeyboardShortcut::new(m, k);
+        let pressed = |s: KeyboardShortcut| ctx.input_mut(|i| i.consume_shortcut(&s));
+        if pressed(shortcut(Modifiers::COMMAND | Modifiers::SHIFT, Key::T)) {
+            self.cycle_technique(-1);
+        }
+        if pressed(shortcut(Modifiers::COMMAND, Key::T)) {
+            self.cycle_technique(1);
+        }
+        if pressed(shortcut(Modifiers::COMMAND, Key::E)) {
+            self.export.open = true;
+        }
+        if pressed(shortcut(Modifiers::COMMAND, Key::Num1)) {
+            self.settings.view = View::Single;
+        }
+        if pressed(shortcut(Modifiers::COMMAND, Key::Num2)) {
+            self.settings.view = View::Figure1;
+        }
+        if pressed(shortcut(Modifiers::NONE, Key::F1)) {
+            self.help.shortcuts = true;
+        }
+    }
+
+    fn reset_all(&mut self) {
+        self.settings = Settings::default();
+        self.note = None;
+        self.export.status = None;
+    }
+
+    /// Draws the whole window. Separate from eframe so tests can drive it headless.
+    pub fn ui(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        if !self.fonts_ready {
+            install_fonts(&ctx);
+            self.fonts_ready = true;
+        }
+        self.shortcuts(&ctx);
+        self.menu_bar(ui);
+        self.status_bar(ui);
+        let cursor = self.hovered.or(self.settings.pinned_point());
+        Panel::left("controls").resizable(true).default_size(300.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                let actions = controls::controls_ui(ui, &mut self.settings);
+                if actions.export {
+                    self.export.open = true;
+                }
+                if actions.reset_all {
+                    self.reset_all();
+                }
+                ui.separator();
+                let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
+                readout::readout_ui(ui, &self.settings, cursor, pinned);
+            });
+        });
+        Panel::bottom("cross-section").resizable(true).default_size(230.0).show(ui, |ui| {
+            let at = cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
+            cross_section::cross_section_ui(ui, &mut self.settings, at);
+        });
+        self.refresh(&ctx);
+        CentralPanel::default().show(ui, |ui| self.heatmaps_ui(ui, cursor));
+        self.export.ui(&ctx, &mut self.settings);
+        self.help.ui(&ctx);
+    }
+
+    fn heatmaps_ui(&mut self, ui: &mut Ui, cursor: Option<Point>) {
+        let avail = ui.available_size();
+        let legend_w = legend::Legend::WIDTH + 8.0;
+        let mut events = heatmap::PlotEvents::default();
+        let s = &self.settings;
+        ui.horizontal_top(|ui| match s.view {
+            View::Single => {
+                let t = s.technique;
+                let size = vec2((avail.x - legend_w).max(100.0), (avail.y - 24.0).max(100.0));
+                ui.vertical(|ui| {
+                    ui.label(RichText::new(format!("{} — {}", t.panel_label(), t.name())).strong())
+                        .on_hover_text(controls::technique_tooltip(t));
+                    let h = self.heatmaps.get(t);
+                    events = heatmap::heatmap_plot(ui, "heatmap-single", t, h, s, cursor, size, None);
+                });
+                self.legend.ui(ui, s.colormap, s.quantity, size.y);
+            }
+            View::Figure1 => {
+                let n = Technique::FIGURE_1.len() as f32;
+                let w = ((avail.x - legend_w) / n - 6.0).max(60.0);
+                let size = vec2(w, (avail.y - 24.0).max(100.0));
+                let link = Id::new("figure-1-link");
+                for t in Technique::FIGURE_1 {
+                    ui.vertical(|ui| {
+                        ui.set_width(w);
+                        ui.label(RichText::new(t.panel_label()).strong())
+                            .on_hover_text(controls::technique_tooltip(t));
+                        let h = self.heatmaps.get(t);
+                        let id = format!("heatmap-{}", t.id());
+                        let e = heatmap::heatmap_plot(ui, &id, t, h, s, cursor, size, Some(link));
+                        events = events.merge(e);
+                    });
+                }
+                self.legend.ui(ui, s.colormap, s.quantity, size.y);
+            }
+        });
+        self.hovered = events.hovered;
+        if let Some(p) = events.clicked {
+            self.settings.pinned = Some((p.x, p.y));
+        }
+    }
+
+    fn menu_bar(&mut self, ui: &mut Ui) {
+        Panel::top("menu").show(ui, |ui| {
+            egui::MenuBar::new().ui(ui, |ui| {
+                ui.menu_button("File", |ui| {
+                    if ui.add(egui::Button::new("Export…").shortcut_text("Ctrl+E")).clicked() {
+                        self.export.open = true;
+                    }
+                    if ui.button("Reset all").clicked() {
+                        self.reset_all();
+                    }
+                    if ui.button("Quit").clicked() {
+                        ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+                    }
+                });
+                ui.menu_button("View", |ui| {
+                    ui.selectable_value(&mut self.settings.view, View::Single, "Single");
+                    ui.selectable_value(&mut self.settings.view, View::Figure1, "Figure 1");
+                    if ui.add(egui::Button::new("Next technique").shortcut_text("Ctrl+T")).clicked() {
+                        self.cycle_technique(1);
+                    }
+                });
+                ui.menu_button("Help", |ui| {
+                    if ui.add(egui::Button::new("Keyboard shortcuts").shortcut_text("F1")).clicked() {
+                        self.help.shortcuts = true;
+                    }
+                    if ui.button("About").clicked() {
+                        self.help.about = true;
+                    }
+                });
+            });
+        });
+    }
+
+    fn status_bar(&mut self, ui: &mut Ui) {
+        Panel::bottom("status").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let t = self.heatmaps.last;
+                let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+                let r = self.settings.resolution;
+                ui.label(format!(
+                    "grid {r}×{r} · last refresh: {} panel(s), evaluate {:.2} ms, colour {:.2} ms, upload {:.2} ms",
+                    t.panels,
+                    ms(t.evaluate),
+                    ms(t.colorize),
+                    ms(t.upload)
+                ));
+                if self.heatmaps.busy() {
+                    ui.spinner();
+                    ui.label("rendering in the background…");
+                }
+                if let Some(note) = &self.note {
+                    ui.colored_label(ui.visuals().warn_fg_color, note);
+                }
+                match &self.export.status {
+                    Some(Ok(msg)) => {
+                        ui.label(msg);
+                    }
+                    Some(Err(msg)) => {
+                        ui.colored_label(ui.visuals().error_fg_color, msg);
+                    }
+                    None => {}
+                }
+            });
+        });
+    }
+}
+
+impl eframe::App for ExplorerApp {
+    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+        ExplorerApp::ui(self, ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        storage.set_string(STORAGE_KEY, self.settings.to_json());
+    }
+}
+
+/// Adds egui's bundled Hack font as a fallback of the proportional family, for the symbols the
+/// framework's labels use (∠, ω, ·) that Ubuntu Light lacks.
+pub fn install_fonts(ctx: &Context) {
+    let mut fonts = egui::FontDefinitions::default();
+    if let Some(list) = fonts.families.get_mut(&egui::FontFamily::Proportional)
+        && !list.iter().any(|f| f == "Hack")
+    {
+        list.push("Hack".to_owned());
+    }
+    ctx.set_fonts(fonts);
+}
+
+/// Whether a display server is reachable through the environment.
+pub fn display_available() -> bool {
+    if !cfg!(target_os = "linux") {
+        return true;
+    }
+    let set = |k: &str| std::env::var_os(k).is_some_and(|v| !v.is_empty());
+    set("DISPLAY") || set("WAYLAND_DISPLAY")
+}
+
+/// Opens the window. Returns a one-line error when no window can be opened.
+pub fn run_window() -> Result<(), String> {
+    if !display_available() {
+        return Err("no display found (neither DISPLAY nor WAYLAND_DISPLAY is set); \
+             use `terminator-explorer export` or `terminator-explorer figure` to render without a window"
+            .to_owned());
+    }
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("terminator-explorer")
+            .with_inner_size([1360.0, 860.0])
+            .with_min_inner_size([800.0, 560.0]),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "terminator-explorer",
+        options,
+        Box::new(|cc| Ok(Box::new(ExplorerApp::new(cc)))),
+    )
+    .map_err(|e| format!("cannot open the window: {e}"))
+}

@@ -1,0 +1,183 @@
+//! The window's persisted settings: plain data, serde with defaults so that older or partial
+//! saved state still loads, and a sanitiser so that hand-edited state cannot break the window.
+
+use serde::{Deserialize, Serialize};
+use terminator_core::{Colormap, Params, Point, Quantity, Technique};
+
+/// The key under which settings are stored in eframe's storage.
+pub const STORAGE_KEY: &str = "terminator-explorer/settings";
+
+/// Which heatmaps the centre shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum View {
+    /// One technique, large.
+    #[default]
+    Single,
+    /// Figure 1's panels (a)–(e).
+    Figure1,
+}
+
+/// Which way the cross-section cuts the square.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Section {
+    /// The quantity against y at a chosen x.
+    #[default]
+    AlongY,
+    /// The quantity against x at a chosen y.
+    AlongX,
+}
+
+/// Toggleable overlays on the heatmaps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Overlays {
+    /// The geometric horizon x + y = π/2.
+    pub horizon: bool,
+    /// For `dreamworks`, where G reaches 1: cos(x + y) = d(x).
+    pub full_curve: bool,
+    /// The cross at the cursor (or pinned point).
+    pub cursor: bool,
+}
+
+impl Default for Overlays {
+    fn default() -> Self {
+        Self {
+            horizon: true,
+            full_curve: true,
+            cursor: true,
+        }
+    }
+}
+
+/// Everything the window remembers between runs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// The technique of the Single view and of the cross-section's highlight.
+    pub technique: Technique,
+    /// α, δ and the two options.
+    pub params: Params,
+    /// G or G · cos y.
+    pub quantity: Quantity,
+    /// The colour map.
+    pub colormap: Colormap,
+    /// Cells per side of each heatmap.
+    pub resolution: u32,
+    /// Single or Figure 1.
+    pub view: View,
+    /// Overlay toggles.
+    pub overlays: Overlays,
+    /// The cross-section's direction.
+    pub section: Section,
+    /// A point pinned by clicking the heatmap, if any.
+    pub pinned: Option<(f32, f32)>,
+    /// The last export path typed or picked.
+    pub export_path: String,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            technique: Technique::DreamWorks,
+            params: Params::default(),
+            quantity: Quantity::G,
+            colormap: Colormap::Viridis,
+            resolution: Settings::DEFAULT_RESOLUTION,
+            view: View::Single,
+            overlays: Overlays::default(),
+            section: Section::AlongY,
+            pinned: None,
+            export_path: "terminator.png".to_owned(),
+        }
+    }
+}
+
+impl Settings {
+    /// The slider range of α and of δ, radians.
+    pub const ANGLE_RANGE: std::ops::RangeInclusive<f32> = 0.0..=0.5;
+    /// The range of grid resolutions offered.
+    pub const RESOLUTION_RANGE: std::ops::RangeInclusive<u32> = 128..=2048;
+    /// The default resolution.
+    pub const DEFAULT_RESOLUTION: u32 = 512;
+
+    /// Reads settings saved as JSON. `Err` carries a one-line reason; callers fall back to the
+    /// defaults and tell the user.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        serde_json::from_str::<Settings>(text)
+            .map(Settings::sanitized)
+            .map_err(|e| format!("saved settings could not be read ({e}); defaults loaded"))
+    }
+
+    /// The settings as JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// Forces every field into the range the controls offer: α and δ onto the sliders (so
+    /// α + δ ≤ 1 < π/2 always holds), the resolution into range, NaNs to defaults.
+    pub fn sanitized(mut self) -> Self {
+        let d = Params::default();
+        let fix = |v: f32, default: f32| {
+            if v.is_finite() {
+                v.clamp(*Self::ANGLE_RANGE.start(), *Self::ANGLE_RANGE.end())
+            } else {
+                default
+            }
+        };
+        self.params.alpha = fix(self.params.alpha, d.alpha);
+        self.params.delta = fix(self.params.delta, d.delta);
+        self.resolution = self
+            .resolution
+            .clamp(*Self::RESOLUTION_RANGE.start(), *Self::RESOLUTION_RANGE.end());
+        if let Some((x, y)) = self.pinned
+            && !(x.is_finite() && y.is_finite())
+        {
+            self.pinned = None;
+        }
+        self
+    }
+
+    /// The pinned point, if any.
+    pub fn pinned_point(&self) -> Option<Point> {
+        self.pinned.map(|(x, y)| Point::new(x, y).clamped())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trips_through_json() {
+        let mut s = Settings::default();
+        s.params.alpha = 0.2;
+        s.view = View::Figure1;
+        s.pinned = Some((0.5, -0.25));
+        assert_eq!(Settings::from_json(&s.to_json()).unwrap(), s);
+    }
+
+    #[test]
+    fn partial_state_fills_in_defaults() {
+        let s = Settings::from_json(r#"{"technique":"chiang","params":{"alpha":0.3}}"#).unwrap();
+        assert_eq!(s.technique, Technique::Chiang);
+        assert_eq!(s.params.alpha, 0.3);
+        assert_eq!(s.params.delta, Params::default().delta);
+        assert_eq!(s.resolution, 512);
+    }
+
+    #[test]
+    fn corrupt_state_is_an_error_not_a_panic() {
+        for bad in ["", "{", "[1,2]", r#"{"technique":"phong"}"#, "\u{0}\u{1}"] {
+            let err = Settings::from_json(bad).unwrap_err();
+            assert!(err.contains("defaults loaded"), "{err}");
+        }
+    }
+
+    #[test]
+    fn out_of_range_values_are_pulled_in() {
+        let s = Settings::from_json(r#"{"params":{"alpha":9.0,"delta":-1.0},"resolution":100000}"#).unwrap();
+        assert_eq!((s.params.alpha, s.params.delta), (0.5, 0.0));
+        assert_eq!(s.resolution, 2048);
+        assert!(s.params.validate().is_ok());
+    }
+}

@@ -1,0 +1,240 @@
+//! Heatmap textures, cached behind the inputs that produced them.
+//!
+//! Each technique's texture is keyed by exactly the inputs it depends on (its own parameters,
+//! the quantity, the colour map and the resolution), so an idle frame does no work and a change
+//! of α re-evaluates only `dreamworks`. Up to [`SYNC_CELLS`] cells a panel are evaluated on the UI
+//! thread (one core); larger grids go to a worker thread and the last image stays on screen until
+//! the new one is ready.
+
+use egui::{Color32, ColorImage, Context, TextureHandle, TextureOptions};
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, channel};
+use std::time::{Duration, Instant};
+use terminator_core::{Colormap, Field, GridSize, Params, Quantity, Technique};
+
+/// Grids up to this many cells are evaluated on the UI thread; 512² keeps five panels well
+/// under 8 ms on one core.
+pub const SYNC_CELLS: usize = 512 * 512;
+
+/// Everything a heatmap's pixels depend on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Key {
+    /// The technique.
+    pub technique: Technique,
+    /// Its parameters, with the ones it ignores set to defaults (so they never invalidate it).
+    pub params: Params,
+    /// G or G · cos y.
+    pub quantity: Quantity,
+    /// The colour map.
+    pub colormap: Colormap,
+    /// Cells per side.
+    pub resolution: u32,
+}
+
+impl Key {
+    /// The key for a technique under the given settings.
+    pub fn new(technique: Technique, params: Params, quantity: Quantity, colormap: Colormap, resolution: u32) -> Self {
+        let uses = technique.uses();
+        let d = Params::default();
+        let params = Params {
+            alpha: if uses.alpha_delta { params.alpha } else { d.alpha },
+            delta: if uses.alpha_delta { params.delta } else { d.delta },
+            smoothing: if uses.smoothing { params.smoothing } else { d.smoothing },
+            clamp_alpha2: if uses.clamp_alpha2 { params.clamp_alpha2 } else { d.clamp_alpha2 },
+        };
+        Self {
+            technique,
+            params,
+            quantity,
+            colormap,
+            resolution,
+        }
+    }
+
+    /// The field these pixels show.
+    pub fn field(&self) -> Field {
+        Field::new(self.technique, self.params, self.quantity)
+    }
+
+    /// The grid size.
+    pub fn size(&self) -> GridSize {
+        GridSize::square(self.resolution.clamp(1, GridSize::MAX_SIDE)).expect("clamped")
+    }
+}
+
+/// How long the last refresh took, summed over the panels it refreshed.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Timings {
+    /// Evaluating G on the grids.
+    pub evaluate: Duration,
+    /// Mapping values to colours.
+    pub colorize: Duration,
+    /// Handing the images to egui.
+    pub upload: Duration,
+    /// Panels refreshed.
+    pub panels: usize,
+}
+
+/// A colour map as egui colours.
+fn lut32(colormap: Colormap) -> [Color32; 256] {
+    let lut = colormap.lut();
+    std::array::from_fn(|n| {
+        let [r, g, b] = lut.0[n];
+        Color32::from_rgb(r, g, b)
+    })
+}
+
+/// Evaluates and colours a heatmap: the same values and colours the core's PNG export writes.
+pub fn render(key: &Key, parallel: bool) -> (ColorImage, Duration, Duration) {
+    let size = key.size();
+    let t0 = Instant::now();
+    let mut values = vec![0.0f32; size.cells()];
+    key.field().evaluate_into(size, &mut values, parallel);
+    let t1 = Instant::now();
+    let lut = lut32(key.colormap);
+    let pixels: Vec<Color32> = values
+        .iter()
+        .map(|&v| lut[terminator_core::Lut::index(v).min(255)])
+        .collect();
+    let image = ColorImage::new([size.width as usize, size.height as usize], pixels);
+    (image, t1 - t0, t1.elapsed())
+}
+
+/// One technique's texture.
+pub struct Heatmap {
+    /// What it shows.
+    pub key: Key,
+    /// The texture on the GPU side.
+    pub texture: TextureHandle,
+    /// The pixels it was made from.
+    pub image: Arc<ColorImage>,
+    /// Bumped on every upload.
+    pub generation: u64,
+}
+
+struct Pending {
+    key: Key,
+    rx: Receiver<(ColorImage, Duration, Duration)>,
+}
+
+/// All heatmap textures.
+#[derive(Default)]
+pub struct Heatmaps {
+    entries: HashMap<Technique, Heatmap>,
+    pending: HashMap<Technique, Pending>,
+    /// Timings of the last refresh that did any work.
+    pub last: Timings,
+    /// How many heatmaps have been evaluated since start (for tests and the frame benchmark).
+    pub evaluations: u64,
+}
+
+impl Heatmaps {
+    /// Makes sure each technique's texture matches `keys`, evaluating only what changed.
+    pub fn ensure(&mut self, ctx: &Context, keys: &[Key]) {
+        self.poll(ctx);
+        let mut timings = Timings::default();
+        for key in keys {
+            let current = self.entries.get(&key.technique).map(|h| h.key);
+            if current == Some(*key) {
+                self.pending.remove(&key.technique);
+                continue;
+            }
+            if key.size().cells() <= SYNC_CELLS {
+                let (image, eval, colour) = render(key, false);
+                timings.evaluate += eval;
+                timings.colorize += colour;
+                timings.upload += self.upload(ctx, *key, image);
+                timings.panels += 1;
+                self.pending.remove(&key.technique);
+            } else if self.pending.get(&key.technique).map(|p| p.key) != Some(*key) {
+                let (tx, rx) = channel();
+                let (job, repaint) = (*key, ctx.clone());
+                std::thread::spawn(move || {
+                    let _ = tx.send(render(&job, true));
+                    repaint.request_repaint();
+                });
+                self.pending.insert(key.technique, Pending { key: *key, rx });
+            }
+        }
+        if timings.panels > 0 {
+            self.last = timings;
+        }
+    }
+
+    /// Takes in any finished background renders that are still wanted.
+    fn poll(&mut self, ctx: &Context) {
+        let done: Vec<(Technique, Key, (ColorImage, Duration, Duration))> = self
+            .pending
+            .iter()
+            .filter_map(|(&t, p)| p.rx.try_recv().ok().map(|r| (t, p.key, r)))
+            .collect();
+        for (t, key, (image, eval, colour)) in done {
+            self.pending.remove(&t);
+            let upload = self.upload(ctx, key, image);
+            self.last = Timings {
+                evaluate: eval,
+                colorize: colour,
+                upload,
+                panels: 1,
+            };
+        }
+    }
+
+    fn upload(&mut self, ctx: &Context, key: Key, image: ColorImage) -> Duration {
+        let t0 = Instant::now();
+        let image = Arc::new(image);
+        self.evaluations += 1;
+        match self.entries.get_mut(&key.technique) {
+            Some(h) => {
+                h.texture.set(image.clone(), TextureOptions::NEAREST);
+                h.key = key;
+                h.image = image;
+                h.generation += 1;
+            }
+            None => {
+                let name = format!("heatmap-{}", key.technique.id());
+                let texture = ctx.load_texture(name, image.clone(), TextureOptions::NEAREST);
+                self.entries.insert(key.technique, Heatmap { key, texture, image, generation: 0 });
+            }
+        }
+        t0.elapsed()
+    }
+
+    /// A technique's heatmap, if one has been made.
+    pub fn get(&self, technique: Technique) -> Option<&Heatmap> {
+        self.entries.get(&technique)
+    }
+
+    /// Whether any render is still running in the background.
+    pub fn busy(&self) -> bool {
+        !self.pending.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_ignore_parameters_a_technique_does_not_read() {
+        let a = Params::default();
+        let b = Params { alpha: 0.3, smoothing: false, ..a };
+        let key = |t, p| Key::new(t, p, Quantity::G, Colormap::Viridis, 64);
+        assert_eq!(key(Technique::Estevez, a), key(Technique::Estevez, b));
+        assert_ne!(key(Technique::DreamWorks, a), key(Technique::DreamWorks, b));
+        assert_ne!(key(Technique::Chiang, a), key(Technique::Chiang, b));
+    }
+
+    #[test]
+    fn rendered_pixels_are_the_exported_colours() {
+        let key = Key::new(Technique::Chiang, Params::default(), Quantity::Shaded, Colormap::Magma, 32);
+        let (image, _, _) = render(&key, false);
+        let grid = key.field().evaluate(key.size());
+        let lut = Colormap::Magma.lut();
+        for (px, &v) in image.pixels.iter().zip(&grid.values) {
+            let [r, g, b] = lut.color(v);
+            assert_eq!(*px, Color32::from_rgb(r, g, b));
+        }
+    }
+}

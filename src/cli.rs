@@ -1,0 +1,263 @@
+//! The command line: clap definitions, translated into core calls.
+//!
+//! Every mistake in what was asked gets one line on stderr naming the bad value and what is
+//! allowed, and exit code 2; a failure to write gets one line and exit code 1. Files are written
+//! atomically by the core, so a failed command leaves nothing behind.
+
+use clap::error::ErrorKind;
+use clap::{Args, Parser, Subcommand};
+use std::ffi::OsString;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use terminator_core::export::{self, Montage};
+use terminator_core::{Colormap, Error, Field, GridSize, Params, Preset, Quantity, Technique};
+
+/// See, compare and tune shadow-terminator fixes for bump and normal mapping.
+///
+/// With no command, opens the explorer window.
+#[derive(Debug, Parser)]
+#[command(name = "terminator-explorer", version, about, long_about = None)]
+#[command(allow_negative_numbers = true)]
+pub struct Cli {
+    /// What to do; none opens the window.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Write one technique's heatmap over the (x, y) square as PNG, CSV or EXR.
+    Export(ExportArgs),
+    /// Write the Figure 1 montage, panels (a) none to (e) dreamworks, as PNG.
+    Figure(FigureArgs),
+    /// List every technique with its ids, aliases, formula and citation.
+    Techniques,
+}
+
+/// α, δ, presets and the two published options.
+#[derive(Debug, Args, Clone, Default)]
+pub struct ParamArgs {
+    /// α in radians (DreamWorks softening width at x = 0) [default: 0.05].
+    #[arg(long, value_name = "RAD", value_parser = parse_angle, allow_negative_numbers = true)]
+    pub alpha: Option<f32>,
+    /// δ in radians, the lerp threshold (extra width toward x = π/2) [default: 0.1].
+    #[arg(long, value_name = "RAD", value_parser = parse_angle, allow_negative_numbers = true)]
+    pub delta: Option<f32>,
+    /// Take α and δ from a preset: paper (0.05, 0.1), moonray (0.02, 0.13), eq3 (0.05, 0);
+    /// --alpha and --delta override it.
+    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
+    pub preset: Option<Preset>,
+    /// Turn off Chiang's −g³ + g² + g smoothing (chiang, sine): the talk's Eq. 1.
+    #[arg(long)]
+    pub no_smoothing: bool,
+    /// Do not clamp Conty Estevez's α² to [0, 1]: the talk's Eq. 2.
+    #[arg(long)]
+    pub no_clamp: bool,
+}
+
+impl ParamArgs {
+    /// The parameters asked for, validated (α + δ < π/2).
+    pub fn params(&self) -> Result<Params, Error> {
+        let mut p = Params::default();
+        if let Some(preset) = self.preset {
+            p = p.with_preset(preset);
+        }
+        p.alpha = self.alpha.unwrap_or(p.alpha);
+        p.delta = self.delta.unwrap_or(p.delta);
+        p.smoothing = !self.no_smoothing;
+        p.clamp_alpha2 = !self.no_clamp;
+        p.validate()?;
+        Ok(p)
+    }
+}
+
+/// `export`.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// Technique id or alias (see `techniques`).
+    #[arg(long, short, value_name = "T", value_parser = parse_technique)]
+    pub technique: Technique,
+    /// Output file: .png (colour-mapped), .csv (x,y,value rows) or .exr (32-bit float).
+    #[arg(long, short, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Grid size, WxH cells (or N for N×N), each side 1 to 8192.
+    #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = parse_size)]
+    pub size: GridSize,
+    /// g (G itself) or shaded (G · cos y).
+    #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
+    pub quantity: Quantity,
+    /// Colour map for PNG: viridis, magma, inferno, plasma, cividis, turbo, greys.
+    #[arg(long, value_name = "NAME", default_value = "viridis", value_parser = parse_colormap)]
+    pub colormap: Colormap,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+/// `figure`.
+#[derive(Debug, Args)]
+pub struct FigureArgs {
+    /// Output PNG file.
+    #[arg(long, short, value_name = "FILE")]
+    pub out: PathBuf,
+    /// g (G itself) or shaded (G · cos y).
+    #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
+    pub quantity: Quantity,
+    /// Side of each panel in pixels (and grid cells), 32 to 2048.
+    #[arg(long, value_name = "N", default_value_t = 256)]
+    pub panel_size: u32,
+    /// Colour map: viridis, magma, inferno, plasma, cividis, turbo, greys.
+    #[arg(long, value_name = "NAME", default_value = "viridis", value_parser = parse_colormap)]
+    pub colormap: Colormap,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+fn parse_technique(s: &str) -> Result<Technique, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
+fn parse_preset(s: &str) -> Result<Preset, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
+fn parse_quantity(s: &str) -> Result<Quantity, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
+fn parse_colormap(s: &str) -> Result<Colormap, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
+fn parse_size(s: &str) -> Result<GridSize, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
+fn parse_angle(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err("expected a finite angle in radians, at least 0".to_owned()),
+    }
+}
+
+/// Folds a clap error into one line: its first paragraph, whitespace collapsed.
+fn one_line(err: &clap::Error) -> String {
+    let text = err.render().to_string();
+    let first = text.split("\n\n").next().unwrap_or(&text);
+    first.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// What `main` should do after parsing.
+pub enum Parsed {
+    /// Run a subcommand (or open the window for `None`).
+    Run(Option<Command>),
+    /// Parsing ended the program (help, version, or a usage error already reported).
+    Exit(ExitCode),
+}
+
+/// Parses arguments, printing help or a one-line usage error as needed.
+pub fn parse<I, T>(args: I) -> Parsed
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    match Cli::try_parse_from(args) {
+        Ok(cli) => Parsed::Run(cli.command),
+        Err(err) => match err.kind() {
+            ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                let _ = err.print();
+                Parsed::Exit(ExitCode::SUCCESS)
+            }
+            _ => {
+                eprintln!("{}", one_line(&err));
+                Parsed::Exit(ExitCode::from(2))
+            }
+        },
+    }
+}
+
+/// Runs a subcommand, reporting any error as one line; returns the exit code.
+pub fn run(command: Command) -> ExitCode {
+    match execute(command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err}");
+            ExitCode::from(if err.is_usage() { 2 } else { 1 })
+        }
+    }
+}
+
+fn execute(command: Command) -> Result<(), Error> {
+    match command {
+        Command::Export(a) => {
+            let field = Field::new(a.technique, a.params.params()?, a.quantity);
+            let format = export::export_grid(&a.out, &field, a.size, a.colormap)?;
+            println!(
+                "wrote {} ({:?}, {} cells, {} {})",
+                a.out.display(),
+                format,
+                a.size,
+                a.technique,
+                a.quantity
+            );
+        }
+        Command::Figure(a) => {
+            export::require_png(&a.out)?;
+            let montage = Montage::figure_1(a.params.params()?, a.quantity, a.colormap, a.panel_size)?;
+            export::export_montage(&a.out, &montage)?;
+            println!("wrote {} (Figure 1, {} px panels)", a.out.display(), a.panel_size);
+        }
+        Command::Techniques => print!("{}", techniques_listing()),
+    }
+    Ok(())
+}
+
+/// The `techniques` listing.
+pub fn techniques_listing() -> String {
+    let mut out = String::new();
+    for t in Technique::ALL {
+        let panel = t.figure_letter().map(|l| format!("  [Figure 1({l})]")).unwrap_or_default();
+        out += &format!("{}  {}{}\n", t.id(), t.name(), panel);
+        if !t.aliases().is_empty() {
+            out += &format!("    aliases:  {}\n", t.aliases().join(", "));
+        }
+        if let Some(m) = t.moonray_name() {
+            out += &format!("    MoonRay:  shadow_terminator_fix = {m}\n");
+        }
+        out += &format!("    formula:  {}\n", t.formula());
+        out += &format!("    source:   {}\n\n", t.citation());
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn preset_then_overrides() {
+        let a = ParamArgs {
+            preset: Some(Preset::Eq3),
+            alpha: Some(0.2),
+            ..Default::default()
+        };
+        let p = a.params().unwrap();
+        assert_eq!((p.alpha, p.delta), (0.2, 0.0));
+    }
+
+    #[test]
+    fn angle_sum_is_checked_after_combining() {
+        let a = ParamArgs {
+            alpha: Some(1.0),
+            delta: Some(0.6),
+            ..Default::default()
+        };
+        assert!(matches!(a.params(), Err(Error::AngleSumTooLarge { .. })));
+    }
+
+    #[test]
+    fn clap_definition_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+    }
+}

@@ -1,0 +1,26 @@
+//! terminator-explorer: the explorer window and the command line, over `terminator-core`.
+
+pub mod app;
+pub mod cli;
+
+use std::ffi::OsString;
+use std::process::ExitCode;
+
+/// Parses the arguments and runs a command, or opens the window when there is none.
+pub fn main_with_args<I, T>(args: I) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    match cli::parse(args) {
+        cli::Parsed::Exit(code) => code,
+        cli::Parsed::Run(Some(command)) => cli::run(command),
+        cli::Parsed::Run(None) => match app::run_window() {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(msg) => {
+                eprintln!("error: {msg}");
+                ExitCode::from(1)
+            }
+        },
+    }
+}

@@ -30,8 +30,10 @@ fn angle_slider(ui: &mut Ui, value: &mut f32, default: f32, label: &str, hint: &
             .add(
                 Slider::new(value, Settings::ANGLE_RANGE)
                     .text(label)
-                    .suffix(" rad")
-                    .max_decimals(4)
+                    // Display-only rounding: `max_decimals` would round the stored value too,
+                    // and the presets' exact arcsines must survive.
+                    .custom_formatter(|v, _| format!("{v:.4} rad"))
+                    .custom_parser(|s| s.trim().trim_end_matches("rad").trim().parse().ok())
                     .clamping(egui::SliderClamping::Always),
             )
             .on_hover_text(format!("{hint}\nDouble-click to reset to {default} rad."));
@@ -54,19 +56,16 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
         ui.selectable_value(&mut settings.view, View::Figure1, "Figure 1");
     });
 
-    ui.horizontal(|ui| {
-        ui.label("Technique");
-        ComboBox::from_id_salt("technique")
-            .selected_text(settings.technique.name())
-            .show_ui(ui, |ui| {
-                for t in Technique::ALL {
-                    ui.selectable_value(&mut settings.technique, t, t.name())
-                        .on_hover_text(technique_tooltip(t));
-                }
-            })
-            .response
-            .on_hover_text(technique_tooltip(settings.technique));
-    });
+    ComboBox::from_label("Technique")
+        .selected_text(settings.technique.name())
+        .show_ui(ui, |ui| {
+            for t in Technique::ALL {
+                ui.selectable_value(&mut settings.technique, t, t.name())
+                    .on_hover_text(technique_tooltip(t));
+            }
+        })
+        .response
+        .on_hover_text(technique_tooltip(settings.technique));
 
     ui.separator();
     let uses = settings.technique.uses();
@@ -107,16 +106,13 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
             ui.radio_value(&mut settings.quantity, q, q.label());
         }
     });
-    ui.horizontal(|ui| {
-        ui.label("Colour map");
-        ComboBox::from_id_salt("colormap")
-            .selected_text(settings.colormap.name())
-            .show_ui(ui, |ui| {
-                for c in Colormap::ALL {
-                    ui.selectable_value(&mut settings.colormap, c, c.name());
-                }
-            });
-    });
+    ComboBox::from_label("Colour map")
+        .selected_text(settings.colormap.name())
+        .show_ui(ui, |ui| {
+            for c in Colormap::ALL {
+                ui.selectable_value(&mut settings.colormap, c, c.name());
+            }
+        });
     let r = ui
         .add(
             Slider::new(&mut settings.resolution, Settings::RESOLUTION_RANGE)

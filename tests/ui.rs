@@ -1,0 +1,175 @@
+//! Drives the real app headless through its accessibility tree with egui_kittest.
+
+use egui::accesskit::Role;
+use egui::{Key, Modifiers};
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT, Queryable};
+use terminator_core::{Colormap, Field, GridSize, Preset, Quantity, Technique};
+use terminator_explorer::app::ExplorerApp;
+use terminator_explorer::app::state::View;
+
+fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
+    let mut h = Harness::builder()
+        .with_size([1360.0, 860.0])
+        .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
+    h.run();
+    h
+}
+
+fn generation(h: &Harness<'_, ExplorerApp>, t: Technique) -> u64 {
+    h.state().heatmaps.get(t).expect("heatmap exists").generation
+}
+
+#[test]
+fn moving_alpha_changes_the_heatmap() {
+    let mut h = harness(ExplorerApp::default());
+    assert_eq!(h.state().settings.technique, Technique::DreamWorks);
+    let before = h.state().heatmaps.get(Technique::DreamWorks).unwrap().image.clone();
+    let gen_before = generation(&h, Technique::DreamWorks);
+    h.get_by_role_and_label(Role::Slider, "α").focus();
+    h.run();
+    for _ in 0..5 {
+        h.key_press(Key::ArrowRight);
+        h.run();
+    }
+    let alpha = h.state().settings.params.alpha;
+    assert!(alpha > 0.05, "α did not move: {alpha}");
+    assert!(generation(&h, Technique::DreamWorks) > gen_before);
+    let after = h.state().heatmaps.get(Technique::DreamWorks).unwrap().image.clone();
+    assert_ne!(before.pixels, after.pixels, "the heatmap did not change");
+    // And the pixels are those of the new α.
+    let key = h.state().heatmaps.get(Technique::DreamWorks).unwrap().key;
+    assert_eq!(key.params.alpha, alpha);
+}
+
+#[test]
+fn idle_frames_do_no_evaluation() {
+    let mut h = harness(ExplorerApp::default());
+    let n = h.state().heatmaps.evaluations;
+    for _ in 0..5 {
+        h.step();
+    }
+    assert_eq!(h.state().heatmaps.evaluations, n);
+}
+
+#[test]
+fn switching_technique_and_view() {
+    let mut h = harness(ExplorerApp::default());
+    // The cross-section legend also has a "Chiang" entry, so pick the popup's item by role.
+    h.get_by_role_and_label(Role::ComboBox, "Technique").click();
+    h.run();
+    h.query_all_by_label("Chiang")
+        .find(|n| n.accesskit_node().role() == Role::Button)
+        .expect("popup item")
+        .click();
+    h.run();
+    assert_eq!(h.state().settings.technique, Technique::Chiang);
+    assert!(h.state().heatmaps.get(Technique::Chiang).is_some());
+
+    h.get_by_label("Figure 1").click();
+    h.run();
+    assert_eq!(h.state().settings.view, View::Figure1);
+    for t in Technique::FIGURE_1 {
+        assert!(h.state().heatmaps.get(t).is_some(), "no panel for {t}");
+        h.get_by_label(&t.panel_label());
+    }
+    // Ctrl+T cycles the technique.
+    h.key_press_modifiers(Modifiers::COMMAND, Key::T);
+    h.run();
+    assert_eq!(h.state().settings.technique, Technique::DreamWorks);
+}
+
+#[test]
+fn presets_set_both_sliders() {
+    let mut h = harness(ExplorerApp::default());
+    h.get_by_label("MoonRay shipped").click_accesskit();
+    h.run();
+    let p = h.state().settings.params;
+    assert!(Preset::MoonRay.matches(&p));
+    let alpha = h.get_by_role_and_label(Role::Slider, "α").accesskit_node().numeric_value().unwrap();
+    let delta = h.get_by_role_and_label(Role::Slider, "δ").accesskit_node().numeric_value().unwrap();
+    assert!((alpha - 0.02).abs() < 1e-4, "α slider shows {alpha}");
+    assert!((delta - 0.13).abs() < 1e-4, "δ slider shows {delta}");
+    h.get_by_label("Eq. 3").click_accesskit();
+    h.run();
+    assert_eq!(h.state().settings.params.delta, 0.0);
+    assert_eq!(h.get_by_role_and_label(Role::Slider, "δ").accesskit_node().numeric_value(), Some(0.0));
+}
+
+#[test]
+fn export_through_the_typed_path_writes_what_is_on_screen() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("from-window.png");
+    let mut app = ExplorerApp::default();
+    app.settings.resolution = 128;
+    app.settings.colormap = Colormap::Inferno;
+    let mut h = harness(app);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::E);
+    h.run();
+    assert!(h.state().export.open);
+    h.state_mut().settings.export_path.clear();
+    h.get_by_label("path").focus();
+    h.run();
+    h.get_by_label("path").type_text(path.to_str().unwrap());
+    h.run();
+    h.get_by_role_and_label(Role::Button, "Export").click();
+    h.run();
+    let status = h.state().export.status.clone();
+    assert!(matches!(status, Some(Ok(_))), "{status:?}");
+    // Decode and compare with the texture the window shows.
+    let img = image::open(&path).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), (128, 128));
+    let shown = h.state().heatmaps.get(Technique::DreamWorks).unwrap().image.clone();
+    for (px, c) in img.pixels().zip(&shown.pixels) {
+        assert_eq!(px.0, [c.r(), c.g(), c.b()]);
+    }
+    // A failing export says so and writes nothing.
+    let bad = dir.path().join("nope/x.png");
+    h.state_mut().settings.export_path = bad.display().to_string();
+    h.get_by_role_and_label(Role::Button, "Export").click();
+    h.run();
+    assert!(matches!(h.state().export.status, Some(Err(_))));
+    assert!(!bad.exists());
+    assert!(h.query_all_by_label_contains("cannot write").count() >= 1);
+}
+
+#[test]
+fn corrupt_saved_state_loads_defaults_with_a_note() {
+    let app = ExplorerApp::from_saved(Some("{\"technique\": 42, garbage"));
+    assert_eq!(app.settings, terminator_explorer::app::state::Settings::default());
+    let h = harness(app);
+    h.get_by_label_contains("defaults loaded");
+}
+
+#[test]
+fn saved_state_restores_the_session() {
+    let mut app = ExplorerApp::default();
+    app.settings.technique = Technique::Sine;
+    app.settings.quantity = Quantity::Shaded;
+    let restored = ExplorerApp::from_saved(Some(&app.settings.to_json()));
+    assert_eq!(restored.settings, app.settings);
+    assert!(restored.note.is_none());
+}
+
+#[test]
+fn reset_all_restores_defaults() {
+    let mut app = ExplorerApp::default();
+    app.settings.params.alpha = 0.4;
+    app.settings.view = View::Figure1;
+    let mut h = harness(app);
+    h.get_by_label("Reset all").click();
+    h.run();
+    assert_eq!(h.state().settings, terminator_explorer::app::state::Settings::default());
+}
+
+#[test]
+fn window_pixels_match_the_core_export() {
+    let h = harness(ExplorerApp::default());
+    let shown = h.state().heatmaps.get(Technique::DreamWorks).unwrap().image.clone();
+    let s = &h.state().settings;
+    let grid = Field::new(s.technique, s.params, s.quantity).evaluate(GridSize::square(s.resolution).unwrap());
+    let lut = s.colormap.lut();
+    for (c, &v) in shown.pixels.iter().zip(&grid.values) {
+        assert_eq!([c.r(), c.g(), c.b()], lut.color(v));
+    }
+}

@@ -203,9 +203,14 @@ fn execute(command: Command) -> Result<(), Error> {
         }
         Command::Figure(a) => {
             export::require_png(&a.out)?;
-            let montage = Montage::figure_1(a.params.params()?, a.quantity, a.colormap, a.panel_size)?;
+            let montage =
+                Montage::figure_1(a.params.params()?, a.quantity, a.colormap, a.panel_size)?;
             export::export_montage(&a.out, &montage)?;
-            println!("wrote {} (Figure 1, {} px panels)", a.out.display(), a.panel_size);
+            println!(
+                "wrote {} (Figure 1, {} px panels)",
+                a.out.display(),
+                a.panel_size
+            );
         }
         Command::Techniques => print!("{}", techniques_listing()),
     }
@@ -216,7 +221,10 @@ fn execute(command: Command) -> Result<(), Error> {
 pub fn techniques_listing() -> String {
     let mut out = String::new();
     for t in Technique::ALL {
-        let panel = t.figure_letter().map(|l| format!("  [Figure 1({l})]")).unwrap_or_default();
+        let panel = t
+            .figure_letter()
+            .map(|l| format!("  [Figure 1({l})]"))
+            .unwrap_or_default();
         out += &format!("{}  {}{}\n", t.id(), t.name(), panel);
         if !t.aliases().is_empty() {
             out += &format!("    aliases:  {}\n", t.aliases().join(", "));

@@ -24,7 +24,11 @@ fn stderr(o: &Output) -> String {
 fn assert_fails(o: &Output, code: i32, needles: &[&str]) {
     let err = stderr(o);
     assert_eq!(o.status.code(), Some(code), "stderr: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "expected one line, got: {err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "expected one line, got: {err}"
+    );
     assert!(!err.contains("panicked"), "{err}");
     for n in needles {
         assert!(err.contains(n), "{n:?} not in: {err}");
@@ -57,7 +61,10 @@ fn techniques_lists_every_id_alias_formula_and_citation() {
     assert!(o.status.success());
     let out = String::from_utf8(o.stdout).unwrap();
     for t in Technique::ALL {
-        assert!(out.contains(t.id()) && out.contains(t.formula()) && out.contains(t.citation()), "{t}");
+        assert!(
+            out.contains(t.id()) && out.contains(t.formula()) && out.contains(t.citation()),
+            "{t}"
+        );
         for a in t.aliases() {
             assert!(out.contains(a), "{a}");
         }
@@ -69,19 +76,42 @@ fn export_png_holds_the_core_colours_and_records_its_inputs() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("dw.png");
     let o = run(&[
-        "export", "--technique", "targeted", "--out", path.to_str().unwrap(), "--size", "64x32",
-        "--alpha", "0.2", "--delta", "0.05", "--colormap", "magma", "--quantity", "shaded",
+        "export",
+        "--technique",
+        "targeted",
+        "--out",
+        path.to_str().unwrap(),
+        "--size",
+        "64x32",
+        "--alpha",
+        "0.2",
+        "--delta",
+        "0.05",
+        "--colormap",
+        "magma",
+        "--quantity",
+        "shaded",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let (info, rgb) = decode_png(&path);
     assert_eq!((info.width, info.height), (64, 32));
     assert_eq!(info.color_type, png::ColorType::Rgb);
     assert!(info.srgb.is_some());
-    assert_eq!(text_chunk(&info, "Technique").as_deref(), Some("dreamworks"));
+    assert_eq!(
+        text_chunk(&info, "Technique").as_deref(),
+        Some("dreamworks")
+    );
     assert_eq!(text_chunk(&info, "Quantity").as_deref(), Some("shaded"));
     let params = text_chunk(&info, "Parameters").unwrap();
-    assert!(params.contains("alpha=0.2") && params.contains("delta=0.05"), "{params}");
-    let p = Params { alpha: 0.2, delta: 0.05, ..Params::default() };
+    assert!(
+        params.contains("alpha=0.2") && params.contains("delta=0.05"),
+        "{params}"
+    );
+    let p = Params {
+        alpha: 0.2,
+        delta: 0.05,
+        ..Params::default()
+    };
     let size = GridSize::new(64, 32).unwrap();
     let grid = Field::new(Technique::DreamWorks, p, Quantity::Shaded).evaluate(size);
     let lut = Colormap::Magma.lut();
@@ -94,15 +124,29 @@ fn export_png_holds_the_core_colours_and_records_its_inputs() {
 fn export_csv_rows_match_the_grid() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("c.csv");
-    let o = run(&["export", "-t", "cosine", "-o", path.to_str().unwrap(), "--size", "8x4", "--no-smoothing"]);
+    let o = run(&[
+        "export",
+        "-t",
+        "cosine",
+        "-o",
+        path.to_str().unwrap(),
+        "--size",
+        "8x4",
+        "--no-smoothing",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&path).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("x,y,g"));
     let size = GridSize::new(8, 4).unwrap();
-    let p = Params { smoothing: false, ..Params::default() };
+    let p = Params {
+        smoothing: false,
+        ..Params::default()
+    };
     let grid = Field::new(Technique::Chiang, p, Quantity::G).evaluate(size);
-    let rows: Vec<Vec<f32>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    let rows: Vec<Vec<f32>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
     assert_eq!(rows.len(), 32);
     for (row, (x, y, v)) in rows.iter().zip(grid.cells()) {
         assert_eq!(row.as_slice(), [x, y, v]);
@@ -116,14 +160,30 @@ fn export_exr_holds_float_values() {
     use exr::prelude::*;
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("e.exr");
-    let o = run(&["export", "-t", "ggx", "-o", path.to_str().unwrap(), "--size", "16x8", "--no-clamp"]);
+    let o = run(&[
+        "export",
+        "-t",
+        "ggx",
+        "-o",
+        path.to_str().unwrap(),
+        "--size",
+        "16x8",
+        "--no-clamp",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let image = read_first_flat_layer_from_file(&path).unwrap();
     let layer = &image.layer_data;
     assert_eq!(layer.size, Vec2(16, 8));
-    let values = layer.channel_data.list[0].sample_data.values_as_f32().collect::<Vec<_>>();
-    let p = Params { clamp_alpha2: false, ..Params::default() };
-    let grid = Field::new(Technique::Estevez, p, Quantity::G).evaluate(GridSize::new(16, 8).unwrap());
+    let values = layer.channel_data.list[0]
+        .sample_data
+        .values_as_f32()
+        .collect::<Vec<_>>();
+    let p = Params {
+        clamp_alpha2: false,
+        ..Params::default()
+    };
+    let grid =
+        Field::new(Technique::Estevez, p, Quantity::G).evaluate(GridSize::new(16, 8).unwrap());
     assert_eq!(values, grid.values);
 }
 
@@ -131,15 +191,32 @@ fn export_exr_holds_float_values() {
 fn figure_writes_a_labelled_montage() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("fig.png");
-    let o = run(&["figure", "--out", path.to_str().unwrap(), "--panel-size", "64", "--preset", "moonray"]);
+    let o = run(&[
+        "figure",
+        "--out",
+        path.to_str().unwrap(),
+        "--panel-size",
+        "64",
+        "--preset",
+        "moonray",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let (info, _) = decode_png(&path);
-    assert!(info.width > 5 * 64 && info.height > 64, "{}x{}", info.width, info.height);
+    assert!(
+        info.width > 5 * 64 && info.height > 64,
+        "{}x{}",
+        info.width,
+        info.height
+    );
     assert_eq!(
         text_chunk(&info, "Technique").as_deref(),
         Some("none,harsh,estevez,chiang,dreamworks")
     );
-    assert!(text_chunk(&info, "Parameters").unwrap().contains("alpha=0.0199"));
+    assert!(
+        text_chunk(&info, "Parameters")
+            .unwrap()
+            .contains("alpha=0.0199")
+    );
 }
 
 #[test]
@@ -148,19 +225,60 @@ fn bad_input_gets_one_line_exit_2_and_no_file() {
     let out = dir.path().join("x.png");
     let out = out.to_str().unwrap();
     let cases: Vec<(Vec<&str>, Vec<&str>)> = vec![
-        (vec!["export", "-t", "phong", "-o", out], vec!["'phong'", "dreamworks"]),
-        (vec!["export", "-t", "none", "-o", out, "--colormap", "jet"], vec!["'jet'", "viridis"]),
-        (vec!["export", "-t", "none", "-o", out, "--preset", "pixar"], vec!["'pixar'", "moonray"]),
-        (vec!["export", "-t", "none", "-o", out, "--quantity", "h"], vec!["'h'", "shaded"]),
-        (vec!["export", "-t", "none", "-o", out, "--size", "0x5"], vec!["'0x5'", "8192"]),
-        (vec!["export", "-t", "none", "-o", out, "--size", "9000x5"], vec!["'9000x5'", "8192"]),
-        (vec!["export", "-t", "none", "-o", out, "--size", "big"], vec!["'big'", "WxH"]),
-        (vec!["export", "-t", "none", "-o", out, "--alpha", "-0.1"], vec!["'-0.1'", "at least 0"]),
-        (vec!["export", "-t", "none", "-o", out, "--delta", "nan"], vec!["'nan'", "finite"]),
-        (vec!["export", "-t", "none", "-o", out, "--alpha", "inf"], vec!["'inf'", "finite"]),
-        (vec!["export", "-t", "none", "-o", out, "--alpha", "1", "--delta", "0.6"], vec!["1.6", "π/2"]),
-        (vec!["figure", "-o", out, "--panel-size", "0"], vec!["0", "2048"]),
-        (vec!["figure", "-o", out, "--alpha", "1.5", "--delta", "0.2"], vec!["1.7", "π/2"]),
+        (
+            vec!["export", "-t", "phong", "-o", out],
+            vec!["'phong'", "dreamworks"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--colormap", "jet"],
+            vec!["'jet'", "viridis"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--preset", "pixar"],
+            vec!["'pixar'", "moonray"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--quantity", "h"],
+            vec!["'h'", "shaded"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--size", "0x5"],
+            vec!["'0x5'", "8192"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--size", "9000x5"],
+            vec!["'9000x5'", "8192"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--size", "big"],
+            vec!["'big'", "WxH"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--alpha", "-0.1"],
+            vec!["'-0.1'", "at least 0"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--delta", "nan"],
+            vec!["'nan'", "finite"],
+        ),
+        (
+            vec!["export", "-t", "none", "-o", out, "--alpha", "inf"],
+            vec!["'inf'", "finite"],
+        ),
+        (
+            vec![
+                "export", "-t", "none", "-o", out, "--alpha", "1", "--delta", "0.6",
+            ],
+            vec!["1.6", "π/2"],
+        ),
+        (
+            vec!["figure", "-o", out, "--panel-size", "0"],
+            vec!["0", "2048"],
+        ),
+        (
+            vec!["figure", "-o", out, "--alpha", "1.5", "--delta", "0.2"],
+            vec!["1.7", "π/2"],
+        ),
         (vec!["export", "-t", "none"], vec!["--out"]),
         (vec!["bogus"], vec!["bogus"]),
     ];
@@ -200,16 +318,40 @@ fn failures_leave_an_existing_file_untouched() {
 fn unwritable_paths_exit_1_naming_the_path() {
     let dir = tempfile::tempdir().unwrap();
     let missing = dir.path().join("no/such/dir/x.png");
-    let o = run(&["export", "-t", "none", "-o", missing.to_str().unwrap(), "--size", "4"]);
+    let o = run(&[
+        "export",
+        "-t",
+        "none",
+        "-o",
+        missing.to_str().unwrap(),
+        "--size",
+        "4",
+    ]);
     assert_fails(&o, 1, &["no/such/dir/x.png", "No such file"]);
     let o = run(&["export", "-t", "none", "-o", dir.path().to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2), "a directory has no image extension: {}", stderr(&o));
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "a directory has no image extension: {}",
+        stderr(&o)
+    );
     let as_dir = dir.path().join("d.png");
     std::fs::create_dir(&as_dir).unwrap();
-    let o = run(&["export", "-t", "none", "-o", as_dir.to_str().unwrap(), "--size", "4"]);
+    let o = run(&[
+        "export",
+        "-t",
+        "none",
+        "-o",
+        as_dir.to_str().unwrap(),
+        "--size",
+        "4",
+    ]);
     assert_fails(&o, 1, &["d.png", "directory"]);
     assert!(as_dir.is_dir());
-    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(names.len(), 1, "{names:?}");
 }
 
@@ -230,7 +372,18 @@ fn help_and_version_succeed() {
     assert!(run(&["--version"]).status.success());
     let o = run(&["export", "--help"]);
     let out = String::from_utf8(o.stdout).unwrap();
-    for flag in ["--technique", "--out", "--alpha", "--delta", "--preset", "--quantity", "--size", "--colormap", "--no-smoothing", "--no-clamp"] {
+    for flag in [
+        "--technique",
+        "--out",
+        "--alpha",
+        "--delta",
+        "--preset",
+        "--quantity",
+        "--size",
+        "--colormap",
+        "--no-smoothing",
+        "--no-clamp",
+    ] {
         assert!(out.contains(flag), "{flag} missing from export --help");
     }
 }

@@ -17,14 +17,24 @@ fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
 }
 
 fn generation(h: &Harness<'_, ExplorerApp>, t: Technique) -> u64 {
-    h.state().heatmaps.get(t).expect("heatmap exists").generation
+    h.state()
+        .heatmaps
+        .get(t)
+        .expect("heatmap exists")
+        .generation
 }
 
 #[test]
 fn moving_alpha_changes_the_heatmap() {
     let mut h = harness(ExplorerApp::default());
     assert_eq!(h.state().settings.technique, Technique::DreamWorks);
-    let before = h.state().heatmaps.get(Technique::DreamWorks).unwrap().image.clone();
+    let before = h
+        .state()
+        .heatmaps
+        .get(Technique::DreamWorks)
+        .unwrap()
+        .image
+        .clone();
     let gen_before = generation(&h, Technique::DreamWorks);
     h.get_by_role_and_label(Role::Slider, "α").focus();
     h.run();
@@ -35,7 +45,13 @@ fn moving_alpha_changes_the_heatmap() {
     let alpha = h.state().settings.params.alpha;
     assert!(alpha > 0.05, "α did not move: {alpha}");
     assert!(generation(&h, Technique::DreamWorks) > gen_before);
-    let after = h.state().heatmaps.get(Technique::DreamWorks).unwrap().image.clone();
+    let after = h
+        .state()
+        .heatmaps
+        .get(Technique::DreamWorks)
+        .unwrap()
+        .image
+        .clone();
     assert_ne!(before.pixels, after.pixels, "the heatmap did not change");
     // And the pixels are those of the new α.
     let key = h.state().heatmaps.get(Technique::DreamWorks).unwrap().key;
@@ -86,14 +102,27 @@ fn presets_set_both_sliders() {
     h.run();
     let p = h.state().settings.params;
     assert!(Preset::MoonRay.matches(&p));
-    let alpha = h.get_by_role_and_label(Role::Slider, "α").accesskit_node().numeric_value().unwrap();
-    let delta = h.get_by_role_and_label(Role::Slider, "δ").accesskit_node().numeric_value().unwrap();
+    let alpha = h
+        .get_by_role_and_label(Role::Slider, "α")
+        .accesskit_node()
+        .numeric_value()
+        .unwrap();
+    let delta = h
+        .get_by_role_and_label(Role::Slider, "δ")
+        .accesskit_node()
+        .numeric_value()
+        .unwrap();
     assert!((alpha - 0.02).abs() < 1e-4, "α slider shows {alpha}");
     assert!((delta - 0.13).abs() < 1e-4, "δ slider shows {delta}");
     h.get_by_label("Eq. 3").click_accesskit();
     h.run();
     assert_eq!(h.state().settings.params.delta, 0.0);
-    assert_eq!(h.get_by_role_and_label(Role::Slider, "δ").accesskit_node().numeric_value(), Some(0.0));
+    assert_eq!(
+        h.get_by_role_and_label(Role::Slider, "δ")
+            .accesskit_node()
+            .numeric_value(),
+        Some(0.0)
+    );
 }
 
 #[test]
@@ -119,7 +148,13 @@ fn export_through_the_typed_path_writes_what_is_on_screen() {
     // Decode and compare with the texture the window shows.
     let img = image::open(&path).unwrap().to_rgb8();
     assert_eq!(img.dimensions(), (128, 128));
-    let shown = h.state().heatmaps.get(Technique::DreamWorks).unwrap().image.clone();
+    let shown = h
+        .state()
+        .heatmaps
+        .get(Technique::DreamWorks)
+        .unwrap()
+        .image
+        .clone();
     for (px, c) in img.pixels().zip(&shown.pixels) {
         assert_eq!(px.0, [c.r(), c.g(), c.b()]);
     }
@@ -136,7 +171,10 @@ fn export_through_the_typed_path_writes_what_is_on_screen() {
 #[test]
 fn corrupt_saved_state_loads_defaults_with_a_note() {
     let app = ExplorerApp::from_saved(Some("{\"technique\": 42, garbage"));
-    assert_eq!(app.settings, terminator_explorer::app::state::Settings::default());
+    assert_eq!(
+        app.settings,
+        terminator_explorer::app::state::Settings::default()
+    );
     let h = harness(app);
     h.get_by_label_contains("defaults loaded");
 }
@@ -159,15 +197,25 @@ fn reset_all_restores_defaults() {
     let mut h = harness(app);
     h.get_by_label("Reset all").click();
     h.run();
-    assert_eq!(h.state().settings, terminator_explorer::app::state::Settings::default());
+    assert_eq!(
+        h.state().settings,
+        terminator_explorer::app::state::Settings::default()
+    );
 }
 
 #[test]
 fn window_pixels_match_the_core_export() {
     let h = harness(ExplorerApp::default());
-    let shown = h.state().heatmaps.get(Technique::DreamWorks).unwrap().image.clone();
+    let shown = h
+        .state()
+        .heatmaps
+        .get(Technique::DreamWorks)
+        .unwrap()
+        .image
+        .clone();
     let s = &h.state().settings;
-    let grid = Field::new(s.technique, s.params, s.quantity).evaluate(GridSize::square(s.resolution).unwrap());
+    let grid = Field::new(s.technique, s.params, s.quantity)
+        .evaluate(GridSize::square(s.resolution).unwrap());
     let lut = s.colormap.lut();
     for (c, &v) in shown.pixels.iter().zip(&grid.values) {
         assert_eq!([c.r(), c.g(), c.b()], lut.color(v));

@@ -71,7 +71,13 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
     let uses = settings.technique.uses();
     let d = Params::default();
     ui.add_enabled_ui(uses.alpha_delta || settings.view == View::Figure1, |ui| {
-        angle_slider(ui, &mut settings.params.alpha, d.alpha, "α", "Softening width at x = 0 (DreamWorks).");
+        angle_slider(
+            ui,
+            &mut settings.params.alpha,
+            d.alpha,
+            "α",
+            "Softening width at x = 0 (DreamWorks).",
+        );
         angle_slider(
             ui,
             &mut settings.params.delta,
@@ -89,7 +95,11 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
                 Preset::MoonRay => "MoonRay shipped",
                 Preset::Eq3 => "Eq. 3",
             };
-            if ui.selectable_label(active, name).on_hover_text(preset.label()).clicked() {
+            if ui
+                .selectable_label(active, name)
+                .on_hover_text(preset.label())
+                .clicked()
+            {
                 settings.params = settings.params.with_preset(preset);
             }
         }
@@ -97,7 +107,9 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
     ui.checkbox(&mut settings.params.smoothing, "Chiang smoothing")
         .on_hover_text("−g³ + g² + g, as published (chiang, sine). Off: the talk's Eq. 1.");
     ui.checkbox(&mut settings.params.clamp_alpha2, "Estevez α² clamp")
-        .on_hover_text("Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.");
+        .on_hover_text(
+            "Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.",
+        );
 
     ui.separator();
     ui.horizontal(|ui| {
@@ -127,8 +139,14 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
 
     ui.separator();
     ui.label("Overlays");
-    ui.checkbox(&mut settings.overlays.horizon, "Geometric horizon x + y = π/2");
-    ui.checkbox(&mut settings.overlays.full_curve, "DreamWorks: where G reaches 1");
+    ui.checkbox(
+        &mut settings.overlays.horizon,
+        "Geometric horizon x + y = π/2",
+    );
+    ui.checkbox(
+        &mut settings.overlays.full_curve,
+        "DreamWorks: where G reaches 1",
+    );
     ui.checkbox(&mut settings.overlays.cursor, "Cursor cross");
     if settings.pinned.is_some() && ui.button("Unpin point").clicked() {
         settings.pinned = None;

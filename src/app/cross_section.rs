@@ -13,7 +13,12 @@ use terminator_core::{Point, Technique};
 const SAMPLES: usize = 256;
 
 /// The samples of one technique's curve through `at` along `section`: (coordinate, value).
-pub fn curve(technique: Technique, settings: &Settings, section: Section, at: Point) -> Vec<[f64; 2]> {
+pub fn curve(
+    technique: Technique,
+    settings: &Settings,
+    section: Section,
+    at: Point,
+) -> Vec<[f64; 2]> {
     (0..SAMPLES)
         .map(|k| {
             let u = (k as f32 + 0.5) / SAMPLES as f32;
@@ -42,7 +47,11 @@ pub fn cross_section_ui(ui: &mut Ui, settings: &mut Settings, at: Point) {
             Section::AlongY => format!("at x = {}", rad_deg(at.x)),
             Section::AlongX => format!("at y = {}", rad_deg(at.y)),
         };
-        let source = if settings.pinned.is_some() { "pinned" } else { "under the cursor" };
+        let source = if settings.pinned.is_some() {
+            "pinned"
+        } else {
+            "under the cursor"
+        };
         ui.label(format!("{} {what} ({source})", settings.quantity.label()));
     });
     let section = settings.section;
@@ -94,7 +103,15 @@ mod tests {
         // Along y at x = 0.7, harsh is 1 below the horizon y = π/2 − 0.7 and 0 above.
         let c = curve(Technique::Harsh, &s, Section::AlongY, Point::new(0.7, 0.0));
         for [y, v] in c {
-            assert_eq!(v, if y < (FRAC_PI_2 - 0.7) as f64 { 1.0 } else { 0.0 }, "y = {y}");
+            assert_eq!(
+                v,
+                if y < (FRAC_PI_2 - 0.7) as f64 {
+                    1.0
+                } else {
+                    0.0
+                },
+                "y = {y}"
+            );
         }
     }
 }

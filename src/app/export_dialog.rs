@@ -18,23 +18,45 @@ pub fn export_current(settings: &Settings, path: &Path) -> Result<String, Error>
         View::Single => {
             let field = Field::new(settings.technique, settings.params, settings.quantity);
             let format = export::export_grid(path, &field, size, settings.colormap)?;
-            Ok(format!("Exported {} {format:?} ({size}) to {}", settings.technique, path.display()))
+            Ok(format!(
+                "Exported {} {format:?} ({size}) to {}",
+                settings.technique,
+                path.display()
+            ))
         }
         View::Figure1 => match Format::from_path(path)? {
             Format::Png => {
-                let panel = settings.resolution.clamp(Montage::MIN_PANEL, Montage::MAX_PANEL);
-                let m = Montage::figure_1(settings.params, settings.quantity, settings.colormap, panel)?;
+                let panel = settings
+                    .resolution
+                    .clamp(Montage::MIN_PANEL, Montage::MAX_PANEL);
+                let m = Montage::figure_1(
+                    settings.params,
+                    settings.quantity,
+                    settings.colormap,
+                    panel,
+                )?;
                 export::export_montage(path, &m)?;
-                Ok(format!("Exported the Figure 1 montage to {}", path.display()))
+                Ok(format!(
+                    "Exported the Figure 1 montage to {}",
+                    path.display()
+                ))
             }
             Format::Csv => {
                 let grids: Vec<_> = Technique::FIGURE_1
                     .iter()
-                    .map(|&t| (t.id(), Field::new(t, settings.params, settings.quantity).evaluate(size)))
+                    .map(|&t| {
+                        (
+                            t.id(),
+                            Field::new(t, settings.params, settings.quantity).evaluate(size),
+                        )
+                    })
                     .collect();
                 let columns: Vec<(&str, &_)> = grids.iter().map(|(n, g)| (*n, g)).collect();
                 csv::write_csv_columns(path, &columns)?;
-                Ok(format!("Exported panels (a)–(e) as CSV columns to {}", path.display()))
+                Ok(format!(
+                    "Exported panels (a)–(e) as CSV columns to {}",
+                    path.display()
+                ))
             }
             Format::Exr => Err(Error::UnsupportedExtension {
                 path: path.to_path_buf(),
@@ -84,15 +106,21 @@ impl ExportDialog {
                         settings.technique.name(),
                         settings.resolution
                     ),
-                    View::Figure1 => "Figure 1 montage: .png, or .csv with one column per panel".to_owned(),
+                    View::Figure1 => {
+                        "Figure 1 montage: .png, or .csv with one column per panel".to_owned()
+                    }
                 };
                 ui.label(what);
                 ui.horizontal(|ui| {
                     ui.label("File");
-                    ui.add(egui::TextEdit::singleline(&mut settings.export_path).desired_width(320.0))
-                        .labelled_by(ui.label("path").id);
+                    ui.add(
+                        egui::TextEdit::singleline(&mut settings.export_path).desired_width(320.0),
+                    )
+                    .labelled_by(ui.label("path").id);
                     if ui.button("Browse…").clicked() {
-                        let browser = self.browser.get_or_insert_with(|| FileDialog::new().title("Export to"));
+                        let browser = self
+                            .browser
+                            .get_or_insert_with(|| FileDialog::new().title("Export to"));
                         browser.save_file();
                     }
                 });
@@ -122,7 +150,11 @@ impl ExportDialog {
 
 /// The path with its extension replaced.
 fn with_extension(path: &str, ext: &str) -> String {
-    let p = PathBuf::from(if path.trim().is_empty() { "terminator" } else { path.trim() });
+    let p = PathBuf::from(if path.trim().is_empty() {
+        "terminator"
+    } else {
+        path.trim()
+    });
     p.with_extension(ext).display().to_string()
 }
 
@@ -140,7 +172,10 @@ mod tests {
     fn figure_view_refuses_exr_without_writing() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("f.exr");
-        let s = Settings { view: View::Figure1, ..Settings::default() };
+        let s = Settings {
+            view: View::Figure1,
+            ..Settings::default()
+        };
         let err = export_current(&s, &path).unwrap_err().to_string();
         assert!(err.contains("f.exr") && err.contains(".png"), "{err}");
         assert!(!path.exists());
@@ -150,11 +185,18 @@ mod tests {
     fn figure_view_csv_has_a_column_per_panel() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("f.csv");
-        let s = Settings { view: View::Figure1, resolution: 128, ..Settings::default() };
+        let s = Settings {
+            view: View::Figure1,
+            resolution: 128,
+            ..Settings::default()
+        };
         export_current(&s, &path).unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         let mut lines = text.lines();
-        assert_eq!(lines.next().unwrap(), "x,y,none,harsh,estevez,chiang,dreamworks");
+        assert_eq!(
+            lines.next().unwrap(),
+            "x,y,none,harsh,estevez,chiang,dreamworks"
+        );
         assert_eq!(lines.count(), 128 * 128);
     }
 }

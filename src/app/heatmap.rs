@@ -40,17 +40,44 @@ pub fn full_curve(settings: &Settings) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Draws one technique's heatmap plot of the given size.
-pub fn heatmap_plot(
+/// One technique's heatmap plot: where it goes and what it is linked to.
+pub struct HeatmapPlot<'a> {
+    /// The plot's id.
+    pub id: &'a str,
+    /// The technique shown.
+    pub technique: Technique,
+    /// Size in points.
+    pub size: Vec2,
+    /// A group whose plots share axes and cursor (the Figure 1 view).
+    pub link: Option<Id>,
+}
+
+impl HeatmapPlot<'_> {
+    /// Draws the plot over `heatmap`'s texture with the overlays `settings` ask for.
+    pub fn show(
+        self,
+        ui: &mut Ui,
+        heatmap: Option<&Heatmap>,
+        settings: &Settings,
+        cursor: Option<Point>,
+    ) -> PlotEvents {
+        show_plot(self, ui, heatmap, settings, cursor)
+    }
+}
+
+fn show_plot(
+    spec: HeatmapPlot<'_>,
     ui: &mut Ui,
-    id: &str,
-    technique: Technique,
     heatmap: Option<&Heatmap>,
     settings: &Settings,
     cursor: Option<Point>,
-    size: Vec2,
-    link: Option<Id>,
 ) -> PlotEvents {
+    let HeatmapPlot {
+        id,
+        technique,
+        size,
+        link,
+    } = spec;
     let mut plot = Plot::new(id)
         .width(size.x)
         .height(size.y)
@@ -67,7 +94,9 @@ pub fn heatmap_plot(
         .show_y(false)
         .show_background(false);
     if let Some(group) = link {
-        plot = plot.link_axis(group, [true, true]).link_cursor(group, [true, true]);
+        plot = plot
+            .link_axis(group, [true, true])
+            .link_cursor(group, [true, true]);
     }
     let overlays = settings.overlays;
     let pinned = settings.pinned_point();
@@ -92,10 +121,13 @@ pub fn heatmap_plot(
         }
         if overlays.full_curve && technique == Technique::DreamWorks {
             plot_ui.line(
-                Line::new("G = 1 from here down", PlotPoints::from(full_curve(settings)))
-                    .color(Color32::from_rgb(255, 120, 80))
-                    .style(LineStyle::dotted_dense())
-                    .width(1.5),
+                Line::new(
+                    "G = 1 from here down",
+                    PlotPoints::from(full_curve(settings)),
+                )
+                .color(Color32::from_rgb(255, 120, 80))
+                .style(LineStyle::dotted_dense())
+                .width(1.5),
             );
         }
         if overlays.cursor
@@ -112,13 +144,16 @@ pub fn heatmap_plot(
                     .color(Color32::from_rgb(255, 80, 80)),
             );
         }
-        let pointer = plot_ui.pointer_coordinate().filter(|_| plot_ui.response().hovered());
+        let pointer = plot_ui
+            .pointer_coordinate()
+            .filter(|_| plot_ui.response().hovered());
         let clicked = plot_ui.response().clicked();
         (pointer, clicked)
     });
     let (pointer, clicked) = response.inner;
     let to_point = |p: PlotPoint| Point::new(p.x as f32, p.y as f32);
-    let inside = |p: &Point| (0.0..=FRAC_PI_2).contains(&p.x) && (-FRAC_PI_2..=FRAC_PI_2).contains(&p.y);
+    let inside =
+        |p: &Point| (0.0..=FRAC_PI_2).contains(&p.x) && (-FRAC_PI_2..=FRAC_PI_2).contains(&p.y);
     let hovered = pointer.map(to_point).filter(inside);
     PlotEvents {
         hovered,

@@ -3,11 +3,12 @@
 use egui::{Context, RichText};
 
 /// The keyboard shortcuts, as (keys, action).
-pub const SHORTCUTS: [(&str, &str); 5] = [
+pub const SHORTCUTS: [(&str, &str); 6] = [
     ("Ctrl+E", "Export the current view…"),
     ("Ctrl+T", "Next technique"),
     ("Ctrl+Shift+T", "Previous technique"),
     ("Ctrl+1 / Ctrl+2", "Single view / Figure 1 view"),
+    ("Ctrl+Q", "Quit (settings are saved)"),
     ("F1", "This list"),
 ];
 

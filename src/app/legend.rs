@@ -27,7 +27,9 @@ impl Legend {
                     })
                     .collect();
                 let image = ColorImage::new([1, 256], pixels);
-                let t = ui.ctx().load_texture("legend", image, TextureOptions::LINEAR);
+                let t = ui
+                    .ctx()
+                    .load_texture("legend", image, TextureOptions::LINEAR);
                 self.texture = Some((colormap, t.clone()));
                 t
             }
@@ -36,15 +38,43 @@ impl Legend {
         let painter = ui.painter_at(rect);
         let text = ui.visuals().text_color();
         let font = egui::FontId::proportional(12.0);
-        let bar = Rect::from_min_size(rect.min + vec2(4.0, 24.0), Vec2::new(16.0, (height - 48.0).max(20.0)));
-        painter.text(rect.min + vec2(4.0, 4.0), egui::Align2::LEFT_TOP, quantity.label(), font.clone(), text);
-        painter.image(texture.id(), bar, Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)), Color32::WHITE);
-        painter.rect_stroke(bar, 0.0, egui::Stroke::new(1.0, text), egui::StrokeKind::Outside);
+        let bar = Rect::from_min_size(
+            rect.min + vec2(4.0, 24.0),
+            Vec2::new(16.0, (height - 48.0).max(20.0)),
+        );
+        painter.text(
+            rect.min + vec2(4.0, 4.0),
+            egui::Align2::LEFT_TOP,
+            quantity.label(),
+            font.clone(),
+            text,
+        );
+        painter.image(
+            texture.id(),
+            bar,
+            Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)),
+            Color32::WHITE,
+        );
+        painter.rect_stroke(
+            bar,
+            0.0,
+            egui::Stroke::new(1.0, text),
+            egui::StrokeKind::Outside,
+        );
         for k in 0..=4 {
             let v = k as f32 / 4.0;
             let y = bar.bottom() - v * bar.height();
-            painter.line_segment([pos2(bar.right(), y), pos2(bar.right() + 4.0, y)], egui::Stroke::new(1.0, text));
-            painter.text(pos2(bar.right() + 6.0, y), egui::Align2::LEFT_CENTER, format!("{v}"), font.clone(), text);
+            painter.line_segment(
+                [pos2(bar.right(), y), pos2(bar.right() + 4.0, y)],
+                egui::Stroke::new(1.0, text),
+            );
+            painter.text(
+                pos2(bar.right() + 6.0, y),
+                egui::Align2::LEFT_CENTER,
+                format!("{v}"),
+                font.clone(),
+                text,
+            );
         }
     }
 }

@@ -13,7 +13,9 @@ pub mod state;
 pub mod textures;
 pub mod ticks;
 
-use egui::{CentralPanel, Context, Id, Key, KeyboardShortcut, Modifiers, Panel, RichText, Ui, vec2};
+use egui::{
+    CentralPanel, Context, Id, Key, KeyboardShortcut, Modifiers, Panel, RichText, Ui, vec2,
+};
 use state::{STORAGE_KEY, Settings, View};
 use std::f32::consts::FRAC_PI_4;
 use terminator_core::{Point, Technique};
@@ -94,7 +96,10 @@ impl ExplorerApp {
 
     fn cycle_technique(&mut self, step: isize) {
         let all = Technique::ALL;
-        let i = all.iter().position(|&t| t == self.settings.technique).unwrap_or(0) as isize;
+        let i = all
+            .iter()
+            .position(|&t| t == self.settings.technique)
+            .unwrap_or(0) as isize;
         let n = all.len() as isize;
         self.settings.technique = all[((i + step).rem_euclid(n)) as usize];
     }
@@ -116,6 +121,9 @@ impl ExplorerApp {
         }
         if pressed(shortcut(Modifiers::COMMAND, Key::Num2)) {
             self.settings.view = View::Figure1;
+        }
+        if pressed(shortcut(Modifiers::COMMAND, Key::Q)) {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
         }
         if pressed(shortcut(Modifiers::NONE, Key::F1)) {
             self.help.shortcuts = true;
@@ -139,24 +147,30 @@ impl ExplorerApp {
         self.menu_bar(ui);
         self.status_bar(ui);
         let cursor = self.hovered.or(self.settings.pinned_point());
-        Panel::left("controls").resizable(true).default_size(300.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                let actions = controls::controls_ui(ui, &mut self.settings);
-                if actions.export {
-                    self.export.open = true;
-                }
-                if actions.reset_all {
-                    self.reset_all();
-                }
-                ui.separator();
-                let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
-                readout::readout_ui(ui, &self.settings, cursor, pinned);
+        Panel::left("controls")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    let actions = controls::controls_ui(ui, &mut self.settings);
+                    if actions.export {
+                        self.export.open = true;
+                    }
+                    if actions.reset_all {
+                        self.reset_all();
+                    }
+                    ui.separator();
+                    let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
+                    readout::readout_ui(ui, &self.settings, cursor, pinned);
+                });
             });
-        });
-        Panel::bottom("cross-section").resizable(true).default_size(230.0).show(ui, |ui| {
-            let at = cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
-            cross_section::cross_section_ui(ui, &mut self.settings, at);
-        });
+        Panel::bottom("cross-section")
+            .resizable(true)
+            .default_size(230.0)
+            .show(ui, |ui| {
+                let at = cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
+                cross_section::cross_section_ui(ui, &mut self.settings, at);
+            });
         self.refresh(&ctx);
         CentralPanel::default().show(ui, |ui| self.heatmaps_ui(ui, cursor));
         self.export.ui(&ctx, &mut self.settings);
@@ -176,7 +190,13 @@ impl ExplorerApp {
                     ui.label(RichText::new(format!("{} — {}", t.panel_label(), t.name())).strong())
                         .on_hover_text(controls::technique_tooltip(t));
                     let h = self.heatmaps.get(t);
-                    events = heatmap::heatmap_plot(ui, "heatmap-single", t, h, s, cursor, size, None);
+                    let plot = heatmap::HeatmapPlot {
+                        id: "heatmap-single",
+                        technique: t,
+                        size,
+                        link: None,
+                    };
+                    events = plot.show(ui, h, s, cursor);
                 });
                 self.legend.ui(ui, s.colormap, s.quantity, size.y);
             }
@@ -192,7 +212,13 @@ impl ExplorerApp {
                             .on_hover_text(controls::technique_tooltip(t));
                         let h = self.heatmaps.get(t);
                         let id = format!("heatmap-{}", t.id());
-                        let e = heatmap::heatmap_plot(ui, &id, t, h, s, cursor, size, Some(link));
+                        let plot = heatmap::HeatmapPlot {
+                            id: &id,
+                            technique: t,
+                            size,
+                            link: Some(link),
+                        };
+                        let e = plot.show(ui, h, s, cursor);
                         events = events.merge(e);
                     });
                 }
@@ -209,25 +235,37 @@ impl ExplorerApp {
         Panel::top("menu").show(ui, |ui| {
             egui::MenuBar::new().ui(ui, |ui| {
                 ui.menu_button("File", |ui| {
-                    if ui.add(egui::Button::new("Export…").shortcut_text("Ctrl+E")).clicked() {
+                    if ui
+                        .add(egui::Button::new("Export…").shortcut_text("Ctrl+E"))
+                        .clicked()
+                    {
                         self.export.open = true;
                     }
                     if ui.button("Reset all").clicked() {
                         self.reset_all();
                     }
-                    if ui.button("Quit").clicked() {
+                    if ui
+                        .add(egui::Button::new("Quit").shortcut_text("Ctrl+Q"))
+                        .clicked()
+                    {
                         ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
                     }
                 });
                 ui.menu_button("View", |ui| {
                     ui.selectable_value(&mut self.settings.view, View::Single, "Single");
                     ui.selectable_value(&mut self.settings.view, View::Figure1, "Figure 1");
-                    if ui.add(egui::Button::new("Next technique").shortcut_text("Ctrl+T")).clicked() {
+                    if ui
+                        .add(egui::Button::new("Next technique").shortcut_text("Ctrl+T"))
+                        .clicked()
+                    {
                         self.cycle_technique(1);
                     }
                 });
                 ui.menu_button("Help", |ui| {
-                    if ui.add(egui::Button::new("Keyboard shortcuts").shortcut_text("F1")).clicked() {
+                    if ui
+                        .add(egui::Button::new("Keyboard shortcuts").shortcut_text("F1"))
+                        .clicked()
+                    {
                         self.help.shortcuts = true;
                     }
                     if ui.button("About").clicked() {

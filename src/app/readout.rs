@@ -8,26 +8,36 @@ use terminator_core::{Point, Technique};
 
 /// Draws the readout for `at`, or a hint when there is no point.
 pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: bool) {
-    ui.label(RichText::new(if pinned { "Pinned point" } else { "Under the cursor" }).strong());
+    ui.label(
+        RichText::new(if pinned {
+            "Pinned point"
+        } else {
+            "Under the cursor"
+        })
+        .strong(),
+    );
     let Some(p) = at else {
         ui.label(RichText::new("Hover a heatmap; click to pin a point.").weak());
         return;
     };
-    Grid::new("readout").num_columns(2).striped(true).show(ui, |ui| {
-        ui.label("x");
-        ui.label(rad_deg(p.x));
-        ui.end_row();
-        ui.label("y");
-        ui.label(rad_deg(p.y));
-        ui.end_row();
-        ui.label("x + y");
-        ui.label(rad_deg(p.x + p.y));
-        ui.end_row();
-        for t in Technique::ALL {
-            let v = t.value_planar(settings.quantity, p, &settings.params);
-            ui.label(RichText::new(t.name()).color(technique_color(t)));
-            ui.label(format!("{v:.4}"));
+    Grid::new("readout")
+        .num_columns(2)
+        .striped(true)
+        .show(ui, |ui| {
+            ui.label("x");
+            ui.label(rad_deg(p.x));
             ui.end_row();
-        }
-    });
+            ui.label("y");
+            ui.label(rad_deg(p.y));
+            ui.end_row();
+            ui.label("x + y");
+            ui.label(rad_deg(p.x + p.y));
+            ui.end_row();
+            for t in Technique::ALL {
+                let v = t.value_planar(settings.quantity, p, &settings.params);
+                ui.label(RichText::new(t.name()).color(technique_color(t)));
+                ui.label(format!("{v:.4}"));
+                ui.end_row();
+            }
+        });
 }

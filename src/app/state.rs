@@ -126,9 +126,10 @@ impl Settings {
         };
         self.params.alpha = fix(self.params.alpha, d.alpha);
         self.params.delta = fix(self.params.delta, d.delta);
-        self.resolution = self
-            .resolution
-            .clamp(*Self::RESOLUTION_RANGE.start(), *Self::RESOLUTION_RANGE.end());
+        self.resolution = self.resolution.clamp(
+            *Self::RESOLUTION_RANGE.start(),
+            *Self::RESOLUTION_RANGE.end(),
+        );
         if let Some((x, y)) = self.pinned
             && !(x.is_finite() && y.is_finite())
         {
@@ -175,7 +176,8 @@ mod tests {
 
     #[test]
     fn out_of_range_values_are_pulled_in() {
-        let s = Settings::from_json(r#"{"params":{"alpha":9.0,"delta":-1.0},"resolution":100000}"#).unwrap();
+        let s = Settings::from_json(r#"{"params":{"alpha":9.0,"delta":-1.0},"resolution":100000}"#)
+            .unwrap();
         assert_eq!((s.params.alpha, s.params.delta), (0.5, 0.0));
         assert_eq!(s.resolution, 2048);
         assert!(s.params.validate().is_ok());

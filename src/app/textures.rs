@@ -34,14 +34,36 @@ pub struct Key {
 
 impl Key {
     /// The key for a technique under the given settings.
-    pub fn new(technique: Technique, params: Params, quantity: Quantity, colormap: Colormap, resolution: u32) -> Self {
+    pub fn new(
+        technique: Technique,
+        params: Params,
+        quantity: Quantity,
+        colormap: Colormap,
+        resolution: u32,
+    ) -> Self {
         let uses = technique.uses();
         let d = Params::default();
         let params = Params {
-            alpha: if uses.alpha_delta { params.alpha } else { d.alpha },
-            delta: if uses.alpha_delta { params.delta } else { d.delta },
-            smoothing: if uses.smoothing { params.smoothing } else { d.smoothing },
-            clamp_alpha2: if uses.clamp_alpha2 { params.clamp_alpha2 } else { d.clamp_alpha2 },
+            alpha: if uses.alpha_delta {
+                params.alpha
+            } else {
+                d.alpha
+            },
+            delta: if uses.alpha_delta {
+                params.delta
+            } else {
+                d.delta
+            },
+            smoothing: if uses.smoothing {
+                params.smoothing
+            } else {
+                d.smoothing
+            },
+            clamp_alpha2: if uses.clamp_alpha2 {
+                params.clamp_alpha2
+            } else {
+                d.clamp_alpha2
+            },
         };
         Self {
             technique,
@@ -154,7 +176,8 @@ impl Heatmaps {
                     let _ = tx.send(render(&job, true));
                     repaint.request_repaint();
                 });
-                self.pending.insert(key.technique, Pending { key: *key, rx });
+                self.pending
+                    .insert(key.technique, Pending { key: *key, rx });
             }
         }
         if timings.panels > 0 {
@@ -195,7 +218,15 @@ impl Heatmaps {
             None => {
                 let name = format!("heatmap-{}", key.technique.id());
                 let texture = ctx.load_texture(name, image.clone(), TextureOptions::NEAREST);
-                self.entries.insert(key.technique, Heatmap { key, texture, image, generation: 0 });
+                self.entries.insert(
+                    key.technique,
+                    Heatmap {
+                        key,
+                        texture,
+                        image,
+                        generation: 0,
+                    },
+                );
             }
         }
         t0.elapsed()
@@ -219,7 +250,11 @@ mod tests {
     #[test]
     fn keys_ignore_parameters_a_technique_does_not_read() {
         let a = Params::default();
-        let b = Params { alpha: 0.3, smoothing: false, ..a };
+        let b = Params {
+            alpha: 0.3,
+            smoothing: false,
+            ..a
+        };
         let key = |t, p| Key::new(t, p, Quantity::G, Colormap::Viridis, 64);
         assert_eq!(key(Technique::Estevez, a), key(Technique::Estevez, b));
         assert_ne!(key(Technique::DreamWorks, a), key(Technique::DreamWorks, b));
@@ -228,7 +263,13 @@ mod tests {
 
     #[test]
     fn rendered_pixels_are_the_exported_colours() {
-        let key = Key::new(Technique::Chiang, Params::default(), Quantity::Shaded, Colormap::Magma, 32);
+        let key = Key::new(
+            Technique::Chiang,
+            Params::default(),
+            Quantity::Shaded,
+            Colormap::Magma,
+            32,
+        );
         let (image, _, _) = render(&key, false);
         let grid = key.field().evaluate(key.size());
         let lut = Colormap::Magma.lut();

@@ -16,7 +16,11 @@ pub fn pi_label(value: f64) -> String {
     let n = eighths.unsigned_abs();
     let g = gcd(n, 8);
     let (num, den) = (n / g, 8 / g);
-    let num = if num == 1 { String::new() } else { num.to_string() };
+    let num = if num == 1 {
+        String::new()
+    } else {
+        num.to_string()
+    };
     if den == 1 {
         format!("{sign}{num}π")
     } else {
@@ -45,7 +49,11 @@ pub fn pi_marks(input: GridInput) -> Vec<GridMark> {
     (first..=last)
         .map(|k| GridMark {
             value: k as f64 * step,
-            step_size: if (k as f64 * step / (PI / 4.0)).fract().abs() < 1e-9 { PI / 4.0 } else { step },
+            step_size: if (k as f64 * step / (PI / 4.0)).fract().abs() < 1e-9 {
+                PI / 4.0
+            } else {
+                step
+            },
         })
         .collect()
 }
@@ -74,10 +82,16 @@ mod tests {
 
     #[test]
     fn marks_cover_the_square() {
-        let marks = pi_marks(GridInput { bounds: (0.0, PI / 2.0), base_step_size: 0.01 });
+        let marks = pi_marks(GridInput {
+            bounds: (0.0, PI / 2.0),
+            base_step_size: 0.01,
+        });
         let values: Vec<String> = marks.iter().map(|m| pi_label(m.value)).collect();
         assert_eq!(values, ["0", "π/8", "π/4", "3π/8", "π/2"]);
-        let marks = pi_marks(GridInput { bounds: (-PI / 2.0, PI / 2.0), base_step_size: 0.01 });
+        let marks = pi_marks(GridInput {
+            bounds: (-PI / 2.0, PI / 2.0),
+            base_step_size: 0.01,
+        });
         assert_eq!(marks.len(), 9);
     }
 }

@@ -46,7 +46,9 @@ where
 /// The operating system's own error without the temporary path tempfile adds to it: the user
 /// asked for `path`, not for the temporary beside it.
 fn plain(e: io::Error) -> io::Error {
-    e.raw_os_error().map(io::Error::from_raw_os_error).unwrap_or(e)
+    e.raw_os_error()
+        .map(io::Error::from_raw_os_error)
+        .unwrap_or(e)
 }
 
 #[cfg(unix)]
@@ -109,7 +111,10 @@ mod tests {
         let err = write_atomic(&path, |f| f.write_all(b"x")).unwrap_err();
         assert!(!err.is_usage());
         let msg = err.to_string();
-        assert!(msg.contains("no/such/dir/out.png") && !msg.contains(".tmp"), "{msg}");
+        assert!(
+            msg.contains("no/such/dir/out.png") && !msg.contains(".tmp"),
+            "{msg}"
+        );
     }
 
     #[test]

@@ -27,7 +27,10 @@ pub fn write_csv(path: &Path, grid: &Grid, quantity: Quantity) -> Result<()> {
 /// If the grids differ in size or `columns` is empty.
 pub fn write_csv_columns(path: &Path, columns: &[(&str, &Grid)]) -> Result<()> {
     let size = columns.first().expect("at least one column").1.size;
-    assert!(columns.iter().all(|(_, g)| g.size == size), "grids differ in size");
+    assert!(
+        columns.iter().all(|(_, g)| g.size == size),
+        "grids differ in size"
+    );
     write_atomic(path, |file| {
         let mut out = BufWriter::new(file);
         let names: Vec<&str> = columns.iter().map(|(n, _)| *n).collect();

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# System packages the tests need, from Debian's registry: a virtual X display and the tools to
+# drive and screenshot it (window smoke test), the X/GL libraries eframe opens at run time, and
+# Mesa's software Vulkan driver for egui_kittest's headless wgpu snapshots.
+set -euo pipefail
+packages=(
+  xvfb x11-utils xdotool imagemagick
+  libx11-6 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0
+  libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri
+  mesa-vulkan-drivers libvulkan1
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

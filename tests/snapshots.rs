@@ -1,0 +1,60 @@
+//! Snapshot tests of the main views, rendered headless with wgpu (Mesa's software Vulkan here).
+//! The snapshots live in `screenshots/` and are the pictures the README shows; refresh them with
+//! `UPDATE_SNAPSHOTS=1 cargo test --test snapshots` and look at them.
+
+use egui_kittest::{Harness, SnapshotOptions};
+use std::time::Duration;
+use terminator_core::{Quantity, Technique};
+use terminator_explorer::app::ExplorerApp;
+use terminator_explorer::app::state::View;
+use terminator_explorer::app::textures::Timings;
+
+fn snapshot(name: &str, app: ExplorerApp) {
+    let mut h = Harness::builder()
+        .with_size([1360.0, 860.0])
+        .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
+    h.run();
+    // Real timings change from run to run; show fixed ones so the picture is reproducible.
+    let panels = h.state().heatmaps.last.panels;
+    h.state_mut().heatmaps.last = Timings {
+        evaluate: Duration::from_micros(420 * panels as u64),
+        colorize: Duration::from_micros(610 * panels as u64),
+        upload: Duration::from_micros(30 * panels as u64),
+        panels,
+    };
+    h.run();
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("screenshots");
+    // Software rasterisers differ in the last bit of anti-aliasing; a few hundred pixels of a
+    // 1.2-megapixel window may differ without anything real having changed.
+    let options = SnapshotOptions::new()
+        .output_path(dir)
+        .threshold(2.0)
+        .max_failed_pixels(600);
+    h.snapshot_options(name, &options);
+}
+
+#[test]
+fn single_view() {
+    let mut app = ExplorerApp::default();
+    app.settings.pinned = Some((0.9, 0.55));
+    snapshot("app-single", app);
+}
+
+#[test]
+fn figure_1_view() {
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Figure1;
+    app.settings.pinned = Some((1.1, 0.3));
+    snapshot("app-figure-1", app);
+}
+
+#[test]
+fn shaded_chiang_against_x() {
+    let mut app = ExplorerApp::default();
+    app.settings.technique = Technique::Chiang;
+    app.settings.quantity = Quantity::Shaded;
+    app.settings.colormap = terminator_core::Colormap::Magma;
+    app.settings.section = terminator_explorer::app::state::Section::AlongX;
+    app.settings.pinned = Some((0.8, 0.4));
+    snapshot("app-chiang-shaded", app);
+}

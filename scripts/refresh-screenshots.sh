@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Regenerates every picture in screenshots/: the app views (egui_kittest snapshots, rendered
+# headless through wgpu) and the CLI's Figure 1 montage. Open them afterwards and look.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+UPDATE_SNAPSHOTS=force cargo test --test snapshots
+cargo run --release -- figure --out screenshots/figure-1.png
+cargo run --release -- figure --out screenshots/figure-1-shaded.png --quantity shaded --colormap magma

@@ -9,8 +9,12 @@ use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use terminator_core::export::{self, Montage};
-use terminator_core::{Colormap, Error, Field, GridSize, Params, Preset, Quantity, Technique};
+use terminator_core::export::{self, Metadata, Montage, png};
+use terminator_core::shading::render_row;
+use terminator_core::{
+    Colormap, Error, Field, Geometry, GridSize, Light, Material, Params, Preset, Quantity, Scene, Surface,
+    SurfaceKind, Technique,
+};
 
 /// See, compare and tune shadow-terminator fixes for bump and normal mapping.
 ///
@@ -31,6 +35,8 @@ pub enum Command {
     Export(ExportArgs),
     /// Write the Figure 1 montage, panels (a) none to (e) dreamworks, as PNG.
     Figure(FigureArgs),
+    /// Render the sphere preview (one technique, or the (a)–(e) row) as PNG.
+    Sphere(SphereArgs),
     /// List every technique with its ids, aliases, formula and citation.
     Techniques,
 }
@@ -111,6 +117,84 @@ pub struct FigureArgs {
     pub colormap: Colormap,
     #[command(flatten)]
     pub params: ParamArgs,
+}
+
+/// `sphere`.
+#[derive(Debug, Args)]
+pub struct SphereArgs {
+    /// Technique id or alias (not needed with --row).
+    #[arg(long, short, value_name = "T", value_parser = parse_technique, required_unless_present = "row")]
+    pub technique: Option<Technique>,
+    /// Output PNG file.
+    #[arg(long, short, value_name = "FILE")]
+    pub out: PathBuf,
+    /// bumps (procedural bump map), tilt (Ns tilted by one x toward the light) or lowpoly
+    /// (coarse facets with interpolated normals).
+    #[arg(long, value_name = "S", default_value = "bumps", value_parser = parse_surface)]
+    pub surface: SurfaceKind,
+    /// Degrees: the largest ∠(Ns, Ng) for bumps, the tilt x for tilt; 0 to 89.
+    #[arg(long, value_name = "DEG", default_value_t = 30.0, allow_negative_numbers = true)]
+    pub strength: f32,
+    /// Facets around the equator for lowpoly, 3 to 256.
+    #[arg(long, value_name = "N", default_value_t = 12)]
+    pub segments: u32,
+    /// Seed of the bump field.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub seed: u64,
+    /// Light direction AZ,EL in degrees: azimuth 0 from the camera, +90 from the right, −90
+    /// from the left; elevation 0 level, +90 from above.
+    #[arg(long, value_name = "AZ,EL", default_value = "80,15", value_parser = parse_light, allow_hyphen_values = true)]
+    pub light: Light,
+    /// Add GGX specular with this roughness (0.01 to 1); diffuse only without it.
+    #[arg(long, value_name = "ROUGHNESS", allow_negative_numbers = true)]
+    pub specular: Option<f32>,
+    /// Exposure in stops (−10 to 10).
+    #[arg(long, value_name = "EV", default_value_t = 0.0, allow_negative_numbers = true)]
+    pub exposure: f32,
+    /// Side of each sphere image in pixels, 16 to 4096.
+    #[arg(long, value_name = "N", default_value_t = 256)]
+    pub size: u32,
+    /// Samples per pixel, 1 to 256.
+    #[arg(long, value_name = "N", default_value_t = 16)]
+    pub spp: u32,
+    /// Render the row (a) none to (e) dreamworks instead of one technique.
+    #[arg(long)]
+    pub row: bool,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+impl SphereArgs {
+    /// The scene asked for, validated.
+    pub fn scene(&self) -> Result<Scene, Error> {
+        let scene = Scene {
+            surface: Surface {
+                kind: self.surface,
+                strength: self.strength,
+                segments: self.segments,
+                seed: self.seed,
+            },
+            material: Material {
+                specular: self.specular.is_some(),
+                roughness: self.specular.unwrap_or(Material::default().roughness),
+                ..Material::default()
+            },
+            light: self.light,
+            exposure: self.exposure,
+            size: self.size,
+            spp: self.spp,
+        };
+        scene.validate()?;
+        Ok(scene)
+    }
+}
+
+fn parse_surface(s: &str) -> Result<SurfaceKind, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
+fn parse_light(s: &str) -> Result<Light, String> {
+    s.parse().map_err(|e: Error| e.to_string())
 }
 
 fn parse_technique(s: &str) -> Result<Technique, String> {
@@ -211,6 +295,28 @@ fn execute(command: Command) -> Result<(), Error> {
                 a.out.display(),
                 a.panel_size
             );
+        }
+        Command::Sphere(a) => {
+            export::require_png(&a.out)?;
+            let params = a.params.params()?;
+            let scene = a.scene()?;
+            let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
+            let (image, what) = match (a.row, a.technique) {
+                (true, _) | (false, None) => (
+                    render_row(&geometry, &Technique::FIGURE_1, &params, &scene),
+                    "row (a)–(e)".to_owned(),
+                ),
+                (false, Some(t)) => (geometry.render(t, &params, &scene), t.id().to_owned()),
+            };
+            let mut meta = Metadata::software();
+            meta.push("Technique", &what);
+            meta.push("Parameters", &params.summary());
+            meta.push("Surface", &format!("{:?}", scene.surface));
+            meta.push("Light", &format!("azimuth={} elevation={}", scene.light.azimuth, scene.light.elevation));
+            meta.push("Material", &format!("{:?}", scene.material));
+            meta.push("Sampling", &format!("size={} spp={} exposure={}", scene.size, scene.spp, scene.exposure));
+            png::write_png(&a.out, &image, &meta)?;
+            println!("wrote {} (sphere, {what}, {} surface)", a.out.display(), scene.surface.kind);
         }
         Command::Techniques => print!("{}", techniques_listing()),
     }

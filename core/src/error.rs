@@ -40,6 +40,22 @@ pub enum Error {
         /// δ in radians.
         delta: f32,
     },
+    /// A light direction that cannot be parsed or is out of range.
+    #[error("invalid light '{0}': expected AZ,EL in degrees, azimuth from -180 to 180 and elevation from -90 to 90")]
+    InvalidLight(String),
+    /// A surface name that is not known.
+    #[error("unknown surface '{0}': expected one of bumps, tilt, lowpoly")]
+    UnknownSurface(String),
+    /// A numeric setting outside its range.
+    #[error("invalid {name} {value}: expected {allowed}")]
+    OutOfRange {
+        /// The setting, e.g. "strength".
+        name: &'static str,
+        /// The value given, as text.
+        value: String,
+        /// What is allowed, e.g. "0 to 89 degrees".
+        allowed: &'static str,
+    },
     /// An output path whose extension names no format this command writes.
     #[error("unsupported output file '{path}': the extension must be one of {allowed}", path = path.display())]
     UnsupportedExtension {

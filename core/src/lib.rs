@@ -1,8 +1,8 @@
 //! # terminator-core
 //!
 //! The UI-free heart of terminator-explorer: shadow-terminator techniques in the planar framework
-//! of Deshmukh & Green 2020 and in vector form, fast cell-centre grids, colour maps, and atomic
-//! PNG/CSV/EXR export including the Figure 1 montage.
+//! of Deshmukh & Green 2020 and in vector form, fast cell-centre grids, colour maps, atomic
+//! PNG/CSV/EXR export including the Figure 1 montage, and a CPU-shaded sphere preview.
 //!
 //! ```
 //! use terminator_core::{Field, GridSize, Params, Point, Quantity, Technique};
@@ -22,6 +22,7 @@ pub mod export;
 pub mod framework;
 pub mod grid;
 pub mod params;
+pub mod shading;
 pub mod technique;
 pub mod techniques;
 
@@ -31,4 +32,5 @@ pub use framework::{Cosines, Frame, Point};
 pub use glam::Vec3;
 pub use grid::{Field, Grid, GridSize};
 pub use params::{Params, Preset, Quantity};
+pub use shading::{Geometry, Light, Material, Scene, Surface, SurfaceKind};
 pub use technique::{Technique, Uses};

@@ -33,4 +33,4 @@ pub use glam::Vec3;
 pub use grid::{Field, Grid, GridSize};
 pub use params::{Params, Preset, Quantity};
 pub use shading::{Geometry, Light, Material, Scene, Surface, SurfaceKind};
-pub use technique::{Technique, Uses};
+pub use technique::{Prepared, Technique, Uses};

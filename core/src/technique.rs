@@ -191,10 +191,41 @@ impl Technique {
         }
     }
 
+    /// The technique with its parameters' constants computed once, for loops over many points.
+    pub fn prepare(self, p: &Params) -> Prepared {
+        Prepared {
+            technique: self,
+            params: *p,
+            sin_alpha: p.sin_alpha(),
+            sin_alpha_delta: p.sin_alpha_delta(),
+        }
+    }
+
     /// The chosen quantity at a planar point: G or G · cos y.
     pub fn value_planar(self, quantity: Quantity, point: Point, p: &Params) -> f32 {
         let c = Cosines::planar(point);
         quantity.apply(self.g(c, p), c.cos_y)
+    }
+}
+
+/// A technique and its parameters, with sin α and sin(α + δ) computed once: the same values as
+/// [`Technique::g`], without per-point trigonometry.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prepared {
+    technique: Technique,
+    params: Params,
+    sin_alpha: f32,
+    sin_alpha_delta: f32,
+}
+
+impl Prepared {
+    /// G from the shared cosines.
+    #[inline]
+    pub fn g(&self, c: Cosines) -> f32 {
+        match self.technique {
+            Technique::DreamWorks => dreamworks::g_from_sines(c, self.sin_alpha, self.sin_alpha_delta),
+            t => t.g(c, &self.params),
+        }
     }
 }
 
@@ -287,6 +318,19 @@ mod tests {
             ]
         );
         assert_eq!(Technique::Sine.figure_letter(), None);
+    }
+
+    #[test]
+    fn prepared_equals_unprepared() {
+        let p = Params { alpha: 0.2, delta: 0.15, ..Params::default() };
+        for t in Technique::ALL {
+            let prepared = t.prepare(&p);
+            for k in 0..200 {
+                let pt = Point::new(k as f32 * 0.0078, 1.5 - k as f32 * 0.015);
+                let c = Cosines::planar(pt);
+                assert_eq!(prepared.g(c), t.g(c, &p), "{t} at {pt:?}");
+            }
+        }
     }
 
     #[test]

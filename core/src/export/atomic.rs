@@ -29,6 +29,12 @@ where
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
+    if !dir.is_dir() {
+        return Err(io_err(io::Error::new(
+            io::ErrorKind::NotFound,
+            format!("No such file or directory: the folder '{}' does not exist", dir.display()),
+        )));
+    }
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
     let prefix = format!(".{}.", name.as_deref().unwrap_or("export"));
     let mut tmp = tempfile::Builder::new()
@@ -112,7 +118,7 @@ mod tests {
         assert!(!err.is_usage());
         let msg = err.to_string();
         assert!(
-            msg.contains("no/such/dir/out.png") && !msg.contains(".tmp"),
+            msg.contains("no/such/dir/out.png") && !msg.contains(".out.png."),
             "{msg}"
         );
     }

@@ -31,7 +31,12 @@ impl Default for Material {
 impl Material {
     /// The BRDF f(ns; ωi, ωo) times cos θi = max(Ns·ωi, 0). Unit vectors.
     pub fn brdf_cos(&self, ns: Vec3, wi: Vec3, wo: Vec3) -> f32 {
-        let n_l = ns.dot(wi);
+        self.brdf_cos_with(ns, wi, wo, ns.dot(wi))
+    }
+
+    /// [`Material::brdf_cos`] with Ns·ωi already known.
+    #[inline]
+    pub fn brdf_cos_with(&self, ns: Vec3, wi: Vec3, wo: Vec3, n_l: f32) -> f32 {
         if n_l <= 0.0 {
             return 0.0;
         }

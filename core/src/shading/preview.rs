@@ -13,9 +13,9 @@
 use super::light::Light;
 use super::material::Material;
 use super::srgb;
-use super::surface::{Raw, Sampler, Surface, SurfaceKind, tilt};
+use super::surface::{Raw, Sampler, Surface, SurfaceKind, tilt, tilt_with};
 use crate::export::text::{HAlign, VAlign, draw_text, line_height};
-use crate::framework::{Frame, Point};
+use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
 use crate::technique::Technique;
 use crate::{Error, Result};
@@ -103,17 +103,26 @@ pub fn sample_offsets(spp: u32) -> Vec<Vec2> {
     (0..spp).map(|k| (Vec2::splat(0.5) + a * k as f32).fract()).collect()
 }
 
-/// Ng and Ns of one sample; a zero Ng marks a sample that misses the sphere.
+/// Ng and Ns of one sample, with cos x and sin x; a zero Ng marks a sample off the sphere.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SampleGeom {
     /// The geometric normal (zero off the sphere).
     pub ng: Vec3,
     /// The shading normal (for tilt, formed at shading time from Ng and the light).
     pub ns: Vec3,
+    /// cos x = Ng·Ns, clamped as [`Cosines::from_vectors`] does.
+    pub cos_x: f32,
+    /// sin x = |Ng × Ns|.
+    pub sin_x: f32,
 }
 
 impl SampleGeom {
-    const MISS: SampleGeom = SampleGeom { ng: Vec3::ZERO, ns: Vec3::ZERO };
+    const MISS: SampleGeom = SampleGeom { ng: Vec3::ZERO, ns: Vec3::ZERO, cos_x: 1.0, sin_x: 0.0 };
+
+    fn new(ng: Vec3, ns: Vec3) -> Self {
+        let c = Cosines::from_vectors(ng, ns, ng).expect("unit normals");
+        Self { ng, ns, cos_x: c.cos_x, sin_x: c.sin_x }
+    }
 
     /// Whether the sample lies on the sphere.
     pub fn hit(&self) -> bool {
@@ -201,27 +210,42 @@ impl Geometry {
     }
 
     /// Linear radiance of every pixel (background included), row 0 on top.
+    ///
+    /// Per sample: cos y = Ns·ωi, cos(x + y) = Ng·ωi and |sin(x + y)| = sqrt(1 − cos²(x + y)),
+    /// with cos x and sin x from the cache, then G through [`Technique::prepare`]; the same
+    /// values as [`Technique::g_vector`] on the sample's vectors.
     pub fn shade(&self, technique: Technique, params: &Params, scene: &Scene) -> Vec<f32> {
         let wi = scene.light.direction();
         let e = PI * 2f32.powf(scene.exposure);
-        let spp = self.spp as usize;
-        let inv = 1.0 / spp as f32;
+        let g_of = technique.prepare(params);
+        let material = scene.material;
+        let tilted = (self.surface.kind == SurfaceKind::Tilt).then(|| self.surface.strength.to_radians().sin_cos());
+        let radiance = |s: &SampleGeom| -> f32 {
+            if !s.hit() {
+                return BACKGROUND;
+            }
+            let (ns, cos_x, sin_x) = match tilted {
+                Some((sin_x, cos_x)) => (tilt_with(s.ng, wi, sin_x, cos_x), cos_x.max(0.0), sin_x.max(0.0)),
+                None => (s.ns, s.cos_x, s.sin_x),
+            };
+            let n_l = ns.dot(wi);
+            let cos_xy = s.ng.dot(wi).clamp(-1.0, 1.0);
+            let c = Cosines {
+                cos_x,
+                sin_x,
+                cos_y: n_l.clamp(0.0, 1.0),
+                cos_xy,
+                sin_xy: (1.0 - cos_xy * cos_xy).max(0.0).sqrt(),
+            };
+            e * material.brdf_cos_with(ns, wi, WO, n_l) * g_of.g(c)
+        };
+        if self.spp == 1 {
+            return self.samples.iter().map(radiance).collect();
+        }
+        let inv = 1.0 / self.spp as f32;
         self.samples
-            .chunks_exact(spp)
-            .map(|px| {
-                let sum: f32 = px
-                    .iter()
-                    .map(|s| {
-                        if !s.hit() {
-                            return BACKGROUND;
-                        }
-                        let ns = self.shading_normal(*s, wi);
-                        let g = technique.g_vector(s.ng, ns, wi, params);
-                        e * scene.material.brdf_cos(ns, wi, WO) * g
-                    })
-                    .sum();
-                sum * inv
-            })
+            .chunks_exact(self.spp as usize)
+            .map(|px| px.iter().map(radiance).sum::<f32>() * inv)
             .collect()
     }
 
@@ -237,10 +261,10 @@ impl Geometry {
 fn finish(raw: Option<Raw>, bump_scale: f32) -> SampleGeom {
     match raw {
         None => SampleGeom::MISS,
-        Some(Raw::Normals { ng, ns }) => SampleGeom { ng, ns },
+        Some(Raw::Normals { ng, ns }) => SampleGeom::new(ng, ns),
         Some(Raw::Gradient { ng, grad_t }) => {
             let ns = (ng - bump_scale * grad_t).try_normalize().unwrap_or(ng);
-            SampleGeom { ng, ns }
+            SampleGeom::new(ng, ns)
         }
     }
 }

@@ -168,10 +168,16 @@ fn sphere_point(uv: Vec2) -> Option<Vec3> {
 /// Ns tilted from Ng by x toward ωi, in their plane: cos x Ng + sin x t̂, t̂ the direction of
 /// ωi's part tangent to Ng (any tangent when ωi ∥ Ng).
 pub fn tilt(ng: Vec3, wi: Vec3, x_rad: f32) -> Vec3 {
+    let (sin_x, cos_x) = x_rad.sin_cos();
+    tilt_with(ng, wi, sin_x, cos_x)
+}
+
+/// [`tilt`] with sin x and cos x given.
+#[inline]
+pub fn tilt_with(ng: Vec3, wi: Vec3, sin_x: f32, cos_x: f32) -> Vec3 {
     let t = wi - wi.dot(ng) * ng;
     let t = t.try_normalize().unwrap_or_else(|| ng.any_orthonormal_vector());
-    let (s, c) = x_rad.sin_cos();
-    (c * ng + s * t).normalize()
+    (cos_x * ng + sin_x * t).normalize()
 }
 
 /// One sine wave of the bump field: sin(f d·P + φ) / f, whose gradient is cos(f d·P + φ) d.

@@ -25,13 +25,24 @@ fn smoothstep(cos_xy: f32, inv_d: f32) -> f32 {
 
 /// The threshold d = (1 − cos x) · sin(α + δ) + cos x · sin α.
 pub fn threshold(cos_x: f32, p: &Params) -> f32 {
+    threshold_from_sines(cos_x, p.sin_alpha(), p.sin_alpha_delta())
+}
+
+/// The threshold from precomputed sin α and sin(α + δ).
+pub fn threshold_from_sines(cos_x: f32, sin_alpha: f32, sin_alpha_delta: f32) -> f32 {
     let cos_x = cos_x.clamp(0.0, 1.0);
-    (1.0 - cos_x) * p.sin_alpha_delta() + cos_x * p.sin_alpha()
+    (1.0 - cos_x) * sin_alpha_delta + cos_x * sin_alpha
 }
 
 /// G of Deshmukh & Green 2020.
 pub fn g(c: Cosines, p: &Params) -> f32 {
-    smoothstep(c.cos_xy, column(c.cos_x, c.sin_x, p))
+    g_from_sines(c, p.sin_alpha(), p.sin_alpha_delta())
+}
+
+/// G from precomputed sin α and sin(α + δ), for hot loops (see [`crate::Prepared`]).
+pub fn g_from_sines(c: Cosines, sin_alpha: f32, sin_alpha_delta: f32) -> f32 {
+    let d = threshold_from_sines(c.cos_x, sin_alpha, sin_alpha_delta);
+    smoothstep(c.cos_xy, 1.0 / d.max(f32::MIN_POSITIVE))
 }
 
 /// The per-column factor 1 / d.

@@ -1,0 +1,45 @@
+//! Sphere preview speed: re-shading five 256² spheres (the (a)–(e) row) at one sample per pixel
+//! after a light or parameter change, on one core; building the cached geometry; and the full
+//! 16-sample refinement the window runs in the background.
+//!
+//! `cargo bench -p terminator-core --bench preview`
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use terminator_core::{Geometry, Params, Scene, SurfaceKind, Technique};
+
+fn preview(c: &mut Criterion) {
+    let mut group = c.benchmark_group("sphere_256");
+    group.sample_size(20);
+    for kind in SurfaceKind::ALL {
+        let mut scene = Scene::default();
+        scene.surface.kind = kind;
+        let g1 = Geometry::build(scene.surface, 256, 1);
+        let mut k = 0u32;
+        group.bench_function(format!("reshade_five_1spp/{kind}"), |b| {
+            b.iter(|| {
+                k = k.wrapping_add(1);
+                scene.light.azimuth = 60.0 + (k % 40) as f32;
+                for t in Technique::FIGURE_1 {
+                    black_box(g1.shade(t, &Params::default(), &scene));
+                }
+            })
+        });
+        group.bench_function(format!("geometry_1spp/{kind}"), |b| {
+            b.iter(|| Geometry::build(black_box(scene.surface), 256, 1))
+        });
+    }
+    let scene = Scene::default();
+    group.bench_function("refine_five_16spp/bumps", |b| {
+        b.iter(|| {
+            let g = Geometry::build(scene.surface, 256, 16);
+            for t in Technique::FIGURE_1 {
+                black_box(g.render(t, &Params::default(), &scene));
+            }
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, preview);
+criterion_main!(benches);

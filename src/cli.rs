@@ -12,8 +12,8 @@ use std::process::ExitCode;
 use terminator_core::export::{self, Metadata, Montage, png};
 use terminator_core::shading::render_row;
 use terminator_core::{
-    Colormap, Error, Field, Geometry, GridSize, Light, Material, Params, Preset, Quantity, Scene, Surface,
-    SurfaceKind, Technique,
+    Colormap, Error, Field, Geometry, GridSize, Light, Material, Params, Preset, Quantity, Scene,
+    Surface, SurfaceKind, Technique,
 };
 
 /// See, compare and tune shadow-terminator fixes for bump and normal mapping.
@@ -133,7 +133,12 @@ pub struct SphereArgs {
     #[arg(long, value_name = "S", default_value = "bumps", value_parser = parse_surface)]
     pub surface: SurfaceKind,
     /// Degrees: the largest ∠(Ns, Ng) for bumps, the tilt x for tilt; 0 to 89.
-    #[arg(long, value_name = "DEG", default_value_t = 30.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 30.0,
+        allow_negative_numbers = true
+    )]
     pub strength: f32,
     /// Facets around the equator for lowpoly, 3 to 256.
     #[arg(long, value_name = "N", default_value_t = 12)]
@@ -149,7 +154,12 @@ pub struct SphereArgs {
     #[arg(long, value_name = "ROUGHNESS", allow_negative_numbers = true)]
     pub specular: Option<f32>,
     /// Exposure in stops (−10 to 10).
-    #[arg(long, value_name = "EV", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "EV",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
     pub exposure: f32,
     /// Side of each sphere image in pixels, 16 to 4096.
     #[arg(long, value_name = "N", default_value_t = 256)]
@@ -312,11 +322,27 @@ fn execute(command: Command) -> Result<(), Error> {
             meta.push("Technique", &what);
             meta.push("Parameters", &params.summary());
             meta.push("Surface", &format!("{:?}", scene.surface));
-            meta.push("Light", &format!("azimuth={} elevation={}", scene.light.azimuth, scene.light.elevation));
+            meta.push(
+                "Light",
+                &format!(
+                    "azimuth={} elevation={}",
+                    scene.light.azimuth, scene.light.elevation
+                ),
+            );
             meta.push("Material", &format!("{:?}", scene.material));
-            meta.push("Sampling", &format!("size={} spp={} exposure={}", scene.size, scene.spp, scene.exposure));
+            meta.push(
+                "Sampling",
+                &format!(
+                    "size={} spp={} exposure={}",
+                    scene.size, scene.spp, scene.exposure
+                ),
+            );
             png::write_png(&a.out, &image, &meta)?;
-            println!("wrote {} (sphere, {what}, {} surface)", a.out.display(), scene.surface.kind);
+            println!(
+                "wrote {} (sphere, {what}, {} surface)",
+                a.out.display(),
+                scene.surface.kind
+            );
         }
         Command::Techniques => print!("{}", techniques_listing()),
     }

@@ -14,6 +14,15 @@ fn snapshot(name: &str, app: ExplorerApp) {
         .with_size([1360.0, 860.0])
         .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
     h.run();
+    // Wait for the refined spheres so the picture does not depend on timing.
+    let start = std::time::Instant::now();
+    while h.state().previews.refining() || h.state().previews.shown_spp == 1 {
+        assert!(start.elapsed().as_secs() < 120, "the preview never refined");
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    h.state_mut().previews.last_shade = Duration::from_micros(2900);
     // Real timings change from run to run; show fixed ones so the picture is reproducible.
     let panels = h.state().heatmaps.last.panels;
     h.state_mut().heatmaps.last = Timings {
@@ -46,6 +55,16 @@ fn figure_1_view() {
     app.settings.view = View::Figure1;
     app.settings.pinned = Some((1.1, 0.3));
     snapshot("app-figure-1", app);
+}
+
+#[test]
+fn sphere_row_tab() {
+    let mut app = ExplorerApp::default();
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::SphereRow;
+    app.settings.preview.scene.surface.kind = terminator_core::SurfaceKind::Tilt;
+    app.settings.preview.scene.surface.strength = 35.0;
+    app.settings.preview.scatter = true;
+    snapshot("app-sphere-row", app);
 }
 
 #[test]

@@ -87,7 +87,10 @@ fn switching_technique_and_view() {
     assert_eq!(h.state().settings.view, View::Figure1);
     for t in Technique::FIGURE_1 {
         assert!(h.state().heatmaps.get(t).is_some(), "no panel for {t}");
-        h.get_by_label(&t.panel_label());
+        assert!(
+            h.query_all_by_label(&t.panel_label()).count() >= 1,
+            "no label for {t}"
+        );
     }
     // Ctrl+T cycles the technique.
     h.key_press_modifiers(Modifiers::COMMAND, Key::T);
@@ -220,4 +223,96 @@ fn window_pixels_match_the_core_export() {
     for (c, &v) in shown.pixels.iter().zip(&grid.values) {
         assert_eq!([c.r(), c.g(), c.b()], lut.color(v));
     }
+}
+
+/// The centre of the preview panel's sphere, found below its label.
+fn sphere_centre(h: &Harness<'_, ExplorerApp>) -> egui::Pos2 {
+    let label = h
+        .get_by_label(&h.state().settings.technique.panel_label())
+        .rect();
+    egui::pos2(label.left() + 130.0, label.bottom() + 135.0)
+}
+
+#[test]
+fn hovering_a_sphere_pixel_marks_its_point_on_the_heatmap() {
+    let mut h = harness(ExplorerApp::default());
+    let c = sphere_centre(&h);
+    h.hover_at(c);
+    h.run();
+    let marker = h
+        .state()
+        .sphere_marker
+        .expect("a sphere pixel is under the pointer");
+    assert!((0.0..=std::f32::consts::FRAC_PI_2).contains(&marker.x));
+    // The readout shows both forms of G and says which one renders.
+    assert!(h.query_all_by_label_contains("G(ng, ns, wi)").count() >= 1);
+    assert!(h.query_all_by_label_contains("G(x, y)").count() >= 1);
+    assert!(
+        h.query_all_by_label_contains("uses the vector form")
+            .count()
+            >= 1
+    );
+    // Off the sphere, no marker.
+    h.hover_at(egui::pos2(5.0, 5.0));
+    h.run();
+    assert!(h.state().sphere_marker.is_none());
+}
+
+#[test]
+fn dragging_a_sphere_moves_the_light_and_reshades() {
+    let mut h = harness(ExplorerApp::default());
+    let before = h.state().settings.preview.scene.light;
+    let shades = h.state().previews.reshades;
+    let c = sphere_centre(&h);
+    h.hover_at(c);
+    h.run();
+    h.drag_at(c);
+    h.run();
+    for k in 1..=4 {
+        h.hover_at(c + egui::vec2(-10.0 * k as f32, 6.0 * k as f32));
+        h.run();
+    }
+    h.drop_at(c + egui::vec2(-40.0, 24.0));
+    h.run();
+    let after = h.state().settings.preview.scene.light;
+    assert!(
+        after.azimuth < before.azimuth - 10.0,
+        "{before:?} -> {after:?}"
+    );
+    assert!(
+        after.elevation < before.elevation - 5.0,
+        "{before:?} -> {after:?}"
+    );
+    assert!(h.state().previews.reshades > shades);
+}
+
+#[test]
+fn scatter_overlay_and_sphere_row() {
+    let mut app = ExplorerApp::default();
+    app.settings.preview.scatter = true;
+    let mut h = harness(app);
+    h.get_by_label("Spheres (a)–(e)").click();
+    h.run();
+    for t in Technique::FIGURE_1 {
+        assert!(h.state().previews.texture(t).is_some(), "no sphere for {t}");
+    }
+    let scene = h.state().settings.preview.scene;
+    assert!(h.state_mut().previews.scatter(&scene).len() > 500);
+}
+
+#[test]
+fn sphere_export_from_the_window() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("row.png");
+    let mut h = harness(ExplorerApp::default());
+    h.get_by_label("Export row…").click();
+    h.run();
+    assert!(h.state().export.open);
+    h.state_mut().settings.export_path = path.display().to_string();
+    h.get_by_role_and_label(Role::Button, "Export").click();
+    h.run();
+    let status = h.state().export.status.clone();
+    assert!(matches!(status, Some(Ok(_))), "{status:?}");
+    let img = image::open(&path).unwrap();
+    assert!(img.width() > 5 * 256);
 }

@@ -41,7 +41,9 @@ pub enum Error {
         delta: f32,
     },
     /// A light direction that cannot be parsed or is out of range.
-    #[error("invalid light '{0}': expected AZ,EL in degrees, azimuth from -180 to 180 and elevation from -90 to 90")]
+    #[error(
+        "invalid light '{0}': expected AZ,EL in degrees, azimuth from -180 to 180 and elevation from -90 to 90"
+    )]
     InvalidLight(String),
     /// A surface name that is not known.
     #[error("unknown surface '{0}': expected one of bumps, tilt, lowpoly")]

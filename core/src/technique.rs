@@ -223,7 +223,9 @@ impl Prepared {
     #[inline]
     pub fn g(&self, c: Cosines) -> f32 {
         match self.technique {
-            Technique::DreamWorks => dreamworks::g_from_sines(c, self.sin_alpha, self.sin_alpha_delta),
+            Technique::DreamWorks => {
+                dreamworks::g_from_sines(c, self.sin_alpha, self.sin_alpha_delta)
+            }
             t => t.g(c, &self.params),
         }
     }
@@ -322,7 +324,11 @@ mod tests {
 
     #[test]
     fn prepared_equals_unprepared() {
-        let p = Params { alpha: 0.2, delta: 0.15, ..Params::default() };
+        let p = Params {
+            alpha: 0.2,
+            delta: 0.15,
+            ..Params::default()
+        };
         for t in Technique::ALL {
             let prepared = t.prepare(&p);
             for k in 0..200 {

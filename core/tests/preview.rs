@@ -7,7 +7,12 @@ const SIZE: u32 = 96;
 
 fn scene(kind: SurfaceKind, strength: f32, light: Light) -> Scene {
     Scene {
-        surface: Surface { kind, strength, segments: 10, seed: 3 },
+        surface: Surface {
+            kind,
+            strength,
+            segments: 10,
+            seed: 3,
+        },
         light,
         size: SIZE,
         ..Scene::default()
@@ -17,9 +22,18 @@ fn scene(kind: SurfaceKind, strength: f32, light: Light) -> Scene {
 fn lights() -> [Light; 4] {
     [
         Light::default(),
-        Light { azimuth: -90.0, elevation: 0.0 },
-        Light { azimuth: 150.0, elevation: 30.0 },
-        Light { azimuth: 20.0, elevation: -60.0 },
+        Light {
+            azimuth: -90.0,
+            elevation: 0.0,
+        },
+        Light {
+            azimuth: 150.0,
+            elevation: 30.0,
+        },
+        Light {
+            azimuth: 20.0,
+            elevation: -60.0,
+        },
     ]
 }
 
@@ -30,7 +44,12 @@ fn without_bumps_every_fix_but_dreamworks_is_the_harsh_cut() {
         let s = scene(SurfaceKind::Bumps, 0.0, light);
         let g = Geometry::build(s.surface, SIZE, 1);
         let harsh = g.shade(Technique::Harsh, &p, &s);
-        for t in [Technique::None, Technique::Estevez, Technique::Chiang, Technique::Sine] {
+        for t in [
+            Technique::None,
+            Technique::Estevez,
+            Technique::Chiang,
+            Technique::Sine,
+        ] {
             let other = g.shade(t, &p, &s);
             for (a, b) in harsh.iter().zip(&other) {
                 assert!((a - b).abs() <= 1e-6 * a.max(1.0), "{t}: {a} vs {b}");
@@ -42,10 +61,16 @@ fn without_bumps_every_fix_but_dreamworks_is_the_harsh_cut() {
         for (n, (a, b)) in harsh.iter().zip(&dw).enumerate() {
             let c = g.centre(n as u32 % SIZE, n as u32 / SIZE);
             if c.hit() && c.ng.dot(wi) >= p.alpha.sin() * 1.0001 {
-                assert!((a - b).abs() <= 1e-6, "pixel {n} outside the band: {a} vs {b}");
+                assert!(
+                    (a - b).abs() <= 1e-6,
+                    "pixel {n} outside the band: {a} vs {b}"
+                );
             }
         }
-        assert!(harsh.iter().zip(&dw).any(|(a, b)| (a - b).abs() > 1e-4), "the band is visible");
+        assert!(
+            harsh.iter().zip(&dw).any(|(a, b)| (a - b).abs() > 1e-4),
+            "the band is visible"
+        );
     }
 }
 
@@ -55,7 +80,10 @@ fn no_technique_brightens_beyond_none() {
     for kind in SurfaceKind::ALL {
         for light in lights() {
             let mut s = scene(kind, 35.0, light);
-            s.material = Material { specular: true, ..Material::default() };
+            s.material = Material {
+                specular: true,
+                ..Material::default()
+            };
             let g = Geometry::build(s.surface, SIZE, 1);
             let none = g.shade(Technique::None, &p, &s);
             for t in Technique::ALL {
@@ -97,7 +125,14 @@ fn every_fix_is_black_below_the_geometric_horizon() {
 
 #[test]
 fn a_light_from_the_left_lights_the_left_side() {
-    let s = scene(SurfaceKind::Bumps, 20.0, Light { azimuth: -90.0, elevation: 0.0 });
+    let s = scene(
+        SurfaceKind::Bumps,
+        20.0,
+        Light {
+            azimuth: -90.0,
+            elevation: 0.0,
+        },
+    );
     let g = Geometry::build(s.surface, SIZE, 1);
     for t in Technique::ALL {
         let img = g.shade(t, &Params::default(), &s);
@@ -108,13 +143,29 @@ fn a_light_from_the_left_lights_the_left_side() {
                 .map(|(_, v)| v)
                 .sum()
         };
-        assert!(half(true) > 10.0 * half(false), "{t}: left {} right {}", half(true), half(false));
+        assert!(
+            half(true) > 10.0 * half(false),
+            "{t}: left {} right {}",
+            half(true),
+            half(false)
+        );
     }
     // And from above lights the top.
-    let s = scene(SurfaceKind::LowPoly, 0.0, Light { azimuth: 0.0, elevation: 80.0 });
+    let s = scene(
+        SurfaceKind::LowPoly,
+        0.0,
+        Light {
+            azimuth: 0.0,
+            elevation: 80.0,
+        },
+    );
     let g = Geometry::build(s.surface, SIZE, 1);
     let img = g.shade(Technique::Harsh, &Params::default(), &s);
-    let row = |r: u32| -> f32 { img[(r * SIZE) as usize..((r + 1) * SIZE) as usize].iter().sum() };
+    let row = |r: u32| -> f32 {
+        img[(r * SIZE) as usize..((r + 1) * SIZE) as usize]
+            .iter()
+            .sum()
+    };
     assert!(row(SIZE / 4) > row(3 * SIZE / 4));
 }
 
@@ -127,7 +178,11 @@ fn the_tilt_surface_maps_every_pixel_to_one_x() {
             let points = g.points(&light, 1);
             assert!(points.len() > 100);
             for p in points {
-                assert!((p.x.to_degrees() - strength).abs() < 0.05, "x = {}°", p.x.to_degrees());
+                assert!(
+                    (p.x.to_degrees() - strength).abs() < 0.05,
+                    "x = {}°",
+                    p.x.to_degrees()
+                );
             }
         }
     }
@@ -149,11 +204,21 @@ fn renders_are_byte_identical_across_runs() {
 fn no_nan_anywhere() {
     let params = [
         Params::default(),
-        Params { alpha: 0.0, delta: 0.0, smoothing: false, clamp_alpha2: false },
+        Params {
+            alpha: 0.0,
+            delta: 0.0,
+            smoothing: false,
+            clamp_alpha2: false,
+        },
     ];
     for kind in SurfaceKind::ALL {
         for strength in [0.0, 45.0, 89.0] {
-            let surface = Surface { kind, strength, segments: 3, seed: 9 };
+            let surface = Surface {
+                kind,
+                strength,
+                segments: 3,
+                seed: 9,
+            };
             for spp in [1, 3] {
                 let g = Geometry::build(surface, 48, spp);
                 for light in lights() {
@@ -163,13 +228,20 @@ fn no_nan_anywhere() {
                             light,
                             size: 48,
                             spp,
-                            material: Material { specular, roughness: 0.01, ..Material::default() },
+                            material: Material {
+                                specular,
+                                roughness: 0.01,
+                                ..Material::default()
+                            },
                             ..Scene::default()
                         };
                         for t in Technique::ALL {
                             for p in &params {
                                 let img = g.shade(t, p, &s);
-                                assert!(img.iter().all(|v| v.is_finite() && *v >= 0.0), "{kind} {t}");
+                                assert!(
+                                    img.iter().all(|v| v.is_finite() && *v >= 0.0),
+                                    "{kind} {t}"
+                                );
                             }
                         }
                     }

@@ -7,7 +7,58 @@ use egui::{Context, RichText};
 use egui_file_dialog::FileDialog;
 use std::path::{Path, PathBuf};
 use terminator_core::export::{self, Format, Montage, csv};
-use terminator_core::{Error, Field, GridSize, Technique};
+use terminator_core::export::{Metadata, png};
+use terminator_core::shading::render_row;
+use terminator_core::{Error, Field, Geometry, GridSize, Technique};
+
+/// What the export writes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ExportTarget {
+    /// The heatmap view on screen (single heatmap or Figure 1).
+    #[default]
+    View,
+    /// The selected technique's sphere.
+    Sphere,
+    /// The (a)–(e) row of spheres.
+    SphereRow,
+}
+
+/// Writes the sphere preview (one sphere or the row) as PNG at the window's size, refined to
+/// 16 samples per pixel.
+pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<String, Error> {
+    export::require_png(path)?;
+    settings.params.validate()?;
+    let mut scene = settings.preview.scene;
+    scene.spp = super::preview::REFINED_SPP;
+    scene.validate()?;
+    let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
+    let (image, what) = if row {
+        (
+            render_row(&geometry, &Technique::FIGURE_1, &settings.params, &scene),
+            "row (a)–(e)".to_owned(),
+        )
+    } else {
+        let t = settings.technique;
+        (
+            geometry.render(t, &settings.params, &scene),
+            t.id().to_owned(),
+        )
+    };
+    let mut meta = Metadata::software();
+    meta.push("Technique", &what);
+    meta.push("Parameters", &settings.params.summary());
+    meta.push("Surface", &format!("{:?}", scene.surface));
+    meta.push(
+        "Light",
+        &format!(
+            "azimuth={} elevation={}",
+            scene.light.azimuth, scene.light.elevation
+        ),
+    );
+    meta.push("Material", &format!("{:?}", scene.material));
+    png::write_png(path, &image, &meta)?;
+    Ok(format!("Exported the sphere {what} to {}", path.display()))
+}
 
 /// Writes the current view to `path`: the single heatmap (PNG, CSV or EXR by extension) or the
 /// Figure 1 montage (PNG) / all five panels as CSV columns. Returns a one-line summary.
@@ -73,6 +124,8 @@ pub struct ExportDialog {
     pub open: bool,
     /// The outcome of the last export, shown in the window and the status bar.
     pub status: Option<Result<String, String>>,
+    /// What to export.
+    pub target: ExportTarget,
     browser: Option<FileDialog>,
 }
 
@@ -80,7 +133,12 @@ impl ExportDialog {
     /// Runs an export and records its outcome.
     pub fn export(&mut self, settings: &Settings) {
         let path = PathBuf::from(settings.export_path.trim());
-        self.status = Some(export_current(settings, &path).map_err(|e| e.to_string()));
+        let result = match self.target {
+            ExportTarget::View => export_current(settings, &path),
+            ExportTarget::Sphere => export_sphere(settings, &path, false),
+            ExportTarget::SphereRow => export_sphere(settings, &path, true),
+        };
+        self.status = Some(result.map_err(|e| e.to_string()));
     }
 
     /// Draws the window (and the file browser when it is open).
@@ -100,15 +158,29 @@ impl ExportDialog {
             .resizable(false)
             .collapsible(false)
             .show(ctx, |ui| {
-                let what = match settings.view {
-                    View::Single => format!(
-                        "{} heatmap, {}² cells: .png (colour-mapped), .csv or .exr",
-                        settings.technique.name(),
-                        settings.resolution
+                ui.horizontal(|ui| {
+                    ui.selectable_value(&mut self.target, ExportTarget::View, "Heatmap view");
+                    ui.selectable_value(&mut self.target, ExportTarget::Sphere, "Sphere");
+                    ui.selectable_value(&mut self.target, ExportTarget::SphereRow, "Sphere row");
+                });
+                let what = match (self.target, settings.view) {
+                    (ExportTarget::Sphere, _) => format!(
+                        "{} sphere, 16 samples per pixel: .png",
+                        settings.technique.name()
                     ),
-                    View::Figure1 => {
-                        "Figure 1 montage: .png, or .csv with one column per panel".to_owned()
+                    (ExportTarget::SphereRow, _) => {
+                        "Spheres (a)–(e), 16 samples per pixel: .png".to_owned()
                     }
+                    (ExportTarget::View, v) => match v {
+                        View::Single => format!(
+                            "{} heatmap, {}² cells: .png (colour-mapped), .csv or .exr",
+                            settings.technique.name(),
+                            settings.resolution
+                        ),
+                        View::Figure1 => {
+                            "Figure 1 montage: .png, or .csv with one column per panel".to_owned()
+                        }
+                    },
                 };
                 ui.label(what);
                 ui.horizontal(|ui| {
@@ -179,6 +251,25 @@ mod tests {
         let err = export_current(&s, &path).unwrap_err().to_string();
         assert!(err.contains("f.exr") && err.contains(".png"), "{err}");
         assert!(!path.exists());
+    }
+
+    #[test]
+    fn sphere_exports_decode() {
+        let dir = tempfile::tempdir().unwrap();
+        let one = dir.path().join("s.png");
+        let row = dir.path().join("row.png");
+        let mut s = Settings::default();
+        s.preview.scene.size = 32;
+        export_sphere(&s, &one, false).unwrap();
+        export_sphere(&s, &row, true).unwrap();
+        let a = image::open(&one).unwrap();
+        let b = image::open(&row).unwrap();
+        assert_eq!((a.width(), a.height()), (32, 32));
+        assert!(b.width() > 5 * 32);
+        let err = export_sphere(&s, &dir.path().join("s.csv"), false)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(".png"), "{err}");
     }
 
     #[test]

@@ -50,6 +50,10 @@ pub struct HeatmapPlot<'a> {
     pub size: Vec2,
     /// A group whose plots share axes and cursor (the Figure 1 view).
     pub link: Option<Id>,
+    /// The point of the sphere pixel under the pointer, if any.
+    pub marker: Option<Point>,
+    /// The lit preview pixels' (x, y), when the scatter overlay is on.
+    pub scatter: Option<&'a [[f64; 2]]>,
 }
 
 impl HeatmapPlot<'_> {
@@ -77,6 +81,8 @@ fn show_plot(
         technique,
         size,
         link,
+        marker,
+        scatter,
     } = spec;
     let mut plot = Plot::new(id)
         .width(size.x)
@@ -136,6 +142,21 @@ fn show_plot(
             let c = Color32::from_white_alpha(200);
             plot_ui.vline(VLine::new("cursor x", p.x as f64).color(c).width(1.0));
             plot_ui.hline(HLine::new("cursor y", p.y as f64).color(c).width(1.0));
+        }
+        if let Some(pts) = scatter {
+            plot_ui.points(
+                Points::new("lit preview pixels", pts.to_vec())
+                    .radius(1.2)
+                    .color(Color32::from_rgba_unmultiplied(255, 255, 255, 110)),
+            );
+        }
+        if let Some(p) = marker {
+            plot_ui.points(
+                Points::new("sphere pixel", vec![[p.x as f64, p.y as f64]])
+                    .radius(6.0)
+                    .shape(egui_plot::MarkerShape::Cross)
+                    .color(Color32::from_rgb(80, 220, 255)),
+            );
         }
         if let Some(p) = pinned {
             plot_ui.points(

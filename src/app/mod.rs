@@ -8,6 +8,7 @@ pub mod heatmap;
 pub mod help;
 pub mod legend;
 pub mod palette;
+pub mod preview;
 pub mod readout;
 pub mod state;
 pub mod textures;
@@ -16,7 +17,7 @@ pub mod ticks;
 use egui::{
     CentralPanel, Context, Id, Key, KeyboardShortcut, Modifiers, Panel, RichText, Ui, vec2,
 };
-use state::{STORAGE_KEY, Settings, View};
+use state::{BottomTab, STORAGE_KEY, Settings, View};
 use std::f32::consts::FRAC_PI_4;
 use terminator_core::{Point, Technique};
 use textures::Heatmaps;
@@ -33,6 +34,10 @@ pub struct ExplorerApp {
     pub help: help::Help,
     /// A note for the user about loading saved state, if something went wrong.
     pub note: Option<String>,
+    /// The sphere preview's textures.
+    pub previews: preview::Previews,
+    /// The framework point of the sphere pixel under the pointer, marked on the heatmaps.
+    pub sphere_marker: Option<Point>,
     legend: legend::Legend,
     hovered: Option<Point>,
     fonts_ready: bool,
@@ -53,6 +58,8 @@ impl ExplorerApp {
             export: Default::default(),
             help: Default::default(),
             note,
+            previews: Default::default(),
+            sphere_marker: None,
             legend: Default::default(),
             hovered: None,
             fonts_ready: false,
@@ -94,6 +101,19 @@ impl ExplorerApp {
         self.heatmaps.ensure(ctx, &keys);
     }
 
+    /// The spheres the preview shows: (a)–(e) and the selected technique.
+    pub fn preview_key(&self) -> preview::PreviewKey {
+        let mut techniques = Technique::FIGURE_1.to_vec();
+        if !techniques.contains(&self.settings.technique) {
+            techniques.push(self.settings.technique);
+        }
+        preview::PreviewKey {
+            scene: self.settings.preview.scene,
+            params: self.settings.params,
+            techniques,
+        }
+    }
+
     fn cycle_technique(&mut self, step: isize) {
         let all = Technique::ALL;
         let i = all
@@ -114,6 +134,7 @@ impl ExplorerApp {
             self.cycle_technique(1);
         }
         if pressed(shortcut(Modifiers::COMMAND, Key::E)) {
+            self.export.target = export_dialog::ExportTarget::View;
             self.export.open = true;
         }
         if pressed(shortcut(Modifiers::COMMAND, Key::Num1)) {
@@ -164,13 +185,55 @@ impl ExplorerApp {
                     readout::readout_ui(ui, &self.settings, cursor, pinned);
                 });
             });
+        self.previews.ensure(&ctx, self.preview_key());
+        let mut sphere = preview::SphereHover::default();
+        Panel::right("preview")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    let (hover, export) =
+                        preview::preview_panel(ui, &mut self.settings, &self.previews);
+                    sphere = hover;
+                    if let Some(row) = export {
+                        self.export.target = if row {
+                            export_dialog::ExportTarget::SphereRow
+                        } else {
+                            export_dialog::ExportTarget::Sphere
+                        };
+                        self.export.open = true;
+                    }
+                });
+            });
         Panel::bottom("cross-section")
             .resizable(true)
-            .default_size(230.0)
+            .default_size(240.0)
+            .min_size(210.0)
             .show(ui, |ui| {
-                let at = cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
-                cross_section::cross_section_ui(ui, &mut self.settings, at);
+                ui.horizontal(|ui| {
+                    ui.selectable_value(
+                        &mut self.settings.bottom_tab,
+                        BottomTab::CrossSection,
+                        "Cross-section",
+                    );
+                    ui.selectable_value(
+                        &mut self.settings.bottom_tab,
+                        BottomTab::SphereRow,
+                        "Spheres (a)–(e)",
+                    );
+                });
+                match self.settings.bottom_tab {
+                    BottomTab::CrossSection => {
+                        let at = cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
+                        cross_section::cross_section_ui(ui, &mut self.settings, at);
+                    }
+                    BottomTab::SphereRow => {
+                        let h = preview::sphere_row(ui, &mut self.settings, &self.previews);
+                        sphere.frame = sphere.frame.or(h.frame);
+                    }
+                }
             });
+        self.sphere_marker = preview::marker(&sphere);
         self.refresh(&ctx);
         CentralPanel::default().show(ui, |ui| self.heatmaps_ui(ui, cursor));
         self.export.ui(&ctx, &mut self.settings);
@@ -181,6 +244,12 @@ impl ExplorerApp {
         let avail = ui.available_size();
         let legend_w = legend::Legend::WIDTH + 8.0;
         let mut events = heatmap::PlotEvents::default();
+        let scatter = self
+            .settings
+            .preview
+            .scatter
+            .then(|| self.previews.scatter(&self.settings.preview.scene).to_vec());
+        let marker = self.sphere_marker;
         let s = &self.settings;
         ui.horizontal_top(|ui| match s.view {
             View::Single => {
@@ -195,6 +264,8 @@ impl ExplorerApp {
                         technique: t,
                         size,
                         link: None,
+                        marker,
+                        scatter: scatter.as_deref(),
                     };
                     events = plot.show(ui, h, s, cursor);
                 });
@@ -217,6 +288,8 @@ impl ExplorerApp {
                             technique: t,
                             size,
                             link: Some(link),
+                            marker,
+                            scatter: scatter.as_deref(),
                         };
                         let e = plot.show(ui, h, s, cursor);
                         events = events.merge(e);

@@ -2,7 +2,7 @@
 //! saved state still loads, and a sanitiser so that hand-edited state cannot break the window.
 
 use serde::{Deserialize, Serialize};
-use terminator_core::{Colormap, Params, Point, Quantity, Technique};
+use terminator_core::{Colormap, Params, Point, Quantity, Scene, Technique};
 
 /// The key under which settings are stored in eframe's storage.
 pub const STORAGE_KEY: &str = "terminator-explorer/settings";
@@ -25,6 +25,35 @@ pub enum Section {
     AlongY,
     /// The quantity against x at a chosen y.
     AlongX,
+}
+
+/// What the panel under the heatmaps shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum BottomTab {
+    /// The cross-section plot.
+    #[default]
+    CrossSection,
+    /// The (a)–(e) row of spheres.
+    SphereRow,
+}
+
+/// The sphere preview's settings.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct PreviewSettings {
+    /// Surface, material, light and exposure (the window sets size and samples itself).
+    pub scene: Scene,
+    /// Scatter the lit pixels' (x, y) over the heatmaps.
+    pub scatter: bool,
+}
+
+impl Default for PreviewSettings {
+    fn default() -> Self {
+        Self {
+            scene: Scene::default(),
+            scatter: false,
+        }
+    }
 }
 
 /// Toggleable overlays on the heatmaps.
@@ -73,6 +102,10 @@ pub struct Settings {
     pub pinned: Option<(f32, f32)>,
     /// The last export path typed or picked.
     pub export_path: String,
+    /// The sphere preview.
+    pub preview: PreviewSettings,
+    /// The panel under the heatmaps.
+    pub bottom_tab: BottomTab,
 }
 
 impl Default for Settings {
@@ -88,6 +121,8 @@ impl Default for Settings {
             section: Section::AlongY,
             pinned: None,
             export_path: "terminator.png".to_owned(),
+            preview: PreviewSettings::default(),
+            bottom_tab: BottomTab::CrossSection,
         }
     }
 }
@@ -135,6 +170,21 @@ impl Settings {
         {
             self.pinned = None;
         }
+        if self.preview.scene.validate().is_err() {
+            let scene = Scene::default();
+            let s = &mut self.preview.scene;
+            let fix =
+                |v: f32, lo: f32, hi: f32, d: f32| if v.is_finite() { v.clamp(lo, hi) } else { d };
+            s.surface.strength = fix(s.surface.strength, 0.0, 89.0, scene.surface.strength);
+            s.surface.segments = s.surface.segments.clamp(3, 256);
+            s.light.azimuth = fix(s.light.azimuth, -180.0, 180.0, scene.light.azimuth);
+            s.light.elevation = fix(s.light.elevation, -90.0, 90.0, scene.light.elevation);
+            s.material.roughness = fix(s.material.roughness, 0.01, 1.0, scene.material.roughness);
+            s.material.albedo = fix(s.material.albedo, 0.0, 1.0, scene.material.albedo);
+            s.exposure = fix(s.exposure, -10.0, 10.0, 0.0);
+        }
+        self.preview.scene.size = scene_size();
+        self.preview.scene.spp = 1;
         self
     }
 
@@ -142,6 +192,11 @@ impl Settings {
     pub fn pinned_point(&self) -> Option<Point> {
         self.pinned.map(|(x, y)| Point::new(x, y).clamped())
     }
+}
+
+/// The side of the window's preview spheres, in pixels.
+pub const fn scene_size() -> u32 {
+    256
 }
 
 #[cfg(test)]
@@ -181,5 +236,12 @@ mod tests {
         assert_eq!((s.params.alpha, s.params.delta), (0.5, 0.0));
         assert_eq!(s.resolution, 2048);
         assert!(s.params.validate().is_ok());
+        let s = Settings::from_json(
+            r#"{"preview":{"scene":{"light":{"azimuth":500.0},"surface":{"strength":-4.0}}}}"#,
+        )
+        .unwrap();
+        assert_eq!(s.preview.scene.light.azimuth, 180.0);
+        assert_eq!(s.preview.scene.surface.strength, 0.0);
+        assert!(s.preview.scene.validate().is_ok());
     }
 }

@@ -32,7 +32,10 @@ where
     if !dir.is_dir() {
         return Err(io_err(io::Error::new(
             io::ErrorKind::NotFound,
-            format!("No such file or directory: the folder '{}' does not exist", dir.display()),
+            format!(
+                "No such file or directory: the folder '{}' does not exist",
+                dir.display()
+            ),
         )));
     }
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned());

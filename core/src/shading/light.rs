@@ -57,7 +57,10 @@ impl Light {
         if ok {
             Ok(())
         } else {
-            Err(Error::InvalidLight(format!("{},{}", self.azimuth, self.elevation)))
+            Err(Error::InvalidLight(format!(
+                "{},{}",
+                self.azimuth, self.elevation
+            )))
         }
     }
 }
@@ -84,7 +87,13 @@ mod tests {
 
     #[test]
     fn directions_follow_the_convention() {
-        let d = |az, el| Light { azimuth: az, elevation: el }.direction();
+        let d = |az, el| {
+            Light {
+                azimuth: az,
+                elevation: el,
+            }
+            .direction()
+        };
         assert!((d(0.0, 0.0) - Vec3::Z).length() < 1e-6, "from the camera");
         assert!((d(90.0, 0.0) - Vec3::X).length() < 1e-6, "from the right");
         assert!((d(-90.0, 0.0) + Vec3::X).length() < 1e-6, "from the left");
@@ -93,11 +102,22 @@ mod tests {
 
     #[test]
     fn round_trips_and_parses() {
-        let l = Light { azimuth: -120.0, elevation: 35.0 };
+        let l = Light {
+            azimuth: -120.0,
+            elevation: 35.0,
+        };
         let back = Light::from_direction(l.direction());
-        assert!((back.azimuth - l.azimuth).abs() < 1e-3 && (back.elevation - l.elevation).abs() < 1e-3);
+        assert!(
+            (back.azimuth - l.azimuth).abs() < 1e-3 && (back.elevation - l.elevation).abs() < 1e-3
+        );
         assert_eq!("80,15".parse::<Light>().unwrap(), Light::default());
-        assert_eq!(" -90 , 0 ".parse::<Light>().unwrap(), Light { azimuth: -90.0, elevation: 0.0 });
+        assert_eq!(
+            " -90 , 0 ".parse::<Light>().unwrap(),
+            Light {
+                azimuth: -90.0,
+                elevation: 0.0
+            }
+        );
         for bad in ["80", "a,b", "200,0", "0,95", "nan,0", ""] {
             let err = bad.parse::<Light>().unwrap_err().to_string();
             assert!(err.contains(&format!("'{bad}'")), "{err}");

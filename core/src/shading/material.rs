@@ -85,7 +85,10 @@ mod tests {
 
     #[test]
     fn specular_adds_a_highlight_at_the_mirror_direction() {
-        let m = Material { specular: true, ..Material::default() };
+        let m = Material {
+            specular: true,
+            ..Material::default()
+        };
         let diffuse = Material::default();
         let wi = Vec3::new(0.3, 0.0, 1.0).normalize();
         let wo = Vec3::new(-0.3, 0.0, 1.0).normalize();

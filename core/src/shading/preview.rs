@@ -75,19 +75,35 @@ impl Scene {
         self.light.validate()?;
         let r = self.material.roughness;
         if !(r.is_finite() && (0.01..=1.0).contains(&r)) {
-            return Err(Error::OutOfRange { name: "roughness", value: r.to_string(), allowed: "0.01 to 1" });
+            return Err(Error::OutOfRange {
+                name: "roughness",
+                value: r.to_string(),
+                allowed: "0.01 to 1",
+            });
         }
         if !(self.exposure.is_finite() && (-10.0..=10.0).contains(&self.exposure)) {
             let value = self.exposure.to_string();
-            return Err(Error::OutOfRange { name: "exposure", value, allowed: "-10 to 10 stops" });
+            return Err(Error::OutOfRange {
+                name: "exposure",
+                value,
+                allowed: "-10 to 10 stops",
+            });
         }
         if !Self::SIZES.contains(&self.size) {
             let value = self.size.to_string();
-            return Err(Error::OutOfRange { name: "size", value, allowed: "16 to 4096 pixels" });
+            return Err(Error::OutOfRange {
+                name: "size",
+                value,
+                allowed: "16 to 4096 pixels",
+            });
         }
         if !Self::SPP.contains(&self.spp) {
             let value = self.spp.to_string();
-            return Err(Error::OutOfRange { name: "spp", value, allowed: "1 to 256 samples per pixel" });
+            return Err(Error::OutOfRange {
+                name: "spp",
+                value,
+                allowed: "1 to 256 samples per pixel",
+            });
         }
         Ok(())
     }
@@ -100,7 +116,9 @@ pub fn sample_offsets(spp: u32) -> Vec<Vec2> {
     }
     let g = 1.324_718; // the plastic number
     let a = Vec2::new(1.0 / g, 1.0 / (g * g));
-    (0..spp).map(|k| (Vec2::splat(0.5) + a * k as f32).fract()).collect()
+    (0..spp)
+        .map(|k| (Vec2::splat(0.5) + a * k as f32).fract())
+        .collect()
 }
 
 /// Ng and Ns of one sample, with cos x and sin x; a zero Ng marks a sample off the sphere.
@@ -117,11 +135,21 @@ pub struct SampleGeom {
 }
 
 impl SampleGeom {
-    const MISS: SampleGeom = SampleGeom { ng: Vec3::ZERO, ns: Vec3::ZERO, cos_x: 1.0, sin_x: 0.0 };
+    const MISS: SampleGeom = SampleGeom {
+        ng: Vec3::ZERO,
+        ns: Vec3::ZERO,
+        cos_x: 1.0,
+        sin_x: 0.0,
+    };
 
     fn new(ng: Vec3, ns: Vec3) -> Self {
         let c = Cosines::from_vectors(ng, ns, ng).expect("unit normals");
-        Self { ng, ns, cos_x: c.cos_x, sin_x: c.sin_x }
+        Self {
+            ng,
+            ns,
+            cos_x: c.cos_x,
+            sin_x: c.sin_x,
+        }
     }
 
     /// Whether the sample lies on the sphere.
@@ -155,7 +183,9 @@ impl Geometry {
             .flat_map_iter(|p| {
                 let (px, py) = ((p % n) as f32, (p / n) as f32);
                 let sampler = &sampler;
-                offsets.iter().map(move |o| sampler.raw(image_to_plane(px + o.x, py + o.y, size)))
+                offsets
+                    .iter()
+                    .map(move |o| sampler.raw(image_to_plane(px + o.x, py + o.y, size)))
             })
             .collect();
         // Bumps: scale the gradient so the steepest sample leans exactly `strength` from Ng.
@@ -166,9 +196,20 @@ impl Geometry {
                 _ => None,
             })
             .fold(0.0f32, f32::max);
-        let bump_scale = if max_grad > 0.0 { surface.strength.to_radians().tan() / max_grad } else { 0.0 };
+        let bump_scale = if max_grad > 0.0 {
+            surface.strength.to_radians().tan() / max_grad
+        } else {
+            0.0
+        };
         let samples = raws.into_iter().map(|r| finish(r, bump_scale)).collect();
-        Self { surface, size, spp, samples, sampler, bump_scale }
+        Self {
+            surface,
+            size,
+            spp,
+            samples,
+            sampler,
+            bump_scale,
+        }
     }
 
     /// The normals at the centre of pixel (px, py), whatever the sample count.
@@ -185,7 +226,11 @@ impl Geometry {
         let s = self.centre(px, py);
         s.hit().then(|| {
             let wi = light.direction();
-            Frame { ng: s.ng, ns: self.shading_normal(s, wi), wi }
+            Frame {
+                ng: s.ng,
+                ns: self.shading_normal(s, wi),
+                wi,
+            }
         })
     }
 
@@ -219,13 +264,18 @@ impl Geometry {
         let e = PI * 2f32.powf(scene.exposure);
         let g_of = technique.prepare(params);
         let material = scene.material;
-        let tilted = (self.surface.kind == SurfaceKind::Tilt).then(|| self.surface.strength.to_radians().sin_cos());
+        let tilted = (self.surface.kind == SurfaceKind::Tilt)
+            .then(|| self.surface.strength.to_radians().sin_cos());
         let radiance = |s: &SampleGeom| -> f32 {
             if !s.hit() {
                 return BACKGROUND;
             }
             let (ns, cos_x, sin_x) = match tilted {
-                Some((sin_x, cos_x)) => (tilt_with(s.ng, wi, sin_x, cos_x), cos_x.max(0.0), sin_x.max(0.0)),
+                Some((sin_x, cos_x)) => (
+                    tilt_with(s.ng, wi, sin_x, cos_x),
+                    cos_x.max(0.0),
+                    sin_x.max(0.0),
+                ),
                 None => (s.ns, s.cos_x, s.sin_x),
             };
             let n_l = ns.dot(wi);
@@ -252,7 +302,10 @@ impl Geometry {
     /// The shaded sphere as an sRGB image.
     pub fn render(&self, technique: Technique, params: &Params, scene: &Scene) -> RgbImage {
         let radiance = self.shade(technique, params, scene);
-        let bytes = radiance.iter().flat_map(|&l| [srgb::encode_u8(l); 3]).collect();
+        let bytes = radiance
+            .iter()
+            .flat_map(|&l| [srgb::encode_u8(l); 3])
+            .collect();
         RgbImage::from_raw(self.size, self.size, bytes).expect("size² pixels")
     }
 }
@@ -284,7 +337,12 @@ pub fn plane_to_image(uv: Vec2, size: u32) -> Option<(u32, u32)> {
 }
 
 /// A row of spheres, one per technique, labelled like Figure 3 of the talk.
-pub fn render_row(geometry: &Geometry, techniques: &[Technique], params: &Params, scene: &Scene) -> RgbImage {
+pub fn render_row(
+    geometry: &Geometry,
+    techniques: &[Technique],
+    params: &Params,
+    scene: &Scene,
+) -> RgbImage {
     let n = geometry.size;
     let px = (n as f32 / 14.0).clamp(11.0, 28.0);
     let label_h = (line_height(px) * 1.4).ceil() as u32;
@@ -298,8 +356,18 @@ pub fn render_row(geometry: &Geometry, techniques: &[Technique], params: &Params
         let x0 = gap + k as u32 * (n + gap);
         let sphere = geometry.render(t, params, scene);
         image::imageops::replace(&mut img, &sphere, x0 as i64, (gap + label_h) as i64);
-        let centre = (x0 as f32 + n as f32 / 2.0, gap as f32 + label_h as f32 / 2.0);
-        draw_text(&mut img, &t.panel_label(), centre, px, (HAlign::Center, VAlign::Middle), [230, 230, 230]);
+        let centre = (
+            x0 as f32 + n as f32 / 2.0,
+            gap as f32 + label_h as f32 / 2.0,
+        );
+        draw_text(
+            &mut img,
+            &t.panel_label(),
+            centre,
+            px,
+            (HAlign::Center, VAlign::Middle),
+            [230, 230, 230],
+        );
     }
     img
 }
@@ -312,7 +380,10 @@ mod tests {
     fn offsets_are_inside_the_pixel_and_distinct() {
         let o = sample_offsets(16);
         assert_eq!(o.len(), 16);
-        assert!(o.iter().all(|v| (0.0..1.0).contains(&v.x) && (0.0..1.0).contains(&v.y)));
+        assert!(
+            o.iter()
+                .all(|v| (0.0..1.0).contains(&v.x) && (0.0..1.0).contains(&v.y))
+        );
         for (i, a) in o.iter().enumerate() {
             assert!(o[i + 1..].iter().all(|b| (*a - *b).length() > 0.05));
         }
@@ -331,7 +402,10 @@ mod tests {
 
     #[test]
     fn bump_strength_is_the_largest_angle() {
-        let surface = Surface { strength: 25.0, ..Surface::default() };
+        let surface = Surface {
+            strength: 25.0,
+            ..Surface::default()
+        };
         let g = Geometry::build(surface, 96, 1);
         let max = g
             .samples

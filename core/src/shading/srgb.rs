@@ -4,14 +4,26 @@ use std::sync::OnceLock;
 
 /// The sRGB encoding of a linear value in [0, 1] (clamped; NaN is 0).
 pub fn encode(linear: f32) -> f32 {
-    let l = if linear.is_nan() { 0.0 } else { linear.clamp(0.0, 1.0) } as f64;
-    let e = if l <= 0.003_130_8 { 12.92 * l } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
+    let l = if linear.is_nan() {
+        0.0
+    } else {
+        linear.clamp(0.0, 1.0)
+    } as f64;
+    let e = if l <= 0.003_130_8 {
+        12.92 * l
+    } else {
+        1.055 * l.powf(1.0 / 2.4) - 0.055
+    };
     e as f32
 }
 
 /// The linear value of an sRGB-encoded one in [0, 1].
 pub fn decode(encoded: f64) -> f64 {
-    if encoded <= 0.040_45 { encoded / 12.92 } else { ((encoded + 0.055) / 1.055).powf(2.4) }
+    if encoded <= 0.040_45 {
+        encoded / 12.92
+    } else {
+        ((encoded + 0.055) / 1.055).powf(2.4)
+    }
 }
 
 /// The 255 linear values at which the 8-bit code steps up: code k + 1 starts at

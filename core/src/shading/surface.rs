@@ -151,7 +151,10 @@ impl Sampler {
             Sampler::Bumps(waves) => {
                 let ng = sphere_point(uv)?;
                 let grad = waves.iter().fold(Vec3::ZERO, |g, w| g + w.gradient(ng));
-                Some(Raw::Gradient { ng, grad_t: grad - grad.dot(ng) * ng })
+                Some(Raw::Gradient {
+                    ng,
+                    grad_t: grad - grad.dot(ng) * ng,
+                })
             }
             Sampler::Sphere => sphere_point(uv).map(|ng| Raw::Normals { ng, ns: ng }),
             Sampler::LowPoly(mesh) => mesh.hit(uv),
@@ -176,7 +179,9 @@ pub fn tilt(ng: Vec3, wi: Vec3, x_rad: f32) -> Vec3 {
 #[inline]
 pub fn tilt_with(ng: Vec3, wi: Vec3, sin_x: f32, cos_x: f32) -> Vec3 {
     let t = wi - wi.dot(ng) * ng;
-    let t = t.try_normalize().unwrap_or_else(|| ng.any_orthonormal_vector());
+    let t = t
+        .try_normalize()
+        .unwrap_or_else(|| ng.any_orthonormal_vector());
     (cos_x * ng + sin_x * t).normalize()
 }
 
@@ -248,7 +253,11 @@ impl Mesh {
         let vertex = |i: usize, j: usize| {
             let theta = PI * j as f32 / lat as f32;
             let phi = 2.0 * PI * i as f32 / lon as f32;
-            Vec3::new(theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin())
+            Vec3::new(
+                theta.sin() * phi.cos(),
+                theta.cos(),
+                theta.sin() * phi.sin(),
+            )
         };
         let mut tris = Vec::new();
         for j in 0..lat {
@@ -261,7 +270,12 @@ impl Mesh {
                         continue; // the collapsed half of a polar quad
                     }
                     let centroid = (p[0] + p[1] + p[2]) / 3.0;
-                    let face = if cross.dot(centroid) < 0.0 { -cross } else { cross }.normalize();
+                    let face = if cross.dot(centroid) < 0.0 {
+                        -cross
+                    } else {
+                        cross
+                    }
+                    .normalize();
                     if face.z > 0.0 {
                         tris.push(Triangle { p, n: p, face });
                     }
@@ -270,9 +284,11 @@ impl Mesh {
         }
         let mut bins = vec![Vec::new(); BINS * BINS];
         for (k, t) in tris.iter().enumerate() {
-            let (lo, hi) = t.p.iter().fold((Vec2::splat(1.0), Vec2::splat(-1.0)), |(lo, hi), p| {
-                (lo.min(p.truncate()), hi.max(p.truncate()))
-            });
+            let (lo, hi) =
+                t.p.iter()
+                    .fold((Vec2::splat(1.0), Vec2::splat(-1.0)), |(lo, hi), p| {
+                        (lo.min(p.truncate()), hi.max(p.truncate()))
+                    });
             for by in bin_of(lo.y)..=bin_of(hi.y) {
                 for bx in bin_of(lo.x)..=bin_of(hi.x) {
                     bins[by * BINS + bx].push(k as u32);
@@ -316,7 +332,10 @@ mod tests {
 
     #[test]
     fn surfaces_parse() {
-        assert_eq!("low-poly".parse::<SurfaceKind>().unwrap(), SurfaceKind::LowPoly);
+        assert_eq!(
+            "low-poly".parse::<SurfaceKind>().unwrap(),
+            SurfaceKind::LowPoly
+        );
         assert_eq!("Tilt".parse::<SurfaceKind>().unwrap(), SurfaceKind::Tilt);
         let err = "cube".parse::<SurfaceKind>().unwrap_err().to_string();
         assert!(err.contains("'cube'") && err.contains("lowpoly"), "{err}");
@@ -358,7 +377,11 @@ mod tests {
         let a = waves(7);
         let b = waves(7);
         let c = waves(8);
-        assert!(a.iter().zip(&b).all(|(x, y)| x.dir == y.dir && x.freq == y.freq));
+        assert!(
+            a.iter()
+                .zip(&b)
+                .all(|(x, y)| x.dir == y.dir && x.freq == y.freq)
+        );
         assert!(a.iter().zip(&c).any(|(x, y)| x.dir != y.dir));
     }
 }

@@ -1,6 +1,7 @@
 //! Time per frame of the real app, headless (egui without a renderer, so no GPU): the Figure 1
-//! view at 512² while α changes every frame (only the `dreamworks` panel re-evaluates), while
-//! the colour map changes every frame (all five panels re-colour), and while idle.
+//! view at 512² while α changes every frame (the `dreamworks` panel re-evaluates and the six
+//! preview spheres re-shade at one sample per pixel), while the colour map changes every frame
+//! (all five panels re-colour), and while idle.
 //!
 //! `cargo bench --bench frame`
 

@@ -38,22 +38,13 @@ pub enum BottomTab {
 }
 
 /// The sphere preview's settings.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct PreviewSettings {
     /// Surface, material, light and exposure (the window sets size and samples itself).
     pub scene: Scene,
     /// Scatter the lit pixels' (x, y) over the heatmaps.
     pub scatter: bool,
-}
-
-impl Default for PreviewSettings {
-    fn default() -> Self {
-        Self {
-            scene: Scene::default(),
-            scatter: false,
-        }
-    }
 }
 
 /// Toggleable overlays on the heatmaps.

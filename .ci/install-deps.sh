@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # System packages the tests need, from Debian's registry: a virtual X display and the tools to
 # drive and screenshot it (window smoke test), the X/GL libraries eframe opens at run time, and
-# Mesa's software Vulkan driver for egui_kittest's headless wgpu snapshots.
+# Mesa's software Vulkan driver for egui_kittest's headless wgpu snapshots, and glslang to
+# validate the GLSL snippets.
 set -euo pipefail
 packages=(
   xvfb x11-utils xdotool imagemagick
   libx11-6 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri
   mesa-vulkan-drivers libvulkan1
+  glslang-tools
 )
 missing=()
 for p in "${packages[@]}"; do

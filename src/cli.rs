@@ -10,6 +10,7 @@ use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use terminator_core::export::{self, Metadata, Montage, png};
+use terminator_core::metrics;
 use terminator_core::shading::render_row;
 use terminator_core::{
     Colormap, Error, Field, Geometry, GridSize, Light, Material, Params, Preset, Quantity, Scene,
@@ -37,6 +38,8 @@ pub enum Command {
     Figure(FigureArgs),
     /// Render the sphere preview (one technique, or the (a)–(e) row) as PNG.
     Sphere(SphereArgs),
+    /// Print the analysis metrics of one technique or all of them.
+    Metrics(MetricsArgs),
     /// List every technique with its ids, aliases, formula and citation.
     Techniques,
 }
@@ -117,6 +120,67 @@ pub struct FigureArgs {
     pub colormap: Colormap,
     #[command(flatten)]
     pub params: ParamArgs,
+}
+
+/// `metrics`.
+#[derive(Debug, Args)]
+pub struct MetricsArgs {
+    /// A technique id or alias, or `all`.
+    #[arg(long, short, value_name = "T|all", default_value = "all")]
+    pub technique: String,
+    /// The guard band β in radians: the loss metrics skip x + y > π/2 − β.
+    #[arg(long, value_name = "RAD", default_value_t = metrics::DEFAULT_GUARD, allow_negative_numbers = true)]
+    pub guard: f32,
+    /// Grid cells per side, 1 to 8192.
+    #[arg(long, value_name = "N", default_value_t = 512)]
+    pub size: u32,
+    /// Print a JSON array instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+/// One row of `metrics --json`.
+#[derive(serde::Serialize)]
+struct MetricsRow {
+    technique: &'static str,
+    alpha: f32,
+    delta: f32,
+    #[serde(flatten)]
+    metrics: metrics::Metrics,
+}
+
+/// The metrics table or JSON for the given techniques.
+pub fn metrics_report(techniques: &[Technique], params: &Params, size: GridSize, guard: f32, json: bool) -> String {
+    let rows: Vec<MetricsRow> = techniques
+        .iter()
+        .map(|&t| MetricsRow {
+            technique: t.id(),
+            alpha: params.alpha,
+            delta: params.delta,
+            metrics: metrics::compute(t, params, size, guard),
+        })
+        .collect();
+    if json {
+        return serde_json::to_string_pretty(&rows).unwrap_or_default() + "\n";
+    }
+    let mut out = format!(
+        "alpha = {} rad, delta = {} rad, guard = {guard} rad, grid {size}\n\n{:<12}",
+        params.alpha, params.delta, "technique"
+    );
+    for m in metrics::Metric::ALL {
+        out += &format!(" {:>23}", m.name());
+    }
+    out += "\n";
+    for r in &rows {
+        out += &format!("{:<12}", r.technique);
+        for m in metrics::Metric::ALL {
+            out += &format!(" {:>23.6}", m.of(&r.metrics));
+        }
+        out += "\n";
+    }
+    out
 }
 
 /// `sphere`.
@@ -343,6 +407,22 @@ fn execute(command: Command) -> Result<(), Error> {
                 a.out.display(),
                 scene.surface.kind
             );
+        }
+        Command::Metrics(a) => {
+            let techniques = if a.technique.trim().eq_ignore_ascii_case("all") {
+                Technique::ALL.to_vec()
+            } else {
+                let t = a.technique.parse::<Technique>().map_err(|_| Error::OutOfRange {
+                    name: "technique",
+                    value: format!("'{}'", a.technique),
+                    allowed: "all, or one of none, harsh, estevez, chiang, dreamworks, sine (or an alias)",
+                })?;
+                vec![t]
+            };
+            let params = a.params.params()?;
+            metrics::validate_guard(a.guard)?;
+            let size = GridSize::square(a.size)?;
+            print!("{}", metrics_report(&techniques, &params, size, a.guard, a.json));
         }
         Command::Techniques => print!("{}", techniques_listing()),
     }

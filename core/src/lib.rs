@@ -21,6 +21,7 @@ pub mod error;
 pub mod export;
 pub mod framework;
 pub mod grid;
+pub mod metrics;
 pub mod params;
 pub mod shading;
 pub mod technique;

@@ -12,6 +12,7 @@ use std::process::ExitCode;
 use terminator_core::export::{self, Metadata, Montage, png};
 use terminator_core::metrics;
 use terminator_core::shading::render_row;
+use terminator_core::snippet::{self, Lang};
 use terminator_core::{
     Colormap, Error, Field, Geometry, GridSize, Light, Material, Params, Preset, Quantity, Scene,
     Surface, SurfaceKind, Technique,
@@ -40,6 +41,8 @@ pub enum Command {
     Sphere(SphereArgs),
     /// Print the analysis metrics of one technique or all of them.
     Metrics(MetricsArgs),
+    /// Print a self-contained shadow_terminator(ng, ns, wi) with the parameters baked in.
+    Snippet(SnippetArgs),
     /// List every technique with its ids, aliases, formula and citation.
     Techniques,
 }
@@ -122,6 +125,26 @@ pub struct FigureArgs {
     pub params: ParamArgs,
 }
 
+/// `snippet`.
+#[derive(Debug, Args)]
+pub struct SnippetArgs {
+    /// Technique id or alias.
+    #[arg(long, short, value_name = "T", value_parser = parse_technique)]
+    pub technique: Technique,
+    /// cpp, glsl, hlsl, osl or rust.
+    #[arg(long, value_name = "LANG", default_value = "cpp", value_parser = parse_lang)]
+    pub lang: Lang,
+    /// Write to this file instead of standard output.
+    #[arg(long, short, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+fn parse_lang(s: &str) -> Result<Lang, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
 /// `metrics`.
 #[derive(Debug, Args)]
 pub struct MetricsArgs {
@@ -152,7 +175,13 @@ struct MetricsRow {
 }
 
 /// The metrics table or JSON for the given techniques.
-pub fn metrics_report(techniques: &[Technique], params: &Params, size: GridSize, guard: f32, json: bool) -> String {
+pub fn metrics_report(
+    techniques: &[Technique],
+    params: &Params,
+    size: GridSize,
+    guard: f32,
+    json: bool,
+) -> String {
     let rows: Vec<MetricsRow> = techniques
         .iter()
         .map(|&t| MetricsRow {
@@ -422,7 +451,25 @@ fn execute(command: Command) -> Result<(), Error> {
             let params = a.params.params()?;
             metrics::validate_guard(a.guard)?;
             let size = GridSize::square(a.size)?;
-            print!("{}", metrics_report(&techniques, &params, size, a.guard, a.json));
+            print!(
+                "{}",
+                metrics_report(&techniques, &params, size, a.guard, a.json)
+            );
+        }
+        Command::Snippet(a) => {
+            let code = snippet::snippet(a.technique, &a.params.params()?, a.lang);
+            match &a.out {
+                Some(path) => {
+                    export::write_atomic(path, |f| std::io::Write::write_all(f, code.as_bytes()))?;
+                    println!(
+                        "wrote {} ({} {})",
+                        path.display(),
+                        a.lang.label(),
+                        a.technique
+                    );
+                }
+                None => print!("{code}"),
+            }
         }
         Command::Techniques => print!("{}", techniques_listing()),
     }

@@ -24,6 +24,7 @@ pub mod grid;
 pub mod metrics;
 pub mod params;
 pub mod shading;
+pub mod snippet;
 pub mod technique;
 pub mod techniques;
 

@@ -68,7 +68,9 @@ impl Region {
         match *self {
             Region::AwayFromHorizon { guard } => p.x + p.y <= FRAC_PI_2 - guard,
             Region::NgSide => p.y <= 0.0,
-            Region::SmallDeviation { guard } => p.x <= SMALL_DEVIATION_X && p.x + p.y <= FRAC_PI_2 - guard,
+            Region::SmallDeviation { guard } => {
+                p.x <= SMALL_DEVIATION_X && p.x + p.y <= FRAC_PI_2 - guard
+            }
             Region::Visible => p.is_visible(),
         }
     }
@@ -85,7 +87,12 @@ impl Region {
             Region::SmallDeviation { guard } => {
                 let top = hi - guard;
                 let x = SMALL_DEVIATION_X;
-                vec![[0.0, lo], [x, lo], [x, (top - x).max(lo)], [0.0, top.max(lo)]]
+                vec![
+                    [0.0, lo],
+                    [x, lo],
+                    [x, (top - x).max(lo)],
+                    [0.0, top.max(lo)],
+                ]
             }
             Region::Visible => vec![[0.0, lo], [hi, lo], [hi, 0.0], [0.0, hi]],
         }
@@ -138,13 +145,21 @@ impl Metric {
             Metric::LossAwayFromHorizon => {
                 "How much light that was never near the terminator is dimmed: the cos y-weighted mean of 1 − G over x + y ≤ π/2 − β."
             }
-            Metric::LossNgSide => "Dimming with the light between Ns and Ng: the cos y-weighted mean of 1 − G over y ≤ 0.",
+            Metric::LossNgSide => {
+                "Dimming with the light between Ns and Ng: the cos y-weighted mean of 1 − G over y ≤ 0."
+            }
             Metric::LossSmallDeviation => {
                 "Dimming of small bumps: the cos y-weighted mean of 1 − G over x ≤ 0.1 rad and x + y ≤ π/2 − β."
             }
-            Metric::BandWidthDeg => "How wide the softening is: the median over x of the width in y where 0.05 < G < 0.95, in degrees.",
-            Metric::MaxSlopePerRad => "How hard the edge is: the largest |∂G/∂y| between neighbouring cells, per radian.",
-            Metric::EnergyKept => "Light kept relative to the harsh cut: Σ cos y · G / Σ cos y · V.",
+            Metric::BandWidthDeg => {
+                "How wide the softening is: the median over x of the width in y where 0.05 < G < 0.95, in degrees."
+            }
+            Metric::MaxSlopePerRad => {
+                "How hard the edge is: the largest |∂G/∂y| between neighbouring cells, per radian."
+            }
+            Metric::EnergyKept => {
+                "Light kept relative to the harsh cut: Σ cos y · G / Σ cos y · V."
+            }
         }
     }
 
@@ -250,7 +265,11 @@ pub fn from_grid(grid: &Grid, guard: f32) -> Metrics {
         loss_small_deviation: mean(loss[2]),
         band_width_deg: median,
         max_slope_per_rad: slope,
-        energy_kept: if visible > 0.0 { (kept / visible) as f32 } else { 0.0 },
+        energy_kept: if visible > 0.0 {
+            (kept / visible) as f32
+        } else {
+            0.0
+        },
     }
 }
 
@@ -259,7 +278,12 @@ mod tests {
     use super::*;
 
     fn m(t: Technique) -> Metrics {
-        compute(t, &Params::default(), GridSize::square(256).unwrap(), DEFAULT_GUARD)
+        compute(
+            t,
+            &Params::default(),
+            GridSize::square(256).unwrap(),
+            DEFAULT_GUARD,
+        )
     }
 
     #[test]
@@ -281,12 +305,20 @@ mod tests {
 
     #[test]
     fn the_talks_claims_hold() {
-        let (est, chi, dw) = (m(Technique::Estevez), m(Technique::Chiang), m(Technique::DreamWorks));
+        let (est, chi, dw) = (
+            m(Technique::Estevez),
+            m(Technique::Chiang),
+            m(Technique::DreamWorks),
+        );
         // Estevez and Chiang dampen light far from the terminator; DreamWorks does not.
         assert!(est.loss_away_from_horizon > 0.01 && chi.loss_away_from_horizon > 0.01);
         // (Its only loss there is the far corner x + y → −π/2, where ωi nears the horizon on the
         // other side of Ng and cos y → 0 weighs it away.)
-        assert!(dw.loss_away_from_horizon < 1e-5, "{}", dw.loss_away_from_horizon);
+        assert!(
+            dw.loss_away_from_horizon < 1e-5,
+            "{}",
+            dw.loss_away_from_horizon
+        );
         // Chiang does not dampen on the Ng side.
         assert!(chi.loss_ng_side < 1e-6);
         // Chiang penalises small deviations more than DreamWorks.
@@ -319,7 +351,10 @@ mod tests {
         assert!((v.max_slope_per_rad - 2.0 / PI).abs() < 1e-6);
         // A made-up grid: G = 0.5 everywhere. Loss anywhere = 0.5, band width = 2 cells · 90°
         // in each column = 180°, energy = Σ 0.5 w / Σ w V = 4 · 0.5 / 3.
-        let half = Grid { size, values: vec![0.5; 4] };
+        let half = Grid {
+            size,
+            values: vec![0.5; 4],
+        };
         let v = from_grid(&half, 0.25);
         assert!((v.loss_away_from_horizon - 0.5).abs() < 1e-6);
         assert!((v.loss_ng_side - 0.5).abs() < 1e-6);
@@ -341,7 +376,11 @@ mod tests {
         let (t1, t2) = (0.135_35f32, 0.864_65f32);
         let want = ((d * t1).acos() - (d * t2).acos()).to_degrees();
         let cell = (PI / 4096.0).to_degrees();
-        assert!((v.band_width_deg - want).abs() < 2.0 * cell, "{} vs {want}", v.band_width_deg);
+        assert!(
+            (v.band_width_deg - want).abs() < 2.0 * cell,
+            "{} vs {want}",
+            v.band_width_deg
+        );
     }
 
     #[test]
@@ -354,7 +393,12 @@ mod tests {
         assert_eq!(Region::NgSide.polygon().len(), 4);
         assert!(validate_guard(0.25).is_ok());
         for bad in [-0.1, 1.6, f32::NAN] {
-            assert!(validate_guard(bad).unwrap_err().to_string().contains("guard"));
+            assert!(
+                validate_guard(bad)
+                    .unwrap_err()
+                    .to_string()
+                    .contains("guard")
+            );
         }
     }
 }

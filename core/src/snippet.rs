@@ -1,0 +1,692 @@
+//! Code snippets: a self-contained `shadow_terminator(ng, ns, wi)` for a technique with its
+//! parameters baked in, in C++, GLSL, HLSL, OSL or Rust, for TDs porting a fix into a renderer.
+//!
+//! Each technique is written once as a few statements in a tiny expression language
+//! ([`Expr`]), following the core's own evaluation step for step (the same clamps, guards and
+//! order of operations), and printed in each language's idiom. The printed functions therefore
+//! return the core's values for unit-length vectors; the tests compile the C++ and Rust outputs
+//! and check that at sampled points.
+
+use crate::params::Params;
+use crate::technique::Technique;
+use crate::techniques::sine;
+use crate::{Error, Result};
+use std::fmt::Write;
+use std::str::FromStr;
+
+/// A target language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Lang {
+    /// C++17, with a minimal `Vec3` unless `SHADOW_TERMINATOR_HAVE_VEC3` is defined.
+    Cpp,
+    /// GLSL, `vec3`.
+    Glsl,
+    /// HLSL, `float3`.
+    Hlsl,
+    /// Open Shading Language, `vector`.
+    Osl,
+    /// Rust with glam's `Vec3`.
+    Rust,
+}
+
+impl Lang {
+    /// Every language.
+    pub const ALL: [Lang; 5] = [Lang::Cpp, Lang::Glsl, Lang::Hlsl, Lang::Osl, Lang::Rust];
+
+    /// The id on the command line.
+    pub fn id(self) -> &'static str {
+        match self {
+            Lang::Cpp => "cpp",
+            Lang::Glsl => "glsl",
+            Lang::Hlsl => "hlsl",
+            Lang::Osl => "osl",
+            Lang::Rust => "rust",
+        }
+    }
+
+    /// A label for menus.
+    pub fn label(self) -> &'static str {
+        match self {
+            Lang::Cpp => "C++",
+            Lang::Glsl => "GLSL",
+            Lang::Hlsl => "HLSL",
+            Lang::Osl => "OSL",
+            Lang::Rust => "Rust",
+        }
+    }
+}
+
+impl FromStr for Lang {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        let key = s.trim().to_ascii_lowercase();
+        let key = match key.as_str() {
+            "c++" | "cxx" => "cpp",
+            "rs" => "rust",
+            k => k,
+        };
+        Lang::ALL
+            .into_iter()
+            .find(|l| l.id() == key)
+            .ok_or_else(|| Error::OutOfRange {
+                name: "language",
+                value: format!("'{s}'"),
+                allowed: "one of cpp, glsl, hlsl, osl, rust",
+            })
+    }
+}
+
+/// An expression over the three vectors `ng`, `ns`, `wi` and earlier `let`s.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    /// A number.
+    Num(f32),
+    /// A named value.
+    Var(&'static str),
+    /// a · b of two of the vectors.
+    Dot(&'static str, &'static str),
+    /// |a × b| of two of the vectors.
+    CrossLen(&'static str, &'static str),
+    /// a + b.
+    Add(Box<Expr>, Box<Expr>),
+    /// a − b.
+    Sub(Box<Expr>, Box<Expr>),
+    /// a · b.
+    Mul(Box<Expr>, Box<Expr>),
+    /// a / b.
+    Div(Box<Expr>, Box<Expr>),
+    /// min(a, b).
+    Min(Box<Expr>, Box<Expr>),
+    /// max(a, b).
+    Max(Box<Expr>, Box<Expr>),
+    /// clamp(v, lo, hi).
+    Clamp(Box<Expr>, Box<Expr>, Box<Expr>),
+    /// √v.
+    Sqrt(Box<Expr>),
+    /// lhs > rhs ? a : b, or lhs ≥ rhs when `or_equal`.
+    Select {
+        /// Left of the comparison.
+        lhs: Box<Expr>,
+        /// Right of the comparison.
+        rhs: Box<Expr>,
+        /// ≥ instead of >.
+        or_equal: bool,
+        /// Value when true.
+        then: Box<Expr>,
+        /// Value when false.
+        otherwise: Box<Expr>,
+    },
+}
+
+fn num(v: f32) -> Expr {
+    Expr::Num(v)
+}
+fn var(n: &'static str) -> Expr {
+    Expr::Var(n)
+}
+fn add(a: Expr, b: Expr) -> Expr {
+    Expr::Add(a.into(), b.into())
+}
+fn sub(a: Expr, b: Expr) -> Expr {
+    Expr::Sub(a.into(), b.into())
+}
+fn mul(a: Expr, b: Expr) -> Expr {
+    Expr::Mul(a.into(), b.into())
+}
+fn div(a: Expr, b: Expr) -> Expr {
+    Expr::Div(a.into(), b.into())
+}
+fn min(a: Expr, b: Expr) -> Expr {
+    Expr::Min(a.into(), b.into())
+}
+fn max(a: Expr, b: Expr) -> Expr {
+    Expr::Max(a.into(), b.into())
+}
+fn clamp(v: Expr, lo: f32, hi: f32) -> Expr {
+    Expr::Clamp(v.into(), num(lo).into(), num(hi).into())
+}
+fn select(lhs: Expr, rhs: Expr, or_equal: bool, then: Expr, otherwise: Expr) -> Expr {
+    Expr::Select {
+        lhs: lhs.into(),
+        rhs: rhs.into(),
+        or_equal,
+        then: then.into(),
+        otherwise: otherwise.into(),
+    }
+}
+
+/// A function body: `let`s, then a returned expression.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// Named intermediate values, in order.
+    pub lets: Vec<(&'static str, Expr)>,
+    /// The result.
+    pub result: Expr,
+}
+
+impl Expr {
+    /// Whether the expression reads the named value.
+    pub fn reads(&self, name: &str) -> bool {
+        match self {
+            Expr::Num(_) => false,
+            Expr::Var(n) => *n == name,
+            Expr::Dot(a, b) | Expr::CrossLen(a, b) => *a == name || *b == name,
+            Expr::Add(a, b)
+            | Expr::Sub(a, b)
+            | Expr::Mul(a, b)
+            | Expr::Div(a, b)
+            | Expr::Min(a, b)
+            | Expr::Max(a, b) => a.reads(name) || b.reads(name),
+            Expr::Clamp(a, b, c) => a.reads(name) || b.reads(name) || c.reads(name),
+            Expr::Sqrt(a) => a.reads(name),
+            Expr::Select {
+                lhs,
+                rhs,
+                then,
+                otherwise,
+                ..
+            } => lhs.reads(name) || rhs.reads(name) || then.reads(name) || otherwise.reads(name),
+        }
+    }
+}
+
+impl Body {
+    /// Whether anything in the body reads the named value.
+    pub fn reads(&self, name: &str) -> bool {
+        self.result.reads(name) || self.lets.iter().any(|(_, e)| e.reads(name))
+    }
+
+    /// Drops the `let`s nothing reads (compilers warn about them).
+    fn pruned(mut self) -> Self {
+        while let Some(k) = self
+            .lets
+            .iter()
+            .position(|(n, _)| !self.result.reads(n) && !self.lets.iter().any(|(_, e)| e.reads(n)))
+        {
+            self.lets.remove(k);
+        }
+        self
+    }
+}
+
+/// The smallest positive normal f32, the core's guard on divisions.
+const TINY: f32 = f32::MIN_POSITIVE;
+
+/// cos x and sin x as the core forms them from unit vectors.
+fn cos_sin_x(lets: &mut Vec<(&'static str, Expr)>) {
+    lets.push(("dot_x", Expr::Dot("ng", "ns")));
+    lets.push(("cos_x", clamp(var("dot_x"), 0.0, 1.0)));
+    lets.push((
+        "sin_x",
+        select(
+            var("dot_x"),
+            num(0.0),
+            true,
+            min(Expr::CrossLen("ng", "ns"), num(1.0)),
+            num(1.0),
+        ),
+    ));
+}
+
+/// The body of a technique with its parameters baked in.
+pub fn body(technique: Technique, p: &Params) -> Body {
+    let mut lets = Vec::new();
+    let cos_xy = || clamp(Expr::Dot("ng", "wi"), -1.0, 1.0);
+    // −g³ + g² + g, written g (1 + g (1 − g)) as the core does; or g alone.
+    let smooth = |smoothing: bool| {
+        if smoothing {
+            mul(
+                var("g"),
+                add(num(1.0), mul(var("g"), sub(num(1.0), var("g")))),
+            )
+        } else {
+            var("g")
+        }
+    };
+    let result = match technique {
+        Technique::None => num(1.0),
+        Technique::Harsh => select(cos_xy(), num(0.0), false, num(1.0), num(0.0)),
+        Technique::Estevez => {
+            cos_sin_x(&mut lets);
+            let tan2_over_8 = div(
+                div(
+                    mul(var("sin_x"), var("sin_x")),
+                    mul(var("cos_x"), var("cos_x")),
+                ),
+                num(8.0),
+            );
+            let alpha2 = select(
+                var("cos_x"),
+                num(0.0),
+                false,
+                min(tan2_over_8, num(f32::MAX)),
+                num(f32::MAX),
+            );
+            let alpha2 = if p.clamp_alpha2 {
+                clamp(alpha2, 0.0, 1.0)
+            } else {
+                alpha2
+            };
+            lets.push(("alpha2", alpha2));
+            lets.push(("c", cos_xy()));
+            lets.push(("s", min(Expr::CrossLen("ng", "wi"), num(1.0))));
+            let root = Expr::Sqrt(
+                add(
+                    mul(var("c"), var("c")),
+                    mul(var("alpha2"), mul(var("s"), var("s"))),
+                )
+                .into(),
+            );
+            lets.push((
+                "g",
+                div(mul(num(2.0), var("c")), add(var("c"), max(root, var("c")))),
+            ));
+            select(var("c"), num(0.0), false, var("g"), num(0.0))
+        }
+        Technique::Chiang | Technique::Sine => {
+            let floor = if technique == Technique::Chiang {
+                TINY
+            } else {
+                sine::EPSILON
+            };
+            lets.push(("cos_xy", cos_xy()));
+            lets.push(("cos_y", clamp(Expr::Dot("ns", "wi"), 0.0, 1.0)));
+            let per_x = if technique == Technique::Chiang {
+                lets.push(("cos_x", clamp(Expr::Dot("ng", "ns"), 0.0, 1.0)));
+                var("cos_x")
+            } else {
+                cos_sin_x(&mut lets);
+                var("sin_x")
+            };
+            let ratio = mul(
+                mul(var("cos_xy"), div(num(1.0), max(per_x, num(floor)))),
+                div(num(1.0), max(var("cos_y"), num(floor))),
+            );
+            lets.push(("g", clamp(ratio, 0.0, 1.0)));
+            smooth(p.smoothing)
+        }
+        Technique::DreamWorks => {
+            lets.push(("cos_x", clamp(Expr::Dot("ng", "ns"), 0.0, 1.0)));
+            let d = add(
+                mul(sub(num(1.0), var("cos_x")), num(p.sin_alpha_delta())),
+                mul(var("cos_x"), num(p.sin_alpha())),
+            );
+            lets.push(("d", d));
+            let t = mul(cos_xy(), div(num(1.0), max(var("d"), num(TINY))));
+            lets.push(("t", clamp(t, 0.0, 1.0)));
+            mul(
+                mul(var("t"), var("t")),
+                sub(num(3.0), mul(num(2.0), var("t"))),
+            )
+        }
+    };
+    Body { lets, result }.pruned()
+}
+
+/// A float literal that reads back to exactly `v`.
+fn literal(v: f32, lang: Lang) -> String {
+    let mut s = if v == f32::MAX {
+        "3.40282347e+38".to_owned()
+    } else if v != 0.0 && (v.abs() < 1e-4 || v.abs() >= 1e7) {
+        format!("{v:e}")
+    } else {
+        format!("{v:?}")
+    };
+    if !s.contains(['.', 'e']) {
+        s += ".0";
+    }
+    match lang {
+        Lang::Cpp | Lang::Hlsl => s + "f",
+        Lang::Rust => s + "_f32",
+        Lang::Glsl | Lang::Osl => s,
+    }
+}
+
+/// Precedence of an expression's outermost operator: sums, products, then atoms and calls.
+fn precedence(e: &Expr, lang: Lang) -> u8 {
+    match e {
+        Expr::Add(..) | Expr::Sub(..) => 1,
+        Expr::Mul(..) | Expr::Div(..) => 2,
+        // A conditional needs parentheses inside any larger expression.
+        Expr::Select { .. } => 0,
+        Expr::Num(v) if *v < 0.0 && lang == Lang::Rust => 2,
+        _ => 3,
+    }
+}
+
+/// `e` printed, in parentheses when its precedence is below `min`.
+fn operand(e: &Expr, lang: Lang, min: u8) -> String {
+    let s = print(e, lang);
+    if precedence(e, lang) < min {
+        format!("({s})")
+    } else {
+        s
+    }
+}
+
+fn print(e: &Expr, lang: Lang) -> String {
+    let p = |e: &Expr| print(e, lang);
+    let call = |f: &str, args: &[&Expr]| match lang {
+        Lang::Rust => {
+            let (first, rest) = args.split_first().expect("an argument");
+            let rest: Vec<String> = rest.iter().map(|a| p(a)).collect();
+            format!("{}.{f}({})", operand(first, lang, 3), rest.join(", "))
+        }
+        Lang::Cpp => format!(
+            "std::{f}({})",
+            args.iter().map(|a| p(a)).collect::<Vec<_>>().join(", ")
+        ),
+        _ => format!(
+            "{f}({})",
+            args.iter().map(|a| p(a)).collect::<Vec<_>>().join(", ")
+        ),
+    };
+    let binary = |a: &Expr, op: &str, b: &Expr, prec: u8, right_strict: bool| {
+        let rhs_min = if right_strict { prec + 1 } else { prec };
+        format!(
+            "{} {op} {}",
+            operand(a, lang, prec),
+            operand(b, lang, rhs_min)
+        )
+    };
+    match e {
+        Expr::Num(v) => literal(*v, lang),
+        Expr::Var(n) => (*n).to_owned(),
+        Expr::Dot(a, b) => match lang {
+            Lang::Rust => format!("{a}.dot({b})"),
+            Lang::Cpp => format!("st_dot({a}, {b})"),
+            _ => format!("dot({a}, {b})"),
+        },
+        Expr::CrossLen(a, b) => match lang {
+            Lang::Rust => format!("{a}.cross({b}).length()"),
+            Lang::Cpp => format!("st_cross_length({a}, {b})"),
+            _ => format!("length(cross({a}, {b}))"),
+        },
+        // Left to right, as the core evaluates: a + b + c is (a + b) + c.
+        Expr::Add(a, b) => binary(a, "+", b, 1, true),
+        Expr::Sub(a, b) => binary(a, "-", b, 1, true),
+        Expr::Mul(a, b) => binary(a, "*", b, 2, true),
+        Expr::Div(a, b) => binary(a, "/", b, 2, true),
+        Expr::Min(a, b) => call("min", &[a, b]),
+        Expr::Max(a, b) => call("max", &[a, b]),
+        Expr::Clamp(v, lo, hi) => call("clamp", &[v, lo, hi]),
+        Expr::Sqrt(v) => call("sqrt", &[v]),
+        Expr::Select {
+            lhs,
+            rhs,
+            or_equal,
+            then,
+            otherwise,
+        } => {
+            let op = if *or_equal { ">=" } else { ">" };
+            match lang {
+                Lang::Rust => format!(
+                    "if {} {op} {} {{ {} }} else {{ {} }}",
+                    p(lhs),
+                    p(rhs),
+                    p(then),
+                    p(otherwise)
+                ),
+                _ => format!(
+                    "{} {op} {} ? {} : {}",
+                    p(lhs),
+                    p(rhs),
+                    p(then),
+                    p(otherwise)
+                ),
+            }
+        }
+    }
+}
+
+/// The comment block naming the technique, its source and the baked parameters.
+fn header(technique: Technique, p: &Params, comment: &str) -> String {
+    let mut h = String::new();
+    let mut line = |s: &str| {
+        // Writing to a String cannot fail.
+        let _ = writeln!(h, "{comment} {s}");
+    };
+    line(&format!(
+        "Shadow terminator fix: {} ({}).",
+        technique.name(),
+        technique.id()
+    ));
+    line(&format!("Source: {}.", technique.citation()));
+    line(&format!("Formula: {}", technique.formula()));
+    let uses = technique.uses();
+    let mut baked = Vec::new();
+    if uses.alpha_delta {
+        baked.push(format!(
+            "alpha = {} rad, delta = {} rad (sin(alpha) = {}, sin(alpha + delta) = {})",
+            p.alpha,
+            p.delta,
+            p.sin_alpha(),
+            p.sin_alpha_delta()
+        ));
+    }
+    if uses.smoothing {
+        baked.push(format!(
+            "smoothing {}",
+            if p.smoothing { "on" } else { "off" }
+        ));
+    }
+    if uses.clamp_alpha2 {
+        baked.push(format!(
+            "alpha^2 clamp {}",
+            if p.clamp_alpha2 { "on" } else { "off" }
+        ));
+    }
+    if !baked.is_empty() {
+        line(&format!("Parameters baked in: {}.", baked.join("; ")));
+    }
+    line(
+        "ng: geometric normal, ns: shading normal, wi: direction toward the light; all unit length.",
+    );
+    line("Multiply the light's contribution by the result (in [0, 1]).");
+    line(concat!(
+        "Generated by terminator-explorer ",
+        env!("CARGO_PKG_VERSION"),
+        "."
+    ));
+    h
+}
+
+/// The snippet: a self-contained `shadow_terminator(ng, ns, wi)` in `lang`.
+pub fn snippet(technique: Technique, p: &Params, lang: Lang) -> String {
+    let b = body(technique, p);
+    let mut out = String::new();
+    out += &header(technique, p, "//");
+    let stmt = |name: &str, e: &Expr| match lang {
+        Lang::Cpp => format!("    const float {name} = {};\n", print(e, lang)),
+        Lang::Glsl | Lang::Hlsl | Lang::Osl => format!("    float {name} = {};\n", print(e, lang)),
+        Lang::Rust => format!("    let {name}: f32 = {};\n", print(e, lang)),
+    };
+    let unused = |v: &str| !b.reads(v);
+    let mark = |v: &'static str| match lang {
+        Lang::Rust if unused(v) => format!("_{v}"),
+        _ => v.to_owned(),
+    };
+    let (ng, ns, wi) = (mark("ng"), mark("ns"), mark("wi"));
+    match lang {
+        Lang::Cpp => {
+            out += "#include <algorithm>\n#include <cmath>\n\n";
+            out +=
+                "#ifndef SHADOW_TERMINATOR_HAVE_VEC3\nstruct Vec3 { float x, y, z; };\n#endif\n\n";
+            out += "inline float st_dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }\n";
+            out += "inline float st_cross_length(const Vec3& a, const Vec3& b) {\n";
+            out += "    const float x = a.y * b.z - a.z * b.y, y = a.z * b.x - a.x * b.z, z = a.x * b.y - a.y * b.x;\n";
+            out += "    return std::sqrt(x * x + y * y + z * z);\n}\n\n";
+            out += "inline float shadow_terminator(const Vec3& ng, const Vec3& ns, const Vec3& wi) {\n";
+            if unused("ng") || unused("ns") || unused("wi") {
+                out += "    (void)ng; (void)ns; (void)wi;\n";
+            }
+        }
+        Lang::Glsl => out += "float shadow_terminator(vec3 ng, vec3 ns, vec3 wi) {\n",
+        Lang::Hlsl => out += "float shadow_terminator(float3 ng, float3 ns, float3 wi) {\n",
+        Lang::Osl => out += "float shadow_terminator(vector ng, vector ns, vector wi) {\n",
+        Lang::Rust => {
+            out += "\nuse glam::Vec3;\n\n";
+            out += "/// The shadow-terminator factor G(ng, ns, wi) in [0, 1].\n";
+            out += &format!(
+                "pub fn shadow_terminator({ng}: Vec3, {ns}: Vec3, {wi}: Vec3) -> f32 {{\n"
+            );
+        }
+    }
+    for (name, e) in &b.lets {
+        out += &stmt(name, e);
+    }
+    out += &match lang {
+        Lang::Rust => format!("    {}\n}}\n", print(&b.result, lang)),
+        _ => format!("    return {};\n}}\n", print(&b.result, lang)),
+    };
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    /// Evaluates a body in f32, in the same order the printed code would.
+    fn eval(b: &Body, ng: Vec3, ns: Vec3, wi: Vec3) -> f32 {
+        let mut env: Vec<(&str, f32)> = Vec::new();
+        fn vec_of(n: &str, ng: Vec3, ns: Vec3, wi: Vec3) -> Vec3 {
+            match n {
+                "ng" => ng,
+                "ns" => ns,
+                _ => wi,
+            }
+        }
+        fn go(e: &Expr, env: &[(&str, f32)], v: (Vec3, Vec3, Vec3)) -> f32 {
+            let g = |e: &Expr| go(e, env, v);
+            match e {
+                Expr::Num(x) => *x,
+                Expr::Var(n) => env.iter().rev().find(|(k, _)| k == n).expect("bound").1,
+                Expr::Dot(a, b) => vec_of(a, v.0, v.1, v.2).dot(vec_of(b, v.0, v.1, v.2)),
+                Expr::CrossLen(a, b) => vec_of(a, v.0, v.1, v.2)
+                    .cross(vec_of(b, v.0, v.1, v.2))
+                    .length(),
+                Expr::Add(a, b) => g(a) + g(b),
+                Expr::Sub(a, b) => g(a) - g(b),
+                Expr::Mul(a, b) => g(a) * g(b),
+                Expr::Div(a, b) => g(a) / g(b),
+                Expr::Min(a, b) => g(a).min(g(b)),
+                Expr::Max(a, b) => g(a).max(g(b)),
+                Expr::Clamp(x, lo, hi) => g(x).clamp(g(lo), g(hi)),
+                Expr::Sqrt(x) => g(x).sqrt(),
+                Expr::Select {
+                    lhs,
+                    rhs,
+                    or_equal,
+                    then,
+                    otherwise,
+                } => {
+                    let c = if *or_equal {
+                        g(lhs) >= g(rhs)
+                    } else {
+                        g(lhs) > g(rhs)
+                    };
+                    if c { g(then) } else { g(otherwise) }
+                }
+            }
+        }
+        for (name, e) in &b.lets {
+            let value = go(e, &env, (ng, ns, wi));
+            env.push((name, value));
+        }
+        go(&b.result, &env, (ng, ns, wi))
+    }
+
+    #[test]
+    fn bodies_compute_the_core_values() {
+        let params = [
+            Params::default(),
+            Params {
+                alpha: 0.2,
+                delta: 0.3,
+                smoothing: false,
+                clamp_alpha2: false,
+            },
+        ];
+        let mut state = 12345u64;
+        let mut rand = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+        };
+        for _ in 0..3000 {
+            let v = |r: &mut dyn FnMut() -> f32| Vec3::new(r(), r(), r()).normalize();
+            let (ng, ns, wi) = (v(&mut rand), v(&mut rand), v(&mut rand));
+            for p in &params {
+                for t in Technique::ALL {
+                    let want = t.g_vector(ng, ns, wi, p);
+                    let got = eval(&body(t, p), ng, ns, wi);
+                    assert!((want - got).abs() < 1e-5, "{t}: core {want}, snippet {got}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn literals_read_back_exactly() {
+        for v in [
+            0.0f32,
+            1.0,
+            0.049_979_17,
+            1e-9,
+            f32::MIN_POSITIVE,
+            f32::MAX,
+            3.0,
+            -1.0,
+        ] {
+            let s = literal(v, Lang::Glsl);
+            assert_eq!(s.parse::<f32>().unwrap(), v, "{s}");
+            assert!(s.contains(['.', 'e']), "{s} must read as a float");
+            assert!(literal(v, Lang::Cpp).ends_with('f'));
+            assert!(literal(v, Lang::Rust).ends_with("_f32"));
+        }
+    }
+
+    #[test]
+    fn every_language_has_the_signature_and_the_citation() {
+        let p = Params::default();
+        for t in Technique::ALL {
+            for lang in Lang::ALL {
+                let s = snippet(t, &p, lang);
+                assert!(s.contains("shadow_terminator("), "{t} {lang:?}");
+                assert!(s.contains(t.citation()), "{t} {lang:?}");
+                assert_eq!(
+                    s.matches('{').count(),
+                    s.matches('}').count(),
+                    "{t} {lang:?}:\n{s}"
+                );
+                assert_eq!(
+                    s.matches('(').count(),
+                    s.matches(')').count(),
+                    "{t} {lang:?}:\n{s}"
+                );
+            }
+        }
+        let dw = snippet(Technique::DreamWorks, &p, Lang::Glsl);
+        assert!(
+            dw.contains("alpha = 0.05 rad") && dw.contains("vec3 ng"),
+            "{dw}"
+        );
+        assert!(snippet(Technique::Chiang, &p, Lang::Hlsl).contains("float3 ns"));
+        assert!(snippet(Technique::Chiang, &p, Lang::Osl).contains("vector wi"));
+        assert!(snippet(Technique::Chiang, &p, Lang::Rust).contains("use glam::Vec3;"));
+        assert!(
+            snippet(Technique::Chiang, &p, Lang::Cpp)
+                .contains("#ifndef SHADOW_TERMINATOR_HAVE_VEC3")
+        );
+        assert_eq!("c++".parse::<Lang>().unwrap(), Lang::Cpp);
+        assert!(
+            "fortran"
+                .parse::<Lang>()
+                .unwrap_err()
+                .to_string()
+                .contains("'fortran'")
+        );
+    }
+}

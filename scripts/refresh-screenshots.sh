@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 UPDATE_SNAPSHOTS=force cargo test --test snapshots
 cargo run --release -- figure --out screenshots/figure-1.png
 cargo run --release -- figure --out screenshots/figure-1-shaded.png --quantity shaded --colormap magma
+cargo run --release -- figure --out screenshots/compare-dreamworks-chiang.png --compare dreamworks,chiang
 cargo run --release -- sphere --row --out screenshots/spheres-bumps.png
 cargo run --release -- sphere --row --out screenshots/spheres-lowpoly.png --surface lowpoly --segments 10 --light=-70,20
 cargo run --release -- sphere --row --out screenshots/spheres-tilt.png --surface tilt --strength 40 --specular 0.3

@@ -35,7 +35,8 @@ pub struct Cli {
 pub enum Command {
     /// Write one technique's heatmap over the (x, y) square as PNG, CSV or EXR.
     Export(ExportArgs),
-    /// Write the Figure 1 montage, panels (a) none to (e) dreamworks, as PNG.
+    /// Write an annotated figure as PNG: the Figure 1 montage, panels (a) none to (e)
+    /// dreamworks; or one technique (--technique); or two and their difference (--compare).
     Figure(FigureArgs),
     /// Render the sphere preview (one technique, or the (a)–(e) row) as PNG.
     Sphere(SphereArgs),
@@ -112,6 +113,12 @@ pub struct FigureArgs {
     /// Output PNG file.
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
+    /// One technique's annotated heatmap instead of Figure 1.
+    #[arg(long, short, value_name = "T", value_parser = parse_technique, conflicts_with = "compare")]
+    pub technique: Option<Technique>,
+    /// Two techniques A,B and their difference A − B instead of Figure 1.
+    #[arg(long, value_name = "A,B", value_parser = parse_pair)]
+    pub compare: Option<(Technique, Technique)>,
     /// g (G itself) or shaded (G · cos y).
     #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
     pub quantity: Quantity,
@@ -304,6 +311,13 @@ fn parse_technique(s: &str) -> Result<Technique, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
 
+fn parse_pair(s: &str) -> Result<(Technique, Technique), String> {
+    let (a, b) = s
+        .split_once(',')
+        .ok_or_else(|| format!("expected two techniques as A,B, got '{s}'"))?;
+    Ok((parse_technique(a)?, parse_technique(b)?))
+}
+
 fn parse_preset(s: &str) -> Result<Preset, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
@@ -390,14 +404,17 @@ fn execute(command: Command) -> Result<(), Error> {
         }
         Command::Figure(a) => {
             export::require_png(&a.out)?;
-            let montage =
-                Montage::figure_1(a.params.params()?, a.quantity, a.colormap, a.panel_size)?;
+            let p = a.params.params()?;
+            let (q, c, n) = (a.quantity, a.colormap, a.panel_size);
+            let (montage, what) = match (a.technique, a.compare) {
+                (Some(t), _) => (Montage::single(t, p, q, c, n)?, t.id().to_owned()),
+                (None, Some((x, y))) => {
+                    (Montage::compare(x, y, p, q, c, n)?, format!("{x} vs {y}"))
+                }
+                (None, None) => (Montage::figure_1(p, q, c, n)?, "Figure 1".to_owned()),
+            };
             export::export_montage(&a.out, &montage)?;
-            println!(
-                "wrote {} (Figure 1, {} px panels)",
-                a.out.display(),
-                a.panel_size
-            );
+            println!("wrote {} ({what}, {n} px panels)", a.out.display());
         }
         Command::Sphere(a) => {
             export::require_png(&a.out)?;

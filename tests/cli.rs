@@ -526,3 +526,93 @@ fn sphere_bad_input_gets_one_line_and_no_file() {
     );
     assert!(dir_is_empty(dir.path()));
 }
+
+#[test]
+fn metrics_prints_a_table_and_json() {
+    let o = run(&["metrics", "--size", "64"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8(o.stdout).unwrap();
+    for t in Technique::ALL {
+        assert!(out.contains(t.id()), "{out}");
+    }
+    assert!(out.contains("loss_away_from_horizon") && out.contains("energy_kept"));
+    let o = run(&[
+        "metrics", "-t", "cosine", "--json", "--size", "64", "--guard", "0.3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 1);
+    let row = rows[0].as_object().unwrap();
+    let keys: Vec<&str> = row.keys().map(String::as_str).collect();
+    for k in [
+        "technique",
+        "alpha",
+        "delta",
+        "loss_away_from_horizon",
+        "loss_ng_side",
+        "loss_small_deviation",
+        "band_width_deg",
+        "max_slope_per_rad",
+        "energy_kept",
+    ] {
+        assert!(keys.contains(&k), "{k} missing from {keys:?}");
+    }
+    assert_eq!(row["technique"], "chiang");
+    let core = terminator_core::metrics::compute(
+        Technique::Chiang,
+        &Params::default(),
+        GridSize::square(64).unwrap(),
+        0.3,
+    );
+    assert!((row["energy_kept"].as_f64().unwrap() - core.energy_kept as f64).abs() < 1e-6);
+    assert_fails(&run(&["metrics", "-t", "phong"]), 2, &["'phong'", "all"]);
+    assert_fails(&run(&["metrics", "--guard", "2"]), 2, &["guard 2", "π/2"]);
+    assert_fails(&run(&["metrics", "--size", "0"]), 2, &["'0x0'", "8192"]);
+}
+
+#[test]
+fn figure_single_and_compare() {
+    let dir = tempfile::tempdir().unwrap();
+    let one = dir.path().join("one.png");
+    let o = run(&[
+        "figure",
+        "-o",
+        one.to_str().unwrap(),
+        "-t",
+        "ggx",
+        "--panel-size",
+        "64",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info, _) = decode_png(&one);
+    assert_eq!(text_chunk(&info, "Technique").as_deref(), Some("estevez"));
+    let cmp = dir.path().join("cmp.png");
+    let o = run(&[
+        "figure",
+        "-o",
+        cmp.to_str().unwrap(),
+        "--compare",
+        "dreamworks,chiang",
+        "--panel-size",
+        "64",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info2, _) = decode_png(&cmp);
+    assert_eq!(
+        text_chunk(&info2, "Difference").as_deref(),
+        Some("dreamworks - chiang")
+    );
+    assert!(info2.width > info.width + 2 * 64);
+    assert_fails(
+        &run(&[
+            "figure",
+            "-o",
+            cmp.to_str().unwrap(),
+            "--compare",
+            "dreamworks",
+        ]),
+        2,
+        &["A,B"],
+    );
+}

@@ -68,6 +68,23 @@ fn sphere_row_tab() {
 }
 
 #[test]
+fn compare_view_with_metrics() {
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Compare;
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Metrics;
+    snapshot("app-compare-metrics", app);
+}
+
+#[test]
+fn framework_panel() {
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Figure1;
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Framework;
+    app.settings.pinned = Some((0.6, 0.85));
+    snapshot("app-framework", app);
+}
+
+#[test]
 fn shaded_chiang_against_x() {
     let mut app = ExplorerApp::default();
     app.settings.technique = Technique::Chiang;

@@ -316,3 +316,76 @@ fn sphere_export_from_the_window() {
     let img = image::open(&path).unwrap();
     assert!(img.width() > 5 * 256);
 }
+
+#[test]
+fn metrics_table_sorts_and_shades_its_region() {
+    let mut app = ExplorerApp::default();
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Metrics;
+    let mut h = harness(app);
+    assert!(h.state().metrics.computations >= 6);
+    let header = h.get_by_label("loss away").rect();
+    h.hover_at(header.center());
+    h.run();
+    assert!(matches!(
+        h.state().metric_region,
+        Some(terminator_core::metrics::Region::AwayFromHorizon { .. })
+    ));
+    h.get_by_label("energy kept").click();
+    h.run();
+    assert_eq!(
+        h.state().settings.metrics.sort,
+        Some(terminator_core::metrics::Metric::EnergyKept)
+    );
+    // Moving α recomputes only DreamWorks.
+    let before = h.state().metrics.computations;
+    h.state_mut().settings.params.alpha = 0.2;
+    h.run();
+    assert_eq!(h.state().metrics.computations, before + 1);
+}
+
+#[test]
+fn compare_view_shows_a_and_b_and_their_difference() {
+    let mut h = harness(ExplorerApp::default());
+    h.get_by_label("Compare").click();
+    h.run();
+    assert_eq!(h.state().settings.view, View::Compare);
+    let d = h.state().heatmaps.difference().expect("difference texture");
+    assert_eq!(d.keys.0.technique, Technique::DreamWorks);
+    assert_eq!(d.keys.1.technique, Technique::Chiang);
+    assert!(d.range > 0.1 && d.range <= 1.0, "{}", d.range);
+    h.get_by_label_contains("A − B: dreamworks − chiang");
+}
+
+#[test]
+fn framework_panel_explains_every_technique() {
+    let mut app = ExplorerApp::default();
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Framework;
+    app.settings.pinned = Some((1.0, 0.8));
+    let h = harness(app);
+    for t in Technique::ALL {
+        assert!(
+            h.query_all_by_label_contains(&format!("{}: G =", t.name()))
+                .count()
+                >= 1,
+            "{t}"
+        );
+    }
+    assert!(
+        h.query_all_by_label_contains("below the geometric horizon: culled")
+            .count()
+            >= 4
+    );
+}
+
+#[test]
+fn copy_code_puts_the_snippet_on_the_clipboard() {
+    let mut h = harness(ExplorerApp::default());
+    h.get_by_label("Copy code").click();
+    h.run();
+    h.get_by_label("GLSL").click_accesskit();
+    h.run();
+    let (lang, code) = h.state().copied.clone().expect("copied");
+    assert_eq!(lang, terminator_core::snippet::Lang::Glsl);
+    assert!(code.contains("float shadow_terminator(vec3 ng, vec3 ns, vec3 wi)"));
+    h.get_by_label_contains("Copied the GLSL snippet");
+}

@@ -108,6 +108,34 @@ impl fmt::Display for Colormap {
     }
 }
 
+/// The diverging map for differences: blue (0, most negative) through white to red (1, most
+/// positive), colorous's red–blue reversed.
+pub fn diverging_lut() -> Lut {
+    let mut table = [[0u8; 3]; 256];
+    for (n, entry) in table.iter_mut().enumerate() {
+        let c = colorous::RED_BLUE.eval_continuous(1.0 - n as f64 / 255.0);
+        *entry = [c.r, c.g, c.b];
+    }
+    Lut(table)
+}
+
+/// A − B cell by cell, and the symmetric range m = max |A − B| (at least 1e-6) to show it over.
+///
+/// # Panics
+/// If the grids differ in size.
+pub fn difference(a: &Grid, b: &Grid) -> (Grid, f32) {
+    assert_eq!(a.size, b.size, "grids differ in size");
+    let values: Vec<f32> = a.values.iter().zip(&b.values).map(|(x, y)| x - y).collect();
+    let m = values.iter().fold(0.0f32, |m, v| m.max(v.abs())).max(1e-6);
+    (
+        Grid {
+            size: a.size,
+            values,
+        },
+        m,
+    )
+}
+
 /// A colour map tabulated at 256 evenly spaced values.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Lut(pub [[u8; 3]; 256]);
@@ -173,6 +201,22 @@ mod tests {
         assert_eq!(Lut::index(-3.0), 0);
         assert_eq!(Lut::index(f32::NAN), 0);
         assert_eq!(Lut::index(f32::INFINITY), 255);
+    }
+
+    #[test]
+    fn differences_are_symmetric_and_diverge() {
+        use crate::{Field, GridSize, Params, Quantity, Technique};
+        let size = GridSize::square(16).unwrap();
+        let a = Field::new(Technique::None, Params::default(), Quantity::G).evaluate(size);
+        let b = Field::new(Technique::Harsh, Params::default(), Quantity::G).evaluate(size);
+        let (d, m) = difference(&a, &b);
+        assert_eq!(m, 1.0);
+        assert!(d.values.iter().all(|v| *v == 0.0 || *v == 1.0));
+        let lut = diverging_lut();
+        let mid = lut.color(0.5);
+        assert!(mid.iter().all(|&c| c > 230), "white in the middle: {mid:?}");
+        assert!(lut.color(0.0)[2] > lut.color(0.0)[0], "blue for negative");
+        assert!(lut.color(1.0)[0] > lut.color(1.0)[2], "red for positive");
     }
 
     #[test]

@@ -100,7 +100,8 @@ impl Region {
 }
 
 /// Names, descriptions and regions of the metrics, in table order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Metric {
     /// See [`Metrics::loss_away_from_horizon`].
     LossAwayFromHorizon,

@@ -12,6 +12,8 @@ pub struct ControlActions {
     pub export: bool,
     /// Restore every setting to its default.
     pub reset_all: bool,
+    /// Copy the selected technique's code, in this language, to the clipboard.
+    pub copy_code: Option<terminator_core::snippet::Lang>,
 }
 
 /// The hover text of a technique: formula, citation and MoonRay name.
@@ -54,6 +56,7 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
         ui.label("View");
         ui.selectable_value(&mut settings.view, View::Single, "Single");
         ui.selectable_value(&mut settings.view, View::Figure1, "Figure 1");
+        ui.selectable_value(&mut settings.view, View::Compare, "Compare");
     });
 
     ComboBox::from_label("Technique")
@@ -66,6 +69,16 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
         })
         .response
         .on_hover_text(technique_tooltip(settings.technique));
+    if settings.view == View::Compare {
+        ComboBox::from_label("against (B)")
+            .selected_text(settings.compare_with.name())
+            .show_ui(ui, |ui| {
+                for t in Technique::ALL {
+                    ui.selectable_value(&mut settings.compare_with, t, t.name())
+                        .on_hover_text(technique_tooltip(t));
+                }
+            });
+    }
 
     ui.separator();
     let uses = settings.technique.uses();
@@ -160,6 +173,20 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
         if ui.button("Reset all").clicked() {
             actions.reset_all = true;
         }
+        ui.menu_button("Copy code", |ui| {
+            for lang in terminator_core::snippet::Lang::ALL {
+                if ui
+                    .button(lang.label())
+                    .on_hover_text("shadow_terminator(ng, ns, wi) with these parameters")
+                    .clicked()
+                {
+                    actions.copy_code = Some(lang);
+                    ui.close();
+                }
+            }
+        })
+        .response
+        .on_hover_text("A self-contained shadow_terminator(ng, ns, wi) for the selected technique");
     });
     actions
 }

@@ -60,60 +60,81 @@ pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<Stri
     Ok(format!("Exported the sphere {what} to {}", path.display()))
 }
 
-/// Writes the current view to `path`: the single heatmap (PNG, CSV or EXR by extension) or the
-/// Figure 1 montage (PNG) / all five panels as CSV columns. Returns a one-line summary.
-pub fn export_current(settings: &Settings, path: &Path) -> Result<String, Error> {
+/// Writes the current view to `path`. Single: the heatmap as PNG (raw cells, or the annotated
+/// figure with axes, colour bar and caption when `annotated`), CSV or EXR. Figure 1: the
+/// annotated montage (PNG) or a CSV column per panel. Compare: the annotated A, B and A − B
+/// figure (PNG) or CSV columns A, B and A − B. Returns a one-line summary.
+pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Result<String, Error> {
     settings.params.validate()?;
     let size = GridSize::square(settings.resolution)?;
-    match settings.view {
-        View::Single => {
-            let field = Field::new(settings.technique, settings.params, settings.quantity);
-            let format = export::export_grid(path, &field, size, settings.colormap)?;
+    let panel = settings
+        .resolution
+        .clamp(Montage::MIN_PANEL, Montage::MAX_PANEL);
+    let (p, q, c) = (settings.params, settings.quantity, settings.colormap);
+    let format = Format::from_path(path)?;
+    let field = |t: Technique| Field::new(t, p, q);
+    let columns = |names: Vec<String>, grids: Vec<terminator_core::Grid>| -> Result<(), Error> {
+        let cols: Vec<(&str, &terminator_core::Grid)> =
+            names.iter().map(|n| n.as_str()).zip(&grids).collect();
+        csv::write_csv_columns(path, &cols)
+    };
+    let shown = path.display();
+    match (settings.view, format) {
+        (View::Single, Format::Png) if annotated => {
+            export::export_montage(path, &Montage::single(settings.technique, p, q, c, panel)?)?;
             Ok(format!(
-                "Exported {} {format:?} ({size}) to {}",
-                settings.technique,
-                path.display()
+                "Exported the annotated {} figure to {shown}",
+                settings.technique
             ))
         }
-        View::Figure1 => match Format::from_path(path)? {
-            Format::Png => {
-                let panel = settings
-                    .resolution
-                    .clamp(Montage::MIN_PANEL, Montage::MAX_PANEL);
-                let m = Montage::figure_1(
-                    settings.params,
-                    settings.quantity,
-                    settings.colormap,
-                    panel,
-                )?;
-                export::export_montage(path, &m)?;
-                Ok(format!(
-                    "Exported the Figure 1 montage to {}",
-                    path.display()
-                ))
-            }
-            Format::Csv => {
-                let grids: Vec<_> = Technique::FIGURE_1
-                    .iter()
-                    .map(|&t| {
-                        (
-                            t.id(),
-                            Field::new(t, settings.params, settings.quantity).evaluate(size),
-                        )
-                    })
-                    .collect();
-                let columns: Vec<(&str, &_)> = grids.iter().map(|(n, g)| (*n, g)).collect();
-                csv::write_csv_columns(path, &columns)?;
-                Ok(format!(
-                    "Exported panels (a)–(e) as CSV columns to {}",
-                    path.display()
-                ))
-            }
-            Format::Exr => Err(Error::UnsupportedExtension {
-                path: path.to_path_buf(),
-                allowed: ".png or .csv (for the Figure 1 view)",
-            }),
-        },
+        (View::Single, _) => {
+            let format = export::export_grid(path, &field(settings.technique), size, c)?;
+            Ok(format!(
+                "Exported {} {format:?} ({size}) to {shown}",
+                settings.technique
+            ))
+        }
+        (View::Figure1, Format::Png) => {
+            export::export_montage(path, &Montage::figure_1(p, q, c, panel)?)?;
+            Ok(format!("Exported the Figure 1 montage to {shown}"))
+        }
+        (View::Figure1, Format::Csv) => {
+            let names = Technique::FIGURE_1
+                .iter()
+                .map(|t| t.id().to_owned())
+                .collect();
+            let grids = Technique::FIGURE_1
+                .iter()
+                .map(|&t| field(t).evaluate(size))
+                .collect();
+            columns(names, grids)?;
+            Ok(format!("Exported panels (a)–(e) as CSV columns to {shown}"))
+        }
+        (View::Compare, Format::Png) => {
+            let (a, b) = (settings.technique, settings.compare_with);
+            export::export_montage(path, &Montage::compare(a, b, p, q, c, panel)?)?;
+            Ok(format!("Exported {a}, {b} and {a} − {b} to {shown}"))
+        }
+        (View::Compare, Format::Csv) => {
+            let (a, b) = (settings.technique, settings.compare_with);
+            let (ga, gb) = (field(a).evaluate(size), field(b).evaluate(size));
+            let (diff, _) = terminator_core::colormap::difference(&ga, &gb);
+            columns(
+                vec![
+                    a.id().to_owned(),
+                    b.id().to_owned(),
+                    format!("{a}_minus_{b}"),
+                ],
+                vec![ga, gb, diff],
+            )?;
+            Ok(format!(
+                "Exported {a}, {b} and their difference as CSV columns to {shown}"
+            ))
+        }
+        (View::Figure1 | View::Compare, Format::Exr) => Err(Error::UnsupportedExtension {
+            path: path.to_path_buf(),
+            allowed: ".png or .csv (for the Figure 1 and Compare views)",
+        }),
     }
 }
 
@@ -126,6 +147,8 @@ pub struct ExportDialog {
     pub status: Option<Result<String, String>>,
     /// What to export.
     pub target: ExportTarget,
+    /// Single view PNG: the annotated figure instead of the raw cells.
+    pub annotated: bool,
     browser: Option<FileDialog>,
 }
 
@@ -134,7 +157,7 @@ impl ExportDialog {
     pub fn export(&mut self, settings: &Settings) {
         let path = PathBuf::from(settings.export_path.trim());
         let result = match self.target {
-            ExportTarget::View => export_current(settings, &path),
+            ExportTarget::View => export_current(settings, &path, self.annotated),
             ExportTarget::Sphere => export_sphere(settings, &path, false),
             ExportTarget::SphereRow => export_sphere(settings, &path, true),
         };
@@ -180,9 +203,20 @@ impl ExportDialog {
                         View::Figure1 => {
                             "Figure 1 montage: .png, or .csv with one column per panel".to_owned()
                         }
+                        View::Compare => format!(
+                            "{} vs {} and their difference: .png (annotated) or .csv",
+                            settings.technique.name(),
+                            settings.compare_with.name()
+                        ),
                     },
                 };
                 ui.label(what);
+                if self.target == ExportTarget::View && settings.view == View::Single {
+                    ui.checkbox(
+                        &mut self.annotated,
+                        "Annotated figure (axes, colour bar, caption) for .png",
+                    );
+                }
                 ui.horizontal(|ui| {
                     ui.label("File");
                     ui.add(
@@ -248,9 +282,40 @@ mod tests {
             view: View::Figure1,
             ..Settings::default()
         };
-        let err = export_current(&s, &path).unwrap_err().to_string();
+        let err = export_current(&s, &path, false).unwrap_err().to_string();
         assert!(err.contains("f.exr") && err.contains(".png"), "{err}");
         assert!(!path.exists());
+    }
+
+    #[test]
+    fn compare_and_annotated_exports() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut s = Settings {
+            view: View::Compare,
+            resolution: 128,
+            ..Settings::default()
+        };
+        let png = dir.path().join("cmp.png");
+        export_current(&s, &png, false).unwrap();
+        assert!(image::open(&png).unwrap().width() > 3 * 128);
+        let csv = dir.path().join("cmp.csv");
+        export_current(&s, &csv, false).unwrap();
+        let text = std::fs::read_to_string(&csv).unwrap();
+        assert_eq!(
+            text.lines().next().unwrap(),
+            "x,y,dreamworks,chiang,dreamworks_minus_chiang"
+        );
+        for line in text.lines().skip(1).take(500) {
+            let v: Vec<f32> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            assert!((v[2] - v[3] - v[4]).abs() < 1e-6, "{line}");
+        }
+        s.view = View::Single;
+        let raw = dir.path().join("raw.png");
+        let fig = dir.path().join("fig.png");
+        export_current(&s, &raw, false).unwrap();
+        export_current(&s, &fig, true).unwrap();
+        assert_eq!(image::open(&raw).unwrap().width(), 128);
+        assert!(image::open(&fig).unwrap().width() > 128 + 60);
     }
 
     #[test]
@@ -281,7 +346,7 @@ mod tests {
             resolution: 128,
             ..Settings::default()
         };
-        export_current(&s, &path).unwrap();
+        export_current(&s, &path, false).unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         let mut lines = text.lines();
         assert_eq!(

@@ -2,7 +2,6 @@
 //! zoom and pan (double-click resets), overlays and the hover position.
 
 use super::state::Settings;
-use super::textures::Heatmap;
 use super::ticks::{pi_label, pi_marks};
 use egui::{Color32, Id, Ui, Vec2};
 use egui_plot::{HLine, Line, LineStyle, Plot, PlotImage, PlotPoint, PlotPoints, Points, VLine};
@@ -54,6 +53,8 @@ pub struct HeatmapPlot<'a> {
     pub marker: Option<Point>,
     /// The lit preview pixels' (x, y), when the scatter overlay is on.
     pub scatter: Option<&'a [[f64; 2]]>,
+    /// The region a hovered metric sums over, shaded.
+    pub region: Option<&'a [[f32; 2]]>,
 }
 
 impl HeatmapPlot<'_> {
@@ -61,18 +62,18 @@ impl HeatmapPlot<'_> {
     pub fn show(
         self,
         ui: &mut Ui,
-        heatmap: Option<&Heatmap>,
+        texture: Option<egui::TextureId>,
         settings: &Settings,
         cursor: Option<Point>,
     ) -> PlotEvents {
-        show_plot(self, ui, heatmap, settings, cursor)
+        show_plot(self, ui, texture, settings, cursor)
     }
 }
 
 fn show_plot(
     spec: HeatmapPlot<'_>,
     ui: &mut Ui,
-    heatmap: Option<&Heatmap>,
+    texture: Option<egui::TextureId>,
     settings: &Settings,
     cursor: Option<Point>,
 ) -> PlotEvents {
@@ -83,6 +84,7 @@ fn show_plot(
         link,
         marker,
         scatter,
+        region,
     } = spec;
     let mut plot = Plot::new(id)
         .width(size.x)
@@ -107,10 +109,10 @@ fn show_plot(
     let overlays = settings.overlays;
     let pinned = settings.pinned_point();
     let response = plot.show(ui, |plot_ui| {
-        if let Some(h) = heatmap {
+        if let Some(texture) = texture {
             let image = PlotImage::new(
                 technique.panel_label(),
-                h.texture.id(),
+                texture,
                 PlotPoint::new(FRAC_PI_4, 0.0),
                 Vec2::new(FRAC_PI_2, PI),
             );
@@ -142,6 +144,14 @@ fn show_plot(
             let c = Color32::from_white_alpha(200);
             plot_ui.vline(VLine::new("cursor x", p.x as f64).color(c).width(1.0));
             plot_ui.hline(HLine::new("cursor y", p.y as f64).color(c).width(1.0));
+        }
+        if let Some(poly) = region {
+            let pts: Vec<[f64; 2]> = poly.iter().map(|p| [p[0] as f64, p[1] as f64]).collect();
+            plot_ui.polygon(
+                egui_plot::Polygon::new("metric region", PlotPoints::from(pts))
+                    .fill_color(Color32::from_rgba_unmultiplied(255, 255, 255, 60))
+                    .stroke(egui::Stroke::new(1.5, Color32::WHITE)),
+            );
         }
         if let Some(pts) = scatter {
             plot_ui.points(

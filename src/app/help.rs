@@ -7,7 +7,7 @@ pub const SHORTCUTS: [(&str, &str); 6] = [
     ("Ctrl+E", "Export the current view…"),
     ("Ctrl+T", "Next technique"),
     ("Ctrl+Shift+T", "Previous technique"),
-    ("Ctrl+1 / Ctrl+2", "Single view / Figure 1 view"),
+    ("Ctrl+1 / 2 / 3", "Single / Figure 1 / Compare view"),
     ("Ctrl+Q", "Quit (settings are saved)"),
     ("F1", "This list"),
 ];

@@ -7,6 +7,7 @@ use terminator_core::{Colormap, Quantity};
 #[derive(Default)]
 pub struct Legend {
     texture: Option<(Colormap, TextureHandle)>,
+    diverging: Option<TextureHandle>,
 }
 
 impl Legend {
@@ -34,47 +35,76 @@ impl Legend {
                 t
             }
         };
-        let (rect, _) = ui.allocate_exact_size(vec2(Self::WIDTH, height), egui::Sense::hover());
-        let painter = ui.painter_at(rect);
-        let text = ui.visuals().text_color();
-        let font = egui::FontId::proportional(12.0);
-        let bar = Rect::from_min_size(
-            rect.min + vec2(4.0, 24.0),
-            Vec2::new(16.0, (height - 48.0).max(20.0)),
+        let labels = [0.0f32, 0.25, 0.5, 0.75, 1.0].map(|v| format!("{v}"));
+        draw_bar(ui, &texture, quantity.label(), &labels, height);
+    }
+
+    /// Draws the diverging legend of a difference over [−m, m].
+    pub fn diverging_ui(&mut self, ui: &mut Ui, m: f32, height: f32) {
+        let texture = self
+            .diverging
+            .get_or_insert_with(|| {
+                let lut = terminator_core::colormap::diverging_lut();
+                let pixels = (0..256)
+                    .map(|r| {
+                        let [red, g, b] = lut.0[255 - r];
+                        Color32::from_rgb(red, g, b)
+                    })
+                    .collect();
+                ui.ctx().load_texture(
+                    "legend-diverging",
+                    ColorImage::new([1, 256], pixels),
+                    TextureOptions::LINEAR,
+                )
+            })
+            .clone();
+        let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(|v| format!("{v:.3}"));
+        draw_bar(ui, &texture, "A − B", &labels, height);
+    }
+}
+
+/// A vertical gradient bar with five labels from the bottom up and a title.
+fn draw_bar(ui: &mut Ui, texture: &TextureHandle, title: &str, labels: &[String; 5], height: f32) {
+    let (rect, _) = ui.allocate_exact_size(vec2(Legend::WIDTH, height), egui::Sense::hover());
+    let painter = ui.painter_at(rect);
+    let text = ui.visuals().text_color();
+    let font = egui::FontId::proportional(12.0);
+    let bar = Rect::from_min_size(
+        rect.min + vec2(4.0, 24.0),
+        Vec2::new(16.0, (height - 48.0).max(20.0)),
+    );
+    painter.text(
+        rect.min + vec2(4.0, 4.0),
+        egui::Align2::LEFT_TOP,
+        title,
+        font.clone(),
+        text,
+    );
+    painter.image(
+        texture.id(),
+        bar,
+        Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)),
+        Color32::WHITE,
+    );
+    painter.rect_stroke(
+        bar,
+        0.0,
+        egui::Stroke::new(1.0, text),
+        egui::StrokeKind::Outside,
+    );
+    for (k, label) in labels.iter().enumerate() {
+        let v = k as f32 / 4.0;
+        let y = bar.bottom() - v * bar.height();
+        painter.line_segment(
+            [pos2(bar.right(), y), pos2(bar.right() + 4.0, y)],
+            egui::Stroke::new(1.0, text),
         );
         painter.text(
-            rect.min + vec2(4.0, 4.0),
-            egui::Align2::LEFT_TOP,
-            quantity.label(),
+            pos2(bar.right() + 6.0, y),
+            egui::Align2::LEFT_CENTER,
+            label,
             font.clone(),
             text,
         );
-        painter.image(
-            texture.id(),
-            bar,
-            Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)),
-            Color32::WHITE,
-        );
-        painter.rect_stroke(
-            bar,
-            0.0,
-            egui::Stroke::new(1.0, text),
-            egui::StrokeKind::Outside,
-        );
-        for k in 0..=4 {
-            let v = k as f32 / 4.0;
-            let y = bar.bottom() - v * bar.height();
-            painter.line_segment(
-                [pos2(bar.right(), y), pos2(bar.right() + 4.0, y)],
-                egui::Stroke::new(1.0, text),
-            );
-            painter.text(
-                pos2(bar.right() + 6.0, y),
-                egui::Align2::LEFT_CENTER,
-                format!("{v}"),
-                font.clone(),
-                text,
-            );
-        }
     }
 }

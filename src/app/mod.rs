@@ -4,9 +4,11 @@
 pub mod controls;
 pub mod cross_section;
 pub mod export_dialog;
+pub mod framework_panel;
 pub mod heatmap;
 pub mod help;
 pub mod legend;
+pub mod metrics_table;
 pub mod palette;
 pub mod preview;
 pub mod readout;
@@ -38,6 +40,12 @@ pub struct ExplorerApp {
     pub previews: preview::Previews,
     /// The framework point of the sphere pixel under the pointer, marked on the heatmaps.
     pub sphere_marker: Option<Point>,
+    /// The metrics of every technique.
+    pub metrics: metrics_table::MetricsCache,
+    /// The region of the metric under the pointer, shaded on the heatmaps.
+    pub metric_region: Option<terminator_core::metrics::Region>,
+    /// The last snippet copied to the clipboard, and its language.
+    pub copied: Option<(terminator_core::snippet::Lang, String)>,
     legend: legend::Legend,
     hovered: Option<Point>,
     fonts_ready: bool,
@@ -60,6 +68,9 @@ impl ExplorerApp {
             note,
             previews: Default::default(),
             sphere_marker: None,
+            metrics: Default::default(),
+            metric_region: None,
+            copied: None,
             legend: Default::default(),
             hovered: None,
             fonts_ready: false,
@@ -87,6 +98,7 @@ impl ExplorerApp {
         match self.settings.view {
             View::Single => vec![self.settings.technique],
             View::Figure1 => Technique::FIGURE_1.to_vec(),
+            View::Compare => vec![self.settings.technique, self.settings.compare_with],
         }
     }
 
@@ -99,6 +111,9 @@ impl ExplorerApp {
             .map(|t| textures::Key::new(t, s.params, s.quantity, s.colormap, s.resolution))
             .collect();
         self.heatmaps.ensure(ctx, &keys);
+        if s.view == View::Compare && keys.len() == 2 {
+            self.heatmaps.ensure_difference(ctx, keys[0], keys[1]);
+        }
     }
 
     /// The spheres the preview shows: (a)–(e) and the selected technique.
@@ -143,6 +158,9 @@ impl ExplorerApp {
         if pressed(shortcut(Modifiers::COMMAND, Key::Num2)) {
             self.settings.view = View::Figure1;
         }
+        if pressed(shortcut(Modifiers::COMMAND, Key::Num3)) {
+            self.settings.view = View::Compare;
+        }
         if pressed(shortcut(Modifiers::COMMAND, Key::Q)) {
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
         }
@@ -179,6 +197,15 @@ impl ExplorerApp {
                     }
                     if actions.reset_all {
                         self.reset_all();
+                    }
+                    if let Some(lang) = actions.copy_code {
+                        let code = terminator_core::snippet::snippet(
+                            self.settings.technique,
+                            &self.settings.params,
+                            lang,
+                        );
+                        ui.ctx().copy_text(code.clone());
+                        self.copied = Some((lang, code));
                     }
                     ui.separator();
                     let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
@@ -221,7 +248,18 @@ impl ExplorerApp {
                         BottomTab::SphereRow,
                         "Spheres (a)–(e)",
                     );
+                    ui.selectable_value(
+                        &mut self.settings.bottom_tab,
+                        BottomTab::Metrics,
+                        "Metrics",
+                    );
+                    ui.selectable_value(
+                        &mut self.settings.bottom_tab,
+                        BottomTab::Framework,
+                        "Framework (Figure 2)",
+                    );
                 });
+                let mut region = None;
                 match self.settings.bottom_tab {
                     BottomTab::CrossSection => {
                         let at = cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
@@ -231,7 +269,17 @@ impl ExplorerApp {
                         let h = preview::sphere_row(ui, &mut self.settings, &self.previews);
                         sphere.frame = sphere.frame.or(h.frame);
                     }
+                    BottomTab::Metrics => {
+                        region =
+                            metrics_table::metrics_ui(ui, &mut self.settings, &mut self.metrics);
+                    }
+                    BottomTab::Framework => {
+                        let at = cursor.unwrap_or(Point::new(0.6, 0.5));
+                        let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
+                        framework_panel::framework_ui(ui, at, &self.settings.params, pinned);
+                    }
                 }
+                self.metric_region = region;
             });
         self.sphere_marker = preview::marker(&sphere);
         self.refresh(&ctx);
@@ -250,6 +298,7 @@ impl ExplorerApp {
             .scatter
             .then(|| self.previews.scatter(&self.settings.preview.scene).to_vec());
         let marker = self.sphere_marker;
+        let region: Option<Vec<[f32; 2]>> = self.metric_region.map(|r| r.polygon());
         let s = &self.settings;
         ui.horizontal_top(|ui| match s.view {
             View::Single => {
@@ -266,8 +315,9 @@ impl ExplorerApp {
                         link: None,
                         marker,
                         scatter: scatter.as_deref(),
+                        region: region.as_deref(),
                     };
-                    events = plot.show(ui, h, s, cursor);
+                    events = plot.show(ui, h.map(|h| h.texture.id()), s, cursor);
                 });
                 self.legend.ui(ui, s.colormap, s.quantity, size.y);
             }
@@ -290,12 +340,58 @@ impl ExplorerApp {
                             link: Some(link),
                             marker,
                             scatter: scatter.as_deref(),
+                            region: region.as_deref(),
                         };
-                        let e = plot.show(ui, h, s, cursor);
+                        let e = plot.show(ui, h.map(|h| h.texture.id()), s, cursor);
                         events = events.merge(e);
                     });
                 }
                 self.legend.ui(ui, s.colormap, s.quantity, size.y);
+            }
+            View::Compare => {
+                let w = ((avail.x - 2.0 * legend_w) / 3.0 - 6.0).max(60.0);
+                let size = vec2(w, (avail.y - 24.0).max(100.0));
+                let link = Id::new("compare-link");
+                let (a, b) = (s.technique, s.compare_with);
+                for (k, t) in [a, b].into_iter().enumerate() {
+                    ui.vertical(|ui| {
+                        ui.set_width(w);
+                        ui.label(
+                            RichText::new(format!("{} {}", ["A", "B"][k], t.panel_label()))
+                                .strong(),
+                        )
+                        .on_hover_text(controls::technique_tooltip(t));
+                        let plot = heatmap::HeatmapPlot {
+                            id: &format!("compare-{k}"),
+                            technique: t,
+                            size,
+                            link: Some(link),
+                            marker,
+                            scatter: scatter.as_deref(),
+                            region: region.as_deref(),
+                        };
+                        let tex = self.heatmaps.get(t).map(|h| h.texture.id());
+                        events = events.merge(plot.show(ui, tex, s, cursor));
+                    });
+                }
+                self.legend.ui(ui, s.colormap, s.quantity, size.y);
+                ui.vertical(|ui| {
+                    ui.set_width(w);
+                    ui.label(RichText::new(format!("A − B: {} − {}", a.id(), b.id())).strong());
+                    let plot = heatmap::HeatmapPlot {
+                        id: "compare-difference",
+                        technique: a,
+                        size,
+                        link: Some(link),
+                        marker,
+                        scatter: None,
+                        region: region.as_deref(),
+                    };
+                    let tex = self.heatmaps.difference().map(|d| d.texture.id());
+                    events = events.merge(plot.show(ui, tex, s, cursor));
+                });
+                let m = self.heatmaps.difference().map_or(1.0, |d| d.range);
+                self.legend.diverging_ui(ui, m, size.y);
             }
         });
         self.hovered = events.hovered;
@@ -327,6 +423,7 @@ impl ExplorerApp {
                 ui.menu_button("View", |ui| {
                     ui.selectable_value(&mut self.settings.view, View::Single, "Single");
                     ui.selectable_value(&mut self.settings.view, View::Figure1, "Figure 1");
+                    ui.selectable_value(&mut self.settings.view, View::Compare, "Compare");
                     if ui
                         .add(egui::Button::new("Next technique").shortcut_text("Ctrl+T"))
                         .clicked()
@@ -368,6 +465,9 @@ impl ExplorerApp {
                 }
                 if let Some(note) = &self.note {
                     ui.colored_label(ui.visuals().warn_fg_color, note);
+                }
+                if let Some((lang, code)) = &self.copied {
+                    ui.label(format!("Copied the {} snippet ({} lines) to the clipboard", lang.label(), code.lines().count()));
                 }
                 match &self.export.status {
                     Some(Ok(msg)) => {

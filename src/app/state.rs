@@ -15,6 +15,8 @@ pub enum View {
     Single,
     /// Figure 1's panels (a)–(e).
     Figure1,
+    /// Two techniques and their difference.
+    Compare,
 }
 
 /// Which way the cross-section cuts the square.
@@ -35,6 +37,32 @@ pub enum BottomTab {
     CrossSection,
     /// The (a)–(e) row of spheres.
     SphereRow,
+    /// The metrics table.
+    Metrics,
+    /// The talk's Figure 2 for the point under the cursor.
+    Framework,
+}
+
+/// The metrics table's settings.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct MetricsSettings {
+    /// The guard band β, radians.
+    pub guard: f32,
+    /// The column the rows are sorted by, if any.
+    pub sort: Option<terminator_core::metrics::Metric>,
+    /// Ascending instead of descending.
+    pub ascending: bool,
+}
+
+impl Default for MetricsSettings {
+    fn default() -> Self {
+        Self {
+            guard: terminator_core::metrics::DEFAULT_GUARD,
+            sort: None,
+            ascending: false,
+        }
+    }
 }
 
 /// The sphere preview's settings.
@@ -97,6 +125,10 @@ pub struct Settings {
     pub preview: PreviewSettings,
     /// The panel under the heatmaps.
     pub bottom_tab: BottomTab,
+    /// The metrics table.
+    pub metrics: MetricsSettings,
+    /// The second technique of the Compare view.
+    pub compare_with: Technique,
 }
 
 impl Default for Settings {
@@ -114,6 +146,8 @@ impl Default for Settings {
             export_path: "terminator.png".to_owned(),
             preview: PreviewSettings::default(),
             bottom_tab: BottomTab::CrossSection,
+            metrics: MetricsSettings::default(),
+            compare_with: Technique::Chiang,
         }
     }
 }
@@ -173,6 +207,9 @@ impl Settings {
             s.material.roughness = fix(s.material.roughness, 0.01, 1.0, scene.material.roughness);
             s.material.albedo = fix(s.material.albedo, 0.0, 1.0, scene.material.albedo);
             s.exposure = fix(s.exposure, -10.0, 10.0, 0.0);
+        }
+        if !(self.metrics.guard.is_finite() && (0.0..=1.2).contains(&self.metrics.guard)) {
+            self.metrics.guard = terminator_core::metrics::DEFAULT_GUARD;
         }
         self.preview.scene.size = scene_size();
         self.preview.scene.spp = 1;

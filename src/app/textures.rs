@@ -140,10 +140,21 @@ struct Pending {
     rx: Receiver<(ColorImage, Duration, Duration)>,
 }
 
+/// The Compare view's difference A − B, in the diverging map over [−m, m].
+pub struct Difference {
+    /// What A and B show.
+    pub keys: (Key, Key),
+    /// The texture.
+    pub texture: TextureHandle,
+    /// m = max |A − B|.
+    pub range: f32,
+}
+
 /// All heatmap textures.
 #[derive(Default)]
 pub struct Heatmaps {
     entries: HashMap<Technique, Heatmap>,
+    difference: Option<Difference>,
     pending: HashMap<Technique, Pending>,
     /// Timings of the last refresh that did any work.
     pub last: Timings,
@@ -230,6 +241,51 @@ impl Heatmaps {
             }
         }
         t0.elapsed()
+    }
+
+    /// Makes the difference texture show A − B for these keys.
+    pub fn ensure_difference(&mut self, ctx: &Context, a: Key, b: Key) {
+        if self.difference.as_ref().is_some_and(|d| d.keys == (a, b)) {
+            return;
+        }
+        let ga = a.field().evaluate(a.size());
+        let gb = b.field().evaluate(b.size());
+        let (diff, range) = terminator_core::colormap::difference(&ga, &gb);
+        let lut = terminator_core::colormap::diverging_lut();
+        let pixels = diff
+            .values
+            .iter()
+            .map(|&v| {
+                let [r, g, b] = lut.color(0.5 + 0.5 * v / range);
+                Color32::from_rgb(r, g, b)
+            })
+            .collect();
+        let image = ColorImage::new(
+            [diff.size.width as usize, diff.size.height as usize],
+            pixels,
+        );
+        self.evaluations += 1;
+        match &mut self.difference {
+            Some(d) => {
+                d.texture.set(image, TextureOptions::NEAREST);
+                d.keys = (a, b);
+                d.range = range;
+            }
+            None => {
+                let texture =
+                    ctx.load_texture("heatmap-difference", image, TextureOptions::NEAREST);
+                self.difference = Some(Difference {
+                    keys: (a, b),
+                    texture,
+                    range,
+                });
+            }
+        }
+    }
+
+    /// The difference texture, if one has been made.
+    pub fn difference(&self) -> Option<&Difference> {
+        self.difference.as_ref()
     }
 
     /// A technique's heatmap, if one has been made.

@@ -94,6 +94,11 @@ pub fn export_montage(path: &Path, montage: &Montage) -> Result<()> {
     meta.push("Parameters", &montage.params.summary());
     meta.push("Quantity", montage.quantity.id());
     meta.push("Colormap", montage.colormap.name());
-    meta.push("Title", "Deshmukh & Green 2020, Figure 1");
+    if let Some((a, b)) = montage.difference {
+        meta.push("Difference", &format!("{a} - {b}"));
+    }
+    if montage.techniques.len() == 5 && montage.difference.is_none() {
+        meta.push("Title", "Deshmukh & Green 2020, Figure 1");
+    }
     png::write_png(path, &montage.render(), &meta)
 }

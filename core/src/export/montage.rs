@@ -46,6 +46,9 @@ pub struct Montage {
     pub colormap: Colormap,
     /// Each panel's side in pixels; each panel is a grid of that many cells a side.
     pub panel_size: u32,
+    /// An extra panel A − B after the others, in a diverging colour map over a symmetric range
+    /// with its own colour bar (the Compare view).
+    pub difference: Option<(Technique, Technique)>,
 }
 
 impl Montage {
@@ -74,6 +77,37 @@ impl Montage {
             quantity,
             colormap,
             panel_size,
+            difference: None,
+        })
+    }
+
+    /// One technique's annotated heatmap.
+    pub fn single(
+        technique: Technique,
+        params: Params,
+        quantity: Quantity,
+        colormap: Colormap,
+        panel_size: u32,
+    ) -> Result<Self> {
+        Ok(Self {
+            techniques: vec![technique],
+            ..Self::figure_1(params, quantity, colormap, panel_size)?
+        })
+    }
+
+    /// Two techniques and their difference A − B (the Compare view).
+    pub fn compare(
+        a: Technique,
+        b: Technique,
+        params: Params,
+        quantity: Quantity,
+        colormap: Colormap,
+        panel_size: u32,
+    ) -> Result<Self> {
+        Ok(Self {
+            techniques: vec![a, b],
+            difference: Some((a, b)),
+            ..Self::figure_1(params, quantity, colormap, panel_size)?
         })
     }
 
@@ -183,41 +217,117 @@ impl Montage {
 
         // Shared colour bar: 1 at the top, 0 at the bottom.
         let bx = (left + panels * nf + (panels - 1.0) * gap + gap).round() as i64;
-        let by = top.round() as i64;
-        for r in 0..n {
-            let v = 1.0 - r as f32 / (nf - 1.0);
-            let c = lut.color(v);
-            for c_x in 0..bar_w as i64 {
-                img.put_pixel((bx + c_x) as u32, by as u32 + r, Rgb(c));
-            }
-        }
-        frame(&mut img, bx - 1, by - 1, bar_w as u32 + 2, n + 2, INK);
-        for k in 0..=4 {
-            let v = k as f32 / 4.0;
-            let row = by + ((1.0 - v) * (nf - 1.0)).round() as i64;
-            hline(&mut img, bx + bar_w as i64 + 1, row, tick as i64, INK);
-            let label = ["0", "0.25", "0.5", "0.75", "1"][k];
-            let tx = (bx + bar_w as i64 + 1 + tick as i64 + 3) as f32;
+        let labels = ["0", "0.25", "0.5", "0.75", "1"].map(str::to_owned);
+        colorbar(
+            &mut img,
+            &l,
+            (bx, top.round() as i64),
+            |v| lut.color(v),
+            &labels,
+            self.quantity.label(),
+        );
+
+        // The difference panel and its own colour bar.
+        if let Some((a, b)) = self.difference {
+            let ga = Field::new(a, self.params, self.quantity).evaluate(size);
+            let gb = Field::new(b, self.params, self.quantity).evaluate(size);
+            let (diff, m) = crate::colormap::difference(&ga, &gb);
+            let dl = crate::colormap::diverging_lut();
+            let to_unit = |v: f32| 0.5 + 0.5 * v / m;
+            let x0 =
+                (bx + bar_w as i64 + l.bar_label_w.ceil() as i64 + tick as i64 + 8 + gap as i64)
+                    as f32;
+            let y0 = top.round();
+            let pixels: Vec<u8> = diff
+                .values
+                .iter()
+                .flat_map(|&v| dl.color(to_unit(v)))
+                .collect();
+            let heat = RgbImage::from_raw(n, n, pixels).expect("n² pixels");
+            image::imageops::replace(&mut img, &heat, x0 as i64, y0 as i64);
+            frame(&mut img, x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
+            let label = format!("{} − {}", a.id(), b.id());
             draw_text(
                 &mut img,
-                label,
-                (tx, row as f32),
-                f,
-                (HAlign::Left, VAlign::Middle),
+                &label,
+                (x0 + nf / 2.0, y0 - pad * 0.3),
+                fl,
+                (HAlign::Center, VAlign::Bottom),
                 INK,
             );
+            for &(x, text) in &x_ticks {
+                let u = (x0 + x / (PI / 2.0) * (nf - 1.0)).round() as i64;
+                vline(&mut img, u, y0 as i64 + n as i64 + 1, tick as i64, INK);
+                draw_text(
+                    &mut img,
+                    text,
+                    (u as f32, y0 + nf + tick + 3.0),
+                    f,
+                    (HAlign::Center, VAlign::Top),
+                    INK,
+                );
+            }
+            for &(y, _) in &Y_TICKS {
+                let v = (y0 + (PI / 2.0 - y) / PI * (nf - 1.0)).round() as i64;
+                hline(&mut img, x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
+            }
+            let dbx = (x0 + nf + gap).round() as i64;
+            let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(trim);
+            colorbar(
+                &mut img,
+                &l,
+                (dbx, top.round() as i64),
+                |v| dl.color(v),
+                &labels,
+                "A − B",
+            );
         }
-        let bar_centre = bx as f32 + bar_w / 2.0;
-        draw_text(
-            &mut img,
-            self.quantity.label(),
-            (bar_centre, top - pad * 0.3),
-            fl,
-            (HAlign::Center, VAlign::Bottom),
-            INK,
-        );
         img
     }
+}
+
+/// A vertical colour bar at (x, y): `color(t)` for t from 1 (top) to 0, with five labels from
+/// the bottom up and a title above.
+fn colorbar(
+    img: &mut RgbImage,
+    l: &Layout,
+    (bx, by): (i64, i64),
+    color: impl Fn(f32) -> [u8; 3],
+    labels: &[String; 5],
+    title: &str,
+) {
+    let n = l.n as u32;
+    let bar_w = l.bar_w as i64;
+    for r in 0..n {
+        let c = color(1.0 - r as f32 / (l.n - 1.0));
+        for c_x in 0..bar_w {
+            img.put_pixel((bx + c_x) as u32, by as u32 + r, Rgb(c));
+        }
+    }
+    frame(img, bx - 1, by - 1, bar_w as u32 + 2, n + 2, INK);
+    for (k, label) in labels.iter().enumerate() {
+        let v = k as f32 / 4.0;
+        let row = by + ((1.0 - v) * (l.n - 1.0)).round() as i64;
+        hline(img, bx + bar_w + 1, row, l.tick as i64, INK);
+        let tx = (bx + bar_w + 1 + l.tick as i64 + 3) as f32;
+        draw_text(
+            img,
+            label,
+            (tx, row as f32),
+            l.f,
+            (HAlign::Left, VAlign::Middle),
+            INK,
+        );
+    }
+    let centre = bx as f32 + l.bar_w / 2.0;
+    draw_text(
+        img,
+        title,
+        (centre, l.top - l.pad * 0.3),
+        l.fl,
+        (HAlign::Center, VAlign::Bottom),
+        INK,
+    );
 }
 
 /// A number without trailing zeros, at most 4 decimals.
@@ -260,6 +370,7 @@ struct Layout {
     top: f32,
     gap: f32,
     bar_w: f32,
+    bar_label_w: f32,
     width: f32,
     height: f32,
 }
@@ -281,8 +392,11 @@ impl Layout {
         let gap = (pad * 1.6).round();
         let bar_w = (f * 1.1).round();
         let panels = m.techniques.len() as f32;
-        let bar_label_w = text_width("0.75", f);
-        let width = left + panels * n + panels * gap + bar_w + tick + 4.0 + bar_label_w + pad;
+        let bar_label_w = text_width("−0.125", f);
+        let mut width = left + panels * n + panels * gap + bar_w + tick + 4.0 + bar_label_w + pad;
+        if m.difference.is_some() {
+            width += gap + 4.0 + n + gap + bar_w + tick + 4.0 + bar_label_w + pad;
+        }
         let height = top + n + tick + 4.0 + lh * 2.1 + pad;
         Self {
             n,
@@ -295,6 +409,7 @@ impl Layout {
             top,
             gap,
             bar_w,
+            bar_label_w,
             width,
             height,
         }
@@ -332,6 +447,33 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn single_and_compare_figures() {
+        let p = Params::default();
+        let single = Montage::single(Technique::Chiang, p, Quantity::G, Colormap::Viridis, 64)
+            .unwrap()
+            .render();
+        let compare = Montage::compare(
+            Technique::DreamWorks,
+            Technique::Chiang,
+            p,
+            Quantity::G,
+            Colormap::Viridis,
+            64,
+        )
+        .unwrap();
+        let img = compare.render();
+        assert!(img.width() > single.width() + 2 * 64);
+        // The first panel of the compare figure is the DreamWorks heatmap.
+        let (x0, y0) = panel_origin(&compare, 0);
+        let grid = Field::new(Technique::DreamWorks, p, Quantity::G)
+            .evaluate(GridSize::square(64).unwrap());
+        assert_eq!(
+            img.get_pixel(x0 + 5, y0 + 60).0,
+            Colormap::Viridis.lut().color(grid.at(5, 60))
+        );
     }
 
     #[test]

@@ -9,13 +9,13 @@ use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use terminator_core::export::{self, Metadata, Montage, png};
+use terminator_core::export::{self, Montage};
 use terminator_core::metrics;
-use terminator_core::shading::render_row;
+use terminator_core::shading::export_sphere;
 use terminator_core::snippet::{self, Lang};
 use terminator_core::{
-    Colormap, Error, Field, Geometry, GridSize, Light, Material, Params, Preset, Quantity, Scene,
-    Surface, SurfaceKind, Technique,
+    Colormap, Error, Field, GridSize, Light, Material, Params, Preset, Quantity, Scene, Surface,
+    SurfaceKind, Technique,
 };
 
 /// See, compare and tune shadow-terminator fixes for bump and normal mapping.
@@ -420,34 +420,8 @@ fn execute(command: Command) -> Result<(), Error> {
             export::require_png(&a.out)?;
             let params = a.params.params()?;
             let scene = a.scene()?;
-            let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
-            let (image, what) = match (a.row, a.technique) {
-                (true, _) | (false, None) => (
-                    render_row(&geometry, &Technique::FIGURE_1, &params, &scene),
-                    "row (a)–(e)".to_owned(),
-                ),
-                (false, Some(t)) => (geometry.render(t, &params, &scene), t.id().to_owned()),
-            };
-            let mut meta = Metadata::software();
-            meta.push("Technique", &what);
-            meta.push("Parameters", &params.summary());
-            meta.push("Surface", &format!("{:?}", scene.surface));
-            meta.push(
-                "Light",
-                &format!(
-                    "azimuth={} elevation={}",
-                    scene.light.azimuth, scene.light.elevation
-                ),
-            );
-            meta.push("Material", &format!("{:?}", scene.material));
-            meta.push(
-                "Sampling",
-                &format!(
-                    "size={} spp={} exposure={}",
-                    scene.size, scene.spp, scene.exposure
-                ),
-            );
-            png::write_png(&a.out, &image, &meta)?;
+            let technique = if a.row { None } else { a.technique };
+            let what = export_sphere(&a.out, technique, &params, &scene)?;
             println!(
                 "wrote {} (sphere, {what}, {} surface)",
                 a.out.display(),

@@ -7,9 +7,7 @@ use egui::{Context, RichText};
 use egui_file_dialog::FileDialog;
 use std::path::{Path, PathBuf};
 use terminator_core::export::{self, Format, Montage, csv};
-use terminator_core::export::{Metadata, png};
-use terminator_core::shading::render_row;
-use terminator_core::{Error, Field, Geometry, GridSize, Technique};
+use terminator_core::{Error, Field, GridSize, Technique};
 
 /// What the export writes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -26,37 +24,10 @@ pub enum ExportTarget {
 /// Writes the sphere preview (one sphere or the row) as PNG at the window's size, refined to
 /// 16 samples per pixel.
 pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<String, Error> {
-    export::require_png(path)?;
-    settings.params.validate()?;
     let mut scene = settings.preview.scene;
     scene.spp = super::preview::REFINED_SPP;
-    scene.validate()?;
-    let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
-    let (image, what) = if row {
-        (
-            render_row(&geometry, &Technique::FIGURE_1, &settings.params, &scene),
-            "row (a)–(e)".to_owned(),
-        )
-    } else {
-        let t = settings.technique;
-        (
-            geometry.render(t, &settings.params, &scene),
-            t.id().to_owned(),
-        )
-    };
-    let mut meta = Metadata::software();
-    meta.push("Technique", &what);
-    meta.push("Parameters", &settings.params.summary());
-    meta.push("Surface", &format!("{:?}", scene.surface));
-    meta.push(
-        "Light",
-        &format!(
-            "azimuth={} elevation={}",
-            scene.light.azimuth, scene.light.elevation
-        ),
-    );
-    meta.push("Material", &format!("{:?}", scene.material));
-    png::write_png(path, &image, &meta)?;
+    let technique = (!row).then_some(settings.technique);
+    let what = terminator_core::shading::export_sphere(path, technique, &settings.params, &scene)?;
     Ok(format!("Exported the sphere {what} to {}", path.display()))
 }
 

@@ -238,26 +238,14 @@ impl ExplorerApp {
             .min_size(210.0)
             .show(ui, |ui| {
                 ui.horizontal(|ui| {
-                    ui.selectable_value(
-                        &mut self.settings.bottom_tab,
-                        BottomTab::CrossSection,
-                        "Cross-section",
-                    );
-                    ui.selectable_value(
-                        &mut self.settings.bottom_tab,
-                        BottomTab::SphereRow,
-                        "Spheres (a)–(e)",
-                    );
-                    ui.selectable_value(
-                        &mut self.settings.bottom_tab,
-                        BottomTab::Metrics,
-                        "Metrics",
-                    );
-                    ui.selectable_value(
-                        &mut self.settings.bottom_tab,
-                        BottomTab::Framework,
-                        "Framework (Figure 2)",
-                    );
+                    for (tab, label) in [
+                        (BottomTab::CrossSection, "Cross-section"),
+                        (BottomTab::SphereRow, "Spheres (a)–(e)"),
+                        (BottomTab::Metrics, "Metrics"),
+                        (BottomTab::Framework, "Framework (Figure 2)"),
+                    ] {
+                        ui.selectable_value(&mut self.settings.bottom_tab, tab, label);
+                    }
                 });
                 let mut region = None;
                 match self.settings.bottom_tab {

@@ -336,6 +336,45 @@ pub fn plane_to_image(uv: Vec2, size: u32) -> Option<(u32, u32)> {
     ((0.0..s).contains(&px) && (0.0..s).contains(&py)).then_some((px as u32, py as u32))
 }
 
+/// Renders the preview (one technique's sphere, or the (a)–(e) row when `technique` is `None`)
+/// at the scene's size and samples, and writes it as PNG with its settings in text chunks.
+/// Atomic. Returns what was drawn, e.g. "chiang" or "row (a)–(e)".
+pub fn export_sphere(
+    path: &std::path::Path,
+    technique: Option<Technique>,
+    params: &Params,
+    scene: &Scene,
+) -> Result<String> {
+    crate::export::require_png(path)?;
+    params.validate()?;
+    scene.validate()?;
+    let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
+    let (image, what) = match technique {
+        None => (
+            render_row(&geometry, &Technique::FIGURE_1, params, scene),
+            "row (a)–(e)".to_owned(),
+        ),
+        Some(t) => (geometry.render(t, params, scene), t.id().to_owned()),
+    };
+    let mut meta = crate::export::Metadata::software();
+    meta.push("Technique", &what);
+    meta.push("Parameters", &params.summary());
+    meta.push("Surface", &format!("{:?}", scene.surface));
+    let light = format!(
+        "azimuth={} elevation={}",
+        scene.light.azimuth, scene.light.elevation
+    );
+    meta.push("Light", &light);
+    meta.push("Material", &format!("{:?}", scene.material));
+    let sampling = format!(
+        "size={} spp={} exposure={}",
+        scene.size, scene.spp, scene.exposure
+    );
+    meta.push("Sampling", &sampling);
+    crate::export::png::write_png(path, &image, &meta)?;
+    Ok(what)
+}
+
 /// A row of spheres, one per technique, labelled like Figure 3 of the talk.
 pub fn render_row(
     geometry: &Geometry,

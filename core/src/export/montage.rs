@@ -1,6 +1,7 @@
-//! The Figure 1 montage of Deshmukh & Green 2020: one heatmap per technique, side by side, each
-//! labelled "(a) none" etc., with axis ticks in multiples of π, axis titles, a caption naming the
-//! parameters and one shared colour bar.
+//! Annotated figures: the Figure 1 montage of Deshmukh & Green 2020 (one heatmap per technique,
+//! side by side, each labelled "(a) none" etc.), a single technique's heatmap, and the Compare
+//! figure (A, B and A − B in a diverging map with its own colour bar). All have axis ticks in
+//! multiples of π, axis titles, a caption naming the parameters and a colour bar.
 
 use super::text::{HAlign, VAlign, draw_text, draw_text_vertical, line_height, text_width};
 use crate::colormap::Colormap;

@@ -67,6 +67,9 @@ pub struct ParamArgs {
     /// Do not clamp Conty Estevez's α² to [0, 1]: the talk's Eq. 2.
     #[arg(long)]
     pub no_clamp: bool,
+    /// s of the shading offset (shading-offset), 0 to 1 [default: 0.5].
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub offset: Option<f32>,
 }
 
 impl ParamArgs {
@@ -80,6 +83,7 @@ impl ParamArgs {
         p.delta = self.delta.unwrap_or(p.delta);
         p.smoothing = !self.no_smoothing;
         p.clamp_alpha2 = !self.no_clamp;
+        p.offset = self.offset.unwrap_or(p.offset);
         p.validate()?;
         Ok(p)
     }
@@ -119,6 +123,9 @@ pub struct FigureArgs {
     /// Two techniques A,B and their difference A − B instead of Figure 1.
     #[arg(long, value_name = "A,B", value_parser = parse_pair)]
     pub compare: Option<(Technique, Technique)>,
+    /// Add the other shipped techniques as panels (f)–(i) after (e) of Figure 1.
+    #[arg(long)]
+    pub extras: bool,
     /// g (G itself) or shaded (G · cos y).
     #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
     pub quantity: Quantity,
@@ -270,6 +277,9 @@ pub struct SphereArgs {
     /// Render the row (a) none to (e) dreamworks instead of one technique.
     #[arg(long)]
     pub row: bool,
+    /// With --row, add the other shipped techniques as (f)–(i) after (e).
+    #[arg(long)]
+    pub extras: bool,
     #[command(flatten)]
     pub params: ParamArgs,
 }
@@ -411,7 +421,13 @@ fn execute(command: Command) -> Result<(), Error> {
                 (None, Some((x, y))) => {
                     (Montage::compare(x, y, p, q, c, n)?, format!("{x} vs {y}"))
                 }
-                (None, None) => (Montage::figure_1(p, q, c, n)?, "Figure 1".to_owned()),
+                (None, None) => {
+                    let mut m = Montage::figure_1(p, q, c, n)?;
+                    if a.extras {
+                        m.techniques.extend(Technique::EXTRAS);
+                    }
+                    (m, "Figure 1".to_owned())
+                }
             };
             export::export_montage(&a.out, &montage)?;
             println!("wrote {} ({what}, {n} px panels)", a.out.display());
@@ -420,8 +436,12 @@ fn execute(command: Command) -> Result<(), Error> {
             export::require_png(&a.out)?;
             let params = a.params.params()?;
             let scene = a.scene()?;
-            let technique = if a.row { None } else { a.technique };
-            let what = export_sphere(&a.out, technique, &params, &scene)?;
+            let techniques = match (a.row, a.technique) {
+                (false, Some(t)) => vec![t],
+                _ if a.extras => [Technique::FIGURE_1.as_slice(), &Technique::EXTRAS].concat(),
+                _ => Technique::FIGURE_1.to_vec(),
+            };
+            let what = export_sphere(&a.out, &techniques, &params, &scene)?;
             println!(
                 "wrote {} (sphere, {what}, {} surface)",
                 a.out.display(),
@@ -471,10 +491,11 @@ fn execute(command: Command) -> Result<(), Error> {
 pub fn techniques_listing() -> String {
     let mut out = String::new();
     for t in Technique::ALL {
-        let panel = t
-            .figure_letter()
-            .map(|l| format!("  [Figure 1({l})]"))
-            .unwrap_or_default();
+        let panel = if t.in_figure_1() {
+            format!("  [Figure 1({})]", t.figure_letter())
+        } else {
+            format!("  [extra panel ({})]", t.figure_letter())
+        };
         out += &format!("{}  {}{}\n", t.id(), t.name(), panel);
         if !t.aliases().is_empty() {
             out += &format!("    aliases:  {}\n", t.aliases().join(", "));

@@ -68,6 +68,19 @@ fn sphere_row_tab() {
 }
 
 #[test]
+fn figure_1_with_the_other_shipped_techniques() {
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Figure1;
+    app.settings.extras = true;
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::SphereRow;
+    app.settings.preview.scene.surface.kind = terminator_core::SurfaceKind::LowPoly;
+    app.settings.preview.scene.surface.segments = 10;
+    app.settings.preview.scene.light.azimuth = -70.0;
+    app.settings.preview.scene.light.elevation = 20.0;
+    snapshot("app-figure-extras", app);
+}
+
+#[test]
 fn compare_view_with_metrics() {
     let mut app = ExplorerApp::default();
     app.settings.view = View::Compare;

@@ -16,6 +16,7 @@ fn variants() -> [Params; 2] {
             delta: 0.3,
             smoothing: false,
             clamp_alpha2: false,
+            offset: 0.9,
         },
     ]
 }

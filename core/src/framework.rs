@@ -115,6 +115,9 @@ pub struct Cosines {
     pub cos_xy: f32,
     /// |sin(x + y)| = |Ng × ωi|, kept so that tan(x + y) needs no cancellation near ωi = Ng.
     pub sin_xy: f32,
+    /// ωi·t̂, with t̂ the unit direction Ns leans toward (Ns − (Ng·Ns) Ng, normalised; 0 when
+    /// Ns = Ng): the signed sin(x + y) in the plane. Schüssler's tangent facet needs the sign.
+    pub wi_t: f32,
 }
 
 impl Cosines {
@@ -128,6 +131,11 @@ impl Cosines {
             cos_y: p.y.cos().clamp(0.0, 1.0),
             cos_xy: (p.x + p.y).cos().clamp(-1.0, 1.0),
             sin_xy: (p.x + p.y).sin().abs().min(1.0),
+            wi_t: if p.x > 0.0 {
+                (p.x + p.y).sin().clamp(-1.0, 1.0)
+            } else {
+                0.0
+            },
         }
     }
 
@@ -153,12 +161,14 @@ impl Cosines {
         } else {
             (0.0, 1.0)
         };
+        let t_hat = (ns - dot_x * ng).try_normalize();
         Some(Self {
             cos_x,
             sin_x,
             cos_y: ns.dot(wi).clamp(0.0, 1.0),
             cos_xy: ng.dot(wi).clamp(-1.0, 1.0),
             sin_xy: ng.cross(wi).length().min(1.0),
+            wi_t: t_hat.map_or(0.0, |t| wi.dot(t).clamp(-1.0, 1.0)),
         })
     }
 
@@ -253,6 +263,9 @@ mod tests {
             prop_assert!((a.cos_y - b.cos_y).abs() < 2e-6);
             prop_assert!((a.cos_xy - b.cos_xy).abs() < 2e-6);
             prop_assert!((a.sin_xy - b.sin_xy).abs() < 2e-6);
+            if x > 1e-3 {
+                prop_assert!((a.wi_t - b.wi_t).abs() < 2e-5, "{} vs {}", a.wi_t, b.wi_t);
+            }
         }
 
         #[test]

@@ -13,7 +13,9 @@
 use crate::framework::{Point, X_MAX, Y_MAX};
 use crate::params::{Params, Quantity};
 use crate::technique::Technique;
-use crate::techniques::{chiang, dreamworks, estevez, harsh, none, sine};
+use crate::techniques::{
+    chiang, dreamworks, estevez, estevez_smooth, harsh, none, schussler, shading_offset, sine,
+};
 use crate::{Error, Result};
 use rayon::prelude::*;
 use std::f32::consts::PI;
@@ -148,6 +150,9 @@ impl Field {
             Technique::Chiang => chiang::column,
             Technique::DreamWorks => dreamworks::column,
             Technique::Sine => sine::column,
+            Technique::Schussler => schussler::column,
+            Technique::ShadingOffset => shading_offset::column,
+            Technique::EstevezSmooth => estevez_smooth::column,
         };
         let n = size.width as usize;
         let (mut cos_x, mut sin_x, mut k) = (
@@ -175,6 +180,9 @@ impl Field {
             Technique::Chiang => chiang::fill_row(out, cols, row, p.smoothing),
             Technique::DreamWorks => dreamworks::fill_row(out, cols, row),
             Technique::Sine => sine::fill_row(out, cols, row, p.smoothing),
+            Technique::Schussler => schussler::fill_row(out, cols, row),
+            Technique::ShadingOffset => shading_offset::fill_row(out, cols, row, p),
+            Technique::EstevezSmooth => estevez_smooth::fill_row(out, cols, row),
         }
         if self.quantity == Quantity::Shaded {
             let cos_y = cos_y.clamp(0.0, 1.0);
@@ -309,6 +317,7 @@ mod tests {
                 clamp_alpha2: false,
                 alpha: 0.2,
                 delta: 0.3,
+                offset: 1.0,
             },
             Params {
                 alpha: 0.0,

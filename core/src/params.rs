@@ -19,6 +19,9 @@ pub struct Params {
     /// Clamp Conty Estevez et al. 2019's α² to [0, 1] (on as in Ray Tracing Gems and MoonRay;
     /// off gives the talk's Eq. 2).
     pub clamp_alpha2: bool,
+    /// s of the shading offset (appleseed, Cycles "Shading Offset"), in [0, 1]: the cosine
+    /// becomes cos(f θ) with f = 1 / (1 − 0.5 s).
+    pub offset: f32,
 }
 
 impl Default for Params {
@@ -29,6 +32,7 @@ impl Default for Params {
             delta: Preset::Paper.delta(),
             smoothing: true,
             clamp_alpha2: true,
+            offset: Self::DEFAULT_OFFSET,
         }
     }
 }
@@ -37,6 +41,8 @@ impl Params {
     /// The largest α + δ allowed (exclusive): π/2, where the softening band would span the
     /// whole hemisphere.
     pub const MAX_ALPHA_PLUS_DELTA: f32 = FRAC_PI_2;
+    /// The default shading offset s (Cycles' default).
+    pub const DEFAULT_OFFSET: f32 = 0.5;
 
     /// These parameters with α and δ taken from a preset.
     pub fn with_preset(self, preset: Preset) -> Self {
@@ -57,6 +63,13 @@ impl Params {
                 return Err(Error::InvalidAngle { name, value });
             }
         }
+        if !(self.offset.is_finite() && (0.0..=1.0).contains(&self.offset)) {
+            return Err(Error::OutOfRange {
+                name: "offset",
+                value: self.offset.to_string(),
+                allowed: "a shading offset from 0 to 1",
+            });
+        }
         if self.alpha + self.delta >= Self::MAX_ALPHA_PLUS_DELTA {
             return Err(Error::AngleSumTooLarge {
                 alpha: self.alpha,
@@ -76,15 +89,17 @@ impl Params {
         (self.alpha + self.delta).sin()
     }
 
-    /// A short human-readable summary, e.g. `alpha=0.05 delta=0.1 smoothing=on clamp_alpha2=on`.
+    /// A short human-readable summary, e.g.
+    /// `alpha=0.05 delta=0.1 smoothing=on clamp_alpha2=on offset=0.5`.
     pub fn summary(&self) -> String {
         let on = |b: bool| if b { "on" } else { "off" };
         format!(
-            "alpha={} delta={} smoothing={} clamp_alpha2={}",
+            "alpha={} delta={} smoothing={} clamp_alpha2={} offset={}",
             self.alpha,
             self.delta,
             on(self.smoothing),
-            on(self.clamp_alpha2)
+            on(self.clamp_alpha2),
+            self.offset
         )
     }
 }

@@ -9,7 +9,7 @@
 
 use crate::params::Params;
 use crate::technique::Technique;
-use crate::techniques::sine;
+use crate::techniques::{shading_offset, sine};
 use crate::{Error, Result};
 use std::fmt::Write;
 use std::str::FromStr;
@@ -103,6 +103,10 @@ pub enum Expr {
     Clamp(Box<Expr>, Box<Expr>, Box<Expr>),
     /// √v.
     Sqrt(Box<Expr>),
+    /// cos v.
+    Cos(Box<Expr>),
+    /// acos v.
+    Acos(Box<Expr>),
     /// lhs > rhs ? a : b, or lhs ≥ rhs when `or_equal`.
     Select {
         /// Left of the comparison.
@@ -178,7 +182,7 @@ impl Expr {
             | Expr::Min(a, b)
             | Expr::Max(a, b) => a.reads(name) || b.reads(name),
             Expr::Clamp(a, b, c) => a.reads(name) || b.reads(name) || c.reads(name),
-            Expr::Sqrt(a) => a.reads(name),
+            Expr::Sqrt(a) | Expr::Cos(a) | Expr::Acos(a) => a.reads(name),
             Expr::Select {
                 lhs,
                 rhs,
@@ -246,7 +250,7 @@ pub fn body(technique: Technique, p: &Params) -> Body {
     let result = match technique {
         Technique::None => num(1.0),
         Technique::Harsh => select(cos_xy(), num(0.0), false, num(1.0), num(0.0)),
-        Technique::Estevez => {
+        Technique::Estevez | Technique::EstevezSmooth => {
             cos_sin_x(&mut lets);
             let tan2_over_8 = div(
                 div(
@@ -304,6 +308,57 @@ pub fn body(technique: Technique, p: &Params) -> Body {
             );
             lets.push(("g", clamp(ratio, 0.0, 1.0)));
             smooth(p.smoothing)
+        }
+        Technique::Schussler => {
+            cos_sin_x(&mut lets);
+            lets.push(("cos_y", clamp(Expr::Dot("ns", "wi"), 0.0, 1.0)));
+            lets.push(("cos_xy", cos_xy()));
+            // ωi·t̂ with t̂ = (Ns − (Ng·Ns) Ng) / |Ng × Ns|, the direction Ns leans toward.
+            lets.push(("lean", Expr::CrossLen("ng", "ns")));
+            let along = sub(
+                Expr::Dot("ns", "wi"),
+                mul(var("dot_x"), Expr::Dot("ng", "wi")),
+            );
+            let wi_t = select(
+                var("lean"),
+                num(0.0),
+                false,
+                clamp(div(along, var("lean")), -1.0, 1.0),
+                num(0.0),
+            );
+            lets.push(("wi_t", wi_t));
+            // ωi·ωt for the tangent facet ωt = sin x · Ng − cos x · t̂.
+            lets.push((
+                "wi_wt",
+                sub(
+                    mul(var("sin_x"), var("cos_xy")),
+                    mul(var("cos_x"), var("wi_t")),
+                ),
+            ));
+            let den = max(
+                add(var("cos_y"), mul(max(var("wi_wt"), num(0.0)), var("sin_x"))),
+                num(TINY),
+            );
+            lets.push((
+                "ratio",
+                div(mul(var("cos_x"), max(var("cos_xy"), num(0.0))), den),
+            ));
+            select(
+                var("cos_y"),
+                num(0.0),
+                false,
+                min(var("ratio"), num(1.0)),
+                num(0.0),
+            )
+        }
+        Technique::ShadingOffset => {
+            let f = shading_offset::frequency(p);
+            lets.push(("cos_y", clamp(Expr::Dot("ns", "wi"), 0.0, 1.0)));
+            let squeezed =
+                Expr::Cos(mul(num(f), Expr::Acos(min(var("cos_y"), num(1.0)).into())).into());
+            let k = min(div(max(squeezed, num(0.0)), var("cos_y")), num(1.0));
+            lets.push(("k", select(var("cos_y"), num(0.0), false, k, num(0.0))));
+            select(cos_xy(), num(0.0), false, var("k"), num(0.0))
         }
         Technique::DreamWorks => {
             lets.push(("cos_x", clamp(Expr::Dot("ng", "ns"), 0.0, 1.0)));
@@ -411,6 +466,8 @@ fn print(e: &Expr, lang: Lang) -> String {
         Expr::Max(a, b) => call("max", &[a, b]),
         Expr::Clamp(v, lo, hi) => call("clamp", &[v, lo, hi]),
         Expr::Sqrt(v) => call("sqrt", &[v]),
+        Expr::Cos(v) => call("cos", &[v]),
+        Expr::Acos(v) => call("acos", &[v]),
         Expr::Select {
             lhs,
             rhs,
@@ -476,12 +533,22 @@ fn header(technique: Technique, p: &Params, comment: &str) -> String {
             if p.clamp_alpha2 { "on" } else { "off" }
         ));
     }
+    if uses.offset {
+        let f = shading_offset::frequency(p);
+        baked.push(format!("shading offset s = {} (f = {f})", p.offset));
+    }
     if !baked.is_empty() {
         line(&format!("Parameters baked in: {}.", baked.join("; ")));
     }
     line(
         "ng: geometric normal, ns: shading normal, wi: direction toward the light; all unit length.",
     );
+    if technique == Technique::EstevezSmooth {
+        line(
+            "For Cycles 4.5's behaviour pass the smooth (interpolated) normal as ng, and multiply by",
+        );
+        line("[dot(true Ng, wi) > 0] yourself: both angles are measured from the smooth normal.");
+    }
     line("Multiply the light's contribution by the result (in [0, 1]).");
     line(concat!(
         "Generated by terminator-explorer ",
@@ -574,6 +641,8 @@ mod tests {
                 Expr::Max(a, b) => g(a).max(g(b)),
                 Expr::Clamp(x, lo, hi) => g(x).clamp(g(lo), g(hi)),
                 Expr::Sqrt(x) => g(x).sqrt(),
+                Expr::Cos(x) => g(x).cos(),
+                Expr::Acos(x) => g(x).acos(),
                 Expr::Select {
                     lhs,
                     rhs,
@@ -606,6 +675,7 @@ mod tests {
                 delta: 0.3,
                 smoothing: false,
                 clamp_alpha2: false,
+                offset: 0.9,
             },
         ];
         let mut state = 12345u64;

@@ -2,7 +2,9 @@
 
 use crate::framework::{Cosines, Point};
 use crate::params::{Params, Quantity};
-use crate::techniques::{chiang, dreamworks, estevez, harsh, none, sine};
+use crate::techniques::{
+    chiang, dreamworks, estevez, estevez_smooth, harsh, none, schussler, shading_offset, sine,
+};
 use crate::{Error, Result};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
@@ -25,17 +27,34 @@ pub enum Technique {
     DreamWorks,
     /// MoonRay's sine compensation.
     Sine,
+    /// Schüssler et al. 2017, the shadowing term G1p of microfacet-based normal mapping.
+    Schussler,
+    /// appleseed's / Cycles' shading offset.
+    ShadingOffset,
+    /// Cycles 4.5's Conty Estevez, measured from the smooth normal.
+    EstevezSmooth,
 }
 
 impl Technique {
     /// Every technique, in the order menus and the `techniques` command list them.
-    pub const ALL: [Technique; 6] = [
+    pub const ALL: [Technique; 9] = [
         Technique::None,
         Technique::Harsh,
         Technique::Estevez,
         Technique::Chiang,
         Technique::DreamWorks,
         Technique::Sine,
+        Technique::Schussler,
+        Technique::ShadingOffset,
+        Technique::EstevezSmooth,
+    ];
+
+    /// The shipped techniques beyond Figure 1, shown as extra panels (f)–(i) after (e).
+    pub const EXTRAS: [Technique; 4] = [
+        Technique::Sine,
+        Technique::Schussler,
+        Technique::ShadingOffset,
+        Technique::EstevezSmooth,
     ];
 
     /// The five panels (a)–(e) of Deshmukh & Green 2020, Figure 1, in the paper's order.
@@ -56,6 +75,9 @@ impl Technique {
             Technique::Chiang => "chiang",
             Technique::DreamWorks => "dreamworks",
             Technique::Sine => "sine",
+            Technique::Schussler => "schussler",
+            Technique::ShadingOffset => "shading-offset",
+            Technique::EstevezSmooth => "estevez-smooth",
         }
     }
 
@@ -68,6 +90,9 @@ impl Technique {
             Technique::Chiang => &["cosine", "cosine-compensation"],
             Technique::DreamWorks => &["targeted", "custom"],
             Technique::Sine => &["sine-compensation"],
+            Technique::Schussler => &["g1p", "microfacet-normal-mapping"],
+            Technique::ShadingOffset => &["offset", "appleseed"],
+            Technique::EstevezSmooth => &["cycles", "ggx-smooth"],
         }
     }
 
@@ -80,23 +105,31 @@ impl Technique {
             Technique::Chiang => "Chiang",
             Technique::DreamWorks => "DreamWorks",
             Technique::Sine => "Sine",
+            Technique::Schussler => "Schüssler",
+            Technique::ShadingOffset => "Shading offset",
+            Technique::EstevezSmooth => "Estevez (smooth N)",
         }
     }
 
-    /// The panel letter in Deshmukh & Green 2020, Figure 1, if it has one.
-    pub fn figure_letter(self) -> Option<char> {
-        Technique::FIGURE_1
+    /// The panel letter: (a)–(e) of Deshmukh & Green 2020, Figure 1, then (f)–(i) for the
+    /// extra panels after it.
+    pub fn figure_letter(self) -> char {
+        let i = Technique::FIGURE_1
             .iter()
+            .chain(&Technique::EXTRAS)
             .position(|&t| t == self)
-            .map(|i| (b'a' + i as u8) as char)
+            .expect("every technique has a panel");
+        (b'a' + i as u8) as char
     }
 
-    /// The panel label, e.g. "(a) none"; techniques outside Figure 1 get their id alone.
+    /// Whether the technique is one of Figure 1's panels (a)–(e).
+    pub fn in_figure_1(self) -> bool {
+        Technique::FIGURE_1.contains(&self)
+    }
+
+    /// The panel label, e.g. "(a) none" or "(g) schussler".
     pub fn panel_label(self) -> String {
-        match self.figure_letter() {
-            Some(letter) => format!("({letter}) {}", self.id()),
-            None => self.id().to_owned(),
-        }
+        format!("({}) {}", self.figure_letter(), self.id())
     }
 
     /// The formula in one line of plain text.
@@ -116,6 +149,15 @@ impl Technique {
             Technique::Sine => {
                 "g = clamp(min(1, cos(x+y) / (max(ε, cos y) · max(ε, sin x))), 0, 1); G = V · (−g³ + g² + g)"
             }
+            Technique::Schussler => {
+                "G1p = H(cos y) · min(1, cos x · max(cos(x+y), 0) / (cos y + max(−sin y, 0) · sin x))"
+            }
+            Technique::ShadingOffset => {
+                "f = 1 / (1 − 0.5 s); G = V · max(cos(f y), 0) / cos y (ignores x)"
+            }
+            Technique::EstevezSmooth => {
+                "Conty Estevez with x and ∠(N, ωi) measured from the smooth normal N (N = Ng in the plane); V from Ng"
+            }
         }
     }
 
@@ -134,6 +176,15 @@ impl Technique {
                 "Deshmukh & Green 2020, \"Predictable and Targeted Softening of the Shadow Terminator\", SIGGRAPH 2020 Talks"
             }
             Technique::Sine => "MoonRay's sine compensation (Chiang 2019 with sin x for cos x)",
+            Technique::Schussler => {
+                "Schüssler, Hanika, Jung & Dachsbacher 2017, \"Microfacet-based Normal Mapping for Robust Monte Carlo Path Tracing\", ACM TOG 36(6); as appleseed implements it"
+            }
+            Technique::ShadingOffset => {
+                "appleseed's terminator correction, shipped in Blender Cycles as \"Shading Offset\""
+            }
+            Technique::EstevezSmooth => {
+                "Blender Cycles 4.5's Conty Estevez et al. 2019, measured from the smooth normal"
+            }
         }
     }
 
@@ -146,6 +197,7 @@ impl Technique {
             Technique::Chiang => Some("cosine compensation"),
             Technique::DreamWorks => Some("custom"),
             Technique::Sine => Some("sine compensation"),
+            Technique::Schussler | Technique::ShadingOffset | Technique::EstevezSmooth => None,
         }
     }
 
@@ -154,7 +206,8 @@ impl Technique {
         Uses {
             alpha_delta: self == Technique::DreamWorks,
             smoothing: matches!(self, Technique::Chiang | Technique::Sine),
-            clamp_alpha2: self == Technique::Estevez,
+            clamp_alpha2: matches!(self, Technique::Estevez | Technique::EstevezSmooth),
+            offset: self == Technique::ShadingOffset,
         }
     }
 
@@ -172,6 +225,26 @@ impl Technique {
             Technique::Chiang => chiang::g(c, p),
             Technique::DreamWorks => dreamworks::g(c, p),
             Technique::Sine => sine::g(c, p),
+            Technique::Schussler => schussler::g(c, p),
+            Technique::ShadingOffset => shading_offset::g(c, p),
+            Technique::EstevezSmooth => estevez_smooth::g(c, p),
+        }
+    }
+
+    /// The vector form with a smooth (interpolated) normal `n_smooth` beside Ng: only
+    /// `estevez-smooth` reads it (its angles are measured from it; V still from Ng); every other
+    /// technique is [`Technique::g_vector`].
+    pub fn g_vector_smooth(self, ng: Vec3, n_smooth: Vec3, ns: Vec3, wi: Vec3, p: &Params) -> f32 {
+        if self != Technique::EstevezSmooth {
+            return self.g_vector(ng, ns, wi, p);
+        }
+        match (
+            Cosines::from_vectors(ng, ns, wi),
+            Cosines::from_vectors(n_smooth, ns, wi),
+        ) {
+            (Some(true_ng), Some(smooth)) => estevez_smooth::g_smooth(smooth, true_ng.visible(), p),
+            (Some(true_ng), None) => self.g(true_ng, p),
+            _ => 0.0,
         }
     }
 
@@ -240,6 +313,8 @@ pub struct Uses {
     pub smoothing: bool,
     /// Conty Estevez's α² clamp.
     pub clamp_alpha2: bool,
+    /// The shading offset s.
+    pub offset: bool,
 }
 
 impl FromStr for Technique {
@@ -319,7 +394,9 @@ mod tests {
                 "(e) dreamworks"
             ]
         );
-        assert_eq!(Technique::Sine.figure_letter(), None);
+        assert_eq!(Technique::Sine.figure_letter(), 'f');
+        assert_eq!(Technique::EstevezSmooth.panel_label(), "(i) estevez-smooth");
+        assert!(!Technique::Sine.in_figure_1());
     }
 
     #[test]

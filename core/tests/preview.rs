@@ -209,6 +209,7 @@ fn no_nan_anywhere() {
             delta: 0.0,
             smoothing: false,
             clamp_alpha2: false,
+            offset: 1.0,
         },
     ];
     for kind in SurfaceKind::ALL {
@@ -258,4 +259,33 @@ fn the_background_is_left_alone() {
     let img = g.shade(Technique::DreamWorks, &Params::default(), &s);
     assert_eq!(img[0], BACKGROUND);
     assert_eq!(img[(SIZE * SIZE - 1) as usize], BACKGROUND);
+}
+
+#[test]
+fn estevez_smooth_does_nothing_for_facets_and_equals_estevez_elsewhere() {
+    let p = Params::default();
+    let low = scene(SurfaceKind::LowPoly, 0.0, Light::default());
+    let g = Geometry::build(low.surface, SIZE, 1);
+    let smooth = g.shade(Technique::EstevezSmooth, &p, &low);
+    let harsh = g.shade(Technique::Harsh, &p, &low);
+    let estevez = g.shade(Technique::Estevez, &p, &low);
+    for (a, b) in smooth.iter().zip(&harsh) {
+        assert!(
+            (a - b).abs() < 1e-5,
+            "smooth-normal Estevez on facets is the harsh cut: {a} vs {b}"
+        );
+    }
+    assert!(
+        smooth
+            .iter()
+            .zip(&estevez)
+            .any(|(a, b)| (a - b).abs() > 1e-3),
+        "and true-Ng Estevez differs"
+    );
+    let bumps = scene(SurfaceKind::Bumps, 30.0, Light::default());
+    let g = Geometry::build(bumps.surface, SIZE, 1);
+    assert_eq!(
+        g.shade(Technique::EstevezSmooth, &p, &bumps),
+        g.shade(Technique::Estevez, &p, &bumps)
+    );
 }

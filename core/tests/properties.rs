@@ -53,6 +53,31 @@ mod reference {
         t * t * (3.0 - 2.0 * t)
     }
 
+    /// Schüssler et al. 2017's G1p, transcribed in vector form (as appleseed writes it) on the
+    /// coplanar vectors of (x, y): an independent check of the planar derivation.
+    pub fn schussler(x: f64, y: f64) -> f64 {
+        let (wg, wp) = ([0.0, 0.0, 1.0], [x.sin(), 0.0, x.cos()]);
+        let wi = [(x + y).sin(), 0.0, (x + y).cos()];
+        let wt = [-x.cos(), 0.0, x.sin()];
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let pos = |v: f64| v.max(0.0);
+        if dot(wi, wp) <= 0.0 {
+            return 0.0;
+        }
+        let ap = pos(dot(wi, wp)) / pos(dot(wp, wg));
+        let at = pos(dot(wi, wt)) * (1.0 - pos(dot(wp, wg)).powi(2)).sqrt() / pos(dot(wp, wg));
+        (pos(dot(wi, wg)) / (ap + at)).min(1.0)
+    }
+
+    /// The shading offset: V · max(cos(f y), 0) / cos y, f = 1 / (1 − 0.5 s).
+    pub fn shading_offset(x: f64, y: f64, s: f64) -> f64 {
+        if !visible(x, y) {
+            return 0.0;
+        }
+        let f = 1.0 / (1.0 - 0.5 * s);
+        ((f * y.abs()).cos().max(0.0) / y.cos()).min(1.0)
+    }
+
     pub fn g(t: Technique, x: f64, y: f64, p: &Params) -> f64 {
         match t {
             Technique::None => 1.0,
@@ -61,6 +86,10 @@ mod reference {
             Technique::Chiang => chiang(x, y, p.smoothing),
             Technique::DreamWorks => dreamworks(x, y, p.alpha as f64, p.delta as f64),
             Technique::Sine => sine(x, y, p.smoothing),
+            Technique::Schussler => schussler(x, y),
+            Technique::ShadingOffset => shading_offset(x, y, p.offset as f64),
+            // In the plane the smooth normal is Ng.
+            Technique::EstevezSmooth => estevez(x, y, p.clamp_alpha2),
         }
     }
 }
@@ -78,14 +107,20 @@ fn talk_snippet(n: Vec3, ng: Vec3, l: Vec3) -> f32 {
 }
 
 fn params_strategy() -> impl Strategy<Value = Params> {
-    (0.0f32..0.7, 0.0f32..0.7, any::<bool>(), any::<bool>()).prop_map(|(alpha, delta, s, c)| {
-        Params {
+    (
+        0.0f32..0.7,
+        0.0f32..0.7,
+        any::<bool>(),
+        any::<bool>(),
+        0.0f32..=1.0,
+    )
+        .prop_map(|(alpha, delta, s, c, offset)| Params {
             alpha,
             delta,
             smoothing: s,
             clamp_alpha2: c,
-        }
-    })
+            offset,
+        })
 }
 
 fn technique_strategy() -> impl Strategy<Value = Technique> {
@@ -149,9 +184,9 @@ proptest! {
         p in params_strategy(),
     ) {
         let c = (x + y).cos();
-        // The harsh cut and Eq. 3 with α = δ ≈ 0 jump at the horizon; f32 and f64 may disagree
-        // in a sliver around it.
-        prop_assume!(c.abs() > 1e-5);
+        // The harsh cut, Eq. 3 with α = δ ≈ 0 and the shading offset jump at the horizon; f32
+        // and f64 may disagree in a sliver around it (and at the shading horizon, cos y → 0).
+        prop_assume!(c.abs() > 1e-5 && y.cos() > 1e-4);
         let got = t.g_planar(Point::new(x as f32, y as f32), &p) as f64;
         let want = reference::g(t, x, y, &p);
         // Unclamped α² near x = π/2 grows without bound, and so does the sensitivity to x.
@@ -191,7 +226,7 @@ proptest! {
         ns in wild_vec(),
         wi in wild_vec(),
     ) {
-        let p = Params { alpha, delta, smoothing, clamp_alpha2 };
+        let p = Params { alpha, delta, smoothing, clamp_alpha2, offset: alpha };
         let planar = t.g_planar(Point::new(x, y), &p);
         prop_assert!(in_unit(planar), "{t} planar ({x}, {y}) {p:?} = {planar}");
         let vector = t.g_vector(ng, ns, wi, &p);
@@ -270,12 +305,20 @@ proptest! {
 #[test]
 fn techniques_are_monotone_in_the_light_angle() {
     // Moving the light toward the horizon (larger y at fixed x, once ωi is past Ng so that
-    // ∠(Ng, ωi) = x + y ≥ 0 grows) never brightens G.
+    // ∠(Ng, ωi) = x + y ≥ 0 grows) never brightens G. The shading offset ignores Ng and is
+    // symmetric in y (it dims light toward Ng too, its lesson), so it is monotone for y ≥ 0.
     let size = GridSize::new(64, 256).unwrap();
     for t in Technique::ALL {
         let g = Field::new(t, Params::default(), Quantity::G).evaluate(size);
+        let from_y = if t == Technique::ShadingOffset {
+            0.0
+        } else {
+            f32::NEG_INFINITY
+        };
         for i in 0..size.width {
-            for j in (1..size.height).filter(|&j| size.x(i) + size.y(j) >= 0.0) {
+            let rows =
+                (1..size.height).filter(|&j| size.x(i) + size.y(j) >= 0.0 && size.y(j) >= from_y);
+            for j in rows {
                 // Row j − 1 has the larger y.
                 assert!(
                     g.at(i, j - 1) <= g.at(i, j) + 1e-6,
@@ -302,6 +345,7 @@ fn grids_are_finite_and_in_range_at_the_size_limits() {
                     delta: 0.0,
                     smoothing: false,
                     clamp_alpha2: false,
+                    offset: 1.0,
                 },
             ] {
                 let g = Field::new(t, p, Quantity::G).evaluate(size);

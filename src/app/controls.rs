@@ -22,7 +22,23 @@ pub fn technique_tooltip(t: Technique) -> String {
         .moonray_name()
         .map(|m| format!("\nMoonRay: shadow_terminator_fix = {m}"))
         .unwrap_or_default();
-    format!("{}\n{}\n{}{}", t.name(), t.formula(), t.citation(), moonray)
+    let lesson = match t {
+        Technique::ShadingOffset => {
+            "\nIt ignores x — how far the bump leans — entirely: smooth and bumped surfaces darken alike."
+        }
+        Technique::EstevezSmooth => {
+            "\nOn a tessellated surface without a bump map it does nothing: see the Low-poly preview."
+        }
+        _ => "",
+    };
+    format!(
+        "{}\n{}\n{}{}{}",
+        t.name(),
+        t.formula(),
+        t.citation(),
+        moonray,
+        lesson
+    )
 }
 
 /// An angle slider in radians with its value in degrees beside it; double-click resets it.
@@ -119,6 +135,15 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
     });
     ui.checkbox(&mut settings.params.smoothing, "Chiang smoothing")
         .on_hover_text("−g³ + g² + g, as published (chiang, sine). Off: the talk's Eq. 1.");
+    let r = ui
+        .add_enabled(
+            uses.offset || settings.view != View::Single,
+            Slider::new(&mut settings.params.offset, 0.0..=1.0).text("shading offset s"),
+        )
+        .on_hover_text("appleseed / Cycles: the cosine becomes cos(f θ), f = 1 / (1 − 0.5 s). Double-click to reset to 0.5.");
+    if r.double_clicked() {
+        settings.params.offset = Params::DEFAULT_OFFSET;
+    }
     ui.checkbox(&mut settings.params.clamp_alpha2, "Estevez α² clamp")
         .on_hover_text(
             "Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.",
@@ -150,6 +175,8 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
         settings.resolution = Settings::DEFAULT_RESOLUTION;
     }
 
+    ui.checkbox(&mut settings.extras, "Other shipped techniques as (f)–(i)")
+        .on_hover_text("In the Figure 1 view and the sphere row: sine, schussler, shading-offset, estevez-smooth after (e).");
     ui.separator();
     ui.label("Overlays");
     ui.checkbox(

@@ -26,8 +26,13 @@ pub enum ExportTarget {
 pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<String, Error> {
     let mut scene = settings.preview.scene;
     scene.spp = super::preview::REFINED_SPP;
-    let technique = (!row).then_some(settings.technique);
-    let what = terminator_core::shading::export_sphere(path, technique, &settings.params, &scene)?;
+    let techniques = if row {
+        settings.figure_techniques()
+    } else {
+        vec![settings.technique]
+    };
+    let what =
+        terminator_core::shading::export_sphere(path, &techniques, &settings.params, &scene)?;
     Ok(format!("Exported the sphere {what} to {}", path.display()))
 }
 
@@ -66,15 +71,19 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
             ))
         }
         (View::Figure1, Format::Png) => {
-            export::export_montage(path, &Montage::figure_1(p, q, c, panel)?)?;
+            let mut m = Montage::figure_1(p, q, c, panel)?;
+            m.techniques = settings.figure_techniques();
+            export::export_montage(path, &m)?;
             Ok(format!("Exported the Figure 1 montage to {shown}"))
         }
         (View::Figure1, Format::Csv) => {
-            let names = Technique::FIGURE_1
+            let names = settings
+                .figure_techniques()
                 .iter()
                 .map(|t| t.id().to_owned())
                 .collect();
-            let grids = Technique::FIGURE_1
+            let grids = settings
+                .figure_techniques()
                 .iter()
                 .map(|&t| field(t).evaluate(size))
                 .collect();

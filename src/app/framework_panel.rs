@@ -21,7 +21,7 @@ pub fn explain(t: Technique, p: Point, params: &Params) -> String {
         Technique::None => "no change".to_owned(),
         _ if !c.visible() => "below the geometric horizon: culled".to_owned(),
         Technique::Harsh => "above the horizon: untouched".to_owned(),
-        Technique::Estevez => {
+        Technique::Estevez | Technique::EstevezSmooth => {
             let a2 = (c.sin_x / c.cos_x.max(f32::MIN_POSITIVE)).powi(2) / 8.0;
             let a2 = if params.clamp_alpha2 { a2.min(1.0) } else { a2 };
             format!("bump read as roughness α² = {a2:.3}; Smith masking of ωi dims it")
@@ -46,6 +46,16 @@ pub fn explain(t: Technique, p: Point, params: &Params) -> String {
             } else {
                 format!("cos(x+y) / ({name} · cos y) = {ratio:.3}: dimmed")
             }
+        }
+        Technique::Schussler => {
+            let wi_wt = c.sin_x * c.cos_xy - c.cos_x * c.wi_t;
+            format!(
+                "the tangent facet takes ωi·ωt = {wi_wt:.3}; shadowing by the perturbed facet dims it"
+            )
+        }
+        Technique::ShadingOffset => {
+            let f = terminator_core::techniques::shading_offset::frequency(params);
+            format!("cosine squeezed to cos({f:.3} y), whatever x")
         }
         Technique::DreamWorks => {
             let d = dreamworks::threshold(c.cos_x, params);

@@ -162,14 +162,31 @@ mod tests {
     fn only_changed_techniques_are_recomputed() {
         let mut cache = MetricsCache::default();
         let p = Params::default();
+        let n = Technique::ALL.len() as u64;
         cache.get(&p, 0.25);
-        assert_eq!(cache.computations, 6);
+        assert_eq!(cache.computations, n);
         cache.get(&p, 0.25);
-        assert_eq!(cache.computations, 6);
+        assert_eq!(cache.computations, n);
         cache.get(&Params { alpha: 0.2, ..p }, 0.25);
-        assert_eq!(cache.computations, 7, "only dreamworks reads α");
-        cache.get(&Params { alpha: 0.2, ..p }, 0.3);
-        assert_eq!(cache.computations, 13);
+        assert_eq!(cache.computations, n + 1, "only dreamworks reads α");
+        cache.get(
+            &Params {
+                alpha: 0.2,
+                offset: 0.9,
+                ..p
+            },
+            0.25,
+        );
+        assert_eq!(cache.computations, n + 2, "only shading-offset reads s");
+        cache.get(
+            &Params {
+                alpha: 0.2,
+                offset: 0.9,
+                ..p
+            },
+            0.3,
+        );
+        assert_eq!(cache.computations, 2 * n + 2);
     }
 
     #[test]

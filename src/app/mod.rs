@@ -97,7 +97,7 @@ impl ExplorerApp {
     pub fn visible_techniques(&self) -> Vec<Technique> {
         match self.settings.view {
             View::Single => vec![self.settings.technique],
-            View::Figure1 => Technique::FIGURE_1.to_vec(),
+            View::Figure1 => self.settings.figure_techniques(),
             View::Compare => vec![self.settings.technique, self.settings.compare_with],
         }
     }
@@ -118,7 +118,7 @@ impl ExplorerApp {
 
     /// The spheres the preview shows: (a)–(e) and the selected technique.
     pub fn preview_key(&self) -> preview::PreviewKey {
-        let mut techniques = Technique::FIGURE_1.to_vec();
+        let mut techniques = self.settings.figure_techniques();
         if !techniques.contains(&self.settings.technique) {
             techniques.push(self.settings.technique);
         }
@@ -310,31 +310,48 @@ impl ExplorerApp {
                 self.legend.ui(ui, s.colormap, s.quantity, size.y);
             }
             View::Figure1 => {
-                let n = Technique::FIGURE_1.len() as f32;
-                let w = ((avail.x - legend_w) / n - 6.0).max(60.0);
-                let size = vec2(w, (avail.y - 24.0).max(100.0));
+                // Up to five panels a row: (a)–(e), then (f)–(i) below when the extras are on.
+                let panels = s.figure_techniques();
+                let per_row = panels.len().min(Technique::FIGURE_1.len());
+                let rows = panels.len().div_ceil(per_row);
+                let w = ((avail.x - legend_w) / per_row as f32 - 6.0).max(60.0);
+                let h_each = ((avail.y - 24.0 * rows as f32) / rows as f32 - 4.0).max(100.0);
+                let size = vec2(w, h_each);
                 let link = Id::new("figure-1-link");
-                for t in Technique::FIGURE_1 {
-                    ui.vertical(|ui| {
-                        ui.set_width(w);
-                        ui.label(RichText::new(t.panel_label()).strong())
-                            .on_hover_text(controls::technique_tooltip(t));
-                        let h = self.heatmaps.get(t);
-                        let id = format!("heatmap-{}", t.id());
-                        let plot = heatmap::HeatmapPlot {
-                            id: &id,
-                            technique: t,
-                            size,
-                            link: Some(link),
-                            marker,
-                            scatter: scatter.as_deref(),
-                            region: region.as_deref(),
-                        };
-                        let e = plot.show(ui, h.map(|h| h.texture.id()), s, cursor);
-                        events = events.merge(e);
-                    });
-                }
-                self.legend.ui(ui, s.colormap, s.quantity, size.y);
+                ui.vertical(|ui| {
+                    for row in panels.chunks(per_row) {
+                        ui.horizontal_top(|ui| {
+                            for &t in row {
+                                ui.vertical(|ui| {
+                                    ui.set_width(w);
+                                    let label =
+                                        egui::Label::new(RichText::new(t.panel_label()).strong())
+                                            .wrap_mode(egui::TextWrapMode::Truncate);
+                                    ui.add(label).on_hover_text(controls::technique_tooltip(t));
+                                    let h = self.heatmaps.get(t);
+                                    let id = format!("heatmap-{}", t.id());
+                                    let plot = heatmap::HeatmapPlot {
+                                        id: &id,
+                                        technique: t,
+                                        size,
+                                        link: Some(link),
+                                        marker,
+                                        scatter: scatter.as_deref(),
+                                        region: region.as_deref(),
+                                    };
+                                    let e = plot.show(ui, h.map(|h| h.texture.id()), s, cursor);
+                                    events = events.merge(e);
+                                });
+                            }
+                        });
+                    }
+                });
+                self.legend.ui(
+                    ui,
+                    s.colormap,
+                    s.quantity,
+                    (h_each + 24.0) * rows as f32 - 24.0,
+                );
             }
             View::Compare => {
                 let w = ((avail.x - 2.0 * legend_w) / 3.0 - 6.0).max(60.0);

@@ -12,5 +12,8 @@ pub fn technique_color(t: Technique) -> Color32 {
         Technique::Chiang => Color32::from_rgb(0, 158, 115),
         Technique::DreamWorks => Color32::from_rgb(240, 228, 66),
         Technique::Sine => Color32::from_rgb(204, 121, 167),
+        Technique::Schussler => Color32::from_rgb(213, 94, 0),
+        Technique::ShadingOffset => Color32::from_rgb(0, 114, 178),
+        Technique::EstevezSmooth => Color32::from_rgb(120, 200, 255),
     }
 }

@@ -264,8 +264,16 @@ pub fn pixel_readout(ui: &mut Ui, settings: &Settings, frame: Option<Frame>) {
                 ui.label(format!("{:.4}", t.g_planar(pt, p)));
                 ui.end_row();
             }
-            ui.label(RichText::new(format!("G(ng, ns, wi) {}", t.id())).strong());
-            ui.label(RichText::new(format!("{:.4}", t.g_vector(f.ng, f.ns, f.wi, p))).strong());
+            let lowpoly = settings.preview.scene.surface.kind == SurfaceKind::LowPoly;
+            if t == Technique::EstevezSmooth && lowpoly {
+                ui.label(RichText::new("G(ng, N = ns, ns, wi) estevez-smooth").strong());
+                let g = t.g_vector_smooth(f.ng, f.ns, f.ns, f.wi, p);
+                ui.label(RichText::new(format!("{g:.4}")).strong());
+            } else {
+                ui.label(RichText::new(format!("G(ng, ns, wi) {}", t.id())).strong());
+                let g = t.g_vector(f.ng, f.ns, f.wi, p);
+                ui.label(RichText::new(format!("{g:.4}")).strong());
+            }
             ui.end_row();
         });
     ui.label(
@@ -376,17 +384,18 @@ pub fn preview_panel(
 
 /// The (a)–(e) row, filling the width it is given.
 pub fn sphere_row(ui: &mut Ui, settings: &mut Settings, previews: &Previews) -> SphereHover {
-    let n = Technique::FIGURE_1.len() as f32;
+    let panels = settings.figure_techniques();
+    let n = panels.len() as f32;
     let side = ((ui.available_width() - 8.0 * n) / n).clamp(32.0, 190.0);
     let mut hover = SphereHover::default();
     ui.horizontal_top(|ui| {
-        for t in Technique::FIGURE_1 {
+        for t in panels {
             ui.vertical(|ui| {
-                ui.label(
-                    RichText::new(t.panel_label())
-                        .strong()
-                        .color(Color32::LIGHT_GRAY),
-                );
+                ui.set_width(side);
+                let text = RichText::new(t.panel_label())
+                    .strong()
+                    .color(Color32::LIGHT_GRAY);
+                ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Truncate));
                 let h = sphere_image(ui, previews, t, &mut settings.preview, side);
                 hover.frame = hover.frame.or(h.frame);
             });

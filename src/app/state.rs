@@ -129,6 +129,20 @@ pub struct Settings {
     pub metrics: MetricsSettings,
     /// The second technique of the Compare view.
     pub compare_with: Technique,
+    /// Show the shipped techniques beyond Figure 1 as panels (f)–(i) after (e), in the Figure 1
+    /// view, the sphere row and the exported montage.
+    pub extras: bool,
+}
+
+impl Settings {
+    /// The panels of the Figure 1 view and the sphere row: (a)–(e), and (f)–(i) with extras.
+    pub fn figure_techniques(&self) -> Vec<Technique> {
+        let mut v = Technique::FIGURE_1.to_vec();
+        if self.extras {
+            v.extend(Technique::EXTRAS);
+        }
+        v
+    }
 }
 
 impl Default for Settings {
@@ -148,6 +162,7 @@ impl Default for Settings {
             bottom_tab: BottomTab::CrossSection,
             metrics: MetricsSettings::default(),
             compare_with: Technique::Chiang,
+            extras: false,
         }
     }
 }
@@ -186,6 +201,9 @@ impl Settings {
         };
         self.params.alpha = fix(self.params.alpha, d.alpha);
         self.params.delta = fix(self.params.delta, d.delta);
+        if !(self.params.offset.is_finite() && (0.0..=1.0).contains(&self.params.offset)) {
+            self.params.offset = d.offset;
+        }
         self.resolution = self.resolution.clamp(
             *Self::RESOLUTION_RANGE.start(),
             *Self::RESOLUTION_RANGE.end(),

@@ -44,6 +44,7 @@ impl Key {
         let uses = technique.uses();
         let d = Params::default();
         let params = Params {
+            offset: if uses.offset { params.offset } else { d.offset },
             alpha: if uses.alpha_delta {
                 params.alpha
             } else {

@@ -132,6 +132,8 @@ pub struct SampleGeom {
     pub cos_x: f32,
     /// sin x = |Ng × Ns|.
     pub sin_x: f32,
+    /// The unit direction Ns leans toward, t̂ (zero when Ns = Ng).
+    pub t_hat: Vec3,
 }
 
 impl SampleGeom {
@@ -140,15 +142,18 @@ impl SampleGeom {
         ns: Vec3::ZERO,
         cos_x: 1.0,
         sin_x: 0.0,
+        t_hat: Vec3::ZERO,
     };
 
     fn new(ng: Vec3, ns: Vec3) -> Self {
         let c = Cosines::from_vectors(ng, ns, ng).expect("unit normals");
+        let t_hat = (ns - ng.dot(ns) * ng).try_normalize().unwrap_or(Vec3::ZERO);
         Self {
             ng,
             ns,
             cos_x: c.cos_x,
             sin_x: c.sin_x,
+            t_hat,
         }
     }
 
@@ -256,6 +261,9 @@ impl Geometry {
 
     /// Linear radiance of every pixel (background included), row 0 on top.
     ///
+    /// The smooth normal `estevez-smooth` measures from is Ns on the low-poly surface (the
+    /// interpolated vertex normal) and Ng on the others.
+    ///
     /// Per sample: cos y = Ns·ωi, cos(x + y) = Ng·ωi and |sin(x + y)| = sqrt(1 − cos²(x + y)),
     /// with cos x and sin x from the cache, then G through [`Technique::prepare`]; the same
     /// values as [`Technique::g_vector`] on the sample's vectors.
@@ -263,6 +271,8 @@ impl Geometry {
         let wi = scene.light.direction();
         let e = PI * 2f32.powf(scene.exposure);
         let g_of = technique.prepare(params);
+        let smooth_reference =
+            technique == Technique::EstevezSmooth && self.surface.kind == SurfaceKind::LowPoly;
         let material = scene.material;
         let tilted = (self.surface.kind == SurfaceKind::Tilt)
             .then(|| self.surface.strength.to_radians().sin_cos());
@@ -270,6 +280,7 @@ impl Geometry {
             if !s.hit() {
                 return BACKGROUND;
             }
+            let sin_xy_of = |c: f32| (1.0 - c * c).max(0.0).sqrt();
             let (ns, cos_x, sin_x) = match tilted {
                 Some((sin_x, cos_x)) => (
                     tilt_with(s.ng, wi, sin_x, cos_x),
@@ -285,9 +296,20 @@ impl Geometry {
                 sin_x,
                 cos_y: n_l.clamp(0.0, 1.0),
                 cos_xy,
-                sin_xy: (1.0 - cos_xy * cos_xy).max(0.0).sqrt(),
+                sin_xy: sin_xy_of(cos_xy),
+                // Tilt leans Ns toward ωi's tangential part, so ωi·t̂ = |sin(x + y)| there.
+                wi_t: match tilted {
+                    Some(_) => sin_xy_of(cos_xy),
+                    None => wi.dot(s.t_hat),
+                },
             };
-            e * material.brdf_cos_with(ns, wi, WO, n_l) * g_of.g(c)
+            let g = if smooth_reference {
+                // Measured from the smooth normal, which on the low-poly surface is Ns itself.
+                technique.g_vector_smooth(s.ng, s.ns, ns, wi, params)
+            } else {
+                g_of.g(c)
+            };
+            e * material.brdf_cos_with(ns, wi, WO, n_l) * g
         };
         if self.spp == 1 {
             return self.samples.iter().map(radiance).collect();
@@ -336,12 +358,12 @@ pub fn plane_to_image(uv: Vec2, size: u32) -> Option<(u32, u32)> {
     ((0.0..s).contains(&px) && (0.0..s).contains(&py)).then_some((px as u32, py as u32))
 }
 
-/// Renders the preview (one technique's sphere, or the (a)–(e) row when `technique` is `None`)
-/// at the scene's size and samples, and writes it as PNG with its settings in text chunks.
-/// Atomic. Returns what was drawn, e.g. "chiang" or "row (a)–(e)".
+/// Renders the preview — one technique's sphere, or a labelled row when given several — at the
+/// scene's size and samples, and writes it as PNG with its settings in text chunks. Atomic.
+/// Returns what was drawn, e.g. "chiang" or "row (a)–(e)".
 pub fn export_sphere(
     path: &std::path::Path,
-    technique: Option<Technique>,
+    techniques: &[Technique],
     params: &Params,
     scene: &Scene,
 ) -> Result<String> {
@@ -349,13 +371,17 @@ pub fn export_sphere(
     params.validate()?;
     scene.validate()?;
     let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
-    let (image, what) = match technique {
-        None => (
-            render_row(&geometry, &Technique::FIGURE_1, params, scene),
-            "row (a)–(e)".to_owned(),
-        ),
-        Some(t) => (geometry.render(t, params, scene), t.id().to_owned()),
+    let (image, what) = match techniques {
+        [t] => (geometry.render(*t, params, scene), t.id().to_owned()),
+        row => {
+            let last = row.last().map_or('a', |t| t.figure_letter());
+            (
+                render_row(&geometry, row, params, scene),
+                format!("row (a)–({last})"),
+            )
+        }
     };
+
     let mut meta = crate::export::Metadata::software();
     meta.push("Technique", &what);
     meta.push("Parameters", &params.summary());

@@ -104,6 +104,7 @@ mod tests {
             cos_y: 0.0,
             cos_xy: 1.0,
             sin_xy: 0.0,
+            wi_t: 0.0,
         };
         assert_eq!(g(toward_ng, &eq2), 1.0);
         let off_ng = Cosines {

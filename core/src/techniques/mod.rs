@@ -6,6 +6,9 @@
 pub mod chiang;
 pub mod dreamworks;
 pub mod estevez;
+pub mod estevez_smooth;
 pub mod harsh;
 pub mod none;
+pub mod schussler;
+pub mod shading_offset;
 pub mod sine;

@@ -1,0 +1,74 @@
+//! Schüssler, Hanika, Jung & Dachsbacher 2017, "Microfacet-based Normal Mapping for Robust Monte
+//! Carlo Path Tracing" (ACM TOG 36(6), SIGGRAPH Asia), the shadowing term G1p of the perturbed
+//! facet, as appleseed implements it.
+//!
+//! Vector form: with the perturbed normal ωp = Ns, the geometric normal ωg = Ng, the tangent facet
+//! ωt (perpendicular to ωp, in the plane of ωg and ωp, leaning the other way) and
+//! ⟨a, b⟩ = max(a·b, 0):
+//!   ap = ⟨ωi, ωp⟩ / ⟨ωp, ωg⟩,  at = ⟨ωi, ωt⟩ · sqrt(1 − ⟨ωp, ωg⟩²) / ⟨ωp, ωg⟩,
+//!   G1p = H(ωi·ωp) · min(1, ⟨ωi, ωg⟩ / (ap + at)).
+//!
+//! Planar form, derived: Ng = (0, 0, 1), Ns = (sin x, 0, cos x), ωi = (sin(x+y), 0, cos(x+y)) and
+//! ωt = (−cos x, 0, sin x) (⊥ Ns, facing up). Then ⟨ωi, ωp⟩ = cos y, ⟨ωp, ωg⟩ = cos x,
+//! sqrt(1 − cos²x) = sin x and ωi·ωt = sin x cos(x+y) − cos x sin(x+y) = sin(−y) = −sin y, so
+//! ap = cos y / cos x and at = max(−sin y, 0) · sin x / cos x, and multiplying through by cos x:
+//!   G1p = [cos y > 0] · min(1, cos x · max(cos(x+y), 0) / (cos y + max(−sin y, 0) · sin x)).
+//! For y ≥ 0 that is min(1, cos x cos(x+y) / cos y): Chiang's ratio with cos x moved to the
+//! numerator, so it dims much more. In the shared cosines ωi·ωt = sin x cos(x+y) − cos x (ωi·t̂),
+//! which holds for any vectors, coplanar or not. A zero denominator (cos y = 0 with y > 0) is
+//! guarded by the smallest positive f32; cos x = 0 gives 0, the limit.
+
+use crate::framework::Cosines;
+use crate::grid::{Columns, Row};
+use crate::params::Params;
+
+#[inline(always)]
+fn g1p(cos_x: f32, sin_x: f32, cos_y: f32, cos_xy: f32, wi_wt: f32) -> f32 {
+    let ratio = cos_x * cos_xy.max(0.0) / (cos_y + wi_wt.max(0.0) * sin_x).max(f32::MIN_POSITIVE);
+    if cos_y > 0.0 { ratio.min(1.0) } else { 0.0 }
+}
+
+/// G1p of Schüssler et al. 2017.
+pub fn g(c: Cosines, _p: &Params) -> f32 {
+    let wi_wt = c.sin_x * c.cos_xy - c.cos_x * c.wi_t;
+    g1p(c.cos_x, c.sin_x, c.cos_y, c.cos_xy, wi_wt)
+}
+
+/// Nothing beyond cos x and sin x varies per column.
+pub(crate) fn column(_cos_x: f32, _sin_x: f32, _p: &Params) -> f32 {
+    1.0
+}
+
+/// Fills one grid row: ωi·ωt = −sin y.
+pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
+    let wi_wt = -row.sin_y;
+    for ((o, &cx), &sx) in out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x) {
+        let c = cx * row.cos_y - sx * row.sin_y;
+        *o = g1p(cx, sx, row.cos_y, c, wi_wt);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framework::Point;
+    use std::f32::consts::{FRAC_PI_3, FRAC_PI_4, FRAC_PI_6};
+
+    #[test]
+    fn hand_derived_values() {
+        let p = Params::default();
+        // x = π/4, y = π/12: cos x cos(x+y) / cos y = 0.70711 · 0.5 / 0.96593 = 0.3660254
+        // (= (√3 − 1)/2, since cos(π/12) = (√6 + √2)/4).
+        let c = Cosines::planar(Point::new(FRAC_PI_4, std::f32::consts::PI / 12.0));
+        assert!((g(c, &p) - 0.366_025_4).abs() < 1e-6);
+        // x = π/3, y = −π/6 (light between Ns and Ng, x + y = π/6):
+        // cos x · cos(π/6) / (cos(π/6) + sin(π/6) · sin(π/3)) = 0.5 · 0.86603 / (0.86603 + 0.43301)
+        // = 0.3333333.
+        let c = Cosines::planar(Point::new(FRAC_PI_3, -FRAC_PI_6));
+        assert!((g(c, &p) - 1.0 / 3.0).abs() < 1e-6);
+        // x = 0: no bump, G = V.
+        assert_eq!(g(Cosines::planar(Point::new(0.0, 1.2)), &p), 1.0);
+        // Below the horizon: 0.
+        assert_eq!(g(Cosines::planar(Point::new(1.0, 0.8)), &p), 0.0);
+    }
+}

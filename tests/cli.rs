@@ -616,3 +616,88 @@ fn figure_single_and_compare() {
         &["A,B"],
     );
 }
+
+#[test]
+fn extra_panels_and_the_shading_offset_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let fig = dir.path().join("ext.png");
+    let o = run(&[
+        "figure",
+        "-o",
+        fig.to_str().unwrap(),
+        "--extras",
+        "--panel-size",
+        "48",
+        "--offset",
+        "0.8",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info, _) = decode_png(&fig);
+    assert_eq!(
+        text_chunk(&info, "Technique").as_deref(),
+        Some("none,harsh,estevez,chiang,dreamworks,sine,schussler,shading-offset,estevez-smooth")
+    );
+    assert!(
+        text_chunk(&info, "Parameters")
+            .unwrap()
+            .contains("offset=0.8")
+    );
+    let csv = dir.path().join("so.csv");
+    let o = run(&[
+        "export",
+        "-t",
+        "offset",
+        "-o",
+        csv.to_str().unwrap(),
+        "--size",
+        "4x4",
+        "--offset",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let p = Params {
+        offset: 1.0,
+        ..Params::default()
+    };
+    let grid =
+        Field::new(Technique::ShadingOffset, p, Quantity::G).evaluate(GridSize::square(4).unwrap());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let values: Vec<f32> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.rsplit(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(values, grid.values);
+    assert_fails(
+        &run(&[
+            "export",
+            "-t",
+            "none",
+            "-o",
+            csv.to_str().unwrap(),
+            "--offset",
+            "1.5",
+        ]),
+        2,
+        &["offset 1.5", "0 to 1"],
+    );
+    let row = dir.path().join("row.png");
+    let o = run(&[
+        "sphere",
+        "--row",
+        "--extras",
+        "-o",
+        row.to_str().unwrap(),
+        "--size",
+        "32",
+        "--spp",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info, _) = decode_png(&row);
+    assert_eq!(
+        text_chunk(&info, "Technique").as_deref(),
+        Some("row (a)–(i)")
+    );
+    assert!(info.width > 9 * 32);
+}

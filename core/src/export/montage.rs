@@ -116,14 +116,22 @@ impl Montage {
     pub fn caption(&self) -> String {
         let p = &self.params;
         let on = |b: bool| if b { "on" } else { "off" };
-        format!(
+        let mut caption = format!(
             "{}   ·   α = {} rad, δ = {} rad   ·   Chiang smoothing {}   ·   Estevez α² clamp {}",
             self.quantity.label(),
             trim(p.alpha),
             trim(p.delta),
             on(p.smoothing),
             on(p.clamp_alpha2)
-        )
+        );
+        let shown = self
+            .techniques
+            .iter()
+            .chain(self.difference.iter().flat_map(|(a, b)| [a, b]));
+        if shown.into_iter().any(|&t| t == Technique::ShadingOffset) {
+            caption += &format!("   ·   shading offset s = {}", trim(p.offset));
+        }
+        caption
     }
 
     /// Draws the montage.

@@ -68,7 +68,10 @@ mod tests {
         // y = π/4: cos(π/3) / cos(π/4) = 0.5 / 0.70711 = 0.7071068, whatever x (while visible).
         for x in [0.0, 0.3, 0.6] {
             let c = Cosines::planar(Point::new(x, FRAC_PI_4));
-            assert!((g(c, &p) - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-5, "x = {x}");
+            assert!(
+                (g(c, &p) - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-5,
+                "x = {x}"
+            );
         }
         // y = −π/3 (toward Ng): cos(4π/9) / cos(π/3) = 0.1736482 / 0.5 = 0.3472964.
         let c = Cosines::planar(Point::new(0.2, -FRAC_PI_3));

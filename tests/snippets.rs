@@ -103,7 +103,7 @@ fn check(values: &[Vec<f32>], samples: &[[Vec3; 3]], lang: &str) {
 }
 
 fn module_name(t: Technique, n: usize) -> String {
-    format!("st_{}_{n}", t.id())
+    format!("st_{}_{n}", t.id().replace('-', "_"))
 }
 
 #[test]

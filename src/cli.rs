@@ -9,7 +9,8 @@ use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use terminator_core::export::{self, Montage};
+use terminator_core::export::{self, Metadata, Montage};
+use terminator_core::expr::UserTechnique;
 use terminator_core::metrics;
 use terminator_core::shading::export_sphere;
 use terminator_core::snippet::{self, Lang};
@@ -93,8 +94,17 @@ impl ParamArgs {
 #[derive(Debug, Args)]
 pub struct ExportArgs {
     /// Technique id or alias (see `techniques`).
-    #[arg(long, short, value_name = "T", value_parser = parse_technique)]
-    pub technique: Technique,
+    #[arg(long, short, value_name = "T", value_parser = parse_technique, required_unless_present_any = ["expr", "technique_file"])]
+    pub technique: Option<Technique>,
+    /// A user-defined technique as an expression, e.g. "smoothstep(0, sin(alpha), ng_wi)".
+    #[arg(long, value_name = "EXPR", conflicts_with_all = ["technique", "technique_file"])]
+    pub expr: Option<String>,
+    /// A user-defined technique from a TOML file (name, expr, [[param]]); see techniques/.
+    #[arg(long, value_name = "FILE", conflicts_with = "technique")]
+    pub technique_file: Option<PathBuf>,
+    /// Set a declared parameter of a user technique, NAME=VALUE (repeatable).
+    #[arg(long = "param", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+    pub user_params: Vec<(String, f32)>,
     /// Output file: .png (colour-mapped), .csv (x,y,value rows) or .exr (32-bit float).
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
@@ -321,6 +331,59 @@ fn parse_technique(s: &str) -> Result<Technique, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
 
+fn parse_assignment(s: &str) -> Result<(String, f32), String> {
+    let (name, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("expected NAME=VALUE, got '{s}'"))?;
+    let v = value
+        .trim()
+        .parse::<f32>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| format!("'{value}' is not a finite number"))?;
+    Ok((name.trim().to_owned(), v))
+}
+
+/// The user technique an export asks for, with its parameter values.
+fn user_technique(a: &ExportArgs) -> Result<Option<(UserTechnique, Vec<f32>)>, Error> {
+    let t = match (&a.expr, &a.technique_file) {
+        (Some(src), _) => {
+            UserTechnique::new("expr", src, vec![], "").map_err(|e| Error::OutOfRange {
+                name: "expression",
+                value: format!("'{src}' {e}"),
+                allowed: "see `terminator-explorer export --help` for variables and functions",
+            })?
+        }
+        (None, Some(path)) => UserTechnique::load(path)?,
+        (None, None) => return Ok(None),
+    };
+    let mut values = t.defaults();
+    for (name, v) in &a.user_params {
+        let Some(k) = t.params.iter().position(|p| &p.name == name) else {
+            let names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
+            return Err(Error::OutOfRange {
+                name: "parameter",
+                value: format!("'{name}'"),
+                allowed: if names.is_empty() {
+                    "none: this technique declares no parameters"
+                } else {
+                    "one the technique file declares"
+                },
+            });
+        };
+        let d = &t.params[k];
+        if !(d.min..=d.max).contains(v) {
+            return Err(Error::OutOfRange {
+                name: "parameter value",
+                value: format!("{name}={v}"),
+                allowed: "within the declared min and max",
+            });
+        }
+        values[k] = *v;
+    }
+    Ok(Some((t, values)))
+}
+
 fn parse_pair(s: &str) -> Result<(Technique, Technique), String> {
     let (a, b) = s
         .split_once(',')
@@ -401,14 +464,49 @@ pub fn run(command: Command) -> ExitCode {
 fn execute(command: Command) -> Result<(), Error> {
     match command {
         Command::Export(a) => {
-            let field = Field::new(a.technique, a.params.params()?, a.quantity);
+            let params = a.params.params()?;
+            if let Some((t, values)) = user_technique(&a)? {
+                export::Format::from_path(&a.out)?;
+                let (mut grid, clamped) = t.evaluate(a.size, &params, &values);
+                if a.quantity == Quantity::Shaded {
+                    let size = grid.size;
+                    for (n, v) in grid.values.iter_mut().enumerate() {
+                        *v *= size.y(n as u32 / size.width).cos().max(0.0);
+                    }
+                }
+                let mut meta = Metadata::software();
+                meta.push("Technique", &format!("{} (user: {})", t.name, t.expr));
+                meta.push("Parameters", &params.summary());
+                meta.push("Quantity", a.quantity.id());
+                meta.push("Grid", &a.size.to_string());
+                let format = export::export_values(&a.out, &grid, a.quantity, a.colormap, &meta)?;
+                println!(
+                    "wrote {} ({format:?}, {} cells, user technique {})",
+                    a.out.display(),
+                    a.size,
+                    t.name
+                );
+                if clamped.total() > 0 {
+                    eprintln!(
+                        "note: {} cells were clamped into [0, 1] ({} not finite, {} out of range)",
+                        clamped.total(),
+                        clamped.non_finite,
+                        clamped.out_of_range
+                    );
+                }
+                return Ok(());
+            }
+            let Some(technique) = a.technique else {
+                return Err(Error::UnknownTechnique(String::new()));
+            };
+            let field = Field::new(technique, params, a.quantity);
             let format = export::export_grid(&a.out, &field, a.size, a.colormap)?;
             println!(
                 "wrote {} ({:?}, {} cells, {} {})",
                 a.out.display(),
                 format,
                 a.size,
-                a.technique,
+                technique,
                 a.quantity
             );
         }

@@ -701,3 +701,115 @@ fn extra_panels_and_the_shading_offset_flag() {
     );
     assert!(info.width > 9 * 32);
 }
+
+#[test]
+fn export_user_defined_techniques() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("u.csv");
+    // Eq. 3 by hand equals the built-in dreamworks with δ = 0.
+    let o = run(&[
+        "export",
+        "--expr",
+        "smoothstep(0, sin(alpha), ng_wi)",
+        "-o",
+        csv.to_str().unwrap(),
+        "--size",
+        "16x8",
+        "--preset",
+        "eq3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let got: Vec<f32> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.rsplit(',').next().unwrap().parse().unwrap())
+        .collect();
+    let p = Params::default().with_preset(terminator_core::Preset::Eq3);
+    let want =
+        Field::new(Technique::DreamWorks, p, Quantity::G).evaluate(GridSize::new(16, 8).unwrap());
+    assert!(
+        got.iter()
+            .zip(&want.values)
+            .all(|(a, b)| (a - b).abs() < 1e-5)
+    );
+    // A technique file with a declared parameter set from the command line.
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("techniques/cosine-power.toml");
+    let png = dir.path().join("u.png");
+    let o = run(&[
+        "export",
+        "--technique-file",
+        file.to_str().unwrap(),
+        "--param",
+        "k=3",
+        "-o",
+        png.to_str().unwrap(),
+        "--size",
+        "8",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info, _) = decode_png(&png);
+    assert!(
+        text_chunk(&info, "Technique")
+            .unwrap()
+            .contains("cosine-power")
+    );
+    // Clamped values are reported, not hidden.
+    let o = run(&[
+        "export",
+        "--expr",
+        "2 * ng_wi - 0.5",
+        "-o",
+        csv.to_str().unwrap(),
+        "--size",
+        "8",
+    ]);
+    assert!(o.status.success());
+    assert!(stderr(&o).contains("clamped into [0, 1]"), "{}", stderr(&o));
+    // Bad input: one line, exit 2, nothing written.
+    let bad = dir.path().join("bad.csv");
+    let b = bad.to_str().unwrap();
+    assert_fails(
+        &run(&["export", "--expr", "ng_wi +", "-o", b]),
+        2,
+        &["column 8", "expected"],
+    );
+    assert_fails(
+        &run(&["export", "--expr", "foo(x)", "-o", b]),
+        2,
+        &["unknown function 'foo'"],
+    );
+    assert_fails(
+        &run(&[
+            "export",
+            "--technique-file",
+            file.to_str().unwrap(),
+            "--param",
+            "q=1",
+            "-o",
+            b,
+        ]),
+        2,
+        &["'q'"],
+    );
+    assert_fails(
+        &run(&[
+            "export",
+            "--technique-file",
+            file.to_str().unwrap(),
+            "--param",
+            "k=99",
+            "-o",
+            b,
+        ]),
+        2,
+        &["k=99"],
+    );
+    assert_fails(
+        &run(&["export", "--technique-file", "/no/such.toml", "-o", b]),
+        1,
+        &["/no/such.toml"],
+    );
+    assert!(!bad.exists());
+}

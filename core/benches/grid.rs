@@ -1,5 +1,6 @@
 //! Grid evaluation speed for every technique at 1024×1024: single-threaded and over rayon's
-//! threads, reported in cells per second. Also colouring a grid through a colour-map table.
+//! threads, reported in cells per second. Also colouring a grid through a colour-map table, and
+//! the shipped user-defined techniques (expressions) at 512², one core.
 //!
 //! `cargo bench -p terminator-core --bench grid`
 
@@ -37,5 +38,21 @@ fn colorize(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, evaluate, colorize);
+fn user_expressions(c: &mut Criterion) {
+    let size = GridSize::square(512).unwrap();
+    let mut group = c.benchmark_group("user_expression_512");
+    group.throughput(Throughput::Elements(size.cells() as u64));
+    let examples = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../techniques");
+    for file in ["eq3.toml", "cosine-power.toml", "schussler.toml"] {
+        let t = terminator_core::expr::UserTechnique::load(&examples.join(file)).unwrap();
+        let values = t.defaults();
+        group.bench_function(
+            BenchmarkId::new("serial", file.trim_end_matches(".toml")),
+            |b| b.iter(|| t.evaluate(size, &Params::default(), black_box(&values))),
+        );
+    }
+    group.finish();
+}
+
+criterion_group!(benches, evaluate, colorize, user_expressions);
 criterion_main!(benches);

@@ -58,6 +58,22 @@ pub enum Error {
         /// What is allowed, e.g. "0 to 89 degrees".
         allowed: &'static str,
     },
+    /// A technique file that cannot be used.
+    #[error("invalid technique file '{path}': {message}", path = path.display())]
+    TechniqueFile {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// A file that cannot be read.
+    #[error("cannot read '{path}': {source}", path = path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// What the operating system said.
+        source: std::io::Error,
+    },
     /// An output path whose extension names no format this command writes.
     #[error("unsupported output file '{path}': the extension must be one of {allowed}", path = path.display())]
     UnsupportedExtension {
@@ -88,7 +104,10 @@ impl Error {
     /// True for mistakes in what the user asked for (exit code 2), false for failures of the
     /// file system or encoders (exit code 1).
     pub fn is_usage(&self) -> bool {
-        !matches!(self, Error::Io { .. } | Error::Encode { .. })
+        !matches!(
+            self,
+            Error::Io { .. } | Error::Encode { .. } | Error::Read { .. }
+        )
     }
 }
 

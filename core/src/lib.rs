@@ -19,6 +19,7 @@
 pub mod colormap;
 pub mod error;
 pub mod export;
+pub mod expr;
 pub mod framework;
 pub mod grid;
 pub mod metrics;

@@ -10,7 +10,8 @@ pub mod png;
 pub mod text;
 
 use crate::colormap::Colormap;
-use crate::grid::{Field, GridSize};
+use crate::grid::{Field, Grid, GridSize};
+use crate::params::Quantity;
 use crate::{Error, Result};
 use std::path::Path;
 
@@ -80,6 +81,24 @@ pub fn export_grid(
         }
         Format::Csv => csv::write_csv(path, &grid, field.quantity)?,
         Format::Exr => exr::write_exr(path, &grid, &Metadata::for_field(field, size, None))?,
+    }
+    Ok(format)
+}
+
+/// Writes already evaluated values in the format the extension names (PNG colour-mapped, CSV,
+/// EXR), with `meta` in the PNG text chunks and EXR header. Atomic.
+pub fn export_values(
+    path: &Path,
+    grid: &Grid,
+    quantity: Quantity,
+    colormap: Colormap,
+    meta: &Metadata,
+) -> Result<Format> {
+    let format = Format::from_path(path)?;
+    match format {
+        Format::Png => png::write_png(path, &colormap.lut().colorize(grid), meta)?,
+        Format::Csv => csv::write_csv(path, grid, quantity)?,
+        Format::Exr => exr::write_exr(path, grid, meta)?,
     }
     Ok(format)
 }

@@ -1,0 +1,378 @@
+//! User-defined terminators: a technique written as an expression over the framework's
+//! variables, with its own declared parameters, loadable from a small TOML file.
+//!
+//! ```toml
+//! name = "eq3-by-hand"
+//! description = "Deshmukh & Green 2020, Eq. 3, written by hand"
+//! expr = "smoothstep(0, sin(alpha), ng_wi)"
+//!
+//! [[param]]            # optional, any number; each becomes a slider
+//! name = "k"
+//! min = 0.0
+//! max = 4.0
+//! default = 1.0
+//! ```
+//!
+//! Variables: `x`, `y` (planar), `ng_wi`, `ns_wi`, `ng_ns`, `sin_x` (the vector dot products),
+//! `alpha`, `delta`, `pi` and the declared parameters. Functions: `sin cos tan asin acos atan
+//! sqrt exp ln abs min max pow clamp lerp smoothstep step`, with GLSL's argument orders
+//! (`clamp(v, lo, hi)`, `smoothstep(e0, e1, v)`, `step(edge, v)`, `lerp(a, b, t)` = `mix`).
+//! Results that come out NaN, infinite or outside [0, 1] are clamped (NaN to 0) and counted.
+
+pub mod parse;
+pub mod program;
+
+use crate::framework::{Cosines, Point};
+use crate::grid::{Grid, GridSize};
+use crate::params::Params;
+use crate::{Error, Result};
+pub use parse::ParseError;
+pub use program::Program;
+use program::slot;
+use serde::Deserialize;
+use std::path::Path;
+
+/// A declared parameter of a user technique.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+pub struct ParamDecl {
+    /// Its name in the expression.
+    pub name: String,
+    /// The slider's lower end.
+    #[serde(default)]
+    pub min: f32,
+    /// The slider's upper end.
+    #[serde(default = "one")]
+    pub max: f32,
+    /// Its value until changed.
+    #[serde(default)]
+    pub default: f32,
+}
+
+fn one() -> f32 {
+    1.0
+}
+
+#[derive(Deserialize)]
+struct File {
+    name: String,
+    expr: String,
+    #[serde(default)]
+    description: String,
+    #[serde(default)]
+    param: Vec<ParamDecl>,
+}
+
+/// A technique written as an expression.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UserTechnique {
+    /// Its name.
+    pub name: String,
+    /// What it is.
+    pub description: String,
+    /// The expression as written.
+    pub expr: String,
+    /// Declared parameters.
+    pub params: Vec<ParamDecl>,
+    /// The compiled expression.
+    pub program: Program,
+}
+
+/// Values clamped into [0, 1] during an evaluation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Clamped {
+    /// Cells whose value was NaN or infinite.
+    pub non_finite: usize,
+    /// Cells whose finite value was below 0 or above 1.
+    pub out_of_range: usize,
+}
+
+impl Clamped {
+    /// All clamped cells.
+    pub fn total(&self) -> usize {
+        self.non_finite + self.out_of_range
+    }
+}
+
+/// A value forced into [0, 1], NaN to 0, with the reason counted.
+#[inline]
+fn sanitize(v: f32, clamped: &mut Clamped) -> f32 {
+    if !v.is_finite() {
+        clamped.non_finite += 1;
+        if v == f32::INFINITY { 1.0 } else { 0.0 }
+    } else if !(0.0..=1.0).contains(&v) {
+        clamped.out_of_range += 1;
+        v.clamp(0.0, 1.0)
+    } else {
+        v
+    }
+}
+
+impl UserTechnique {
+    /// A technique from its parts; the expression is compiled and checked here.
+    pub fn new(
+        name: &str,
+        expr: &str,
+        params: Vec<ParamDecl>,
+        description: &str,
+    ) -> std::result::Result<Self, ParseError> {
+        let names: Vec<String> = params.iter().map(|p| p.name.clone()).collect();
+        let program = Program::compile(expr, &names)?;
+        Ok(Self {
+            name: name.to_owned(),
+            description: description.to_owned(),
+            expr: expr.to_owned(),
+            params,
+            program,
+        })
+    }
+
+    /// Reads a technique file (TOML: `name`, `expr`, optional `description` and `[[param]]`).
+    pub fn from_toml(text: &str, origin: &Path) -> Result<Self> {
+        let bad = |message: String| Error::TechniqueFile {
+            path: origin.to_path_buf(),
+            message,
+        };
+        let f: File = toml::from_str(text).map_err(|e| bad(e.message().to_owned()))?;
+        for p in &f.param {
+            let names_ok =
+                p.name.chars().all(|c| c.is_alphanumeric() || c == '_') && !p.name.is_empty();
+            if !names_ok || program::VARIABLES.iter().any(|(n, _)| *n == p.name) || p.name == "pi" {
+                return Err(bad(format!(
+                    "parameter name '{}' is not allowed (letters, digits and _, not a built-in variable)",
+                    p.name
+                )));
+            }
+            if !(p.min.is_finite()
+                && p.max.is_finite()
+                && p.min < p.max
+                && (p.min..=p.max).contains(&p.default))
+            {
+                return Err(bad(format!(
+                    "parameter '{}' needs finite min < max and a default between them",
+                    p.name
+                )));
+            }
+        }
+        Self::new(&f.name, &f.expr, f.param, &f.description).map_err(|e| bad(format!("expr {e}")))
+    }
+
+    /// Reads a technique file from disk.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Read {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_toml(&text, path)
+    }
+
+    /// The declared parameters' defaults.
+    pub fn defaults(&self) -> Vec<f32> {
+        self.params.iter().map(|p| p.default).collect()
+    }
+
+    fn vars(&self, c: &Cosines, point: Point, params: &Params, values: &[f32]) -> Vec<f32> {
+        let mut v = vec![
+            point.x,
+            point.y,
+            c.cos_xy,
+            c.cos_y,
+            c.cos_x,
+            c.sin_x,
+            params.alpha,
+            params.delta,
+        ];
+        v.extend(
+            self.params
+                .iter()
+                .enumerate()
+                .map(|(k, p)| values.get(k).copied().unwrap_or(p.default)),
+        );
+        v
+    }
+
+    /// G at a planar point, clamped into [0, 1].
+    pub fn g_planar(&self, point: Point, params: &Params, values: &[f32]) -> f32 {
+        let p = point.clamped();
+        let c = Cosines::planar(p);
+        sanitize(
+            self.program.eval(&self.vars(&c, p, params, values)),
+            &mut Clamped::default(),
+        )
+    }
+
+    /// G for vectors: the dot products from the vectors, x and y from their framework point.
+    pub fn g_vector(
+        &self,
+        ng: glam::Vec3,
+        ns: glam::Vec3,
+        wi: glam::Vec3,
+        params: &Params,
+        values: &[f32],
+    ) -> f32 {
+        let Some(c) = Cosines::from_vectors(ng, ns, wi) else {
+            return 0.0;
+        };
+        let point = crate::Frame { ng, ns, wi }
+            .point()
+            .unwrap_or(Point::new(0.0, 0.0));
+        sanitize(
+            self.program.eval(&self.vars(&c, point, params, values)),
+            &mut Clamped::default(),
+        )
+    }
+
+    /// Evaluates on a grid, a row at a time, clamping and counting what needed it.
+    pub fn evaluate(&self, size: GridSize, params: &Params, values: &[f32]) -> (Grid, Clamped) {
+        let w = size.width as usize;
+        let xs: Vec<f32> = (0..size.width).map(|i| size.x(i)).collect();
+        let (sx, cx): (Vec<f32>, Vec<f32>) = xs.iter().map(|x| x.sin_cos()).unzip();
+        let consts: Vec<f32> = [params.alpha, params.delta]
+            .into_iter()
+            .chain(
+                self.params
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| values.get(k).copied().unwrap_or(p.default)),
+            )
+            .collect();
+        let mut out = vec![0.0f32; size.cells()];
+        let mut scratch = Vec::new();
+        let mut clamped = Clamped::default();
+        for (j, row) in out.chunks_mut(w).enumerate() {
+            let y = size.y(j as u32);
+            let (sy, cy) = y.sin_cos();
+            self.program.eval_row(row, &mut scratch, |s, buf| match s {
+                slot::X => buf.copy_from_slice(&xs),
+                slot::Y => buf.fill(y),
+                slot::NG_WI => {
+                    for ((b, c), s) in buf.iter_mut().zip(&cx).zip(&sx) {
+                        *b = c * cy - s * sy;
+                    }
+                }
+                slot::NS_WI => buf.fill(cy),
+                slot::NG_NS => buf.copy_from_slice(&cx),
+                slot::SIN_X => buf.copy_from_slice(&sx),
+                s => buf.fill(consts.get(s - slot::ALPHA).copied().unwrap_or(0.0)),
+            });
+            row.iter_mut().for_each(|v| *v = sanitize(*v, &mut clamped));
+        }
+        (Grid { size, values: out }, clamped)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Field, Quantity, Technique};
+
+    fn examples() -> std::path::PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../techniques")
+    }
+
+    fn max_diff(a: &Grid, b: &Grid) -> f32 {
+        a.values
+            .iter()
+            .zip(&b.values)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f32::max)
+    }
+
+    #[test]
+    fn the_shipped_examples_match_their_built_in_counterparts() {
+        let size = GridSize::new(96, 192).unwrap();
+        let eq3 = UserTechnique::load(&examples().join("eq3.toml")).unwrap();
+        let p = Params {
+            delta: 0.0,
+            ..Params::default()
+        };
+        let (g, clamped) = eq3.evaluate(size, &p, &eq3.defaults());
+        let builtin = Field::new(Technique::DreamWorks, p, Quantity::G).evaluate(size);
+        assert!(max_diff(&g, &builtin) < 1e-5, "{}", max_diff(&g, &builtin));
+        assert_eq!(clamped.total(), 0);
+
+        let g1p = UserTechnique::load(&examples().join("schussler.toml")).unwrap();
+        let (g, _) = g1p.evaluate(size, &Params::default(), &g1p.defaults());
+        let builtin =
+            Field::new(Technique::Schussler, Params::default(), Quantity::G).evaluate(size);
+        assert!(max_diff(&g, &builtin) < 1e-5, "{}", max_diff(&g, &builtin));
+
+        let power = UserTechnique::load(&examples().join("cosine-power.toml")).unwrap();
+        assert_eq!(power.params[0].name, "k");
+        let (g, _) = power.evaluate(size, &Params::default(), &[1.0]);
+        // With k = 1 the cosine power is the plain cosine: the harsh cut.
+        let harsh = Field::new(Technique::Harsh, Params::default(), Quantity::G).evaluate(size);
+        let off: Vec<usize> = (0..g.values.len())
+            .filter(|&n| (g.values[n] - harsh.values[n]).abs() > 1e-5)
+            .collect();
+        assert!(
+            off.len() < size.height as usize,
+            "{} cells differ",
+            off.len()
+        );
+        let (soft, _) = power.evaluate(size, &Params::default(), &[2.0]);
+        assert!(
+            soft.values
+                .iter()
+                .zip(&g.values)
+                .all(|(a, b)| a <= &(b + 1e-6)),
+            "a higher power only darkens"
+        );
+    }
+
+    #[test]
+    fn planar_and_row_evaluations_agree() {
+        let t = UserTechnique::new(
+            "t",
+            "smoothstep(0, sin(alpha + delta * (1 - ng_ns)), ng_wi)",
+            vec![],
+            "",
+        )
+        .unwrap();
+        let size = GridSize::new(16, 32).unwrap();
+        let (g, _) = t.evaluate(size, &Params::default(), &[]);
+        for j in 0..size.height {
+            for i in 0..size.width {
+                let want = t.g_planar(size.point(i, j), &Params::default(), &[]);
+                assert!((g.at(i, j) - want).abs() < 1e-5);
+            }
+        }
+        let f = size.point(5, 9).frame();
+        let v = t.g_vector(f.ng, f.ns, f.wi, &Params::default(), &[]);
+        assert!((v - g.at(5, 9)).abs() < 1e-4);
+    }
+
+    #[test]
+    fn bad_values_are_clamped_and_counted() {
+        let t = UserTechnique::new("t", "1 / (x - 0.5) + ln(y)", vec![], "").unwrap();
+        let (g, clamped) = t.evaluate(GridSize::new(8, 8).unwrap(), &Params::default(), &[]);
+        assert!(g.values.iter().all(|v| (0.0..=1.0).contains(v)));
+        assert!(
+            clamped.non_finite > 0 && clamped.out_of_range > 0,
+            "{clamped:?}"
+        );
+    }
+
+    #[test]
+    fn bad_files_say_what_is_wrong() {
+        let origin = Path::new("mine.toml");
+        let cases = [
+            ("name = 'a'", "expr"),
+            ("name = 'a'\nexpr = 'ng_wi +'", "expr at column 8"),
+            (
+                "name = 'a'\nexpr = 'k'\n[[param]]\nname = 'x'",
+                "not allowed",
+            ),
+            (
+                "name = 'a'\nexpr = 'k'\n[[param]]\nname = 'k'\nmin = 1\nmax = 0",
+                "min < max",
+            ),
+            ("not toml at all ===", "mine.toml"),
+        ];
+        for (text, want) in cases {
+            let e = UserTechnique::from_toml(text, origin)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(want) && e.contains("mine.toml"), "{text:?}: {e}");
+        }
+    }
+}

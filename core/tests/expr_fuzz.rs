@@ -1,0 +1,76 @@
+//! No input, however malformed, can panic the expression parser or evaluator; every result is
+//! finite and in [0, 1]. (The coverage-guided twin of this test is `fuzz/fuzz_targets/expr.rs`.)
+
+use proptest::prelude::*;
+use terminator_core::expr::UserTechnique;
+use terminator_core::{GridSize, Params, Point};
+
+/// Strings from the language's own alphabet, so that many of them parse.
+fn near_miss() -> impl Strategy<Value = String> {
+    let atoms = prop::sample::select(vec![
+        "x",
+        "y",
+        "ng_wi",
+        "ns_wi",
+        "ng_ns",
+        "sin_x",
+        "alpha",
+        "delta",
+        "pi",
+        "k",
+        "1",
+        "0",
+        "-",
+        "+",
+        "*",
+        "/",
+        "^",
+        "(",
+        ")",
+        ",",
+        "sin(",
+        "acos(",
+        "ln(",
+        "sqrt(",
+        "pow(",
+        "clamp(",
+        "smoothstep(",
+        "step(",
+        "lerp(",
+        "max(",
+        "min(",
+        "1e9",
+        "1e-40",
+        ".5",
+        " ",
+    ]);
+    prop::collection::vec(atoms, 0..40).prop_map(|v| v.concat())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 3000, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn arbitrary_strings_never_panic(src in any::<String>()) {
+        let _ = UserTechnique::new("t", &src, vec![], "");
+    }
+
+    #[test]
+    fn near_misses_parse_or_fail_cleanly_and_evaluate_in_range(src in near_miss(), x in -1.0f32..2.0, y in -2.0f32..2.0) {
+        let decl = terminator_core::expr::ParamDecl { name: "k".into(), min: 0.0, max: 2.0, default: 1.0 };
+        match UserTechnique::new("t", &src, vec![decl], "") {
+            Ok(t) => {
+                let v = t.g_planar(Point::new(x, y), &Params::default(), &[1.0]);
+                prop_assert!(v.is_finite() && (0.0..=1.0).contains(&v), "{src:?} = {v}");
+                let (g, _) = t.evaluate(GridSize::new(3, 4).unwrap(), &Params::default(), &[1.0]);
+                prop_assert!(g.values.iter().all(|v| (0.0..=1.0).contains(v)));
+            }
+            Err(e) => prop_assert!(e.pos <= src.chars().count(), "{src:?}: {e}"),
+        }
+    }
+
+    #[test]
+    fn arbitrary_technique_files_never_panic(text in any::<String>()) {
+        let _ = UserTechnique::from_toml(&text, std::path::Path::new("fuzz.toml"));
+    }
+}

@@ -70,9 +70,9 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
 
     ui.horizontal(|ui| {
         ui.label("View");
-        ui.selectable_value(&mut settings.view, View::Single, "Single");
-        ui.selectable_value(&mut settings.view, View::Figure1, "Figure 1");
-        ui.selectable_value(&mut settings.view, View::Compare, "Compare");
+        for (view, label) in View::ALL {
+            ui.selectable_value(&mut settings.view, view, label);
+        }
     });
 
     ComboBox::from_label("Technique")

@@ -413,6 +413,7 @@ impl ExplorerApp {
                         .add(egui::Button::new("Export…").shortcut_text("Ctrl+E"))
                         .clicked()
                     {
+                        self.export.target = export_dialog::ExportTarget::View;
                         self.export.open = true;
                     }
                     if ui.button("Reset all").clicked() {
@@ -426,9 +427,9 @@ impl ExplorerApp {
                     }
                 });
                 ui.menu_button("View", |ui| {
-                    ui.selectable_value(&mut self.settings.view, View::Single, "Single");
-                    ui.selectable_value(&mut self.settings.view, View::Figure1, "Figure 1");
-                    ui.selectable_value(&mut self.settings.view, View::Compare, "Compare");
+                    for (view, label) in View::ALL {
+                        ui.selectable_value(&mut self.settings.view, view, label);
+                    }
                     if ui
                         .add(egui::Button::new("Next technique").shortcut_text("Ctrl+T"))
                         .clicked()

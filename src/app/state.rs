@@ -19,6 +19,15 @@ pub enum View {
     Compare,
 }
 
+impl View {
+    /// Every view with its label, in menu order.
+    pub const ALL: [(View, &'static str); 3] = [
+        (View::Single, "Single"),
+        (View::Figure1, "Figure 1"),
+        (View::Compare, "Compare"),
+    ];
+}
+
 /// Which way the cross-section cuts the square.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Section {

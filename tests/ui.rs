@@ -389,3 +389,35 @@ fn copy_code_puts_the_snippet_on_the_clipboard() {
     assert!(code.contains("float shadow_terminator(vec3 ng, vec3 ns, vec3 wi)"));
     h.get_by_label_contains("Copied the GLSL snippet");
 }
+
+#[test]
+fn hovering_the_heatmap_reads_out_every_technique_and_clicking_pins() {
+    let mut h = harness(ExplorerApp::default());
+    let heading = h
+        .get_by_label_contains("(e) dreamworks — DreamWorks")
+        .rect();
+    let inside = egui::pos2(heading.left() + 250.0, heading.bottom() + 200.0);
+    h.hover_at(inside);
+    h.run();
+    // The readout lists x and y in radians and degrees, and a value for every technique.
+    assert!(h.query_all_by_label_contains(" rad (").count() >= 3);
+    for t in Technique::ALL {
+        assert!(
+            h.query_all_by_label(t.name()).count() >= 1,
+            "no readout row for {t}"
+        );
+    }
+    assert!(h.state().settings.pinned.is_none());
+    h.drag_at(inside);
+    h.run();
+    h.drop_at(inside);
+    h.run();
+    let (x, y) = h.state().settings.pinned.expect("a click pins the point");
+    assert!(
+        (0.0..=std::f32::consts::FRAC_PI_2).contains(&x) && y.abs() <= std::f32::consts::FRAC_PI_2
+    );
+    // Away from the plots the readout shows the pinned point.
+    h.hover_at(egui::pos2(5.0, 845.0));
+    h.run();
+    h.get_by_label("Pinned point");
+}

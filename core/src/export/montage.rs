@@ -138,8 +138,8 @@ impl Montage {
     pub fn render(&self) -> RgbImage {
         let n = self.panel_size;
         let l = Layout::new(self);
-        let (nf, f, fl, pad, tick, lh, top, gap, bar_w) =
-            (l.n, l.f, l.fl, l.pad, l.tick, l.lh, l.top, l.gap, l.bar_w);
+        let (nf, f, pad, tick, lh, top, gap, bar_w) =
+            (l.n, l.f, l.pad, l.tick, l.lh, l.top, l.gap, l.bar_w);
         let left = l.left;
         let panels = self.techniques.len() as f32;
         let mut img =
@@ -163,64 +163,23 @@ impl Montage {
             .filter(|(k, _)| n >= 160 || k % 2 == 0)
             .map(|(_, t)| *t)
             .collect();
-        for (p, &technique) in self.techniques.iter().enumerate() {
+        let grids: Vec<_> = self
+            .techniques
+            .iter()
+            .map(|&t| Field::new(t, self.params, self.quantity).evaluate(size))
+            .collect();
+        let top_px = top.round();
+        for (p, (&technique, grid)) in self.techniques.iter().zip(&grids).enumerate() {
             let x0 = (left + p as f32 * (nf + gap)).round();
-            let y0 = top.round();
-            let grid = Field::new(technique, self.params, self.quantity).evaluate(size);
-            let heat = lut.colorize(&grid);
-            image::imageops::replace(&mut img, &heat, x0 as i64, y0 as i64);
-            frame(&mut img, x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
-            // Panel label above.
-            let label = technique.panel_label();
-            draw_text(
-                &mut img,
-                &label,
-                (x0 + nf / 2.0, y0 - pad * 0.3),
-                fl,
-                (HAlign::Center, VAlign::Bottom),
-                INK,
-            );
-            // x ticks and labels below.
-            for &(x, text) in &x_ticks {
-                let u = (x0 + x / (PI / 2.0) * (nf - 1.0)).round() as i64;
-                vline(&mut img, u, y0 as i64 + n as i64 + 1, tick as i64, INK);
-                let ty = y0 + nf + tick + 3.0;
-                draw_text(
-                    &mut img,
-                    text,
-                    (u as f32, ty),
-                    f,
-                    (HAlign::Center, VAlign::Top),
-                    INK,
-                );
-            }
-            draw_text(
-                &mut img,
-                "x = ∠(Ns, Ng)",
-                (x0 + nf / 2.0, y0 + nf + tick + 3.0 + lh),
-                f,
-                (HAlign::Center, VAlign::Top),
-                MUTED,
-            );
-            // y ticks on every panel, labels on the first.
-            for &(y, text) in &Y_TICKS {
-                let v = (y0 + (PI / 2.0 - y) / PI * (nf - 1.0)).round() as i64;
-                hline(&mut img, x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
-                if p == 0 {
-                    let tx = x0 - tick - 4.0;
-                    draw_text(
-                        &mut img,
-                        text,
-                        (tx, v as f32),
-                        f,
-                        (HAlign::Right, VAlign::Middle),
-                        INK,
-                    );
-                }
-            }
+            let panel = Panel {
+                label: &technique.panel_label(),
+                x_title: true,
+                y_labels: p == 0,
+            };
+            panel.draw(&mut img, &l, &lut.colorize(grid), (x0, top_px), &x_ticks);
             if p == 0 {
                 let cx = pad + lh / 2.0;
-                draw_text_vertical(&mut img, "y = ∠(Ns, ωi)", (cx, y0 + nf / 2.0), f, MUTED);
+                draw_text_vertical(&mut img, "y = ∠(Ns, ωi)", (cx, top_px + nf / 2.0), f, MUTED);
             }
         }
 
@@ -230,68 +189,108 @@ impl Montage {
         colorbar(
             &mut img,
             &l,
-            (bx, top.round() as i64),
+            (bx, top_px as i64),
             |v| lut.color(v),
             &labels,
             self.quantity.label(),
         );
 
-        // The difference panel and its own colour bar.
+        // The difference panel and its own colour bar, from the panels' grids where they are
+        // among them.
         if let Some((a, b)) = self.difference {
-            let ga = Field::new(a, self.params, self.quantity).evaluate(size);
-            let gb = Field::new(b, self.params, self.quantity).evaluate(size);
-            let (diff, m) = crate::colormap::difference(&ga, &gb);
+            let grid_of = |t: Technique| match self.techniques.iter().position(|&u| u == t) {
+                Some(k) => grids[k].clone(),
+                None => Field::new(t, self.params, self.quantity).evaluate(size),
+            };
+            let (diff, m) = crate::colormap::difference(&grid_of(a), &grid_of(b));
             let dl = crate::colormap::diverging_lut();
             let to_unit = |v: f32| 0.5 + 0.5 * v / m;
             let x0 =
                 (bx + bar_w as i64 + l.bar_label_w.ceil() as i64 + tick as i64 + 8 + gap as i64)
                     as f32;
-            let y0 = top.round();
             let pixels: Vec<u8> = diff
                 .values
                 .iter()
                 .flat_map(|&v| dl.color(to_unit(v)))
                 .collect();
             let heat = RgbImage::from_raw(n, n, pixels).expect("n² pixels");
-            image::imageops::replace(&mut img, &heat, x0 as i64, y0 as i64);
-            frame(&mut img, x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
             let label = format!("{} − {}", a.id(), b.id());
-            draw_text(
-                &mut img,
-                &label,
-                (x0 + nf / 2.0, y0 - pad * 0.3),
-                fl,
-                (HAlign::Center, VAlign::Bottom),
-                INK,
-            );
-            for &(x, text) in &x_ticks {
-                let u = (x0 + x / (PI / 2.0) * (nf - 1.0)).round() as i64;
-                vline(&mut img, u, y0 as i64 + n as i64 + 1, tick as i64, INK);
-                draw_text(
-                    &mut img,
-                    text,
-                    (u as f32, y0 + nf + tick + 3.0),
-                    f,
-                    (HAlign::Center, VAlign::Top),
-                    INK,
-                );
-            }
-            for &(y, _) in &Y_TICKS {
-                let v = (y0 + (PI / 2.0 - y) / PI * (nf - 1.0)).round() as i64;
-                hline(&mut img, x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
-            }
+            let panel = Panel {
+                label: &label,
+                x_title: false,
+                y_labels: false,
+            };
+            panel.draw(&mut img, &l, &heat, (x0, top_px), &x_ticks);
             let dbx = (x0 + nf + gap).round() as i64;
             let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(trim);
             colorbar(
                 &mut img,
                 &l,
-                (dbx, top.round() as i64),
+                (dbx, top_px as i64),
                 |v| dl.color(v),
                 &labels,
                 "A − B",
             );
         }
         img
+    }
+}
+
+/// One framed heatmap with its label above, x ticks and labels below and y ticks at its left.
+struct Panel<'a> {
+    label: &'a str,
+    /// Draw the x axis title under the tick labels.
+    x_title: bool,
+    /// Label the y ticks (the leftmost panel).
+    y_labels: bool,
+}
+
+impl Panel<'_> {
+    fn draw(
+        &self,
+        img: &mut RgbImage,
+        l: &Layout,
+        heat: &RgbImage,
+        (x0, y0): (f32, f32),
+        x_ticks: &[(f32, &str)],
+    ) {
+        let (n, nf, f, tick) = (l.n as u32, l.n, l.f, l.tick);
+        image::imageops::replace(img, heat, x0 as i64, y0 as i64);
+        frame(img, x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
+        let above = (x0 + nf / 2.0, y0 - l.pad * 0.3);
+        draw_text(
+            img,
+            self.label,
+            above,
+            l.fl,
+            (HAlign::Center, VAlign::Bottom),
+            INK,
+        );
+        for &(x, text) in x_ticks {
+            let u = (x0 + x / (PI / 2.0) * (nf - 1.0)).round() as i64;
+            vline(img, u, y0 as i64 + n as i64 + 1, tick as i64, INK);
+            let at = (u as f32, y0 + nf + tick + 3.0);
+            draw_text(img, text, at, f, (HAlign::Center, VAlign::Top), INK);
+        }
+        if self.x_title {
+            let at = (x0 + nf / 2.0, y0 + nf + tick + 3.0 + l.lh);
+            draw_text(
+                img,
+                "x = ∠(Ns, Ng)",
+                at,
+                f,
+                (HAlign::Center, VAlign::Top),
+                MUTED,
+            );
+        }
+        for &(y, text) in &Y_TICKS {
+            let v = (y0 + (PI / 2.0 - y) / PI * (nf - 1.0)).round() as i64;
+            hline(img, x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
+            if self.y_labels {
+                let at = (x0 - tick - 4.0, v as f32);
+                draw_text(img, text, at, f, (HAlign::Right, VAlign::Middle), INK);
+            }
+        }
     }
 }
 

@@ -19,18 +19,7 @@ impl Legend {
         let texture = match &self.texture {
             Some((c, t)) if *c == colormap => t.clone(),
             _ => {
-                let lut = colormap.lut();
-                // Row 0 on top holds 1.
-                let pixels = (0..256)
-                    .map(|r| {
-                        let [red, g, b] = lut.0[255 - r];
-                        Color32::from_rgb(red, g, b)
-                    })
-                    .collect();
-                let image = ColorImage::new([1, 256], pixels);
-                let t = ui
-                    .ctx()
-                    .load_texture("legend", image, TextureOptions::LINEAR);
+                let t = gradient_texture(ui, "legend", &colormap.lut());
                 self.texture = Some((colormap, t.clone()));
                 t
             }
@@ -44,23 +33,24 @@ impl Legend {
         let texture = self
             .diverging
             .get_or_insert_with(|| {
-                let lut = terminator_core::colormap::diverging_lut();
-                let pixels = (0..256)
-                    .map(|r| {
-                        let [red, g, b] = lut.0[255 - r];
-                        Color32::from_rgb(red, g, b)
-                    })
-                    .collect();
-                ui.ctx().load_texture(
+                gradient_texture(
+                    ui,
                     "legend-diverging",
-                    ColorImage::new([1, 256], pixels),
-                    TextureOptions::LINEAR,
+                    &terminator_core::colormap::diverging_lut(),
                 )
             })
             .clone();
         let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(|v| format!("{v:.3}"));
         draw_bar(ui, &texture, "A − B", &labels, height);
     }
+}
+
+/// A 1×256 texture of a colour table, 1 in the top row and 0 in the bottom one.
+fn gradient_texture(ui: &Ui, name: &str, lut: &terminator_core::Lut) -> TextureHandle {
+    let mut pixels = super::textures::lut32(lut).to_vec();
+    pixels.reverse();
+    let image = ColorImage::new([1, 256], pixels);
+    ui.ctx().load_texture(name, image, TextureOptions::LINEAR)
 }
 
 /// A vertical gradient bar with five labels from the bottom up and a title.

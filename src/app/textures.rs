@@ -99,9 +99,8 @@ pub struct Timings {
     pub panels: usize,
 }
 
-/// A colour map as egui colours.
-fn lut32(colormap: Colormap) -> [Color32; 256] {
-    let lut = colormap.lut();
+/// A colour table as egui colours.
+pub fn lut32(lut: &terminator_core::Lut) -> [Color32; 256] {
     std::array::from_fn(|n| {
         let [r, g, b] = lut.0[n];
         Color32::from_rgb(r, g, b)
@@ -115,7 +114,7 @@ pub fn render(key: &Key, parallel: bool) -> (ColorImage, Duration, Duration) {
     let mut values = vec![0.0f32; size.cells()];
     key.field().evaluate_into(size, &mut values, parallel);
     let t1 = Instant::now();
-    let lut = lut32(key.colormap);
+    let lut = lut32(&key.colormap.lut());
     let pixels: Vec<Color32> = values
         .iter()
         .map(|&v| lut[terminator_core::Lut::index(v).min(255)])
@@ -252,14 +251,11 @@ impl Heatmaps {
         let ga = a.field().evaluate(a.size());
         let gb = b.field().evaluate(b.size());
         let (diff, range) = terminator_core::colormap::difference(&ga, &gb);
-        let lut = terminator_core::colormap::diverging_lut();
+        let lut = lut32(&terminator_core::colormap::diverging_lut());
         let pixels = diff
             .values
             .iter()
-            .map(|&v| {
-                let [r, g, b] = lut.color(0.5 + 0.5 * v / range);
-                Color32::from_rgb(r, g, b)
-            })
+            .map(|&v| lut[terminator_core::Lut::index(0.5 + 0.5 * v / range).min(255)])
             .collect();
         let image = ColorImage::new(
             [diff.size.width as usize, diff.size.height as usize],

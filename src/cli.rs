@@ -468,11 +468,9 @@ fn execute(command: Command) -> Result<(), Error> {
             if let Some((t, values)) = user_technique(&a)? {
                 export::Format::from_path(&a.out)?;
                 let (mut grid, clamped) = t.evaluate(a.size, &params, &values);
-                if a.quantity == Quantity::Shaded {
-                    let size = grid.size;
-                    for (n, v) in grid.values.iter_mut().enumerate() {
-                        *v *= size.y(n as u32 / size.width).cos().max(0.0);
-                    }
+                let size = grid.size;
+                for (n, v) in grid.values.iter_mut().enumerate() {
+                    *v = a.quantity.apply(*v, size.y(n as u32 / size.width).cos());
                 }
                 let mut meta = Metadata::software();
                 meta.push("Technique", &format!("{} (user: {})", t.name, t.expr));

@@ -22,8 +22,7 @@ pub fn explain(t: Technique, p: Point, params: &Params) -> String {
         _ if !c.visible() => "below the geometric horizon: culled".to_owned(),
         Technique::Harsh => "above the horizon: untouched".to_owned(),
         Technique::Estevez | Technique::EstevezSmooth => {
-            let a2 = (c.sin_x / c.cos_x.max(f32::MIN_POSITIVE)).powi(2) / 8.0;
-            let a2 = if params.clamp_alpha2 { a2.min(1.0) } else { a2 };
+            let a2 = terminator_core::techniques::estevez::alpha2(c.cos_x, c.sin_x, params);
             format!("bump read as roughness α² = {a2:.3}; Smith masking of ωi dims it")
         }
         Technique::Chiang if p.y <= 0.0 => {
@@ -48,7 +47,7 @@ pub fn explain(t: Technique, p: Point, params: &Params) -> String {
             }
         }
         Technique::Schussler => {
-            let wi_wt = c.sin_x * c.cos_xy - c.cos_x * c.wi_t;
+            let wi_wt = terminator_core::techniques::schussler::wi_wt(c);
             format!(
                 "the tangent facet takes ωi·ωt = {wi_wt:.3}; shadowing by the perturbed facet dims it"
             )

@@ -30,8 +30,14 @@ fn masking(alpha2: f32, c: f32, s: f32) -> f32 {
     if c > 0.0 { g } else { 0.0 }
 }
 
-/// The per-column α² = tan²x / 8, clamped to [0, 1] when asked, and never above the largest f32.
+/// The per-column factor: α².
 pub(crate) fn column(cos_x: f32, sin_x: f32, p: &Params) -> f32 {
+    alpha2(cos_x, sin_x, p)
+}
+
+/// The roughness the bump is read as: α² = tan²x / 8, clamped to [0, 1] when asked, and never
+/// above the largest f32.
+pub fn alpha2(cos_x: f32, sin_x: f32, p: &Params) -> f32 {
     let tan2 = if cos_x > 0.0 {
         (sin_x * sin_x) / (cos_x * cos_x)
     } else {

@@ -28,10 +28,14 @@ fn g1p(cos_x: f32, sin_x: f32, cos_y: f32, cos_xy: f32, wi_wt: f32) -> f32 {
     if cos_y > 0.0 { ratio.min(1.0) } else { 0.0 }
 }
 
+/// ωi·ωt for the tangent facet ωt = sin x · Ng − cos x · t̂: sin x cos(x+y) − cos x (ωi·t̂).
+pub fn wi_wt(c: Cosines) -> f32 {
+    c.sin_x * c.cos_xy - c.cos_x * c.wi_t
+}
+
 /// G1p of Schüssler et al. 2017.
 pub fn g(c: Cosines, _p: &Params) -> f32 {
-    let wi_wt = c.sin_x * c.cos_xy - c.cos_x * c.wi_t;
-    g1p(c.cos_x, c.sin_x, c.cos_y, c.cos_xy, wi_wt)
+    g1p(c.cos_x, c.sin_x, c.cos_y, c.cos_xy, wi_wt(c))
 }
 
 /// Nothing beyond cos x and sin x varies per column.

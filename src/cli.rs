@@ -9,14 +9,14 @@ use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use terminator_core::export::{self, Metadata, Montage};
+use terminator_core::export::{self, Montage};
 use terminator_core::expr::UserTechnique;
 use terminator_core::metrics;
 use terminator_core::shading::export_sphere;
 use terminator_core::snippet::{self, Lang};
 use terminator_core::{
     Colormap, Error, Field, GridSize, Light, Material, Params, Preset, Quantity, Scene, Surface,
-    SurfaceKind, Technique,
+    SurfaceKind, Technique, TechniqueRef, UserRef,
 };
 
 /// See, compare and tune shadow-terminator fixes for bump and normal mapping.
@@ -90,21 +90,115 @@ impl ParamArgs {
     }
 }
 
+/// A user-defined technique, from an expression or a file, and its parameter values.
+#[derive(Debug, Args, Clone, Default)]
+pub struct UserArgs {
+    /// A user-defined technique as an expression over x, y, ng_wi, ns_wi, ng_ns, sin_x, alpha,
+    /// delta and pi, e.g. "smoothstep(0, sin(alpha), ng_wi)" (functions: sin cos tan asin acos
+    /// atan sqrt exp ln abs min max pow clamp lerp smoothstep step, GLSL argument orders).
+    #[arg(long, value_name = "EXPR", conflicts_with = "technique_file")]
+    pub expr: Option<String>,
+    /// A user-defined technique from a TOML file (name, expr, description, [[param]]); see
+    /// the examples in techniques/.
+    #[arg(long, value_name = "FILE")]
+    pub technique_file: Option<PathBuf>,
+    /// Set a declared parameter of the technique file, NAME=VALUE (repeatable).
+    #[arg(long = "param", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+    pub values: Vec<(String, f32)>,
+}
+
+impl UserArgs {
+    /// The user technique asked for, compiled, with its parameter values checked.
+    pub fn user(&self) -> Result<Option<UserRef>, Error> {
+        let t = match (&self.expr, &self.technique_file) {
+            (Some(src), _) => {
+                UserTechnique::new("expr", src, vec![], "").map_err(|e| Error::OutOfRange {
+                    name: "expression",
+                    value: format!("'{src}' {e}"),
+                    allowed: "see `terminator-explorer export --help` for variables and functions",
+                })?
+            }
+            (None, Some(path)) => UserTechnique::load(path)?,
+            (None, None) if self.values.is_empty() => return Ok(None),
+            (None, None) => {
+                return Err(Error::OutOfRange {
+                    name: "option",
+                    value: "--param".to_owned(),
+                    allowed: "only with --technique-file",
+                });
+            }
+        };
+        let mut values = t.defaults();
+        for (name, v) in &self.values {
+            let Some(k) = t.params.iter().position(|p| &p.name == name) else {
+                let names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
+                return Err(Error::OutOfRange {
+                    name: "parameter",
+                    value: format!("'{name}'"),
+                    allowed: if names.is_empty() {
+                        "none: this technique declares no parameters"
+                    } else {
+                        "one the technique file declares"
+                    },
+                });
+            };
+            let d = &t.params[k];
+            if !(d.min..=d.max).contains(v) {
+                return Err(Error::OutOfRange {
+                    name: "parameter value",
+                    value: format!("{name}={v}"),
+                    allowed: "within the declared min and max",
+                });
+            }
+            values[k] = *v;
+        }
+        Ok(Some(UserRef::new(t).with_values(values)))
+    }
+}
+
+/// A technique named on the command line: a built-in, or `user` for the one given by
+/// --expr or --technique-file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pick {
+    /// A built-in technique.
+    Builtin(Technique),
+    /// The user technique.
+    User,
+}
+
+impl Pick {
+    /// The technique picked, given the user technique if any.
+    pub fn resolve(self, user: Option<&UserRef>) -> Result<TechniqueRef, Error> {
+        match (self, user) {
+            (Pick::Builtin(t), _) => Ok(t.into()),
+            (Pick::User, Some(u)) => Ok(u.clone().into()),
+            (Pick::User, None) => Err(Error::OutOfRange {
+                name: "technique",
+                value: "'user'".to_owned(),
+                allowed: "only with --expr or --technique-file",
+            }),
+        }
+    }
+}
+
+fn parse_pick(s: &str) -> Result<Pick, String> {
+    if s.trim().eq_ignore_ascii_case("user") {
+        return Ok(Pick::User);
+    }
+    s.parse()
+        .map(Pick::Builtin)
+        .map_err(|e: Error| format!("{e}, or user"))
+}
+
 /// `export`.
 #[derive(Debug, Args)]
 pub struct ExportArgs {
-    /// Technique id or alias (see `techniques`).
-    #[arg(long, short, value_name = "T", value_parser = parse_technique, required_unless_present_any = ["expr", "technique_file"])]
-    pub technique: Option<Technique>,
-    /// A user-defined technique as an expression, e.g. "smoothstep(0, sin(alpha), ng_wi)".
-    #[arg(long, value_name = "EXPR", conflicts_with_all = ["technique", "technique_file"])]
-    pub expr: Option<String>,
-    /// A user-defined technique from a TOML file (name, expr, [[param]]); see techniques/.
-    #[arg(long, value_name = "FILE", conflicts_with = "technique")]
-    pub technique_file: Option<PathBuf>,
-    /// Set a declared parameter of a user technique, NAME=VALUE (repeatable).
-    #[arg(long = "param", value_name = "NAME=VALUE", value_parser = parse_assignment)]
-    pub user_params: Vec<(String, f32)>,
+    /// Technique id or alias (see `techniques`), or `user` for --expr/--technique-file
+    /// [default: user when one is given].
+    #[arg(long, short, value_name = "T", value_parser = parse_pick, required_unless_present_any = ["expr", "technique_file"])]
+    pub technique: Option<Pick>,
+    #[command(flatten)]
+    pub user: UserArgs,
     /// Output file: .png (colour-mapped), .csv (x,y,value rows) or .exr (32-bit float).
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
@@ -127,15 +221,19 @@ pub struct FigureArgs {
     /// Output PNG file.
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
-    /// One technique's annotated heatmap instead of Figure 1.
-    #[arg(long, short, value_name = "T", value_parser = parse_technique, conflicts_with = "compare")]
-    pub technique: Option<Technique>,
-    /// Two techniques A,B and their difference A − B instead of Figure 1.
+    /// One technique's annotated heatmap instead of Figure 1 (`user` for --expr or
+    /// --technique-file).
+    #[arg(long, short, value_name = "T", value_parser = parse_pick, conflicts_with = "compare")]
+    pub technique: Option<Pick>,
+    /// Two techniques A,B and their difference A − B instead of Figure 1 (either may be `user`).
     #[arg(long, value_name = "A,B", value_parser = parse_pair)]
-    pub compare: Option<(Technique, Technique)>,
+    pub compare: Option<(Pick, Pick)>,
     /// Add the other shipped techniques as panels (f)–(i) after (e) of Figure 1.
     #[arg(long)]
     pub extras: bool,
+    /// A user technique: with neither --technique nor --compare it is a panel after the others.
+    #[command(flatten)]
+    pub user: UserArgs,
     /// g (G itself) or shaded (G · cos y).
     #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
     pub quantity: Quantity,
@@ -152,9 +250,11 @@ pub struct FigureArgs {
 /// `snippet`.
 #[derive(Debug, Args)]
 pub struct SnippetArgs {
-    /// Technique id or alias.
-    #[arg(long, short, value_name = "T", value_parser = parse_technique)]
-    pub technique: Technique,
+    /// Technique id or alias, or `user` [default: user when --expr or --technique-file is given].
+    #[arg(long, short, value_name = "T", value_parser = parse_pick, required_unless_present_any = ["expr", "technique_file"])]
+    pub technique: Option<Pick>,
+    #[command(flatten)]
+    pub user: UserArgs,
     /// cpp, glsl, hlsl, osl or rust.
     #[arg(long, value_name = "LANG", default_value = "cpp", value_parser = parse_lang)]
     pub lang: Lang,
@@ -172,9 +272,11 @@ fn parse_lang(s: &str) -> Result<Lang, String> {
 /// `metrics`.
 #[derive(Debug, Args)]
 pub struct MetricsArgs {
-    /// A technique id or alias, or `all`.
+    /// A technique id or alias, `user`, or `all` (every built-in, then the user technique).
     #[arg(long, short, value_name = "T|all", default_value = "all")]
     pub technique: String,
+    #[command(flatten)]
+    pub user: UserArgs,
     /// The guard band β in radians: the loss metrics skip x + y > π/2 − β.
     #[arg(long, value_name = "RAD", default_value_t = metrics::DEFAULT_GUARD, allow_negative_numbers = true)]
     pub guard: f32,
@@ -191,7 +293,7 @@ pub struct MetricsArgs {
 /// One row of `metrics --json`.
 #[derive(serde::Serialize)]
 struct MetricsRow {
-    technique: &'static str,
+    technique: String,
     alpha: f32,
     delta: f32,
     #[serde(flatten)]
@@ -200,7 +302,7 @@ struct MetricsRow {
 
 /// The metrics table or JSON for the given techniques.
 pub fn metrics_report(
-    techniques: &[Technique],
+    techniques: &[TechniqueRef],
     params: &Params,
     size: GridSize,
     guard: f32,
@@ -208,8 +310,8 @@ pub fn metrics_report(
 ) -> String {
     let rows: Vec<MetricsRow> = techniques
         .iter()
-        .map(|&t| MetricsRow {
-            technique: t.id(),
+        .map(|t| MetricsRow {
+            technique: t.id().to_owned(),
             alpha: params.alpha,
             delta: params.delta,
             metrics: metrics::compute(t, params, size, guard),
@@ -218,8 +320,12 @@ pub fn metrics_report(
     if json {
         return serde_json::to_string_pretty(&rows).unwrap_or_default() + "\n";
     }
+    let width = rows
+        .iter()
+        .map(|r| r.technique.chars().count())
+        .fold(12, usize::max);
     let mut out = format!(
-        "alpha = {} rad, delta = {} rad, guard = {guard} rad, grid {size}\n\n{:<12}",
+        "alpha = {} rad, delta = {} rad, guard = {guard} rad, grid {size}\n\n{:<width$}",
         params.alpha, params.delta, "technique"
     );
     for m in metrics::Metric::ALL {
@@ -227,7 +333,7 @@ pub fn metrics_report(
     }
     out += "\n";
     for r in &rows {
-        out += &format!("{:<12}", r.technique);
+        out += &format!("{:<width$}", r.technique);
         for m in metrics::Metric::ALL {
             out += &format!(" {:>23.6}", m.of(&r.metrics));
         }
@@ -239,9 +345,13 @@ pub fn metrics_report(
 /// `sphere`.
 #[derive(Debug, Args)]
 pub struct SphereArgs {
-    /// Technique id or alias (not needed with --row).
-    #[arg(long, short, value_name = "T", value_parser = parse_technique, required_unless_present = "row")]
-    pub technique: Option<Technique>,
+    /// Technique id or alias, or `user` (not needed with --row, or with --expr or
+    /// --technique-file, which it then defaults to).
+    #[arg(long, short, value_name = "T", value_parser = parse_pick, required_unless_present_any = ["row", "expr", "technique_file"])]
+    pub technique: Option<Pick>,
+    /// A user technique: the sphere's technique, or with --row a sphere after the others.
+    #[command(flatten)]
+    pub user: UserArgs,
     /// Output PNG file.
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
@@ -284,7 +394,7 @@ pub struct SphereArgs {
     /// Samples per pixel, 1 to 256.
     #[arg(long, value_name = "N", default_value_t = 16)]
     pub spp: u32,
-    /// Render the row (a) none to (e) dreamworks instead of one technique.
+    /// Render the row (a) none to (e) dreamworks (and a user technique) instead of one technique.
     #[arg(long)]
     pub row: bool,
     /// With --row, add the other shipped techniques as (f)–(i) after (e).
@@ -327,10 +437,6 @@ fn parse_light(s: &str) -> Result<Light, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
 
-fn parse_technique(s: &str) -> Result<Technique, String> {
-    s.parse().map_err(|e: Error| e.to_string())
-}
-
 fn parse_assignment(s: &str) -> Result<(String, f32), String> {
     let (name, value) = s
         .split_once('=')
@@ -344,51 +450,11 @@ fn parse_assignment(s: &str) -> Result<(String, f32), String> {
     Ok((name.trim().to_owned(), v))
 }
 
-/// The user technique an export asks for, with its parameter values.
-fn user_technique(a: &ExportArgs) -> Result<Option<(UserTechnique, Vec<f32>)>, Error> {
-    let t = match (&a.expr, &a.technique_file) {
-        (Some(src), _) => {
-            UserTechnique::new("expr", src, vec![], "").map_err(|e| Error::OutOfRange {
-                name: "expression",
-                value: format!("'{src}' {e}"),
-                allowed: "see `terminator-explorer export --help` for variables and functions",
-            })?
-        }
-        (None, Some(path)) => UserTechnique::load(path)?,
-        (None, None) => return Ok(None),
-    };
-    let mut values = t.defaults();
-    for (name, v) in &a.user_params {
-        let Some(k) = t.params.iter().position(|p| &p.name == name) else {
-            let names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
-            return Err(Error::OutOfRange {
-                name: "parameter",
-                value: format!("'{name}'"),
-                allowed: if names.is_empty() {
-                    "none: this technique declares no parameters"
-                } else {
-                    "one the technique file declares"
-                },
-            });
-        };
-        let d = &t.params[k];
-        if !(d.min..=d.max).contains(v) {
-            return Err(Error::OutOfRange {
-                name: "parameter value",
-                value: format!("{name}={v}"),
-                allowed: "within the declared min and max",
-            });
-        }
-        values[k] = *v;
-    }
-    Ok(Some((t, values)))
-}
-
-fn parse_pair(s: &str) -> Result<(Technique, Technique), String> {
+fn parse_pair(s: &str) -> Result<(Pick, Pick), String> {
     let (a, b) = s
         .split_once(',')
         .ok_or_else(|| format!("expected two techniques as A,B, got '{s}'"))?;
-    Ok((parse_technique(a)?, parse_technique(b)?))
+    Ok((parse_pick(a)?, parse_pick(b)?))
 }
 
 fn parse_preset(s: &str) -> Result<Preset, String> {
@@ -465,39 +531,9 @@ fn execute(command: Command) -> Result<(), Error> {
     match command {
         Command::Export(a) => {
             let params = a.params.params()?;
-            if let Some((t, values)) = user_technique(&a)? {
-                export::Format::from_path(&a.out)?;
-                let (mut grid, clamped) = t.evaluate(a.size, &params, &values);
-                let size = grid.size;
-                for (n, v) in grid.values.iter_mut().enumerate() {
-                    *v = a.quantity.apply(*v, size.y(n as u32 / size.width).cos());
-                }
-                let mut meta = Metadata::software();
-                meta.push("Technique", &format!("{} (user: {})", t.name, t.expr));
-                meta.push("Parameters", &params.summary());
-                meta.push("Quantity", a.quantity.id());
-                meta.push("Grid", &a.size.to_string());
-                let format = export::export_values(&a.out, &grid, a.quantity, a.colormap, &meta)?;
-                println!(
-                    "wrote {} ({format:?}, {} cells, user technique {})",
-                    a.out.display(),
-                    a.size,
-                    t.name
-                );
-                if clamped.total() > 0 {
-                    eprintln!(
-                        "note: {} cells were clamped into [0, 1] ({} not finite, {} out of range)",
-                        clamped.total(),
-                        clamped.non_finite,
-                        clamped.out_of_range
-                    );
-                }
-                return Ok(());
-            }
-            let Some(technique) = a.technique else {
-                return Err(Error::UnknownTechnique(String::new()));
-            };
-            let field = Field::new(technique, params, a.quantity);
+            let user = a.user.user()?;
+            let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
+            let field = Field::new(&technique, params, a.quantity);
             let format = export::export_grid(&a.out, &field, a.size, a.colormap)?;
             println!(
                 "wrote {} ({:?}, {} cells, {} {})",
@@ -507,35 +543,61 @@ fn execute(command: Command) -> Result<(), Error> {
                 technique,
                 a.quantity
             );
+            note_clamped(&technique, a.size, &params);
         }
         Command::Figure(a) => {
             export::require_png(&a.out)?;
             let p = a.params.params()?;
+            let user = a.user.user()?;
             let (q, c, n) = (a.quantity, a.colormap, a.panel_size);
             let (montage, what) = match (a.technique, a.compare) {
-                (Some(t), _) => (Montage::single(t, p, q, c, n)?, t.id().to_owned()),
+                (Some(t), _) => {
+                    let t = t.resolve(user.as_ref())?;
+                    let what = t.id().to_owned();
+                    (Montage::single(t, p, q, c, n)?, what)
+                }
                 (None, Some((x, y))) => {
-                    (Montage::compare(x, y, p, q, c, n)?, format!("{x} vs {y}"))
+                    let (x, y) = (x.resolve(user.as_ref())?, y.resolve(user.as_ref())?);
+                    let what = format!("{x} vs {y}");
+                    (Montage::compare(x, y, p, q, c, n)?, what)
                 }
                 (None, None) => {
                     let mut m = Montage::figure_1(p, q, c, n)?;
                     if a.extras {
-                        m.techniques.extend(Technique::EXTRAS);
+                        m.techniques
+                            .extend(Technique::EXTRAS.map(TechniqueRef::from));
                     }
-                    (m, "Figure 1".to_owned())
+                    let mut what = "Figure 1".to_owned();
+                    if let Some(u) = &user {
+                        what += &format!(" and {}", u.technique.name);
+                        m.techniques.push(u.clone().into());
+                    }
+                    (m, what)
                 }
             };
             export::export_montage(&a.out, &montage)?;
             println!("wrote {} ({what}, {n} px panels)", a.out.display());
+            for t in montage.techniques.iter().filter(|t| t.user().is_some()) {
+                note_clamped(t, GridSize::square(n)?, &p);
+            }
         }
         Command::Sphere(a) => {
             export::require_png(&a.out)?;
             let params = a.params.params()?;
             let scene = a.scene()?;
-            let techniques = match (a.row, a.technique) {
-                (false, Some(t)) => vec![t],
-                _ if a.extras => [Technique::FIGURE_1.as_slice(), &Technique::EXTRAS].concat(),
-                _ => Technique::FIGURE_1.to_vec(),
+            let user = a.user.user()?;
+            let techniques: Vec<TechniqueRef> = match (a.row, a.technique) {
+                (false, Some(t)) => vec![t.resolve(user.as_ref())?],
+                (false, None) => vec![Pick::User.resolve(user.as_ref())?],
+                (true, _) => {
+                    let mut row: Vec<TechniqueRef> =
+                        Technique::FIGURE_1.map(TechniqueRef::from).to_vec();
+                    if a.extras {
+                        row.extend(Technique::EXTRAS.map(TechniqueRef::from));
+                    }
+                    row.extend(user.map(TechniqueRef::from));
+                    row
+                }
             };
             let what = export_sphere(&a.out, &techniques, &params, &scene)?;
             println!(
@@ -545,15 +607,20 @@ fn execute(command: Command) -> Result<(), Error> {
             );
         }
         Command::Metrics(a) => {
-            let techniques = if a.technique.trim().eq_ignore_ascii_case("all") {
-                Technique::ALL.to_vec()
+            let user = a.user.user()?;
+            let techniques: Vec<TechniqueRef> = if a.technique.trim().eq_ignore_ascii_case("all") {
+                Technique::ALL
+                    .map(TechniqueRef::from)
+                    .into_iter()
+                    .chain(user.map(TechniqueRef::from))
+                    .collect()
             } else {
-                let t = a.technique.parse::<Technique>().map_err(|_| Error::OutOfRange {
+                let pick = parse_pick(&a.technique).map_err(|_| Error::OutOfRange {
                     name: "technique",
                     value: format!("'{}'", a.technique),
-                    allowed: "all, or one of none, harsh, estevez, chiang, dreamworks, sine (or an alias)",
+                    allowed: "all, user, or a technique id or alias (see `techniques`)",
                 })?;
-                vec![t]
+                vec![pick.resolve(user.as_ref())?]
             };
             let params = a.params.params()?;
             metrics::validate_guard(a.guard)?;
@@ -564,7 +631,9 @@ fn execute(command: Command) -> Result<(), Error> {
             );
         }
         Command::Snippet(a) => {
-            let code = snippet::snippet(a.technique, &a.params.params()?, a.lang);
+            let user = a.user.user()?;
+            let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
+            let code = snippet::snippet(&technique, &a.params.params()?, a.lang);
             match &a.out {
                 Some(path) => {
                     export::write_atomic(path, |f| std::io::Write::write_all(f, code.as_bytes()))?;
@@ -572,7 +641,7 @@ fn execute(command: Command) -> Result<(), Error> {
                         "wrote {} ({} {})",
                         path.display(),
                         a.lang.label(),
-                        a.technique
+                        technique
                     );
                 }
                 None => print!("{code}"),
@@ -581,6 +650,21 @@ fn execute(command: Command) -> Result<(), Error> {
         Command::Techniques => print!("{}", techniques_listing()),
     }
     Ok(())
+}
+
+/// Tells, on stderr, how many cells of a user technique's grid were clamped into [0, 1].
+fn note_clamped(technique: &TechniqueRef, size: GridSize, params: &Params) {
+    let clamped = technique.clamped_cells(size, params);
+    if clamped.total() > 0 {
+        eprintln!(
+            "note: {}: {} of {} cells were clamped into [0, 1] ({} not finite, {} out of range)",
+            technique,
+            clamped.total(),
+            size.cells(),
+            clamped.non_finite,
+            clamped.out_of_range
+        );
+    }
 }
 
 /// The `techniques` listing.

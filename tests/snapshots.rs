@@ -100,10 +100,29 @@ fn framework_panel() {
 #[test]
 fn shaded_chiang_against_x() {
     let mut app = ExplorerApp::default();
-    app.settings.technique = Technique::Chiang;
+    app.settings.technique = Technique::Chiang.into();
     app.settings.quantity = Quantity::Shaded;
     app.settings.colormap = terminator_core::Colormap::Magma;
     app.settings.section = terminator_explorer::app::state::Section::AlongX;
     app.settings.pinned = Some((0.8, 0.4));
     snapshot("app-chiang-shaded", app);
+}
+
+#[test]
+fn expression_editor() {
+    use terminator_explorer::app::user::UserSource;
+    let mut app = ExplorerApp::default();
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("techniques/cosine-power.toml");
+    let t = terminator_core::UserTechnique::load(&file).unwrap();
+    let id = app.settings.add_user(UserSource::of(&t)).unwrap();
+    let entry = app.settings.user_entry_mut(id).unwrap();
+    entry.values[0] = 2.5;
+    // A draft being typed: the error and its position show, the last good version stays up.
+    entry.draft.expr = format!("{} * ", entry.good.expr);
+    entry.edited();
+    app.settings.view = View::Figure1;
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Expression;
+    app.settings.pinned = Some((0.9, 0.4));
+    snapshot("app-expression", app);
 }

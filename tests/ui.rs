@@ -27,7 +27,7 @@ fn generation(h: &Harness<'_, ExplorerApp>, t: Technique) -> u64 {
 #[test]
 fn moving_alpha_changes_the_heatmap() {
     let mut h = harness(ExplorerApp::default());
-    assert_eq!(h.state().settings.technique, Technique::DreamWorks);
+    assert_eq!(h.state().settings.technique, Technique::DreamWorks.into());
     let before = h
         .state()
         .heatmaps
@@ -54,7 +54,13 @@ fn moving_alpha_changes_the_heatmap() {
         .clone();
     assert_ne!(before.pixels, after.pixels, "the heatmap did not change");
     // And the pixels are those of the new α.
-    let key = h.state().heatmaps.get(Technique::DreamWorks).unwrap().key;
+    let key = h
+        .state()
+        .heatmaps
+        .get(Technique::DreamWorks)
+        .unwrap()
+        .key
+        .clone();
     assert_eq!(key.params.alpha, alpha);
 }
 
@@ -79,7 +85,7 @@ fn switching_technique_and_view() {
         .expect("popup item")
         .click();
     h.run();
-    assert_eq!(h.state().settings.technique, Technique::Chiang);
+    assert_eq!(h.state().settings.technique, Technique::Chiang.into());
     assert!(h.state().heatmaps.get(Technique::Chiang).is_some());
 
     h.get_by_label("Figure 1").click();
@@ -95,7 +101,7 @@ fn switching_technique_and_view() {
     // Ctrl+T cycles the technique.
     h.key_press_modifiers(Modifiers::COMMAND, Key::T);
     h.run();
-    assert_eq!(h.state().settings.technique, Technique::DreamWorks);
+    assert_eq!(h.state().settings.technique, Technique::DreamWorks.into());
 }
 
 #[test]
@@ -185,7 +191,7 @@ fn corrupt_saved_state_loads_defaults_with_a_note() {
 #[test]
 fn saved_state_restores_the_session() {
     let mut app = ExplorerApp::default();
-    app.settings.technique = Technique::Sine;
+    app.settings.technique = Technique::Sine.into();
     app.settings.quantity = Quantity::Shaded;
     let restored = ExplorerApp::from_saved(Some(&app.settings.to_json()));
     assert_eq!(restored.settings, app.settings);
@@ -217,7 +223,7 @@ fn window_pixels_match_the_core_export() {
         .image
         .clone();
     let s = &h.state().settings;
-    let grid = Field::new(s.technique, s.params, s.quantity)
+    let grid = Field::new(s.selected(), s.params, s.quantity)
         .evaluate(GridSize::square(s.resolution).unwrap());
     let lut = s.colormap.lut();
     for (c, &v) in shown.pixels.iter().zip(&grid.values) {
@@ -228,7 +234,7 @@ fn window_pixels_match_the_core_export() {
 /// The centre of the preview panel's sphere, found below its label.
 fn sphere_centre(h: &Harness<'_, ExplorerApp>) -> egui::Pos2 {
     let label = h
-        .get_by_label(&h.state().settings.technique.panel_label())
+        .get_by_label(&h.state().settings.selected().panel_label())
         .rect();
     egui::pos2(label.left() + 130.0, label.bottom() + 135.0)
 }
@@ -350,8 +356,8 @@ fn compare_view_shows_a_and_b_and_their_difference() {
     h.run();
     assert_eq!(h.state().settings.view, View::Compare);
     let d = h.state().heatmaps.difference().expect("difference texture");
-    assert_eq!(d.keys.0.technique, Technique::DreamWorks);
-    assert_eq!(d.keys.1.technique, Technique::Chiang);
+    assert!(d.keys.0.technique.is(Technique::DreamWorks));
+    assert!(d.keys.1.technique.is(Technique::Chiang));
     assert!(d.range > 0.1 && d.range <= 1.0, "{}", d.range);
     h.get_by_label_contains("A − B: dreamworks − chiang");
 }
@@ -420,4 +426,132 @@ fn hovering_the_heatmap_reads_out_every_technique_and_clicking_pins() {
     h.hover_at(egui::pos2(5.0, 845.0));
     h.run();
     h.get_by_label("Pinned point");
+}
+
+/// The text a label shows.
+fn text_of(node: &egui_kittest::Node<'_>) -> String {
+    let n = node.accesskit_node();
+    n.label()
+        .or_else(|| n.value())
+        .unwrap_or_default()
+        .to_string()
+}
+
+/// Replaces the expression in the editor by typing, as a user would.
+fn type_expression(h: &mut Harness<'_, ExplorerApp>, text: &str) {
+    h.get_by_role(Role::MultilineTextInput).focus();
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    h.run();
+    h.get_by_role(Role::MultilineTextInput).type_text(text);
+    h.run();
+}
+
+#[test]
+fn writing_a_technique_in_the_editor() {
+    use terminator_explorer::app::state::BottomTab;
+    use terminator_explorer::app::user::TechniqueId;
+    let mut h = harness(ExplorerApp::default());
+    h.get_by_label("✏ Write your own").click();
+    h.run();
+    let id = h.state().settings.technique;
+    assert!(matches!(id, TechniqueId::User { .. }), "{id:?}");
+    assert_eq!(h.state().settings.bottom_tab, BottomTab::Expression);
+    let first = h
+        .state()
+        .heatmaps
+        .get(id)
+        .expect("a heatmap of the new technique")
+        .generation;
+
+    // A bad expression: the error names the position, the last good version stays on screen.
+    let good = h.state().settings.resolve(id);
+    type_expression(&mut h, "max(ng_wi, 0) ^");
+    let error = h
+        .query_all_by_label_contains("✖ expression at column 16")
+        .next()
+        .expect("the error beside the editor");
+    assert!(text_of(&error).contains("expected"), "{}", text_of(&error));
+    assert_eq!(h.state().settings.resolve(id), good);
+    assert_eq!(h.state().heatmaps.get(id).unwrap().generation, first);
+    assert!(
+        h.query_all_by_label_contains("Showing the last version that compiled")
+            .next()
+            .is_some()
+    );
+
+    // An undeclared name, then declared: it compiles and gets a slider.
+    type_expression(&mut h, "max(ng_wi, 0) ^ k");
+    assert!(
+        h.query_all_by_label_contains("unknown name 'k'")
+            .next()
+            .is_some()
+    );
+    h.get_by_label("+ Parameter").click();
+    h.run();
+    let t = h.state().settings.resolve(id);
+    assert_eq!(t.user().unwrap().technique.expr, "max(ng_wi, 0) ^ k");
+    assert!(h.state().heatmaps.get(id).unwrap().generation > first);
+    let sliders = h.query_all_by_role_and_label(Role::Slider, "k").count();
+    assert_eq!(sliders, 2, "one under α and δ, one in the editor");
+    // Moving it re-evaluates the heatmap with the new value.
+    let before = h.state().heatmaps.get(id).unwrap().generation;
+    h.query_all_by_role_and_label(Role::Slider, "k")
+        .next()
+        .unwrap()
+        .focus();
+    h.run();
+    h.key_press(Key::ArrowRight);
+    h.run();
+    assert!(h.state().settings.resolve(id).user().unwrap().values[0] > 0.5);
+    assert!(h.state().heatmaps.get(id).unwrap().generation > before);
+
+    // Values outside [0, 1] are clamped, and the panel says in how many cells.
+    type_expression(&mut h, "2 * ng_wi");
+    let note = h
+        .query_all_by_label_contains("cells clamped into [0, 1]")
+        .next()
+        .expect("the clamped-cell count");
+    let text = text_of(&note);
+    let clamped = h.state().heatmaps.get(id).unwrap().clamped;
+    assert!(clamped.out_of_range > 0);
+    assert!(text.starts_with(&clamped.total().to_string()), "{text}");
+
+    // It is a panel of the Figure 1 view, and it is saved with the session.
+    h.get_by_label("Figure 1").click();
+    h.run();
+    assert!(h.query_all_by_label("(user) mine").count() >= 1);
+    assert!(h.state().heatmaps.get(Technique::DreamWorks).is_some());
+    let json = h.state().settings.to_json();
+    let back = terminator_explorer::app::state::Settings::from_json(&json).unwrap();
+    assert_eq!(back.resolve(id), h.state().settings.resolve(id));
+}
+
+#[test]
+fn technique_files_load_and_save_from_the_editor() {
+    let dir = tempfile::tempdir().unwrap();
+    let examples = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("techniques");
+    let mut app = ExplorerApp::default();
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Expression;
+    app.editor.path = examples.join("cosine-power.toml").display().to_string();
+    let mut h = harness(app);
+    h.get_by_label("Load").click();
+    h.run();
+    let t = h.state().settings.selected();
+    assert_eq!(t.id(), "cosine-power");
+    assert_eq!(h.query_all_by_role_and_label(Role::Slider, "k").count(), 2);
+    // Save it elsewhere and read it back with the core: the same technique.
+    let out = dir.path().join("saved.toml");
+    h.state_mut().editor.path = out.display().to_string();
+    h.get_by_label("Save").click();
+    h.run();
+    let saved = terminator_core::UserTechnique::load(&out).unwrap();
+    assert_eq!(&saved, t.user().unwrap().technique.as_ref());
+    // A bad path is one line in the tab, and nothing changes.
+    h.state_mut().editor.path = dir.path().join("missing.toml").display().to_string();
+    h.get_by_label("Load").click();
+    h.run();
+    let status = h.state().editor.status.clone().unwrap().unwrap_err();
+    assert!(status.contains("missing.toml"), "{status}");
+    assert_eq!(h.state().settings.user.len(), 1);
 }

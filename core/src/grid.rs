@@ -10,9 +10,11 @@
 //! inner loops are branch-free zips over slices, which the compiler vectorises, and rows are
 //! spread over threads with rayon.
 
+use crate::expr::Clamped;
 use crate::framework::{Point, X_MAX, Y_MAX};
 use crate::params::{Params, Quantity};
 use crate::technique::Technique;
+use crate::technique_ref::TechniqueRef;
 use crate::techniques::{
     chiang, dreamworks, estevez, estevez_smooth, harsh, none, schussler, shading_offset, sine,
 };
@@ -122,10 +124,10 @@ pub(crate) struct Row {
 }
 
 /// Everything that decides a grid's values.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Field {
-    /// The technique.
-    pub technique: Technique,
+    /// The technique: a built-in or a user expression with its parameter values.
+    pub technique: TechniqueRef,
     /// Its parameters.
     pub params: Params,
     /// G or G · cos y.
@@ -133,17 +135,17 @@ pub struct Field {
 }
 
 impl Field {
-    /// A field of G for `technique`.
-    pub fn new(technique: Technique, params: Params, quantity: Quantity) -> Self {
+    /// A field of the quantity for `technique` (a [`Technique`] or a [`TechniqueRef`]).
+    pub fn new(technique: impl Into<TechniqueRef>, params: Params, quantity: Quantity) -> Self {
         Self {
-            technique,
+            technique: technique.into(),
             params,
             quantity,
         }
     }
 
-    fn columns(&self, size: GridSize) -> Columns {
-        let factor = match self.technique {
+    fn columns(technique: Technique, params: &Params, size: GridSize) -> Columns {
+        let factor = match technique {
             Technique::None => none::column,
             Technique::Harsh => harsh::column,
             Technique::Estevez => estevez::column,
@@ -164,16 +166,16 @@ impl Field {
             let (s, c) = size.x(i).sin_cos();
             cos_x.push(c);
             sin_x.push(s);
-            k.push(factor(c, s, &self.params));
+            k.push(factor(c, s, params));
         }
         Columns { cos_x, sin_x, k }
     }
 
-    fn fill_row(&self, out: &mut [f32], cols: &Columns, size: GridSize, j: u32) {
+    fn fill_row(&self, t: Technique, out: &mut [f32], cols: &Columns, size: GridSize, j: u32) {
         let (sin_y, cos_y) = size.y(j).sin_cos();
         let row = Row { cos_y, sin_y };
         let p = &self.params;
-        match self.technique {
+        match t {
             Technique::None => none::fill_row(out, cols, row),
             Technique::Harsh => harsh::fill_row(out, cols, row),
             Technique::Estevez => estevez::fill_row(out, cols, row),
@@ -204,27 +206,50 @@ impl Field {
         Grid { size, values }
     }
 
-    /// Evaluates into a caller's buffer of `size.cells()` values (row-major, row 0 on top).
+    /// Evaluates on a grid, also returning how many cells a user expression produced NaN,
+    /// infinite or outside [0, 1] before they were clamped (none for a built-in).
+    pub fn evaluate_counted(&self, size: GridSize) -> (Grid, Clamped) {
+        let mut values = vec![0.0; size.cells()];
+        let clamped = self.evaluate_into(size, &mut values, true);
+        (Grid { size, values }, clamped)
+    }
+
+    /// Evaluates into a caller's buffer of `size.cells()` values (row-major, row 0 on top) and
+    /// returns the cells clamped into [0, 1] (only a user expression can need that).
     ///
     /// # Panics
     /// If `out.len() != size.cells()`.
-    pub fn evaluate_into(&self, size: GridSize, out: &mut [f32], parallel: bool) {
+    pub fn evaluate_into(&self, size: GridSize, out: &mut [f32], parallel: bool) -> Clamped {
         assert_eq!(
             out.len(),
             size.cells(),
             "buffer does not match the grid size"
         );
-        let cols = self.columns(size);
+        let t = match &self.technique {
+            TechniqueRef::Builtin(t) => *t,
+            TechniqueRef::User(u) => {
+                return u.technique.evaluate_into(
+                    size,
+                    out,
+                    &self.params,
+                    &u.values,
+                    self.quantity,
+                    parallel,
+                );
+            }
+        };
+        let cols = Self::columns(t, &self.params, size);
         let width = size.width as usize;
         if parallel {
             out.par_chunks_mut(width)
                 .enumerate()
-                .for_each(|(j, row)| self.fill_row(row, &cols, size, j as u32));
+                .for_each(|(j, row)| self.fill_row(t, row, &cols, size, j as u32));
         } else {
             for (j, row) in out.chunks_mut(width).enumerate() {
-                self.fill_row(row, &cols, size, j as u32);
+                self.fill_row(t, row, &cols, size, j as u32);
             }
         }
+        Clamped::default()
     }
 }
 

@@ -27,13 +27,16 @@ pub mod params;
 pub mod shading;
 pub mod snippet;
 pub mod technique;
+pub mod technique_ref;
 pub mod techniques;
 
 pub use colormap::{Colormap, Lut};
 pub use error::{Error, Result};
+pub use expr::UserTechnique;
 pub use framework::{Cosines, Frame, Point};
 pub use glam::Vec3;
 pub use grid::{Field, Grid, GridSize};
 pub use params::{Params, Preset, Quantity};
 pub use shading::{Geometry, Light, Material, Scene, Surface, SurfaceKind};
 pub use technique::{Prepared, Technique, Uses};
+pub use technique_ref::{TechniqueRef, UserRef};

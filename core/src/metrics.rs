@@ -16,7 +16,7 @@
 
 use crate::grid::{Field, Grid, GridSize};
 use crate::params::{Params, Quantity};
-use crate::technique::Technique;
+use crate::technique_ref::TechniqueRef;
 use crate::{Error, Point, Result};
 use serde::{Deserialize, Serialize};
 use std::f32::consts::{FRAC_PI_2, PI};
@@ -202,7 +202,12 @@ pub fn validate_guard(guard: f32) -> Result<()> {
 }
 
 /// The metrics of a technique on an N×N grid with guard band β.
-pub fn compute(technique: Technique, params: &Params, size: GridSize, guard: f32) -> Metrics {
+pub fn compute(
+    technique: impl Into<TechniqueRef>,
+    params: &Params,
+    size: GridSize,
+    guard: f32,
+) -> Metrics {
     let grid = Field::new(technique, *params, Quantity::G).evaluate(size);
     from_grid(&grid, guard)
 }
@@ -277,6 +282,7 @@ pub fn from_grid(grid: &Grid, guard: f32) -> Metrics {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::technique::Technique;
 
     fn m(t: Technique) -> Metrics {
         compute(

@@ -7,8 +7,10 @@
 //! return the core's values for unit-length vectors; the tests compile the C++ and Rust outputs
 //! and check that at sampled points.
 
+use crate::expr::parse::{Ast, BinOp, Func};
 use crate::params::Params;
 use crate::technique::Technique;
+use crate::technique_ref::{TechniqueRef, UserRef};
 use crate::techniques::{shading_offset, sine};
 use crate::{Error, Result};
 use std::fmt::Write;
@@ -107,6 +109,12 @@ pub enum Expr {
     Cos(Box<Expr>),
     /// acos v.
     Acos(Box<Expr>),
+    /// −v.
+    Neg(Box<Expr>),
+    /// atan2(y, x).
+    Atan2(Box<Expr>, Box<Expr>),
+    /// One of the expression language's functions (those without a node of their own).
+    Call(Func, Vec<Expr>),
     /// lhs > rhs ? a : b, or lhs ≥ rhs when `or_equal`.
     Select {
         /// Left of the comparison.
@@ -182,7 +190,9 @@ impl Expr {
             | Expr::Min(a, b)
             | Expr::Max(a, b) => a.reads(name) || b.reads(name),
             Expr::Clamp(a, b, c) => a.reads(name) || b.reads(name) || c.reads(name),
-            Expr::Sqrt(a) | Expr::Cos(a) | Expr::Acos(a) => a.reads(name),
+            Expr::Sqrt(a) | Expr::Cos(a) | Expr::Acos(a) | Expr::Neg(a) => a.reads(name),
+            Expr::Atan2(a, b) => a.reads(name) || b.reads(name),
+            Expr::Call(_, args) => args.iter().any(|a| a.reads(name)),
             Expr::Select {
                 lhs,
                 rhs,
@@ -194,7 +204,39 @@ impl Expr {
     }
 }
 
+impl Expr {
+    /// Whether the expression calls `f`.
+    pub fn calls(&self, f: Func) -> bool {
+        let any = |es: &[&Expr]| es.iter().any(|e| e.calls(f));
+        match self {
+            Expr::Num(_) | Expr::Var(_) | Expr::Dot(..) | Expr::CrossLen(..) => false,
+            Expr::Add(a, b)
+            | Expr::Sub(a, b)
+            | Expr::Mul(a, b)
+            | Expr::Div(a, b)
+            | Expr::Min(a, b)
+            | Expr::Max(a, b)
+            | Expr::Atan2(a, b) => any(&[a, b]),
+            Expr::Clamp(a, b, c) => any(&[a, b, c]),
+            Expr::Sqrt(a) | Expr::Cos(a) | Expr::Acos(a) | Expr::Neg(a) => a.calls(f),
+            Expr::Call(g, args) => *g == f || args.iter().any(|a| a.calls(f)),
+            Expr::Select {
+                lhs,
+                rhs,
+                then,
+                otherwise,
+                ..
+            } => any(&[lhs, rhs, then, otherwise]),
+        }
+    }
+}
+
 impl Body {
+    /// Whether the body calls `f` anywhere.
+    pub fn calls(&self, f: Func) -> bool {
+        self.result.calls(f) || self.lets.iter().any(|(_, e)| e.calls(f))
+    }
+
     /// Whether anything in the body reads the named value.
     pub fn reads(&self, name: &str) -> bool {
         self.result.reads(name) || self.lets.iter().any(|(_, e)| e.reads(name))
@@ -378,6 +420,131 @@ pub fn body(technique: Technique, p: &Params) -> Body {
     Body { lets, result }.pruned()
 }
 
+/// The framework's variables as the core's vector form of a user technique obtains them (see
+/// [`crate::expr::UserTechnique::g_cosines`]), named as in the expression language.
+fn user_variables(lets: &mut Vec<(&'static str, Expr)>) {
+    use std::f32::consts::FRAC_PI_2;
+    cos_sin_x(lets);
+    lets.push(("ng_ns", var("cos_x")));
+    lets.push(("ng_wi", clamp(Expr::Dot("ng", "wi"), -1.0, 1.0)));
+    lets.push(("ns_wi", clamp(Expr::Dot("ns", "wi"), 0.0, 1.0)));
+    lets.push(("x", Expr::Atan2(var("sin_x").into(), var("cos_x").into())));
+    // ωi·t̂, t̂ the direction Ns leans toward: its sign says on which side of Ng ωi lies.
+    lets.push(("lean", Expr::CrossLen("ng", "ns")));
+    let along = sub(
+        Expr::Dot("ns", "wi"),
+        mul(var("dot_x"), Expr::Dot("ng", "wi")),
+    );
+    lets.push((
+        "wi_t",
+        select(
+            var("lean"),
+            num(0.0),
+            false,
+            div(along, var("lean")),
+            num(0.0),
+        ),
+    ));
+    lets.push(("xy", Expr::Acos(var("ng_wi").into())));
+    let signed = select(
+        num(0.0),
+        var("wi_t"),
+        false,
+        Expr::Neg(var("xy").into()),
+        var("xy"),
+    );
+    lets.push(("y", clamp(sub(signed, var("x")), -FRAC_PI_2, FRAC_PI_2)));
+}
+
+/// A user expression as snippet IR, with α, δ and the declared parameters baked in as numbers.
+fn lower(ast: &Ast, u: &UserRef, p: &Params) -> Expr {
+    let go = |a: &Ast| lower(a, u, p);
+    match ast {
+        Ast::Num(v) => num(*v),
+        Ast::Var(n) if n == "pi" => num(std::f32::consts::PI),
+        Ast::Var(n) => match n.as_str() {
+            "alpha" => num(p.alpha),
+            "delta" => num(p.delta),
+            "x" => var("x"),
+            "y" => var("y"),
+            "ng_wi" => var("ng_wi"),
+            "ns_wi" => var("ns_wi"),
+            "ng_ns" => var("ng_ns"),
+            "sin_x" => var("sin_x"),
+            name => {
+                let k = u.technique.params.iter().position(|d| d.name == name);
+                // Compiled programs only name declared parameters; 0 as the evaluator reads
+                // anything else.
+                num(k.map_or(0.0, |k| u.technique.value(k, &u.values)))
+            }
+        },
+        Ast::Neg(a) => Expr::Neg(go(a).into()),
+        Ast::Bin(op, a, b) => {
+            let (a, b) = (go(a), go(b));
+            match op {
+                BinOp::Add => add(a, b),
+                BinOp::Sub => sub(a, b),
+                BinOp::Mul => mul(a, b),
+                BinOp::Div => div(a, b),
+                BinOp::Pow => Expr::Call(Func::Pow, vec![a, b]),
+            }
+        }
+        Ast::Call(f, args) => {
+            let mut a: Vec<Expr> = args.iter().map(go).collect();
+            match (f, a.len()) {
+                (Func::Sqrt, 1) => Expr::Sqrt(a.remove(0).into()),
+                (Func::Cos, 1) => Expr::Cos(a.remove(0).into()),
+                (Func::Acos, 1) => Expr::Acos(a.remove(0).into()),
+                (Func::Min, 2) => {
+                    let b = a.pop().expect("two");
+                    min(a.remove(0), b)
+                }
+                (Func::Max, 2) => {
+                    let b = a.pop().expect("two");
+                    max(a.remove(0), b)
+                }
+                // max then min, as the evaluator does (no undefined order when lo > hi).
+                (Func::Clamp, 3) => {
+                    let hi = a.pop().expect("three");
+                    let lo = a.pop().expect("three");
+                    min(max(a.remove(0), lo), hi)
+                }
+                (Func::Lerp, 3) => {
+                    let t = a.pop().expect("three");
+                    let b = a.pop().expect("three");
+                    let a0 = a.remove(0);
+                    add(a0.clone(), mul(sub(b, a0), t))
+                }
+                // step(edge, v) = v < edge ? 0 : 1.
+                (Func::Step, 2) => {
+                    let v = a.pop().expect("two");
+                    let edge = a.remove(0);
+                    select(edge, v, false, num(0.0), num(1.0))
+                }
+                _ => Expr::Call(*f, a),
+            }
+        }
+    }
+}
+
+/// The body of a user technique: the variables it reads, then its expression clamped into
+/// [0, 1] the way the core clamps it (NaN and −∞ to 0, +∞ to 1).
+pub fn user_body(u: &UserRef, p: &Params) -> Body {
+    let mut lets = Vec::new();
+    user_variables(&mut lets);
+    lets.push(("g", lower(&u.technique.program.ast, u, p)));
+    let result = select(var("g"), num(0.0), false, min(var("g"), num(1.0)), num(0.0));
+    Body { lets, result }.pruned()
+}
+
+/// The body of any technique.
+pub fn body_of(technique: &TechniqueRef, p: &Params) -> Body {
+    match technique {
+        TechniqueRef::Builtin(t) => body(*t, p),
+        TechniqueRef::User(u) => user_body(u, p),
+    }
+}
+
 /// A float literal that reads back to exactly `v`.
 fn literal(v: f32, lang: Lang) -> String {
     let mut s = if v == f32::MAX {
@@ -405,6 +572,7 @@ fn precedence(e: &Expr, lang: Lang) -> u8 {
         // A conditional needs parentheses inside any larger expression.
         Expr::Select { .. } => 0,
         Expr::Num(v) if *v < 0.0 && lang == Lang::Rust => 2,
+        Expr::Neg(_) => 2,
         _ => 3,
     }
 }
@@ -468,6 +636,24 @@ fn print(e: &Expr, lang: Lang) -> String {
         Expr::Sqrt(v) => call("sqrt", &[v]),
         Expr::Cos(v) => call("cos", &[v]),
         Expr::Acos(v) => call("acos", &[v]),
+        Expr::Neg(v) => format!("-{}", operand(v, lang, 3)),
+        Expr::Atan2(y, x) => match lang {
+            Lang::Glsl => format!("atan({}, {})", p(y), p(x)),
+            _ => call("atan2", &[y, x]),
+        },
+        Expr::Call(f, args) => {
+            let args: Vec<&Expr> = args.iter().collect();
+            match (f, lang) {
+                (Func::Smoothstep, Lang::Cpp | Lang::Rust) => format!(
+                    "st_smoothstep({})",
+                    args.iter().map(|a| p(a)).collect::<Vec<_>>().join(", ")
+                ),
+                (Func::Ln, Lang::Rust) => call("ln", &args),
+                (Func::Ln, _) => call("log", &args),
+                (Func::Pow, Lang::Rust) => call("powf", &args),
+                (f, _) => call(f.name(), &args),
+            }
+        }
         Expr::Select {
             lhs,
             rhs,
@@ -558,11 +744,60 @@ fn header(technique: Technique, p: &Params, comment: &str) -> String {
     h
 }
 
-/// The snippet: a self-contained `shadow_terminator(ng, ns, wi)` in `lang`.
-pub fn snippet(technique: Technique, p: &Params, lang: Lang) -> String {
-    let b = body(technique, p);
+/// The comment block of a user technique: its name, the expression as written and the values
+/// baked in.
+fn user_header(u: &UserRef, p: &Params, comment: &str) -> String {
+    let mut h = String::new();
+    let mut line = |s: &str| {
+        // Writing to a String cannot fail.
+        let _ = writeln!(h, "{comment} {s}");
+    };
+    let t = &u.technique;
+    line(&format!(
+        "Shadow terminator fix: {} (user-defined).",
+        t.name
+    ));
+    if !t.description.is_empty() {
+        line(&format!("{}.", t.description.trim_end_matches('.')));
+    }
+    line(&format!("Expression: G = {}", t.expr));
+    let mut baked = Vec::new();
+    if t.reads_alpha_delta() {
+        baked.push(format!("alpha = {} rad, delta = {} rad", p.alpha, p.delta));
+    }
+    if !t.params.is_empty() {
+        baked.push(u.values_summary());
+    }
+    if !baked.is_empty() {
+        line(&format!("Parameters baked in: {}.", baked.join("; ")));
+    }
+    line(
+        "ng: geometric normal, ns: shading normal, wi: direction toward the light; all unit length.",
+    );
+    line(
+        "x = angle(Ns, Ng); x + y = signed angle(Ng, wi), negative on the far side of Ng from Ns.",
+    );
+    line("Multiply the light's contribution by the result (clamped to [0, 1], NaN to 0).");
+    line(concat!(
+        "Generated by terminator-explorer ",
+        env!("CARGO_PKG_VERSION"),
+        "."
+    ));
+    h
+}
+
+/// The snippet: a self-contained `shadow_terminator(ng, ns, wi)` in `lang`, for a built-in or
+/// a user technique (its expression translated function for function; GLSL, HLSL and OSL use
+/// their own `smoothstep`, the same formula for e0 < e1).
+pub fn snippet(technique: impl Into<TechniqueRef>, p: &Params, lang: Lang) -> String {
+    let technique = technique.into();
+    let b = body_of(&technique, p);
     let mut out = String::new();
-    out += &header(technique, p, "//");
+    out += &match &technique {
+        TechniqueRef::Builtin(t) => header(*t, p, "//"),
+        TechniqueRef::User(u) => user_header(u, p, "//"),
+    };
+    let smoothstep = b.calls(Func::Smoothstep);
     let stmt = |name: &str, e: &Expr| match lang {
         Lang::Cpp => format!("    const float {name} = {};\n", print(e, lang)),
         Lang::Glsl | Lang::Hlsl | Lang::Osl => format!("    float {name} = {};\n", print(e, lang)),
@@ -583,6 +818,12 @@ pub fn snippet(technique: Technique, p: &Params, lang: Lang) -> String {
             out += "inline float st_cross_length(const Vec3& a, const Vec3& b) {\n";
             out += "    const float x = a.y * b.z - a.z * b.y, y = a.z * b.x - a.x * b.z, z = a.x * b.y - a.y * b.x;\n";
             out += "    return std::sqrt(x * x + y * y + z * z);\n}\n\n";
+            if smoothstep {
+                out += "inline float st_smoothstep(float e0, float e1, float v) {\n";
+                out +=
+                    "    const float t = std::min(std::max((v - e0) / (e1 - e0), 0.0f), 1.0f);\n";
+                out += "    return t * t * (3.0f - 2.0f * t);\n}\n\n";
+            }
             out += "inline float shadow_terminator(const Vec3& ng, const Vec3& ns, const Vec3& wi) {\n";
             if unused("ng") || unused("ns") || unused("wi") {
                 out += "    (void)ng; (void)ns; (void)wi;\n";
@@ -593,6 +834,11 @@ pub fn snippet(technique: Technique, p: &Params, lang: Lang) -> String {
         Lang::Osl => out += "float shadow_terminator(vector ng, vector ns, vector wi) {\n",
         Lang::Rust => {
             out += "\nuse glam::Vec3;\n\n";
+            if smoothstep {
+                out += "fn st_smoothstep(e0: f32, e1: f32, v: f32) -> f32 {\n";
+                out += "    let t = ((v - e0) / (e1 - e0)).clamp(0.0, 1.0);\n";
+                out += "    t * t * (3.0 - 2.0 * t)\n}\n\n";
+            }
             out += "/// The shadow-terminator factor G(ng, ns, wi) in [0, 1].\n";
             out += &format!(
                 "pub fn shadow_terminator({ng}: Vec3, {ns}: Vec3, {wi}: Vec3) -> f32 {{\n"
@@ -643,6 +889,12 @@ mod tests {
                 Expr::Sqrt(x) => g(x).sqrt(),
                 Expr::Cos(x) => g(x).cos(),
                 Expr::Acos(x) => g(x).acos(),
+                Expr::Neg(x) => -g(x),
+                Expr::Atan2(y, x) => g(y).atan2(g(x)),
+                Expr::Call(f, args) => {
+                    let vals: Vec<f32> = args.iter().map(g).collect();
+                    crate::expr::program::apply(*f, &vals)
+                }
                 Expr::Select {
                     lhs,
                     rhs,
@@ -696,6 +948,81 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Expressions over every variable and function of the expression language.
+    pub(crate) const USER_EXPRESSIONS: [&str; 4] = [
+        "smoothstep(0, sin(alpha + delta), ng_wi)",
+        "max(ng_wi, 0) ^ k / max(ns_wi, 1e-6)",
+        "clamp(0.5 + y - x * 0.3, 0, 1) * step(0, ng_wi) + -abs(sin_x - ng_ns) * 0.1",
+        "lerp(1, cos(x + y) / max(ns_wi, 0.001), k / 4) * exp(ln(max(sin_x, 0.5))) + atan(asin(0.5)) * tan(0.1) - min(pi, sqrt(k)) * 0.01",
+    ];
+
+    pub(crate) fn user(expr: &str, k: f32) -> UserRef {
+        let decl = crate::expr::ParamDecl {
+            name: "k".into(),
+            min: 0.0,
+            max: 4.0,
+            default: 1.0,
+        };
+        let t = crate::expr::UserTechnique::new("mine", expr, vec![decl], "").unwrap();
+        UserRef::new(t).with_values(vec![k])
+    }
+
+    #[test]
+    fn user_bodies_compute_the_core_values() {
+        let p = Params::default();
+        let mut state = 987u64;
+        let mut rand = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+        };
+        for expr in USER_EXPRESSIONS {
+            for k in [0.5, 2.5] {
+                let t = TechniqueRef::from(user(expr, k));
+                let b = body_of(&t, &p);
+                for _ in 0..2000 {
+                    let v = |r: &mut dyn FnMut() -> f32| Vec3::new(r(), r(), r()).normalize();
+                    let (ng, ns, wi) = (v(&mut rand), v(&mut rand), v(&mut rand));
+                    let want = t.g_vector(ng, ns, wi, &p);
+                    let got = eval(&b, ng, ns, wi);
+                    assert!(
+                        (want - got).abs() < 1e-5,
+                        "{expr}: core {want}, snippet {got}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn user_snippets_name_the_expression_and_bake_the_values() {
+        let p = Params::default();
+        let u = user(USER_EXPRESSIONS[1], 2.5);
+        for lang in Lang::ALL {
+            let s = snippet(u.clone(), &p, lang);
+            assert!(
+                s.contains(USER_EXPRESSIONS[1]) && s.contains("k=2.5"),
+                "{s}"
+            );
+            assert!(s.contains("2.5"), "{s}");
+            assert_eq!(
+                s.matches('(').count(),
+                s.matches(')').count(),
+                "{lang:?}:\n{s}"
+            );
+        }
+        let glsl = snippet(user(USER_EXPRESSIONS[0], 1.0), &p, Lang::Glsl);
+        assert!(
+            glsl.contains("smoothstep(") && !glsl.contains("st_smoothstep"),
+            "{glsl}"
+        );
+        let cpp = snippet(user(USER_EXPRESSIONS[0], 1.0), &p, Lang::Cpp);
+        assert!(cpp.contains("inline float st_smoothstep"), "{cpp}");
+        assert!(snippet(user(USER_EXPRESSIONS[3], 1.0), &p, Lang::Rust).contains(".ln()"));
+        assert!(snippet(user(USER_EXPRESSIONS[3], 1.0), &p, Lang::Hlsl).contains("log("));
     }
 
     #[test]

@@ -1,9 +1,10 @@
 //! The left-hand controls: view, technique, α and δ, presets, options, quantity, colour map,
 //! resolution, overlays, export and reset.
 
-use super::state::{Settings, View};
+use super::state::{BottomTab, Settings, View};
+use super::user::TechniqueId;
 use egui::{ComboBox, RichText, Slider, Ui};
-use terminator_core::{Colormap, Params, Preset, Quantity, Technique};
+use terminator_core::{Colormap, Params, Preset, Quantity, Technique, TechniqueRef};
 
 /// What the controls asked the app to do beyond editing settings.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -16,8 +17,43 @@ pub struct ControlActions {
     pub copy_code: Option<terminator_core::snippet::Lang>,
 }
 
-/// The hover text of a technique: formula, citation and MoonRay name.
-pub fn technique_tooltip(t: Technique) -> String {
+/// The hover text of any technique: a built-in's (see [`builtin_tooltip`]), or a user
+/// technique's name, expression and description.
+pub fn technique_tooltip(t: &TechniqueRef) -> String {
+    match t {
+        TechniqueRef::Builtin(t) => builtin_tooltip(*t),
+        TechniqueRef::User(u) => {
+            let t = &u.technique;
+            let mut text = format!("{} (user-defined)\nG = {}", t.name, t.expr);
+            if !t.description.is_empty() {
+                text += &format!("\n{}", t.description);
+            }
+            if !t.params.is_empty() {
+                text += &format!("\n{}", u.values_summary());
+            }
+            text + "\nEdit it in the Expression tab."
+        }
+    }
+}
+
+/// A combo box choosing one of every technique (built-ins, then user techniques).
+fn technique_combo(ui: &mut Ui, label: &str, value: &mut TechniqueId, settings: &Settings) {
+    let current = settings.resolve(*value);
+    ComboBox::from_label(label)
+        .selected_text(current.name())
+        .show_ui(ui, |ui| {
+            for id in settings.all_techniques() {
+                let t = settings.resolve(id);
+                ui.selectable_value(value, id, t.name())
+                    .on_hover_text(technique_tooltip(&t));
+            }
+        })
+        .response
+        .on_hover_text(technique_tooltip(&current));
+}
+
+/// The hover text of a built-in technique: formula, citation and MoonRay name.
+pub fn builtin_tooltip(t: Technique) -> String {
     let moonray = t
         .moonray_name()
         .map(|m| format!("\nMoonRay: shadow_terminator_fix = {m}"))
@@ -75,29 +111,30 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
         }
     });
 
-    ComboBox::from_label("Technique")
-        .selected_text(settings.technique.name())
-        .show_ui(ui, |ui| {
-            for t in Technique::ALL {
-                ui.selectable_value(&mut settings.technique, t, t.name())
-                    .on_hover_text(technique_tooltip(t));
+    let mut technique = settings.technique;
+    ui.horizontal(|ui| {
+        technique_combo(ui, "Technique", &mut technique, settings);
+        if ui
+            .small_button("✏ Write your own")
+            .on_hover_text("A technique of your own, as an expression: opens the Expression tab")
+            .clicked()
+        {
+            if settings.user.is_empty() {
+                let _ = settings.add_user(Default::default());
+                technique = settings.technique;
             }
-        })
-        .response
-        .on_hover_text(technique_tooltip(settings.technique));
+            settings.bottom_tab = BottomTab::Expression;
+        }
+    });
+    settings.technique = technique;
     if settings.view == View::Compare {
-        ComboBox::from_label("against (B)")
-            .selected_text(settings.compare_with.name())
-            .show_ui(ui, |ui| {
-                for t in Technique::ALL {
-                    ui.selectable_value(&mut settings.compare_with, t, t.name())
-                        .on_hover_text(technique_tooltip(t));
-                }
-            });
+        let mut b = settings.compare_with;
+        technique_combo(ui, "against (B)", &mut b, settings);
+        settings.compare_with = b;
     }
 
     ui.separator();
-    let uses = settings.technique.uses();
+    let uses = settings.selected().uses();
     let d = Params::default();
     ui.add_enabled_ui(uses.alpha_delta || settings.view == View::Figure1, |ui| {
         angle_slider(
@@ -115,6 +152,8 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
             "Lerp threshold: the width grows to α + δ as x → π/2.",
         );
     });
+    let selected = settings.technique;
+    super::user_panel::value_sliders(ui, settings, selected);
     ui.horizontal_wrapped(|ui| {
         ui.label("Preset");
         for preset in Preset::ALL {

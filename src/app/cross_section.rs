@@ -7,14 +7,14 @@ use super::ticks::{pi_label, pi_marks, rad_deg};
 use egui::Ui;
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use std::f32::consts::FRAC_PI_2;
-use terminator_core::{Point, Technique};
+use terminator_core::{Point, TechniqueRef};
 
 /// Samples per curve.
 const SAMPLES: usize = 256;
 
 /// The samples of one technique's curve through `at` along `section`: (coordinate, value).
 pub fn curve(
-    technique: Technique,
+    technique: &TechniqueRef,
     settings: &Settings,
     section: Section,
     at: Point,
@@ -68,11 +68,12 @@ pub fn cross_section_ui(ui: &mut Ui, settings: &mut Settings, at: Point) {
         .include_y(1.0)
         .allow_scroll(false)
         .show(ui, |plot_ui| {
-            for t in Technique::ALL {
-                let width = if t == settings.technique { 3.0 } else { 1.5 };
+            for id in settings.all_techniques() {
+                let t = settings.resolve(id);
+                let width = if id == settings.technique { 3.0 } else { 1.5 };
                 plot_ui.line(
-                    Line::new(t.name(), PlotPoints::from(curve(t, settings, section, at)))
-                        .color(technique_color(t))
+                    Line::new(t.name(), PlotPoints::from(curve(&t, settings, section, at)))
+                        .color(technique_color(id))
                         .width(width),
                 );
             }
@@ -88,20 +89,26 @@ pub fn cross_section_ui(ui: &mut Ui, settings: &mut Settings, at: Point) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use terminator_core::Technique;
 
     #[test]
     fn curves_span_the_axis_and_stay_in_range() {
         let s = Settings::default();
         for section in [Section::AlongY, Section::AlongX] {
             for t in Technique::ALL {
-                let c = curve(t, &s, section, Point::new(0.7, 0.2));
+                let c = curve(&t.into(), &s, section, Point::new(0.7, 0.2));
                 assert_eq!(c.len(), SAMPLES);
                 assert!(c.iter().all(|p| (0.0..=1.0).contains(&p[1])));
                 assert!(c.windows(2).all(|w| w[0][0] < w[1][0]));
             }
         }
         // Along y at x = 0.7, harsh is 1 below the horizon y = π/2 − 0.7 and 0 above.
-        let c = curve(Technique::Harsh, &s, Section::AlongY, Point::new(0.7, 0.0));
+        let c = curve(
+            &Technique::Harsh.into(),
+            &s,
+            Section::AlongY,
+            Point::new(0.7, 0.0),
+        );
         for [y, v] in c {
             assert_eq!(
                 v,

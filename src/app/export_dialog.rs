@@ -7,7 +7,7 @@ use egui::{Context, RichText};
 use egui_file_dialog::FileDialog;
 use std::path::{Path, PathBuf};
 use terminator_core::export::{self, Format, Montage, csv};
-use terminator_core::{Error, Field, GridSize, Technique};
+use terminator_core::{Error, Field, GridSize, TechniqueRef};
 
 /// What the export writes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -26,10 +26,14 @@ pub enum ExportTarget {
 pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<String, Error> {
     let mut scene = settings.preview.scene;
     scene.spp = super::preview::REFINED_SPP;
-    let techniques = if row {
-        settings.figure_techniques()
+    let techniques: Vec<TechniqueRef> = if row {
+        settings
+            .figure_techniques()
+            .into_iter()
+            .map(|t| settings.resolve(t))
+            .collect()
     } else {
-        vec![settings.technique]
+        vec![settings.selected()]
     };
     let what =
         terminator_core::shading::export_sphere(path, &techniques, &settings.params, &scene)?;
@@ -48,7 +52,13 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
         .clamp(Montage::MIN_PANEL, Montage::MAX_PANEL);
     let (p, q, c) = (settings.params, settings.quantity, settings.colormap);
     let format = Format::from_path(path)?;
-    let field = |t: Technique| Field::new(t, p, q);
+    let field = |t: &TechniqueRef| Field::new(t, p, q);
+    let selected = settings.selected();
+    let figure: Vec<TechniqueRef> = settings
+        .figure_techniques()
+        .into_iter()
+        .map(|t| settings.resolve(t))
+        .collect();
     let columns = |names: Vec<String>, grids: Vec<terminator_core::Grid>| -> Result<(), Error> {
         let cols: Vec<(&str, &terminator_core::Grid)> =
             names.iter().map(|n| n.as_str()).zip(&grids).collect();
@@ -57,47 +67,40 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
     let shown = path.display();
     match (settings.view, format) {
         (View::Single, Format::Png) if annotated => {
-            export::export_montage(path, &Montage::single(settings.technique, p, q, c, panel)?)?;
+            export::export_montage(path, &Montage::single(&selected, p, q, c, panel)?)?;
             Ok(format!(
-                "Exported the annotated {} figure to {shown}",
-                settings.technique
+                "Exported the annotated {selected} figure to {shown}"
             ))
         }
         (View::Single, _) => {
-            let format = export::export_grid(path, &field(settings.technique), size, c)?;
+            let format = export::export_grid(path, &field(&selected), size, c)?;
             Ok(format!(
-                "Exported {} {format:?} ({size}) to {shown}",
-                settings.technique
+                "Exported {selected} {format:?} ({size}) to {shown}"
             ))
         }
         (View::Figure1, Format::Png) => {
             let mut m = Montage::figure_1(p, q, c, panel)?;
-            m.techniques = settings.figure_techniques();
+            m.techniques = figure;
             export::export_montage(path, &m)?;
             Ok(format!("Exported the Figure 1 montage to {shown}"))
         }
         (View::Figure1, Format::Csv) => {
-            let names = settings
-                .figure_techniques()
-                .iter()
-                .map(|t| t.id().to_owned())
-                .collect();
-            let grids = settings
-                .figure_techniques()
-                .iter()
-                .map(|&t| field(t).evaluate(size))
-                .collect();
+            let names = figure.iter().map(|t| t.id().to_owned()).collect();
+            let grids = figure.iter().map(|t| field(t).evaluate(size)).collect();
             columns(names, grids)?;
-            Ok(format!("Exported panels (a)–(e) as CSV columns to {shown}"))
+            Ok(format!(
+                "Exported the {} panels as CSV columns to {shown}",
+                figure.len()
+            ))
         }
         (View::Compare, Format::Png) => {
-            let (a, b) = (settings.technique, settings.compare_with);
-            export::export_montage(path, &Montage::compare(a, b, p, q, c, panel)?)?;
+            let (a, b) = (selected.clone(), settings.resolve(settings.compare_with));
+            export::export_montage(path, &Montage::compare(&a, &b, p, q, c, panel)?)?;
             Ok(format!("Exported {a}, {b} and {a} − {b} to {shown}"))
         }
         (View::Compare, Format::Csv) => {
-            let (a, b) = (settings.technique, settings.compare_with);
-            let (ga, gb) = (field(a).evaluate(size), field(b).evaluate(size));
+            let (a, b) = (selected.clone(), settings.resolve(settings.compare_with));
+            let (ga, gb) = (field(&a).evaluate(size), field(&b).evaluate(size));
             let (diff, _) = terminator_core::colormap::difference(&ga, &gb);
             columns(
                 vec![
@@ -169,7 +172,7 @@ impl ExportDialog {
                 let what = match (self.target, settings.view) {
                     (ExportTarget::Sphere, _) => format!(
                         "{} sphere, 16 samples per pixel: .png",
-                        settings.technique.name()
+                        settings.selected().name()
                     ),
                     (ExportTarget::SphereRow, _) => {
                         "Spheres (a)–(e), 16 samples per pixel: .png".to_owned()
@@ -177,7 +180,7 @@ impl ExportDialog {
                     (ExportTarget::View, v) => match v {
                         View::Single => format!(
                             "{} heatmap, {}² cells: .png (colour-mapped), .csv or .exr",
-                            settings.technique.name(),
+                            settings.selected().name(),
                             settings.resolution
                         ),
                         View::Figure1 => {
@@ -185,8 +188,8 @@ impl ExportDialog {
                         }
                         View::Compare => format!(
                             "{} vs {} and their difference: .png (annotated) or .csv",
-                            settings.technique.name(),
-                            settings.compare_with.name()
+                            settings.selected().name(),
+                            settings.resolve(settings.compare_with).name()
                         ),
                     },
                 };

@@ -3,12 +3,27 @@
 //! technique saying what it does there. The picture a lecturer draws on the board.
 
 use super::palette::technique_color;
+use super::state::Settings;
 use egui::{
     Align2, Color32, FontId, Pos2, Rect, RichText, Sense, Shape, Stroke, Ui, Vec2, pos2, vec2,
 };
 use std::f32::consts::FRAC_PI_2;
 use terminator_core::techniques::dreamworks;
-use terminator_core::{Cosines, Params, Point, Technique};
+use terminator_core::{Cosines, Params, Point, Technique, TechniqueRef};
+
+/// What any technique does at a point, in one line: a built-in's reason (see [`explain`]), or a
+/// user technique's expression and value.
+pub fn explain_any(t: &TechniqueRef, p: Point, params: &Params) -> String {
+    match t {
+        TechniqueRef::Builtin(b) => explain(*b, p, params),
+        TechniqueRef::User(u) => format!(
+            "{}: G = {:.3} — your expression {}",
+            u.technique.name,
+            t.g_planar(p, params),
+            u.technique.expr
+        ),
+    }
+}
 
 /// What a technique does at a point, in one line.
 pub fn explain(t: Technique, p: Point, params: &Params) -> String {
@@ -104,7 +119,8 @@ fn arc(painter: &egui::Painter, centre: Pos2, r: f32, from: f32, to: f32, stroke
 }
 
 /// Draws the diagram for `point` and the per-technique lines.
-pub fn framework_ui(ui: &mut Ui, point: Point, params: &Params, pinned: bool) {
+pub fn framework_ui(ui: &mut Ui, point: Point, settings: &Settings, pinned: bool) {
+    let params = &settings.params;
     let p = point.clamped();
     ui.horizontal_top(|ui| {
         let side = ui.available_height().clamp(120.0, 260.0);
@@ -121,8 +137,9 @@ pub fn framework_ui(ui: &mut Ui, point: Point, params: &Params, pinned: bool) {
                 ))
                 .strong(),
             );
-            for t in Technique::ALL {
-                ui.label(RichText::new(explain(t, p, params)).color(technique_color(t)));
+            for id in settings.all_techniques() {
+                let t = settings.resolve(id);
+                ui.label(RichText::new(explain_any(&t, p, params)).color(technique_color(id)));
             }
         });
     });

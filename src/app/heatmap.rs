@@ -7,7 +7,7 @@ use egui::{Color32, Id, Ui, Vec2};
 use egui_plot::{HLine, Line, LineStyle, Plot, PlotImage, PlotPoint, PlotPoints, Points, VLine};
 use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use terminator_core::techniques::dreamworks;
-use terminator_core::{Point, Technique};
+use terminator_core::{Point, Technique, TechniqueRef};
 
 /// What the user did on a plot this frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -44,7 +44,7 @@ pub struct HeatmapPlot<'a> {
     /// The plot's id.
     pub id: &'a str,
     /// The technique shown.
-    pub technique: Technique,
+    pub technique: TechniqueRef,
     /// Size in points.
     pub size: Vec2,
     /// A group whose plots share axes and cursor (the Figure 1 view).
@@ -127,7 +127,7 @@ fn show_plot(
                     .width(1.5),
             );
         }
-        if overlays.full_curve && technique == Technique::DreamWorks {
+        if overlays.full_curve && technique.is(Technique::DreamWorks) {
             plot_ui.line(
                 Line::new(
                     "G = 1 from here down",

@@ -4,10 +4,11 @@
 
 use super::palette::technique_color;
 use super::state::Settings;
+use super::user::TechniqueId;
 use egui::{Grid, RichText, Slider, Ui};
 use std::collections::HashMap;
 use terminator_core::metrics::{self, Metric, Metrics, Region};
-use terminator_core::{GridSize, Params, Technique};
+use terminator_core::{GridSize, Params, TechniqueRef};
 
 /// Cells per side of the grid the metrics are computed on.
 pub const METRICS_SIZE: u32 = 512;
@@ -15,19 +16,25 @@ pub const METRICS_SIZE: u32 = 512;
 /// Metrics per technique, cached behind the parameters each technique reads and the guard.
 #[derive(Default)]
 pub struct MetricsCache {
-    entries: HashMap<Technique, (super::textures::Key, u32, Metrics)>,
+    entries: HashMap<TechniqueId, (super::textures::Key, u32, Metrics)>,
     /// How many times a technique's metrics were computed (for tests).
     pub computations: u64,
 }
 
 impl MetricsCache {
-    /// The metrics of every technique, recomputing only what changed.
-    pub fn get(&mut self, params: &Params, guard: f32) -> Vec<(Technique, Metrics)> {
-        Technique::ALL
-            .into_iter()
-            .map(|t| {
+    /// The metrics of each technique, recomputing only what changed.
+    pub fn get(
+        &mut self,
+        techniques: &[(TechniqueId, TechniqueRef)],
+        params: &Params,
+        guard: f32,
+    ) -> Vec<(TechniqueId, Metrics)> {
+        techniques
+            .iter()
+            .map(|(t, technique)| {
+                let t = *t;
                 let key = super::textures::Key::new(
-                    t,
+                    technique.clone(),
                     *params,
                     terminator_core::Quantity::G,
                     terminator_core::Colormap::Viridis,
@@ -41,7 +48,7 @@ impl MetricsCache {
                     return (t, *m);
                 }
                 let size = GridSize::square(METRICS_SIZE).expect("in range");
-                let m = metrics::compute(t, &key.params, size, guard);
+                let m = metrics::compute(&key.technique, &key.params, size, guard);
                 self.computations += 1;
                 self.entries.insert(t, (key, guard_bits, m));
                 (t, m)
@@ -52,10 +59,10 @@ impl MetricsCache {
 
 /// The rows in display order: sorted by `sort` (descending unless `ascending`), else as listed.
 pub fn sorted(
-    mut rows: Vec<(Technique, Metrics)>,
+    mut rows: Vec<(TechniqueId, Metrics)>,
     sort: Option<Metric>,
     ascending: bool,
-) -> Vec<(Technique, Metrics)> {
+) -> Vec<(TechniqueId, Metrics)> {
     if let Some(m) = sort {
         rows.sort_by(|a, b| {
             let o = m.of(&a.1).total_cmp(&m.of(&b.1));
@@ -97,8 +104,13 @@ pub fn metrics_ui(
         );
     });
     let guard = settings.metrics.guard;
+    let techniques: Vec<(TechniqueId, TechniqueRef)> = settings
+        .all_techniques()
+        .into_iter()
+        .map(|t| (t, settings.resolve(t)))
+        .collect();
     let rows = sorted(
-        cache.get(&settings.params, guard),
+        cache.get(&techniques, &settings.params, guard),
         settings.metrics.sort,
         settings.metrics.ascending,
     );
@@ -133,7 +145,8 @@ pub fn metrics_ui(
                 }
                 ui.end_row();
                 for (t, m) in &rows {
-                    let name = RichText::new(t.name()).color(technique_color(*t));
+                    let name =
+                        RichText::new(settings.resolve(*t).name()).color(technique_color(*t));
                     ui.label(if *t == settings.technique {
                         name.strong()
                     } else {
@@ -157,19 +170,25 @@ pub fn metrics_ui(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use terminator_core::Technique;
+
+    fn builtins() -> Vec<(TechniqueId, TechniqueRef)> {
+        Technique::ALL.map(|t| (t.into(), t.into())).to_vec()
+    }
 
     #[test]
     fn only_changed_techniques_are_recomputed() {
         let mut cache = MetricsCache::default();
         let p = Params::default();
         let n = Technique::ALL.len() as u64;
-        cache.get(&p, 0.25);
+        cache.get(&builtins(), &p, 0.25);
         assert_eq!(cache.computations, n);
-        cache.get(&p, 0.25);
+        cache.get(&builtins(), &p, 0.25);
         assert_eq!(cache.computations, n);
-        cache.get(&Params { alpha: 0.2, ..p }, 0.25);
+        cache.get(&builtins(), &Params { alpha: 0.2, ..p }, 0.25);
         assert_eq!(cache.computations, n + 1, "only dreamworks reads α");
         cache.get(
+            &builtins(),
             &Params {
                 alpha: 0.2,
                 offset: 0.9,
@@ -179,6 +198,7 @@ mod tests {
         );
         assert_eq!(cache.computations, n + 2, "only shading-offset reads s");
         cache.get(
+            &builtins(),
             &Params {
                 alpha: 0.2,
                 offset: 0.9,
@@ -192,11 +212,11 @@ mod tests {
     #[test]
     fn sorting_orders_rows() {
         let mut cache = MetricsCache::default();
-        let rows = cache.get(&Params::default(), 0.25);
+        let rows = cache.get(&builtins(), &Params::default(), 0.25);
         let by = sorted(rows.clone(), Some(Metric::EnergyKept), false);
-        assert_eq!(by[0].0, Technique::None);
+        assert_eq!(by[0].0, Technique::None.into());
         let up = sorted(rows.clone(), Some(Metric::EnergyKept), true);
-        assert_eq!(up.last().unwrap().0, Technique::None);
+        assert_eq!(up.last().unwrap().0, Technique::None.into());
         assert_eq!(sorted(rows.clone(), None, false), rows);
     }
 }

@@ -15,6 +15,8 @@ pub mod readout;
 pub mod state;
 pub mod textures;
 pub mod ticks;
+pub mod user;
+pub mod user_panel;
 
 use egui::{
     CentralPanel, Context, Id, Key, KeyboardShortcut, Modifiers, Panel, RichText, Ui, vec2,
@@ -23,6 +25,7 @@ use state::{BottomTab, STORAGE_KEY, Settings, View};
 use std::f32::consts::FRAC_PI_4;
 use terminator_core::{Point, Technique};
 use textures::Heatmaps;
+use user::TechniqueId;
 
 /// The application: settings (persisted) and the caches and windows built from them.
 pub struct ExplorerApp {
@@ -46,6 +49,8 @@ pub struct ExplorerApp {
     pub metric_region: Option<terminator_core::metrics::Region>,
     /// The last snippet copied to the clipboard, and its language.
     pub copied: Option<(terminator_core::snippet::Lang, String)>,
+    /// The expression editor's own state (file path, messages, clamped-cell counts).
+    pub editor: user_panel::Editor,
     legend: legend::Legend,
     hovered: Option<Point>,
     fonts_ready: bool,
@@ -71,6 +76,7 @@ impl ExplorerApp {
             metrics: Default::default(),
             metric_region: None,
             copied: None,
+            editor: Default::default(),
             legend: Default::default(),
             hovered: None,
             fonts_ready: false,
@@ -94,7 +100,7 @@ impl ExplorerApp {
     }
 
     /// The techniques whose heatmaps the current view shows.
-    pub fn visible_techniques(&self) -> Vec<Technique> {
+    pub fn visible_techniques(&self) -> Vec<TechniqueId> {
         match self.settings.view {
             View::Single => vec![self.settings.technique],
             View::Figure1 => self.settings.figure_techniques(),
@@ -108,11 +114,20 @@ impl ExplorerApp {
         let keys: Vec<_> = self
             .visible_techniques()
             .into_iter()
-            .map(|t| textures::Key::new(t, s.params, s.quantity, s.colormap, s.resolution))
+            .map(|t| {
+                let key = textures::Key::new(
+                    s.resolve(t),
+                    s.params,
+                    s.quantity,
+                    s.colormap,
+                    s.resolution,
+                );
+                (t, key)
+            })
             .collect();
         self.heatmaps.ensure(ctx, &keys);
         if s.view == View::Compare && keys.len() == 2 {
-            self.heatmaps.ensure_difference(ctx, keys[0], keys[1]);
+            self.heatmaps.ensure_difference(ctx, &keys[0].1, &keys[1].1);
         }
     }
 
@@ -125,12 +140,15 @@ impl ExplorerApp {
         preview::PreviewKey {
             scene: self.settings.preview.scene,
             params: self.settings.params,
-            techniques,
+            techniques: techniques
+                .into_iter()
+                .map(|t| (t, self.settings.resolve(t)))
+                .collect(),
         }
     }
 
     fn cycle_technique(&mut self, step: isize) {
-        let all = Technique::ALL;
+        let all = self.settings.all_techniques();
         let i = all
             .iter()
             .position(|&t| t == self.settings.technique)
@@ -200,7 +218,7 @@ impl ExplorerApp {
                     }
                     if let Some(lang) = actions.copy_code {
                         let code = terminator_core::snippet::snippet(
-                            self.settings.technique,
+                            self.settings.selected(),
                             &self.settings.params,
                             lang,
                         );
@@ -243,6 +261,7 @@ impl ExplorerApp {
                         (BottomTab::SphereRow, "Spheres (a)–(e)"),
                         (BottomTab::Metrics, "Metrics"),
                         (BottomTab::Framework, "Framework (Figure 2)"),
+                        (BottomTab::Expression, "Expression"),
                     ] {
                         ui.selectable_value(&mut self.settings.bottom_tab, tab, label);
                     }
@@ -264,7 +283,10 @@ impl ExplorerApp {
                     BottomTab::Framework => {
                         let at = cursor.unwrap_or(Point::new(0.6, 0.5));
                         let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
-                        framework_panel::framework_ui(ui, at, &self.settings.params, pinned);
+                        framework_panel::framework_ui(ui, at, &self.settings, pinned);
+                    }
+                    BottomTab::Expression => {
+                        self.editor.ui(ui, &mut self.settings, &self.heatmaps);
                     }
                 }
                 self.metric_region = region;
@@ -272,6 +294,7 @@ impl ExplorerApp {
         self.sphere_marker = preview::marker(&sphere);
         self.refresh(&ctx);
         CentralPanel::default().show(ui, |ui| self.heatmaps_ui(ui, cursor));
+        self.editor.take_dropped_files(&ctx, &mut self.settings);
         self.export.ui(&ctx, &mut self.settings);
         self.help.ui(&ctx);
     }
@@ -290,15 +313,16 @@ impl ExplorerApp {
         let s = &self.settings;
         ui.horizontal_top(|ui| match s.view {
             View::Single => {
-                let t = s.technique;
+                let id = s.technique;
+                let t = s.resolve(id);
                 let size = vec2((avail.x - legend_w).max(100.0), (avail.y - 24.0).max(100.0));
                 ui.vertical(|ui| {
                     ui.label(RichText::new(format!("{} — {}", t.panel_label(), t.name())).strong())
-                        .on_hover_text(controls::technique_tooltip(t));
-                    let h = self.heatmaps.get(t);
+                        .on_hover_text(controls::technique_tooltip(&t));
+                    let h = self.heatmaps.get(id);
                     let plot = heatmap::HeatmapPlot {
                         id: "heatmap-single",
-                        technique: t,
+                        technique: t.clone(),
                         size,
                         link: None,
                         marker,
@@ -321,18 +345,24 @@ impl ExplorerApp {
                 ui.vertical(|ui| {
                     for row in panels.chunks(per_row) {
                         ui.horizontal_top(|ui| {
-                            for &t in row {
+                            for &tid in row {
+                                let t = s.resolve(tid);
                                 ui.vertical(|ui| {
                                     ui.set_width(w);
                                     let label =
                                         egui::Label::new(RichText::new(t.panel_label()).strong())
                                             .wrap_mode(egui::TextWrapMode::Truncate);
-                                    ui.add(label).on_hover_text(controls::technique_tooltip(t));
-                                    let h = self.heatmaps.get(t);
-                                    let id = format!("heatmap-{}", t.id());
+                                    ui.add(label).on_hover_text(controls::technique_tooltip(&t));
+                                    let h = self.heatmaps.get(tid);
+                                    let id = match tid {
+                                        TechniqueId::Builtin(b) => format!("heatmap-{}", b.id()),
+                                        TechniqueId::User { user } => {
+                                            format!("heatmap-user-{user}")
+                                        }
+                                    };
                                     let plot = heatmap::HeatmapPlot {
                                         id: &id,
-                                        technique: t,
+                                        technique: t.clone(),
                                         size,
                                         link: Some(link),
                                         marker,
@@ -358,34 +388,36 @@ impl ExplorerApp {
                 let size = vec2(w, (avail.y - 24.0).max(100.0));
                 let link = Id::new("compare-link");
                 let (a, b) = (s.technique, s.compare_with);
-                for (k, t) in [a, b].into_iter().enumerate() {
+                let (ra, rb) = (s.resolve(a), s.resolve(b));
+                for (k, tid) in [a, b].into_iter().enumerate() {
+                    let t = s.resolve(tid);
                     ui.vertical(|ui| {
                         ui.set_width(w);
                         ui.label(
                             RichText::new(format!("{} {}", ["A", "B"][k], t.panel_label()))
                                 .strong(),
                         )
-                        .on_hover_text(controls::technique_tooltip(t));
+                        .on_hover_text(controls::technique_tooltip(&t));
                         let plot = heatmap::HeatmapPlot {
                             id: &format!("compare-{k}"),
-                            technique: t,
+                            technique: t.clone(),
                             size,
                             link: Some(link),
                             marker,
                             scatter: scatter.as_deref(),
                             region: region.as_deref(),
                         };
-                        let tex = self.heatmaps.get(t).map(|h| h.texture.id());
+                        let tex = self.heatmaps.get(tid).map(|h| h.texture.id());
                         events = events.merge(plot.show(ui, tex, s, cursor));
                     });
                 }
                 self.legend.ui(ui, s.colormap, s.quantity, size.y);
                 ui.vertical(|ui| {
                     ui.set_width(w);
-                    ui.label(RichText::new(format!("A − B: {} − {}", a.id(), b.id())).strong());
+                    ui.label(RichText::new(format!("A − B: {} − {}", ra.id(), rb.id())).strong());
                     let plot = heatmap::HeatmapPlot {
                         id: "compare-difference",
-                        technique: a,
+                        technique: ra.clone(),
                         size,
                         link: Some(link),
                         marker,

@@ -7,6 +7,7 @@
 
 use super::state::{PreviewSettings, Settings};
 use super::ticks::rad_deg;
+use super::user::TechniqueId;
 use egui::{
     Color32, ColorImage, Context, Grid, RichText, Sense, Slider, TextureHandle, TextureOptions, Ui,
     vec2,
@@ -15,7 +16,9 @@ use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
-use terminator_core::{Frame, Geometry, Light, Params, Point, Scene, SurfaceKind, Technique};
+use terminator_core::{
+    Frame, Geometry, Light, Params, Point, Scene, SurfaceKind, Technique, TechniqueRef,
+};
 
 /// Samples per pixel of the refined images.
 pub const REFINED_SPP: u32 = 16;
@@ -27,11 +30,11 @@ pub struct PreviewKey {
     pub scene: Scene,
     /// α, δ and the options.
     pub params: Params,
-    /// The spheres shown.
-    pub techniques: Vec<Technique>,
+    /// The spheres shown: where each goes, and the technique it shades with.
+    pub techniques: Vec<(TechniqueId, TechniqueRef)>,
 }
 
-type JobResult = (Arc<Geometry>, Vec<(Technique, ColorImage)>);
+type JobResult = (Arc<Geometry>, Vec<(TechniqueId, ColorImage)>);
 
 struct Job {
     key: PreviewKey,
@@ -39,13 +42,13 @@ struct Job {
 }
 
 /// Renders a set of spheres from one geometry.
-fn render_all(geometry: &Geometry, key: &PreviewKey) -> Vec<(Technique, ColorImage)> {
+fn render_all(geometry: &Geometry, key: &PreviewKey) -> Vec<(TechniqueId, ColorImage)> {
     key.techniques
         .iter()
-        .map(|&t| {
+        .map(|(id, t)| {
             let img = geometry.render(t, &key.params, &key.scene);
             let size = [img.width() as usize, img.height() as usize];
-            (t, ColorImage::from_rgb(size, img.as_raw()))
+            (*id, ColorImage::from_rgb(size, img.as_raw()))
         })
         .collect()
 }
@@ -56,7 +59,7 @@ pub struct Previews {
     geometry: Option<Arc<Geometry>>,
     refined: Option<Arc<Geometry>>,
     shown: Option<(PreviewKey, u32)>,
-    textures: HashMap<Technique, TextureHandle>,
+    textures: HashMap<TechniqueId, TextureHandle>,
     job: Option<Job>,
     scatter: Option<(Scene, Vec<[f64; 2]>)>,
     /// How long the last one-sample re-shade of all spheres took.
@@ -134,16 +137,16 @@ impl Previews {
         }
     }
 
-    fn upload(&mut self, ctx: &Context, images: Vec<(Technique, ColorImage)>) {
+    fn upload(&mut self, ctx: &Context, images: Vec<(TechniqueId, ColorImage)>) {
         for (t, image) in images {
             match self.textures.get_mut(&t) {
                 Some(tex) => tex.set(image, TextureOptions::LINEAR),
                 None => {
-                    let tex = ctx.load_texture(
-                        format!("sphere-{}", t.id()),
-                        image,
-                        TextureOptions::LINEAR,
-                    );
+                    let name = match t {
+                        TechniqueId::Builtin(b) => format!("sphere-{}", b.id()),
+                        TechniqueId::User { user } => format!("sphere-user-{user}"),
+                    };
+                    let tex = ctx.load_texture(name, image, TextureOptions::LINEAR);
                     self.textures.insert(t, tex);
                 }
             }
@@ -151,8 +154,8 @@ impl Previews {
     }
 
     /// The texture of a technique's sphere.
-    pub fn texture(&self, t: Technique) -> Option<&TextureHandle> {
-        self.textures.get(&t)
+    pub fn texture(&self, t: impl Into<TechniqueId>) -> Option<&TextureHandle> {
+        self.textures.get(&t.into())
     }
 
     /// Whether a refinement is running.
@@ -194,7 +197,7 @@ pub struct SphereHover {
 pub fn sphere_image(
     ui: &mut Ui,
     previews: &Previews,
-    technique: Technique,
+    technique: TechniqueId,
     preview: &mut PreviewSettings,
     side: f32,
 ) -> SphereHover {
@@ -237,7 +240,7 @@ pub fn pixel_readout(ui: &mut Ui, settings: &Settings, frame: Option<Frame>) {
         ui.label(RichText::new("Hover a sphere to trace a pixel to the heatmap.").weak());
         return;
     };
-    let t = settings.technique;
+    let t = settings.selected();
     let p = &settings.params;
     let point = f.point();
     Grid::new("pixel")
@@ -265,7 +268,7 @@ pub fn pixel_readout(ui: &mut Ui, settings: &Settings, frame: Option<Frame>) {
                 ui.end_row();
             }
             let lowpoly = settings.preview.scene.surface.kind == SurfaceKind::LowPoly;
-            if t == Technique::EstevezSmooth && lowpoly {
+            if t.is(Technique::EstevezSmooth) && lowpoly {
                 ui.label(RichText::new("G(ng, N = ns, ns, wi) estevez-smooth").strong());
                 let g = t.g_vector_smooth(f.ng, f.ns, f.ns, f.wi, p);
                 ui.label(RichText::new(format!("{g:.4}")).strong());
@@ -350,7 +353,7 @@ pub fn preview_panel(
 ) -> (SphereHover, Option<bool>) {
     ui.heading("Preview");
     let t = settings.technique;
-    ui.label(RichText::new(t.panel_label()).strong());
+    ui.label(RichText::new(settings.resolve(t).panel_label()).strong());
     let side = ui.available_width().min(280.0);
     let hover = sphere_image(ui, previews, t, &mut settings.preview, side);
     let status = if previews.refining() {
@@ -392,7 +395,7 @@ pub fn sphere_row(ui: &mut Ui, settings: &mut Settings, previews: &Previews) -> 
         for t in panels {
             ui.vertical(|ui| {
                 ui.set_width(side);
-                let text = RichText::new(t.panel_label())
+                let text = RichText::new(settings.resolve(t).panel_label())
                     .strong()
                     .color(Color32::LIGHT_GRAY);
                 ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Truncate));

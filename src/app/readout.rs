@@ -4,7 +4,7 @@ use super::palette::technique_color;
 use super::state::Settings;
 use super::ticks::rad_deg;
 use egui::{Grid, RichText, Ui};
-use terminator_core::{Point, Technique};
+use terminator_core::Point;
 
 /// Draws the readout for `at`, or a hint when there is no point.
 pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: bool) {
@@ -33,9 +33,10 @@ pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: b
             ui.label("x + y");
             ui.label(rad_deg(p.x + p.y));
             ui.end_row();
-            for t in Technique::ALL {
+            for id in settings.all_techniques() {
+                let t = settings.resolve(id);
                 let v = t.value_planar(settings.quantity, p, &settings.params);
-                ui.label(RichText::new(t.name()).color(technique_color(t)));
+                ui.label(RichText::new(t.name()).color(technique_color(id)));
                 ui.label(format!("{v:.4}"));
                 ui.end_row();
             }

@@ -1,8 +1,9 @@
 //! The window's persisted settings: plain data, serde with defaults so that older or partial
 //! saved state still loads, and a sanitiser so that hand-edited state cannot break the window.
 
+use super::user::{TechniqueId, UserEntry, UserSource};
 use serde::{Deserialize, Serialize};
-use terminator_core::{Colormap, Params, Point, Quantity, Scene, Technique};
+use terminator_core::{Colormap, Params, Point, Quantity, Scene, Technique, TechniqueRef};
 
 /// The key under which settings are stored in eframe's storage.
 pub const STORAGE_KEY: &str = "terminator-explorer/settings";
@@ -50,6 +51,8 @@ pub enum BottomTab {
     Metrics,
     /// The talk's Figure 2 for the point under the cursor.
     Framework,
+    /// The editor of user-defined techniques.
+    Expression,
 }
 
 /// The metrics table's settings.
@@ -111,7 +114,7 @@ impl Default for Overlays {
 #[serde(default)]
 pub struct Settings {
     /// The technique of the Single view and of the cross-section's highlight.
-    pub technique: Technique,
+    pub technique: TechniqueId,
     /// α, δ and the two options.
     pub params: Params,
     /// G or G · cos y.
@@ -137,27 +140,106 @@ pub struct Settings {
     /// The metrics table.
     pub metrics: MetricsSettings,
     /// The second technique of the Compare view.
-    pub compare_with: Technique,
+    pub compare_with: TechniqueId,
     /// Show the shipped techniques beyond Figure 1 as panels (f)–(i) after (e), in the Figure 1
     /// view, the sphere row and the exported montage.
     pub extras: bool,
+    /// The user-defined techniques, in the order they were added.
+    pub user: Vec<UserEntry>,
 }
 
 impl Settings {
-    /// The panels of the Figure 1 view and the sphere row: (a)–(e), and (f)–(i) with extras.
-    pub fn figure_techniques(&self) -> Vec<Technique> {
-        let mut v = Technique::FIGURE_1.to_vec();
+    /// The panels of the Figure 1 view and the sphere row: (a)–(e), (f)–(i) with extras, then
+    /// every user technique.
+    pub fn figure_techniques(&self) -> Vec<TechniqueId> {
+        let mut v: Vec<TechniqueId> = Technique::FIGURE_1.map(TechniqueId::from).to_vec();
         if self.extras {
-            v.extend(Technique::EXTRAS);
+            v.extend(Technique::EXTRAS.map(TechniqueId::from));
         }
+        v.extend(self.user_ids());
         v
+    }
+
+    /// Every technique: the built-ins in menu order, then the user techniques.
+    pub fn all_techniques(&self) -> Vec<TechniqueId> {
+        let mut v: Vec<TechniqueId> = Technique::ALL.map(TechniqueId::from).to_vec();
+        v.extend(self.user_ids());
+        v
+    }
+
+    fn user_ids(&self) -> impl Iterator<Item = TechniqueId> + '_ {
+        self.user.iter().map(|e| TechniqueId::User { user: e.id })
+    }
+
+    /// The technique an id names, as the core takes it; an id that names nothing (it cannot,
+    /// after [`Settings::sanitized`]) reads as `dreamworks`.
+    pub fn resolve(&self, id: TechniqueId) -> TechniqueRef {
+        match id {
+            TechniqueId::Builtin(t) => t.into(),
+            TechniqueId::User { .. } => self
+                .user_entry(id)
+                .and_then(UserEntry::technique)
+                .unwrap_or(Technique::DreamWorks.into()),
+        }
+    }
+
+    /// The selected technique, resolved.
+    pub fn selected(&self) -> TechniqueRef {
+        self.resolve(self.technique)
+    }
+
+    /// A user technique's entry.
+    pub fn user_entry(&self, id: TechniqueId) -> Option<&UserEntry> {
+        let TechniqueId::User { user } = id else {
+            return None;
+        };
+        self.user.iter().find(|e| e.id == user)
+    }
+
+    /// A user technique's entry, to edit.
+    pub fn user_entry_mut(&mut self, id: TechniqueId) -> Option<&mut UserEntry> {
+        let TechniqueId::User { user } = id else {
+            return None;
+        };
+        self.user.iter_mut().find(|e| e.id == user)
+    }
+
+    /// Adds a user technique and selects it. `Err` is one line when the source does not compile.
+    pub fn add_user(&mut self, source: UserSource) -> Result<TechniqueId, String> {
+        let id = self.user.iter().map(|e| e.id + 1).max().unwrap_or(0);
+        self.user.push(UserEntry::new(id, source)?);
+        self.technique = TechniqueId::User { user: id };
+        Ok(self.technique)
+    }
+
+    /// Removes a user technique; controls that showed it fall back to the defaults.
+    pub fn remove_user(&mut self, id: TechniqueId) {
+        let TechniqueId::User { user } = id else {
+            return;
+        };
+        self.user.retain(|e| e.id != user);
+        self.fix_dangling();
+    }
+
+    fn fix_dangling(&mut self) {
+        let d = Settings::default();
+        if matches!(self.technique, TechniqueId::User { .. })
+            && self.user_entry(self.technique).is_none()
+        {
+            self.technique = d.technique;
+        }
+        if matches!(self.compare_with, TechniqueId::User { .. })
+            && self.user_entry(self.compare_with).is_none()
+        {
+            self.compare_with = d.compare_with;
+        }
     }
 }
 
 impl Default for Settings {
     fn default() -> Self {
         Self {
-            technique: Technique::DreamWorks,
+            technique: Technique::DreamWorks.into(),
             params: Params::default(),
             quantity: Quantity::G,
             colormap: Colormap::Viridis,
@@ -170,8 +252,9 @@ impl Default for Settings {
             preview: PreviewSettings::default(),
             bottom_tab: BottomTab::CrossSection,
             metrics: MetricsSettings::default(),
-            compare_with: Technique::Chiang,
+            compare_with: Technique::Chiang.into(),
             extras: false,
+            user: Vec::new(),
         }
     }
 }
@@ -240,6 +323,11 @@ impl Settings {
         }
         self.preview.scene.size = scene_size();
         self.preview.scene.spp = 1;
+        // User techniques: rebuild what is not saved; drop any whose good version does not
+        // compile (hand-edited state) and any repeated number.
+        let mut seen = std::collections::HashSet::new();
+        self.user.retain_mut(|e| seen.insert(e.id) && e.restore());
+        self.fix_dangling();
         self
     }
 
@@ -270,10 +358,56 @@ mod tests {
     #[test]
     fn partial_state_fills_in_defaults() {
         let s = Settings::from_json(r#"{"technique":"chiang","params":{"alpha":0.3}}"#).unwrap();
-        assert_eq!(s.technique, Technique::Chiang);
+        assert_eq!(s.technique, Technique::Chiang.into());
         assert_eq!(s.params.alpha, 0.3);
         assert_eq!(s.params.delta, Params::default().delta);
         assert_eq!(s.resolution, 512);
+    }
+
+    #[test]
+    fn user_techniques_are_saved_with_the_session() {
+        let mut s = Settings::default();
+        let id = s
+            .add_user(UserSource {
+                expr: "max(ng_wi, 0) ^ k".into(),
+                params: vec![terminator_core::expr::ParamDecl {
+                    name: "k".into(),
+                    min: 0.5,
+                    max: 4.0,
+                    default: 1.0,
+                }],
+                ..UserSource::default()
+            })
+            .unwrap();
+        s.user_entry_mut(id).unwrap().values[0] = 3.0;
+        s.compare_with = id;
+        // A draft that does not compile is saved too, beside the good version.
+        s.user_entry_mut(id).unwrap().draft.expr = "max(ng_wi,".into();
+        s.user_entry_mut(id).unwrap().edited();
+        let back = Settings::from_json(&s.to_json()).unwrap();
+        assert_eq!(back, s);
+        assert_eq!(back.technique, id);
+        assert!(back.user_entry(id).unwrap().error.is_some());
+        assert_eq!(back.resolve(id).user().unwrap().values, vec![3.0]);
+        assert_eq!(back.figure_techniques().last(), Some(&id));
+        // Removing it sends the controls that showed it back to the defaults.
+        let mut gone = back.clone();
+        gone.remove_user(id);
+        assert_eq!(gone.technique, Settings::default().technique);
+        assert_eq!(gone.compare_with, Settings::default().compare_with);
+    }
+
+    #[test]
+    fn hand_edited_user_techniques_cannot_break_the_window() {
+        let text = r#"{"technique":{"user":7},"user":[{"id":1,"good":{"name":"x","expr":"ng_wi +"}},{"id":2,"good":{"name":"ok","expr":"ng_wi","params":[]},"values":[5.0]}]}"#;
+        let s = Settings::from_json(text).unwrap();
+        assert_eq!(s.user.len(), 1, "the one that does not compile is dropped");
+        assert_eq!(
+            s.technique,
+            Settings::default().technique,
+            "a dangling id falls back"
+        );
+        assert_eq!(s.user[0].values, Vec::<f32>::new());
     }
 
     #[test]

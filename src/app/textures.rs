@@ -6,22 +6,24 @@
 //! thread (one core); larger grids go to a worker thread and the last image stays on screen until
 //! the new one is ready.
 
+use super::user::TechniqueId;
 use egui::{Color32, ColorImage, Context, TextureHandle, TextureOptions};
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
-use terminator_core::{Colormap, Field, GridSize, Params, Quantity, Technique};
+use terminator_core::expr::Clamped;
+use terminator_core::{Colormap, Field, GridSize, Params, Quantity, TechniqueRef};
 
 /// Grids up to this many cells are evaluated on the UI thread; 512² keeps five panels well
 /// under 8 ms on one core.
 pub const SYNC_CELLS: usize = 512 * 512;
 
 /// Everything a heatmap's pixels depend on.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Key {
-    /// The technique.
-    pub technique: Technique,
+    /// The technique (a user technique with its expression and values).
+    pub technique: TechniqueRef,
     /// Its parameters, with the ones it ignores set to defaults (so they never invalidate it).
     pub params: Params,
     /// G or G · cos y.
@@ -35,7 +37,7 @@ pub struct Key {
 impl Key {
     /// The key for a technique under the given settings.
     pub fn new(
-        technique: Technique,
+        technique: TechniqueRef,
         params: Params,
         quantity: Quantity,
         colormap: Colormap,
@@ -77,7 +79,7 @@ impl Key {
 
     /// The field these pixels show.
     pub fn field(&self) -> Field {
-        Field::new(self.technique, self.params, self.quantity)
+        Field::new(&self.technique, self.params, self.quantity)
     }
 
     /// The grid size.
@@ -107,12 +109,16 @@ pub fn lut32(lut: &terminator_core::Lut) -> [Color32; 256] {
     })
 }
 
+/// A finished render: the image, the time spent evaluating and colouring, and the cells a user
+/// expression needed clamped.
+pub type Rendered = (ColorImage, Duration, Duration, Clamped);
+
 /// Evaluates and colours a heatmap: the same values and colours the core's PNG export writes.
-pub fn render(key: &Key, parallel: bool) -> (ColorImage, Duration, Duration) {
+pub fn render(key: &Key, parallel: bool) -> Rendered {
     let size = key.size();
     let t0 = Instant::now();
     let mut values = vec![0.0f32; size.cells()];
-    key.field().evaluate_into(size, &mut values, parallel);
+    let clamped = key.field().evaluate_into(size, &mut values, parallel);
     let t1 = Instant::now();
     let lut = lut32(&key.colormap.lut());
     let pixels: Vec<Color32> = values
@@ -120,7 +126,7 @@ pub fn render(key: &Key, parallel: bool) -> (ColorImage, Duration, Duration) {
         .map(|&v| lut[terminator_core::Lut::index(v).min(255)])
         .collect();
     let image = ColorImage::new([size.width as usize, size.height as usize], pixels);
-    (image, t1 - t0, t1.elapsed())
+    (image, t1 - t0, t1.elapsed(), clamped)
 }
 
 /// One technique's texture.
@@ -133,11 +139,13 @@ pub struct Heatmap {
     pub image: Arc<ColorImage>,
     /// Bumped on every upload.
     pub generation: u64,
+    /// Cells clamped into [0, 1] (only a user expression can need that).
+    pub clamped: Clamped,
 }
 
 struct Pending {
     key: Key,
-    rx: Receiver<(ColorImage, Duration, Duration)>,
+    rx: Receiver<Rendered>,
 }
 
 /// The Compare view's difference A − B, in the diverging map over [−m, m].
@@ -153,9 +161,9 @@ pub struct Difference {
 /// All heatmap textures.
 #[derive(Default)]
 pub struct Heatmaps {
-    entries: HashMap<Technique, Heatmap>,
+    entries: HashMap<TechniqueId, Heatmap>,
     difference: Option<Difference>,
-    pending: HashMap<Technique, Pending>,
+    pending: HashMap<TechniqueId, Pending>,
     /// Timings of the last refresh that did any work.
     pub last: Timings,
     /// How many heatmaps have been evaluated since start (for tests and the frame benchmark).
@@ -164,31 +172,35 @@ pub struct Heatmaps {
 
 impl Heatmaps {
     /// Makes sure each technique's texture matches `keys`, evaluating only what changed.
-    pub fn ensure(&mut self, ctx: &Context, keys: &[Key]) {
+    pub fn ensure(&mut self, ctx: &Context, keys: &[(TechniqueId, Key)]) {
         self.poll(ctx);
         let mut timings = Timings::default();
-        for key in keys {
-            let current = self.entries.get(&key.technique).map(|h| h.key);
-            if current == Some(*key) {
-                self.pending.remove(&key.technique);
+        for (id, key) in keys {
+            if self.entries.get(id).is_some_and(|h| &h.key == key) {
+                self.pending.remove(id);
                 continue;
             }
             if key.size().cells() <= SYNC_CELLS {
-                let (image, eval, colour) = render(key, false);
+                let (image, eval, colour, clamped) = render(key, false);
                 timings.evaluate += eval;
                 timings.colorize += colour;
-                timings.upload += self.upload(ctx, *key, image);
+                timings.upload += self.upload(ctx, *id, key.clone(), image, clamped);
                 timings.panels += 1;
-                self.pending.remove(&key.technique);
-            } else if self.pending.get(&key.technique).map(|p| p.key) != Some(*key) {
+                self.pending.remove(id);
+            } else if self.pending.get(id).map(|p| &p.key) != Some(key) {
                 let (tx, rx) = channel();
-                let (job, repaint) = (*key, ctx.clone());
+                let (job, repaint) = (key.clone(), ctx.clone());
                 std::thread::spawn(move || {
                     let _ = tx.send(render(&job, true));
                     repaint.request_repaint();
                 });
-                self.pending
-                    .insert(key.technique, Pending { key: *key, rx });
+                self.pending.insert(
+                    *id,
+                    Pending {
+                        key: key.clone(),
+                        rx,
+                    },
+                );
             }
         }
         if timings.panels > 0 {
@@ -198,14 +210,14 @@ impl Heatmaps {
 
     /// Takes in any finished background renders that are still wanted.
     fn poll(&mut self, ctx: &Context) {
-        let done: Vec<(Technique, Key, (ColorImage, Duration, Duration))> = self
+        let done: Vec<(TechniqueId, Key, Rendered)> = self
             .pending
             .iter()
-            .filter_map(|(&t, p)| p.rx.try_recv().ok().map(|r| (t, p.key, r)))
+            .filter_map(|(&t, p)| p.rx.try_recv().ok().map(|r| (t, p.key.clone(), r)))
             .collect();
-        for (t, key, (image, eval, colour)) in done {
+        for (t, key, (image, eval, colour, clamped)) in done {
             self.pending.remove(&t);
-            let upload = self.upload(ctx, key, image);
+            let upload = self.upload(ctx, t, key, image, clamped);
             self.last = Timings {
                 evaluate: eval,
                 colorize: colour,
@@ -215,27 +227,39 @@ impl Heatmaps {
         }
     }
 
-    fn upload(&mut self, ctx: &Context, key: Key, image: ColorImage) -> Duration {
+    fn upload(
+        &mut self,
+        ctx: &Context,
+        id: TechniqueId,
+        key: Key,
+        image: ColorImage,
+        clamped: Clamped,
+    ) -> Duration {
         let t0 = Instant::now();
         let image = Arc::new(image);
         self.evaluations += 1;
-        match self.entries.get_mut(&key.technique) {
+        match self.entries.get_mut(&id) {
             Some(h) => {
                 h.texture.set(image.clone(), TextureOptions::NEAREST);
                 h.key = key;
                 h.image = image;
                 h.generation += 1;
+                h.clamped = clamped;
             }
             None => {
-                let name = format!("heatmap-{}", key.technique.id());
+                let name = match id {
+                    TechniqueId::Builtin(t) => format!("heatmap-{}", t.id()),
+                    TechniqueId::User { user } => format!("heatmap-user-{user}"),
+                };
                 let texture = ctx.load_texture(name, image.clone(), TextureOptions::NEAREST);
                 self.entries.insert(
-                    key.technique,
+                    id,
                     Heatmap {
                         key,
                         texture,
                         image,
                         generation: 0,
+                        clamped,
                     },
                 );
             }
@@ -244,10 +268,15 @@ impl Heatmaps {
     }
 
     /// Makes the difference texture show A − B for these keys.
-    pub fn ensure_difference(&mut self, ctx: &Context, a: Key, b: Key) {
-        if self.difference.as_ref().is_some_and(|d| d.keys == (a, b)) {
+    pub fn ensure_difference(&mut self, ctx: &Context, a: &Key, b: &Key) {
+        if self
+            .difference
+            .as_ref()
+            .is_some_and(|d| (&d.keys.0, &d.keys.1) == (a, b))
+        {
             return;
         }
+        let (a, b) = (a.clone(), b.clone());
         let ga = a.field().evaluate(a.size());
         let gb = b.field().evaluate(b.size());
         let (diff, range) = terminator_core::colormap::difference(&ga, &gb);
@@ -286,8 +315,8 @@ impl Heatmaps {
     }
 
     /// A technique's heatmap, if one has been made.
-    pub fn get(&self, technique: Technique) -> Option<&Heatmap> {
-        self.entries.get(&technique)
+    pub fn get(&self, technique: impl Into<TechniqueId>) -> Option<&Heatmap> {
+        self.entries.get(&technique.into())
     }
 
     /// Whether any render is still running in the background.
@@ -299,6 +328,7 @@ impl Heatmaps {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use terminator_core::Technique;
 
     #[test]
     fn keys_ignore_parameters_a_technique_does_not_read() {
@@ -308,7 +338,7 @@ mod tests {
             smoothing: false,
             ..a
         };
-        let key = |t, p| Key::new(t, p, Quantity::G, Colormap::Viridis, 64);
+        let key = |t: Technique, p| Key::new(t.into(), p, Quantity::G, Colormap::Viridis, 64);
         assert_eq!(key(Technique::Estevez, a), key(Technique::Estevez, b));
         assert_ne!(key(Technique::DreamWorks, a), key(Technique::DreamWorks, b));
         assert_ne!(key(Technique::Chiang, a), key(Technique::Chiang, b));
@@ -317,13 +347,13 @@ mod tests {
     #[test]
     fn rendered_pixels_are_the_exported_colours() {
         let key = Key::new(
-            Technique::Chiang,
+            Technique::Chiang.into(),
             Params::default(),
             Quantity::Shaded,
             Colormap::Magma,
             32,
         );
-        let (image, _, _) = render(&key, false);
+        let (image, _, _, _) = render(&key, false);
         let grid = key.field().evaluate(key.size());
         let lut = Colormap::Magma.lut();
         for (px, &v) in image.pixels.iter().zip(&grid.values) {

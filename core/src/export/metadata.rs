@@ -25,6 +25,9 @@ impl Metadata {
     pub fn for_field(field: &Field, size: GridSize, colormap: Option<Colormap>) -> Self {
         let mut m = Self::software();
         m.push("Technique", field.technique.id());
+        if let Some(u) = field.technique.user() {
+            m.push_user(u);
+        }
         m.push("Parameters", &field.params.summary());
         m.push("Quantity", field.quantity.id());
         m.push("Grid", &size.to_string());
@@ -36,6 +39,16 @@ impl Metadata {
             "x = angle(Ns, Ng) in [0, pi/2] left to right; y = signed angle(Ns, wi) in [-pi/2, pi/2] top to bottom, negative toward Ng; cell centres",
         );
         m
+    }
+
+    /// Records a user technique's expression and parameter values, so the file says how to
+    /// remake it.
+    pub fn push_user(&mut self, u: &crate::UserRef) {
+        let name = &u.technique.name;
+        self.push("Expression", &format!("{name}: {}", u.technique.expr));
+        if !u.technique.params.is_empty() {
+            self.push("Values", &format!("{name}: {}", u.values_summary()));
+        }
     }
 
     /// Adds an entry.

@@ -12,6 +12,7 @@ pub mod text;
 use crate::colormap::Colormap;
 use crate::grid::{Field, Grid, GridSize};
 use crate::params::Quantity;
+use crate::technique::Technique;
 use crate::{Error, Result};
 use std::path::Path;
 
@@ -110,13 +111,25 @@ pub fn export_montage(path: &Path, montage: &Montage) -> Result<()> {
     let mut meta = Metadata::software();
     let ids: Vec<&str> = montage.techniques.iter().map(|t| t.id()).collect();
     meta.push("Technique", &ids.join(","));
+    let mut users: Vec<&crate::UserRef> = Vec::new();
+    let shown = montage
+        .techniques
+        .iter()
+        .chain(montage.difference.iter().flat_map(|(a, b)| [a, b]));
+    for u in shown.filter_map(|t| t.user()) {
+        if !users.contains(&u) {
+            users.push(u);
+            meta.push_user(u);
+        }
+    }
     meta.push("Parameters", &montage.params.summary());
     meta.push("Quantity", montage.quantity.id());
     meta.push("Colormap", montage.colormap.name());
-    if let Some((a, b)) = montage.difference {
+    if let Some((a, b)) = &montage.difference {
         meta.push("Difference", &format!("{a} - {b}"));
     }
-    if montage.techniques.len() == 5 && montage.difference.is_none() {
+    let figure_1 = Technique::FIGURE_1.map(crate::TechniqueRef::from);
+    if montage.techniques == figure_1 && montage.difference.is_none() {
         meta.push("Title", "Deshmukh & Green 2020, Figure 1");
     }
     png::write_png(path, &montage.render(), &meta)

@@ -8,6 +8,7 @@ use crate::colormap::Colormap;
 use crate::grid::{Field, GridSize};
 use crate::params::{Params, Quantity};
 use crate::technique::Technique;
+use crate::technique_ref::TechniqueRef;
 use crate::{Error, Result};
 use image::{Rgb, RgbImage};
 use std::f32::consts::PI;
@@ -38,7 +39,7 @@ pub const Y_TICKS: [(f32, &str); 5] = [
 #[derive(Clone, Debug, PartialEq)]
 pub struct Montage {
     /// The panels, left to right.
-    pub techniques: Vec<Technique>,
+    pub techniques: Vec<TechniqueRef>,
     /// Parameters shared by all panels.
     pub params: Params,
     /// G or G · cos y.
@@ -49,7 +50,7 @@ pub struct Montage {
     pub panel_size: u32,
     /// An extra panel A − B after the others, in a diverging colour map over a symmetric range
     /// with its own colour bar (the Compare view).
-    pub difference: Option<(Technique, Technique)>,
+    pub difference: Option<(TechniqueRef, TechniqueRef)>,
 }
 
 impl Montage {
@@ -73,7 +74,7 @@ impl Montage {
             )));
         }
         Ok(Self {
-            techniques: Technique::FIGURE_1.to_vec(),
+            techniques: Technique::FIGURE_1.map(TechniqueRef::from).to_vec(),
             params,
             quantity,
             colormap,
@@ -84,29 +85,30 @@ impl Montage {
 
     /// One technique's annotated heatmap.
     pub fn single(
-        technique: Technique,
+        technique: impl Into<TechniqueRef>,
         params: Params,
         quantity: Quantity,
         colormap: Colormap,
         panel_size: u32,
     ) -> Result<Self> {
         Ok(Self {
-            techniques: vec![technique],
+            techniques: vec![technique.into()],
             ..Self::figure_1(params, quantity, colormap, panel_size)?
         })
     }
 
     /// Two techniques and their difference A − B (the Compare view).
     pub fn compare(
-        a: Technique,
-        b: Technique,
+        a: impl Into<TechniqueRef>,
+        b: impl Into<TechniqueRef>,
         params: Params,
         quantity: Quantity,
         colormap: Colormap,
         panel_size: u32,
     ) -> Result<Self> {
+        let (a, b) = (a.into(), b.into());
         Ok(Self {
-            techniques: vec![a, b],
+            techniques: vec![a.clone(), b.clone()],
             difference: Some((a, b)),
             ..Self::figure_1(params, quantity, colormap, panel_size)?
         })
@@ -128,8 +130,17 @@ impl Montage {
             .techniques
             .iter()
             .chain(self.difference.iter().flat_map(|(a, b)| [a, b]));
-        if shown.into_iter().any(|&t| t == Technique::ShadingOffset) {
-            caption += &format!("   ·   shading offset s = {}", trim(p.offset));
+        let mut users: Vec<&crate::UserRef> = Vec::new();
+        for t in shown {
+            if t.is(Technique::ShadingOffset) && !caption.contains("shading offset") {
+                caption += &format!("   ·   shading offset s = {}", trim(p.offset));
+            }
+            if let Some(u) = t.user().filter(|u| !u.technique.params.is_empty()) {
+                if !users.contains(&u) {
+                    users.push(u);
+                    caption += &format!("   ·   {}: {}", u.technique.name, u.values_summary());
+                }
+            }
         }
         caption
     }
@@ -166,10 +177,10 @@ impl Montage {
         let grids: Vec<_> = self
             .techniques
             .iter()
-            .map(|&t| Field::new(t, self.params, self.quantity).evaluate(size))
+            .map(|t| Field::new(t, self.params, self.quantity).evaluate(size))
             .collect();
         let top_px = top.round();
-        for (p, (&technique, grid)) in self.techniques.iter().zip(&grids).enumerate() {
+        for (p, (technique, grid)) in self.techniques.iter().zip(&grids).enumerate() {
             let x0 = (left + p as f32 * (nf + gap)).round();
             let panel = Panel {
                 label: &technique.panel_label(),
@@ -197,8 +208,8 @@ impl Montage {
 
         // The difference panel and its own colour bar, from the panels' grids where they are
         // among them.
-        if let Some((a, b)) = self.difference {
-            let grid_of = |t: Technique| match self.techniques.iter().position(|&u| u == t) {
+        if let Some((a, b)) = &self.difference {
+            let grid_of = |t: &TechniqueRef| match self.techniques.iter().position(|u| u == t) {
                 Some(k) => grids[k].clone(),
                 None => Field::new(t, self.params, self.quantity).evaluate(size),
             };
@@ -443,7 +454,7 @@ mod tests {
         let img = m.render();
         let lut = m.colormap.lut();
         let size = GridSize::square(64).unwrap();
-        for (p, &t) in m.techniques.iter().enumerate() {
+        for (p, t) in m.techniques.iter().enumerate() {
             let grid = Field::new(t, m.params, m.quantity).evaluate(size);
             let (x0, y0) = panel_origin(&m, p);
             for (i, j) in [(0, 0), (10, 50), (63, 63), (32, 5)] {

@@ -22,18 +22,19 @@
 pub mod parse;
 pub mod program;
 
-use crate::framework::{Cosines, Point};
+use crate::framework::{Cosines, Point, Y_MAX, Y_MIN};
 use crate::grid::{Grid, GridSize};
-use crate::params::Params;
+use crate::params::{Params, Quantity};
 use crate::{Error, Result};
 pub use parse::ParseError;
 pub use program::Program;
 use program::slot;
-use serde::Deserialize;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// A declared parameter of a user technique.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
 pub struct ParamDecl {
     /// Its name in the expression.
     pub name: String,
@@ -52,7 +53,7 @@ fn one() -> f32 {
     1.0
 }
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Serialize)]
 struct File {
     name: String,
     expr: String,
@@ -60,6 +61,36 @@ struct File {
     description: String,
     #[serde(default)]
     param: Vec<ParamDecl>,
+}
+
+/// Checks declared parameters: names of letters, digits and `_` that are not built-in variables
+/// and not repeated; finite `min < max` with the default between them. `Err` is one line.
+pub fn check_params(params: &[ParamDecl]) -> std::result::Result<(), String> {
+    for (k, p) in params.iter().enumerate() {
+        let name_ok = !p.name.is_empty()
+            && !p.name.starts_with(|c: char| c.is_ascii_digit())
+            && p.name.chars().all(|c| c.is_alphanumeric() || c == '_');
+        if !name_ok || program::VARIABLES.iter().any(|(n, _)| *n == p.name) || p.name == "pi" {
+            return Err(format!(
+                "parameter name '{}' is not allowed (letters, digits and _, not a built-in variable)",
+                p.name
+            ));
+        }
+        if params[..k].iter().any(|q| q.name == p.name) {
+            return Err(format!("parameter '{}' is declared twice", p.name));
+        }
+        if !(p.min.is_finite()
+            && p.max.is_finite()
+            && p.min < p.max
+            && (p.min..=p.max).contains(&p.default))
+        {
+            return Err(format!(
+                "parameter '{}' needs finite min < max and a default between them (min {}, max {}, default {})",
+                p.name, p.min, p.max, p.default
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A technique written as an expression.
@@ -133,27 +164,19 @@ impl UserTechnique {
             message,
         };
         let f: File = toml::from_str(text).map_err(|e| bad(e.message().to_owned()))?;
-        for p in &f.param {
-            let names_ok =
-                p.name.chars().all(|c| c.is_alphanumeric() || c == '_') && !p.name.is_empty();
-            if !names_ok || program::VARIABLES.iter().any(|(n, _)| *n == p.name) || p.name == "pi" {
-                return Err(bad(format!(
-                    "parameter name '{}' is not allowed (letters, digits and _, not a built-in variable)",
-                    p.name
-                )));
-            }
-            if !(p.min.is_finite()
-                && p.max.is_finite()
-                && p.min < p.max
-                && (p.min..=p.max).contains(&p.default))
-            {
-                return Err(bad(format!(
-                    "parameter '{}' needs finite min < max and a default between them",
-                    p.name
-                )));
-            }
-        }
+        check_params(&f.param).map_err(bad)?;
         Self::new(&f.name, &f.expr, f.param, &f.description).map_err(|e| bad(format!("expr {e}")))
+    }
+
+    /// The technique as a technique file (what [`UserTechnique::from_toml`] reads back).
+    pub fn to_toml(&self) -> String {
+        let f = File {
+            name: self.name.clone(),
+            expr: self.expr.clone(),
+            description: self.description.clone(),
+            param: self.params.clone(),
+        };
+        toml::to_string(&f).unwrap_or_default()
     }
 
     /// Reads a technique file from disk.
@@ -170,37 +193,55 @@ impl UserTechnique {
         self.params.iter().map(|p| p.default).collect()
     }
 
-    fn vars(&self, c: &Cosines, point: Point, params: &Params, values: &[f32]) -> Vec<f32> {
-        let mut v = vec![
-            point.x,
-            point.y,
-            c.cos_xy,
-            c.cos_y,
-            c.cos_x,
-            c.sin_x,
-            params.alpha,
-            params.delta,
-        ];
-        v.extend(
-            self.params
-                .iter()
-                .enumerate()
-                .map(|(k, p)| values.get(k).copied().unwrap_or(p.default)),
-        );
-        v
+    /// The value of each declared parameter: `values[k]` where given and finite, clamped into
+    /// the declared range; the default otherwise.
+    pub fn value(&self, k: usize, values: &[f32]) -> f32 {
+        let p = &self.params[k];
+        match values.get(k) {
+            Some(v) if v.is_finite() => v.clamp(p.min, p.max),
+            _ => p.default,
+        }
     }
 
-    /// G at a planar point, clamped into [0, 1].
+    /// The slots after the framework's variables: α, δ, then the declared parameters.
+    fn constants(&self, params: &Params, values: &[f32]) -> Vec<f32> {
+        [params.alpha, params.delta]
+            .into_iter()
+            .chain((0..self.params.len()).map(|k| self.value(k, values)))
+            .collect()
+    }
+
+    /// G from the shared cosines, clamped into [0, 1]. A planar caller passes its exact x and y
+    /// through `point`; otherwise x = atan2(sin x, cos x) and x + y is the signed angle from Ng
+    /// to ωi, negative when ωi lies on the far side of Ng from Ns (ωi·t̂ < 0), so
+    /// y = ±acos(Ng·ωi) − x clamped to [−π/2, π/2], and `cos(x + y)` is `ng_wi` for 3D vectors as
+    /// it is in the plane.
+    pub fn g_cosines(
+        &self,
+        c: Cosines,
+        point: Option<Point>,
+        params: &Params,
+        values: &[f32],
+    ) -> f32 {
+        let point = point.unwrap_or_else(|| {
+            let x = c.sin_x.atan2(c.cos_x);
+            let xy = c.cos_xy.clamp(-1.0, 1.0).acos();
+            let xy = if c.wi_t < 0.0 { -xy } else { xy };
+            Point::new(x, (xy - x).clamp(Y_MIN, Y_MAX))
+        });
+        let mut vars = vec![point.x, point.y, c.cos_xy, c.cos_y, c.cos_x, c.sin_x];
+        vars.extend(self.constants(params, values));
+        sanitize(self.program.eval(&vars), &mut Clamped::default())
+    }
+
+    /// G at a planar point (clamped into the square first), clamped into [0, 1].
     pub fn g_planar(&self, point: Point, params: &Params, values: &[f32]) -> f32 {
         let p = point.clamped();
-        let c = Cosines::planar(p);
-        sanitize(
-            self.program.eval(&self.vars(&c, p, params, values)),
-            &mut Clamped::default(),
-        )
+        self.g_cosines(Cosines::planar(p), Some(p), params, values)
     }
 
-    /// G for vectors: the dot products from the vectors, x and y from their framework point.
+    /// G for vectors, through [`Cosines::from_vectors`] and [`UserTechnique::g_cosines`].
+    /// A degenerate Ng or ωi (zero or non-finite) gives 0.
     pub fn g_vector(
         &self,
         ng: glam::Vec3,
@@ -209,39 +250,45 @@ impl UserTechnique {
         params: &Params,
         values: &[f32],
     ) -> f32 {
-        let Some(c) = Cosines::from_vectors(ng, ns, wi) else {
-            return 0.0;
-        };
-        let point = crate::Frame { ng, ns, wi }
-            .point()
-            .unwrap_or(Point::new(0.0, 0.0));
-        sanitize(
-            self.program.eval(&self.vars(&c, point, params, values)),
-            &mut Clamped::default(),
-        )
+        Cosines::from_vectors(ng, ns, wi).map_or(0.0, |c| self.g_cosines(c, None, params, values))
     }
 
-    /// Evaluates on a grid, a row at a time, clamping and counting what needed it.
+    /// Evaluates on a grid, a row at a time on the calling thread, clamping and counting what
+    /// needed it.
     pub fn evaluate(&self, size: GridSize, params: &Params, values: &[f32]) -> (Grid, Clamped) {
+        let mut out = vec![0.0f32; size.cells()];
+        let clamped = self.evaluate_into(size, &mut out, params, values, Quantity::G, false);
+        (Grid { size, values: out }, clamped)
+    }
+
+    /// Evaluates the quantity into a caller's buffer of `size.cells()` values (row-major, row 0
+    /// on top), rows spread over rayon's threads when `parallel`. Every instruction of the
+    /// compiled program runs over a whole row (see [`Program::eval_row`]).
+    ///
+    /// # Panics
+    /// If `out.len() != size.cells()`.
+    pub fn evaluate_into(
+        &self,
+        size: GridSize,
+        out: &mut [f32],
+        params: &Params,
+        values: &[f32],
+        quantity: Quantity,
+        parallel: bool,
+    ) -> Clamped {
+        assert_eq!(
+            out.len(),
+            size.cells(),
+            "buffer does not match the grid size"
+        );
         let w = size.width as usize;
         let xs: Vec<f32> = (0..size.width).map(|i| size.x(i)).collect();
         let (sx, cx): (Vec<f32>, Vec<f32>) = xs.iter().map(|x| x.sin_cos()).unzip();
-        let consts: Vec<f32> = [params.alpha, params.delta]
-            .into_iter()
-            .chain(
-                self.params
-                    .iter()
-                    .enumerate()
-                    .map(|(k, p)| values.get(k).copied().unwrap_or(p.default)),
-            )
-            .collect();
-        let mut out = vec![0.0f32; size.cells()];
-        let mut scratch = Vec::new();
-        let mut clamped = Clamped::default();
-        for (j, row) in out.chunks_mut(w).enumerate() {
+        let consts = self.constants(params, values);
+        let row = |j: usize, row: &mut [f32], scratch: &mut Vec<Vec<f32>>| -> Clamped {
             let y = size.y(j as u32);
             let (sy, cy) = y.sin_cos();
-            self.program.eval_row(row, &mut scratch, |s, buf| match s {
+            self.program.eval_row(row, scratch, |s, buf| match s {
                 slot::X => buf.copy_from_slice(&xs),
                 slot::Y => buf.fill(y),
                 slot::NG_WI => {
@@ -254,9 +301,37 @@ impl UserTechnique {
                 slot::SIN_X => buf.copy_from_slice(&sx),
                 s => buf.fill(consts.get(s - slot::ALPHA).copied().unwrap_or(0.0)),
             });
-            row.iter_mut().for_each(|v| *v = sanitize(*v, &mut clamped));
+            let mut clamped = Clamped::default();
+            let cos_y = cy.clamp(0.0, 1.0);
+            for v in row.iter_mut() {
+                *v = quantity.apply(sanitize(*v, &mut clamped), cos_y);
+            }
+            clamped
+        };
+        let add = |a: Clamped, b: Clamped| Clamped {
+            non_finite: a.non_finite + b.non_finite,
+            out_of_range: a.out_of_range + b.out_of_range,
+        };
+        if parallel {
+            out.par_chunks_mut(w)
+                .enumerate()
+                .map_init(Vec::new, |scratch, (j, r)| row(j, r, scratch))
+                .reduce(Clamped::default, add)
+        } else {
+            let mut scratch = Vec::new();
+            out.chunks_mut(w)
+                .enumerate()
+                .map(|(j, r)| row(j, r, &mut scratch))
+                .fold(Clamped::default(), add)
         }
-        (Grid { size, values: out }, clamped)
+    }
+
+    /// Whether the expression reads α or δ.
+    pub fn reads_alpha_delta(&self) -> bool {
+        self.program
+            .reads
+            .iter()
+            .any(|&s| s == slot::ALPHA || s == slot::DELTA)
     }
 }
 

@@ -57,6 +57,8 @@ pub struct Program {
     pub params: Vec<String>,
     /// Which slots the program reads.
     pub reads: Vec<usize>,
+    /// The expression tree after constant folding (what the snippet generator prints).
+    pub ast: Ast,
 }
 
 fn apply1(f: Func, a: f32) -> f32 {
@@ -104,6 +106,19 @@ fn apply3(f: Func, a: f32, b: f32, c: f32) -> f32 {
     }
 }
 
+/// A function applied to its arguments, as the evaluator does it (GLSL's argument orders).
+///
+/// # Panics
+/// If `args` does not hold exactly the function's arity.
+pub fn apply(f: Func, args: &[f32]) -> f32 {
+    match *args {
+        [a] => apply1(f, a),
+        [a, b] => apply2(f, a, b),
+        [a, b, c] => apply3(f, a, b, c),
+        _ => panic!("{} takes {} arguments", f.name(), f.arity()),
+    }
+}
+
 fn binary(op: BinOp, a: f32, b: f32) -> f32 {
     match op {
         BinOp::Add => a + b,
@@ -118,15 +133,17 @@ impl Program {
     /// Parses and compiles `src` with the declared parameter names. Unknown names are errors
     /// naming the position and the names allowed.
     pub fn compile(src: &str, params: &[String]) -> Result<Program, ParseError> {
-        let ast = parse(src)?;
+        let ast = fold(parse(src)?);
         let mut prog = Program {
             ops: Vec::new(),
             depth: 0,
             params: params.to_vec(),
             reads: Vec::new(),
+            ast: Ast::Num(0.0),
         };
         let mut depth = 0usize;
-        prog.emit(&fold(ast), src, &mut depth)?;
+        prog.emit(&ast, src, &mut depth)?;
+        prog.ast = ast;
         prog.reads.sort_unstable();
         prog.reads.dedup();
         Ok(prog)

@@ -18,6 +18,7 @@ use crate::export::text::{HAlign, VAlign, draw_text, line_height};
 use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
 use crate::technique::Technique;
+use crate::technique_ref::TechniqueRef;
 use crate::{Error, Result};
 use glam::{Vec2, Vec3};
 use image::{Rgb, RgbImage};
@@ -265,14 +266,21 @@ impl Geometry {
     /// interpolated vertex normal) and Ng on the others.
     ///
     /// Per sample: cos y = Ns·ωi, cos(x + y) = Ng·ωi and |sin(x + y)| = sqrt(1 − cos²(x + y)),
-    /// with cos x and sin x from the cache, then G through [`Technique::prepare`]; the same
-    /// values as [`Technique::g_vector`] on the sample's vectors.
-    pub fn shade(&self, technique: Technique, params: &Params, scene: &Scene) -> Vec<f32> {
+    /// with cos x and sin x from the cache, then G through [`Technique::prepare`] (a user
+    /// technique through [`TechniqueRef::g`]); the same values as [`TechniqueRef::g_vector`] on
+    /// the sample's vectors.
+    pub fn shade(
+        &self,
+        technique: impl Into<TechniqueRef>,
+        params: &Params,
+        scene: &Scene,
+    ) -> Vec<f32> {
+        let technique = technique.into();
         let wi = scene.light.direction();
         let e = PI * 2f32.powf(scene.exposure);
-        let g_of = technique.prepare(params);
+        let prepared = technique.builtin().map(|t| t.prepare(params));
         let smooth_reference =
-            technique == Technique::EstevezSmooth && self.surface.kind == SurfaceKind::LowPoly;
+            technique.is(Technique::EstevezSmooth) && self.surface.kind == SurfaceKind::LowPoly;
         let material = scene.material;
         let tilted = (self.surface.kind == SurfaceKind::Tilt)
             .then(|| self.surface.strength.to_radians().sin_cos());
@@ -307,7 +315,10 @@ impl Geometry {
                 // Measured from the smooth normal, which on the low-poly surface is Ns itself.
                 technique.g_vector_smooth(s.ng, s.ns, ns, wi, params)
             } else {
-                g_of.g(c)
+                match &prepared {
+                    Some(builtin) => builtin.g(c),
+                    None => technique.g(c, params),
+                }
             };
             e * material.brdf_cos_with(ns, wi, WO, n_l) * g
         };
@@ -322,7 +333,12 @@ impl Geometry {
     }
 
     /// The shaded sphere as an sRGB image.
-    pub fn render(&self, technique: Technique, params: &Params, scene: &Scene) -> RgbImage {
+    pub fn render(
+        &self,
+        technique: impl Into<TechniqueRef>,
+        params: &Params,
+        scene: &Scene,
+    ) -> RgbImage {
         let radiance = self.shade(technique, params, scene);
         let bytes = radiance
             .iter()
@@ -360,10 +376,10 @@ pub fn plane_to_image(uv: Vec2, size: u32) -> Option<(u32, u32)> {
 
 /// Renders the preview — one technique's sphere, or a labelled row when given several — at the
 /// scene's size and samples, and writes it as PNG with its settings in text chunks. Atomic.
-/// Returns what was drawn, e.g. "chiang" or "row (a)–(e)".
+/// Returns what was drawn, e.g. "chiang", "row (a)–(e)" or "row (a)–(e), mine".
 pub fn export_sphere(
     path: &std::path::Path,
-    techniques: &[Technique],
+    techniques: &[TechniqueRef],
     params: &Params,
     scene: &Scene,
 ) -> Result<String> {
@@ -372,18 +388,18 @@ pub fn export_sphere(
     scene.validate()?;
     let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
     let (image, what) = match techniques {
-        [t] => (geometry.render(*t, params, scene), t.id().to_owned()),
-        row => {
-            let last = row.last().map_or('a', |t| t.figure_letter());
-            (
-                render_row(&geometry, row, params, scene),
-                format!("row (a)–({last})"),
-            )
-        }
+        [t] => (geometry.render(t, params, scene), t.id().to_owned()),
+        row => (
+            render_row(&geometry, row, params, scene),
+            row_description(row),
+        ),
     };
 
     let mut meta = crate::export::Metadata::software();
     meta.push("Technique", &what);
+    for u in techniques.iter().filter_map(|t| t.user()) {
+        meta.push_user(u);
+    }
     meta.push("Parameters", &params.summary());
     meta.push("Surface", &format!("{:?}", scene.surface));
     let light = format!(
@@ -401,10 +417,27 @@ pub fn export_sphere(
     Ok(what)
 }
 
+/// What a row shows: "row (a)–(e)" for the figure's built-ins, then any user techniques by
+/// name ("row (a)–(e), mine").
+fn row_description(row: &[TechniqueRef]) -> String {
+    let last = row
+        .iter()
+        .filter_map(TechniqueRef::builtin)
+        .map(Technique::figure_letter)
+        .last();
+    let mut parts: Vec<String> = last.map(|l| format!("(a)–({l})")).into_iter().collect();
+    parts.extend(
+        row.iter()
+            .filter_map(|t| t.user())
+            .map(|u| u.technique.name.clone()),
+    );
+    format!("row {}", parts.join(", "))
+}
+
 /// A row of spheres, one per technique, labelled like Figure 3 of the talk.
 pub fn render_row(
     geometry: &Geometry,
-    techniques: &[Technique],
+    techniques: &[TechniqueRef],
     params: &Params,
     scene: &Scene,
 ) -> RgbImage {
@@ -417,7 +450,7 @@ pub fn render_row(
     let height = n + label_h + 2 * gap;
     let bg = srgb::encode_u8(BACKGROUND);
     let mut img = RgbImage::from_pixel(width, height, Rgb([bg; 3]));
-    for (k, &t) in techniques.iter().enumerate() {
+    for (k, t) in techniques.iter().enumerate() {
         let x0 = gap + k as u32 * (n + gap);
         let sphere = geometry.render(t, params, scene);
         image::imageops::replace(&mut img, &sphere, x0 as i64, (gap + label_h) as i64);

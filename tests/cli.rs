@@ -813,3 +813,204 @@ fn export_user_defined_techniques() {
     );
     assert!(!bad.exists());
 }
+
+#[test]
+fn every_command_takes_a_user_technique() {
+    let dir = tempfile::tempdir().unwrap();
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("techniques/cosine-power.toml");
+    let file = file.to_str().unwrap();
+    let path = |n: &str| dir.path().join(n).to_str().unwrap().to_owned();
+
+    // figure: a panel after (e), with the expression and its value recorded.
+    let fig = path("fig.png");
+    let o = run(&[
+        "figure",
+        "--technique-file",
+        file,
+        "--param",
+        "k=3",
+        "-o",
+        &fig,
+        "--panel-size",
+        "48",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info, _) = decode_png(std::path::Path::new(&fig));
+    let five = {
+        let plain = path("plain.png");
+        assert!(
+            run(&["figure", "-o", &plain, "--panel-size", "48"])
+                .status
+                .success()
+        );
+        decode_png(std::path::Path::new(&plain)).0.width
+    };
+    assert!(info.width > five + 40, "{} vs {five}", info.width);
+    assert_eq!(
+        text_chunk(&info, "Technique").unwrap(),
+        "none,harsh,estevez,chiang,dreamworks,cosine-power"
+    );
+    assert!(
+        text_chunk(&info, "Expression")
+            .unwrap()
+            .contains("pow(max(ns_wi, 0), k - 1)")
+    );
+    assert_eq!(text_chunk(&info, "Values").unwrap(), "cosine-power: k=3");
+
+    // figure --compare with `user` on either side.
+    let cmp = path("cmp.png");
+    let o = run(&[
+        "figure",
+        "--expr",
+        "smoothstep(0, sin(alpha), ng_wi)",
+        "--compare",
+        "user,dreamworks",
+        "-o",
+        &cmp,
+        "--panel-size",
+        "48",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info, _) = decode_png(std::path::Path::new(&cmp));
+    assert_eq!(
+        text_chunk(&info, "Difference").unwrap(),
+        "expr - dreamworks"
+    );
+
+    // sphere: the user technique alone, or after the row.
+    let one = path("one.png");
+    let o = run(&[
+        "sphere",
+        "--technique-file",
+        file,
+        "-o",
+        &one,
+        "--size",
+        "32",
+        "--spp",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info, _) = decode_png(std::path::Path::new(&one));
+    assert_eq!(text_chunk(&info, "Technique").unwrap(), "cosine-power");
+    let row = path("row.png");
+    let o = run(&[
+        "sphere",
+        "--row",
+        "--expr",
+        "step(0, ng_wi)",
+        "-o",
+        &row,
+        "--size",
+        "32",
+        "--spp",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (info, _) = decode_png(std::path::Path::new(&row));
+    assert_eq!(text_chunk(&info, "Technique").unwrap(), "row (a)–(e), expr");
+    // The harsh cut written as an expression shades exactly like (b) harsh.
+    let harsh = path("harsh.png");
+    let expr = path("expr.png");
+    assert!(
+        run(&[
+            "sphere", "-t", "harsh", "-o", &harsh, "--size", "48", "--spp", "4"
+        ])
+        .status
+        .success()
+    );
+    assert!(
+        run(&[
+            "sphere",
+            "--expr",
+            "step(0, ng_wi)",
+            "-o",
+            &expr,
+            "--size",
+            "48",
+            "--spp",
+            "4"
+        ])
+        .status
+        .success()
+    );
+    let (_, a) = decode_png(std::path::Path::new(&harsh));
+    let (_, b) = decode_png(std::path::Path::new(&expr));
+    let differ = a.iter().zip(&b).filter(|(x, y)| x != y).count();
+    assert!(differ < a.len() / 200, "{differ} bytes differ");
+
+    // metrics: a row after the built-ins, equal to its built-in twin.
+    let o = run(&[
+        "metrics",
+        "--expr",
+        "smoothstep(0, sin(alpha), ng_wi)",
+        "--preset",
+        "eq3",
+        "--json",
+        "--size",
+        "64",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = rows.as_array().unwrap();
+    assert_eq!(rows.len(), Technique::ALL.len() + 1);
+    let (user, dw) = (rows.last().unwrap(), &rows[4]);
+    assert_eq!(user["technique"], "expr");
+    assert_eq!(dw["technique"], "dreamworks");
+    for key in ["energy_kept", "band_width_deg", "loss_away_from_horizon"] {
+        let (u, d) = (user[key].as_f64().unwrap(), dw[key].as_f64().unwrap());
+        assert!((u - d).abs() < 1e-4, "{key}: {u} vs {d}");
+    }
+    let o = run(&[
+        "metrics",
+        "-t",
+        "user",
+        "--technique-file",
+        file,
+        "--size",
+        "32",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("cosine-power"));
+
+    // snippet: the expression translated, the values baked in.
+    let o = run(&[
+        "snippet",
+        "--technique-file",
+        file,
+        "--param",
+        "k=4",
+        "--lang",
+        "glsl",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let code = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        code.contains("k=4")
+            && code.contains("pow(")
+            && code.contains("float shadow_terminator(vec3 ng"),
+        "{code}"
+    );
+
+    // Mistakes: one line, exit 2.
+    let bad = path("bad.png");
+    assert_fails(
+        &run(&["figure", "-t", "user", "-o", &bad]),
+        2,
+        &["'user'", "--expr"],
+    );
+    assert_fails(&run(&["sphere", "-o", &bad]), 2, &["--technique"]);
+    assert_fails(
+        &run(&["snippet", "--param", "k=2", "-t", "chiang"]),
+        2,
+        &["--param", "--technique-file"],
+    );
+    assert_fails(&run(&["metrics", "-t", "phong"]), 2, &["'phong'", "user"]);
+    assert_fails(
+        &run(&["snippet", "--expr", "ng_wi * (1"]),
+        2,
+        &["column", "expected"],
+    );
+    assert!(!std::path::Path::new(&bad).exists());
+}

@@ -6,7 +6,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use terminator_core::snippet::{Lang, snippet};
-use terminator_core::{Params, Technique, Vec3};
+use terminator_core::{Params, Technique, TechniqueRef, UserRef, UserTechnique, Vec3};
 
 fn variants() -> [Params; 2] {
     [
@@ -19,6 +19,48 @@ fn variants() -> [Params; 2] {
             offset: 0.9,
         },
     ]
+}
+
+/// User techniques: the shipped example files, and expressions over every variable and
+/// function of the expression language.
+fn user_techniques() -> Vec<TechniqueRef> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("techniques");
+    let mut out: Vec<TechniqueRef> = ["eq3.toml", "cosine-power.toml", "schussler.toml"]
+        .iter()
+        .map(|f| UserRef::new(UserTechnique::load(&dir.join(f)).unwrap()).into())
+        .collect();
+    let k = terminator_core::expr::ParamDecl {
+        name: "k".into(),
+        min: 0.0,
+        max: 4.0,
+        default: 2.5,
+    };
+    for (n, expr) in [
+        "clamp(0.5 + y - x * 0.3, 0, 1) * step(0, ng_wi) + -abs(sin_x - ng_ns) * 0.1",
+        "lerp(1, cos(x + y) / max(ns_wi, 0.001), k / 4) * exp(ln(max(sin_x, 0.5))) + atan(asin(0.5)) * tan(0.1) - min(pi, sqrt(k)) * 0.01",
+        "smoothstep(0, sin(alpha + delta * (1 - ng_ns)), ng_wi) ^ k",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let t = UserTechnique::new(&format!("user{n}"), expr, vec![k.clone()], "").unwrap();
+        out.push(UserRef::new(t).into());
+    }
+    out
+}
+
+/// Every technique under test with its parameters and a name for its module.
+fn cases() -> Vec<(String, TechniqueRef, Params)> {
+    let mut out = Vec::new();
+    for (n, p) in variants().into_iter().enumerate() {
+        for t in Technique::ALL {
+            out.push((module_name(t.id(), n), t.into(), p));
+        }
+        for t in user_techniques() {
+            out.push((module_name(t.id(), n), t, p));
+        }
+    }
+    out
 }
 
 /// Unit vectors: random ones and the framework's coplanar edge cases.
@@ -83,27 +125,27 @@ fn run_program(program: &Path, samples: &[[Vec3; 3]]) -> Vec<Vec<f32>> {
         .collect()
 }
 
-/// Checks the program's output against the core: one column per (params, technique).
+/// Checks the program's output against the core: one column per case.
 fn check(values: &[Vec<f32>], samples: &[[Vec3; 3]], lang: &str) {
     assert_eq!(values.len(), samples.len(), "{lang}: one line per sample");
+    let cases = cases();
     for (row, s) in values.iter().zip(samples) {
-        let mut k = 0;
-        for p in variants() {
-            for t in Technique::ALL {
-                let want = t.g_vector(s[0], s[1], s[2], &p);
-                let got = row[k];
-                assert!(
-                    (want - got).abs() < 1e-5,
-                    "{lang} {t} {p:?} at {s:?}: core {want}, snippet {got}"
-                );
-                k += 1;
-            }
+        assert_eq!(row.len(), cases.len(), "{lang}: one value per case");
+        for ((name, t, p), got) in cases.iter().zip(row) {
+            let want = t.g_vector(s[0], s[1], s[2], p);
+            // User expressions run through libm's transcendental functions, which may differ
+            // from Rust's in the last bits.
+            let tol = if t.user().is_some() { 2e-5 } else { 1e-5 };
+            assert!(
+                (want - got).abs() < tol,
+                "{lang} {name} {p:?} at {s:?}: core {want}, snippet {got}"
+            );
         }
     }
 }
 
-fn module_name(t: Technique, n: usize) -> String {
-    format!("st_{}_{n}", t.id().replace('-', "_"))
+fn module_name(id: &str, n: usize) -> String {
+    format!("st_{}_{n}", id.replace('-', "_"))
 }
 
 #[test]
@@ -113,19 +155,15 @@ fn cpp_snippets_compile_and_match_the_core() {
     // The including code has its own Vec3: the snippets must use it.
     main += "#define SHADOW_TERMINATOR_HAVE_VEC3\nstruct Vec3 { float x, y, z; };\n";
     let mut calls = String::new();
-    for (n, p) in variants().iter().enumerate() {
-        for t in Technique::ALL {
-            let name = module_name(t, n);
-            std::fs::write(
-                dir.path().join(format!("{name}.hpp")),
-                snippet(t, p, Lang::Cpp),
-            )
-            .unwrap();
-            main += &format!("namespace {name} {{\n#include \"{name}.hpp\"\n}}\n");
-            calls += &format!(
-                "        std::printf(\"%.9g \", {name}::shadow_terminator(ng, ns, wi));\n"
-            );
-        }
+    for (name, t, p) in cases() {
+        std::fs::write(
+            dir.path().join(format!("{name}.hpp")),
+            snippet(&t, &p, Lang::Cpp),
+        )
+        .unwrap();
+        main += &format!("namespace {name} {{\n#include \"{name}.hpp\"\n}}\n");
+        calls +=
+            &format!("        std::printf(\"%.9g \", {name}::shadow_terminator(ng, ns, wi));\n");
     }
     main += "int main() {\n    Vec3 ng, ns, wi;\n";
     main += "    while (std::scanf(\"%f %f %f %f %f %f %f %f %f\", &ng.x, &ng.y, &ng.z, &ns.x, &ns.y, &ns.z, &wi.x, &wi.y, &wi.z) == 9) {\n";
@@ -188,18 +226,14 @@ fn rust_snippets_compile_and_match_the_core() {
     let dir = tempfile::tempdir().unwrap();
     let mut main = String::from("use std::io::BufRead;\n");
     let mut calls = String::new();
-    for (n, p) in variants().iter().enumerate() {
-        for t in Technique::ALL {
-            let name = module_name(t, n);
-            let file = dir.path().join(format!("{name}.rs"));
-            std::fs::write(&file, snippet(t, p, Lang::Rust)).unwrap();
-            main += &format!(
-                "#[allow(dead_code)] mod {name} {{ include!({:?}); }}\n",
-                file.display().to_string()
-            );
-            calls +=
-                &format!("        print!(\"{{}} \", {name}::shadow_terminator(ng, ns, wi));\n");
-        }
+    for (name, t, p) in cases() {
+        let file = dir.path().join(format!("{name}.rs"));
+        std::fs::write(&file, snippet(&t, &p, Lang::Rust)).unwrap();
+        main += &format!(
+            "#[allow(dead_code)] mod {name} {{ include!({:?}); }}\n",
+            file.display().to_string()
+        );
+        calls += &format!("        print!(\"{{}} \", {name}::shadow_terminator(ng, ns, wi));\n");
     }
     main += "fn main() {\n    for line in std::io::stdin().lock().lines() {\n";
     main += "        let v: Vec<f32> = line.unwrap().split_whitespace().map(|s| s.parse().unwrap()).collect();\n";
@@ -240,32 +274,30 @@ fn glsl_snippets_validate() {
             std::env::var_os("CI").is_none(),
             "glslangValidator is missing in CI"
         );
-        for t in Technique::ALL {
-            let s = snippet(t, &Params::default(), Lang::Glsl);
+        for (_, t, p) in cases() {
+            let s = snippet(&t, &p, Lang::Glsl);
             assert!(s.contains("float shadow_terminator(vec3 ng, vec3 ns, vec3 wi) {"));
             assert!(!s.contains("std::") && !s.contains("_f32") && !s.contains("0f"));
         }
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    for p in variants() {
-        for t in Technique::ALL {
-            let shader = format!(
-                "#version 450\n{}\nlayout(location = 0) out vec4 color;\nvoid main() {{\n    color = vec4(shadow_terminator(vec3(0.0, 0.0, 1.0), normalize(vec3(0.3, 0.0, 1.0)), normalize(vec3(1.0, 0.0, 0.2))));\n}}\n",
-                snippet(t, &p, Lang::Glsl)
-            );
-            let path = dir.path().join(format!("{}.frag", t.id()));
-            std::fs::write(&path, shader).unwrap();
-            let out = Command::new("glslangValidator")
-                .arg(&path)
-                .output()
-                .unwrap();
-            assert!(
-                out.status.success(),
-                "{t}: {}",
-                String::from_utf8_lossy(&out.stdout)
-            );
-        }
+    for (name, t, p) in cases() {
+        let shader = format!(
+            "#version 450\n{}\nlayout(location = 0) out vec4 color;\nvoid main() {{\n    color = vec4(shadow_terminator(vec3(0.0, 0.0, 1.0), normalize(vec3(0.3, 0.0, 1.0)), normalize(vec3(1.0, 0.0, 0.2))));\n}}\n",
+            snippet(&t, &p, Lang::Glsl)
+        );
+        let path = dir.path().join(format!("{name}.frag"));
+        std::fs::write(&path, shader).unwrap();
+        let out = Command::new("glslangValidator")
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stdout)
+        );
     }
 }
 

@@ -50,6 +50,17 @@ fn user_expressions(c: &mut Criterion) {
             BenchmarkId::new("serial", file.trim_end_matches(".toml")),
             |b| b.iter(|| t.evaluate(size, &Params::default(), black_box(&values))),
         );
+        // The same through a Field, on every thread, as the window's large grids and exports
+        // evaluate it.
+        let field = terminator_core::Field::new(
+            terminator_core::UserRef::new(t.clone()),
+            Params::default(),
+            terminator_core::Quantity::G,
+        );
+        group.bench_function(
+            BenchmarkId::new("field_parallel", file.trim_end_matches(".toml")),
+            |b| b.iter(|| black_box(&field).evaluate(size)),
+        );
     }
     group.finish();
 }

@@ -1,12 +1,14 @@
 //! Sphere preview speed: re-shading five 256² spheres (the (a)–(e) row) at one sample per pixel
 //! after a light or parameter change, on one core; building the cached geometry; and the full
-//! 16-sample refinement the window runs in the background.
+//! 16-sample refinement the window runs in the background; and one user technique's sphere.
 //!
 //! `cargo bench -p terminator-core --bench preview`
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use terminator_core::{Geometry, Params, Scene, SurfaceKind, Technique};
+use terminator_core::{
+    Geometry, Params, Scene, SurfaceKind, Technique, TechniqueRef, UserRef, UserTechnique,
+};
 
 fn preview(c: &mut Criterion) {
     let mut group = c.benchmark_group("sphere_256");
@@ -30,6 +32,17 @@ fn preview(c: &mut Criterion) {
         });
     }
     let scene = Scene::default();
+    // One user technique's sphere (an expression, evaluated per sample) beside one built-in's.
+    let g1 = Geometry::build(scene.surface, 256, 1);
+    let examples = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../techniques");
+    let power: TechniqueRef =
+        UserRef::new(UserTechnique::load(&examples.join("cosine-power.toml")).unwrap()).into();
+    group.bench_function("reshade_one_1spp/user-cosine-power", |b| {
+        b.iter(|| black_box(g1.shade(&power, &Params::default(), &scene)))
+    });
+    group.bench_function("reshade_one_1spp/dreamworks", |b| {
+        b.iter(|| black_box(g1.shade(Technique::DreamWorks, &Params::default(), &scene)))
+    });
     group.bench_function("refine_five_16spp/bumps", |b| {
         b.iter(|| {
             let g = Geometry::build(scene.surface, 256, 16);

@@ -3,7 +3,8 @@
 
 use proptest::prelude::*;
 use terminator_core::expr::UserTechnique;
-use terminator_core::{GridSize, Params, Point};
+use terminator_core::snippet::{Lang, snippet};
+use terminator_core::{GridSize, Params, Point, TechniqueRef, UserRef};
 
 /// Strings from the language's own alphabet, so that many of them parse.
 fn near_miss() -> impl Strategy<Value = String> {
@@ -64,6 +65,18 @@ proptest! {
                 prop_assert!(v.is_finite() && (0.0..=1.0).contains(&v), "{src:?} = {v}");
                 let (g, _) = t.evaluate(GridSize::new(3, 4).unwrap(), &Params::default(), &[1.0]);
                 prop_assert!(g.values.iter().all(|v| (0.0..=1.0).contains(v)));
+                // Everything downstream takes it too: the vector form, a parallel field, and
+                // a snippet in every language (balanced, naming the expression).
+                let t = TechniqueRef::from(UserRef::new(t));
+                let f = Point::new(x, y).clamped().frame();
+                let v = t.g_vector(f.ng, f.ns, f.wi, &Params::default());
+                prop_assert!((0.0..=1.0).contains(&v), "{src:?}: vector {v}");
+                let field = terminator_core::Field::new(&t, Params::default(), terminator_core::Quantity::Shaded);
+                prop_assert!(field.evaluate(GridSize::new(5, 3).unwrap()).values.iter().all(|v| (0.0..=1.0).contains(v)));
+                for lang in Lang::ALL {
+                    let code = snippet(&t, &Params::default(), lang);
+                    prop_assert_eq!(code.matches('(').count(), code.matches(')').count(), "{}", code);
+                }
             }
             Err(e) => prop_assert!(e.pos <= src.chars().count(), "{src:?}: {e}"),
         }

@@ -289,3 +289,53 @@ fn estevez_smooth_does_nothing_for_facets_and_equals_estevez_elsewhere() {
         g.shade(Technique::Estevez, &p, &bumps)
     );
 }
+
+/// A user expression written to equal a built-in shades as the built-in does: the preview
+/// feeds it the same cosines, whichever side of Ng the light is on. Eq. 3 reads only Ng·ωi and
+/// Ng·Ns, so it matches on every surface; the Schüssler file is the planar form (it reads y), so
+/// it matches where Ns, Ng and ωi are coplanar: the tilt surface.
+#[test]
+fn user_techniques_shade_like_their_built_in_twins() {
+    use terminator_core::{TechniqueRef, UserRef, UserTechnique};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../techniques");
+    let eq3 = Params {
+        delta: 0.0,
+        ..Params::default()
+    };
+    let twins = [
+        (
+            "eq3.toml",
+            Technique::DreamWorks,
+            eq3,
+            SurfaceKind::ALL.to_vec(),
+        ),
+        (
+            "schussler.toml",
+            Technique::Schussler,
+            Params::default(),
+            vec![SurfaceKind::Tilt],
+        ),
+    ];
+    for (file, builtin, p, kinds) in twins {
+        let user: TechniqueRef = UserRef::new(UserTechnique::load(&dir.join(file)).unwrap()).into();
+        for kind in kinds {
+            for light in lights() {
+                let s = Scene {
+                    spp: 2,
+                    ..scene(kind, 30.0, light)
+                };
+                let g = Geometry::build(s.surface, SIZE, s.spp);
+                let (a, b) = (g.shade(&user, &p, &s), g.shade(builtin, &p, &s));
+                let worst = a
+                    .iter()
+                    .zip(&b)
+                    .map(|(x, y)| (x - y).abs())
+                    .fold(0.0, f32::max);
+                assert!(
+                    worst < 1e-3,
+                    "{file} on {kind} lit {light:?}: off by {worst}"
+                );
+            }
+        }
+    }
+}

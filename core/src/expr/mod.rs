@@ -234,6 +234,37 @@ impl UserTechnique {
         sanitize(self.program.eval(&vars), &mut Clamped::default())
     }
 
+    /// G for many configurations at once (as [`UserTechnique::g_cosines`] with no planar
+    /// point, the same values), each instruction running over the whole slice.
+    pub fn g_many(&self, cosines: &[Cosines], params: &Params, values: &[f32]) -> Vec<f32> {
+        let consts = self.constants(params, values);
+        let mut out = vec![0.0f32; cosines.len()];
+        let mut scratch = Vec::new();
+        // Chunks keep the stack buffers small enough to stay in cache.
+        for (chunk, cs) in out.chunks_mut(4096).zip(cosines.chunks(4096)) {
+            let x: Vec<f32> = cs.iter().map(|c| c.sin_x.atan2(c.cos_x)).collect();
+            self.program
+                .eval_row(chunk, &mut scratch, |s, buf| match s {
+                    slot::X => buf.copy_from_slice(&x),
+                    slot::Y => {
+                        for ((b, c), x) in buf.iter_mut().zip(cs).zip(&x) {
+                            let xy = c.cos_xy.clamp(-1.0, 1.0).acos();
+                            let xy = if c.wi_t < 0.0 { -xy } else { xy };
+                            *b = (xy - x).clamp(Y_MIN, Y_MAX);
+                        }
+                    }
+                    slot::NG_WI => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.cos_xy),
+                    slot::NS_WI => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.cos_y),
+                    slot::NG_NS => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.cos_x),
+                    slot::SIN_X => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.sin_x),
+                    s => buf.fill(consts.get(s - slot::ALPHA).copied().unwrap_or(0.0)),
+                });
+        }
+        let mut clamped = Clamped::default();
+        out.iter_mut().for_each(|v| *v = sanitize(*v, &mut clamped));
+        out
+    }
+
     /// G at a planar point (clamped into the square first), clamped into [0, 1].
     pub fn g_planar(&self, point: Point, params: &Params, values: &[f32]) -> f32 {
         let p = point.clamped();
@@ -414,6 +445,35 @@ mod tests {
         let f = size.point(5, 9).frame();
         let v = t.g_vector(f.ng, f.ns, f.wi, &Params::default(), &[]);
         assert!((v - g.at(5, 9)).abs() < 1e-4);
+    }
+
+    #[test]
+    fn many_at_once_equals_one_at_a_time() {
+        let t = UserTechnique::new(
+            "t",
+            "0.5 + 0.3 * y - 0.2 * x + ng_wi * ns_wi * sin_x / max(ng_ns, 0.1)",
+            vec![],
+            "",
+        )
+        .unwrap();
+        let mut state = 5u64;
+        let mut rand = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+        };
+        let cosines: Vec<Cosines> = (0..5000)
+            .filter_map(|_| {
+                let mut v = || glam::Vec3::new(rand(), rand(), rand());
+                Cosines::from_vectors(v(), v(), v())
+            })
+            .collect();
+        let p = Params::default();
+        let many = t.g_many(&cosines, &p, &[]);
+        for (c, g) in cosines.iter().zip(&many) {
+            assert!((t.g_cosines(*c, None, &p, &[]) - g).abs() < 1e-6);
+        }
     }
 
     #[test]

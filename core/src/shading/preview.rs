@@ -284,10 +284,8 @@ impl Geometry {
         let material = scene.material;
         let tilted = (self.surface.kind == SurfaceKind::Tilt)
             .then(|| self.surface.strength.to_radians().sin_cos());
-        let radiance = |s: &SampleGeom| -> f32 {
-            if !s.hit() {
-                return BACKGROUND;
-            }
+        // The shading normal, Ns·ωi and the cosines of a sample that hits the sphere.
+        let shading = |s: &SampleGeom| -> (Vec3, f32, Cosines) {
             let sin_xy_of = |c: f32| (1.0 - c * c).max(0.0).sqrt();
             let (ns, cos_x, sin_x) = match tilted {
                 Some((sin_x, cos_x)) => (
@@ -311,24 +309,56 @@ impl Geometry {
                     None => wi.dot(s.t_hat),
                 },
             };
+            (ns, n_l, c)
+        };
+        // A user expression runs over all samples at once, an instruction at a time (see
+        // `Program::eval_row`), instead of once per sample.
+        let user_g: Option<Vec<f32>> = technique.user().map(|u| {
+            let cosines: Vec<Cosines> = self
+                .samples
+                .iter()
+                .map(|s| {
+                    if s.hit() {
+                        shading(s).2
+                    } else {
+                        Cosines::planar(crate::Point::new(0.0, 0.0))
+                    }
+                })
+                .collect();
+            u.technique.g_many(&cosines, params, &u.values)
+        });
+        let radiance = |(k, s): (usize, &SampleGeom)| -> f32 {
+            if !s.hit() {
+                return BACKGROUND;
+            }
+            let (ns, n_l, c) = shading(s);
             let g = if smooth_reference {
                 // Measured from the smooth normal, which on the low-poly surface is Ns itself.
                 technique.g_vector_smooth(s.ng, s.ns, ns, wi, params)
             } else {
-                match &prepared {
-                    Some(builtin) => builtin.g(c),
-                    None => technique.g(c, params),
+                match (&prepared, &user_g) {
+                    (Some(builtin), _) => builtin.g(c),
+                    (None, Some(g)) => g[k],
+                    (None, None) => technique.g(c, params),
                 }
             };
             e * material.brdf_cos_with(ns, wi, WO, n_l) * g
         };
         if self.spp == 1 {
-            return self.samples.iter().map(radiance).collect();
+            return self.samples.iter().enumerate().map(radiance).collect();
         }
         let inv = 1.0 / self.spp as f32;
+        let spp = self.spp as usize;
         self.samples
-            .chunks_exact(self.spp as usize)
-            .map(|px| px.iter().map(radiance).sum::<f32>() * inv)
+            .chunks_exact(spp)
+            .enumerate()
+            .map(|(p, px)| {
+                px.iter()
+                    .enumerate()
+                    .map(|(k, s)| radiance((p * spp + k, s)))
+                    .sum::<f32>()
+                    * inv
+            })
             .collect()
     }
 

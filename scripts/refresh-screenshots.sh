@@ -10,3 +10,4 @@ cargo run --release -- figure --out screenshots/compare-dreamworks-chiang.png --
 cargo run --release -- sphere --row --out screenshots/spheres-bumps.png
 cargo run --release -- sphere --row --out screenshots/spheres-lowpoly.png --surface lowpoly --segments 10 --light=-70,20
 cargo run --release -- sphere --row --out screenshots/spheres-tilt.png --surface tilt --strength 40 --specular 0.3
+cargo run --release -- figure --out screenshots/figure-user.png --technique-file techniques/cosine-power.toml --param k=3 --compare user,chiang

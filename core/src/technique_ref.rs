@@ -246,6 +246,7 @@ impl fmt::Display for TechniqueRef {
 mod tests {
     use super::*;
     use std::collections::HashSet;
+    use std::f32::consts::FRAC_PI_2;
 
     fn power(k: f32) -> TechniqueRef {
         let t = UserTechnique::from_toml(
@@ -276,7 +277,7 @@ mod tests {
         let want = (0.5f32.cos() / 0.2f32.cos()).min(1.0);
         assert!((one - want).abs() < 1e-6, "{one} vs {want}");
         assert!(power(2.0).g_planar(at, &p) < one);
-        assert_eq!(power(1.0).uses().alpha_delta, false);
+        assert!(!power(1.0).uses().alpha_delta);
         assert_eq!(power(1.0).panel_label(), "(user) power");
     }
 
@@ -301,7 +302,8 @@ mod tests {
             } else {
                 c.cos_xy.acos()
             };
-            let want = (0.5 + 0.3 * (xy - x).clamp(-1.5708, 1.5708) + 0.1 * x).clamp(0.0, 1.0);
+            let want =
+                (0.5 + 0.3 * (xy - x).clamp(-FRAC_PI_2, FRAC_PI_2) + 0.1 * x).clamp(0.0, 1.0);
             assert!(
                 (got - want).abs() < 1e-4,
                 "tilted ({x}, {y}): {got} vs {want}"

@@ -263,10 +263,12 @@ fn expression_column(
             let names: Vec<String> = entry.draft.params.iter().map(|p| p.name.clone()).collect();
             if let Err(e) = Program::compile(&entry.draft.expr, &names) {
                 let (excerpt, caret) = caret_excerpt(&entry.draft.expr, e.pos, 36);
+                // One block, not wrapped, so the caret stays under its character (the excerpt is
+                // short enough for the column).
                 let text = RichText::new(format!("{excerpt}\n{caret}"))
                     .monospace()
                     .color(red);
-                ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Truncate));
+                ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
             }
             ui.colored_label(red, format!("✖ {error}"));
             ui.label(

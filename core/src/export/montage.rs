@@ -135,11 +135,11 @@ impl Montage {
             if t.is(Technique::ShadingOffset) && !caption.contains("shading offset") {
                 caption += &format!("   ·   shading offset s = {}", trim(p.offset));
             }
-            if let Some(u) = t.user().filter(|u| !u.technique.params.is_empty()) {
-                if !users.contains(&u) {
-                    users.push(u);
-                    caption += &format!("   ·   {}: {}", u.technique.name, u.values_summary());
-                }
+            if let Some(u) = t.user().filter(|u| !u.technique.params.is_empty())
+                && !users.contains(&u)
+            {
+                users.push(u);
+                caption += &format!("   ·   {}: {}", u.technique.name, u.values_summary());
             }
         }
         caption

@@ -242,15 +242,16 @@ impl UserTechnique {
         let mut scratch = Vec::new();
         // Chunks keep the stack buffers small enough to stay in cache.
         for (chunk, cs) in out.chunks_mut(4096).zip(cosines.chunks(4096)) {
-            let x: Vec<f32> = cs.iter().map(|c| c.sin_x.atan2(c.cos_x)).collect();
+            // x and y only when the expression reads them (atan2 and acos are not free).
+            let x_of = |c: &Cosines| c.sin_x.atan2(c.cos_x);
             self.program
                 .eval_row(chunk, &mut scratch, |s, buf| match s {
-                    slot::X => buf.copy_from_slice(&x),
+                    slot::X => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = x_of(c)),
                     slot::Y => {
-                        for ((b, c), x) in buf.iter_mut().zip(cs).zip(&x) {
+                        for (b, c) in buf.iter_mut().zip(cs) {
                             let xy = c.cos_xy.clamp(-1.0, 1.0).acos();
                             let xy = if c.wi_t < 0.0 { -xy } else { xy };
-                            *b = (xy - x).clamp(Y_MIN, Y_MAX);
+                            *b = (xy - x_of(c)).clamp(Y_MIN, Y_MAX);
                         }
                     }
                     slot::NG_WI => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.cos_xy),

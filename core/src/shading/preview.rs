@@ -314,16 +314,11 @@ impl Geometry {
         // A user expression runs over all samples at once, an instruction at a time (see
         // `Program::eval_row`), instead of once per sample.
         let user_g: Option<Vec<f32>> = technique.user().map(|u| {
+            let miss = Cosines::planar(crate::Point::new(0.0, 0.0));
             let cosines: Vec<Cosines> = self
                 .samples
                 .iter()
-                .map(|s| {
-                    if s.hit() {
-                        shading(s).2
-                    } else {
-                        Cosines::planar(crate::Point::new(0.0, 0.0))
-                    }
-                })
+                .map(|s| if s.hit() { shading(s).2 } else { miss })
                 .collect();
             u.technique.g_many(&cosines, params, &u.values)
         });
@@ -452,9 +447,9 @@ pub fn export_sphere(
 fn row_description(row: &[TechniqueRef]) -> String {
     let last = row
         .iter()
-        .filter_map(TechniqueRef::builtin)
-        .map(Technique::figure_letter)
-        .last();
+        .rev()
+        .find_map(TechniqueRef::builtin)
+        .map(Technique::figure_letter);
     let mut parts: Vec<String> = last.map(|l| format!("(a)–({l})")).into_iter().collect();
     parts.extend(
         row.iter()

@@ -181,6 +181,19 @@ impl Pick {
     }
 }
 
+/// A user technique that was given but that nothing picked is a mistake, not something to
+/// ignore: `-t chiang --expr …` would otherwise quietly export chiang.
+fn check_used(user: &Option<UserRef>, picked: &[&TechniqueRef]) -> Result<(), Error> {
+    match user {
+        Some(u) if !picked.iter().any(|t| t.user() == Some(u)) => Err(Error::OutOfRange {
+            name: "option",
+            value: "--expr/--technique-file".to_owned(),
+            allowed: "only with a technique of `user` (-t user, or user in --compare)",
+        }),
+        _ => Ok(()),
+    }
+}
+
 fn parse_pick(s: &str) -> Result<Pick, String> {
     if s.trim().eq_ignore_ascii_case("user") {
         return Ok(Pick::User);
@@ -533,6 +546,7 @@ fn execute(command: Command) -> Result<(), Error> {
             let params = a.params.params()?;
             let user = a.user.user()?;
             let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
+            check_used(&user, &[&technique])?;
             let field = Field::new(&technique, params, a.quantity);
             let format = export::export_grid(&a.out, &field, a.size, a.colormap)?;
             println!(
@@ -575,6 +589,7 @@ fn execute(command: Command) -> Result<(), Error> {
                     (m, what)
                 }
             };
+            check_used(&user, &montage.techniques.iter().collect::<Vec<_>>())?;
             export::export_montage(&a.out, &montage)?;
             println!("wrote {} ({what}, {n} px panels)", a.out.display());
             for t in montage.techniques.iter().filter(|t| t.user().is_some()) {
@@ -595,10 +610,11 @@ fn execute(command: Command) -> Result<(), Error> {
                     if a.extras {
                         row.extend(Technique::EXTRAS.map(TechniqueRef::from));
                     }
-                    row.extend(user.map(TechniqueRef::from));
+                    row.extend(user.clone().map(TechniqueRef::from));
                     row
                 }
             };
+            check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
             let what = export_sphere(&a.out, &techniques, &params, &scene)?;
             println!(
                 "wrote {} (sphere, {what}, {} surface)",
@@ -612,7 +628,7 @@ fn execute(command: Command) -> Result<(), Error> {
                 Technique::ALL
                     .map(TechniqueRef::from)
                     .into_iter()
-                    .chain(user.map(TechniqueRef::from))
+                    .chain(user.clone().map(TechniqueRef::from))
                     .collect()
             } else {
                 let pick = parse_pick(&a.technique).map_err(|_| Error::OutOfRange {
@@ -622,6 +638,7 @@ fn execute(command: Command) -> Result<(), Error> {
                 })?;
                 vec![pick.resolve(user.as_ref())?]
             };
+            check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
             let params = a.params.params()?;
             metrics::validate_guard(a.guard)?;
             let size = GridSize::square(a.size)?;
@@ -633,6 +650,7 @@ fn execute(command: Command) -> Result<(), Error> {
         Command::Snippet(a) => {
             let user = a.user.user()?;
             let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
+            check_used(&user, &[&technique])?;
             let code = snippet::snippet(&technique, &a.params.params()?, a.lang);
             match &a.out {
                 Some(path) => {

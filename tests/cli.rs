@@ -1001,6 +1001,25 @@ fn every_command_takes_a_user_technique() {
         &["'user'", "--expr"],
     );
     assert_fails(&run(&["sphere", "-o", &bad]), 2, &["--technique"]);
+    // Given but not picked: a mistake, not something to ignore.
+    for args in [
+        vec!["export", "-t", "chiang", "--expr", "ng_wi", "-o", &bad],
+        vec!["figure", "-t", "chiang", "--expr", "ng_wi", "-o", &bad],
+        vec![
+            "figure",
+            "--compare",
+            "harsh,chiang",
+            "--expr",
+            "ng_wi",
+            "-o",
+            &bad,
+        ],
+        vec!["sphere", "-t", "chiang", "--expr", "ng_wi", "-o", &bad],
+        vec!["metrics", "-t", "chiang", "--expr", "ng_wi"],
+        vec!["snippet", "-t", "chiang", "--expr", "ng_wi"],
+    ] {
+        assert_fails(&run(&args), 2, &["--expr/--technique-file", "-t user"]);
+    }
     assert_fails(
         &run(&["snippet", "--param", "k=2", "-t", "chiang"]),
         2,

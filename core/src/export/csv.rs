@@ -20,6 +20,16 @@ pub fn write_csv(path: &Path, grid: &Grid, quantity: Quantity) -> Result<()> {
     })
 }
 
+/// A header field as RFC 4180 writes it: quoted (with quotes doubled) when it holds a comma, a
+/// quote or a line break, as a user technique's name may.
+fn quoted(name: &str) -> String {
+    if name.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", name.replace('"', "\"\""))
+    } else {
+        name.to_owned()
+    }
+}
+
 /// Writes several grids of one size as CSV columns: header `x,y,<name>…`, one row per cell.
 /// Atomic.
 ///
@@ -33,7 +43,7 @@ pub fn write_csv_columns(path: &Path, columns: &[(&str, &Grid)]) -> Result<()> {
     );
     write_atomic(path, |file| {
         let mut out = BufWriter::new(file);
-        let names: Vec<&str> = columns.iter().map(|(n, _)| *n).collect();
+        let names: Vec<String> = columns.iter().map(|(n, _)| quoted(n)).collect();
         writeln!(out, "x,y,{}", names.join(","))?;
         for j in 0..size.height {
             let y = size.y(j);
@@ -47,4 +57,23 @@ pub fn write_csv_columns(path: &Path, columns: &[(&str, &Grid)]) -> Result<()> {
         }
         out.flush()
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn header_fields_are_quoted_when_they_must_be() {
+        assert_eq!(quoted("dreamworks"), "dreamworks");
+        assert_eq!(quoted("mine, v2"), "\"mine, v2\"");
+        assert_eq!(quoted("the \"soft\" one"), "\"the \"\"soft\"\" one\"");
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("c.csv");
+        let grid = crate::Field::new(crate::Technique::Harsh, Default::default(), Quantity::G)
+            .evaluate(crate::GridSize::new(2, 2).unwrap());
+        write_csv_columns(&path, &[("a,b", &grid), ("harsh", &grid)]).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(text.lines().next().unwrap(), "x,y,\"a,b\",harsh");
+    }
 }

@@ -222,8 +222,15 @@ impl TechniqueRef {
 
     /// The chosen quantity at a planar point: G or G · cos y.
     pub fn value_planar(&self, quantity: Quantity, point: Point, p: &Params) -> f32 {
-        let c = Cosines::planar(point.clamped());
-        quantity.apply(self.g_planar(point, p), c.cos_y)
+        match self {
+            TechniqueRef::Builtin(t) => t.value_planar(quantity, point, p),
+            TechniqueRef::User(u) => {
+                let point = point.clamped();
+                let c = Cosines::planar(point);
+                let g = u.technique.g_cosines(c, Some(point), p, &u.values);
+                quantity.apply(g, c.cos_y)
+            }
+        }
     }
 
     /// How many cells of a grid of this size come out NaN, infinite or outside [0, 1] before

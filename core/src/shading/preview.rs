@@ -18,7 +18,7 @@ use crate::export::text::{HAlign, VAlign, draw_text, line_height};
 use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
 use crate::technique::Technique;
-use crate::technique_ref::TechniqueRef;
+use crate::technique_ref::{TechniqueRef, UserRef};
 use crate::{Error, Result};
 use glam::{Vec2, Vec3};
 use image::{Rgb, RgbImage};
@@ -275,86 +275,122 @@ impl Geometry {
         params: &Params,
         scene: &Scene,
     ) -> Vec<f32> {
-        let technique = technique.into();
+        match technique.into() {
+            TechniqueRef::Builtin(t) => self.shade_builtin(t, params, scene),
+            TechniqueRef::User(u) => self.shade_user(&u, params, scene),
+        }
+    }
+
+    /// [`Geometry::shade`] for a built-in technique: G per sample through [`Technique::prepare`].
+    fn shade_builtin(&self, technique: Technique, params: &Params, scene: &Scene) -> Vec<f32> {
         let wi = scene.light.direction();
         let e = PI * 2f32.powf(scene.exposure);
-        let prepared = technique.builtin().map(|t| t.prepare(params));
+        let g_of = technique.prepare(params);
         let smooth_reference =
-            technique.is(Technique::EstevezSmooth) && self.surface.kind == SurfaceKind::LowPoly;
+            technique == Technique::EstevezSmooth && self.surface.kind == SurfaceKind::LowPoly;
         let material = scene.material;
-        let tilted = (self.surface.kind == SurfaceKind::Tilt)
-            .then(|| self.surface.strength.to_radians().sin_cos());
-        // The shading normal, Ns·ωi and the cosines of a sample that hits the sphere.
-        let shading = |s: &SampleGeom| -> (Vec3, f32, Cosines) {
-            let sin_xy_of = |c: f32| (1.0 - c * c).max(0.0).sqrt();
-            let (ns, cos_x, sin_x) = match tilted {
-                Some((sin_x, cos_x)) => (
-                    tilt_with(s.ng, wi, sin_x, cos_x),
-                    cos_x.max(0.0),
-                    sin_x.max(0.0),
-                ),
-                None => (s.ns, s.cos_x, s.sin_x),
-            };
-            let n_l = ns.dot(wi);
-            let cos_xy = s.ng.dot(wi).clamp(-1.0, 1.0);
-            let c = Cosines {
-                cos_x,
-                sin_x,
-                cos_y: n_l.clamp(0.0, 1.0),
-                cos_xy,
-                sin_xy: sin_xy_of(cos_xy),
-                // Tilt leans Ns toward ωi's tangential part, so ωi·t̂ = |sin(x + y)| there.
-                wi_t: match tilted {
-                    Some(_) => sin_xy_of(cos_xy),
-                    None => wi.dot(s.t_hat),
-                },
-            };
-            (ns, n_l, c)
-        };
-        // A user expression runs over all samples at once, an instruction at a time (see
-        // `Program::eval_row`), instead of once per sample.
-        let user_g: Option<Vec<f32>> = technique.user().map(|u| {
-            let miss = Cosines::planar(crate::Point::new(0.0, 0.0));
-            let cosines: Vec<Cosines> = self
-                .samples
-                .iter()
-                .map(|s| if s.hit() { shading(s).2 } else { miss })
-                .collect();
-            u.technique.g_many(&cosines, params, &u.values)
-        });
-        let radiance = |(k, s): (usize, &SampleGeom)| -> f32 {
+        let tilt = self.tilt();
+        let radiance = |s: &SampleGeom| -> f32 {
             if !s.hit() {
                 return BACKGROUND;
             }
-            let (ns, n_l, c) = shading(s);
+            let (ns, n_l, c) = self.sample_shading(s, wi, tilt);
             let g = if smooth_reference {
                 // Measured from the smooth normal, which on the low-poly surface is Ns itself.
                 technique.g_vector_smooth(s.ng, s.ns, ns, wi, params)
             } else {
-                match (&prepared, &user_g) {
-                    (Some(builtin), _) => builtin.g(c),
-                    (None, Some(g)) => g[k],
-                    (None, None) => technique.g(c, params),
-                }
+                g_of.g(c)
             };
             e * material.brdf_cos_with(ns, wi, WO, n_l) * g
         };
         if self.spp == 1 {
-            return self.samples.iter().enumerate().map(radiance).collect();
+            return self.samples.iter().map(radiance).collect();
         }
         let inv = 1.0 / self.spp as f32;
+        self.samples
+            .chunks_exact(self.spp as usize)
+            .map(|px| px.iter().map(radiance).sum::<f32>() * inv)
+            .collect()
+    }
+
+    /// [`Geometry::shade`] for a user technique: the expression runs over all samples at once,
+    /// an instruction at a time (see `Program::eval_row`), instead of once per sample.
+    fn shade_user(&self, u: &UserRef, params: &Params, scene: &Scene) -> Vec<f32> {
+        let wi = scene.light.direction();
+        let e = PI * 2f32.powf(scene.exposure);
+        let material = scene.material;
+        let tilt = self.tilt();
+        let miss = Cosines::planar(crate::Point::new(0.0, 0.0));
+        let cosines: Vec<Cosines> = self
+            .samples
+            .iter()
+            .map(|s| {
+                if s.hit() {
+                    self.sample_shading(s, wi, tilt).2
+                } else {
+                    miss
+                }
+            })
+            .collect();
+        let g = u.technique.g_many(&cosines, params, &u.values);
+        let radiance = |(s, &g): (&SampleGeom, &f32)| -> f32 {
+            if !s.hit() {
+                return BACKGROUND;
+            }
+            let (ns, n_l, _) = self.sample_shading(s, wi, tilt);
+            e * material.brdf_cos_with(ns, wi, WO, n_l) * g
+        };
         let spp = self.spp as usize;
+        let inv = 1.0 / self.spp as f32;
         self.samples
             .chunks_exact(spp)
-            .enumerate()
-            .map(|(p, px)| {
-                px.iter()
-                    .enumerate()
-                    .map(|(k, s)| radiance((p * spp + k, s)))
-                    .sum::<f32>()
-                    * inv
-            })
+            .zip(g.chunks_exact(spp))
+            .map(|(px, gs)| px.iter().zip(gs).map(radiance).sum::<f32>() * inv)
             .collect()
+    }
+
+    /// sin x and cos x of the tilt surface's one x, or `None` for the other surfaces.
+    fn tilt(&self) -> Option<(f32, f32)> {
+        (self.surface.kind == SurfaceKind::Tilt)
+            .then(|| self.surface.strength.to_radians().sin_cos())
+    }
+
+    /// The shading normal, Ns·ωi and the cosines of a sample that hits the sphere; `tilt` is
+    /// [`Geometry::tilt`], computed once per shade.
+    #[inline(always)]
+    fn sample_shading(
+        &self,
+        s: &SampleGeom,
+        wi: Vec3,
+        tilt: Option<(f32, f32)>,
+    ) -> (Vec3, f32, Cosines) {
+        let sin_xy_of = |c: f32| (1.0 - c * c).max(0.0).sqrt();
+        let tilted = tilt.is_some();
+        let (ns, cos_x, sin_x) = if let Some((sin_x, cos_x)) = tilt {
+            (
+                tilt_with(s.ng, wi, sin_x, cos_x),
+                cos_x.max(0.0),
+                sin_x.max(0.0),
+            )
+        } else {
+            (s.ns, s.cos_x, s.sin_x)
+        };
+        let n_l = ns.dot(wi);
+        let cos_xy = s.ng.dot(wi).clamp(-1.0, 1.0);
+        let c = Cosines {
+            cos_x,
+            sin_x,
+            cos_y: n_l.clamp(0.0, 1.0),
+            cos_xy,
+            sin_xy: sin_xy_of(cos_xy),
+            // Tilt leans Ns toward ωi's tangential part, so ωi·t̂ = |sin(x + y)| there.
+            wi_t: if tilted {
+                sin_xy_of(cos_xy)
+            } else {
+                wi.dot(s.t_hat)
+            },
+        };
+        (ns, n_l, c)
     }
 
     /// The shaded sphere as an sRGB image.

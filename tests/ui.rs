@@ -525,6 +525,15 @@ fn writing_a_technique_in_the_editor() {
     let json = h.state().settings.to_json();
     let back = terminator_explorer::app::state::Settings::from_json(&json).unwrap();
     assert_eq!(back.resolve(id), h.state().settings.resolve(id));
+
+    // Deleting it takes its panel and textures with it; the controls fall back to the default.
+    h.get_by_label("Delete").click();
+    h.run();
+    assert!(h.state().settings.user.is_empty());
+    assert_eq!(h.state().settings.technique, Technique::DreamWorks.into());
+    assert!(h.state().heatmaps.get(id).is_none());
+    assert!(h.state().previews.texture(id).is_none());
+    assert_eq!(h.query_all_by_label("(user) mine").count(), 0);
 }
 
 #[test]

@@ -295,6 +295,11 @@ impl ExplorerApp {
         self.refresh(&ctx);
         CentralPanel::default().show(ui, |ui| self.heatmaps_ui(ui, cursor));
         self.editor.take_dropped_files(&ctx, &mut self.settings);
+        // A deleted user technique's textures go with it.
+        let exists =
+            |id: TechniqueId| id.builtin().is_some() || self.settings.user_entry(id).is_some();
+        self.heatmaps.retain(exists);
+        self.previews.retain(exists);
         self.export.ui(&ctx, &mut self.settings);
         self.help.ui(&ctx);
     }

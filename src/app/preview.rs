@@ -158,6 +158,11 @@ impl Previews {
         self.textures.get(&t.into())
     }
 
+    /// Drops the textures of techniques that no longer exist (a deleted user technique).
+    pub fn retain(&mut self, keep: impl Fn(TechniqueId) -> bool) {
+        self.textures.retain(|&id, _| keep(id));
+    }
+
     /// Whether a refinement is running.
     pub fn refining(&self) -> bool {
         self.job.is_some()

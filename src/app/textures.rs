@@ -319,6 +319,12 @@ impl Heatmaps {
         self.entries.get(&technique.into())
     }
 
+    /// Drops the textures of techniques that no longer exist (a deleted user technique).
+    pub fn retain(&mut self, keep: impl Fn(TechniqueId) -> bool) {
+        self.entries.retain(|&id, _| keep(id));
+        self.pending.retain(|&id, _| keep(id));
+    }
+
     /// Whether any render is still running in the background.
     pub fn busy(&self) -> bool {
         !self.pending.is_empty()

@@ -172,6 +172,20 @@ impl Cosines {
         })
     }
 
+    /// x = atan2(sin x, cos x).
+    pub fn x(&self) -> f32 {
+        self.sin_x.atan2(self.cos_x)
+    }
+
+    /// y such that x + y is the signed angle from Ng to ωi: ±acos(Ng·ωi), negative when ωi lies
+    /// on the far side of Ng from Ns (ωi·t̂ < 0), minus x, clamped to [−π/2, π/2]. In the plane
+    /// it is the framework's y; for 3D vectors it keeps cos(x + y) = Ng·ωi.
+    pub fn y(&self) -> f32 {
+        let xy = self.cos_xy.clamp(-1.0, 1.0).acos();
+        let xy = if self.wi_t < 0.0 { -xy } else { xy };
+        (xy - self.x()).clamp(Y_MIN, Y_MAX)
+    }
+
     /// V = [cos(x + y) > 0]: the light is above the geometric horizon.
     pub fn visible(&self) -> bool {
         self.cos_xy > 0.0

@@ -8,6 +8,7 @@
 //! and check that at sampled points.
 
 use crate::expr::parse::{Ast, BinOp, Func};
+use crate::expr::program::VARIABLES;
 use crate::params::Params;
 use crate::technique::Technique;
 use crate::technique_ref::{TechniqueRef, UserRef};
@@ -465,18 +466,16 @@ fn lower(ast: &Ast, u: &UserRef, p: &Params) -> Expr {
         Ast::Var(n) => match n.as_str() {
             "alpha" => num(p.alpha),
             "delta" => num(p.delta),
-            "x" => var("x"),
-            "y" => var("y"),
-            "ng_wi" => var("ng_wi"),
-            "ns_wi" => var("ns_wi"),
-            "ng_ns" => var("ng_ns"),
-            "sin_x" => var("sin_x"),
-            name => {
-                let k = u.technique.params.iter().position(|d| d.name == name);
-                // Compiled programs only name declared parameters; 0 as the evaluator reads
-                // anything else.
-                num(k.map_or(0.0, |k| u.technique.value(k, &u.values)))
-            }
+            // The framework's variables are `let`s of the same names (see `user_variables`).
+            name => match VARIABLES.iter().find(|(v, _)| *v == name) {
+                Some((v, _)) => var(v),
+                None => {
+                    let k = u.technique.params.iter().position(|d| d.name == name);
+                    // Compiled programs only name declared parameters; 0 as the evaluator
+                    // reads anything else.
+                    num(k.map_or(0.0, |k| u.technique.value(k, &u.values)))
+                }
+            },
         },
         Ast::Neg(a) => Expr::Neg(go(a).into()),
         Ast::Bin(op, a, b) => {

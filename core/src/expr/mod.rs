@@ -22,7 +22,7 @@
 pub mod parse;
 pub mod program;
 
-use crate::framework::{Cosines, Point, Y_MAX, Y_MIN};
+use crate::framework::{Cosines, Point};
 use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
 use crate::{Error, Result};
@@ -212,10 +212,8 @@ impl UserTechnique {
     }
 
     /// G from the shared cosines, clamped into [0, 1]. A planar caller passes its exact x and y
-    /// through `point`; otherwise x = atan2(sin x, cos x) and x + y is the signed angle from Ng
-    /// to ωi, negative when ωi lies on the far side of Ng from Ns (ωi·t̂ < 0), so
-    /// y = ±acos(Ng·ωi) − x clamped to [−π/2, π/2], and `cos(x + y)` is `ng_wi` for 3D vectors as
-    /// it is in the plane.
+    /// through `point`; otherwise they are [`Cosines::x`] and [`Cosines::y`], so `cos(x + y)` is
+    /// `ng_wi` for 3D vectors as it is in the plane.
     pub fn g_cosines(
         &self,
         c: Cosines,
@@ -223,12 +221,7 @@ impl UserTechnique {
         params: &Params,
         values: &[f32],
     ) -> f32 {
-        let point = point.unwrap_or_else(|| {
-            let x = c.sin_x.atan2(c.cos_x);
-            let xy = c.cos_xy.clamp(-1.0, 1.0).acos();
-            let xy = if c.wi_t < 0.0 { -xy } else { xy };
-            Point::new(x, (xy - x).clamp(Y_MIN, Y_MAX))
-        });
+        let point = point.unwrap_or_else(|| Point::new(c.x(), c.y()));
         let mut vars = vec![point.x, point.y, c.cos_xy, c.cos_y, c.cos_x, c.sin_x];
         vars.extend(self.constants(params, values));
         sanitize(self.program.eval(&vars), &mut Clamped::default())
@@ -243,17 +236,10 @@ impl UserTechnique {
         // Chunks keep the stack buffers small enough to stay in cache.
         for (chunk, cs) in out.chunks_mut(4096).zip(cosines.chunks(4096)) {
             // x and y only when the expression reads them (atan2 and acos are not free).
-            let x_of = |c: &Cosines| c.sin_x.atan2(c.cos_x);
             self.program
                 .eval_row(chunk, &mut scratch, |s, buf| match s {
-                    slot::X => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = x_of(c)),
-                    slot::Y => {
-                        for (b, c) in buf.iter_mut().zip(cs) {
-                            let xy = c.cos_xy.clamp(-1.0, 1.0).acos();
-                            let xy = if c.wi_t < 0.0 { -xy } else { xy };
-                            *b = (xy - x_of(c)).clamp(Y_MIN, Y_MAX);
-                        }
-                    }
+                    slot::X => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.x()),
+                    slot::Y => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.y()),
                     slot::NG_WI => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.cos_xy),
                     slot::NS_WI => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.cos_y),
                     slot::NG_NS => buf.iter_mut().zip(cs).for_each(|(b, c)| *b = c.cos_x),

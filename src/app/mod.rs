@@ -359,12 +359,7 @@ impl ExplorerApp {
                                             .wrap_mode(egui::TextWrapMode::Truncate);
                                     ui.add(label).on_hover_text(controls::technique_tooltip(&t));
                                     let h = self.heatmaps.get(tid);
-                                    let id = match tid {
-                                        TechniqueId::Builtin(b) => format!("heatmap-{}", b.id()),
-                                        TechniqueId::User { user } => {
-                                            format!("heatmap-user-{user}")
-                                        }
-                                    };
+                                    let id = format!("heatmap-{}", tid.key());
                                     let plot = heatmap::HeatmapPlot {
                                         id: &id,
                                         technique: t.clone(),

@@ -142,10 +142,7 @@ impl Previews {
             match self.textures.get_mut(&t) {
                 Some(tex) => tex.set(image, TextureOptions::LINEAR),
                 None => {
-                    let name = match t {
-                        TechniqueId::Builtin(b) => format!("sphere-{}", b.id()),
-                        TechniqueId::User { user } => format!("sphere-user-{user}"),
-                    };
+                    let name = format!("sphere-{}", t.key());
                     let tex = ctx.load_texture(name, image, TextureOptions::LINEAR);
                     self.textures.insert(t, tex);
                 }

@@ -247,10 +247,7 @@ impl Heatmaps {
                 h.clamped = clamped;
             }
             None => {
-                let name = match id {
-                    TechniqueId::Builtin(t) => format!("heatmap-{}", t.id()),
-                    TechniqueId::User { user } => format!("heatmap-user-{user}"),
-                };
+                let name = format!("heatmap-{}", id.key());
                 let texture = ctx.load_texture(name, image.clone(), TextureOptions::NEAREST);
                 self.entries.insert(
                     id,

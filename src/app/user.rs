@@ -29,6 +29,14 @@ impl From<Technique> for TechniqueId {
 }
 
 impl TechniqueId {
+    /// A short unique key for texture and widget ids: "chiang", "user-3".
+    pub fn key(self) -> String {
+        match self {
+            TechniqueId::Builtin(t) => t.id().to_owned(),
+            TechniqueId::User { user } => format!("user-{user}"),
+        }
+    }
+
     /// The built-in, if it is one.
     pub fn builtin(self) -> Option<Technique> {
         match self {

@@ -14,7 +14,6 @@ use egui::{Color32, Context, DragValue, RichText, Slider, TextEdit, Ui};
 use std::path::Path;
 use terminator_core::expr::program::{Program, VARIABLES};
 use terminator_core::expr::{Clamped, ParamDecl, UserTechnique};
-use terminator_core::{GridSize, TechniqueRef};
 
 /// The functions of the expression language, for the reference line.
 const FUNCTIONS: &str = "sin cos tan asin acos atan sqrt exp ln abs min max pow clamp(v, lo, hi) \
@@ -26,7 +25,8 @@ pub struct Editor {
     pub path: String,
     /// The outcome of the last load or save.
     pub status: Option<Result<String, String>>,
-    clamped: Option<(TechniqueRef, u32, Clamped)>,
+    /// The last count evaluated here, behind the key it was evaluated for.
+    clamped: Option<(Key, Clamped)>,
 }
 
 impl Default for Editor {
@@ -82,18 +82,17 @@ impl Editor {
     pub fn save(&mut self, settings: &Settings, path: &Path) {
         let result = match settings.user_entry(settings.technique) {
             None => Err("select a user technique to save".to_owned()),
-            Some(entry) => entry
-                .good
-                .compile()
-                .and_then(|t| {
+            Some(entry) => match &entry.compiled {
+                None => Err(format!("{} has no version that compiles", entry.draft.name)),
+                Some(t) => {
                     let text = t.to_toml();
                     terminator_core::export::write_atomic(path, |f| {
                         std::io::Write::write_all(f, text.as_bytes())
                     })
                     .map_err(|e| e.to_string())
-                    .map(|()| t.name)
-                })
-                .map(|name| format!("Saved {name} to {}", path.display())),
+                    .map(|()| format!("Saved {} to {}", t.name, path.display()))
+                }
+            },
         };
         self.status = Some(result);
     }
@@ -113,18 +112,16 @@ impl Editor {
     /// The clamped cells of the selected technique at the window's grid: from its heatmap when
     /// that is current, else evaluated once per change.
     fn clamped(&mut self, settings: &Settings, heatmaps: &Heatmaps) -> Clamped {
-        let t = settings.selected();
         let s = settings;
-        let key = Key::new(t.clone(), s.params, s.quantity, s.colormap, s.resolution);
+        let key = Key::new(s.selected(), s.params, s.quantity, s.colormap, s.resolution);
         if let Some(h) = heatmaps.get(s.technique).filter(|h| h.key == key) {
             return h.clamped;
         }
         match &self.clamped {
-            Some((k, r, c)) if *k == key.technique && *r == s.resolution => *c,
+            Some((k, c)) if *k == key => *c,
             _ => {
-                let size = GridSize::square(s.resolution).unwrap_or(key.size());
-                let c = key.technique.clamped_cells(size, &key.params);
-                self.clamped = Some((key.technique, s.resolution, c));
+                let c = key.technique.clamped_cells(key.size(), &key.params);
+                self.clamped = Some((key, c));
                 c
             }
         }

@@ -313,40 +313,45 @@ impl Geometry {
             .collect()
     }
 
-    /// [`Geometry::shade`] for a user technique: the expression runs over all samples at once,
-    /// an instruction at a time (see `Program::eval_row`), instead of once per sample.
+    /// [`Geometry::shade`] for a user technique: the expression runs over a block of samples at
+    /// once, an instruction at a time (see `Program::eval_row`), instead of once per sample;
+    /// each sample's shading is computed once and kept for the block.
     fn shade_user(&self, u: &UserRef, params: &Params, scene: &Scene) -> Vec<f32> {
         let wi = scene.light.direction();
         let e = PI * 2f32.powf(scene.exposure);
         let material = scene.material;
         let tilt = self.tilt();
         let miss = Cosines::planar(crate::Point::new(0.0, 0.0));
-        let cosines: Vec<Cosines> = self
-            .samples
-            .iter()
-            .map(|s| {
-                if s.hit() {
-                    self.sample_shading(s, wi, tilt).2
-                } else {
-                    miss
-                }
-            })
-            .collect();
-        let g = u.technique.g_many(&cosines, params, &u.values);
-        let radiance = |(s, &g): (&SampleGeom, &f32)| -> f32 {
-            if !s.hit() {
-                return BACKGROUND;
-            }
-            let (ns, n_l, _) = self.sample_shading(s, wi, tilt);
-            e * material.brdf_cos_with(ns, wi, WO, n_l) * g
-        };
         let spp = self.spp as usize;
         let inv = 1.0 / self.spp as f32;
-        self.samples
-            .chunks_exact(spp)
-            .zip(g.chunks_exact(spp))
-            .map(|(px, gs)| px.iter().zip(gs).map(radiance).sum::<f32>() * inv)
-            .collect()
+        let mut out = Vec::with_capacity(self.samples.len() / spp);
+        let (mut lobe, mut cosines) = (Vec::new(), Vec::new());
+        // Whole pixels per block, so that each pixel's samples stay together.
+        for block in self.samples.chunks(1024 * spp) {
+            lobe.clear();
+            cosines.clear();
+            for s in block {
+                // The lit lobe e · f · cos of a hit, waiting for its G; `None` for background.
+                if s.hit() {
+                    let (ns, n_l, c) = self.sample_shading(s, wi, tilt);
+                    lobe.push(Some(e * material.brdf_cos_with(ns, wi, WO, n_l)));
+                    cosines.push(c);
+                } else {
+                    lobe.push(None);
+                    cosines.push(miss);
+                }
+            }
+            let g = u.technique.g_many(&cosines, params, &u.values);
+            for (ls, gs) in lobe.chunks_exact(spp).zip(g.chunks_exact(spp)) {
+                let sum: f32 = ls
+                    .iter()
+                    .zip(gs)
+                    .map(|(l, &g)| l.map_or(BACKGROUND, |l| l * g))
+                    .sum();
+                out.push(sum * inv);
+            }
+        }
+        out
     }
 
     /// sin x and cos x of the tilt surface's one x, or `None` for the other surfaces.

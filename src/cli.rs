@@ -10,7 +10,7 @@ use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use terminator_core::export::{self, Montage};
-use terminator_core::expr::UserTechnique;
+use terminator_core::expr::{Clamped, UserTechnique};
 use terminator_core::metrics;
 use terminator_core::shading::export_sphere;
 use terminator_core::snippet::{self, Lang};
@@ -548,7 +548,7 @@ fn execute(command: Command) -> Result<(), Error> {
             let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
             check_used(&user, &[&technique])?;
             let field = Field::new(&technique, params, a.quantity);
-            let format = export::export_grid(&a.out, &field, a.size, a.colormap)?;
+            let (format, clamped) = export::export_grid(&a.out, &field, a.size, a.colormap)?;
             println!(
                 "wrote {} ({:?}, {} cells, {} {})",
                 a.out.display(),
@@ -557,7 +557,7 @@ fn execute(command: Command) -> Result<(), Error> {
                 technique,
                 a.quantity
             );
-            note_clamped(&technique, a.size, &params);
+            note_clamped(&technique, clamped, a.size);
         }
         Command::Figure(a) => {
             export::require_png(&a.out)?;
@@ -590,10 +590,10 @@ fn execute(command: Command) -> Result<(), Error> {
                 }
             };
             check_used(&user, &montage.techniques.iter().collect::<Vec<_>>())?;
-            export::export_montage(&a.out, &montage)?;
+            let clamped = export::export_montage(&a.out, &montage)?;
             println!("wrote {} ({what}, {n} px panels)", a.out.display());
-            for t in montage.techniques.iter().filter(|t| t.user().is_some()) {
-                note_clamped(t, GridSize::square(n)?, &p);
+            for (t, c) in montage.techniques.iter().zip(clamped) {
+                note_clamped(t, c, GridSize::square(n)?);
             }
         }
         Command::Sphere(a) => {
@@ -671,8 +671,7 @@ fn execute(command: Command) -> Result<(), Error> {
 }
 
 /// Tells, on stderr, how many cells of a user technique's grid were clamped into [0, 1].
-fn note_clamped(technique: &TechniqueRef, size: GridSize, params: &Params) {
-    let clamped = technique.clamped_cells(size, params);
+fn note_clamped(technique: &TechniqueRef, clamped: Clamped, size: GridSize) {
     if clamped.total() > 0 {
         eprintln!(
             "note: {}: {} of {} cells were clamped into [0, 1] ({} not finite, {} out of range)",

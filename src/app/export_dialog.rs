@@ -73,7 +73,7 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
             ))
         }
         (View::Single, _) => {
-            let format = export::export_grid(path, &field(&selected), size, c)?;
+            let (format, _) = export::export_grid(path, &field(&selected), size, c)?;
             Ok(format!(
                 "Exported {selected} {format:?} ({size}) to {shown}"
             ))

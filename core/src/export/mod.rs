@@ -10,8 +10,8 @@ pub mod png;
 pub mod text;
 
 use crate::colormap::Colormap;
-use crate::grid::{Field, Grid, GridSize};
-use crate::params::Quantity;
+use crate::expr::Clamped;
+use crate::grid::{Field, GridSize};
 use crate::technique::Technique;
 use crate::{Error, Result};
 use std::path::Path;
@@ -65,16 +65,17 @@ pub fn require_png(path: &Path) -> Result<()> {
 }
 
 /// Evaluates a field on a grid and writes it in the format the extension names. The extension
-/// is checked before any work is done; the write is atomic.
+/// is checked before any work is done; the write is atomic. Also returns the cells a user
+/// expression needed clamped into [0, 1] (none for a built-in).
 pub fn export_grid(
     path: &Path,
     field: &Field,
     size: GridSize,
     colormap: Colormap,
-) -> Result<Format> {
+) -> Result<(Format, Clamped)> {
     let format = Format::from_path(path)?;
     field.params.validate()?;
-    let grid = field.evaluate(size);
+    let (grid, clamped) = field.evaluate_counted(size);
     match format {
         Format::Png => {
             let meta = Metadata::for_field(field, size, Some(colormap));
@@ -83,29 +84,12 @@ pub fn export_grid(
         Format::Csv => csv::write_csv(path, &grid, field.quantity)?,
         Format::Exr => exr::write_exr(path, &grid, &Metadata::for_field(field, size, None))?,
     }
-    Ok(format)
+    Ok((format, clamped))
 }
 
-/// Writes already evaluated values in the format the extension names (PNG colour-mapped, CSV,
-/// EXR), with `meta` in the PNG text chunks and EXR header. Atomic.
-pub fn export_values(
-    path: &Path,
-    grid: &Grid,
-    quantity: Quantity,
-    colormap: Colormap,
-    meta: &Metadata,
-) -> Result<Format> {
-    let format = Format::from_path(path)?;
-    match format {
-        Format::Png => png::write_png(path, &colormap.lut().colorize(grid), meta)?,
-        Format::Csv => csv::write_csv(path, grid, quantity)?,
-        Format::Exr => exr::write_exr(path, grid, meta)?,
-    }
-    Ok(format)
-}
-
-/// Renders a montage and writes it as PNG, with the parameters in text chunks. Atomic.
-pub fn export_montage(path: &Path, montage: &Montage) -> Result<()> {
+/// Renders a montage and writes it as PNG, with the parameters in text chunks. Atomic. Returns
+/// per panel the cells a user expression needed clamped (see [`Montage::render_counted`]).
+pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
     require_png(path)?;
     montage.params.validate()?;
     let mut meta = Metadata::software();
@@ -132,5 +116,7 @@ pub fn export_montage(path: &Path, montage: &Montage) -> Result<()> {
     if montage.techniques == figure_1 && montage.difference.is_none() {
         meta.push("Title", "Deshmukh & Green 2020, Figure 1");
     }
-    png::write_png(path, &montage.render(), &meta)
+    let (image, clamped) = montage.render_counted();
+    png::write_png(path, &image, &meta)?;
+    Ok(clamped)
 }

@@ -5,6 +5,7 @@
 
 use super::text::{HAlign, VAlign, draw_text, draw_text_vertical, line_height, text_width};
 use crate::colormap::Colormap;
+use crate::expr::Clamped;
 use crate::grid::{Field, GridSize};
 use crate::params::{Params, Quantity};
 use crate::technique::Technique;
@@ -147,6 +148,12 @@ impl Montage {
 
     /// Draws the montage.
     pub fn render(&self) -> RgbImage {
+        self.render_counted().0
+    }
+
+    /// Draws the montage, and says per panel how many cells a user expression needed clamped
+    /// into [0, 1] (none for a built-in).
+    pub fn render_counted(&self) -> (RgbImage, Vec<Clamped>) {
         let n = self.panel_size;
         let l = Layout::new(self);
         let (nf, f, pad, tick, lh, top, gap, bar_w) =
@@ -174,11 +181,11 @@ impl Montage {
             .filter(|(k, _)| n >= 160 || k % 2 == 0)
             .map(|(_, t)| *t)
             .collect();
-        let grids: Vec<_> = self
+        let (grids, clamped): (Vec<_>, Vec<_>) = self
             .techniques
             .iter()
-            .map(|t| Field::new(t, self.params, self.quantity).evaluate(size))
-            .collect();
+            .map(|t| Field::new(t, self.params, self.quantity).evaluate_counted(size))
+            .unzip();
         let top_px = top.round();
         for (p, (technique, grid)) in self.techniques.iter().zip(&grids).enumerate() {
             let x0 = (left + p as f32 * (nf + gap)).round();
@@ -243,7 +250,7 @@ impl Montage {
                 "A − B",
             );
         }
-        img
+        (img, clamped)
     }
 }
 

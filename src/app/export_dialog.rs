@@ -27,11 +27,7 @@ pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<Stri
     let mut scene = settings.preview.scene;
     scene.spp = super::preview::REFINED_SPP;
     let techniques: Vec<TechniqueRef> = if row {
-        settings
-            .figure_techniques()
-            .into_iter()
-            .map(|t| settings.resolve(t))
-            .collect()
+        settings.figure_refs()
     } else {
         vec![settings.selected()]
     };
@@ -54,11 +50,7 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
     let format = Format::from_path(path)?;
     let field = |t: &TechniqueRef| Field::new(t, p, q);
     let selected = settings.selected();
-    let figure: Vec<TechniqueRef> = settings
-        .figure_techniques()
-        .into_iter()
-        .map(|t| settings.resolve(t))
-        .collect();
+    let figure = settings.figure_refs();
     let columns = |names: Vec<String>, grids: Vec<terminator_core::Grid>| -> Result<(), Error> {
         let cols: Vec<(&str, &terminator_core::Grid)> =
             names.iter().map(|n| n.as_str()).zip(&grids).collect();

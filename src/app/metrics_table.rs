@@ -104,11 +104,7 @@ pub fn metrics_ui(
         );
     });
     let guard = settings.metrics.guard;
-    let techniques: Vec<(TechniqueId, TechniqueRef)> = settings
-        .all_techniques()
-        .into_iter()
-        .map(|t| (t, settings.resolve(t)))
-        .collect();
+    let techniques = settings.resolved(settings.all_techniques());
     let rows = sorted(
         cache.get(&techniques, &settings.params, guard),
         settings.metrics.sort,

@@ -140,10 +140,7 @@ impl ExplorerApp {
         preview::PreviewKey {
             scene: self.settings.preview.scene,
             params: self.settings.params,
-            techniques: techniques
-                .into_iter()
-                .map(|t| (t, self.settings.resolve(t)))
-                .collect(),
+            techniques: self.settings.resolved(techniques),
         }
     }
 

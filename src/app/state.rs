@@ -183,6 +183,17 @@ impl Settings {
         }
     }
 
+    /// Each id with the technique it names.
+    pub fn resolved(&self, ids: Vec<TechniqueId>) -> Vec<(TechniqueId, TechniqueRef)> {
+        ids.into_iter().map(|t| (t, self.resolve(t))).collect()
+    }
+
+    /// The techniques of [`Settings::figure_techniques`], resolved.
+    pub fn figure_refs(&self) -> Vec<TechniqueRef> {
+        let ids = self.figure_techniques();
+        ids.into_iter().map(|t| self.resolve(t)).collect()
+    }
+
     /// The selected technique, resolved.
     pub fn selected(&self) -> TechniqueRef {
         self.resolve(self.technique)

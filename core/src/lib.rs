@@ -29,6 +29,8 @@ pub mod snippet;
 pub mod technique;
 pub mod technique_ref;
 pub mod techniques;
+#[cfg(test)]
+mod test_rng;
 
 pub use colormap::{Colormap, Lut};
 pub use error::{Error, Result};

@@ -929,13 +929,7 @@ mod tests {
                 offset: 0.9,
             },
         ];
-        let mut state = 12345u64;
-        let mut rand = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
-        };
+        let mut rand = crate::test_rng::uniform(12345);
         for _ in 0..3000 {
             let v = |r: &mut dyn FnMut() -> f32| Vec3::new(r(), r(), r()).normalize();
             let (ng, ns, wi) = (v(&mut rand), v(&mut rand), v(&mut rand));
@@ -950,14 +944,14 @@ mod tests {
     }
 
     /// Expressions over every variable and function of the expression language.
-    pub(crate) const USER_EXPRESSIONS: [&str; 4] = [
+    const USER_EXPRESSIONS: [&str; 4] = [
         "smoothstep(0, sin(alpha + delta), ng_wi)",
         "max(ng_wi, 0) ^ k / max(ns_wi, 1e-6)",
         "clamp(0.5 + y - x * 0.3, 0, 1) * step(0, ng_wi) + -abs(sin_x - ng_ns) * 0.1",
         "lerp(1, cos(x + y) / max(ns_wi, 0.001), k / 4) * exp(ln(max(sin_x, 0.5))) + atan(asin(0.5)) * tan(0.1) - min(pi, sqrt(k)) * 0.01",
     ];
 
-    pub(crate) fn user(expr: &str, k: f32) -> UserRef {
+    fn user(expr: &str, k: f32) -> UserRef {
         let decl = crate::expr::ParamDecl {
             name: "k".into(),
             min: 0.0,
@@ -971,13 +965,7 @@ mod tests {
     #[test]
     fn user_bodies_compute_the_core_values() {
         let p = Params::default();
-        let mut state = 987u64;
-        let mut rand = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
-        };
+        let mut rand = crate::test_rng::uniform(987);
         for expr in USER_EXPRESSIONS {
             for k in [0.5, 2.5] {
                 let t = TechniqueRef::from(user(expr, k));

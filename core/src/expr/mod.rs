@@ -443,13 +443,7 @@ mod tests {
             "",
         )
         .unwrap();
-        let mut state = 5u64;
-        let mut rand = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
-        };
+        let mut rand = crate::test_rng::uniform(5);
         let cosines: Vec<Cosines> = (0..5000)
             .filter_map(|_| {
                 let mut v = || glam::Vec3::new(rand(), rand(), rand());

@@ -95,16 +95,8 @@ pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
     let mut meta = Metadata::software();
     let ids: Vec<&str> = montage.techniques.iter().map(|t| t.id()).collect();
     meta.push("Technique", &ids.join(","));
-    let mut users: Vec<&crate::UserRef> = Vec::new();
-    let shown = montage
-        .techniques
-        .iter()
-        .chain(montage.difference.iter().flat_map(|(a, b)| [a, b]));
-    for u in shown.filter_map(|t| t.user()) {
-        if !users.contains(&u) {
-            users.push(u);
-            meta.push_user(u);
-        }
+    for u in montage.users() {
+        meta.push_user(u);
     }
     meta.push("Parameters", &montage.params.summary());
     meta.push("Quantity", montage.quantity.id());

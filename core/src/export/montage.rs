@@ -127,23 +127,44 @@ impl Montage {
             on(p.smoothing),
             on(p.clamp_alpha2)
         );
-        let shown = self
-            .techniques
-            .iter()
-            .chain(self.difference.iter().flat_map(|(a, b)| [a, b]));
-        let mut users: Vec<&crate::UserRef> = Vec::new();
-        for t in shown {
-            if t.is(Technique::ShadingOffset) && !caption.contains("shading offset") {
-                caption += &format!("   ·   shading offset s = {}", trim(p.offset));
-            }
-            if let Some(u) = t.user().filter(|u| !u.technique.params.is_empty())
-                && !users.contains(&u)
-            {
-                users.push(u);
-                caption += &format!("   ·   {}: {}", u.technique.name, u.values_summary());
+        // The parameters only some panels read, each said once, in panel order.
+        let mut parts: Vec<String> = Vec::new();
+        for t in self.shown() {
+            let part = match t {
+                TechniqueRef::Builtin(Technique::ShadingOffset) => {
+                    Some(format!("shading offset s = {}", trim(p.offset)))
+                }
+                TechniqueRef::User(u) if !u.technique.params.is_empty() => {
+                    Some(format!("{}: {}", u.technique.name, u.values_summary()))
+                }
+                _ => None,
+            };
+            if let Some(part) = part.filter(|part| !parts.contains(part)) {
+                parts.push(part);
             }
         }
+        for part in parts {
+            caption += &format!("   ·   {part}");
+        }
         caption
+    }
+
+    /// Every technique the figure shows: the panels, then A and B of the difference.
+    fn shown(&self) -> impl Iterator<Item = &TechniqueRef> {
+        self.techniques
+            .iter()
+            .chain(self.difference.iter().flat_map(|(a, b)| [a, b]))
+    }
+
+    /// The distinct user techniques the figure shows, in order.
+    pub fn users(&self) -> Vec<&crate::UserRef> {
+        let mut users: Vec<&crate::UserRef> = Vec::new();
+        for u in self.shown().filter_map(TechniqueRef::user) {
+            if !users.contains(&u) {
+                users.push(u);
+            }
+        }
+        users
     }
 
     /// Draws the montage.
@@ -509,6 +530,35 @@ mod tests {
                 .unwrap_err();
             assert!(err.to_string().contains(&n.to_string()), "{err}");
         }
+    }
+
+    #[test]
+    fn caption_says_each_panel_only_parameter_once() {
+        let decl = crate::expr::ParamDecl {
+            name: "k".into(),
+            min: 0.0,
+            max: 4.0,
+            default: 2.0,
+        };
+        let t = crate::UserTechnique::new("mine", "ng_wi * k", vec![decl], "").unwrap();
+        let mine = TechniqueRef::from(crate::UserRef::new(t));
+        let m = Montage::compare(
+            mine.clone(),
+            Technique::ShadingOffset,
+            Params::default(),
+            Quantity::G,
+            Colormap::Viridis,
+            64,
+        )
+        .unwrap();
+        let c = m.caption();
+        assert_eq!(c.matches("mine: k=2").count(), 1, "{c}");
+        assert_eq!(c.matches("shading offset s = 0.5").count(), 1, "{c}");
+        assert!(
+            c.find("mine: k=2") < c.find("shading offset"),
+            "panel order: {c}"
+        );
+        assert_eq!(m.users().len(), 1);
     }
 
     #[test]

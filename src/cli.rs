@@ -9,10 +9,9 @@ use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use terminator_core::export::{self, Montage};
+use terminator_core::export::{self, Montage, export_sphere};
 use terminator_core::expr::{Clamped, UserTechnique};
 use terminator_core::metrics;
-use terminator_core::shading::export_sphere;
 use terminator_core::snippet::{self, Lang};
 use terminator_core::{
     Colormap, Error, Field, GridSize, Light, Material, Params, Preset, Quantity, Scene, Surface,
@@ -36,8 +35,9 @@ pub struct Cli {
 pub enum Command {
     /// Write one technique's heatmap over the (x, y) square as PNG, CSV or EXR.
     Export(ExportArgs),
-    /// Write an annotated figure as PNG: the Figure 1 montage, panels (a) none to (e)
-    /// dreamworks; or one technique (--technique); or two and their difference (--compare).
+    /// Write an annotated figure as PNG (or its panels as CSV columns): the Figure 1 montage,
+    /// panels (a) none to (e) dreamworks; or one technique (--technique); or two and their
+    /// difference (--compare).
     Figure(FigureArgs),
     /// Render the sphere preview (one technique, or the (a)–(e) row) as PNG.
     Sphere(SphereArgs),
@@ -111,19 +111,17 @@ impl UserArgs {
     /// The user technique asked for, compiled, with its parameter values checked.
     pub fn user(&self) -> Result<Option<UserRef>, Error> {
         let t = match (&self.expr, &self.technique_file) {
-            (Some(src), _) => {
-                UserTechnique::new("expr", src, vec![], "").map_err(|e| Error::OutOfRange {
-                    name: "expression",
-                    value: format!("'{src}' {e}"),
-                    allowed: "see `terminator-explorer export --help` for variables and functions",
-                })?
-            }
+            (Some(src), _) => UserTechnique::new("expr", src, vec![], "").map_err(|error| {
+                Error::InvalidExpression {
+                    source_text: src.clone(),
+                    error,
+                }
+            })?,
             (None, Some(path)) => UserTechnique::load(path)?,
             (None, None) if self.values.is_empty() => return Ok(None),
             (None, None) => {
-                return Err(Error::OutOfRange {
-                    name: "option",
-                    value: "--param".to_owned(),
+                return Err(Error::OptionNotAllowed {
+                    option: "--param",
                     allowed: "only with --technique-file",
                 });
             }
@@ -132,9 +130,8 @@ impl UserArgs {
         for (name, v) in &self.values {
             let Some(k) = t.params.iter().position(|p| &p.name == name) else {
                 let names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
-                return Err(Error::OutOfRange {
-                    name: "parameter",
-                    value: format!("'{name}'"),
+                return Err(Error::UnknownParameter {
+                    name: name.clone(),
                     allowed: if names.is_empty() {
                         "none: this technique declares no parameters"
                     } else {
@@ -144,10 +141,8 @@ impl UserArgs {
             };
             let d = &t.params[k];
             if !(d.min..=d.max).contains(v) {
-                return Err(Error::OutOfRange {
-                    name: "parameter value",
-                    value: format!("{name}={v}"),
-                    allowed: "within the declared min and max",
+                return Err(Error::ParameterOutOfRange {
+                    assignment: format!("{name}={v}"),
                 });
             }
             values[k] = *v;
@@ -172,11 +167,7 @@ impl Pick {
         match (self, user) {
             (Pick::Builtin(t), _) => Ok(t.into()),
             (Pick::User, Some(u)) => Ok(u.clone().into()),
-            (Pick::User, None) => Err(Error::OutOfRange {
-                name: "technique",
-                value: "'user'".to_owned(),
-                allowed: "only with --expr or --technique-file",
-            }),
+            (Pick::User, None) => Err(Error::NoUserTechnique("user".to_owned())),
         }
     }
 }
@@ -185,9 +176,8 @@ impl Pick {
 /// ignore: `-t chiang --expr …` would otherwise quietly export chiang.
 fn check_used(user: &Option<UserRef>, picked: &[&TechniqueRef]) -> Result<(), Error> {
     match user {
-        Some(u) if !picked.iter().any(|t| t.user() == Some(u)) => Err(Error::OutOfRange {
-            name: "option",
-            value: "--expr/--technique-file".to_owned(),
+        Some(u) if !picked.iter().any(|t| t.user() == Some(u)) => Err(Error::OptionNotAllowed {
+            option: "--expr/--technique-file",
             allowed: "only with a technique of `user` (-t user, or user in --compare)",
         }),
         _ => Ok(()),
@@ -210,6 +200,7 @@ pub struct ExportArgs {
     /// [default: user when one is given].
     #[arg(long, short, value_name = "T", value_parser = parse_pick, required_unless_present_any = ["expr", "technique_file"])]
     pub technique: Option<Pick>,
+    /// A user-defined technique (--expr or --technique-file) and its parameter values.
     #[command(flatten)]
     pub user: UserArgs,
     /// Output file: .png (colour-mapped), .csv (x,y,value rows) or .exr (32-bit float).
@@ -224,6 +215,7 @@ pub struct ExportArgs {
     /// Colour map for PNG: viridis, magma, inferno, plasma, cividis, turbo, greys.
     #[arg(long, value_name = "NAME", default_value = "viridis", value_parser = parse_colormap)]
     pub colormap: Colormap,
+    /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
 }
@@ -231,7 +223,8 @@ pub struct ExportArgs {
 /// `figure`.
 #[derive(Debug, Args)]
 pub struct FigureArgs {
-    /// Output PNG file.
+    /// Output file: .png (the annotated figure) or .csv (x, y and a column per panel, then
+    /// A − B for --compare).
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
     /// One technique's annotated heatmap instead of Figure 1 (`user` for --expr or
@@ -256,6 +249,7 @@ pub struct FigureArgs {
     /// Colour map: viridis, magma, inferno, plasma, cividis, turbo, greys.
     #[arg(long, value_name = "NAME", default_value = "viridis", value_parser = parse_colormap)]
     pub colormap: Colormap,
+    /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
 }
@@ -266,6 +260,7 @@ pub struct SnippetArgs {
     /// Technique id or alias, or `user` [default: user when --expr or --technique-file is given].
     #[arg(long, short, value_name = "T", value_parser = parse_pick, required_unless_present_any = ["expr", "technique_file"])]
     pub technique: Option<Pick>,
+    /// A user-defined technique (--expr or --technique-file) and its parameter values.
     #[command(flatten)]
     pub user: UserArgs,
     /// cpp, glsl, hlsl, osl or rust.
@@ -274,6 +269,7 @@ pub struct SnippetArgs {
     /// Write to this file instead of standard output.
     #[arg(long, short, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
 }
@@ -288,6 +284,7 @@ pub struct MetricsArgs {
     /// A technique id or alias, `user`, or `all` (every built-in, then the user technique).
     #[arg(long, short, value_name = "T|all", default_value = "all")]
     pub technique: String,
+    /// A user-defined technique (--expr or --technique-file) and its parameter values.
     #[command(flatten)]
     pub user: UserArgs,
     /// The guard band β in radians: the loss metrics skip x + y > π/2 − β.
@@ -299,6 +296,7 @@ pub struct MetricsArgs {
     /// Print a JSON array instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
 }
@@ -413,6 +411,7 @@ pub struct SphereArgs {
     /// With --row, add the other shipped techniques as (f)–(i) after (e).
     #[arg(long)]
     pub extras: bool,
+    /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
 }
@@ -542,130 +541,145 @@ pub fn run(command: Command) -> ExitCode {
 
 fn execute(command: Command) -> Result<(), Error> {
     match command {
-        Command::Export(a) => {
-            let params = a.params.params()?;
-            let user = a.user.user()?;
-            let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
-            check_used(&user, &[&technique])?;
-            let field = Field::new(&technique, params, a.quantity);
-            let (format, clamped) = export::export_grid(&a.out, &field, a.size, a.colormap)?;
-            println!(
-                "wrote {} ({:?}, {} cells, {} {})",
-                a.out.display(),
-                format,
-                a.size,
-                technique,
-                a.quantity
-            );
-            note_clamped(&technique, clamped, a.size);
+        Command::Export(a) => export(a),
+        Command::Figure(a) => figure(a),
+        Command::Sphere(a) => sphere(a),
+        Command::Metrics(a) => metrics_command(a),
+        Command::Snippet(a) => snippet_command(a),
+        Command::Techniques => {
+            print!("{}", techniques_listing());
+            Ok(())
         }
-        Command::Figure(a) => {
-            export::require_png(&a.out)?;
-            let p = a.params.params()?;
-            let user = a.user.user()?;
-            let (q, c, n) = (a.quantity, a.colormap, a.panel_size);
-            let (montage, what) = match (a.technique, a.compare) {
-                (Some(t), _) => {
-                    let t = t.resolve(user.as_ref())?;
-                    let what = t.id().to_owned();
-                    (Montage::single(t, p, q, c, n)?, what)
-                }
-                (None, Some((x, y))) => {
-                    let (x, y) = (x.resolve(user.as_ref())?, y.resolve(user.as_ref())?);
-                    let what = format!("{x} vs {y}");
-                    (Montage::compare(x, y, p, q, c, n)?, what)
-                }
-                (None, None) => {
-                    let mut m = Montage::figure_1(p, q, c, n)?;
-                    if a.extras {
-                        m.techniques
-                            .extend(Technique::EXTRAS.map(TechniqueRef::from));
-                    }
-                    let mut what = "Figure 1".to_owned();
-                    if let Some(u) = &user {
-                        what += &format!(" and {}", u.technique.name);
-                        m.techniques.push(u.clone().into());
-                    }
-                    (m, what)
-                }
-            };
-            check_used(&user, &montage.techniques.iter().collect::<Vec<_>>())?;
-            let clamped = export::export_montage(&a.out, &montage)?;
-            println!("wrote {} ({what}, {n} px panels)", a.out.display());
-            for (t, c) in montage.techniques.iter().zip(clamped) {
-                note_clamped(t, c, GridSize::square(n)?);
+    }
+}
+
+/// `export`: one heatmap as PNG, CSV or EXR.
+fn export(a: ExportArgs) -> Result<(), Error> {
+    let params = a.params.params()?;
+    let user = a.user.user()?;
+    let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
+    check_used(&user, &[&technique])?;
+    let field = Field::new(&technique, params, a.quantity);
+    let (format, clamped) = export::export_grid(&a.out, &field, a.size, a.colormap)?;
+    println!(
+        "wrote {} ({:?}, {} cells, {} {})",
+        a.out.display(),
+        format,
+        a.size,
+        technique,
+        a.quantity
+    );
+    note_clamped(&technique, clamped, a.size);
+    Ok(())
+}
+
+/// `figure`: an annotated figure as PNG, or its panels as CSV.
+fn figure(a: FigureArgs) -> Result<(), Error> {
+    let format = export::figure_format(&a.out)?;
+    let p = a.params.params()?;
+    let user = a.user.user()?;
+    let (q, c, n) = (a.quantity, a.colormap, a.panel_size);
+    let (montage, what) = match (a.technique, a.compare) {
+        (Some(t), _) => {
+            let t = t.resolve(user.as_ref())?;
+            let what = t.id().to_owned();
+            (Montage::single(t, p, q, c, n)?, what)
+        }
+        (None, Some((x, y))) => {
+            let (x, y) = (x.resolve(user.as_ref())?, y.resolve(user.as_ref())?);
+            let what = format!("{x} vs {y}");
+            (Montage::compare(x, y, p, q, c, n)?, what)
+        }
+        (None, None) => {
+            let mut m = Montage::figure_1(p, q, c, n)?;
+            m.techniques = terminator_core::panels(a.extras, user.clone().map(Into::into));
+            let mut what = "Figure 1".to_owned();
+            if let Some(u) = &user {
+                what += &format!(" and {}", u.technique.name);
             }
+            (m, what)
         }
-        Command::Sphere(a) => {
-            export::require_png(&a.out)?;
-            let params = a.params.params()?;
-            let scene = a.scene()?;
-            let user = a.user.user()?;
-            let techniques: Vec<TechniqueRef> = match (a.row, a.technique) {
-                (false, Some(t)) => vec![t.resolve(user.as_ref())?],
-                (false, None) => vec![Pick::User.resolve(user.as_ref())?],
-                (true, _) => {
-                    let mut row: Vec<TechniqueRef> =
-                        Technique::FIGURE_1.map(TechniqueRef::from).to_vec();
-                    if a.extras {
-                        row.extend(Technique::EXTRAS.map(TechniqueRef::from));
-                    }
-                    row.extend(user.clone().map(TechniqueRef::from));
-                    row
-                }
-            };
-            check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-            let what = export_sphere(&a.out, &techniques, &params, &scene)?;
+    };
+    check_used(&user, &montage.techniques.iter().collect::<Vec<_>>())?;
+    let clamped = export::export_montage(&a.out, &montage)?;
+    let cells = if format == export::Format::Csv {
+        "cells"
+    } else {
+        "px"
+    };
+    println!("wrote {} ({what}, {n} {cells} panels)", a.out.display());
+    for (t, c) in montage.techniques.iter().zip(clamped) {
+        note_clamped(t, c, GridSize::square(n)?);
+    }
+    Ok(())
+}
+
+/// `sphere`: the preview of one technique or the row.
+fn sphere(a: SphereArgs) -> Result<(), Error> {
+    export::require_png(&a.out)?;
+    let params = a.params.params()?;
+    let scene = a.scene()?;
+    let user = a.user.user()?;
+    let techniques: Vec<TechniqueRef> = match (a.row, a.technique) {
+        (false, Some(t)) => vec![t.resolve(user.as_ref())?],
+        (false, None) => vec![Pick::User.resolve(user.as_ref())?],
+        (true, _) => terminator_core::panels(a.extras, user.clone().map(Into::into)),
+    };
+    check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
+    let what = export_sphere(&a.out, &techniques, &params, &scene)?;
+    println!(
+        "wrote {} (sphere, {what}, {} surface)",
+        a.out.display(),
+        scene.surface.kind
+    );
+    Ok(())
+}
+
+/// `metrics`: the table or JSON.
+fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
+    let user = a.user.user()?;
+    let techniques: Vec<TechniqueRef> = if a.technique.trim().eq_ignore_ascii_case("all") {
+        Technique::ALL
+            .map(TechniqueRef::from)
+            .into_iter()
+            .chain(user.clone().map(TechniqueRef::from))
+            .collect()
+    } else {
+        let pick = parse_pick(&a.technique).map_err(|_| Error::UnknownChoice {
+            name: "technique",
+            value: a.technique.clone(),
+            allowed: "all, user, or a technique id or alias (see `techniques`)",
+        })?;
+        vec![pick.resolve(user.as_ref())?]
+    };
+    check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
+    let params = a.params.params()?;
+    metrics::validate_guard(a.guard)?;
+    let size = GridSize::square(a.size)?;
+    print!(
+        "{}",
+        metrics_report(&techniques, &params, size, a.guard, a.json)
+    );
+    Ok(())
+}
+
+/// `snippet`: the code, printed or written.
+fn snippet_command(a: SnippetArgs) -> Result<(), Error> {
+    let user = a.user.user()?;
+    let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
+    check_used(&user, &[&technique])?;
+    let code = snippet::snippet(&technique, &a.params.params()?, a.lang);
+    match &a.out {
+        Some(path) => {
+            export::write_atomic(path, |f| std::io::Write::write_all(f, code.as_bytes()))?;
             println!(
-                "wrote {} (sphere, {what}, {} surface)",
-                a.out.display(),
-                scene.surface.kind
+                "wrote {} ({} {})",
+                path.display(),
+                a.lang.label(),
+                technique
             );
         }
-        Command::Metrics(a) => {
-            let user = a.user.user()?;
-            let techniques: Vec<TechniqueRef> = if a.technique.trim().eq_ignore_ascii_case("all") {
-                Technique::ALL
-                    .map(TechniqueRef::from)
-                    .into_iter()
-                    .chain(user.clone().map(TechniqueRef::from))
-                    .collect()
-            } else {
-                let pick = parse_pick(&a.technique).map_err(|_| Error::OutOfRange {
-                    name: "technique",
-                    value: format!("'{}'", a.technique),
-                    allowed: "all, user, or a technique id or alias (see `techniques`)",
-                })?;
-                vec![pick.resolve(user.as_ref())?]
-            };
-            check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-            let params = a.params.params()?;
-            metrics::validate_guard(a.guard)?;
-            let size = GridSize::square(a.size)?;
-            print!(
-                "{}",
-                metrics_report(&techniques, &params, size, a.guard, a.json)
-            );
-        }
-        Command::Snippet(a) => {
-            let user = a.user.user()?;
-            let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
-            check_used(&user, &[&technique])?;
-            let code = snippet::snippet(&technique, &a.params.params()?, a.lang);
-            match &a.out {
-                Some(path) => {
-                    export::write_atomic(path, |f| std::io::Write::write_all(f, code.as_bytes()))?;
-                    println!(
-                        "wrote {} ({} {})",
-                        path.display(),
-                        a.lang.label(),
-                        technique
-                    );
-                }
-                None => print!("{code}"),
-            }
-        }
-        Command::Techniques => print!("{}", techniques_listing()),
+        None => print!("{code}"),
     }
     Ok(())
 }

@@ -2,6 +2,9 @@
 //! C++ with g++, Rust with rustc (against the glam the build already compiled), GLSL with
 //! glslang's validator (installed by `.ci/install-deps.sh`).
 
+// Test and benchmark helpers unwrap: a panic here is the failure report.
+#![allow(clippy::unwrap_used)]
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

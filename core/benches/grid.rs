@@ -4,6 +4,9 @@
 //!
 //! `cargo bench -p terminator-core --bench grid`
 
+// Test and benchmark helpers unwrap: a panic here is the failure report.
+#![allow(clippy::unwrap_used)]
+
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use terminator_core::{Colormap, Field, GridSize, Params, Quantity, Technique};

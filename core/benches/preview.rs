@@ -4,6 +4,9 @@
 //!
 //! `cargo bench -p terminator-core --bench preview`
 
+// Test and benchmark helpers unwrap: a panic here is the failure report.
+#![allow(clippy::unwrap_used)]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use terminator_core::{

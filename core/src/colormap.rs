@@ -119,23 +119,6 @@ pub fn diverging_lut() -> Lut {
     Lut(table)
 }
 
-/// A − B cell by cell, and the symmetric range m = max |A − B| (at least 1e-6) to show it over.
-///
-/// # Panics
-/// If the grids differ in size.
-pub fn difference(a: &Grid, b: &Grid) -> (Grid, f32) {
-    assert_eq!(a.size, b.size, "grids differ in size");
-    let values: Vec<f32> = a.values.iter().zip(&b.values).map(|(x, y)| x - y).collect();
-    let m = values.iter().fold(0.0f32, |m, v| m.max(v.abs())).max(1e-6);
-    (
-        Grid {
-            size: a.size,
-            values,
-        },
-        m,
-    )
-}
-
 /// A colour map tabulated at 256 evenly spaced values.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Lut(pub [[u8; 3]; 256]);
@@ -209,7 +192,7 @@ mod tests {
         let size = GridSize::square(16).unwrap();
         let a = Field::new(Technique::None, Params::default(), Quantity::G).evaluate(size);
         let b = Field::new(Technique::Harsh, Params::default(), Quantity::G).evaluate(size);
-        let (d, m) = difference(&a, &b);
+        let (d, m) = a.difference(&b);
         assert_eq!(m, 1.0);
         assert!(d.values.iter().all(|v| *v == 0.0 || *v == 1.0));
         let lut = diverging_lut();

@@ -48,6 +48,60 @@ pub enum Error {
     /// A surface name that is not known.
     #[error("unknown surface '{0}': expected one of bumps, tilt, lowpoly")]
     UnknownSurface(String),
+    /// A snippet language that is not known.
+    #[error("invalid language '{0}': expected one of cpp, glsl, hlsl, osl, rust")]
+    UnknownLanguage(String),
+    /// A user expression that does not compile.
+    #[error(
+        "invalid expression '{source_text}' {error}: expected see `terminator-explorer export --help` for variables and functions"
+    )]
+    InvalidExpression {
+        /// The expression as given.
+        source_text: String,
+        /// Where and why it does not compile.
+        error: crate::expr::parse::ParseError,
+    },
+    /// An option given where it cannot apply.
+    #[error("invalid option {option}: expected {allowed}")]
+    OptionNotAllowed {
+        /// The option, e.g. "--param".
+        option: &'static str,
+        /// Where it is allowed, e.g. "only with --technique-file".
+        allowed: &'static str,
+    },
+    /// The technique `user` picked while no user technique is given.
+    #[error(
+        "invalid technique '{0}': expected {allowed}",
+        allowed = "only with --expr or --technique-file"
+    )]
+    NoUserTechnique(String),
+    /// A parameter the user technique does not declare.
+    #[error("invalid parameter '{name}': expected {allowed}")]
+    UnknownParameter {
+        /// The name given.
+        name: String,
+        /// What the technique declares.
+        allowed: &'static str,
+    },
+    /// A parameter value outside the range its technique declares.
+    #[error("invalid parameter value {assignment}: expected within the declared min and max")]
+    ParameterOutOfRange {
+        /// `name=value` as given.
+        assignment: String,
+    },
+    /// A declared parameter that cannot be used.
+    #[error("{0}")]
+    ParamDecl(#[from] crate::expr::ParamError),
+    /// A choice among names that is none of them (where the list is not a fixed enum's).
+    #[error("invalid {name} '{value}': expected {allowed}")]
+    UnknownChoice {
+        /// What was being chosen, e.g. "technique".
+        name: &'static str,
+        /// The value given.
+        value: String,
+        /// What is allowed.
+        allowed: &'static str,
+    },
     /// A numeric setting outside its range.
     #[error("invalid {name} {value}: expected {allowed}")]
     OutOfRange {

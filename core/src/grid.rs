@@ -1,25 +1,12 @@
-//! Cell-centre grids over the framework square, and their fast evaluation.
+//! Cell-centre grids over the framework square: their shape ([`GridSize`]) and their values
+//! ([`Grid`]). Evaluating a technique on one is [`crate::Field`]'s work.
 //!
 //! A grid of W×H cells samples cell centres:
 //!   x_i = (i + ½) · (π/2) / W,   y_j = π/2 − (j + ½) · π / H,
 //! so row 0 is the top (largest y) and x grows to the right, as the paper's axes read.
-//!
-//! Evaluation hoists all trigonometry out of the inner loop: per column it tabulates cos x, sin x
-//! and the one factor the technique needs (1 / cos x, α², 1 / d, …); per row it takes cos y and
-//! sin y; each cell then forms cos(x + y) = cos x cos y − sin x sin y with a few multiplies. The
-//! inner loops are branch-free zips over slices, which the compiler vectorises, and rows are
-//! spread over threads with rayon.
 
-use crate::expr::Clamped;
 use crate::framework::{Point, X_MAX, Y_MAX};
-use crate::params::{Params, Quantity};
-use crate::technique::Technique;
-use crate::technique_ref::TechniqueRef;
-use crate::techniques::{
-    chiang, dreamworks, estevez, estevez_smooth, harsh, none, schussler, shading_offset, sine,
-};
 use crate::{Error, Result};
-use rayon::prelude::*;
 use std::f32::consts::PI;
 use std::fmt;
 use std::str::FromStr;
@@ -109,150 +96,6 @@ impl fmt::Display for GridSize {
     }
 }
 
-/// Per-column tables for one evaluation: cos x, sin x and the technique's hoisted factor k.
-pub(crate) struct Columns {
-    pub cos_x: Vec<f32>,
-    pub sin_x: Vec<f32>,
-    pub k: Vec<f32>,
-}
-
-/// Per-row values: cos y and sin y.
-#[derive(Clone, Copy)]
-pub(crate) struct Row {
-    pub cos_y: f32,
-    pub sin_y: f32,
-}
-
-/// Everything that decides a grid's values.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Field {
-    /// The technique: a built-in or a user expression with its parameter values.
-    pub technique: TechniqueRef,
-    /// Its parameters.
-    pub params: Params,
-    /// G or G · cos y.
-    pub quantity: Quantity,
-}
-
-impl Field {
-    /// A field of the quantity for `technique` (a [`Technique`] or a [`TechniqueRef`]).
-    pub fn new(technique: impl Into<TechniqueRef>, params: Params, quantity: Quantity) -> Self {
-        Self {
-            technique: technique.into(),
-            params,
-            quantity,
-        }
-    }
-
-    fn columns(technique: Technique, params: &Params, size: GridSize) -> Columns {
-        let factor = match technique {
-            Technique::None => none::column,
-            Technique::Harsh => harsh::column,
-            Technique::Estevez => estevez::column,
-            Technique::Chiang => chiang::column,
-            Technique::DreamWorks => dreamworks::column,
-            Technique::Sine => sine::column,
-            Technique::Schussler => schussler::column,
-            Technique::ShadingOffset => shading_offset::column,
-            Technique::EstevezSmooth => estevez_smooth::column,
-        };
-        let n = size.width as usize;
-        let (mut cos_x, mut sin_x, mut k) = (
-            Vec::with_capacity(n),
-            Vec::with_capacity(n),
-            Vec::with_capacity(n),
-        );
-        for i in 0..size.width {
-            let (s, c) = size.x(i).sin_cos();
-            cos_x.push(c);
-            sin_x.push(s);
-            k.push(factor(c, s, params));
-        }
-        Columns { cos_x, sin_x, k }
-    }
-
-    fn fill_row(&self, t: Technique, out: &mut [f32], cols: &Columns, size: GridSize, j: u32) {
-        let (sin_y, cos_y) = size.y(j).sin_cos();
-        let row = Row { cos_y, sin_y };
-        let p = &self.params;
-        match t {
-            Technique::None => none::fill_row(out, cols, row),
-            Technique::Harsh => harsh::fill_row(out, cols, row),
-            Technique::Estevez => estevez::fill_row(out, cols, row),
-            Technique::Chiang => chiang::fill_row(out, cols, row, p.smoothing),
-            Technique::DreamWorks => dreamworks::fill_row(out, cols, row),
-            Technique::Sine => sine::fill_row(out, cols, row, p.smoothing),
-            Technique::Schussler => schussler::fill_row(out, cols, row),
-            Technique::ShadingOffset => shading_offset::fill_row(out, cols, row, p),
-            Technique::EstevezSmooth => estevez_smooth::fill_row(out, cols, row),
-        }
-        if self.quantity == Quantity::Shaded {
-            let cos_y = cos_y.clamp(0.0, 1.0);
-            out.iter_mut().for_each(|v| *v *= cos_y);
-        }
-    }
-
-    /// Evaluates the field on a grid, spreading rows over rayon's threads.
-    pub fn evaluate(&self, size: GridSize) -> Grid {
-        let mut values = vec![0.0; size.cells()];
-        self.evaluate_into(size, &mut values, true);
-        Grid { size, values }
-    }
-
-    /// Evaluates the field on a grid on the calling thread alone.
-    pub fn evaluate_serial(&self, size: GridSize) -> Grid {
-        let mut values = vec![0.0; size.cells()];
-        self.evaluate_into(size, &mut values, false);
-        Grid { size, values }
-    }
-
-    /// Evaluates on a grid, also returning how many cells a user expression produced NaN,
-    /// infinite or outside [0, 1] before they were clamped (none for a built-in).
-    pub fn evaluate_counted(&self, size: GridSize) -> (Grid, Clamped) {
-        let mut values = vec![0.0; size.cells()];
-        let clamped = self.evaluate_into(size, &mut values, true);
-        (Grid { size, values }, clamped)
-    }
-
-    /// Evaluates into a caller's buffer of `size.cells()` values (row-major, row 0 on top) and
-    /// returns the cells clamped into [0, 1] (only a user expression can need that).
-    ///
-    /// # Panics
-    /// If `out.len() != size.cells()`.
-    pub fn evaluate_into(&self, size: GridSize, out: &mut [f32], parallel: bool) -> Clamped {
-        assert_eq!(
-            out.len(),
-            size.cells(),
-            "buffer does not match the grid size"
-        );
-        let t = match &self.technique {
-            TechniqueRef::Builtin(t) => *t,
-            TechniqueRef::User(u) => {
-                return u.technique.evaluate_into(
-                    size,
-                    out,
-                    &self.params,
-                    &u.values,
-                    self.quantity,
-                    parallel,
-                );
-            }
-        };
-        let cols = Self::columns(t, &self.params, size);
-        let width = size.width as usize;
-        if parallel {
-            out.par_chunks_mut(width)
-                .enumerate()
-                .for_each(|(j, row)| self.fill_row(t, row, &cols, size, j as u32));
-        } else {
-            for (j, row) in out.chunks_mut(width).enumerate() {
-                self.fill_row(t, row, &cols, size, j as u32);
-            }
-        }
-        Clamped::default()
-    }
-}
-
 /// Values of a field at the cell centres of a grid.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Grid {
@@ -274,12 +117,29 @@ impl Grid {
         (0..size.height)
             .flat_map(move |j| (0..size.width).map(move |i| (size.x(i), size.y(j), self.at(i, j))))
     }
+
+    /// A − B cell by cell, and the symmetric range m = max |A − B| (at least 1e-6) to show it
+    /// over.
+    ///
+    /// # Panics
+    /// If the grids differ in size.
+    pub fn difference(&self, b: &Grid) -> (Grid, f32) {
+        assert_eq!(self.size, b.size, "grids differ in size");
+        let values: Vec<f32> = self
+            .values
+            .iter()
+            .zip(&b.values)
+            .map(|(x, y)| x - y)
+            .collect();
+        let m = values.iter().fold(0.0f32, |m, v| m.max(v.abs())).max(1e-6);
+        let size = self.size;
+        (Grid { size, values }, m)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::framework::{Cosines, Point};
 
     #[test]
     fn cell_centres_follow_the_convention() {
@@ -316,68 +176,6 @@ mod tests {
                 err.contains(&format!("'{bad}'")) && err.contains("8192"),
                 "{err}"
             );
-        }
-    }
-
-    #[test]
-    fn top_row_is_largest_y() {
-        // In the top row y ≈ π/2, so at large x harsh is 0; in the bottom row y ≈ −π/2, lit.
-        let f = Field::new(Technique::Harsh, Params::default(), Quantity::G);
-        let g = f.evaluate(GridSize::square(8).unwrap());
-        assert_eq!(g.at(7, 0), 0.0);
-        assert_eq!(g.at(7, 7), 1.0);
-    }
-
-    /// Every cell of the fast grid equals the scalar planar form at the cell centre.
-    #[test]
-    fn grid_matches_scalar_form_everywhere() {
-        let sizes = [
-            GridSize::new(37, 53).unwrap(),
-            GridSize::new(64, 128).unwrap(),
-        ];
-        let variants = [
-            Params::default(),
-            Params {
-                smoothing: false,
-                clamp_alpha2: false,
-                alpha: 0.2,
-                delta: 0.3,
-                offset: 1.0,
-            },
-            Params {
-                alpha: 0.0,
-                delta: 0.0,
-                ..Params::default()
-            },
-        ];
-        for size in sizes {
-            for p in variants {
-                for t in Technique::ALL {
-                    for q in Quantity::ALL {
-                        let field = Field::new(t, p, q);
-                        let (par, ser) = (field.evaluate(size), field.evaluate_serial(size));
-                        assert_eq!(par, ser);
-                        for j in 0..size.height {
-                            for i in 0..size.width {
-                                let pt = size.point(i, j);
-                                let want = t.value_planar(q, pt, &p);
-                                let got = par.at(i, j);
-                                // The harsh cut may flip in cells that sit on the horizon.
-                                let on_horizon = Cosines::planar(pt).cos_xy.abs() < 1e-5;
-                                let tol = if t == Technique::Estevez && !p.clamp_alpha2 {
-                                    1e-3
-                                } else {
-                                    2e-5
-                                };
-                                assert!(
-                                    (got - want).abs() <= tol || on_horizon,
-                                    "{t} {q} {p:?} at ({i},{j}) = {pt:?}: grid {got}, scalar {want}"
-                                );
-                            }
-                        }
-                    }
-                }
-            }
         }
     }
 }

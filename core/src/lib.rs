@@ -16,14 +16,19 @@
 //! assert_eq!(grid.values.len(), 512 * 512);
 //! ```
 
+// The layers, lowest first; each module imports only from those above it in this list.
 pub mod colormap;
 pub mod error;
 pub mod export;
 pub mod expr;
+pub mod field;
 pub mod framework;
 pub mod grid;
+pub mod ir;
 pub mod metrics;
+pub mod panels;
 pub mod params;
+pub mod raster;
 pub mod shading;
 pub mod snippet;
 pub mod technique;
@@ -35,10 +40,13 @@ mod test_rng;
 pub use colormap::{Colormap, Lut};
 pub use error::{Error, Result};
 pub use expr::UserTechnique;
+pub use field::Field;
 pub use framework::{Cosines, Frame, Point};
 pub use glam::Vec3;
-pub use grid::{Field, Grid, GridSize};
+pub use grid::{Grid, GridSize};
+pub use panels::panels;
 pub use params::{Params, Preset, Quantity};
 pub use shading::{Geometry, Light, Material, Scene, Surface, SurfaceKind};
-pub use technique::{Prepared, Technique, Uses};
+pub use technique::Technique;
 pub use technique_ref::{TechniqueRef, UserRef};
+pub use techniques::{Spec, Uses};

@@ -14,7 +14,8 @@
 //!
 //! β is the guard band (default 0.25 rad).
 
-use crate::grid::{Field, Grid, GridSize};
+use crate::field::Field;
+use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
 use crate::technique_ref::TechniqueRef;
 use crate::{Error, Point, Result};

@@ -44,6 +44,34 @@ impl Params {
     /// The default shading offset s (Cycles' default).
     pub const DEFAULT_OFFSET: f32 = 0.5;
 
+    /// Every published option off (the talk's Eq. 1 and Eq. 2), with a wide band (α = 0.2,
+    /// δ = 0.3) and the largest shading offset.
+    pub fn options_off() -> Self {
+        Self {
+            alpha: 0.2,
+            delta: 0.3,
+            smoothing: false,
+            clamp_alpha2: false,
+            offset: 1.0,
+        }
+    }
+
+    /// Parameter sets that between them take every branch of every technique: the defaults,
+    /// [`Params::options_off`], and a band of zero width (α = δ = 0) with the options off. The
+    /// tests of every fast path against the scalar formulas run over these.
+    pub fn spread() -> [Self; 3] {
+        let off = Self::options_off();
+        [
+            Self::default(),
+            off,
+            Self {
+                alpha: 0.0,
+                delta: 0.0,
+                ..off
+            },
+        ]
+    }
+
     /// These parameters with α and δ taken from a preset.
     pub fn with_preset(self, preset: Preset) -> Self {
         Self {

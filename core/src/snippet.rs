@@ -1,18 +1,20 @@
 //! Code snippets: a self-contained `shadow_terminator(ng, ns, wi)` for a technique with its
 //! parameters baked in, in C++, GLSL, HLSL, OSL or Rust, for TDs porting a fix into a renderer.
 //!
-//! Each technique is written once as a few statements in a tiny expression language
-//! ([`Expr`]), following the core's own evaluation step for step (the same clamps, guards and
-//! order of operations), and printed in each language's idiom. The printed functions therefore
-//! return the core's values for unit-length vectors; the tests compile the C++ and Rust outputs
-//! and check that at sampled points.
+//! Each built-in writes its body once in the small language of [`crate::ir`], following the
+//! core's own evaluation step for step (the same clamps, guards and order of operations); a user
+//! expression is lowered into the same language here; and this module prints a body in each
+//! language's idiom. The printed functions therefore return the core's values for unit-length
+//! vectors; the tests compile the C++ and Rust outputs and check that at sampled points.
 
 use crate::expr::parse::{Ast, BinOp, Func};
 use crate::expr::program::VARIABLES;
+use crate::ir::{
+    Body, Expr, add, clamp, cos_sin_x, cos_xy, cos_y, div, max, min, mul, num, select, sub, var,
+};
 use crate::params::Params;
 use crate::technique::Technique;
 use crate::technique_ref::{TechniqueRef, UserRef};
-use crate::techniques::{shading_offset, sine};
 use crate::{Error, Result};
 use std::fmt::Write;
 use std::str::FromStr;
@@ -71,354 +73,13 @@ impl FromStr for Lang {
         Lang::ALL
             .into_iter()
             .find(|l| l.id() == key)
-            .ok_or_else(|| Error::OutOfRange {
-                name: "language",
-                value: format!("'{s}'"),
-                allowed: "one of cpp, glsl, hlsl, osl, rust",
-            })
+            .ok_or_else(|| Error::UnknownLanguage(s.to_owned()))
     }
 }
 
-/// An expression over the three vectors `ng`, `ns`, `wi` and earlier `let`s.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Expr {
-    /// A number.
-    Num(f32),
-    /// A named value.
-    Var(&'static str),
-    /// a · b of two of the vectors.
-    Dot(&'static str, &'static str),
-    /// |a × b| of two of the vectors.
-    CrossLen(&'static str, &'static str),
-    /// a + b.
-    Add(Box<Expr>, Box<Expr>),
-    /// a − b.
-    Sub(Box<Expr>, Box<Expr>),
-    /// a · b.
-    Mul(Box<Expr>, Box<Expr>),
-    /// a / b.
-    Div(Box<Expr>, Box<Expr>),
-    /// min(a, b).
-    Min(Box<Expr>, Box<Expr>),
-    /// max(a, b).
-    Max(Box<Expr>, Box<Expr>),
-    /// clamp(v, lo, hi).
-    Clamp(Box<Expr>, Box<Expr>, Box<Expr>),
-    /// √v.
-    Sqrt(Box<Expr>),
-    /// cos v.
-    Cos(Box<Expr>),
-    /// acos v.
-    Acos(Box<Expr>),
-    /// −v.
-    Neg(Box<Expr>),
-    /// atan2(y, x).
-    Atan2(Box<Expr>, Box<Expr>),
-    /// One of the expression language's functions (those without a node of their own).
-    Call(Func, Vec<Expr>),
-    /// lhs > rhs ? a : b, or lhs ≥ rhs when `or_equal`.
-    Select {
-        /// Left of the comparison.
-        lhs: Box<Expr>,
-        /// Right of the comparison.
-        rhs: Box<Expr>,
-        /// ≥ instead of >.
-        or_equal: bool,
-        /// Value when true.
-        then: Box<Expr>,
-        /// Value when false.
-        otherwise: Box<Expr>,
-    },
-}
-
-fn num(v: f32) -> Expr {
-    Expr::Num(v)
-}
-fn var(n: &'static str) -> Expr {
-    Expr::Var(n)
-}
-fn add(a: Expr, b: Expr) -> Expr {
-    Expr::Add(a.into(), b.into())
-}
-fn sub(a: Expr, b: Expr) -> Expr {
-    Expr::Sub(a.into(), b.into())
-}
-fn mul(a: Expr, b: Expr) -> Expr {
-    Expr::Mul(a.into(), b.into())
-}
-fn div(a: Expr, b: Expr) -> Expr {
-    Expr::Div(a.into(), b.into())
-}
-fn min(a: Expr, b: Expr) -> Expr {
-    Expr::Min(a.into(), b.into())
-}
-fn max(a: Expr, b: Expr) -> Expr {
-    Expr::Max(a.into(), b.into())
-}
-fn clamp(v: Expr, lo: f32, hi: f32) -> Expr {
-    Expr::Clamp(v.into(), num(lo).into(), num(hi).into())
-}
-fn select(lhs: Expr, rhs: Expr, or_equal: bool, then: Expr, otherwise: Expr) -> Expr {
-    Expr::Select {
-        lhs: lhs.into(),
-        rhs: rhs.into(),
-        or_equal,
-        then: then.into(),
-        otherwise: otherwise.into(),
-    }
-}
-
-/// A function body: `let`s, then a returned expression.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Body {
-    /// Named intermediate values, in order.
-    pub lets: Vec<(&'static str, Expr)>,
-    /// The result.
-    pub result: Expr,
-}
-
-impl Expr {
-    /// Whether the expression reads the named value.
-    pub fn reads(&self, name: &str) -> bool {
-        match self {
-            Expr::Num(_) => false,
-            Expr::Var(n) => *n == name,
-            Expr::Dot(a, b) | Expr::CrossLen(a, b) => *a == name || *b == name,
-            Expr::Add(a, b)
-            | Expr::Sub(a, b)
-            | Expr::Mul(a, b)
-            | Expr::Div(a, b)
-            | Expr::Min(a, b)
-            | Expr::Max(a, b) => a.reads(name) || b.reads(name),
-            Expr::Clamp(a, b, c) => a.reads(name) || b.reads(name) || c.reads(name),
-            Expr::Sqrt(a) | Expr::Cos(a) | Expr::Acos(a) | Expr::Neg(a) => a.reads(name),
-            Expr::Atan2(a, b) => a.reads(name) || b.reads(name),
-            Expr::Call(_, args) => args.iter().any(|a| a.reads(name)),
-            Expr::Select {
-                lhs,
-                rhs,
-                then,
-                otherwise,
-                ..
-            } => lhs.reads(name) || rhs.reads(name) || then.reads(name) || otherwise.reads(name),
-        }
-    }
-}
-
-impl Expr {
-    /// Whether the expression calls `f`.
-    pub fn calls(&self, f: Func) -> bool {
-        let any = |es: &[&Expr]| es.iter().any(|e| e.calls(f));
-        match self {
-            Expr::Num(_) | Expr::Var(_) | Expr::Dot(..) | Expr::CrossLen(..) => false,
-            Expr::Add(a, b)
-            | Expr::Sub(a, b)
-            | Expr::Mul(a, b)
-            | Expr::Div(a, b)
-            | Expr::Min(a, b)
-            | Expr::Max(a, b)
-            | Expr::Atan2(a, b) => any(&[a, b]),
-            Expr::Clamp(a, b, c) => any(&[a, b, c]),
-            Expr::Sqrt(a) | Expr::Cos(a) | Expr::Acos(a) | Expr::Neg(a) => a.calls(f),
-            Expr::Call(g, args) => *g == f || args.iter().any(|a| a.calls(f)),
-            Expr::Select {
-                lhs,
-                rhs,
-                then,
-                otherwise,
-                ..
-            } => any(&[lhs, rhs, then, otherwise]),
-        }
-    }
-}
-
-impl Body {
-    /// Whether the body calls `f` anywhere.
-    pub fn calls(&self, f: Func) -> bool {
-        self.result.calls(f) || self.lets.iter().any(|(_, e)| e.calls(f))
-    }
-
-    /// Whether anything in the body reads the named value.
-    pub fn reads(&self, name: &str) -> bool {
-        self.result.reads(name) || self.lets.iter().any(|(_, e)| e.reads(name))
-    }
-
-    /// Drops the `let`s nothing reads (compilers warn about them).
-    fn pruned(mut self) -> Self {
-        while let Some(k) = self
-            .lets
-            .iter()
-            .position(|(n, _)| !self.result.reads(n) && !self.lets.iter().any(|(_, e)| e.reads(n)))
-        {
-            self.lets.remove(k);
-        }
-        self
-    }
-}
-
-/// The smallest positive normal f32, the core's guard on divisions.
-const TINY: f32 = f32::MIN_POSITIVE;
-
-/// cos x and sin x as the core forms them from unit vectors.
-fn cos_sin_x(lets: &mut Vec<(&'static str, Expr)>) {
-    lets.push(("dot_x", Expr::Dot("ng", "ns")));
-    lets.push(("cos_x", clamp(var("dot_x"), 0.0, 1.0)));
-    lets.push((
-        "sin_x",
-        select(
-            var("dot_x"),
-            num(0.0),
-            true,
-            min(Expr::CrossLen("ng", "ns"), num(1.0)),
-            num(1.0),
-        ),
-    ));
-}
-
-/// The body of a technique with its parameters baked in.
+/// The body of a technique with its parameters baked in (see [`crate::techniques::Spec::body`]).
 pub fn body(technique: Technique, p: &Params) -> Body {
-    let mut lets = Vec::new();
-    let cos_xy = || clamp(Expr::Dot("ng", "wi"), -1.0, 1.0);
-    // −g³ + g² + g, written g (1 + g (1 − g)) as the core does; or g alone.
-    let smooth = |smoothing: bool| {
-        if smoothing {
-            mul(
-                var("g"),
-                add(num(1.0), mul(var("g"), sub(num(1.0), var("g")))),
-            )
-        } else {
-            var("g")
-        }
-    };
-    let result = match technique {
-        Technique::None => num(1.0),
-        Technique::Harsh => select(cos_xy(), num(0.0), false, num(1.0), num(0.0)),
-        Technique::Estevez | Technique::EstevezSmooth => {
-            cos_sin_x(&mut lets);
-            let tan2_over_8 = div(
-                div(
-                    mul(var("sin_x"), var("sin_x")),
-                    mul(var("cos_x"), var("cos_x")),
-                ),
-                num(8.0),
-            );
-            let alpha2 = select(
-                var("cos_x"),
-                num(0.0),
-                false,
-                min(tan2_over_8, num(f32::MAX)),
-                num(f32::MAX),
-            );
-            let alpha2 = if p.clamp_alpha2 {
-                clamp(alpha2, 0.0, 1.0)
-            } else {
-                alpha2
-            };
-            lets.push(("alpha2", alpha2));
-            lets.push(("c", cos_xy()));
-            lets.push(("s", min(Expr::CrossLen("ng", "wi"), num(1.0))));
-            let root = Expr::Sqrt(
-                add(
-                    mul(var("c"), var("c")),
-                    mul(var("alpha2"), mul(var("s"), var("s"))),
-                )
-                .into(),
-            );
-            lets.push((
-                "g",
-                div(mul(num(2.0), var("c")), add(var("c"), max(root, var("c")))),
-            ));
-            select(var("c"), num(0.0), false, var("g"), num(0.0))
-        }
-        Technique::Chiang | Technique::Sine => {
-            let floor = if technique == Technique::Chiang {
-                TINY
-            } else {
-                sine::EPSILON
-            };
-            lets.push(("cos_xy", cos_xy()));
-            lets.push(("cos_y", clamp(Expr::Dot("ns", "wi"), 0.0, 1.0)));
-            let per_x = if technique == Technique::Chiang {
-                lets.push(("cos_x", clamp(Expr::Dot("ng", "ns"), 0.0, 1.0)));
-                var("cos_x")
-            } else {
-                cos_sin_x(&mut lets);
-                var("sin_x")
-            };
-            let ratio = mul(
-                mul(var("cos_xy"), div(num(1.0), max(per_x, num(floor)))),
-                div(num(1.0), max(var("cos_y"), num(floor))),
-            );
-            lets.push(("g", clamp(ratio, 0.0, 1.0)));
-            smooth(p.smoothing)
-        }
-        Technique::Schussler => {
-            cos_sin_x(&mut lets);
-            lets.push(("cos_y", clamp(Expr::Dot("ns", "wi"), 0.0, 1.0)));
-            lets.push(("cos_xy", cos_xy()));
-            // ωi·t̂ with t̂ = (Ns − (Ng·Ns) Ng) / |Ng × Ns|, the direction Ns leans toward.
-            lets.push(("lean", Expr::CrossLen("ng", "ns")));
-            let along = sub(
-                Expr::Dot("ns", "wi"),
-                mul(var("dot_x"), Expr::Dot("ng", "wi")),
-            );
-            let wi_t = select(
-                var("lean"),
-                num(0.0),
-                false,
-                clamp(div(along, var("lean")), -1.0, 1.0),
-                num(0.0),
-            );
-            lets.push(("wi_t", wi_t));
-            // ωi·ωt for the tangent facet ωt = sin x · Ng − cos x · t̂.
-            lets.push((
-                "wi_wt",
-                sub(
-                    mul(var("sin_x"), var("cos_xy")),
-                    mul(var("cos_x"), var("wi_t")),
-                ),
-            ));
-            let den = max(
-                add(var("cos_y"), mul(max(var("wi_wt"), num(0.0)), var("sin_x"))),
-                num(TINY),
-            );
-            lets.push((
-                "ratio",
-                div(mul(var("cos_x"), max(var("cos_xy"), num(0.0))), den),
-            ));
-            select(
-                var("cos_y"),
-                num(0.0),
-                false,
-                min(var("ratio"), num(1.0)),
-                num(0.0),
-            )
-        }
-        Technique::ShadingOffset => {
-            let f = shading_offset::frequency(p);
-            lets.push(("cos_y", clamp(Expr::Dot("ns", "wi"), 0.0, 1.0)));
-            let squeezed =
-                Expr::Cos(mul(num(f), Expr::Acos(min(var("cos_y"), num(1.0)).into())).into());
-            let k = min(div(max(squeezed, num(0.0)), var("cos_y")), num(1.0));
-            lets.push(("k", select(var("cos_y"), num(0.0), false, k, num(0.0))));
-            select(cos_xy(), num(0.0), false, var("k"), num(0.0))
-        }
-        Technique::DreamWorks => {
-            lets.push(("cos_x", clamp(Expr::Dot("ng", "ns"), 0.0, 1.0)));
-            let d = add(
-                mul(sub(num(1.0), var("cos_x")), num(p.sin_alpha_delta())),
-                mul(var("cos_x"), num(p.sin_alpha())),
-            );
-            lets.push(("d", d));
-            let t = mul(cos_xy(), div(num(1.0), max(var("d"), num(TINY))));
-            lets.push(("t", clamp(t, 0.0, 1.0)));
-            mul(
-                mul(var("t"), var("t")),
-                sub(num(3.0), mul(num(2.0), var("t"))),
-            )
-        }
-    };
-    Body { lets, result }.pruned()
+    technique.spec().body(p)
 }
 
 /// The framework's variables as the core's vector form of a user technique obtains them (see
@@ -427,8 +88,8 @@ fn user_variables(lets: &mut Vec<(&'static str, Expr)>) {
     use std::f32::consts::FRAC_PI_2;
     cos_sin_x(lets);
     lets.push(("ng_ns", var("cos_x")));
-    lets.push(("ng_wi", clamp(Expr::Dot("ng", "wi"), -1.0, 1.0)));
-    lets.push(("ns_wi", clamp(Expr::Dot("ns", "wi"), 0.0, 1.0)));
+    lets.push(("ng_wi", cos_xy()));
+    lets.push(("ns_wi", cos_y()));
     lets.push(("x", Expr::Atan2(var("sin_x").into(), var("cos_x").into())));
     // ωi·t̂, t̂ the direction Ns leans toward: its sign says on which side of Ng ωi lies.
     lets.push(("lean", Expr::CrossLen("ng", "ns")));
@@ -533,7 +194,7 @@ pub fn user_body(u: &UserRef, p: &Params) -> Body {
     user_variables(&mut lets);
     lets.push(("g", lower(&u.technique.program.ast, u, p)));
     let result = select(var("g"), num(0.0), false, min(var("g"), num(1.0)), num(0.0));
-    Body { lets, result }.pruned()
+    Body::new(lets, result)
 }
 
 /// The body of any technique.
@@ -567,11 +228,10 @@ fn literal(v: f32, lang: Lang) -> String {
 fn precedence(e: &Expr, lang: Lang) -> u8 {
     match e {
         Expr::Add(..) | Expr::Sub(..) => 1,
-        Expr::Mul(..) | Expr::Div(..) => 2,
+        Expr::Mul(..) | Expr::Div(..) | Expr::Neg(_) => 2,
         // A conditional needs parentheses inside any larger expression.
         Expr::Select { .. } => 0,
         Expr::Num(v) if *v < 0.0 && lang == Lang::Rust => 2,
-        Expr::Neg(_) => 2,
         _ => 3,
     }
 }
@@ -695,44 +355,15 @@ fn header(technique: Technique, p: &Params, comment: &str) -> String {
     ));
     line(&format!("Source: {}.", technique.citation()));
     line(&format!("Formula: {}", technique.formula()));
-    let uses = technique.uses();
-    let mut baked = Vec::new();
-    if uses.alpha_delta {
-        baked.push(format!(
-            "alpha = {} rad, delta = {} rad (sin(alpha) = {}, sin(alpha + delta) = {})",
-            p.alpha,
-            p.delta,
-            p.sin_alpha(),
-            p.sin_alpha_delta()
-        ));
-    }
-    if uses.smoothing {
-        baked.push(format!(
-            "smoothing {}",
-            if p.smoothing { "on" } else { "off" }
-        ));
-    }
-    if uses.clamp_alpha2 {
-        baked.push(format!(
-            "alpha^2 clamp {}",
-            if p.clamp_alpha2 { "on" } else { "off" }
-        ));
-    }
-    if uses.offset {
-        let f = shading_offset::frequency(p);
-        baked.push(format!("shading offset s = {} (f = {f})", p.offset));
-    }
+    let baked = technique.uses().baked(p);
     if !baked.is_empty() {
         line(&format!("Parameters baked in: {}.", baked.join("; ")));
     }
     line(
         "ng: geometric normal, ns: shading normal, wi: direction toward the light; all unit length.",
     );
-    if technique == Technique::EstevezSmooth {
-        line(
-            "For Cycles 4.5's behaviour pass the smooth (interpolated) normal as ng, and multiply by",
-        );
-        line("[dot(true Ng, wi) > 0] yourself: both angles are measured from the smooth normal.");
+    for note in technique.spec().snippet_notes() {
+        line(note);
     }
     line("Multiply the light's contribution by the result (in [0, 1]).");
     line(concat!(
@@ -919,16 +550,7 @@ mod tests {
 
     #[test]
     fn bodies_compute_the_core_values() {
-        let params = [
-            Params::default(),
-            Params {
-                alpha: 0.2,
-                delta: 0.3,
-                smoothing: false,
-                clamp_alpha2: false,
-                offset: 0.9,
-            },
-        ];
+        let params = Params::spread();
         let mut rand = crate::test_rng::uniform(12345);
         for _ in 0..3000 {
             let v = |r: &mut dyn FnMut() -> f32| Vec3::new(r(), r(), r()).normalize();

@@ -1,62 +1,67 @@
-//! The catalogue of terminator techniques, their names, and dispatch to the one file each.
+//! The registry of built-in techniques: [`Technique`] names each one, and [`Technique::spec`]
+//! maps it to its file under `techniques/`, the only place that lists them. Everything else —
+//! ids, names, formulas, kernels, snippets, colours — is read through the [`Spec`] it returns.
 
 use crate::framework::{Cosines, Point};
 use crate::params::{Params, Quantity};
-use crate::techniques::{
-    chiang, dreamworks, estevez, estevez_smooth, harsh, none, schussler, shading_offset, sine,
-};
+use crate::techniques::{self as t, Spec, Uses};
 use crate::{Error, Result};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
 
-/// A shadow-terminator technique: a factor G(Ng, Ns, ωi) in [0, 1] on the light's contribution.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Technique {
+/// Declares [`Technique`], [`Technique::ALL`] and [`Technique::spec`] from one list of
+/// `Variant => spec` lines, so that a technique is registered in exactly one place.
+macro_rules! registry {
+    ($($(#[$doc:meta])* $variant:ident => $spec:expr,)*) => {
+        /// A shadow-terminator technique: a factor G(Ng, Ns, ωi) in [0, 1] on the light's
+        /// contribution.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+        #[serde(rename_all = "lowercase")]
+        pub enum Technique {
+            $($(#[$doc])* $variant,)*
+        }
+
+        /// How many techniques are registered.
+        const COUNT: usize = [$(stringify!($variant)),*].len();
+
+        impl Technique {
+            /// Every technique, in the order menus, panels and the `techniques` command list them.
+            pub const ALL: [Technique; COUNT] = [$(Technique::$variant),*];
+
+            /// The file that implements the technique.
+            pub fn spec(self) -> &'static dyn Spec {
+                match self {
+                    $(Technique::$variant => &$spec,)*
+                }
+            }
+        }
+    };
+}
+
+registry! {
     /// (a) G = 1: no culling, light leaks.
-    None,
+    None => t::none::NoneSpec,
     /// (b) G = V: the hard geometric-horizon cut.
-    Harsh,
+    Harsh => t::harsh::Harsh,
     /// (c) Conty Estevez et al. 2019 (GGX shadowing).
-    Estevez,
+    Estevez => t::estevez::Estevez,
     /// (d) Chiang et al. 2019 (cosine compensation).
-    Chiang,
+    Chiang => t::chiang::Chiang,
     /// (e) Deshmukh & Green 2020 (targeted smoothstep).
-    DreamWorks,
+    DreamWorks => t::dreamworks::DreamWorks,
     /// MoonRay's sine compensation.
-    Sine,
+    Sine => t::sine::Sine,
     /// Schüssler et al. 2017, the shadowing term G1p of microfacet-based normal mapping.
-    Schussler,
+    Schussler => t::schussler::Schussler,
     /// appleseed's / Cycles' shading offset.
-    ShadingOffset,
+    ShadingOffset => t::shading_offset::ShadingOffset,
     /// Cycles 4.5's Conty Estevez, measured from the smooth normal.
-    EstevezSmooth,
+    EstevezSmooth => t::estevez_smooth::EstevezSmooth,
 }
 
 impl Technique {
-    /// Every technique, in the order menus and the `techniques` command list them.
-    pub const ALL: [Technique; 9] = [
-        Technique::None,
-        Technique::Harsh,
-        Technique::Estevez,
-        Technique::Chiang,
-        Technique::DreamWorks,
-        Technique::Sine,
-        Technique::Schussler,
-        Technique::ShadingOffset,
-        Technique::EstevezSmooth,
-    ];
-
-    /// The shipped techniques beyond Figure 1, shown as extra panels (f)–(i) after (e).
-    pub const EXTRAS: [Technique; 4] = [
-        Technique::Sine,
-        Technique::Schussler,
-        Technique::ShadingOffset,
-        Technique::EstevezSmooth,
-    ];
-
     /// The five panels (a)–(e) of Deshmukh & Green 2020, Figure 1, in the paper's order.
     pub const FIGURE_1: [Technique; 5] = [
         Technique::None,
@@ -66,58 +71,34 @@ impl Technique {
         Technique::DreamWorks,
     ];
 
+    /// The shipped techniques beyond Figure 1, in registry order: the extra panels (f), (g), …
+    /// after (e).
+    pub fn extras() -> impl Iterator<Item = Technique> {
+        Technique::ALL.into_iter().filter(|t| !t.in_figure_1())
+    }
+
     /// The id used on the command line, in files and in saved settings.
     pub fn id(self) -> &'static str {
-        match self {
-            Technique::None => "none",
-            Technique::Harsh => "harsh",
-            Technique::Estevez => "estevez",
-            Technique::Chiang => "chiang",
-            Technique::DreamWorks => "dreamworks",
-            Technique::Sine => "sine",
-            Technique::Schussler => "schussler",
-            Technique::ShadingOffset => "shading-offset",
-            Technique::EstevezSmooth => "estevez-smooth",
-        }
+        self.spec().info().id
     }
 
     /// Other names accepted for the technique; they follow MoonRay's `shadow_terminator_fix`.
     pub fn aliases(self) -> &'static [&'static str] {
-        match self {
-            Technique::None => &[],
-            Technique::Harsh => &["off"],
-            Technique::Estevez => &["ggx"],
-            Technique::Chiang => &["cosine", "cosine-compensation"],
-            Technique::DreamWorks => &["targeted", "custom"],
-            Technique::Sine => &["sine-compensation"],
-            Technique::Schussler => &["g1p", "microfacet-normal-mapping"],
-            Technique::ShadingOffset => &["offset", "appleseed"],
-            Technique::EstevezSmooth => &["cycles", "ggx-smooth"],
-        }
+        self.spec().info().aliases
     }
 
     /// A display name.
     pub fn name(self) -> &'static str {
-        match self {
-            Technique::None => "None",
-            Technique::Harsh => "Harsh",
-            Technique::Estevez => "Conty Estevez",
-            Technique::Chiang => "Chiang",
-            Technique::DreamWorks => "DreamWorks",
-            Technique::Sine => "Sine",
-            Technique::Schussler => "Schüssler",
-            Technique::ShadingOffset => "Shading offset",
-            Technique::EstevezSmooth => "Estevez (smooth N)",
-        }
+        self.spec().info().name
     }
 
     /// The panel letter: (a)–(e) of Deshmukh & Green 2020, Figure 1, then (f)–(i) for the
     /// extra panels after it.
     pub fn figure_letter(self) -> char {
         let i = Technique::FIGURE_1
-            .iter()
-            .chain(&Technique::EXTRAS)
-            .position(|&t| t == self)
+            .into_iter()
+            .chain(Technique::extras())
+            .position(|t| t == self)
             .expect("every technique has a panel");
         (b'a' + i as u8) as char
     }
@@ -134,81 +115,41 @@ impl Technique {
 
     /// The formula in one line of plain text.
     pub fn formula(self) -> &'static str {
-        match self {
-            Technique::None => "G = 1",
-            Technique::Harsh => "G = V = [cos(x+y) > 0]",
-            Technique::Estevez => {
-                "α² = clamp(tan²x / 8, 0, 1); G = V · 2 / (1 + sqrt(1 + α² tan²(x+y)))"
-            }
-            Technique::Chiang => {
-                "g = clamp(min(1, cos(x+y) / (cos x · cos y)), 0, 1); G = V · (−g³ + g² + g)"
-            }
-            Technique::DreamWorks => {
-                "d = lerp(sin(α+δ), sin α, cos x); t = clamp(cos(x+y) / d, 0, 1); G = t²(3 − 2t)"
-            }
-            Technique::Sine => {
-                "g = clamp(min(1, cos(x+y) / (max(ε, cos y) · max(ε, sin x))), 0, 1); G = V · (−g³ + g² + g)"
-            }
-            Technique::Schussler => {
-                "G1p = H(cos y) · min(1, cos x · max(cos(x+y), 0) / (cos y + max(−sin y, 0) · sin x))"
-            }
-            Technique::ShadingOffset => {
-                "f = 1 / (1 − 0.5 s); G = V · max(cos(f y), 0) / cos y (ignores x)"
-            }
-            Technique::EstevezSmooth => {
-                "Conty Estevez with x and ∠(N, ωi) measured from the smooth normal N (N = Ng in the plane); V from Ng"
-            }
-        }
+        self.spec().info().formula
     }
 
     /// Where the technique comes from.
     pub fn citation(self) -> &'static str {
-        match self {
-            Technique::None => "No handling; Deshmukh & Green 2020, Figure 1(a)",
-            Technique::Harsh => "Geometric-horizon cut; Deshmukh & Green 2020, Figure 1(b)",
-            Technique::Estevez => {
-                "Conty Estevez, Lecocq & Stein 2019, \"A Microfacet-Based Shadowing Function to Solve the Bump Terminator Problem\", Ray Tracing Gems ch. 12"
-            }
-            Technique::Chiang => {
-                "Chiang, Li & Burley 2019, \"Taming the Shadow Terminator\", SIGGRAPH 2019 Talks"
-            }
-            Technique::DreamWorks => {
-                "Deshmukh & Green 2020, \"Predictable and Targeted Softening of the Shadow Terminator\", SIGGRAPH 2020 Talks"
-            }
-            Technique::Sine => "MoonRay's sine compensation (Chiang 2019 with sin x for cos x)",
-            Technique::Schussler => {
-                "Schüssler, Hanika, Jung & Dachsbacher 2017, \"Microfacet-based Normal Mapping for Robust Monte Carlo Path Tracing\", ACM TOG 36(6); as appleseed implements it"
-            }
-            Technique::ShadingOffset => {
-                "appleseed's terminator correction, shipped in Blender Cycles as \"Shading Offset\""
-            }
-            Technique::EstevezSmooth => {
-                "Blender Cycles 4.5's Conty Estevez et al. 2019, measured from the smooth normal"
-            }
-        }
+        self.spec().info().citation
     }
 
     /// The value of MoonRay's `shadow_terminator_fix` that corresponds, if any.
     pub fn moonray_name(self) -> Option<&'static str> {
-        match self {
-            Technique::None => None,
-            Technique::Harsh => Some("off"),
-            Technique::Estevez => Some("GGX"),
-            Technique::Chiang => Some("cosine compensation"),
-            Technique::DreamWorks => Some("custom"),
-            Technique::Sine => Some("sine compensation"),
-            Technique::Schussler | Technique::ShadingOffset | Technique::EstevezSmooth => None,
-        }
+        self.spec().info().moonray
     }
 
     /// Which of the parameters the technique reads.
     pub fn uses(self) -> Uses {
-        Uses {
-            alpha_delta: self == Technique::DreamWorks,
-            smoothing: matches!(self, Technique::Chiang | Technique::Sine),
-            clamp_alpha2: matches!(self, Technique::Estevez | Technique::EstevezSmooth),
-            offset: self == Technique::ShadingOffset,
+        self.spec().info().uses
+    }
+
+    /// Its line colour in plots and legends, sRGB.
+    pub fn colour(self) -> [u8; 3] {
+        self.spec().info().colour
+    }
+
+    /// The hover text of the technique: name, formula, citation, MoonRay name and what to
+    /// notice about it.
+    pub fn tooltip(self) -> String {
+        let info = self.spec().info();
+        let mut text = format!("{}\n{}\n{}", info.name, info.formula, info.citation);
+        if let Some(m) = info.moonray {
+            text += &format!("\nMoonRay: shadow_terminator_fix = {m}");
         }
+        if let Some(lesson) = info.lesson {
+            text += &format!("\n{lesson}");
+        }
+        text
     }
 
     /// The ids, comma-separated, for error messages.
@@ -218,33 +159,35 @@ impl Technique {
 
     /// G from the shared cosines.
     pub fn g(self, c: Cosines, p: &Params) -> f32 {
-        match self {
-            Technique::None => none::g(c, p),
-            Technique::Harsh => harsh::g(c, p),
-            Technique::Estevez => estevez::g(c, p),
-            Technique::Chiang => chiang::g(c, p),
-            Technique::DreamWorks => dreamworks::g(c, p),
-            Technique::Sine => sine::g(c, p),
-            Technique::Schussler => schussler::g(c, p),
-            Technique::ShadingOffset => shading_offset::g(c, p),
-            Technique::EstevezSmooth => estevez_smooth::g(c, p),
-        }
+        self.spec().g(c, p)
     }
 
-    /// The vector form with a smooth (interpolated) normal `n_smooth` beside Ng: only
-    /// `estevez-smooth` reads it (its angles are measured from it; V still from Ng); every other
-    /// technique is [`Technique::g_vector`].
+    /// G for many configurations at once, into `out` (see [`Spec::g_many`]).
+    pub fn g_many(self, c: &[Cosines], p: &Params, out: &mut [f32]) {
+        self.spec().g_many(c, p, out);
+    }
+
+    /// G when no horizon can be judged (a degenerate Ng or ωi): 0 for a technique that culls,
+    /// 1 for `none`.
+    fn g_degenerate(self) -> f32 {
+        if self.spec().info().culls { 0.0 } else { 1.0 }
+    }
+
+    /// The vector form with a smooth (interpolated) normal `n_smooth` beside Ng: only a
+    /// technique that reads it (`estevez-smooth`: its angles are measured from it; V still from
+    /// Ng) differs from [`Technique::g_vector`].
     pub fn g_vector_smooth(self, ng: Vec3, n_smooth: Vec3, ns: Vec3, wi: Vec3, p: &Params) -> f32 {
-        if self != Technique::EstevezSmooth {
+        let spec = self.spec();
+        if !spec.reads_smooth_normal() {
             return self.g_vector(ng, ns, wi, p);
         }
         match (
             Cosines::from_vectors(ng, ns, wi),
             Cosines::from_vectors(n_smooth, ns, wi),
         ) {
-            (Some(true_ng), Some(smooth)) => estevez_smooth::g_smooth(smooth, true_ng.visible(), p),
-            (Some(true_ng), None) => self.g(true_ng, p),
-            _ => 0.0,
+            (Some(from_ng), Some(from_smooth)) => spec.g_smooth(from_ng, from_smooth, p),
+            (Some(from_ng), None) => spec.g(from_ng, p),
+            _ => self.g_degenerate(),
         }
     }
 
@@ -259,18 +202,7 @@ impl Technique {
     pub fn g_vector(self, ng: Vec3, ns: Vec3, wi: Vec3, p: &Params) -> f32 {
         match Cosines::from_vectors(ng, ns, wi) {
             Some(c) => self.g(c, p),
-            None if self == Technique::None => 1.0,
-            None => 0.0,
-        }
-    }
-
-    /// The technique with its parameters' constants computed once, for loops over many points.
-    pub fn prepare(self, p: &Params) -> Prepared {
-        Prepared {
-            technique: self,
-            params: *p,
-            sin_alpha: p.sin_alpha(),
-            sin_alpha_delta: p.sin_alpha_delta(),
+            None => self.g_degenerate(),
         }
     }
 
@@ -279,42 +211,14 @@ impl Technique {
         let c = Cosines::planar(point);
         quantity.apply(self.g(c, p), c.cos_y)
     }
-}
 
-/// A technique and its parameters, with sin α and sin(α + δ) computed once: the same values as
-/// [`Technique::g`], without per-point trigonometry.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Prepared {
-    technique: Technique,
-    params: Params,
-    sin_alpha: f32,
-    sin_alpha_delta: f32,
-}
-
-impl Prepared {
-    /// G from the shared cosines.
-    #[inline]
-    pub fn g(&self, c: Cosines) -> f32 {
-        match self.technique {
-            Technique::DreamWorks => {
-                dreamworks::g_from_sines(c, self.sin_alpha, self.sin_alpha_delta)
-            }
-            t => t.g(c, &self.params),
-        }
+    /// What the technique does at a point, in one line, e.g.
+    /// "Harsh: G = 0.000 — below the geometric horizon: culled" (the Figure 2 panel).
+    pub fn explain(self, point: Point, p: &Params) -> String {
+        let c = Cosines::planar(point);
+        let why = self.spec().why(point, c, p);
+        format!("{}: G = {:.3} — {why}", self.name(), self.g(c, p))
     }
-}
-
-/// Which parameters a technique reads (so the window can grey out the others).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Uses {
-    /// α and δ.
-    pub alpha_delta: bool,
-    /// Chiang's smoothing.
-    pub smoothing: bool,
-    /// Conty Estevez's α² clamp.
-    pub clamp_alpha2: bool,
-    /// The shading offset s.
-    pub offset: bool,
 }
 
 impl FromStr for Technique {
@@ -400,18 +304,21 @@ mod tests {
     }
 
     #[test]
-    fn prepared_equals_unprepared() {
+    fn many_at_once_equals_one_at_a_time() {
         let p = Params {
             alpha: 0.2,
             delta: 0.15,
             ..Params::default()
         };
         for t in Technique::ALL {
-            let prepared = t.prepare(&p);
-            for k in 0..200 {
-                let pt = Point::new(k as f32 * 0.0078, 1.5 - k as f32 * 0.015);
-                let c = Cosines::planar(pt);
-                assert_eq!(prepared.g(c), t.g(c, &p), "{t} at {pt:?}");
+            let points: Vec<Point> = (0..200)
+                .map(|k| Point::new(k as f32 * 0.0078, 1.5 - k as f32 * 0.015))
+                .collect();
+            let cosines: Vec<Cosines> = points.iter().map(|&pt| Cosines::planar(pt)).collect();
+            let mut many = vec![f32::NAN; cosines.len()];
+            t.g_many(&cosines, &p, &mut many);
+            for ((pt, &c), g) in points.iter().zip(&cosines).zip(many) {
+                assert_eq!(g, t.g(c, &p), "{t} at {pt:?}");
             }
         }
     }
@@ -422,6 +329,38 @@ mod tests {
         for t in Technique::ALL {
             let v = t.g_vector(Vec3::ZERO, Vec3::Z, Vec3::Z, &p);
             assert_eq!(v, if t == Technique::None { 1.0 } else { 0.0 }, "{t}");
+        }
+    }
+
+    #[test]
+    fn explanations_follow_the_math() {
+        let p = Params::default();
+        let below = Point::new(1.0, 0.8);
+        assert!(Technique::Harsh.explain(below, &p).contains("culled"));
+        assert!(Technique::None.explain(below, &p).contains("leaks"));
+        assert!(
+            Technique::Chiang
+                .explain(Point::new(0.5, -0.2), &p)
+                .contains("no dimming")
+        );
+        assert!(
+            Technique::DreamWorks
+                .explain(Point::new(0.5, 0.0), &p)
+                .contains("untouched")
+        );
+        let band = Point::new(0.5, std::f32::consts::FRAC_PI_2 - 0.5 - 0.02);
+        assert!(
+            Technique::DreamWorks
+                .explain(band, &p)
+                .contains("inside the band")
+        );
+        assert!(
+            Technique::Estevez
+                .explain(Point::new(1.0, 0.0), &p)
+                .contains("α²")
+        );
+        for t in Technique::ALL {
+            assert!(t.explain(band, &p).starts_with(t.name()));
         }
     }
 }

@@ -6,7 +6,8 @@ use crate::expr::{Clamped, UserTechnique};
 use crate::framework::{Cosines, Point};
 use crate::grid::GridSize;
 use crate::params::{Params, Quantity};
-use crate::technique::{Technique, Uses};
+use crate::technique::Technique;
+use crate::techniques::Uses;
 use glam::Vec3;
 use std::fmt;
 use std::hash::{Hash, Hasher};
@@ -180,11 +181,55 @@ impl TechniqueRef {
             TechniqueRef::Builtin(t) => t.uses(),
             TechniqueRef::User(u) => Uses {
                 alpha_delta: u.technique.reads_alpha_delta(),
-                smoothing: false,
-                clamp_alpha2: false,
-                offset: false,
+                ..Uses::NOTHING
             },
         }
+    }
+
+    /// `params` with every shared parameter it does not read set to its default (see
+    /// [`Uses::mask`]): the parameters a cache of its results is keyed by.
+    pub fn masked(&self, params: &Params) -> Params {
+        self.uses().mask(params)
+    }
+
+    /// The hover text: a built-in's (see [`Technique::tooltip`]), or a user technique's name,
+    /// expression, description and parameter values.
+    pub fn tooltip(&self) -> String {
+        match self {
+            TechniqueRef::Builtin(t) => t.tooltip(),
+            TechniqueRef::User(u) => {
+                let t = &u.technique;
+                let mut text = format!("{} (user-defined)\nG = {}", t.name, t.expr);
+                if !t.description.is_empty() {
+                    text += &format!("\n{}", t.description);
+                }
+                if !t.params.is_empty() {
+                    text += &format!("\n{}", u.values_summary());
+                }
+                text + "\nEdit it in the Expression tab."
+            }
+        }
+    }
+
+    /// What it does at a point, in one line: a built-in's reason (see [`Technique::explain`]),
+    /// or a user technique's expression and value.
+    pub fn explain(&self, point: Point, p: &Params) -> String {
+        match self {
+            TechniqueRef::Builtin(t) => t.explain(point, p),
+            TechniqueRef::User(u) => format!(
+                "{}: G = {:.3} — your expression {}",
+                u.technique.name,
+                self.g_planar(point, p),
+                u.technique.expr
+            ),
+        }
+    }
+
+    /// Whether G reads a smooth (interpolated) normal beside Ng (see
+    /// [`crate::techniques::Spec::reads_smooth_normal`]); no user technique does.
+    pub fn reads_smooth_normal(&self) -> bool {
+        self.builtin()
+            .is_some_and(|t| t.spec().reads_smooth_normal())
     }
 
     /// G from the shared cosines (see [`Technique::g`] and [`UserTechnique::g_cosines`]).
@@ -192,6 +237,16 @@ impl TechniqueRef {
         match self {
             TechniqueRef::Builtin(t) => t.g(c, p),
             TechniqueRef::User(u) => u.technique.g_cosines(c, None, p, &u.values),
+        }
+    }
+
+    /// G for many configurations at once, into `out` (as long as `c`): the values of
+    /// [`TechniqueRef::g`], with the parameter-only work done once (a user expression runs over
+    /// all of them an instruction at a time).
+    pub fn g_many(&self, c: &[Cosines], p: &Params, out: &mut [f32]) {
+        match self {
+            TechniqueRef::Builtin(t) => t.g_many(c, p, out),
+            TechniqueRef::User(u) => u.technique.g_many(c, p, &u.values, out),
         }
     }
 

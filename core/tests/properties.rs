@@ -82,14 +82,13 @@ mod reference {
         match t {
             Technique::None => 1.0,
             Technique::Harsh => visible(x, y) as u8 as f64,
-            Technique::Estevez => estevez(x, y, p.clamp_alpha2),
+            // In the plane the smooth normal is Ng: estevez-smooth is Conty Estevez.
+            Technique::Estevez | Technique::EstevezSmooth => estevez(x, y, p.clamp_alpha2),
             Technique::Chiang => chiang(x, y, p.smoothing),
             Technique::DreamWorks => dreamworks(x, y, p.alpha as f64, p.delta as f64),
             Technique::Sine => sine(x, y, p.smoothing),
             Technique::Schussler => schussler(x, y),
             Technique::ShadingOffset => shading_offset(x, y, p.offset as f64),
-            // In the plane the smooth normal is Ng.
-            Technique::EstevezSmooth => estevez(x, y, p.clamp_alpha2),
         }
     }
 }

@@ -1,39 +1,19 @@
 //! The left-hand controls: view, technique, α and δ, presets, options, quantity, colour map,
 //! resolution, overlays, export and reset.
 
+use super::commands::Command;
 use super::state::{BottomTab, Settings, View};
 use super::user::TechniqueId;
 use egui::{ComboBox, RichText, Slider, Ui};
-use terminator_core::{Colormap, Params, Preset, Quantity, Technique, TechniqueRef};
+use terminator_core::{Colormap, Params, Preset, Quantity};
 
 /// What the controls asked the app to do beyond editing settings.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ControlActions {
-    /// Open the export dialog.
-    pub export: bool,
-    /// Restore every setting to its default.
-    pub reset_all: bool,
+    /// Commands of the window's (see [`Command`]) clicked in the controls.
+    pub commands: Vec<Command>,
     /// Copy the selected technique's code, in this language, to the clipboard.
     pub copy_code: Option<terminator_core::snippet::Lang>,
-}
-
-/// The hover text of any technique: a built-in's (see [`builtin_tooltip`]), or a user
-/// technique's name, expression and description.
-pub fn technique_tooltip(t: &TechniqueRef) -> String {
-    match t {
-        TechniqueRef::Builtin(t) => builtin_tooltip(*t),
-        TechniqueRef::User(u) => {
-            let t = &u.technique;
-            let mut text = format!("{} (user-defined)\nG = {}", t.name, t.expr);
-            if !t.description.is_empty() {
-                text += &format!("\n{}", t.description);
-            }
-            if !t.params.is_empty() {
-                text += &format!("\n{}", u.values_summary());
-            }
-            text + "\nEdit it in the Expression tab."
-        }
-    }
 }
 
 /// A combo box choosing one of every technique (built-ins, then user techniques).
@@ -45,36 +25,11 @@ fn technique_combo(ui: &mut Ui, label: &str, value: &mut TechniqueId, settings: 
             for id in settings.all_techniques() {
                 let t = settings.resolve(id);
                 ui.selectable_value(value, id, t.name())
-                    .on_hover_text(technique_tooltip(&t));
+                    .on_hover_text(t.tooltip());
             }
         })
         .response
-        .on_hover_text(technique_tooltip(&current));
-}
-
-/// The hover text of a built-in technique: formula, citation and MoonRay name.
-pub fn builtin_tooltip(t: Technique) -> String {
-    let moonray = t
-        .moonray_name()
-        .map(|m| format!("\nMoonRay: shadow_terminator_fix = {m}"))
-        .unwrap_or_default();
-    let lesson = match t {
-        Technique::ShadingOffset => {
-            "\nIt ignores x — how far the bump leans — entirely: smooth and bumped surfaces darken alike."
-        }
-        Technique::EstevezSmooth => {
-            "\nOn a tessellated surface without a bump map it does nothing: see the Low-poly preview."
-        }
-        _ => "",
-    };
-    format!(
-        "{}\n{}\n{}{}{}",
-        t.name(),
-        t.formula(),
-        t.citation(),
-        moonray,
-        lesson
-    )
+        .on_hover_text(current.tooltip());
 }
 
 /// An angle slider in radians with its value in degrees beside it; double-click resets it.
@@ -100,14 +55,28 @@ fn angle_slider(ui: &mut Ui, value: &mut f32, default: f32, label: &str, hint: &
 
 /// Draws the controls and applies edits to `settings`.
 pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
-    let mut actions = ControlActions::default();
+    view_and_technique(ui, settings);
+    ui.separator();
+    parameters(ui, settings);
+    ui.separator();
+    display(ui, settings);
+    ui.separator();
+    overlays(ui, settings);
+    ui.separator();
+    actions(ui)
+}
+
+/// The heading, the view and the technique (and B in the Compare view).
+fn view_and_technique(ui: &mut Ui, settings: &mut Settings) {
     ui.heading("Shadow terminator");
     ui.add_space(4.0);
 
     ui.horizontal(|ui| {
         ui.label("View");
-        for (view, label) in View::ALL {
-            ui.selectable_value(&mut settings.view, view, label);
+        for view in View::ALL {
+            let c = view.command();
+            ui.selectable_value(&mut settings.view, view, c.label())
+                .on_hover_text(c.hover_text(ui.ctx()));
         }
     });
 
@@ -132,8 +101,10 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
         technique_combo(ui, "against (B)", &mut b, settings);
         settings.compare_with = b;
     }
+}
 
-    ui.separator();
+/// α, δ, the user technique's own values, presets and the published options.
+fn parameters(ui: &mut Ui, settings: &mut Settings) {
     let uses = settings.selected().uses();
     let d = Params::default();
     ui.add_enabled_ui(uses.alpha_delta || settings.view == View::Figure1, |ui| {
@@ -187,8 +158,10 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
         .on_hover_text(
             "Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.",
         );
+}
 
-    ui.separator();
+/// Quantity, colour map, grid resolution and the extra panels.
+fn display(ui: &mut Ui, settings: &mut Settings) {
     ui.horizontal(|ui| {
         ui.label("Quantity");
         for q in Quantity::ALL {
@@ -216,7 +189,10 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
 
     ui.checkbox(&mut settings.extras, "Other shipped techniques as (f)–(i)")
         .on_hover_text("In the Figure 1 view and the sphere row: sine, schussler, shading-offset, estevez-smooth after (e).");
-    ui.separator();
+}
+
+/// The overlays on the heatmaps and the pinned point.
+fn overlays(ui: &mut Ui, settings: &mut Settings) {
     ui.label("Overlays");
     ui.checkbox(
         &mut settings.overlays.horizon,
@@ -230,14 +206,16 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
     if settings.pinned.is_some() && ui.button("Unpin point").clicked() {
         settings.pinned = None;
     }
+}
 
-    ui.separator();
+/// Export, reset and copy-code buttons.
+fn actions(ui: &mut Ui) -> ControlActions {
+    let mut actions = ControlActions::default();
     ui.horizontal(|ui| {
-        if ui.button("Export…").on_hover_text("Ctrl+E").clicked() {
-            actions.export = true;
-        }
-        if ui.button("Reset all").clicked() {
-            actions.reset_all = true;
+        for command in [Command::Export, Command::ResetAll] {
+            if command.button(ui) {
+                actions.commands.push(command);
+            }
         }
         ui.menu_button("Copy code", |ui| {
             for lang in terminator_core::snippet::Lang::ALL {

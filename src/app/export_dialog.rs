@@ -6,7 +6,7 @@ use super::state::{Settings, View};
 use egui::{Context, RichText};
 use egui_file_dialog::FileDialog;
 use std::path::{Path, PathBuf};
-use terminator_core::export::{self, Format, Montage, csv};
+use terminator_core::export::{self, Format, Montage};
 use terminator_core::{Error, Field, GridSize, TechniqueRef};
 
 /// What the export writes.
@@ -31,8 +31,7 @@ pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<Stri
     } else {
         vec![settings.selected()]
     };
-    let what =
-        terminator_core::shading::export_sphere(path, &techniques, &settings.params, &scene)?;
+    let what = terminator_core::export::export_sphere(path, &techniques, &settings.params, &scene)?;
     Ok(format!("Exported the sphere {what} to {}", path.display()))
 }
 
@@ -48,68 +47,45 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
         .clamp(Montage::MIN_PANEL, Montage::MAX_PANEL);
     let (p, q, c) = (settings.params, settings.quantity, settings.colormap);
     let format = Format::from_path(path)?;
-    let field = |t: &TechniqueRef| Field::new(t, p, q);
     let selected = settings.selected();
-    let figure = settings.figure_refs();
-    let columns = |names: Vec<String>, grids: Vec<terminator_core::Grid>| -> Result<(), Error> {
-        let cols: Vec<(&str, &terminator_core::Grid)> =
-            names.iter().map(|n| n.as_str()).zip(&grids).collect();
-        csv::write_csv_columns(path, &cols)
-    };
     let shown = path.display();
-    match (settings.view, format) {
-        (View::Single, Format::Png) if annotated => {
+    let csv = format == Format::Csv;
+    match settings.view {
+        View::Single if format == Format::Png && annotated => {
             export::export_montage(path, &Montage::single(&selected, p, q, c, panel)?)?;
             Ok(format!(
                 "Exported the annotated {selected} figure to {shown}"
             ))
         }
-        (View::Single, _) => {
-            let (format, _) = export::export_grid(path, &field(&selected), size, c)?;
+        View::Single => {
+            let field = Field::new(&selected, p, q);
+            let (format, _) = export::export_grid(path, &field, size, c)?;
             Ok(format!(
                 "Exported {selected} {format:?} ({size}) to {shown}"
             ))
         }
-        (View::Figure1, Format::Png) => {
+        View::Figure1 => {
             let mut m = Montage::figure_1(p, q, c, panel)?;
-            m.techniques = figure;
+            m.techniques = settings.figure_refs();
             export::export_montage(path, &m)?;
-            Ok(format!("Exported the Figure 1 montage to {shown}"))
+            Ok(if csv {
+                format!(
+                    "Exported the {} panels as CSV columns to {shown}",
+                    m.techniques.len()
+                )
+            } else {
+                format!("Exported the Figure 1 montage to {shown}")
+            })
         }
-        (View::Figure1, Format::Csv) => {
-            let names = figure.iter().map(|t| t.id().to_owned()).collect();
-            let grids = figure.iter().map(|t| field(t).evaluate(size)).collect();
-            columns(names, grids)?;
-            Ok(format!(
-                "Exported the {} panels as CSV columns to {shown}",
-                figure.len()
-            ))
-        }
-        (View::Compare, Format::Png) => {
+        View::Compare => {
             let (a, b) = (selected.clone(), settings.resolve(settings.compare_with));
             export::export_montage(path, &Montage::compare(&a, &b, p, q, c, panel)?)?;
-            Ok(format!("Exported {a}, {b} and {a} − {b} to {shown}"))
+            Ok(if csv {
+                format!("Exported {a}, {b} and their difference as CSV columns to {shown}")
+            } else {
+                format!("Exported {a}, {b} and {a} − {b} to {shown}")
+            })
         }
-        (View::Compare, Format::Csv) => {
-            let (a, b) = (selected.clone(), settings.resolve(settings.compare_with));
-            let (ga, gb) = (field(&a).evaluate(size), field(&b).evaluate(size));
-            let (diff, _) = terminator_core::colormap::difference(&ga, &gb);
-            columns(
-                vec![
-                    a.id().to_owned(),
-                    b.id().to_owned(),
-                    format!("{a}_minus_{b}"),
-                ],
-                vec![ga, gb, diff],
-            )?;
-            Ok(format!(
-                "Exported {a}, {b} and their difference as CSV columns to {shown}"
-            ))
-        }
-        (View::Figure1 | View::Compare, Format::Exr) => Err(Error::UnsupportedExtension {
-            path: path.to_path_buf(),
-            allowed: ".png or .csv (for the Figure 1 and Compare views)",
-        }),
     }
 }
 

@@ -8,86 +8,7 @@ use egui::{
     Align2, Color32, FontId, Pos2, Rect, RichText, Sense, Shape, Stroke, Ui, Vec2, pos2, vec2,
 };
 use std::f32::consts::FRAC_PI_2;
-use terminator_core::techniques::dreamworks;
-use terminator_core::{Cosines, Params, Point, Technique, TechniqueRef};
-
-/// What any technique does at a point, in one line: a built-in's reason (see [`explain`]), or a
-/// user technique's expression and value.
-pub fn explain_any(t: &TechniqueRef, p: Point, params: &Params) -> String {
-    match t {
-        TechniqueRef::Builtin(b) => explain(*b, p, params),
-        TechniqueRef::User(u) => format!(
-            "{}: G = {:.3} — your expression {}",
-            u.technique.name,
-            t.g_planar(p, params),
-            u.technique.expr
-        ),
-    }
-}
-
-/// What a technique does at a point, in one line.
-pub fn explain(t: Technique, p: Point, params: &Params) -> String {
-    let c = Cosines::planar(p);
-    let g = t.g(c, params);
-    let why = match t {
-        Technique::None if !c.visible() => {
-            "no culling: light below the geometric horizon leaks".to_owned()
-        }
-        Technique::None => "no change".to_owned(),
-        _ if !c.visible() => "below the geometric horizon: culled".to_owned(),
-        Technique::Harsh => "above the horizon: untouched".to_owned(),
-        Technique::Estevez | Technique::EstevezSmooth => {
-            let a2 = terminator_core::techniques::estevez::alpha2(c.cos_x, c.sin_x, params);
-            format!("bump read as roughness α² = {a2:.3}; Smith masking of ωi dims it")
-        }
-        Technique::Chiang if p.y <= 0.0 => {
-            "light on the Ng side of Ns (y ≤ 0): no dimming".to_owned()
-        }
-        Technique::Chiang | Technique::Sine => {
-            let denom = if t == Technique::Chiang {
-                c.cos_x
-            } else {
-                c.sin_x
-            };
-            let ratio = c.cos_xy / (denom * c.cos_y).max(f32::MIN_POSITIVE);
-            let name = if t == Technique::Chiang {
-                "cos x"
-            } else {
-                "sin x"
-            };
-            if ratio >= 1.0 {
-                format!("cos(x+y) / ({name} · cos y) = {ratio:.3} ≥ 1: untouched")
-            } else {
-                format!("cos(x+y) / ({name} · cos y) = {ratio:.3}: dimmed")
-            }
-        }
-        Technique::Schussler => {
-            let wi_wt = terminator_core::techniques::schussler::wi_wt(c);
-            format!(
-                "the tangent facet takes ωi·ωt = {wi_wt:.3}; shadowing by the perturbed facet dims it"
-            )
-        }
-        Technique::ShadingOffset => {
-            let f = terminator_core::techniques::shading_offset::frequency(params);
-            format!("cosine squeezed to cos({f:.3} y), whatever x")
-        }
-        Technique::DreamWorks => {
-            let d = dreamworks::threshold(c.cos_x, params);
-            if c.cos_xy >= d {
-                format!(
-                    "cos(x+y) = {:.3} ≥ d = {d:.3}: outside the band, untouched",
-                    c.cos_xy
-                )
-            } else {
-                format!(
-                    "cos(x+y) = {:.3} < d = {d:.3}: inside the band, smoothstep",
-                    c.cos_xy
-                )
-            }
-        }
-    };
-    format!("{}: G = {g:.3} — {why}", t.name())
-}
+use terminator_core::Point;
 
 /// A unit direction at angle θ from straight up, positive to the right, in screen space.
 fn dir(theta: f32) -> Vec2 {
@@ -139,7 +60,7 @@ pub fn framework_ui(ui: &mut Ui, point: Point, settings: &Settings, pinned: bool
             );
             for id in settings.all_techniques() {
                 let t = settings.resolve(id);
-                ui.label(RichText::new(explain_any(&t, p, params)).color(technique_color(id)));
+                ui.label(RichText::new(t.explain(p, params)).color(technique_color(id)));
             }
         });
     });
@@ -247,25 +168,4 @@ fn draw(ui: &Ui, rect: Rect, p: Point) {
         font,
         wi_c,
     );
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn explanations_follow_the_math() {
-        let p = Params::default();
-        let below = Point::new(1.0, 0.8);
-        assert!(explain(Technique::Harsh, below, &p).contains("culled"));
-        assert!(explain(Technique::None, below, &p).contains("leaks"));
-        assert!(explain(Technique::Chiang, Point::new(0.5, -0.2), &p).contains("no dimming"));
-        assert!(explain(Technique::DreamWorks, Point::new(0.5, 0.0), &p).contains("untouched"));
-        let band = Point::new(0.5, FRAC_PI_2 - 0.5 - 0.02);
-        assert!(explain(Technique::DreamWorks, band, &p).contains("inside the band"));
-        assert!(explain(Technique::Estevez, Point::new(1.0, 0.0), &p).contains("α²"));
-        for t in Technique::ALL {
-            assert!(explain(t, band, &p).starts_with(t.name()));
-        }
-    }
 }

@@ -86,7 +86,48 @@ fn show_plot(
         scatter,
         region,
     } = spec;
-    let mut plot = Plot::new(id)
+    let plot = axes(Plot::new(id), size, link);
+    let pinned = settings.pinned_point();
+    let response = plot.show(ui, |plot_ui| {
+        if let Some(texture) = texture {
+            let image = PlotImage::new(
+                technique.panel_label(),
+                texture,
+                PlotPoint::new(FRAC_PI_4, 0.0),
+                Vec2::new(FRAC_PI_2, PI),
+            );
+            plot_ui.image(image);
+        }
+        let marks = Marks {
+            technique: &technique,
+            settings,
+            cursor,
+            region,
+            scatter,
+            marker,
+            pinned,
+        };
+        marks.draw(plot_ui);
+        let pointer = plot_ui
+            .pointer_coordinate()
+            .filter(|_| plot_ui.response().hovered());
+        let clicked = plot_ui.response().clicked();
+        (pointer, clicked)
+    });
+    let (pointer, clicked) = response.inner;
+    let to_point = |p: PlotPoint| Point::new(p.x as f32, p.y as f32);
+    let inside =
+        |p: &Point| (0.0..=FRAC_PI_2).contains(&p.x) && (-FRAC_PI_2..=FRAC_PI_2).contains(&p.y);
+    let hovered = pointer.map(to_point).filter(inside);
+    PlotEvents {
+        hovered,
+        clicked: if clicked { hovered } else { None },
+    }
+}
+
+/// The plot's axes: π-labelled ticks over the framework square, linked to `link`'s group.
+fn axes(plot: Plot<'_>, size: Vec2, link: Option<egui::Id>) -> Plot<'_> {
+    let mut plot = plot
         .width(size.x)
         .height(size.y)
         .x_axis_label("x = ∠(Ns, Ng)")
@@ -106,18 +147,26 @@ fn show_plot(
             .link_axis(group, [true, true])
             .link_cursor(group, [true, true]);
     }
-    let overlays = settings.overlays;
-    let pinned = settings.pinned_point();
-    let response = plot.show(ui, |plot_ui| {
-        if let Some(texture) = texture {
-            let image = PlotImage::new(
-                technique.panel_label(),
-                texture,
-                PlotPoint::new(FRAC_PI_4, 0.0),
-                Vec2::new(FRAC_PI_2, PI),
-            );
-            plot_ui.image(image);
-        }
+    plot
+}
+
+/// What is laid over a heatmap: the overlays the settings ask for and the marked points.
+struct Marks<'a> {
+    technique: &'a terminator_core::TechniqueRef,
+    settings: &'a Settings,
+    cursor: Option<Point>,
+    region: Option<&'a [[f32; 2]]>,
+    scatter: Option<&'a [[f64; 2]]>,
+    marker: Option<Point>,
+    pinned: Option<Point>,
+}
+
+impl Marks<'_> {
+    fn draw(&self, plot_ui: &mut egui_plot::PlotUi<'_>) {
+        let overlays = self.settings.overlays;
+        let (technique, settings, cursor) = (self.technique, self.settings, self.cursor);
+        let (region, scatter, marker, pinned) =
+            (self.region, self.scatter, self.marker, self.pinned);
         if overlays.horizon {
             let pts = PlotPoints::from(vec![[0.0, FRAC_PI_2 as f64], [FRAC_PI_2 as f64, 0.0]]);
             plot_ui.line(
@@ -175,19 +224,5 @@ fn show_plot(
                     .color(Color32::from_rgb(255, 80, 80)),
             );
         }
-        let pointer = plot_ui
-            .pointer_coordinate()
-            .filter(|_| plot_ui.response().hovered());
-        let clicked = plot_ui.response().clicked();
-        (pointer, clicked)
-    });
-    let (pointer, clicked) = response.inner;
-    let to_point = |p: PlotPoint| Point::new(p.x as f32, p.y as f32);
-    let inside =
-        |p: &Point| (0.0..=FRAC_PI_2).contains(&p.x) && (-FRAC_PI_2..=FRAC_PI_2).contains(&p.y);
-    let hovered = pointer.map(to_point).filter(inside);
-    PlotEvents {
-        hovered,
-        clicked: if clicked { hovered } else { None },
     }
 }

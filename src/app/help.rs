@@ -1,16 +1,7 @@
 //! The Help menu's windows: keyboard shortcuts and About (with the three papers).
 
+use super::commands::Command;
 use egui::{Context, RichText};
-
-/// The keyboard shortcuts, as (keys, action).
-pub const SHORTCUTS: [(&str, &str); 6] = [
-    ("Ctrl+E", "Export the current view…"),
-    ("Ctrl+T", "Next technique"),
-    ("Ctrl+Shift+T", "Previous technique"),
-    ("Ctrl+1 / 2 / 3", "Single / Figure 1 / Compare view"),
-    ("Ctrl+Q", "Quit (settings are saved)"),
-    ("F1", "This list"),
-];
 
 /// Which help windows are open.
 #[derive(Default)]
@@ -29,9 +20,9 @@ impl Help {
             .resizable(false)
             .show(ctx, |ui| {
                 egui::Grid::new("shortcuts").num_columns(2).striped(true).show(ui, |ui| {
-                    for (keys, action) in SHORTCUTS {
-                        ui.label(RichText::new(keys).monospace());
-                        ui.label(action);
+                    for c in Command::ALL.into_iter().filter(|c| c.shortcut().is_some()) {
+                        ui.label(RichText::new(c.shortcut_text(ui.ctx())).monospace());
+                        ui.label(c.tooltip());
                         ui.end_row();
                     }
                 });

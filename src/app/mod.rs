@@ -1,6 +1,8 @@
 //! The explorer window: menu bar, controls on the left, heatmaps in the centre, the
 //! cross-section below them, and a status bar with the cost of the last refresh.
 
+pub mod bottom_panel;
+pub mod commands;
 pub mod controls;
 pub mod cross_section;
 pub mod export_dialog;
@@ -17,15 +19,22 @@ pub mod textures;
 pub mod ticks;
 pub mod user;
 pub mod user_panel;
+pub mod views;
 
-use egui::{
-    CentralPanel, Context, Id, Key, KeyboardShortcut, Modifiers, Panel, RichText, Ui, vec2,
-};
-use state::{BottomTab, STORAGE_KEY, Settings, View};
-use std::f32::consts::FRAC_PI_4;
-use terminator_core::{Point, Technique};
+use commands::Command;
+use egui::{CentralPanel, Context, Panel, Ui};
+use state::{STORAGE_KEY, Settings, View};
+use terminator_core::Point;
 use textures::Heatmaps;
 use user::TechniqueId;
+
+/// The three heatmap views.
+#[derive(Default)]
+struct Views {
+    single: views::SingleView,
+    figure: views::FigureView,
+    compare: views::CompareView,
+}
 
 /// The application: settings (persisted) and the caches and windows built from them.
 pub struct ExplorerApp {
@@ -52,6 +61,8 @@ pub struct ExplorerApp {
     /// The expression editor's own state (file path, messages, clamped-cell counts).
     pub editor: user_panel::Editor,
     legend: legend::Legend,
+    views: Views,
+    bottom: bottom_panel::BottomPanel,
     hovered: Option<Point>,
     fonts_ready: bool,
 }
@@ -78,6 +89,8 @@ impl ExplorerApp {
             copied: None,
             editor: Default::default(),
             legend: Default::default(),
+            views: Views::default(),
+            bottom: Default::default(),
             hovered: None,
             fonts_ready: false,
         }
@@ -154,33 +167,22 @@ impl ExplorerApp {
         self.settings.technique = all[((i + step).rem_euclid(n)) as usize];
     }
 
-    fn shortcuts(&mut self, ctx: &Context) {
-        let shortcut = |m, k| KeyboardShortcut::new(m, k);
-        let pressed = |s: KeyboardShortcut| ctx.input_mut(|i| i.consume_shortcut(&s));
-        if pressed(shortcut(Modifiers::COMMAND | Modifiers::SHIFT, Key::T)) {
-            self.cycle_technique(-1);
-        }
-        if pressed(shortcut(Modifiers::COMMAND, Key::T)) {
-            self.cycle_technique(1);
-        }
-        if pressed(shortcut(Modifiers::COMMAND, Key::E)) {
-            self.export.target = export_dialog::ExportTarget::View;
-            self.export.open = true;
-        }
-        if pressed(shortcut(Modifiers::COMMAND, Key::Num1)) {
-            self.settings.view = View::Single;
-        }
-        if pressed(shortcut(Modifiers::COMMAND, Key::Num2)) {
-            self.settings.view = View::Figure1;
-        }
-        if pressed(shortcut(Modifiers::COMMAND, Key::Num3)) {
-            self.settings.view = View::Compare;
-        }
-        if pressed(shortcut(Modifiers::COMMAND, Key::Q)) {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        }
-        if pressed(shortcut(Modifiers::NONE, Key::F1)) {
-            self.help.shortcuts = true;
+    /// Does what a command asks, wherever it came from (menu, button or shortcut).
+    pub fn execute(&mut self, ctx: &Context, command: Command) {
+        match command {
+            Command::Export => {
+                self.export.target = export_dialog::ExportTarget::View;
+                self.export.open = true;
+            }
+            Command::ResetAll => self.reset_all(),
+            Command::Quit => ctx.send_viewport_cmd(egui::ViewportCommand::Close),
+            Command::ViewSingle => self.settings.view = View::Single,
+            Command::ViewFigure1 => self.settings.view = View::Figure1,
+            Command::ViewCompare => self.settings.view = View::Compare,
+            Command::PreviousTechnique => self.cycle_technique(-1),
+            Command::NextTechnique => self.cycle_technique(1),
+            Command::Shortcuts => self.help.shortcuts = true,
+            Command::About => self.help.about = true,
         }
     }
 
@@ -197,7 +199,9 @@ impl ExplorerApp {
             install_fonts(&ctx);
             self.fonts_ready = true;
         }
-        self.shortcuts(&ctx);
+        for command in Command::pressed(&ctx) {
+            self.execute(&ctx, command);
+        }
         self.menu_bar(ui);
         self.status_bar(ui);
         let cursor = self.hovered.or(self.settings.pinned_point());
@@ -207,11 +211,8 @@ impl ExplorerApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     let actions = controls::controls_ui(ui, &mut self.settings);
-                    if actions.export {
-                        self.export.open = true;
-                    }
-                    if actions.reset_all {
-                        self.reset_all();
+                    for command in actions.commands {
+                        self.execute(ui.ctx(), command);
                     }
                     if let Some(lang) = actions.copy_code {
                         let code = terminator_core::snippet::snippet(
@@ -252,41 +253,17 @@ impl ExplorerApp {
             .default_size(240.0)
             .min_size(210.0)
             .show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    for (tab, label) in [
-                        (BottomTab::CrossSection, "Cross-section"),
-                        (BottomTab::SphereRow, "Spheres (a)–(e)"),
-                        (BottomTab::Metrics, "Metrics"),
-                        (BottomTab::Framework, "Framework (Figure 2)"),
-                        (BottomTab::Expression, "Expression"),
-                    ] {
-                        ui.selectable_value(&mut self.settings.bottom_tab, tab, label);
-                    }
-                });
-                let mut region = None;
-                match self.settings.bottom_tab {
-                    BottomTab::CrossSection => {
-                        let at = cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
-                        cross_section::cross_section_ui(ui, &mut self.settings, at);
-                    }
-                    BottomTab::SphereRow => {
-                        let h = preview::sphere_row(ui, &mut self.settings, &self.previews);
-                        sphere.frame = sphere.frame.or(h.frame);
-                    }
-                    BottomTab::Metrics => {
-                        region =
-                            metrics_table::metrics_ui(ui, &mut self.settings, &mut self.metrics);
-                    }
-                    BottomTab::Framework => {
-                        let at = cursor.unwrap_or(Point::new(0.6, 0.5));
-                        let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
-                        framework_panel::framework_ui(ui, at, &self.settings, pinned);
-                    }
-                    BottomTab::Expression => {
-                        self.editor.ui(ui, &mut self.settings, &self.heatmaps);
-                    }
-                }
-                self.metric_region = region;
+                let inputs = bottom_panel::TabInputs {
+                    previews: &self.previews,
+                    metrics: &mut self.metrics,
+                    editor: &mut self.editor,
+                    heatmaps: &self.heatmaps,
+                    cursor,
+                    pinned: self.hovered.is_none() && self.settings.pinned.is_some(),
+                };
+                let events = self.bottom.ui(ui, &mut self.settings, inputs);
+                sphere.frame = sphere.frame.or(events.sphere.frame);
+                self.metric_region = events.region;
             });
         self.sphere_marker = preview::marker(&sphere);
         self.refresh(&ctx);
@@ -302,132 +279,26 @@ impl ExplorerApp {
     }
 
     fn heatmaps_ui(&mut self, ui: &mut Ui, cursor: Option<Point>) {
-        let avail = ui.available_size();
-        let legend_w = legend::Legend::WIDTH + 8.0;
-        let mut events = heatmap::PlotEvents::default();
         let scatter = self
             .settings
             .preview
             .scatter
             .then(|| self.previews.scatter(&self.settings.preview.scene).to_vec());
-        let marker = self.sphere_marker;
         let region: Option<Vec<[f32; 2]>> = self.metric_region.map(|r| r.polygon());
-        let s = &self.settings;
-        ui.horizontal_top(|ui| match s.view {
-            View::Single => {
-                let id = s.technique;
-                let t = s.resolve(id);
-                let size = vec2((avail.x - legend_w).max(100.0), (avail.y - 24.0).max(100.0));
-                ui.vertical(|ui| {
-                    ui.label(RichText::new(format!("{} — {}", t.panel_label(), t.name())).strong())
-                        .on_hover_text(controls::technique_tooltip(&t));
-                    let h = self.heatmaps.get(id);
-                    let plot = heatmap::HeatmapPlot {
-                        id: "heatmap-single",
-                        technique: t.clone(),
-                        size,
-                        link: None,
-                        marker,
-                        scatter: scatter.as_deref(),
-                        region: region.as_deref(),
-                    };
-                    events = plot.show(ui, h.map(|h| h.texture.id()), s, cursor);
-                });
-                self.legend.ui(ui, s.colormap, s.quantity, size.y);
-            }
-            View::Figure1 => {
-                // Up to five panels a row: (a)–(e), then (f)–(i) below when the extras are on.
-                let panels = s.figure_techniques();
-                let per_row = panels.len().min(Technique::FIGURE_1.len());
-                let rows = panels.len().div_ceil(per_row);
-                let w = ((avail.x - legend_w) / per_row as f32 - 6.0).max(60.0);
-                let h_each = ((avail.y - 24.0 * rows as f32) / rows as f32 - 4.0).max(100.0);
-                let size = vec2(w, h_each);
-                let link = Id::new("figure-1-link");
-                ui.vertical(|ui| {
-                    for row in panels.chunks(per_row) {
-                        ui.horizontal_top(|ui| {
-                            for &tid in row {
-                                let t = s.resolve(tid);
-                                ui.vertical(|ui| {
-                                    ui.set_width(w);
-                                    let label =
-                                        egui::Label::new(RichText::new(t.panel_label()).strong())
-                                            .wrap_mode(egui::TextWrapMode::Truncate);
-                                    ui.add(label).on_hover_text(controls::technique_tooltip(&t));
-                                    let h = self.heatmaps.get(tid);
-                                    let id = format!("heatmap-{}", tid.key());
-                                    let plot = heatmap::HeatmapPlot {
-                                        id: &id,
-                                        technique: t.clone(),
-                                        size,
-                                        link: Some(link),
-                                        marker,
-                                        scatter: scatter.as_deref(),
-                                        region: region.as_deref(),
-                                    };
-                                    let e = plot.show(ui, h.map(|h| h.texture.id()), s, cursor);
-                                    events = events.merge(e);
-                                });
-                            }
-                        });
-                    }
-                });
-                self.legend.ui(
-                    ui,
-                    s.colormap,
-                    s.quantity,
-                    (h_each + 24.0) * rows as f32 - 24.0,
-                );
-            }
-            View::Compare => {
-                let w = ((avail.x - 2.0 * legend_w) / 3.0 - 6.0).max(60.0);
-                let size = vec2(w, (avail.y - 24.0).max(100.0));
-                let link = Id::new("compare-link");
-                let (a, b) = (s.technique, s.compare_with);
-                let (ra, rb) = (s.resolve(a), s.resolve(b));
-                for (k, tid) in [a, b].into_iter().enumerate() {
-                    let t = s.resolve(tid);
-                    ui.vertical(|ui| {
-                        ui.set_width(w);
-                        ui.label(
-                            RichText::new(format!("{} {}", ["A", "B"][k], t.panel_label()))
-                                .strong(),
-                        )
-                        .on_hover_text(controls::technique_tooltip(&t));
-                        let plot = heatmap::HeatmapPlot {
-                            id: &format!("compare-{k}"),
-                            technique: t.clone(),
-                            size,
-                            link: Some(link),
-                            marker,
-                            scatter: scatter.as_deref(),
-                            region: region.as_deref(),
-                        };
-                        let tex = self.heatmaps.get(tid).map(|h| h.texture.id());
-                        events = events.merge(plot.show(ui, tex, s, cursor));
-                    });
-                }
-                self.legend.ui(ui, s.colormap, s.quantity, size.y);
-                ui.vertical(|ui| {
-                    ui.set_width(w);
-                    ui.label(RichText::new(format!("A − B: {} − {}", ra.id(), rb.id())).strong());
-                    let plot = heatmap::HeatmapPlot {
-                        id: "compare-difference",
-                        technique: ra.clone(),
-                        size,
-                        link: Some(link),
-                        marker,
-                        scatter: None,
-                        region: region.as_deref(),
-                    };
-                    let tex = self.heatmaps.difference().map(|d| d.texture.id());
-                    events = events.merge(plot.show(ui, tex, s, cursor));
-                });
-                let m = self.heatmaps.difference().map_or(1.0, |d| d.range);
-                self.legend.diverging_ui(ui, m, size.y);
-            }
-        });
+        let mut inputs = views::ViewInputs {
+            settings: &self.settings,
+            heatmaps: &self.heatmaps,
+            legend: &mut self.legend,
+            cursor,
+            marker: self.sphere_marker,
+            scatter: scatter.as_deref(),
+            region: region.as_deref(),
+        };
+        let events = match self.settings.view {
+            View::Single => self.views.single.ui(ui, &mut inputs),
+            View::Figure1 => self.views.figure.ui(ui, &mut inputs),
+            View::Compare => self.views.compare.ui(ui, &mut inputs),
+        };
         self.hovered = events.hovered;
         if let Some(p) = events.clicked {
             self.settings.pinned = Some((p.x, p.y));
@@ -435,50 +306,39 @@ impl ExplorerApp {
     }
 
     fn menu_bar(&mut self, ui: &mut Ui) {
+        let view = self.settings.view;
+        let mut clicked = Vec::new();
         Panel::top("menu").show(ui, |ui| {
             egui::MenuBar::new().ui(ui, |ui| {
                 ui.menu_button("File", |ui| {
-                    if ui
-                        .add(egui::Button::new("Export…").shortcut_text("Ctrl+E"))
-                        .clicked()
-                    {
-                        self.export.target = export_dialog::ExportTarget::View;
-                        self.export.open = true;
-                    }
-                    if ui.button("Reset all").clicked() {
-                        self.reset_all();
-                    }
-                    if ui
-                        .add(egui::Button::new("Quit").shortcut_text("Ctrl+Q"))
-                        .clicked()
-                    {
-                        ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
-                    }
+                    menu_entries(
+                        ui,
+                        &[Command::Export, Command::ResetAll, Command::Quit],
+                        &mut clicked,
+                    );
                 });
                 ui.menu_button("View", |ui| {
-                    for (view, label) in View::ALL {
-                        ui.selectable_value(&mut self.settings.view, view, label);
+                    for v in View::ALL {
+                        let c = v.command();
+                        let button = egui::Button::selectable(view == v, c.label())
+                            .shortcut_text(c.shortcut_text(ui.ctx()));
+                        if ui.add(button).on_hover_text(c.tooltip()).clicked() {
+                            clicked.push(c);
+                        }
                     }
-                    if ui
-                        .add(egui::Button::new("Next technique").shortcut_text("Ctrl+T"))
-                        .clicked()
-                    {
-                        self.cycle_technique(1);
-                    }
+                    ui.separator();
+                    let cycle = [Command::PreviousTechnique, Command::NextTechnique];
+                    menu_entries(ui, &cycle, &mut clicked);
                 });
                 ui.menu_button("Help", |ui| {
-                    if ui
-                        .add(egui::Button::new("Keyboard shortcuts").shortcut_text("F1"))
-                        .clicked()
-                    {
-                        self.help.shortcuts = true;
-                    }
-                    if ui.button("About").clicked() {
-                        self.help.about = true;
-                    }
+                    menu_entries(ui, &[Command::Shortcuts, Command::About], &mut clicked);
                 });
             });
         });
+        let ctx = ui.ctx().clone();
+        for command in clicked {
+            self.execute(&ctx, command);
+        }
     }
 
     fn status_bar(&mut self, ui: &mut Ui) {
@@ -525,6 +385,16 @@ impl eframe::App for ExplorerApp {
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         storage.set_string(STORAGE_KEY, self.settings.to_json());
+    }
+}
+
+/// One menu entry per command; the clicked ones are added to `clicked` and close the menu.
+fn menu_entries(ui: &mut Ui, commands: &[Command], clicked: &mut Vec<Command>) {
+    for &c in commands {
+        if c.menu_entry(ui) {
+            clicked.push(c);
+            ui.close();
+        }
     }
 }
 

@@ -20,17 +20,8 @@ pub fn technique_color(t: TechniqueId) -> Color32 {
     }
 }
 
-/// The line colour of a built-in technique (Okabe–Ito, readable with colour-vision deficiency).
+/// The line colour of a built-in technique: its own (see [`Technique::colour`]).
 pub fn builtin_color(t: Technique) -> Color32 {
-    match t {
-        Technique::None => Color32::from_rgb(160, 160, 160),
-        Technique::Harsh => Color32::from_rgb(230, 159, 0),
-        Technique::Estevez => Color32::from_rgb(86, 180, 233),
-        Technique::Chiang => Color32::from_rgb(0, 158, 115),
-        Technique::DreamWorks => Color32::from_rgb(240, 228, 66),
-        Technique::Sine => Color32::from_rgb(204, 121, 167),
-        Technique::Schussler => Color32::from_rgb(213, 94, 0),
-        Technique::ShadingOffset => Color32::from_rgb(0, 114, 178),
-        Technique::EstevezSmooth => Color32::from_rgb(120, 200, 255),
-    }
+    let [r, g, b] = t.colour();
+    Color32::from_rgb(r, g, b)
 }

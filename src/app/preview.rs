@@ -16,9 +16,7 @@ use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
-use terminator_core::{
-    Frame, Geometry, Light, Params, Point, Scene, SurfaceKind, Technique, TechniqueRef,
-};
+use terminator_core::{Frame, Geometry, Light, Params, Point, Scene, SurfaceKind, TechniqueRef};
 
 /// Samples per pixel of the refined images.
 pub const REFINED_SPP: u32 = 16;
@@ -270,8 +268,9 @@ pub fn pixel_readout(ui: &mut Ui, settings: &Settings, frame: Option<Frame>) {
                 ui.end_row();
             }
             let lowpoly = settings.preview.scene.surface.kind == SurfaceKind::LowPoly;
-            if t.is(Technique::EstevezSmooth) && lowpoly {
-                ui.label(RichText::new("G(ng, N = ns, ns, wi) estevez-smooth").strong());
+            if t.reads_smooth_normal() && lowpoly {
+                let label = format!("G(ng, N = ns, ns, wi) {}", t.id());
+                ui.label(RichText::new(label).strong());
                 let g = t.g_vector_smooth(f.ng, f.ns, f.ns, f.wi, p);
                 ui.label(RichText::new(format!("{g:.4}")).strong());
             } else {

@@ -21,12 +21,18 @@ pub enum View {
 }
 
 impl View {
-    /// Every view with its label, in menu order.
-    pub const ALL: [(View, &'static str); 3] = [
-        (View::Single, "Single"),
-        (View::Figure1, "Figure 1"),
-        (View::Compare, "Compare"),
-    ];
+    /// Every view, in menu order.
+    pub const ALL: [View; 3] = [View::Single, View::Figure1, View::Compare];
+
+    /// The command that shows this view (its label, tooltip and shortcut).
+    pub fn command(self) -> super::commands::Command {
+        use super::commands::Command;
+        match self {
+            View::Single => Command::ViewSingle,
+            View::Figure1 => Command::ViewFigure1,
+            View::Compare => Command::ViewCompare,
+        }
+    }
 }
 
 /// Which way the cross-section cuts the square.
@@ -53,6 +59,28 @@ pub enum BottomTab {
     Framework,
     /// The editor of user-defined techniques.
     Expression,
+}
+
+impl BottomTab {
+    /// Every tab, in tab-bar order.
+    pub const ALL: [BottomTab; 5] = [
+        BottomTab::CrossSection,
+        BottomTab::SphereRow,
+        BottomTab::Metrics,
+        BottomTab::Framework,
+        BottomTab::Expression,
+    ];
+
+    /// The tab's title.
+    pub fn label(self) -> &'static str {
+        match self {
+            BottomTab::CrossSection => "Cross-section",
+            BottomTab::SphereRow => "Spheres (a)–(e)",
+            BottomTab::Metrics => "Metrics",
+            BottomTab::Framework => "Framework (Figure 2)",
+            BottomTab::Expression => "Expression",
+        }
+    }
 }
 
 /// The metrics table's settings.
@@ -152,12 +180,7 @@ impl Settings {
     /// The panels of the Figure 1 view and the sphere row: (a)–(e), (f)–(i) with extras, then
     /// every user technique.
     pub fn figure_techniques(&self) -> Vec<TechniqueId> {
-        let mut v: Vec<TechniqueId> = Technique::FIGURE_1.map(TechniqueId::from).to_vec();
-        if self.extras {
-            v.extend(Technique::EXTRAS.map(TechniqueId::from));
-        }
-        v.extend(self.user_ids());
-        v
+        terminator_core::panels(self.extras, self.user_ids())
     }
 
     /// Every technique: the built-ins in menu order, then the user techniques.

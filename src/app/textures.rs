@@ -43,31 +43,7 @@ impl Key {
         colormap: Colormap,
         resolution: u32,
     ) -> Self {
-        let uses = technique.uses();
-        let d = Params::default();
-        let params = Params {
-            offset: if uses.offset { params.offset } else { d.offset },
-            alpha: if uses.alpha_delta {
-                params.alpha
-            } else {
-                d.alpha
-            },
-            delta: if uses.alpha_delta {
-                params.delta
-            } else {
-                d.delta
-            },
-            smoothing: if uses.smoothing {
-                params.smoothing
-            } else {
-                d.smoothing
-            },
-            clamp_alpha2: if uses.clamp_alpha2 {
-                params.clamp_alpha2
-            } else {
-                d.clamp_alpha2
-            },
-        };
+        let params = technique.masked(&params);
         Self {
             technique,
             params,
@@ -276,7 +252,7 @@ impl Heatmaps {
         let (a, b) = (a.clone(), b.clone());
         let ga = a.field().evaluate(a.size());
         let gb = b.field().evaluate(b.size());
-        let (diff, range) = terminator_core::colormap::difference(&ga, &gb);
+        let (diff, range) = ga.difference(&gb);
         let lut = lut32(&terminator_core::colormap::diverging_lut());
         let pixels = diff
             .values

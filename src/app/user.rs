@@ -90,7 +90,7 @@ impl UserSource {
         if name.is_empty() {
             return Err("name: give the technique a name".to_owned());
         }
-        check_params(&self.params)?;
+        check_params(&self.params).map_err(|e| e.to_string())?;
         UserTechnique::new(name, &self.expr, self.params.clone(), &self.description)
             .map_err(|e| format!("expression {e}"))
     }

@@ -1,7 +1,8 @@
 //! What an exported file records about how it was made.
 
 use crate::colormap::Colormap;
-use crate::grid::{Field, GridSize};
+use crate::field::Field;
+use crate::grid::GridSize;
 
 /// Key–value pairs written into PNG text chunks and EXR header attributes.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

@@ -1,5 +1,6 @@
-//! Files: an atomic writer, PNG with text chunks, CSV, EXR, the Figure 1 montage and the text
-//! drawing it needs. [`export_grid`] picks the format from the file's extension.
+//! Files, the only place the core writes them: an atomic writer, PNG with text chunks, CSV,
+//! EXR, the annotated figures (the Figure 1 montage, one technique, Compare) and the sphere
+//! preview. [`export_grid`] and [`export_montage`] pick the format from the file's extension.
 
 pub mod atomic;
 pub mod csv;
@@ -7,11 +8,12 @@ pub mod exr;
 pub mod metadata;
 pub mod montage;
 pub mod png;
-pub mod text;
+pub mod sphere;
 
 use crate::colormap::Colormap;
 use crate::expr::Clamped;
-use crate::grid::{Field, GridSize};
+use crate::field::Field;
+use crate::grid::GridSize;
 use crate::technique::Technique;
 use crate::{Error, Result};
 use std::path::Path;
@@ -19,6 +21,7 @@ use std::path::Path;
 pub use atomic::write_atomic;
 pub use metadata::Metadata;
 pub use montage::Montage;
+pub use sphere::{export_sphere, render_row};
 
 /// A file format, chosen by extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,6 +37,9 @@ pub enum Format {
 impl Format {
     /// The allowed extensions of [`export_grid`], for messages.
     pub const GRID_EXTENSIONS: &'static str = ".png, .csv or .exr";
+    /// The allowed extensions of [`export_montage`], for messages.
+    pub const FIGURE_EXTENSIONS: &'static str =
+        ".png (the annotated figure) or .csv (a column per panel)";
 
     /// The format a path's extension names (case-insensitive), or an error naming the path.
     pub fn from_path(path: &Path) -> Result<Self> {
@@ -50,6 +56,18 @@ impl Format {
                 allowed: Self::GRID_EXTENSIONS,
             }),
         }
+    }
+}
+
+/// The format of an annotated figure's path: `.png` or `.csv`, or an error naming the path and
+/// both (see [`export_montage`]).
+pub fn figure_format(path: &Path) -> Result<Format> {
+    match Format::from_path(path) {
+        Ok(f @ (Format::Png | Format::Csv)) => Ok(f),
+        _ => Err(Error::UnsupportedExtension {
+            path: path.to_path_buf(),
+            allowed: Format::FIGURE_EXTENSIONS,
+        }),
     }
 }
 
@@ -87,11 +105,20 @@ pub fn export_grid(
     Ok((format, clamped))
 }
 
-/// Renders a montage and writes it as PNG, with the parameters in text chunks. Atomic. Returns
-/// per panel the cells a user expression needed clamped (see [`Montage::render_counted`]).
+/// Writes a montage as the extension says: `.png`, the annotated figure with the parameters in
+/// text chunks; `.csv`, a column per panel (and A − B), see [`Montage::columns`]. Atomic.
+/// Returns per panel the cells a user expression needed clamped (see [`Montage::grids`]).
 pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
-    require_png(path)?;
+    let format = figure_format(path)?;
     montage.params.validate()?;
+    if format == Format::Csv {
+        let grids = montage.grids();
+        let columns = montage.columns(&grids);
+        let named: Vec<(&str, &crate::Grid)> =
+            columns.iter().map(|(n, g)| (n.as_str(), *g)).collect();
+        csv::write_csv_columns(path, &named)?;
+        return Ok(grids.clamped);
+    }
     let mut meta = Metadata::software();
     let ids: Vec<&str> = montage.techniques.iter().map(|t| t.id()).collect();
     meta.push("Technique", &ids.join(","));

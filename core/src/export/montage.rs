@@ -3,11 +3,13 @@
 //! figure (A, B and A − B in a diverging map with its own colour bar). All have axis ticks in
 //! multiples of π, axis titles, a caption naming the parameters and a colour bar.
 
-use super::text::{HAlign, VAlign, draw_text, draw_text_vertical, line_height, text_width};
 use crate::colormap::Colormap;
 use crate::expr::Clamped;
-use crate::grid::{Field, GridSize};
+use crate::field::Field;
+use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
+use crate::raster::text::{HAlign, VAlign, draw_text, draw_text_vertical, line_height, text_width};
+use crate::raster::{frame, hline, vline};
 use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
 use crate::{Error, Result};
@@ -35,6 +37,17 @@ pub const Y_TICKS: [(f32, &str); 5] = [
     (-PI / 4.0, "−π/4"),
     (-PI / 2.0, "−π/2"),
 ];
+
+/// The grids of a montage (see [`Montage::grids`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MontageGrids {
+    /// One grid per panel, in panel order.
+    pub panels: Vec<Grid>,
+    /// Per panel, the cells a user expression needed clamped into [0, 1].
+    pub clamped: Vec<Clamped>,
+    /// A − B and its symmetric range m = max |A − B|, when the montage has a difference panel.
+    pub difference: Option<(Grid, f32)>,
+}
 
 /// A row of labelled heatmap panels with a shared colour bar.
 #[derive(Clone, Debug, PartialEq)]
@@ -131,12 +144,10 @@ impl Montage {
         let mut parts: Vec<String> = Vec::new();
         for t in self.shown() {
             let part = match t {
-                TechniqueRef::Builtin(Technique::ShadingOffset) => {
-                    Some(format!("shading offset s = {}", trim(p.offset)))
-                }
                 TechniqueRef::User(u) if !u.technique.params.is_empty() => {
                     Some(format!("{}: {}", u.technique.name, u.values_summary()))
                 }
+                t if t.uses().offset => Some(format!("shading offset s = {}", trim(p.offset))),
                 _ => None,
             };
             if let Some(part) = part.filter(|part| !parts.contains(part)) {
@@ -167,6 +178,45 @@ impl Montage {
         users
     }
 
+    /// The grids the montage shows, each `panel_size` cells a side: one per panel with the
+    /// cells a user expression needed clamped, and A − B with its symmetric range, from the
+    /// panels' grids where A and B are among them.
+    pub fn grids(&self) -> MontageGrids {
+        let size = GridSize::square(self.panel_size).expect("panel size is within grid limits");
+        let (panels, clamped): (Vec<_>, Vec<_>) = self
+            .techniques
+            .iter()
+            .map(|t| Field::new(t, self.params, self.quantity).evaluate_counted(size))
+            .unzip();
+        let difference = self.difference.as_ref().map(|(a, b)| {
+            let grid_of = |t: &TechniqueRef| match self.techniques.iter().position(|u| u == t) {
+                Some(k) => panels[k].clone(),
+                None => Field::new(t, self.params, self.quantity).evaluate(size),
+            };
+            grid_of(a).difference(&grid_of(b))
+        });
+        MontageGrids {
+            panels,
+            clamped,
+            difference,
+        }
+    }
+
+    /// The montage as named columns of values, for CSV: each panel under its technique's id,
+    /// then A − B as `A_minus_B`.
+    pub fn columns<'a>(&self, grids: &'a MontageGrids) -> Vec<(String, &'a Grid)> {
+        let mut columns: Vec<(String, &Grid)> = self
+            .techniques
+            .iter()
+            .map(|t| t.id().to_owned())
+            .zip(&grids.panels)
+            .collect();
+        if let (Some((a, b)), Some((diff, _))) = (&self.difference, &grids.difference) {
+            columns.push((format!("{a}_minus_{b}"), diff));
+        }
+        columns
+    }
+
     /// Draws the montage.
     pub fn render(&self) -> RgbImage {
         self.render_counted().0
@@ -175,6 +225,11 @@ impl Montage {
     /// Draws the montage, and says per panel how many cells a user expression needed clamped
     /// into [0, 1] (none for a built-in).
     pub fn render_counted(&self) -> (RgbImage, Vec<Clamped>) {
+        let MontageGrids {
+            panels: grids,
+            clamped,
+            difference,
+        } = self.grids();
         let n = self.panel_size;
         let l = Layout::new(self);
         let (nf, f, pad, tick, lh, top, gap, bar_w) =
@@ -195,18 +250,12 @@ impl Montage {
         );
 
         let lut = self.colormap.lut();
-        let size = GridSize::square(n).expect("panel size is within grid limits");
         let x_ticks: Vec<_> = X_TICKS
             .iter()
             .enumerate()
             .filter(|(k, _)| n >= 160 || k % 2 == 0)
             .map(|(_, t)| *t)
             .collect();
-        let (grids, clamped): (Vec<_>, Vec<_>) = self
-            .techniques
-            .iter()
-            .map(|t| Field::new(t, self.params, self.quantity).evaluate_counted(size))
-            .unzip();
         let top_px = top.round();
         for (p, (technique, grid)) in self.techniques.iter().zip(&grids).enumerate() {
             let x0 = (left + p as f32 * (nf + gap)).round();
@@ -234,14 +283,8 @@ impl Montage {
             self.quantity.label(),
         );
 
-        // The difference panel and its own colour bar, from the panels' grids where they are
-        // among them.
-        if let Some((a, b)) = &self.difference {
-            let grid_of = |t: &TechniqueRef| match self.techniques.iter().position(|u| u == t) {
-                Some(k) => grids[k].clone(),
-                None => Field::new(t, self.params, self.quantity).evaluate(size),
-            };
-            let (diff, m) = crate::colormap::difference(&grid_of(a), &grid_of(b));
+        // The difference panel and its own colour bar.
+        if let (Some((a, b)), Some((diff, m))) = (&self.difference, difference) {
             let dl = crate::colormap::diverging_lut();
             let to_unit = |v: f32| 0.5 + 0.5 * v / m;
             let x0 =
@@ -381,28 +424,6 @@ fn colorbar(
 fn trim(v: f32) -> String {
     let s = format!("{v:.4}");
     s.trim_end_matches('0').trim_end_matches('.').to_owned()
-}
-
-fn put(img: &mut RgbImage, x: i64, y: i64, c: [u8; 3]) {
-    if x >= 0 && y >= 0 && (x as u32) < img.width() && (y as u32) < img.height() {
-        img.put_pixel(x as u32, y as u32, Rgb(c));
-    }
-}
-
-fn hline(img: &mut RgbImage, x: i64, y: i64, len: i64, c: [u8; 3]) {
-    (0..len).for_each(|d| put(img, x + d, y, c));
-}
-
-fn vline(img: &mut RgbImage, x: i64, y: i64, len: i64, c: [u8; 3]) {
-    (0..len).for_each(|d| put(img, x, y + d, c));
-}
-
-/// A one-pixel rectangle outline.
-fn frame(img: &mut RgbImage, x: i64, y: i64, w: u32, h: u32, c: [u8; 3]) {
-    hline(img, x, y, w as i64, c);
-    hline(img, x, y + h as i64 - 1, w as i64, c);
-    vline(img, x, y, h as i64, c);
-    vline(img, x + w as i64 - 1, y, h as i64, c);
 }
 
 /// Where each part of a montage goes, in pixels.

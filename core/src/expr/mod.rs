@@ -63,31 +63,55 @@ struct File {
     param: Vec<ParamDecl>,
 }
 
+/// Why a declared parameter cannot be used (see [`check_params`]).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ParamError {
+    /// The name is not letters, digits and `_`, or names a built-in variable.
+    #[error("parameter name '{0}' is not allowed (letters, digits and _, not a built-in variable)")]
+    BadName(String),
+    /// The name is declared twice.
+    #[error("parameter '{0}' is declared twice")]
+    Twice(String),
+    /// The range is empty or not finite, or the default lies outside it.
+    #[error(
+        "parameter '{name}' needs finite min < max and a default between them (min {min}, max {max}, default {default})"
+    )]
+    BadRange {
+        /// The parameter.
+        name: String,
+        /// Its declared minimum.
+        min: f32,
+        /// Its declared maximum.
+        max: f32,
+        /// Its declared default.
+        default: f32,
+    },
+}
+
 /// Checks declared parameters: names of letters, digits and `_` that are not built-in variables
-/// and not repeated; finite `min < max` with the default between them. `Err` is one line.
-pub fn check_params(params: &[ParamDecl]) -> std::result::Result<(), String> {
+/// and not repeated; finite `min < max` with the default between them.
+pub fn check_params(params: &[ParamDecl]) -> std::result::Result<(), ParamError> {
     for (k, p) in params.iter().enumerate() {
         let name_ok = !p.name.is_empty()
             && !p.name.starts_with(|c: char| c.is_ascii_digit())
             && p.name.chars().all(|c| c.is_alphanumeric() || c == '_');
         if !name_ok || program::VARIABLES.iter().any(|(n, _)| *n == p.name) || p.name == "pi" {
-            return Err(format!(
-                "parameter name '{}' is not allowed (letters, digits and _, not a built-in variable)",
-                p.name
-            ));
+            return Err(ParamError::BadName(p.name.clone()));
         }
         if params[..k].iter().any(|q| q.name == p.name) {
-            return Err(format!("parameter '{}' is declared twice", p.name));
+            return Err(ParamError::Twice(p.name.clone()));
         }
         if !(p.min.is_finite()
             && p.max.is_finite()
             && p.min < p.max
             && (p.min..=p.max).contains(&p.default))
         {
-            return Err(format!(
-                "parameter '{}' needs finite min < max and a default between them (min {}, max {}, default {})",
-                p.name, p.min, p.max, p.default
-            ));
+            return Err(ParamError::BadRange {
+                name: p.name.clone(),
+                min: p.min,
+                max: p.max,
+                default: p.default,
+            });
         }
     }
     Ok(())
@@ -164,7 +188,7 @@ impl UserTechnique {
             message,
         };
         let f: File = toml::from_str(text).map_err(|e| bad(e.message().to_owned()))?;
-        check_params(&f.param).map_err(bad)?;
+        check_params(&f.param).map_err(|e| bad(e.to_string()))?;
         Self::new(&f.name, &f.expr, f.param, &f.description).map_err(|e| bad(format!("expr {e}")))
     }
 
@@ -229,9 +253,12 @@ impl UserTechnique {
 
     /// G for many configurations at once (as [`UserTechnique::g_cosines`] with no planar
     /// point, the same values), each instruction running over the whole slice.
-    pub fn g_many(&self, cosines: &[Cosines], params: &Params, values: &[f32]) -> Vec<f32> {
+    ///
+    /// # Panics
+    /// If `out` and `cosines` differ in length.
+    pub fn g_many(&self, cosines: &[Cosines], params: &Params, values: &[f32], out: &mut [f32]) {
+        assert_eq!(out.len(), cosines.len(), "one output per configuration");
         let consts = self.constants(params, values);
-        let mut out = vec![0.0f32; cosines.len()];
         let mut scratch = Vec::new();
         // Chunks keep the stack buffers small enough to stay in cache.
         for (chunk, cs) in out.chunks_mut(4096).zip(cosines.chunks(4096)) {
@@ -249,7 +276,6 @@ impl UserTechnique {
         }
         let mut clamped = Clamped::default();
         out.iter_mut().for_each(|v| *v = sanitize(*v, &mut clamped));
-        out
     }
 
     /// G at a planar point (clamped into the square first), clamped into [0, 1].
@@ -451,7 +477,8 @@ mod tests {
             })
             .collect();
         let p = Params::default();
-        let many = t.g_many(&cosines, &p, &[]);
+        let mut many = vec![f32::NAN; cosines.len()];
+        t.g_many(&cosines, &p, &[], &mut many);
         for (c, g) in cosines.iter().zip(&many) {
             assert!((t.g_cosines(*c, None, &p, &[]) - g).abs() < 1e-6);
         }

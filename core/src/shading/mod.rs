@@ -9,5 +9,5 @@ pub mod surface;
 
 pub use light::Light;
 pub use material::Material;
-pub use preview::{Geometry, Scene, export_sphere, render_row};
+pub use preview::{Geometry, Scene};
 pub use surface::{Surface, SurfaceKind};

@@ -14,14 +14,12 @@ use super::light::Light;
 use super::material::Material;
 use super::srgb;
 use super::surface::{Raw, Sampler, Surface, SurfaceKind, tilt, tilt_with};
-use crate::export::text::{HAlign, VAlign, draw_text, line_height};
 use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
-use crate::technique::Technique;
-use crate::technique_ref::{TechniqueRef, UserRef};
+use crate::technique_ref::TechniqueRef;
 use crate::{Error, Result};
 use glam::{Vec2, Vec3};
-use image::{Rgb, RgbImage};
+use image::RgbImage;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::f32::consts::PI;
@@ -32,6 +30,8 @@ pub const WO: Vec3 = Vec3::Z;
 pub const BACKGROUND: f32 = 0.02;
 /// The image plane spans [−FRAME, FRAME]², a little more than the sphere.
 const FRAME: f32 = 1.06;
+/// Pixels shaded together: their G is evaluated at once, and their buffers stay in cache.
+const BLOCK_PIXELS: usize = 1024;
 
 /// Everything the preview shows except the technique and its parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -266,87 +266,57 @@ impl Geometry {
     /// interpolated vertex normal) and Ng on the others.
     ///
     /// Per sample: cos y = Ns·ωi, cos(x + y) = Ng·ωi and |sin(x + y)| = sqrt(1 − cos²(x + y)),
-    /// with cos x and sin x from the cache, then G through [`Technique::prepare`] (a user
-    /// technique through [`TechniqueRef::g`]); the same values as [`TechniqueRef::g_vector`] on
-    /// the sample's vectors.
+    /// with cos x and sin x from the cache; then G for a block of whole pixels at once through
+    /// [`TechniqueRef::g_many`] (a user expression runs an instruction at a time over the
+    /// block): the same values as [`TechniqueRef::g_vector`] on the samples' vectors.
     pub fn shade(
         &self,
         technique: impl Into<TechniqueRef>,
         params: &Params,
         scene: &Scene,
     ) -> Vec<f32> {
-        match technique.into() {
-            TechniqueRef::Builtin(t) => self.shade_builtin(t, params, scene),
-            TechniqueRef::User(u) => self.shade_user(&u, params, scene),
-        }
-    }
-
-    /// [`Geometry::shade`] for a built-in technique: G per sample through [`Technique::prepare`].
-    fn shade_builtin(&self, technique: Technique, params: &Params, scene: &Scene) -> Vec<f32> {
+        let technique = technique.into();
         let wi = scene.light.direction();
         let e = PI * 2f32.powf(scene.exposure);
-        let g_of = technique.prepare(params);
+        let material = scene.material;
+        let tilt = self.tilt();
+        // Measured from the smooth normal, which on the low-poly surface is Ns itself.
         let smooth_reference =
-            technique == Technique::EstevezSmooth && self.surface.kind == SurfaceKind::LowPoly;
-        let material = scene.material;
-        let tilt = self.tilt();
-        let radiance = |s: &SampleGeom| -> f32 {
-            if !s.hit() {
-                return BACKGROUND;
-            }
-            let (ns, n_l, c) = self.sample_shading(s, wi, tilt);
-            let g = if smooth_reference {
-                // Measured from the smooth normal, which on the low-poly surface is Ns itself.
-                technique.g_vector_smooth(s.ng, s.ns, ns, wi, params)
-            } else {
-                g_of.g(c)
-            };
-            e * material.brdf_cos_with(ns, wi, WO, n_l) * g
-        };
-        if self.spp == 1 {
-            return self.samples.iter().map(radiance).collect();
-        }
-        let inv = 1.0 / self.spp as f32;
-        self.samples
-            .chunks_exact(self.spp as usize)
-            .map(|px| px.iter().map(radiance).sum::<f32>() * inv)
-            .collect()
-    }
-
-    /// [`Geometry::shade`] for a user technique: the expression runs over a block of samples at
-    /// once, an instruction at a time (see `Program::eval_row`), instead of once per sample;
-    /// each sample's shading is computed once and kept for the block.
-    fn shade_user(&self, u: &UserRef, params: &Params, scene: &Scene) -> Vec<f32> {
-        let wi = scene.light.direction();
-        let e = PI * 2f32.powf(scene.exposure);
-        let material = scene.material;
-        let tilt = self.tilt();
-        let miss = Cosines::planar(crate::Point::new(0.0, 0.0));
+            technique.reads_smooth_normal() && self.surface.kind == SurfaceKind::LowPoly;
+        let miss = Cosines::planar(Point::new(0.0, 0.0));
         let spp = self.spp as usize;
         let inv = 1.0 / self.spp as f32;
         let mut out = Vec::with_capacity(self.samples.len() / spp);
-        let (mut lobe, mut cosines) = (Vec::new(), Vec::new());
+        let (mut lobe, mut cosines, mut g) = (Vec::new(), Vec::new(), Vec::new());
         // Whole pixels per block, so that each pixel's samples stay together.
-        for block in self.samples.chunks(1024 * spp) {
+        for block in self.samples.chunks(BLOCK_PIXELS * spp) {
             lobe.clear();
             cosines.clear();
             for s in block {
-                // The lit lobe e · f · cos of a hit, waiting for its G; `None` for background.
+                // The lit lobe e · f · cos of a hit, waiting for its G; NaN marks background.
                 if s.hit() {
                     let (ns, n_l, c) = self.sample_shading(s, wi, tilt);
-                    lobe.push(Some(e * material.brdf_cos_with(ns, wi, WO, n_l)));
+                    lobe.push(e * material.brdf_cos_with(ns, wi, WO, n_l));
                     cosines.push(c);
                 } else {
-                    lobe.push(None);
+                    lobe.push(f32::NAN);
                     cosines.push(miss);
                 }
             }
-            let g = u.technique.g_many(&cosines, params, &u.values);
+            g.resize(cosines.len(), 0.0);
+            if smooth_reference {
+                // No tilt on the low-poly surface: the shading normal is the smooth one.
+                for (g, s) in g.iter_mut().zip(block) {
+                    *g = technique.g_vector_smooth(s.ng, s.ns, s.ns, wi, params);
+                }
+            } else {
+                technique.g_many(&cosines, params, &mut g);
+            }
             for (ls, gs) in lobe.chunks_exact(spp).zip(g.chunks_exact(spp)) {
                 let sum: f32 = ls
                     .iter()
                     .zip(gs)
-                    .map(|(l, &g)| l.map_or(BACKGROUND, |l| l * g))
+                    .map(|(&l, &g)| if l.is_nan() { BACKGROUND } else { l * g })
                     .sum();
                 out.push(sum * inv);
             }
@@ -438,102 +408,6 @@ pub fn plane_to_image(uv: Vec2, size: u32) -> Option<(u32, u32)> {
     let px = (uv.x / FRAME + 1.0) * 0.5 * s;
     let py = (1.0 - uv.y / FRAME) * 0.5 * s;
     ((0.0..s).contains(&px) && (0.0..s).contains(&py)).then_some((px as u32, py as u32))
-}
-
-/// Renders the preview — one technique's sphere, or a labelled row when given several — at the
-/// scene's size and samples, and writes it as PNG with its settings in text chunks. Atomic.
-/// Returns what was drawn, e.g. "chiang", "row (a)–(e)" or "row (a)–(e), mine".
-pub fn export_sphere(
-    path: &std::path::Path,
-    techniques: &[TechniqueRef],
-    params: &Params,
-    scene: &Scene,
-) -> Result<String> {
-    crate::export::require_png(path)?;
-    params.validate()?;
-    scene.validate()?;
-    let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
-    let (image, what) = match techniques {
-        [t] => (geometry.render(t, params, scene), t.id().to_owned()),
-        row => (
-            render_row(&geometry, row, params, scene),
-            row_description(row),
-        ),
-    };
-
-    let mut meta = crate::export::Metadata::software();
-    meta.push("Technique", &what);
-    for u in techniques.iter().filter_map(|t| t.user()) {
-        meta.push_user(u);
-    }
-    meta.push("Parameters", &params.summary());
-    meta.push("Surface", &format!("{:?}", scene.surface));
-    let light = format!(
-        "azimuth={} elevation={}",
-        scene.light.azimuth, scene.light.elevation
-    );
-    meta.push("Light", &light);
-    meta.push("Material", &format!("{:?}", scene.material));
-    let sampling = format!(
-        "size={} spp={} exposure={}",
-        scene.size, scene.spp, scene.exposure
-    );
-    meta.push("Sampling", &sampling);
-    crate::export::png::write_png(path, &image, &meta)?;
-    Ok(what)
-}
-
-/// What a row shows: "row (a)–(e)" for the figure's built-ins, then any user techniques by
-/// name ("row (a)–(e), mine").
-fn row_description(row: &[TechniqueRef]) -> String {
-    let last = row
-        .iter()
-        .rev()
-        .find_map(TechniqueRef::builtin)
-        .map(Technique::figure_letter);
-    let mut parts: Vec<String> = last.map(|l| format!("(a)–({l})")).into_iter().collect();
-    parts.extend(
-        row.iter()
-            .filter_map(|t| t.user())
-            .map(|u| u.technique.name.clone()),
-    );
-    format!("row {}", parts.join(", "))
-}
-
-/// A row of spheres, one per technique, labelled like Figure 3 of the talk.
-pub fn render_row(
-    geometry: &Geometry,
-    techniques: &[TechniqueRef],
-    params: &Params,
-    scene: &Scene,
-) -> RgbImage {
-    let n = geometry.size;
-    let px = (n as f32 / 14.0).clamp(11.0, 28.0);
-    let label_h = (line_height(px) * 1.4).ceil() as u32;
-    let gap = (n / 24).max(4);
-    let count = techniques.len() as u32;
-    let width = count * n + (count + 1) * gap;
-    let height = n + label_h + 2 * gap;
-    let bg = srgb::encode_u8(BACKGROUND);
-    let mut img = RgbImage::from_pixel(width, height, Rgb([bg; 3]));
-    for (k, t) in techniques.iter().enumerate() {
-        let x0 = gap + k as u32 * (n + gap);
-        let sphere = geometry.render(t, params, scene);
-        image::imageops::replace(&mut img, &sphere, x0 as i64, (gap + label_h) as i64);
-        let centre = (
-            x0 as f32 + n as f32 / 2.0,
-            gap as f32 + label_h as f32 / 2.0,
-        );
-        draw_text(
-            &mut img,
-            &t.panel_label(),
-            centre,
-            px,
-            (HAlign::Center, VAlign::Middle),
-            [230, 230, 230],
-        );
-    }
-    img
 }
 
 #[cfg(test)]

@@ -11,50 +11,148 @@
 //! visible the ratio is taken as its limit +∞ (each factor is guarded by the smallest positive
 //! normal f32), so G = 1.
 
-use crate::framework::Cosines;
-use crate::grid::{Columns, Row};
+use super::{CULLED, Columns, Info, Row, Spec, Uses};
+use crate::framework::{Cosines, Point};
+use crate::ir::{Body, Expr, add, clamp, cos_xy, cos_y, div, max, mul, num, sub, var};
 use crate::params::Params;
+
+/// (d) Chiang et al. 2019.
+pub struct Chiang;
+
+static INFO: Info = Info {
+    id: "chiang",
+    aliases: &["cosine", "cosine-compensation"],
+    name: "Chiang",
+    formula: "g = clamp(min(1, cos(x+y) / (cos x · cos y)), 0, 1); G = V · (−g³ + g² + g)",
+    citation: "Chiang, Li & Burley 2019, \"Taming the Shadow Terminator\", SIGGRAPH 2019 Talks",
+    moonray: Some("cosine compensation"),
+    lesson: None,
+    uses: Uses {
+        smoothing: true,
+        ..Uses::NOTHING
+    },
+    culls: true,
+    colour: [0, 158, 115],
+};
+
+impl Spec for Chiang {
+    fn info(&self) -> &'static Info {
+        &INFO
+    }
+
+    fn g(&self, c: Cosines, p: &Params) -> f32 {
+        g(c, p)
+    }
+
+    /// 1 / cos x.
+    fn column(&self, cos_x: f32, _sin_x: f32, _p: &Params) -> f32 {
+        guarded_recip(cos_x, f32::MIN_POSITIVE)
+    }
+
+    /// `cols.k` holds 1 / cos x.
+    fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, p: &Params) {
+        fill_ratio_row(out, cols, row, f32::MIN_POSITIVE, p.smoothing);
+    }
+
+    fn body(&self, p: &Params) -> Body {
+        let per_x = |lets: &mut Vec<_>| {
+            lets.push(("cos_x", clamp(Expr::Dot("ng", "ns"), 0.0, 1.0)));
+            var("cos_x")
+        };
+        ratio_body(per_x, f32::MIN_POSITIVE, p.smoothing)
+    }
+
+    fn why(&self, at: Point, c: Cosines, _p: &Params) -> String {
+        if c.visible() && at.y <= 0.0 {
+            return "light on the Ng side of Ns (y ≤ 0): no dimming".to_owned();
+        }
+        why_ratio(c, c.cos_x, "cos x")
+    }
+}
 
 /// −g³ + g² + g, written g · (1 + g · (1 − g)): Chiang's smoothing, monotone on [0, 1] with
 /// fixed points 0 and 1.
 #[inline(always)]
-pub(crate) fn smooth(g: f32) -> f32 {
+fn smooth(g: f32) -> f32 {
     g * (1.0 + g * (1.0 - g))
 }
 
-/// 1 / max(v, smallest positive normal f32): a reciprocal that is finite for v ≤ 0.
+/// 1 / max(v, floor): a reciprocal that is finite for v ≤ 0.
 #[inline(always)]
-pub(crate) fn guarded_recip(v: f32, floor: f32) -> f32 {
+pub(super) fn guarded_recip(v: f32, floor: f32) -> f32 {
     1.0 / v.max(floor)
 }
 
 /// G of Chiang et al. 2019 (Eq. 1, optionally smoothed).
 pub fn g(c: Cosines, p: &Params) -> f32 {
-    let k = column(c.cos_x, c.sin_x, p);
-    let ratio = c.cos_xy * k * guarded_recip(c.cos_y, f32::MIN_POSITIVE);
+    ratio_g(c.cos_x, c, f32::MIN_POSITIVE, p.smoothing)
+}
+
+/// G = smooth(clamp(cos(x + y) / (max(floor, per_x) · max(floor, cos y)), 0, 1)), the formula
+/// shared with the sine technique (`per_x` is cos x here, sin x there).
+#[inline(always)]
+pub(super) fn ratio_g(per_x: f32, c: Cosines, floor: f32, smoothing: bool) -> f32 {
+    let ratio = c.cos_xy * guarded_recip(per_x, floor) * guarded_recip(c.cos_y, floor);
     let g = ratio.clamp(0.0, 1.0);
-    if p.smoothing { smooth(g) } else { g }
+    if smoothing { smooth(g) } else { g }
 }
 
-/// The per-column factor 1 / cos x.
-pub(crate) fn column(cos_x: f32, _sin_x: f32, _p: &Params) -> f32 {
-    guarded_recip(cos_x, f32::MIN_POSITIVE)
-}
-
-/// Fills one grid row; `cols.k` holds 1 / cos x.
-pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row, smoothing: bool) {
-    let inv_cos_y = guarded_recip(row.cos_y, f32::MIN_POSITIVE);
-    if smoothing {
+/// Fills one grid row of the ratio; `cols.k` holds the per-column reciprocal
+/// 1 / max(floor, per_x).
+pub(super) fn fill_ratio_row(out: &mut [f32], cols: &Columns, row: Row, floor: f32, smooth: bool) {
+    let inv_cos_y = guarded_recip(row.cos_y, floor);
+    if smooth {
         fill::<true>(out, cols, row, inv_cos_y);
     } else {
         fill::<false>(out, cols, row, inv_cos_y);
     }
 }
 
-/// The ratio-and-clamp loop shared with the sine technique: `cols.k` holds the per-column
-/// reciprocal, `inv_row` the per-row one.
+/// The snippet body of the ratio: cos(x + y) and cos y, then the `let`s `per_x` pushes and the
+/// factor it returns (cos x or sin x), the clamped ratio as `g`, and the result (smoothed or
+/// not).
+pub(super) fn ratio_body(
+    per_x: impl FnOnce(&mut Vec<(&'static str, Expr)>) -> Expr,
+    floor: f32,
+    smoothing: bool,
+) -> Body {
+    let mut lets = vec![("cos_xy", cos_xy()), ("cos_y", cos_y())];
+    let per_x = per_x(&mut lets);
+    let ratio = mul(
+        mul(var("cos_xy"), div(num(1.0), max(per_x, num(floor)))),
+        div(num(1.0), max(var("cos_y"), num(floor))),
+    );
+    lets.push(("g", clamp(ratio, 0.0, 1.0)));
+    // −g³ + g² + g, written g (1 + g (1 − g)) as `smooth` does; or g alone.
+    let result = if smoothing {
+        mul(
+            var("g"),
+            add(num(1.0), mul(var("g"), sub(num(1.0), var("g")))),
+        )
+    } else {
+        var("g")
+    };
+    Body::new(lets, result)
+}
+
+/// What the ratio does at a point, for the Figure 2 panel; `per_x` is cos x or sin x, named
+/// `name`.
+pub(super) fn why_ratio(c: Cosines, per_x: f32, name: &str) -> String {
+    if !c.visible() {
+        return CULLED.to_owned();
+    }
+    let ratio = c.cos_xy / (per_x * c.cos_y).max(f32::MIN_POSITIVE);
+    if ratio >= 1.0 {
+        format!("cos(x+y) / ({name} · cos y) = {ratio:.3} ≥ 1: untouched")
+    } else {
+        format!("cos(x+y) / ({name} · cos y) = {ratio:.3}: dimmed")
+    }
+}
+
+/// The ratio-and-clamp loop: `cols.k` holds the per-column reciprocal, `inv_row` the per-row
+/// one.
 #[inline(always)]
-pub(crate) fn fill<const SMOOTH: bool>(out: &mut [f32], cols: &Columns, row: Row, inv_row: f32) {
+fn fill<const SMOOTH: bool>(out: &mut [f32], cols: &Columns, row: Row, inv_row: f32) {
     let iter = out
         .iter_mut()
         .zip(&cols.cos_x)
@@ -70,7 +168,6 @@ pub(crate) fn fill<const SMOOTH: bool>(out: &mut [f32], cols: &Columns, row: Row
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::framework::Point;
     use std::f32::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_4};
 
     const PI_12: f32 = std::f32::consts::PI / 12.0;

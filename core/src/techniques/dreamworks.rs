@@ -12,9 +12,97 @@
 //! (d = sin α everywhere). If d ≤ 0 (α = δ = 0) there is no band and G = V; d is guarded by the
 //! smallest positive normal f32 to get that.
 
-use crate::framework::Cosines;
-use crate::grid::{Columns, Row};
+use super::{Columns, Info, Row, Spec, Uses};
+use crate::framework::{Cosines, Point};
+use crate::ir::{Body, Expr, add, clamp, cos_xy, div, max, mul, num, sub, var};
 use crate::params::Params;
+
+/// (e) Deshmukh & Green 2020.
+pub struct DreamWorks;
+
+static INFO: Info = Info {
+    id: "dreamworks",
+    aliases: &["targeted", "custom"],
+    name: "DreamWorks",
+    formula: "d = lerp(sin(α+δ), sin α, cos x); t = clamp(cos(x+y) / d, 0, 1); G = t²(3 − 2t)",
+    citation: "Deshmukh & Green 2020, \"Predictable and Targeted Softening of the Shadow Terminator\", SIGGRAPH 2020 Talks",
+    moonray: Some("custom"),
+    lesson: None,
+    uses: Uses {
+        alpha_delta: true,
+        ..Uses::NOTHING
+    },
+    culls: true,
+    colour: [240, 228, 66],
+};
+
+impl Spec for DreamWorks {
+    fn info(&self) -> &'static Info {
+        &INFO
+    }
+
+    fn g(&self, c: Cosines, p: &Params) -> f32 {
+        g(c, p)
+    }
+
+    /// sin α and sin(α + δ) once for all points.
+    fn g_many(&self, c: &[Cosines], p: &Params, out: &mut [f32]) {
+        let (sin_alpha, sin_alpha_delta) = (p.sin_alpha(), p.sin_alpha_delta());
+        for (o, &c) in out.iter_mut().zip(c) {
+            *o = g_from_sines(c, sin_alpha, sin_alpha_delta);
+        }
+    }
+
+    /// 1 / d.
+    fn column(&self, cos_x: f32, _sin_x: f32, p: &Params) -> f32 {
+        1.0 / threshold(cos_x, p).max(f32::MIN_POSITIVE)
+    }
+
+    /// `cols.k` holds 1 / d.
+    fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, _p: &Params) {
+        let iter = out
+            .iter_mut()
+            .zip(&cols.cos_x)
+            .zip(&cols.sin_x)
+            .zip(&cols.k);
+        for (((o, &cx), &sx), &inv_d) in iter {
+            let c = cx * row.cos_y - sx * row.sin_y;
+            *o = smoothstep(c, inv_d);
+        }
+    }
+
+    fn body(&self, p: &Params) -> Body {
+        let mut lets = vec![("cos_x", clamp(Expr::Dot("ng", "ns"), 0.0, 1.0))];
+        let d = add(
+            mul(sub(num(1.0), var("cos_x")), num(p.sin_alpha_delta())),
+            mul(var("cos_x"), num(p.sin_alpha())),
+        );
+        lets.push(("d", d));
+        let t = mul(
+            cos_xy(),
+            div(num(1.0), max(var("d"), num(f32::MIN_POSITIVE))),
+        );
+        lets.push(("t", clamp(t, 0.0, 1.0)));
+        let result = mul(
+            mul(var("t"), var("t")),
+            sub(num(3.0), mul(num(2.0), var("t"))),
+        );
+        Body::new(lets, result)
+    }
+
+    fn why(&self, _at: Point, c: Cosines, p: &Params) -> String {
+        if !c.visible() {
+            return super::CULLED.to_owned();
+        }
+        let d = threshold(c.cos_x, p);
+        let (verdict, what) = if c.cos_xy >= d {
+            ("≥", "outside the band, untouched")
+        } else {
+            ("<", "inside the band, smoothstep")
+        };
+        format!("cos(x+y) = {:.3} {verdict} d = {d:.3}: {what}", c.cos_xy)
+    }
+}
 
 /// The smoothstep t² (3 − 2t) of t = clamp(cos(x + y) / d, 0, 1), given 1 / d.
 #[inline(always)]
@@ -39,34 +127,15 @@ pub fn g(c: Cosines, p: &Params) -> f32 {
     g_from_sines(c, p.sin_alpha(), p.sin_alpha_delta())
 }
 
-/// G from precomputed sin α and sin(α + δ), for hot loops (see [`crate::Prepared`]).
+/// G from precomputed sin α and sin(α + δ), for hot loops (see [`Spec::g_many`]).
 pub fn g_from_sines(c: Cosines, sin_alpha: f32, sin_alpha_delta: f32) -> f32 {
     let d = threshold_from_sines(c.cos_x, sin_alpha, sin_alpha_delta);
     smoothstep(c.cos_xy, 1.0 / d.max(f32::MIN_POSITIVE))
 }
 
-/// The per-column factor 1 / d.
-pub(crate) fn column(cos_x: f32, _sin_x: f32, p: &Params) -> f32 {
-    1.0 / threshold(cos_x, p).max(f32::MIN_POSITIVE)
-}
-
-/// Fills one grid row; `cols.k` holds 1 / d.
-pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
-    let iter = out
-        .iter_mut()
-        .zip(&cols.cos_x)
-        .zip(&cols.sin_x)
-        .zip(&cols.k);
-    for (((o, &cx), &sx), &inv_d) in iter {
-        let c = cx * row.cos_y - sx * row.sin_y;
-        *o = smoothstep(c, inv_d);
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::framework::Point;
     use std::f32::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_6};
 
     #[test]

@@ -13,13 +13,60 @@
 //! near c = 1. α² is capped at the largest f32, so at x = π/2 unclamped G is 1 only for
 //! ωi = Ng and vanishes (below 1e-18) elsewhere, following its limit.
 
-use crate::framework::Cosines;
-use crate::grid::{Columns, Row};
+use super::{CULLED, Columns, Info, Row, Spec, Uses};
+use crate::framework::{Cosines, Point};
+use crate::ir::{Body, Expr, add, clamp, cos_sin_x, cos_xy, div, max, min, mul, num, select, var};
 use crate::params::Params;
+
+/// (c) Conty Estevez et al. 2019.
+pub struct Estevez;
+
+static INFO: Info = Info {
+    id: "estevez",
+    aliases: &["ggx"],
+    name: "Conty Estevez",
+    formula: "α² = clamp(tan²x / 8, 0, 1); G = V · 2 / (1 + sqrt(1 + α² tan²(x+y)))",
+    citation: "Conty Estevez, Lecocq & Stein 2019, \"A Microfacet-Based Shadowing Function to Solve the Bump Terminator Problem\", Ray Tracing Gems ch. 12",
+    moonray: Some("GGX"),
+    lesson: None,
+    uses: Uses {
+        clamp_alpha2: true,
+        ..Uses::NOTHING
+    },
+    culls: true,
+    colour: [86, 180, 233],
+};
+
+impl Spec for Estevez {
+    fn info(&self) -> &'static Info {
+        &INFO
+    }
+
+    fn g(&self, c: Cosines, p: &Params) -> f32 {
+        g(c, p)
+    }
+
+    /// α² per column.
+    fn column(&self, cos_x: f32, sin_x: f32, p: &Params) -> f32 {
+        alpha2(cos_x, sin_x, p)
+    }
+
+    fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, _p: &Params) {
+        fill_row(out, cols, row);
+    }
+
+    fn body(&self, p: &Params) -> Body {
+        body(p)
+    }
+
+    fn why(&self, _at: Point, c: Cosines, p: &Params) -> String {
+        why(c, p)
+    }
+}
 
 /// G of Conty Estevez et al. 2019.
 pub fn g(c: Cosines, p: &Params) -> f32 {
-    masking(column(c.cos_x, c.sin_x, p), c.cos_xy, c.sin_xy)
+    masking(alpha2(c.cos_x, c.sin_x, p), c.cos_xy, c.sin_xy)
 }
 
 /// Smith GGX masking 2c / (c + sqrt(c² + α² s²)) for c > 0, else 0.
@@ -28,11 +75,6 @@ fn masking(alpha2: f32, c: f32, s: f32) -> f32 {
     // sqrt(c² + α² s²) ≥ c mathematically; the max keeps it so when c² underflows.
     let g = 2.0 * c / (c + (c * c + alpha2 * (s * s)).sqrt().max(c));
     if c > 0.0 { g } else { 0.0 }
-}
-
-/// The per-column factor: α².
-pub(crate) fn column(cos_x: f32, sin_x: f32, p: &Params) -> f32 {
-    alpha2(cos_x, sin_x, p)
 }
 
 /// The roughness the bump is read as: α² = tan²x / 8, clamped to [0, 1] when asked, and never
@@ -52,7 +94,7 @@ pub fn alpha2(cos_x: f32, sin_x: f32, p: &Params) -> f32 {
 }
 
 /// Fills one grid row; `cols.k` holds α². sin(x + y) = sin x cos y + cos x sin y.
-pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
+pub(super) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
     let iter = out
         .iter_mut()
         .zip(&cols.cos_x)
@@ -63,6 +105,55 @@ pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
         let s = sx * row.cos_y + cx * row.sin_y;
         *o = masking(alpha2, c, s);
     }
+}
+
+/// The snippet body: α² from the vectors as [`alpha2`] forms it, then [`masking`].
+pub(super) fn body(p: &Params) -> Body {
+    let mut lets = Vec::new();
+    cos_sin_x(&mut lets);
+    let tan2_over_8 = div(
+        div(
+            mul(var("sin_x"), var("sin_x")),
+            mul(var("cos_x"), var("cos_x")),
+        ),
+        num(8.0),
+    );
+    let alpha2 = select(
+        var("cos_x"),
+        num(0.0),
+        false,
+        min(tan2_over_8, num(f32::MAX)),
+        num(f32::MAX),
+    );
+    let alpha2 = if p.clamp_alpha2 {
+        clamp(alpha2, 0.0, 1.0)
+    } else {
+        alpha2
+    };
+    lets.push(("alpha2", alpha2));
+    lets.push(("c", cos_xy()));
+    lets.push(("s", min(Expr::CrossLen("ng", "wi"), num(1.0))));
+    let root = Expr::Sqrt(
+        add(
+            mul(var("c"), var("c")),
+            mul(var("alpha2"), mul(var("s"), var("s"))),
+        )
+        .into(),
+    );
+    lets.push((
+        "g",
+        div(mul(num(2.0), var("c")), add(var("c"), max(root, var("c")))),
+    ));
+    Body::new(lets, select(var("c"), num(0.0), false, var("g"), num(0.0)))
+}
+
+/// What the masking does at a point, for the Figure 2 panel.
+pub(super) fn why(c: Cosines, p: &Params) -> String {
+    if !c.visible() {
+        return CULLED.to_owned();
+    }
+    let a2 = alpha2(c.cos_x, c.sin_x, p);
+    format!("bump read as roughness α² = {a2:.3}; Smith masking of ωi dims it")
 }
 
 #[cfg(test)]

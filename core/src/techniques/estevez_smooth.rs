@@ -10,30 +10,78 @@
 //! preview's low-poly surface shows.
 
 use super::estevez;
-use crate::framework::Cosines;
-use crate::grid::{Columns, Row};
+use super::{Columns, Info, Row, Spec, Uses};
+use crate::framework::{Cosines, Point};
+use crate::ir::Body;
 use crate::params::Params;
 
-/// G in the planar framework (N = Ng): Conty Estevez.
-pub fn g(c: Cosines, p: &Params) -> f32 {
-    estevez::g(c, p)
-}
+/// Conty Estevez measured from the smooth normal.
+pub struct EstevezSmooth;
 
-/// G given the cosines measured from the smooth normal and the true visibility.
-pub fn g_smooth(from_smooth: Cosines, visible: bool, p: &Params) -> f32 {
-    if visible {
-        estevez::g(from_smooth, p)
-    } else {
-        0.0
+static INFO: Info = Info {
+    id: "estevez-smooth",
+    aliases: &["cycles", "ggx-smooth"],
+    name: "Estevez (smooth N)",
+    formula: "Conty Estevez with x and ∠(N, ωi) measured from the smooth normal N (N = Ng in the plane); V from Ng",
+    citation: "Blender Cycles 4.5's Conty Estevez et al. 2019, measured from the smooth normal",
+    moonray: None,
+    lesson: Some(
+        "On a tessellated surface without a bump map it does nothing: see the Low-poly preview.",
+    ),
+    uses: Uses {
+        clamp_alpha2: true,
+        ..Uses::NOTHING
+    },
+    culls: true,
+    colour: [120, 200, 255],
+};
+
+impl Spec for EstevezSmooth {
+    fn info(&self) -> &'static Info {
+        &INFO
     }
-}
 
-/// As Conty Estevez: α² per column.
-pub(crate) fn column(cos_x: f32, sin_x: f32, p: &Params) -> f32 {
-    estevez::column(cos_x, sin_x, p)
-}
+    /// In the planar framework (N = Ng): Conty Estevez.
+    fn g(&self, c: Cosines, p: &Params) -> f32 {
+        estevez::g(c, p)
+    }
 
-/// As Conty Estevez.
-pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
-    estevez::fill_row(out, cols, row);
+    fn reads_smooth_normal(&self) -> bool {
+        true
+    }
+
+    /// Conty Estevez on the cosines measured from the smooth normal, times the true visibility.
+    fn g_smooth(&self, from_ng: Cosines, from_smooth: Cosines, p: &Params) -> f32 {
+        if from_ng.visible() {
+            estevez::g(from_smooth, p)
+        } else {
+            0.0
+        }
+    }
+
+    /// As Conty Estevez: α² per column.
+    fn column(&self, cos_x: f32, sin_x: f32, p: &Params) -> f32 {
+        estevez::alpha2(cos_x, sin_x, p)
+    }
+
+    /// As Conty Estevez.
+    fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, _p: &Params) {
+        estevez::fill_row(out, cols, row);
+    }
+
+    /// As Conty Estevez; the caller passes the smooth normal as `ng` (see the notes).
+    fn body(&self, p: &Params) -> Body {
+        estevez::body(p)
+    }
+
+    fn snippet_notes(&self) -> &'static [&'static str] {
+        &[
+            "For Cycles 4.5's behaviour pass the smooth (interpolated) normal as ng, and multiply by",
+            "[dot(true Ng, wi) > 0] yourself: both angles are measured from the smooth normal.",
+        ]
+    }
+
+    fn why(&self, _at: Point, c: Cosines, p: &Params) -> String {
+        estevez::why(c, p)
+    }
 }

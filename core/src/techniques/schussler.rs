@@ -18,9 +18,62 @@
 //! which holds for any vectors, coplanar or not. A zero denominator (cos y = 0 with y > 0) is
 //! guarded by the smallest positive f32; cos x = 0 gives 0, the limit.
 
-use crate::framework::Cosines;
-use crate::grid::{Columns, Row};
+use super::{CULLED, Columns, Info, Row, Spec, Uses};
+use crate::framework::{Cosines, Point};
+use crate::ir::{
+    Body, Expr, add, clamp, cos_sin_x, cos_xy, cos_y, div, max, min, mul, num, select, sub, var,
+};
 use crate::params::Params;
+
+/// Schüssler et al. 2017's G1p.
+pub struct Schussler;
+
+static INFO: Info = Info {
+    id: "schussler",
+    aliases: &["g1p", "microfacet-normal-mapping"],
+    name: "Schüssler",
+    formula: "G1p = H(cos y) · min(1, cos x · max(cos(x+y), 0) / (cos y + max(−sin y, 0) · sin x))",
+    citation: "Schüssler, Hanika, Jung & Dachsbacher 2017, \"Microfacet-based Normal Mapping for Robust Monte Carlo Path Tracing\", ACM TOG 36(6); as appleseed implements it",
+    moonray: None,
+    lesson: None,
+    uses: Uses::NOTHING,
+    culls: true,
+    colour: [213, 94, 0],
+};
+
+impl Spec for Schussler {
+    fn info(&self) -> &'static Info {
+        &INFO
+    }
+
+    /// G1p of Schüssler et al. 2017.
+    fn g(&self, c: Cosines, _p: &Params) -> f32 {
+        g1p(c.cos_x, c.sin_x, c.cos_y, c.cos_xy, wi_wt(c))
+    }
+
+    /// Fills one grid row: ωi·ωt = −sin y.
+    fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, _p: &Params) {
+        let wi_wt = -row.sin_y;
+        for ((o, &cx), &sx) in out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x) {
+            let c = cx * row.cos_y - sx * row.sin_y;
+            *o = g1p(cx, sx, row.cos_y, c, wi_wt);
+        }
+    }
+
+    fn body(&self, _p: &Params) -> Body {
+        body()
+    }
+
+    fn why(&self, _at: Point, c: Cosines, _p: &Params) -> String {
+        if !c.visible() {
+            return CULLED.to_owned();
+        }
+        format!(
+            "the tangent facet takes ωi·ωt = {:.3}; shadowing by the perturbed facet dims it",
+            wi_wt(c)
+        )
+    }
+}
 
 #[inline(always)]
 fn g1p(cos_x: f32, sin_x: f32, cos_y: f32, cos_xy: f32, wi_wt: f32) -> f32 {
@@ -33,29 +86,55 @@ pub fn wi_wt(c: Cosines) -> f32 {
     c.sin_x * c.cos_xy - c.cos_x * c.wi_t
 }
 
-/// G1p of Schüssler et al. 2017.
-pub fn g(c: Cosines, _p: &Params) -> f32 {
-    g1p(c.cos_x, c.sin_x, c.cos_y, c.cos_xy, wi_wt(c))
-}
-
-/// Nothing beyond cos x and sin x varies per column.
-pub(crate) fn column(_cos_x: f32, _sin_x: f32, _p: &Params) -> f32 {
-    1.0
-}
-
-/// Fills one grid row: ωi·ωt = −sin y.
-pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
-    let wi_wt = -row.sin_y;
-    for ((o, &cx), &sx) in out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x) {
-        let c = cx * row.cos_y - sx * row.sin_y;
-        *o = g1p(cx, sx, row.cos_y, c, wi_wt);
-    }
+/// The snippet body: ωi·t̂ from the vectors, then ωi·ωt and G1p as [`g1p`] forms them.
+fn body() -> Body {
+    let mut lets = Vec::new();
+    cos_sin_x(&mut lets);
+    lets.push(("cos_y", cos_y()));
+    lets.push(("cos_xy", cos_xy()));
+    // ωi·t̂ with t̂ = (Ns − (Ng·Ns) Ng) / |Ng × Ns|, the direction Ns leans toward.
+    lets.push(("lean", Expr::CrossLen("ng", "ns")));
+    let along = sub(
+        Expr::Dot("ns", "wi"),
+        mul(var("dot_x"), Expr::Dot("ng", "wi")),
+    );
+    let wi_t = select(
+        var("lean"),
+        num(0.0),
+        false,
+        clamp(div(along, var("lean")), -1.0, 1.0),
+        num(0.0),
+    );
+    lets.push(("wi_t", wi_t));
+    // ωi·ωt for the tangent facet ωt = sin x · Ng − cos x · t̂.
+    lets.push((
+        "wi_wt",
+        sub(
+            mul(var("sin_x"), var("cos_xy")),
+            mul(var("cos_x"), var("wi_t")),
+        ),
+    ));
+    let den = max(
+        add(var("cos_y"), mul(max(var("wi_wt"), num(0.0)), var("sin_x"))),
+        num(f32::MIN_POSITIVE),
+    );
+    lets.push((
+        "ratio",
+        div(mul(var("cos_x"), max(var("cos_xy"), num(0.0))), den),
+    ));
+    let result = select(
+        var("cos_y"),
+        num(0.0),
+        false,
+        min(var("ratio"), num(1.0)),
+        num(0.0),
+    );
+    Body::new(lets, result)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::framework::Point;
     use std::f32::consts::{FRAC_PI_3, FRAC_PI_4, FRAC_PI_6};
 
     #[test]
@@ -64,15 +143,15 @@ mod tests {
         // x = π/4, y = π/12: cos x cos(x+y) / cos y = 0.70711 · 0.5 / 0.96593 = 0.3660254
         // (= (√3 − 1)/2, since cos(π/12) = (√6 + √2)/4).
         let c = Cosines::planar(Point::new(FRAC_PI_4, std::f32::consts::PI / 12.0));
-        assert!((g(c, &p) - 0.366_025_4).abs() < 1e-6);
+        assert!((Schussler.g(c, &p) - 0.366_025_4).abs() < 1e-6);
         // x = π/3, y = −π/6 (light between Ns and Ng, x + y = π/6):
         // cos x · cos(π/6) / (cos(π/6) + sin(π/6) · sin(π/3)) = 0.5 · 0.86603 / (0.86603 + 0.43301)
         // = 0.3333333.
         let c = Cosines::planar(Point::new(FRAC_PI_3, -FRAC_PI_6));
-        assert!((g(c, &p) - 1.0 / 3.0).abs() < 1e-6);
+        assert!((Schussler.g(c, &p) - 1.0 / 3.0).abs() < 1e-6);
         // x = 0: no bump, G = V.
-        assert_eq!(g(Cosines::planar(Point::new(0.0, 1.2)), &p), 1.0);
+        assert_eq!(Schussler.g(Cosines::planar(Point::new(0.0, 1.2)), &p), 1.0);
         // Below the horizon: 0.
-        assert_eq!(g(Cosines::planar(Point::new(1.0, 0.8)), &p), 0.0);
+        assert_eq!(Schussler.g(Cosines::planar(Point::new(1.0, 0.8)), &p), 0.0);
     }
 }

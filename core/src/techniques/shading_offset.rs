@@ -8,9 +8,67 @@
 //! surfaces alike. That is its lesson. V is kept (the renderer culls below Ng regardless). Since
 //! f ≥ 1 and cos is decreasing on [0, π/2], cos(f y) ≤ cos y and G ≤ 1.
 
-use crate::framework::Cosines;
-use crate::grid::{Columns, Row};
+use super::{CULLED, Columns, Info, Row, Spec, Uses};
+use crate::framework::{Cosines, Point};
+use crate::ir::{Body, Expr, cos_xy, cos_y, div, max, min, mul, num, select, var};
 use crate::params::Params;
+
+/// The shading offset.
+pub struct ShadingOffset;
+
+static INFO: Info = Info {
+    id: "shading-offset",
+    aliases: &["offset", "appleseed"],
+    name: "Shading offset",
+    formula: "f = 1 / (1 − 0.5 s); G = V · max(cos(f y), 0) / cos y (ignores x)",
+    citation: "appleseed's terminator correction, shipped in Blender Cycles as \"Shading Offset\"",
+    moonray: None,
+    lesson: Some(
+        "It ignores x — how far the bump leans — entirely: smooth and bumped surfaces darken alike.",
+    ),
+    uses: Uses {
+        offset: true,
+        ..Uses::NOTHING
+    },
+    culls: true,
+    colour: [0, 114, 178],
+};
+
+impl Spec for ShadingOffset {
+    fn info(&self) -> &'static Info {
+        &INFO
+    }
+
+    fn g(&self, c: Cosines, p: &Params) -> f32 {
+        g(c, p)
+    }
+
+    /// Fills one grid row: the squeeze is one number per row, the horizon cut per cell.
+    fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, p: &Params) {
+        let k = squeeze(row.cos_y, frequency(p));
+        for ((o, &cx), &sx) in out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x) {
+            let c = cx * row.cos_y - sx * row.sin_y;
+            *o = if c > 0.0 { k } else { 0.0 };
+        }
+    }
+
+    fn body(&self, p: &Params) -> Body {
+        let f = frequency(p);
+        let mut lets = vec![("cos_y", cos_y())];
+        let squeezed =
+            Expr::Cos(mul(num(f), Expr::Acos(min(var("cos_y"), num(1.0)).into())).into());
+        let k = min(div(max(squeezed, num(0.0)), var("cos_y")), num(1.0));
+        lets.push(("k", select(var("cos_y"), num(0.0), false, k, num(0.0))));
+        Body::new(lets, select(cos_xy(), num(0.0), false, var("k"), num(0.0)))
+    }
+
+    fn why(&self, _at: Point, c: Cosines, p: &Params) -> String {
+        if !c.visible() {
+            return CULLED.to_owned();
+        }
+        format!("cosine squeezed to cos({:.3} y), whatever x", frequency(p))
+    }
+}
 
 /// f = 1 / (1 − 0.5 s), with s clamped to [0, 1].
 pub fn frequency(p: &Params) -> f32 {
@@ -41,24 +99,9 @@ pub fn g(c: Cosines, p: &Params) -> f32 {
     }
 }
 
-/// Nothing varies per column.
-pub(crate) fn column(_cos_x: f32, _sin_x: f32, _p: &Params) -> f32 {
-    1.0
-}
-
-/// Fills one grid row: the squeeze is one number per row, the horizon cut per cell.
-pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row, p: &Params) {
-    let k = squeeze(row.cos_y, frequency(p));
-    for ((o, &cx), &sx) in out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x) {
-        let c = cx * row.cos_y - sx * row.sin_y;
-        *o = if c > 0.0 { k } else { 0.0 };
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::framework::Point;
     use std::f32::consts::{FRAC_PI_3, FRAC_PI_4};
 
     #[test]

@@ -9,41 +9,74 @@
 //! ε = 1e-9 guards both factors as MoonRay guards its divisions. At x = 0 the guard makes the
 //! ratio huge, so G = V: with no bump there is nothing to compensate.
 
-use super::chiang::{fill, guarded_recip, smooth};
-use crate::framework::Cosines;
-use crate::grid::{Columns, Row};
+use super::chiang::{fill_ratio_row, guarded_recip, ratio_body, ratio_g, why_ratio};
+use super::{Columns, Info, Row, Spec, Uses};
+use crate::framework::{Cosines, Point};
+use crate::ir::{Body, cos_sin_x, var};
 use crate::params::Params;
 
 /// The guard on both factors of the denominator.
 pub const EPSILON: f32 = 1e-9;
 
+/// MoonRay's sine compensation.
+pub struct Sine;
+
+static INFO: Info = Info {
+    id: "sine",
+    aliases: &["sine-compensation"],
+    name: "Sine",
+    formula: "g = clamp(min(1, cos(x+y) / (max(ε, cos y) · max(ε, sin x))), 0, 1); G = V · (−g³ + g² + g)",
+    citation: "MoonRay's sine compensation (Chiang 2019 with sin x for cos x)",
+    moonray: Some("sine compensation"),
+    lesson: None,
+    uses: Uses {
+        smoothing: true,
+        ..Uses::NOTHING
+    },
+    culls: true,
+    colour: [204, 121, 167],
+};
+
+impl Spec for Sine {
+    fn info(&self) -> &'static Info {
+        &INFO
+    }
+
+    fn g(&self, c: Cosines, p: &Params) -> f32 {
+        g(c, p)
+    }
+
+    /// 1 / max(ε, sin x).
+    fn column(&self, _cos_x: f32, sin_x: f32, _p: &Params) -> f32 {
+        guarded_recip(sin_x, EPSILON)
+    }
+
+    /// `cols.k` holds 1 / max(ε, sin x).
+    fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, p: &Params) {
+        fill_ratio_row(out, cols, row, EPSILON, p.smoothing);
+    }
+
+    fn body(&self, p: &Params) -> Body {
+        let per_x = |lets: &mut Vec<_>| {
+            cos_sin_x(lets);
+            var("sin_x")
+        };
+        ratio_body(per_x, EPSILON, p.smoothing)
+    }
+
+    fn why(&self, _at: Point, c: Cosines, _p: &Params) -> String {
+        why_ratio(c, c.sin_x, "sin x")
+    }
+}
+
 /// G of MoonRay's sine compensation.
 pub fn g(c: Cosines, p: &Params) -> f32 {
-    let k = column(c.cos_x, c.sin_x, p);
-    let ratio = c.cos_xy * k * guarded_recip(c.cos_y, EPSILON);
-    let g = ratio.clamp(0.0, 1.0);
-    if p.smoothing { smooth(g) } else { g }
-}
-
-/// The per-column factor 1 / max(ε, sin x).
-pub(crate) fn column(_cos_x: f32, sin_x: f32, _p: &Params) -> f32 {
-    guarded_recip(sin_x, EPSILON)
-}
-
-/// Fills one grid row; `cols.k` holds 1 / max(ε, sin x).
-pub(crate) fn fill_row(out: &mut [f32], cols: &Columns, row: Row, smoothing: bool) {
-    let inv_cos_y = guarded_recip(row.cos_y, EPSILON);
-    if smoothing {
-        fill::<true>(out, cols, row, inv_cos_y);
-    } else {
-        fill::<false>(out, cols, row, inv_cos_y);
-    }
+    ratio_g(c.sin_x, c, EPSILON, p.smoothing)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::framework::Point;
     use std::f32::consts::{FRAC_PI_3, FRAC_PI_6};
 
     const PI_12: f32 = std::f32::consts::PI / 12.0;

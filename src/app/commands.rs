@@ -1,0 +1,160 @@
+//! The window's commands, each defined once: its label, tooltip and keyboard shortcut live
+//! here, and the menus, the controls, the shortcut handler and the help window all read them.
+//! What a command does is [`super::ExplorerApp::execute`].
+
+use egui::{Button, Context, Key, KeyboardShortcut, Modifiers, Ui};
+
+/// Something the user can ask the window to do from a menu, a button or the keyboard.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Command {
+    /// Open the export window for the current view.
+    Export,
+    /// Restore every setting to its default.
+    ResetAll,
+    /// Close the window (settings are saved).
+    Quit,
+    /// The Single view.
+    ViewSingle,
+    /// The Figure 1 view.
+    ViewFigure1,
+    /// The Compare view.
+    ViewCompare,
+    /// Select the previous technique.
+    PreviousTechnique,
+    /// Select the next technique.
+    NextTechnique,
+    /// Show the keyboard shortcuts.
+    Shortcuts,
+    /// Show the About window.
+    About,
+}
+
+impl Command {
+    /// Every command, in the order the shortcut handler tries them and the help window lists
+    /// them. A shortcut with more modifiers comes before one it contains (Ctrl+Shift+T before
+    /// Ctrl+T), since egui matches Ctrl+T on Ctrl+Shift+T too.
+    pub const ALL: [Command; 10] = [
+        Command::Export,
+        Command::PreviousTechnique,
+        Command::NextTechnique,
+        Command::ViewSingle,
+        Command::ViewFigure1,
+        Command::ViewCompare,
+        Command::ResetAll,
+        Command::Quit,
+        Command::Shortcuts,
+        Command::About,
+    ];
+
+    /// The text of its menu entry or button.
+    pub fn label(self) -> &'static str {
+        match self {
+            Command::Export => "Export…",
+            Command::ResetAll => "Reset all",
+            Command::Quit => "Quit",
+            Command::ViewSingle => "Single",
+            Command::ViewFigure1 => "Figure 1",
+            Command::ViewCompare => "Compare",
+            Command::PreviousTechnique => "Previous technique",
+            Command::NextTechnique => "Next technique",
+            Command::Shortcuts => "Keyboard shortcuts",
+            Command::About => "About",
+        }
+    }
+
+    /// What it does, in a sentence: the hover text of its entry and its line in the help.
+    pub fn tooltip(self) -> &'static str {
+        match self {
+            Command::Export => "Export the current view: PNG, CSV or EXR",
+            Command::ResetAll => "Restore every setting to its default",
+            Command::Quit => "Close the window (settings are saved)",
+            Command::ViewSingle => "Single view: one technique, large",
+            Command::ViewFigure1 => "Figure 1 view: panels (a)–(e) with linked axes",
+            Command::ViewCompare => "Compare view: A, B and their difference A − B",
+            Command::PreviousTechnique => "Select the previous technique",
+            Command::NextTechnique => "Select the next technique",
+            Command::Shortcuts => "This list",
+            Command::About => "The tool and the papers it draws",
+        }
+    }
+
+    /// Its keyboard shortcut, if it has one.
+    pub fn shortcut(self) -> Option<KeyboardShortcut> {
+        let ctrl = |key| Some(KeyboardShortcut::new(Modifiers::COMMAND, key));
+        match self {
+            Command::Export => ctrl(Key::E),
+            Command::Quit => ctrl(Key::Q),
+            Command::ViewSingle => ctrl(Key::Num1),
+            Command::ViewFigure1 => ctrl(Key::Num2),
+            Command::ViewCompare => ctrl(Key::Num3),
+            Command::PreviousTechnique => Some(KeyboardShortcut::new(
+                Modifiers::COMMAND | Modifiers::SHIFT,
+                Key::T,
+            )),
+            Command::NextTechnique => ctrl(Key::T),
+            Command::Shortcuts => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F1)),
+            Command::ResetAll | Command::About => None,
+        }
+    }
+
+    /// Its shortcut as the platform writes it (e.g. "Ctrl+E"), or "".
+    pub fn shortcut_text(self, ctx: &Context) -> String {
+        self.shortcut()
+            .map(|s| ctx.format_shortcut(&s))
+            .unwrap_or_default()
+    }
+
+    /// The commands whose shortcut was pressed this frame, consuming the key presses.
+    pub fn pressed(ctx: &Context) -> Vec<Command> {
+        Command::ALL
+            .into_iter()
+            .filter(|c| {
+                c.shortcut()
+                    .is_some_and(|s| ctx.input_mut(|i| i.consume_shortcut(&s)))
+            })
+            .collect()
+    }
+
+    /// A menu entry for the command, showing its shortcut and tooltip; whether it was
+    /// clicked.
+    pub fn menu_entry(self, ui: &mut Ui) -> bool {
+        let shortcut = self.shortcut_text(ui.ctx());
+        ui.add(Button::new(self.label()).shortcut_text(shortcut))
+            .on_hover_text(self.tooltip())
+            .clicked()
+    }
+
+    /// A compact button for the command, its shortcut in the tooltip; whether it was clicked.
+    pub fn button(self, ui: &mut Ui) -> bool {
+        ui.button(self.label())
+            .on_hover_text(self.hover_text(ui.ctx()))
+            .clicked()
+    }
+
+    /// The tooltip with the shortcut after it, e.g. "Select the next technique (Ctrl+T)".
+    pub fn hover_text(self, ctx: &Context) -> String {
+        match self.shortcut() {
+            Some(_) => format!("{} ({})", self.tooltip(), self.shortcut_text(ctx)),
+            None => self.tooltip().to_owned(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shortcuts_are_distinct_and_contained_ones_come_later() {
+        let shortcuts: Vec<_> = Command::ALL.iter().filter_map(|c| c.shortcut()).collect();
+        for (i, a) in shortcuts.iter().enumerate() {
+            for b in &shortcuts[i + 1..] {
+                assert_ne!(a, b);
+                // A later shortcut never has more modifiers on the same key than an earlier one.
+                if a.logical_key == b.logical_key {
+                    assert!(a.modifiers.contains(b.modifiers), "{a:?} before {b:?}");
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,33 @@
+//! The Single view: one technique's heatmap, large, with its colour legend.
+
+use super::ViewInputs;
+use crate::app::heatmap::PlotEvents;
+use egui::{Ui, vec2};
+
+/// One technique, large.
+#[derive(Default)]
+pub struct SingleView;
+
+impl SingleView {
+    /// Draws the view into the space `ui` has left.
+    pub fn ui(&mut self, ui: &mut Ui, v: &mut ViewInputs) -> PlotEvents {
+        let avail = ui.available_size();
+        let s = v.settings;
+        let id = s.technique;
+        let t = s.resolve(id);
+        let size = vec2(
+            (avail.x - ViewInputs::LEGEND_W).max(100.0),
+            (avail.y - 24.0).max(100.0),
+        );
+        let mut events = PlotEvents::default();
+        ui.horizontal_top(|ui| {
+            ui.vertical(|ui| {
+                let label = format!("{} — {}", t.panel_label(), t.name());
+                let texture = v.texture(id);
+                events = v.plot(ui, label, ("heatmap-single", t, texture), size, None);
+            });
+            v.legend.ui(ui, s.colormap, s.quantity, size.y);
+        });
+        events
+    }
+}

@@ -1,0 +1,16 @@
+//! Runs the real binary: every command, every kind of bad input, and the files it writes,
+//! decoded and checked against the core. One module per command, plus the failures shared by
+//! all of them and the user-defined techniques every command takes.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod errors;
+mod export;
+mod extras;
+mod figure;
+mod help;
+mod metrics;
+mod sphere;
+mod techniques;
+mod user;

@@ -287,38 +287,40 @@ impl Geometry {
         let spp = self.spp as usize;
         let inv = 1.0 / self.spp as f32;
         let mut out = Vec::with_capacity(self.samples.len() / spp);
-        let (mut lobe, mut cosines, mut g) = (Vec::new(), Vec::new(), Vec::new());
+        let block_len = BLOCK_PIXELS * spp;
+        let (mut lobe, mut cosines, mut g) = (
+            vec![0.0; block_len],
+            vec![miss; block_len],
+            vec![0.0; block_len],
+        );
         // Whole pixels per block, so that each pixel's samples stay together.
-        for block in self.samples.chunks(BLOCK_PIXELS * spp) {
-            lobe.clear();
-            cosines.clear();
-            for s in block {
+        for block in self.samples.chunks(block_len) {
+            let n = block.len();
+            let (lobe, cosines, g) = (&mut lobe[..n], &mut cosines[..n], &mut g[..n]);
+            for ((s, l), c) in block.iter().zip(lobe.iter_mut()).zip(cosines.iter_mut()) {
                 // The lit lobe e · f · cos of a hit, waiting for its G; NaN marks background.
-                if s.hit() {
+                (*l, *c) = if s.hit() {
                     let (ns, n_l, c) = self.sample_shading(s, wi, tilt);
-                    lobe.push(e * material.brdf_cos_with(ns, wi, WO, n_l));
-                    cosines.push(c);
+                    (e * material.brdf_cos_with(ns, wi, WO, n_l), c)
                 } else {
-                    lobe.push(f32::NAN);
-                    cosines.push(miss);
-                }
+                    (f32::NAN, miss)
+                };
             }
-            g.resize(cosines.len(), 0.0);
             if smooth_reference {
                 // No tilt on the low-poly surface: the shading normal is the smooth one.
                 for (g, s) in g.iter_mut().zip(block) {
                     *g = technique.g_vector_smooth(s.ng, s.ns, s.ns, wi, params);
                 }
             } else {
-                technique.g_many(&cosines, params, &mut g);
+                technique.g_many(cosines, params, g);
             }
-            for (ls, gs) in lobe.chunks_exact(spp).zip(g.chunks_exact(spp)) {
-                let sum: f32 = ls
-                    .iter()
-                    .zip(gs)
-                    .map(|(&l, &g)| if l.is_nan() { BACKGROUND } else { l * g })
-                    .sum();
-                out.push(sum * inv);
+            let radiance = |(&l, &g): (&f32, &f32)| if l.is_nan() { BACKGROUND } else { l * g };
+            if spp == 1 {
+                out.extend(lobe.iter().zip(g.iter()).map(radiance));
+            } else {
+                for (ls, gs) in lobe.chunks_exact(spp).zip(g.chunks_exact(spp)) {
+                    out.push(ls.iter().zip(gs).map(radiance).sum::<f32>() * inv);
+                }
             }
         }
         out

@@ -54,10 +54,10 @@ pub enum Command {
 pub struct ParamArgs {
     /// α in radians (DreamWorks softening width at x = 0) [default: 0.05].
     #[arg(long, value_name = "RAD", value_parser = parse_angle, allow_negative_numbers = true)]
-    pub alpha: Option<f32>,
+    pub alpha: Option<f64>,
     /// δ in radians, the lerp threshold (extra width toward x = π/2) [default: 0.1].
     #[arg(long, value_name = "RAD", value_parser = parse_angle, allow_negative_numbers = true)]
-    pub delta: Option<f32>,
+    pub delta: Option<f64>,
     /// Take α and δ from a preset: paper (0.05, 0.1), moonray (0.02, 0.13), eq3 (0.05, 0);
     /// --alpha and --delta override it.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
@@ -80,8 +80,17 @@ impl ParamArgs {
         if let Some(preset) = self.preset {
             p = p.with_preset(preset);
         }
-        p.alpha = self.alpha.unwrap_or(p.alpha);
-        p.delta = self.delta.unwrap_or(p.delta);
+        // α + δ < π/2 on the values as typed: f32 rounding could carry a sum just above π/2
+        // below it.
+        let alpha = self.alpha.unwrap_or(f64::from(p.alpha));
+        let delta = self.delta.unwrap_or(f64::from(p.delta));
+        if alpha + delta >= std::f64::consts::FRAC_PI_2 {
+            return Err(Error::AngleSumTooLarge {
+                sum: (alpha + delta).to_string(),
+            });
+        }
+        p.alpha = alpha as f32;
+        p.delta = delta as f32;
         p.smoothing = !self.no_smoothing;
         p.clamp_alpha2 = !self.no_clamp;
         p.offset = self.offset.unwrap_or(p.offset);
@@ -127,6 +136,11 @@ impl UserArgs {
             }
         };
         let mut values = t.defaults();
+        for (k, (name, _)) in self.values.iter().enumerate() {
+            if self.values[..k].iter().any(|(n, _)| n == name) {
+                return Err(Error::RepeatedParameter { name: name.clone() });
+            }
+        }
         for (name, v) in &self.values {
             let Some(k) = t.params.iter().position(|p| &p.name == name) else {
                 let names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
@@ -207,7 +221,7 @@ pub struct ExportArgs {
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
     /// Grid size, WxH cells (or N for N×N), each side 1 to 8192.
-    #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: GridSize,
     /// g (G itself) or shaded (G · cos y).
     #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
@@ -235,7 +249,7 @@ pub struct FigureArgs {
     #[arg(long, value_name = "A,B", value_parser = parse_pair)]
     pub compare: Option<(Pick, Pick)>,
     /// Add the other shipped techniques as panels (f)–(i) after (e) of Figure 1.
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["technique", "compare"])]
     pub extras: bool,
     /// A user technique: with neither --technique nor --compare it is a panel after the others.
     #[command(flatten)]
@@ -406,7 +420,7 @@ pub struct SphereArgs {
     #[arg(long, value_name = "N", default_value_t = 16)]
     pub spp: u32,
     /// Render the row (a) none to (e) dreamworks (and a user technique) instead of one technique.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "technique")]
     pub row: bool,
     /// With --row, add the other shipped techniques as (f)–(i) after (e).
     #[arg(long)]
@@ -485,8 +499,10 @@ fn parse_size(s: &str) -> Result<GridSize, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
 
-fn parse_angle(s: &str) -> Result<f32, String> {
-    match s.trim().parse::<f32>() {
+/// An angle as typed, in f64, so that α + δ is checked on what the user wrote, not on its f32
+/// rounding.
+fn parse_angle(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
         Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
         _ => Err("expected a finite angle in radians, at least 0".to_owned()),
     }
@@ -616,6 +632,13 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
 
 /// `sphere`: the preview of one technique or the row.
 fn sphere(a: SphereArgs) -> Result<(), Error> {
+    // clap counts --row's default as present, so `requires` cannot say this.
+    if a.extras && !a.row {
+        return Err(Error::OptionNotAllowed {
+            option: "--extras",
+            allowed: "only with --row (the extra spheres go after (e) of the row)",
+        });
+    }
     export::require_png(&a.out)?;
     let params = a.params.params()?;
     let scene = a.scene()?;
@@ -626,7 +649,35 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
         (true, _) => terminator_core::panels(a.extras, user.clone().map(Into::into)),
     };
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-    let what = export_sphere(&a.out, &techniques, &params, &scene)?;
+    // A bar on a terminal; nothing when stderr is a file or a pipe.
+    let what = if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        let style = indicatif::ProgressStyle::with_template(
+            "{msg} [{bar:40}] {percent:>3}% {elapsed} elapsed, {eta} left",
+        )
+        .expect("a valid template")
+        .progress_chars("=> ");
+        let bar = indicatif::ProgressBar::new(0)
+            .with_style(style)
+            .with_message("rendering");
+        let report = |done: u64, total: u64| {
+            bar.set_length(total);
+            bar.set_position(done);
+            if done == total {
+                bar.set_message("writing PNG");
+            }
+        };
+        let what = export::sphere::export_sphere_with_progress(
+            &a.out,
+            &techniques,
+            &params,
+            &scene,
+            &report,
+        );
+        bar.finish_and_clear();
+        what?
+    } else {
+        export_sphere(&a.out, &techniques, &params, &scene)?
+    };
     println!(
         "wrote {} (sphere, {what}, {} surface)",
         a.out.display(),
@@ -689,7 +740,7 @@ fn note_clamped(technique: &TechniqueRef, clamped: Clamped, size: GridSize) {
     if clamped.total() > 0 {
         eprintln!(
             "note: {}: {} of {} cells were clamped into [0, 1] ({} not finite, {} out of range)",
-            technique,
+            terminator_core::text::excerpt(technique.id(), 40),
             clamped.total(),
             size.cells(),
             clamped.non_finite,

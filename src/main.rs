@@ -2,5 +2,13 @@
 //! `figure` and `techniques` work headless.
 
 fn main() -> std::process::ExitCode {
+    // Ctrl-C or SIGTERM during a long export removes the unfinished temporary file and exits
+    // with 130 or 143; a file past `ulimit -f` fails with one line instead of killing the
+    // process. The window closes through eframe as before; a Ctrl-C to it just exits.
+    if let Err(err) = terminator_core::export::atomic::install_cleanup_on_signals() {
+        eprintln!(
+            "warning: cannot watch for Ctrl-C, an interrupted export may leave a temporary file: {err}"
+        );
+    }
     terminator_explorer::main_with_args(std::env::args_os())
 }

@@ -189,6 +189,26 @@ fn corrupt_saved_state_loads_defaults_with_a_note() {
 }
 
 #[test]
+fn an_over_long_saved_draft_is_dropped_with_a_note() {
+    // A session saved with a 100 000-character draft (say, from an older version without
+    // bounds): the window starts, keeps the last good version, and says what it dropped.
+    let mut app = ExplorerApp::default();
+    let id = app.settings.add_user(Default::default()).unwrap();
+    let good = app.settings.user_entry(id).unwrap().good.clone();
+    app.settings.user_entry_mut(id).unwrap().draft.expr = vec!["x"; 50_000].join("+");
+    let restored = ExplorerApp::from_saved(Some(&app.settings.to_json()));
+    let entry = restored
+        .settings
+        .user_entry(id)
+        .expect("the technique stays");
+    assert_eq!(entry.draft, good);
+    let note = restored.note.clone().expect("a note");
+    assert!(note.contains("draft") && note.contains("dropped"), "{note}");
+    let h = harness(restored);
+    h.get_by_label_contains("was dropped");
+}
+
+#[test]
 fn saved_state_restores_the_session() {
     let mut app = ExplorerApp::default();
     app.settings.technique = Technique::Sine.into();

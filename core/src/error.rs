@@ -33,12 +33,10 @@ pub enum Error {
         value: f32,
     },
     /// α + δ reaches the tangent plane, where the lerp threshold stops making sense.
-    #[error("alpha + delta = {sum} rad is too large: it must stay below π/2 (1.5708 rad)", sum = alpha + delta)]
+    #[error("alpha + delta = {sum} rad is too large: it must stay below π/2 (1.5708 rad)")]
     AngleSumTooLarge {
-        /// α in radians.
-        alpha: f32,
-        /// δ in radians.
-        delta: f32,
+        /// α + δ as the values were given (typed on the command line, or as stored).
+        sum: String,
     },
     /// A light direction that cannot be parsed or is out of range.
     #[error(
@@ -53,7 +51,8 @@ pub enum Error {
     UnknownLanguage(String),
     /// A user expression that does not compile.
     #[error(
-        "invalid expression '{source_text}' {error}: expected see `terminator-explorer export --help` for variables and functions"
+        "invalid expression '{}' {error}; see `terminator-explorer export --help` for variables and functions",
+        crate::text::excerpt_at(source_text, error.pos, 40)
     )]
     InvalidExpression {
         /// The expression as given.
@@ -82,6 +81,12 @@ pub enum Error {
         name: String,
         /// What the technique declares.
         allowed: &'static str,
+    },
+    /// A declared parameter set twice on the command line.
+    #[error("invalid option --param {name}=…: {name} is set twice; give each parameter once")]
+    RepeatedParameter {
+        /// The parameter.
+        name: String,
     },
     /// A parameter value outside the range its technique declares.
     #[error("invalid parameter value {assignment}: expected within the declared min and max")]
@@ -119,6 +124,26 @@ pub enum Error {
         path: PathBuf,
         /// What is wrong with it.
         message: String,
+    },
+    /// A path to read that is a directory, a device, a FIFO or a socket.
+    #[error("cannot read '{path}': it is not a regular file (a {what} must be one)", path = path.display())]
+    NotARegularFile {
+        /// The path.
+        path: PathBuf,
+        /// What kind of file was expected, e.g. "technique file".
+        what: &'static str,
+    },
+    /// A file larger than its kind allows.
+    #[error("cannot read '{path}': it is {size} bytes, and a {what} may be at most {max} bytes", path = path.display())]
+    FileTooLarge {
+        /// The path.
+        path: PathBuf,
+        /// What kind of file, e.g. "technique file".
+        what: &'static str,
+        /// Its size, or how much was read before stopping.
+        size: u64,
+        /// The limit.
+        max: u64,
     },
     /// A file that cannot be read.
     #[error("cannot read '{path}': {source}", path = path.display())]
@@ -160,7 +185,11 @@ impl Error {
     pub fn is_usage(&self) -> bool {
         !matches!(
             self,
-            Error::Io { .. } | Error::Encode { .. } | Error::Read { .. }
+            Error::Io { .. }
+                | Error::Encode { .. }
+                | Error::Read { .. }
+                | Error::NotARegularFile { .. }
+                | Error::FileTooLarge { .. }
         )
     }
 }

@@ -29,6 +29,7 @@ pub mod metrics;
 pub mod panels;
 pub mod params;
 pub mod raster;
+pub mod read;
 pub mod shading;
 pub mod snippet;
 pub mod technique;
@@ -36,6 +37,7 @@ pub mod technique_ref;
 pub mod techniques;
 #[cfg(test)]
 mod test_rng;
+pub mod text;
 
 pub use colormap::{Colormap, Lut};
 pub use error::{Error, Result};

@@ -100,8 +100,7 @@ impl Params {
         }
         if self.alpha + self.delta >= Self::MAX_ALPHA_PLUS_DELTA {
             return Err(Error::AngleSumTooLarge {
-                alpha: self.alpha,
-                delta: self.delta,
+                sum: (self.alpha + self.delta).to_string(),
             });
         }
         Ok(())

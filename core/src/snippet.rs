@@ -383,14 +383,17 @@ fn user_header(u: &UserRef, p: &Params, comment: &str) -> String {
         let _ = writeln!(h, "{comment} {s}");
     };
     let t = &u.technique;
+    // Names, descriptions and expressions come from the user: each goes on one comment line
+    // that cannot end the comment (see `text::comment_safe`).
+    let safe = crate::text::comment_safe;
     line(&format!(
         "Shadow terminator fix: {} (user-defined).",
-        t.name
+        safe(&t.name)
     ));
     if !t.description.is_empty() {
-        line(&format!("{}.", t.description.trim_end_matches('.')));
+        line(&format!("{}.", safe(t.description.trim_end_matches('.'))));
     }
-    line(&format!("Expression: G = {}", t.expr));
+    line(&format!("Expression: G = {}", safe(&t.expr)));
     let mut baked = Vec::new();
     if t.reads_alpha_delta() {
         baked.push(format!("alpha = {} rad, delta = {} rad", p.alpha, p.delta));

@@ -86,4 +86,27 @@ proptest! {
     fn arbitrary_technique_files_never_panic(text in any::<String>()) {
         let _ = UserTechnique::from_toml(&text, std::path::Path::new("fuzz.toml"));
     }
+
+    /// Technique files from TOML fragments, hostile names and descriptions among them (the twin
+    /// of `fuzz/fuzz_targets/technique_file.rs`): what loads has a one-line printable name, and
+    /// no snippet comment it produces can be ended early.
+    #[test]
+    fn near_miss_technique_files_load_safely(
+        name in prop::sample::select(vec!["ok", "two words", "a\\nb", "x */ evil", "nul\\u0000", "", "é"]),
+        description in prop::sample::select(vec!["", "plain", "line\\n#error boom", "*/ int x;"]),
+        expr in near_miss(),
+        param in prop::sample::select(vec!["", "[[param]]\nname = 'k'\nmin = 0\nmax = 2\ndefault = 1\n", "[[param]]\nname = 'x'\nmin = 0\nmax = 1\ndefault = 0\n"]),
+    ) {
+        let text = format!("name = \"{name}\"\ndescription = \"{description}\"\nexpr = '{}'\n{param}", expr.replace('\'', ""));
+        if let Ok(t) = UserTechnique::from_toml(&text, std::path::Path::new("fuzz.toml")) {
+            prop_assert!(terminator_core::text::check_name(&t.name).is_ok(), "{:?}", t.name);
+            for lang in Lang::ALL {
+                let code = snippet(UserRef::new(t.clone()), &Params::default(), lang);
+                for line in code.lines().filter(|l| l.starts_with("//")) {
+                    prop_assert!(!line.contains("*/"), "{line}");
+                }
+                prop_assert!(!code.contains("\n#error"), "{code}");
+            }
+        }
+    }
 }

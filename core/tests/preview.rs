@@ -339,3 +339,61 @@ fn user_techniques_shade_like_their_built_in_twins() {
         }
     }
 }
+
+/// The export's streamed render is the window's cached render, byte for byte: every surface,
+/// built-ins (the smooth-normal one on facets included) and user expressions, two lights.
+#[test]
+fn streamed_renders_equal_the_cached_render_byte_for_byte() {
+    use terminator_core::shading::preview::{no_progress, render_streamed};
+    use terminator_core::{TechniqueRef, UserRef, UserTechnique};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../techniques");
+    let user = |file: &str| -> TechniqueRef {
+        UserRef::new(UserTechnique::load(&dir.join(file)).unwrap()).into()
+    };
+    let techniques: Vec<TechniqueRef> = vec![
+        Technique::DreamWorks.into(),
+        Technique::Chiang.into(),
+        Technique::EstevezSmooth.into(),
+        Technique::None.into(),
+        user("eq3.toml"),
+        user("cosine-power.toml"),
+    ];
+    let p = Params::default();
+    for kind in SurfaceKind::ALL {
+        for light in [lights()[0], lights()[2]] {
+            let s = Scene {
+                size: 48,
+                spp: 4,
+                ..scene(kind, 30.0, light)
+            };
+            let g = Geometry::build(s.surface, s.size, s.spp);
+            for t in &techniques {
+                let cached = g.render(t, &p, &s);
+                let streamed = render_streamed(t, &p, &s, &no_progress);
+                assert!(cached == streamed, "{kind} {t} under {light:?}");
+            }
+        }
+    }
+}
+
+/// Progress comes a row at a time, in order, from (0, total) to (total, total): one pass for
+/// tilt and low-poly, two for bumps (the largest gradient first).
+#[test]
+fn streamed_progress_counts_every_row_in_order() {
+    use std::sync::Mutex;
+    use terminator_core::shading::preview::render_streamed;
+    for kind in SurfaceKind::ALL {
+        let s = Scene {
+            size: 40,
+            spp: 2,
+            ..scene(kind, 30.0, Light::default())
+        };
+        let calls = Mutex::new(Vec::new());
+        let report = |done, total| calls.lock().unwrap().push((done, total));
+        render_streamed(Technique::DreamWorks, &Params::default(), &s, &report);
+        let calls = calls.into_inner().unwrap();
+        let total = if kind == SurfaceKind::Bumps { 80 } else { 40 };
+        let want: Vec<(u64, u64)> = (0..=total).map(|d| (d, total)).collect();
+        assert_eq!(calls, want, "{kind}");
+    }
+}

@@ -5,7 +5,7 @@ use super::commands::Command;
 use super::state::{BottomTab, Settings, View};
 use super::user::TechniqueId;
 use egui::{ComboBox, RichText, Slider, Ui};
-use terminator_core::{Colormap, Params, Preset, Quantity};
+use terminator_core::{Colormap, Params, Preset, Quantity, Technique};
 
 /// What the controls asked the app to do beyond editing settings.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -187,8 +187,17 @@ fn display(ui: &mut Ui, settings: &mut Settings) {
         settings.resolution = Settings::DEFAULT_RESOLUTION;
     }
 
-    ui.checkbox(&mut settings.extras, "Other shipped techniques as (f)–(i)")
-        .on_hover_text("In the Figure 1 view and the sphere row: sine, schussler, shading-offset, estevez-smooth after (e).");
+    let extras: Vec<Technique> = Technique::extras().collect();
+    let last = extras.last().map_or('e', |t| t.figure_letter());
+    let ids: Vec<&str> = extras.iter().map(|t| t.id()).collect();
+    ui.checkbox(
+        &mut settings.extras,
+        format!("Other shipped techniques as (f)–({last})"),
+    )
+    .on_hover_text(format!(
+        "In the Figure 1 view and the sphere row: {} after (e).",
+        ids.join(", ")
+    ));
 }
 
 /// The overlays on the heatmaps and the pinned point.

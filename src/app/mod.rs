@@ -99,9 +99,9 @@ impl ExplorerApp {
     /// An app from saved state: defaults when there is none, defaults and a note when it is
     /// unreadable.
     pub fn from_saved(saved: Option<&str>) -> Self {
-        match saved.map(Settings::from_json) {
+        match saved.map(Settings::from_json_noting) {
             None => Self::default(),
-            Some(Ok(settings)) => Self::with_settings(settings, None),
+            Some(Ok((settings, note))) => Self::with_settings(settings, note),
             Some(Err(note)) => Self::with_settings(Settings::default(), Some(note)),
         }
     }

@@ -304,9 +304,18 @@ impl Settings {
     /// Reads settings saved as JSON. `Err` carries a one-line reason; callers fall back to the
     /// defaults and tell the user.
     pub fn from_json(text: &str) -> Result<Self, String> {
-        serde_json::from_str::<Settings>(text)
-            .map(Settings::sanitized)
-            .map_err(|e| format!("saved settings could not be read ({e}); defaults loaded"))
+        Self::from_json_noting(text).map(|(s, _)| s)
+    }
+
+    /// As [`Settings::from_json`], also saying in one line what loading dropped, if anything:
+    /// user techniques whose saved version no longer compiles, drafts beyond the expression
+    /// language's bounds.
+    pub fn from_json_noting(text: &str) -> Result<(Self, Option<String>), String> {
+        let s = serde_json::from_str::<Settings>(text)
+            .map_err(|e| format!("saved settings could not be read ({e}); defaults loaded"))?;
+        let (s, notes) = s.sanitized_noting();
+        let note = (!notes.is_empty()).then(|| notes.join("; "));
+        Ok((s, note))
     }
 
     /// The settings as JSON.
@@ -316,7 +325,13 @@ impl Settings {
 
     /// Forces every field into the range the controls offer: α and δ onto the sliders (so
     /// α + δ ≤ 1 < π/2 always holds), the resolution into range, NaNs to defaults.
-    pub fn sanitized(mut self) -> Self {
+    pub fn sanitized(self) -> Self {
+        self.sanitized_noting().0
+    }
+
+    /// As [`Settings::sanitized`], also saying what it dropped (see
+    /// [`Settings::from_json_noting`]).
+    fn sanitized_noting(mut self) -> (Self, Vec<String>) {
         let d = Params::default();
         let fix = |v: f32, default: f32| {
             if v.is_finite() {
@@ -357,12 +372,41 @@ impl Settings {
         }
         self.preview.scene.size = scene_size();
         self.preview.scene.spp = 1;
-        // User techniques: rebuild what is not saved; drop any whose good version does not
-        // compile (hand-edited state) and any repeated number.
+        let notes = self.sanitize_users();
+        (self, notes)
+    }
+
+    /// Rebuilds the user techniques' unsaved parts and drops what cannot be used: a draft
+    /// beyond the expression language's bounds (the last good version stays), an entry whose
+    /// good version does not compile (hand-edited state), a repeated number. Says what it
+    /// dropped, one clause each.
+    fn sanitize_users(&mut self) -> Vec<String> {
+        use terminator_core::expr::parse::MAX_LEN;
+        let mut notes = Vec::new();
         let mut seen = std::collections::HashSet::new();
-        self.user.retain_mut(|e| seen.insert(e.id) && e.restore());
+        let name_of = |e: &UserEntry| terminator_core::text::excerpt(&e.good.name, 24);
+        self.user.retain_mut(|e| {
+            if !seen.insert(e.id) {
+                return false;
+            }
+            if e.draft.expr.chars().count() > MAX_LEN {
+                notes.push(format!(
+                    "the saved draft of '{}' is over {MAX_LEN} characters and was dropped",
+                    name_of(e)
+                ));
+                e.draft = e.good.clone();
+            }
+            let ok = e.restore();
+            if !ok {
+                notes.push(format!(
+                    "the saved technique '{}' does not compile and was dropped",
+                    name_of(e)
+                ));
+            }
+            ok
+        });
         self.fix_dangling();
-        self
+        notes
     }
 
     /// The pinned point, if any.

@@ -140,3 +140,112 @@ fn no_command_without_a_display_says_so_and_exits_1() {
     let o = run(&[]);
     assert_fails(&o, 1, &["no display", "export", "figure"]);
 }
+
+/// Options that cannot both apply are refused, not silently ignored; α + δ is checked as typed;
+/// a size that starts with '-' is still named as --size's value.
+#[test]
+fn conflicting_options_and_values_as_typed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.png");
+    let out = out.to_str().unwrap();
+    let power = crate::common::example_technique("cosine-power.toml");
+    let power = power.to_str().unwrap();
+    let cases: Vec<(Vec<&str>, Vec<&str>)> = vec![
+        (
+            vec!["sphere", "--row", "-t", "chiang", "-o", out],
+            vec!["--row", "--technique"],
+        ),
+        (
+            vec!["figure", "-t", "chiang", "--extras", "-o", out],
+            vec!["--extras"],
+        ),
+        (
+            vec!["figure", "--compare", "none,harsh", "--extras", "-o", out],
+            vec!["--extras"],
+        ),
+        (
+            vec!["sphere", "-t", "chiang", "--extras", "-o", out],
+            vec!["--extras", "--row"],
+        ),
+        (
+            vec![
+                "export",
+                "--technique-file",
+                power,
+                "--param",
+                "k=2",
+                "--param",
+                "k=3",
+                "-o",
+                out,
+            ],
+            vec!["k", "twice"],
+        ),
+        (
+            // 1 + 0.57079634 = 1.57079634 > π/2, though its f32 rounding is not.
+            vec![
+                "export",
+                "-t",
+                "none",
+                "--alpha",
+                "1",
+                "--delta",
+                "0.57079634",
+                "-o",
+                out,
+            ],
+            vec!["1.57079634", "π/2"],
+        ),
+        (
+            vec!["export", "-t", "none", "--size", "-3x4", "-o", out],
+            vec!["--size", "'-3x4'"],
+        ),
+        (
+            vec!["figure", "--panel-size", "31", "-o", out],
+            vec!["panel size 31", "32 to 2048"],
+        ),
+    ];
+    assert_usage_errors_leave_dir_empty(dir.path(), cases);
+}
+
+/// Hostile expressions and technique files: bounded, one line each (the expression shortened),
+/// exit 2 for what was asked and 1 for files that cannot be read, never a crash.
+#[test]
+fn hostile_expressions_and_technique_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.png");
+    let out = out.to_str().unwrap();
+    let sum = vec!["x"; 30_000].join("+");
+    for command in ["export", "figure", "sphere", "metrics", "snippet"] {
+        let mut args = vec![command, "--expr", sum.as_str()];
+        if command != "metrics" && command != "snippet" {
+            args.extend(["-o", out]);
+        }
+        let o = run(&args);
+        assert_fails(&o, 2, &["characters long", "16384"]);
+        assert!(stderr(&o).len() < 300, "{}", stderr(&o));
+    }
+    let calls = "sin(".repeat(32) + "x" + &")".repeat(32);
+    assert!(run(&["snippet", "--expr", &calls]).status.success());
+    // Names and descriptions that would break generated code or metadata are refused.
+    let evil = dir.path().join("evil.toml");
+    std::fs::write(&evil, "name = \"a */\\nint x;\"\nexpr = \"ng_wi\"\n").unwrap();
+    let o = run(&["snippet", "--technique-file", evil.to_str().unwrap()]);
+    assert_fails(&o, 2, &["evil.toml", "control character"]);
+    // Devices, FIFOs and huge files are refused without reading them.
+    let big = dir.path().join("big.toml");
+    std::fs::write(&big, vec![b' '; 2 << 20]).unwrap();
+    let o = run(&["snippet", "--technique-file", big.to_str().unwrap()]);
+    assert_fails(&o, 1, &["big.toml", "at most 1048576 bytes"]);
+    let o = run(&["snippet", "--technique-file", "/dev/zero"]);
+    assert_fails(&o, 1, &["/dev/zero", "not a regular file"]);
+    let fifo = dir.path().join("pipe.toml");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    assert!(made.is_ok_and(|s| s.success()), "mkfifo");
+    let o = run(&["snippet", "--technique-file", fifo.to_str().unwrap()]);
+    assert_fails(&o, 1, &["pipe.toml", "not a regular file"]);
+    std::fs::remove_file(&fifo).unwrap();
+    std::fs::remove_file(&evil).unwrap();
+    std::fs::remove_file(&big).unwrap();
+    assert!(dir_is_empty(dir.path()));
+}

@@ -10,6 +10,7 @@ mod export;
 mod extras;
 mod figure;
 mod help;
+mod hostile;
 mod metrics;
 mod sphere;
 mod techniques;

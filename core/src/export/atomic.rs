@@ -1,16 +1,24 @@
 //! Atomic file writes: the data goes to a temporary file beside the target, is flushed and
 //! synced, and only then renamed over the target. On any failure the temporary file is removed,
 //! so no partial file is ever left and a file already at the path is untouched.
+//!
+//! The temporaries being written are listed process-wide, so that
+//! [`install_cleanup_on_signals`] can remove them when Ctrl-C or SIGTERM stops a long export.
+//! An output path that is a symbolic link is written through: the file it points to is replaced
+//! (atomically, beside it) and the link stays a link. Every error names the path asked for,
+//! never the temporary.
 
 use crate::{Error, Result};
 use std::fs::File;
 use std::io;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 /// Writes `path` atomically with `write`, which gets the open temporary file.
 ///
 /// The new file takes the permissions of the file it replaces, or `rw-r--r--` if there was none
-/// (temporary files are created private).
+/// (temporary files are created private). When `path` is a symbolic link, the file it points to
+/// is written instead; a link to a missing file is refused.
 pub fn write_atomic<F>(path: &Path, write: F) -> Result<()>
 where
     F: FnOnce(&mut File) -> io::Result<()>,
@@ -19,45 +27,258 @@ where
         path: path.to_path_buf(),
         source,
     };
-    if path.is_dir() {
+    let target = resolve_link(path).map_err(io_err)?;
+    if target.is_dir() {
         return Err(io_err(io::Error::new(
             io::ErrorKind::IsADirectory,
             "it is a directory",
         )));
     }
-    let dir = match path.parent() {
+    let dir = match target.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
-    if !dir.is_dir() {
-        return Err(io_err(io::Error::new(
+    check_folder(dir).map_err(io_err)?;
+    let name = target.file_name().map(|n| n.to_string_lossy().into_owned());
+    let mut tmp =
+        Temporary::create(dir, name.as_deref().unwrap_or("export"), path).map_err(io_err)?;
+    write(tmp.file()).map_err(io_err)?;
+    tmp.file().sync_all().map_err(io_err)?;
+    set_permissions(&target, tmp.file()).map_err(io_err)?;
+    tmp.persist(&target).map_err(io_err)
+}
+
+/// The file to write for `path`: `path` itself, or the file a symbolic link at `path` points to
+/// (resolved fully). A link to a missing file is an error saying so.
+fn resolve_link(path: &Path) -> io::Result<PathBuf> {
+    let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    if !is_link {
+        return Ok(path.to_path_buf());
+    }
+    std::fs::canonicalize(path).map_err(|e| {
+        if e.kind() != io::ErrorKind::NotFound {
+            return e;
+        }
+        let to = std::fs::read_link(path)
+            .map(|t| format!(" ('{}')", t.display()))
+            .unwrap_or_default();
+        io::Error::new(
+            io::ErrorKind::NotFound,
+            format!("it is a symbolic link to a missing file{to}"),
+        )
+    })
+}
+
+/// Checks that `dir` is a folder the file can go in, with a message that says what is wrong:
+/// a folder that does not exist, or a file where a folder should be.
+fn check_folder(dir: &Path) -> io::Result<()> {
+    let missing = || {
+        io::Error::new(
             io::ErrorKind::NotFound,
             format!(
                 "No such file or directory: the folder '{}' does not exist",
                 dir.display()
             ),
-        )));
+        )
+    };
+    let not_a_folder = |file: &Path| {
+        io::Error::new(
+            io::ErrorKind::NotADirectory,
+            format!("'{}' is a file, not a folder", file.display()),
+        )
+    };
+    match std::fs::metadata(dir) {
+        Ok(meta) if meta.is_dir() => Ok(()),
+        Ok(_) => Err(not_a_folder(dir)),
+        Err(e) if e.kind() == io::ErrorKind::NotADirectory => {
+            // Some folder on the way is a file: name the first one that exists.
+            let file = dir
+                .ancestors()
+                .filter(|a| !a.as_os_str().is_empty())
+                .find(|a| std::fs::metadata(a).is_ok_and(|m| !m.is_dir()));
+            Err(file.map_or_else(missing, not_a_folder))
+        }
+        Err(e) if e.kind() == io::ErrorKind::NotFound => Err(missing()),
+        Err(e) => Err(e),
     }
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
-    let prefix = format!(".{}.", name.as_deref().unwrap_or("export"));
-    let mut tmp = tempfile::Builder::new()
-        .prefix(&prefix)
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| io_err(plain(e)))?;
-    write(tmp.as_file_mut()).map_err(io_err)?;
-    tmp.as_file().sync_all().map_err(io_err)?;
-    set_permissions(path, tmp.as_file()).map_err(io_err)?;
-    tmp.persist(path).map_err(|e| io_err(e.error))?;
+}
+
+/// A temporary being written: where it is, and the path the user asked for, for the message.
+struct InFlight {
+    temporary: PathBuf,
+    target: PathBuf,
+}
+
+/// The temporaries being written now, by any thread.
+static IN_FLIGHT: Mutex<Vec<InFlight>> = Mutex::new(Vec::new());
+
+/// The list of temporaries, locked (a panic elsewhere does not stop the clean-up).
+fn in_flight() -> MutexGuard<'static, Vec<InFlight>> {
+    IN_FLIGHT.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// A temporary file `.NAME.XXXXXX.tmp`, listed in [`IN_FLIGHT`] from its creation until it is
+/// renamed over the target or removed. Creation, renaming and removal happen with the list
+/// locked, so the signal handler never sees a temporary that is not listed.
+struct Temporary {
+    path: PathBuf,
+    file: Option<File>,
+}
+
+impl Temporary {
+    /// Creates a new private temporary in `dir` for the file `name`, listed as writing `shown`.
+    fn create(dir: &Path, name: &str, shown: &Path) -> io::Result<Self> {
+        let mut list = in_flight();
+        let mut attempts = 0;
+        loop {
+            let path = dir.join(format!(".{name}.{}.tmp", random_suffix()));
+            match open_new(&path) {
+                Ok(file) => {
+                    list.push(InFlight {
+                        temporary: path.clone(),
+                        target: shown.to_path_buf(),
+                    });
+                    return Ok(Self {
+                        path,
+                        file: Some(file),
+                    });
+                }
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists && attempts < 64 => {
+                    attempts += 1;
+                }
+                Err(e) => return Err(e),
+            }
+        }
+    }
+
+    /// The open file.
+    fn file(&mut self) -> &mut File {
+        self.file
+            .as_mut()
+            .expect("the file is only taken by persist and drop, which consume the temporary")
+    }
+
+    /// Closes the file and renames it over `target`; on failure removes it.
+    fn persist(mut self, target: &Path) -> io::Result<()> {
+        let mut list = in_flight();
+        drop(self.file.take());
+        let renamed = std::fs::rename(&self.path, target);
+        if renamed.is_err() {
+            let _ = std::fs::remove_file(&self.path);
+        }
+        unlist(&mut list, &self.path);
+        renamed
+    }
+}
+
+impl Drop for Temporary {
+    /// Removes the temporary when the write did not get to [`Temporary::persist`].
+    fn drop(&mut self) {
+        if let Some(file) = self.file.take() {
+            let mut list = in_flight();
+            drop(file);
+            let _ = std::fs::remove_file(&self.path);
+            unlist(&mut list, &self.path);
+        }
+    }
+}
+
+/// Takes `temporary` off the list.
+fn unlist(list: &mut Vec<InFlight>, temporary: &Path) {
+    list.retain(|f| f.temporary != temporary);
+}
+
+/// Opens a new file at `path`, failing if one exists; private (`rw-------`) on Unix.
+fn open_new(path: &Path) -> io::Result<File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true).write(true).create_new(true);
+    #[cfg(unix)]
+    std::os::unix::fs::OpenOptionsExt::mode(&mut options, 0o600);
+    options.open(path)
+}
+
+/// Six random letters and digits for a temporary's name.
+fn random_suffix() -> String {
+    use std::hash::{BuildHasher, Hasher};
+    use std::sync::atomic::{AtomicU64, Ordering};
+    const ALPHABET: &[u8] = b"abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    static COUNTER: AtomicU64 = AtomicU64::new(0);
+    let mut hasher = std::collections::hash_map::RandomState::new().build_hasher();
+    hasher.write_u64(COUNTER.fetch_add(1, Ordering::Relaxed));
+    hasher.write_u32(std::process::id());
+    let mut n = hasher.finish();
+    (0..6)
+        .map(|_| {
+            let c = ALPHABET[(n % ALPHABET.len() as u64) as usize];
+            n /= ALPHABET.len() as u64;
+            char::from(c)
+        })
+        .collect()
+}
+
+/// The line printed when a signal stops the process: which unfinished files were removed.
+fn interrupted_message(targets: &[&Path]) -> String {
+    if targets.is_empty() {
+        return "interrupted: no file was being written".to_owned();
+    }
+    let names: Vec<String> = targets
+        .iter()
+        .map(|t| format!("'{}'", t.display()))
+        .collect();
+    format!("interrupted: removed the unfinished {}", names.join(", "))
+}
+
+/// Makes Ctrl-C (SIGINT), SIGTERM and SIGHUP remove the temporaries of the writes in progress,
+/// print one line saying so, and exit with 128 + the signal's number (130 for SIGINT, 143 for
+/// SIGTERM). SIGXFSZ (a file past `ulimit -f`) no longer kills the process: the write fails with
+/// "File too large" and its error path removes the temporary. Call it once from a binary;
+/// later calls do nothing. Does nothing off Unix.
+#[cfg(unix)]
+pub fn install_cleanup_on_signals() -> io::Result<()> {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM, SIGXFSZ};
+    use std::sync::atomic::{AtomicBool, Ordering};
+    static INSTALLED: AtomicBool = AtomicBool::new(false);
+    if INSTALLED.swap(true, Ordering::SeqCst) {
+        return Ok(());
+    }
+    let installed = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP, SIGXFSZ])
+        .and_then(|mut signals| {
+            std::thread::Builder::new()
+                .name("cleanup-on-signals".to_owned())
+                .spawn(move || {
+                    for signal in signals.forever() {
+                        if signal != SIGXFSZ {
+                            clean_up_and_exit(signal);
+                        }
+                    }
+                })
+        });
+    if installed.is_err() {
+        INSTALLED.store(false, Ordering::SeqCst);
+    }
+    installed.map(drop)
+}
+
+/// Does nothing: signals are only handled on Unix.
+#[cfg(not(unix))]
+pub fn install_cleanup_on_signals() -> io::Result<()> {
     Ok(())
 }
 
-/// The operating system's own error without the temporary path tempfile adds to it: the user
-/// asked for `path`, not for the temporary beside it.
-fn plain(e: io::Error) -> io::Error {
-    e.raw_os_error()
-        .map(io::Error::from_raw_os_error)
-        .unwrap_or(e)
+/// Removes every listed temporary, says which files were left unwritten, and exits with
+/// 128 + `signal`. The list stays locked, so no write starts or finishes meanwhile.
+#[cfg(unix)]
+fn clean_up_and_exit(signal: i32) -> ! {
+    let list = in_flight();
+    let targets: Vec<&Path> = list
+        .iter()
+        .map(|f| {
+            let _ = std::fs::remove_file(&f.temporary);
+            f.target.as_path()
+        })
+        .collect();
+    eprintln!("{}", interrupted_message(&targets));
+    std::process::exit(128 + signal)
 }
 
 #[cfg(unix)]
@@ -132,5 +353,232 @@ mod tests {
         let err = write_atomic(dir.path(), |f| f.write_all(b"x")).unwrap_err();
         assert!(err.to_string().contains("directory"), "{err}");
         assert!(dir.path().is_dir());
+    }
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    fn listed(target: &Path) -> Vec<PathBuf> {
+        in_flight()
+            .iter()
+            .filter(|f| f.target == target)
+            .map(|f| f.temporary.clone())
+            .collect()
+    }
+
+    #[test]
+    fn a_write_in_progress_is_listed_until_it_ends() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("listed.txt");
+        write_atomic(&path, |f| {
+            let temporaries = listed(&path);
+            assert_eq!(temporaries.len(), 1, "{temporaries:?}");
+            let tmp = &temporaries[0];
+            assert!(tmp.exists(), "{}", tmp.display());
+            assert_eq!(tmp.parent(), Some(dir.path()));
+            let name = tmp.file_name().unwrap().to_string_lossy().into_owned();
+            assert!(
+                name.starts_with(".listed.txt.") && name.ends_with(".tmp"),
+                "{name}"
+            );
+            f.write_all(b"x")
+        })
+        .unwrap();
+        assert!(listed(&path).is_empty());
+
+        let failed = dir.path().join("failed.txt");
+        write_atomic(&failed, |_| Err(io::Error::other("no"))).unwrap_err();
+        assert!(listed(&failed).is_empty());
+        assert_eq!(names(dir.path()), ["listed.txt"]);
+    }
+
+    #[test]
+    fn the_interrupted_line_names_the_targets() {
+        assert_eq!(
+            interrupted_message(&[]),
+            "interrupted: no file was being written"
+        );
+        assert_eq!(
+            interrupted_message(&[Path::new("out/big.exr")]),
+            "interrupted: removed the unfinished 'out/big.exr'"
+        );
+        assert_eq!(
+            interrupted_message(&[Path::new("a.png"), Path::new("b.csv")]),
+            "interrupted: removed the unfinished 'a.png', 'b.csv'"
+        );
+    }
+
+    #[test]
+    fn temporaries_get_distinct_names() {
+        let a: std::collections::HashSet<String> = (0..1000).map(|_| random_suffix()).collect();
+        assert_eq!(a.len(), 1000);
+        assert!(
+            a.iter()
+                .all(|s| s.len() == 6 && s.chars().all(|c| c.is_ascii_alphanumeric()))
+        );
+    }
+
+    #[test]
+    fn a_file_in_place_of_the_folder_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let pf = dir.path().join("pf");
+        std::fs::write(&pf, b"a file").unwrap();
+        for path in [pf.join("x.png"), pf.join("sub/deeper/x.png")] {
+            let err = write_atomic(&path, |f| f.write_all(b"x")).unwrap_err();
+            assert!(!err.is_usage());
+            let msg = err.to_string();
+            let want = format!("'{}' is a file, not a folder", pf.display());
+            assert!(msg.contains(&want), "{msg}");
+            assert!(msg.contains(&path.display().to_string()), "{msg}");
+            assert!(!msg.contains("does not exist"), "{msg}");
+        }
+        assert_eq!(std::fs::read(&pf).unwrap(), b"a file");
+        assert_eq!(names(dir.path()), ["pf"]);
+    }
+
+    #[test]
+    fn a_missing_folder_below_a_real_one_is_still_missing() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("none/x.png");
+        let msg = write_atomic(&path, |f| f.write_all(b"x"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            msg.contains("does not exist") && !msg.contains("not a folder"),
+            "{msg}"
+        );
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn errors_name_the_target_and_never_the_temporary() {
+        for path in ["/proc/x.png", "/proc/self/x.csv", "/sys/x.png"] {
+            let path = Path::new(path);
+            let err = write_atomic(path, |f| f.write_all(b"x")).unwrap_err();
+            let msg = err.to_string();
+            assert!(msg.contains(&format!("'{}'", path.display())), "{msg}");
+            assert!(!msg.contains(".tmp") && !msg.contains("at path"), "{msg}");
+            assert!(listed(path).is_empty());
+        }
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_symlink_is_written_through_and_stays_a_link() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let real_dir = dir.path().join("real");
+        std::fs::create_dir(&real_dir).unwrap();
+        let target = real_dir.join("target.txt");
+        std::fs::write(&target, b"old").unwrap();
+        std::fs::set_permissions(&target, std::fs::Permissions::from_mode(0o600)).unwrap();
+        let link = dir.path().join("link.txt");
+        std::os::unix::fs::symlink("real/target.txt", &link).unwrap();
+        let chain = dir.path().join("chain.txt");
+        std::os::unix::fs::symlink("link.txt", &chain).unwrap();
+
+        write_atomic(&link, |f| f.write_all(b"new")).unwrap();
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert_eq!(
+            std::fs::read_link(&link).unwrap(),
+            Path::new("real/target.txt")
+        );
+        assert_eq!(std::fs::read(&target).unwrap(), b"new");
+        let mode = std::fs::metadata(&target).unwrap().permissions().mode();
+        assert_eq!(mode & 0o777, 0o600);
+
+        write_atomic(&chain, |f| f.write_all(b"newer")).unwrap();
+        assert!(
+            std::fs::symlink_metadata(&chain)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert_eq!(std::fs::read(&target).unwrap(), b"newer");
+        assert_eq!(names(dir.path()), ["chain.txt", "link.txt", "real"]);
+        assert_eq!(names(&real_dir), ["target.txt"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_dangling_symlink_is_refused_and_nothing_created() {
+        let dir = tempfile::tempdir().unwrap();
+        let link = dir.path().join("out.png");
+        std::os::unix::fs::symlink("missing.png", &link).unwrap();
+        let err = write_atomic(&link, |f| f.write_all(b"x")).unwrap_err();
+        assert!(!err.is_usage());
+        let msg = err.to_string();
+        assert!(msg.contains(&format!("'{}'", link.display())), "{msg}");
+        assert!(msg.contains("symbolic link to a missing file"), "{msg}");
+        assert!(msg.contains("missing.png"), "{msg}");
+        assert_eq!(names(dir.path()), ["out.png"]);
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_symlink_to_a_directory_is_not_overwritten() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join("d")).unwrap();
+        let link = dir.path().join("l");
+        std::os::unix::fs::symlink("d", &link).unwrap();
+        let msg = write_atomic(&link, |f| f.write_all(b"x"))
+            .unwrap_err()
+            .to_string();
+        assert!(msg.contains("directory"), "{msg}");
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_new_file_is_rw_r_r_and_a_replaced_one_keeps_its_mode() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("m.txt");
+        write_atomic(&path, |f| f.write_all(b"x")).unwrap();
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode(&path), 0o644);
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o640)).unwrap();
+        write_atomic(&path, |f| f.write_all(b"y")).unwrap();
+        assert_eq!(mode(&path), 0o640);
+    }
+
+    #[test]
+    fn a_panicking_writer_leaves_no_temporary() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("p.txt");
+        let result = std::panic::catch_unwind(|| {
+            let _ = write_atomic(&path, |_| panic!("writer panicked"));
+        });
+        assert!(result.is_err());
+        assert!(names(dir.path()).is_empty());
+        assert!(listed(&path).is_empty());
     }
 }

@@ -52,9 +52,11 @@ impl Metadata {
         }
     }
 
-    /// Adds an entry.
+    /// Adds an entry; the value is folded onto one line without control characters (no NUL,
+    /// no newline), whatever a user technique's name or expression holds.
     pub fn push(&mut self, key: &str, value: &str) {
-        self.entries.push((key.to_owned(), value.to_owned()));
+        let value = crate::text::excerpt(value, usize::MAX);
+        self.entries.push((key.to_owned(), value));
     }
 
     /// The value of the first entry with this key.

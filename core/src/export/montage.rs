@@ -68,7 +68,7 @@ pub struct Montage {
 }
 
 impl Montage {
-    /// The smallest panel side accepted.
+    /// The smallest panel side accepted (the message of [`Montage::figure_1`] says so too).
     pub const MIN_PANEL: u32 = 32;
     /// The largest panel side accepted.
     pub const MAX_PANEL: u32 = 2048;
@@ -81,11 +81,11 @@ impl Montage {
         panel_size: u32,
     ) -> Result<Self> {
         if !(Self::MIN_PANEL..=Self::MAX_PANEL).contains(&panel_size) {
-            return Err(Error::InvalidSize(format!(
-                "{panel_size} (panel size: {} to {})",
-                Self::MIN_PANEL,
-                Self::MAX_PANEL
-            )));
+            return Err(Error::OutOfRange {
+                name: "panel size",
+                value: panel_size.to_string(),
+                allowed: "32 to 2048 pixels (and grid cells) a side",
+            });
         }
         Ok(Self {
             techniques: Technique::FIGURE_1.map(TechniqueRef::from).to_vec(),

@@ -188,6 +188,8 @@ impl UserTechnique {
             message,
         };
         let f: File = toml::from_str(text).map_err(|e| bad(e.message().to_owned()))?;
+        crate::text::check_name(&f.name).map_err(bad)?;
+        crate::text::check_description(&f.description).map_err(bad)?;
         check_params(&f.param).map_err(|e| bad(e.to_string()))?;
         Self::new(&f.name, &f.expr, f.param, &f.description).map_err(|e| bad(format!("expr {e}")))
     }
@@ -205,10 +207,11 @@ impl UserTechnique {
 
     /// Reads a technique file from disk.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Read {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = crate::read::read_text_bounded(
+            path,
+            crate::read::MAX_TECHNIQUE_FILE,
+            "technique file",
+        )?;
         Self::from_toml(&text, path)
     }
 

@@ -211,13 +211,26 @@ fn lex(src: &str) -> Result<Vec<(usize, Tok)>, ParseError> {
     Ok(out)
 }
 
-/// The deepest nesting accepted, so that no input can exhaust the stack.
-pub const MAX_DEPTH: usize = 64;
+/// The longest expression accepted, in characters.
+pub const MAX_LEN: usize = 16_384;
+/// The most nodes (numbers, names, operators, calls) an expression may have.
+pub const MAX_NODES: usize = 4_096;
+/// The deepest tree accepted: each operator, sign and call adds one level, so a sum of n terms
+/// is n − 1 levels deep. Every pass over the tree (folding, compiling, printing snippets,
+/// dropping it) recurses at most this deep, so no input can exhaust the stack.
+pub const MAX_DEPTH: usize = 256;
+
+/// A parsed subtree and its depth.
+type Node = (Ast, usize);
 
 struct Parser {
     toks: Vec<(usize, Tok)>,
     at: usize,
-    depth: usize,
+    /// How many parentheses, call arguments and exponents enclose the current position: the
+    /// parser's own recursion.
+    nesting: usize,
+    /// Nodes built so far.
+    nodes: usize,
 }
 
 impl Parser {
@@ -244,72 +257,113 @@ impl Parser {
         })
     }
 
-    fn enter(&mut self) -> Result<(), ParseError> {
-        self.depth += 1;
-        if self.depth > MAX_DEPTH {
+    /// Builds a node `depth` levels deep, refusing one that makes the tree too deep or too big.
+    fn node(&mut self, ast: Ast, depth: usize, pos: usize) -> Result<Node, ParseError> {
+        self.nodes += 1;
+        if self.nodes > MAX_NODES {
             return Err(ParseError {
-                pos: self.pos(),
-                message: format!("the expression nests deeper than {MAX_DEPTH} levels"),
+                pos,
+                message: format!(
+                    "the expression has more than {MAX_NODES} numbers, names and operators"
+                ),
             });
         }
-        Ok(())
+        if depth > MAX_DEPTH {
+            return Err(ParseError {
+                pos,
+                message: format!(
+                    "the expression is more than {MAX_DEPTH} operations deep (each operator, sign and call counts; a sum of n terms is n − 1 deep)"
+                ),
+            });
+        }
+        Ok((ast, depth))
     }
 
-    fn expr(&mut self) -> Result<Ast, ParseError> {
-        self.enter()?;
+    /// Runs `inner` one level of parentheses, call arguments or exponents further in.
+    fn nested(
+        &mut self,
+        inner: impl FnOnce(&mut Self) -> Result<Node, ParseError>,
+    ) -> Result<Node, ParseError> {
+        self.nesting += 1;
+        if self.nesting > MAX_DEPTH {
+            return Err(ParseError {
+                pos: self.pos(),
+                message: format!(
+                    "parentheses, calls and powers nest more than {MAX_DEPTH} levels deep"
+                ),
+            });
+        }
+        let out = inner(self);
+        self.nesting -= 1;
+        out
+    }
+
+    /// A binary node over two subtrees.
+    fn binary(&mut self, op: BinOp, lhs: Node, rhs: Node, pos: usize) -> Result<Node, ParseError> {
+        let depth = 1 + lhs.1.max(rhs.1);
+        self.node(Ast::Bin(op, lhs.0.into(), rhs.0.into()), depth, pos)
+    }
+
+    fn expr(&mut self) -> Result<Node, ParseError> {
         let mut lhs = self.term()?;
         while let Tok::Op(c @ ('+' | '-')) = *self.peek() {
+            let pos = self.pos();
             self.next();
             let rhs = self.term()?;
             let op = if c == '+' { BinOp::Add } else { BinOp::Sub };
-            lhs = Ast::Bin(op, lhs.into(), rhs.into());
+            lhs = self.binary(op, lhs, rhs, pos)?;
         }
-        self.depth -= 1;
         Ok(lhs)
     }
 
-    fn term(&mut self) -> Result<Ast, ParseError> {
+    fn term(&mut self) -> Result<Node, ParseError> {
         let mut lhs = self.unary()?;
         while let Tok::Op(c @ ('*' | '/')) = *self.peek() {
+            let pos = self.pos();
             self.next();
             let rhs = self.unary()?;
             let op = if c == '*' { BinOp::Mul } else { BinOp::Div };
-            lhs = Ast::Bin(op, lhs.into(), rhs.into());
+            lhs = self.binary(op, lhs, rhs, pos)?;
         }
         Ok(lhs)
     }
 
-    fn unary(&mut self) -> Result<Ast, ParseError> {
-        self.enter()?;
-        let out = if *self.peek() == Tok::Op('-') {
+    /// Signs are read in a loop, not by recursion, so a run of them cannot exhaust the stack.
+    fn unary(&mut self) -> Result<Node, ParseError> {
+        let mut signs = Vec::new();
+        while *self.peek() == Tok::Op('-') {
+            signs.push(self.pos());
             self.next();
-            Ast::Neg(self.unary()?.into())
-        } else {
-            self.power()?
-        };
-        self.depth -= 1;
-        Ok(out)
+        }
+        let mut node = self.power()?;
+        for pos in signs.into_iter().rev() {
+            let depth = node.1 + 1;
+            node = self.node(Ast::Neg(node.0.into()), depth, pos)?;
+        }
+        Ok(node)
     }
 
-    fn power(&mut self) -> Result<Ast, ParseError> {
+    fn power(&mut self) -> Result<Node, ParseError> {
         let base = self.atom()?;
         if *self.peek() == Tok::Op('^') {
+            let pos = self.pos();
             self.next();
-            let exp = self.unary()?;
-            return Ok(Ast::Bin(BinOp::Pow, base.into(), exp.into()));
+            let exp = self.nested(Self::unary)?;
+            return self.binary(BinOp::Pow, base, exp, pos);
         }
         Ok(base)
     }
 
-    fn atom(&mut self) -> Result<Ast, ParseError> {
+    fn atom(&mut self) -> Result<Node, ParseError> {
+        let pos = self.pos();
         match self.peek().clone() {
             Tok::Num(v) => {
                 self.next();
-                Ok(Ast::Num(v))
+                self.node(Ast::Num(v), 0, pos)
             }
             Tok::Op('(') => {
                 self.next();
-                let e = self.expr()?;
+                let e = self.nested(Self::expr)?;
                 if *self.peek() != Tok::Op(')') {
                     return self.err("')'");
                 }
@@ -317,57 +371,74 @@ impl Parser {
                 Ok(e)
             }
             Tok::Name(name) => {
-                let start = self.pos();
                 self.next();
                 if *self.peek() != Tok::Op('(') {
-                    return Ok(Ast::Var(name));
+                    return self.node(Ast::Var(name), 0, pos);
                 }
-                let Some(f) = Func::by_name(&name) else {
-                    let names: Vec<&str> = Func::ALL.iter().map(|(_, n)| *n).collect();
-                    return Err(ParseError {
-                        pos: start,
-                        message: format!(
-                            "unknown function '{name}': expected one of {}",
-                            names.join(", ")
-                        ),
-                    });
-                };
-                self.next();
-                let mut args = vec![self.expr()?];
-                while *self.peek() == Tok::Op(',') {
-                    self.next();
-                    args.push(self.expr()?);
-                }
-                if *self.peek() != Tok::Op(')') {
-                    return self.err("',' or ')'");
-                }
-                self.next();
-                if args.len() != f.arity() {
-                    return Err(ParseError {
-                        pos: start,
-                        message: format!(
-                            "{}() takes {} argument(s), got {}",
-                            f.name(),
-                            f.arity(),
-                            args.len()
-                        ),
-                    });
-                }
-                Ok(Ast::Call(f, args))
+                self.call(&name, pos)
             }
             _ => self.err("a number, a name or '('"),
         }
     }
+
+    /// A call of the function `name`, whose '(' is next.
+    fn call(&mut self, name: &str, start: usize) -> Result<Node, ParseError> {
+        let Some(f) = Func::by_name(name) else {
+            let names: Vec<&str> = Func::ALL.iter().map(|(_, n)| *n).collect();
+            return Err(ParseError {
+                pos: start,
+                message: format!(
+                    "unknown function '{name}': expected one of {}",
+                    names.join(", ")
+                ),
+            });
+        };
+        self.next();
+        let mut args = vec![self.nested(Self::expr)?];
+        while *self.peek() == Tok::Op(',') {
+            self.next();
+            args.push(self.nested(Self::expr)?);
+        }
+        if *self.peek() != Tok::Op(')') {
+            return self.err("',' or ')'");
+        }
+        self.next();
+        if args.len() != f.arity() {
+            return Err(ParseError {
+                pos: start,
+                message: format!(
+                    "{}() takes {} argument(s), got {}",
+                    f.name(),
+                    f.arity(),
+                    args.len()
+                ),
+            });
+        }
+        let depth = 1 + args.iter().map(|a| a.1).max().unwrap_or(0);
+        let args = args.into_iter().map(|a| a.0).collect();
+        self.node(Ast::Call(f, args), depth, start)
+    }
 }
 
-/// Parses an expression.
+/// Parses an expression of at most [`MAX_LEN`] characters, [`MAX_NODES`] nodes and
+/// [`MAX_DEPTH`] levels.
 pub fn parse(src: &str) -> Result<Ast, ParseError> {
+    let len = src.chars().count();
+    if len > MAX_LEN {
+        return Err(ParseError {
+            pos: 0,
+            message: format!(
+                "the expression is {len} characters long: at most {MAX_LEN} are allowed"
+            ),
+        });
+    }
     let mut p = Parser {
         toks: lex(src)?,
         at: 0,
-        depth: 0,
+        nesting: 0,
+        nodes: 0,
     };
-    let e = p.expr()?;
+    let (e, _) = p.expr()?;
     if *p.peek() != Tok::End {
         return p.err("an operator or the end of the expression");
     }
@@ -417,7 +488,44 @@ mod tests {
             assert!(e.message.contains(msg), "{src}: {e}");
         }
         let deep = "(".repeat(500) + "x" + &")".repeat(500);
-        assert!(parse(&deep).unwrap_err().message.contains("nests deeper"));
+        assert!(
+            parse(&deep)
+                .unwrap_err()
+                .message
+                .contains("nest more than 256")
+        );
         assert!(parse(&"-".repeat(10_000)).is_err());
+    }
+
+    #[test]
+    fn size_and_depth_are_bounded_whatever_the_shape() {
+        // A flat sum is as deep as it is long once parsed: refused past the depth limit, at the
+        // operator that crossed it, never by exhausting the stack.
+        let sum = |n: usize| vec!["x"; n].join("+");
+        assert!(parse(&sum(MAX_DEPTH + 1)).is_ok());
+        let e = parse(&sum(MAX_DEPTH + 2)).unwrap_err();
+        assert!(e.message.contains("more than 256 operations deep"), "{e}");
+        assert_eq!(e.pos, 2 * (MAX_DEPTH + 1) - 1, "{e}");
+        for src in [
+            sum(30_000),
+            "-".repeat(20_000) + "x",
+            "x^".repeat(8_000) + "x",
+        ] {
+            assert!(parse(&src).is_err(), "{}", &src[..20]);
+        }
+        let long = parse(&sum(MAX_LEN)).unwrap_err();
+        assert!(long.message.contains("at most 16384"), "{long}");
+        // 32 nested calls are 32 levels, not "deeper than 64".
+        let calls = "sin(".repeat(32) + "x" + &")".repeat(32);
+        assert!(parse(&calls).is_ok());
+        let calls = "sin(".repeat(300) + "x" + &")".repeat(300);
+        assert!(parse(&calls).unwrap_err().message.contains("256"));
+        // Many shallow terms hit the node limit.
+        // Many shallow terms (20 groups of 128, 146 deep) hit the node limit.
+        let group = format!("({})", sum(128));
+        let wide = vec![group.as_str(); 20].join("+");
+        assert!(wide.len() < MAX_LEN);
+        let e = parse(&wide).unwrap_err();
+        assert!(e.message.contains("more than 4096"), "{e}");
     }
 }

@@ -6,9 +6,13 @@
 //! the light has radiance ρ.
 //!
 //! [`Geometry`] caches what does not depend on the light or the technique (Ng and Ns for every
-//! sample), so a change of light, α or δ re-shades without rebuilding the surface. Samples sit at
-//! pixel centres for one sample per pixel and on the R2 low-discrepancy sequence beyond, so the
-//! same settings give the same bytes.
+//! sample), so a change of light, α or δ re-shades without rebuilding the surface: the window's
+//! path, whose memory grows with size² · spp (about 44 bytes a sample, more while it builds).
+//! [`render_streamed`] and [`render_streamed_into`] are the export's path: the same bytes, with
+//! memory bounded by the image (size² · 3 bytes a sphere) plus one span of at most
+//! [`SPAN_SAMPLES`] samples per worker thread, whatever the sample count. Samples sit at pixel
+//! centres for one sample per pixel and on the R2 low-discrepancy sequence beyond, so the same
+//! settings give the same bytes.
 
 use super::light::Light;
 use super::material::Material;
@@ -23,6 +27,7 @@ use image::RgbImage;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::f32::consts::PI;
+use std::sync::{Mutex, PoisonError};
 
 /// The direction toward the camera.
 pub const WO: Vec3 = Vec3::Z;
@@ -32,6 +37,9 @@ pub const BACKGROUND: f32 = 0.02;
 const FRAME: f32 = 1.06;
 /// Pixels shaded together: their G is evaluated at once, and their buffers stay in cache.
 const BLOCK_PIXELS: usize = 1024;
+/// The most samples one worker of the streamed render holds at once (its span of pixels, with
+/// their shading buffers): about 76 bytes each, so some 5 MB per rayon thread.
+pub const SPAN_SAMPLES: usize = 1 << 16;
 
 /// Everything the preview shows except the technique and its parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -179,7 +187,9 @@ pub struct Geometry {
 }
 
 impl Geometry {
-    /// Builds the normals of every sample (rows in parallel).
+    /// Builds the normals of every sample (rows in parallel). It holds `size² · spp` samples
+    /// (44 bytes each, and the surface's raw normals beside them while it builds): for the
+    /// window's sizes; an export streams with [`render_streamed`] instead.
     pub fn build(surface: Surface, size: u32, spp: u32) -> Self {
         let sampler = Sampler::new(&surface);
         let offsets = sample_offsets(spp);
@@ -202,11 +212,7 @@ impl Geometry {
                 _ => None,
             })
             .fold(0.0f32, f32::max);
-        let bump_scale = if max_grad > 0.0 {
-            surface.strength.to_radians().tan() / max_grad
-        } else {
-            0.0
-        };
+        let bump_scale = bump_scale(&surface, max_grad);
         let samples = raws.into_iter().map(|r| finish(r, bump_scale)).collect();
         Self {
             surface,
@@ -275,99 +281,11 @@ impl Geometry {
         params: &Params,
         scene: &Scene,
     ) -> Vec<f32> {
+        let mut out = Vec::with_capacity(self.samples.len() / self.spp.max(1) as usize);
         let technique = technique.into();
-        let wi = scene.light.direction();
-        let e = PI * 2f32.powf(scene.exposure);
-        let material = scene.material;
-        let tilt = self.tilt();
-        // Measured from the smooth normal, which on the low-poly surface is Ns itself.
-        let smooth_reference =
-            technique.reads_smooth_normal() && self.surface.kind == SurfaceKind::LowPoly;
-        let miss = Cosines::planar(Point::new(0.0, 0.0));
-        let spp = self.spp as usize;
-        let inv = 1.0 / self.spp as f32;
-        let mut out = Vec::with_capacity(self.samples.len() / spp);
-        let block_len = BLOCK_PIXELS * spp;
-        let (mut lobe, mut cosines, mut g) = (
-            vec![0.0; block_len],
-            vec![miss; block_len],
-            vec![0.0; block_len],
-        );
-        // Whole pixels per block, so that each pixel's samples stay together.
-        for block in self.samples.chunks(block_len) {
-            let n = block.len();
-            let (lobe, cosines, g) = (&mut lobe[..n], &mut cosines[..n], &mut g[..n]);
-            for ((s, l), c) in block.iter().zip(lobe.iter_mut()).zip(cosines.iter_mut()) {
-                // The lit lobe e · f · cos of a hit, waiting for its G; NaN marks background.
-                (*l, *c) = if s.hit() {
-                    let (ns, n_l, c) = self.sample_shading(s, wi, tilt);
-                    (e * material.brdf_cos_with(ns, wi, WO, n_l), c)
-                } else {
-                    (f32::NAN, miss)
-                };
-            }
-            if smooth_reference {
-                // No tilt on the low-poly surface: the shading normal is the smooth one.
-                for (g, s) in g.iter_mut().zip(block) {
-                    *g = technique.g_vector_smooth(s.ng, s.ns, s.ns, wi, params);
-                }
-            } else {
-                technique.g_many(cosines, params, g);
-            }
-            let radiance = |(&l, &g): (&f32, &f32)| if l.is_nan() { BACKGROUND } else { l * g };
-            if spp == 1 {
-                out.extend(lobe.iter().zip(g.iter()).map(radiance));
-            } else {
-                for (ls, gs) in lobe.chunks_exact(spp).zip(g.chunks_exact(spp)) {
-                    out.push(ls.iter().zip(gs).map(radiance).sum::<f32>() * inv);
-                }
-            }
-        }
+        let shading = Shading::new(&technique, params, scene, self.surface, self.spp);
+        shading.shade(&self.samples, &mut Scratch::default(), &mut out);
         out
-    }
-
-    /// sin x and cos x of the tilt surface's one x, or `None` for the other surfaces.
-    fn tilt(&self) -> Option<(f32, f32)> {
-        (self.surface.kind == SurfaceKind::Tilt)
-            .then(|| self.surface.strength.to_radians().sin_cos())
-    }
-
-    /// The shading normal, Ns·ωi and the cosines of a sample that hits the sphere; `tilt` is
-    /// [`Geometry::tilt`], computed once per shade.
-    #[inline(always)]
-    fn sample_shading(
-        &self,
-        s: &SampleGeom,
-        wi: Vec3,
-        tilt: Option<(f32, f32)>,
-    ) -> (Vec3, f32, Cosines) {
-        let sin_xy_of = |c: f32| (1.0 - c * c).max(0.0).sqrt();
-        let tilted = tilt.is_some();
-        let (ns, cos_x, sin_x) = if let Some((sin_x, cos_x)) = tilt {
-            (
-                tilt_with(s.ng, wi, sin_x, cos_x),
-                cos_x.max(0.0),
-                sin_x.max(0.0),
-            )
-        } else {
-            (s.ns, s.cos_x, s.sin_x)
-        };
-        let n_l = ns.dot(wi);
-        let cos_xy = s.ng.dot(wi).clamp(-1.0, 1.0);
-        let c = Cosines {
-            cos_x,
-            sin_x,
-            cos_y: n_l.clamp(0.0, 1.0),
-            cos_xy,
-            sin_xy: sin_xy_of(cos_xy),
-            // Tilt leans Ns toward ωi's tangential part, so ωi·t̂ = |sin(x + y)| there.
-            wi_t: if tilted {
-                sin_xy_of(cos_xy)
-            } else {
-                wi.dot(s.t_hat)
-            },
-        };
-        (ns, n_l, c)
     }
 
     /// The shaded sphere as an sRGB image.
@@ -383,6 +301,350 @@ impl Geometry {
             .flat_map(|&l| [srgb::encode_u8(l); 3])
             .collect();
         RgbImage::from_raw(self.size, self.size, bytes).expect("size² pixels")
+    }
+}
+
+/// What shading needs beside the samples: the technique, and what depends on the light, the
+/// material and the parameters alone, worked out once per shade.
+struct Shading<'a> {
+    technique: &'a TechniqueRef,
+    params: &'a Params,
+    material: Material,
+    wi: Vec3,
+    /// E · exposure.
+    e: f32,
+    /// sin x and cos x of the tilt surface's one x; `None` for the other surfaces.
+    tilt: Option<(f32, f32)>,
+    /// Whether G is measured from the smooth normal, which on the low-poly surface is Ns.
+    smooth_reference: bool,
+    spp: usize,
+}
+
+/// The buffers of one block of samples, reused from block to block and span to span.
+#[derive(Default)]
+struct Scratch {
+    lobe: Vec<f32>,
+    cosines: Vec<Cosines>,
+    g: Vec<f32>,
+}
+
+impl<'a> Shading<'a> {
+    fn new(
+        technique: &'a TechniqueRef,
+        params: &'a Params,
+        scene: &Scene,
+        surface: Surface,
+        spp: u32,
+    ) -> Self {
+        let tilted = surface.kind == SurfaceKind::Tilt;
+        Self {
+            technique,
+            params,
+            material: scene.material,
+            wi: scene.light.direction(),
+            e: PI * 2f32.powf(scene.exposure),
+            tilt: tilted.then(|| surface.strength.to_radians().sin_cos()),
+            smooth_reference: technique.reads_smooth_normal()
+                && surface.kind == SurfaceKind::LowPoly,
+            spp: spp as usize,
+        }
+    }
+
+    /// Appends the linear radiance of the whole pixels in `samples` (`spp` each) to `out`,
+    /// a block of [`BLOCK_PIXELS`] pixels at a time (see [`Geometry::shade`]).
+    fn shade(&self, samples: &[SampleGeom], scratch: &mut Scratch, out: &mut Vec<f32>) {
+        let (wi, spp) = (self.wi, self.spp);
+        let miss = Cosines::planar(Point::new(0.0, 0.0));
+        let inv = 1.0 / spp as f32;
+        let block_len = (BLOCK_PIXELS * spp).min(samples.len()).max(1);
+        if scratch.lobe.len() < block_len {
+            scratch.lobe.resize(block_len, 0.0);
+            scratch.cosines.resize(block_len, miss);
+            scratch.g.resize(block_len, 0.0);
+        }
+        // Whole pixels per block, so that each pixel's samples stay together.
+        for block in samples.chunks(block_len) {
+            let n = block.len();
+            let (lobe, cosines, g) = (
+                &mut scratch.lobe[..n],
+                &mut scratch.cosines[..n],
+                &mut scratch.g[..n],
+            );
+            for ((s, l), c) in block.iter().zip(lobe.iter_mut()).zip(cosines.iter_mut()) {
+                // The lit lobe e · f · cos of a hit, waiting for its G; NaN marks background.
+                (*l, *c) = if s.hit() {
+                    let (ns, n_l, c) = sample_shading(s, wi, self.tilt);
+                    (self.e * self.material.brdf_cos_with(ns, wi, WO, n_l), c)
+                } else {
+                    (f32::NAN, miss)
+                };
+            }
+            if self.smooth_reference {
+                // No tilt on the low-poly surface: the shading normal is the smooth one.
+                for (g, s) in g.iter_mut().zip(block) {
+                    *g = self
+                        .technique
+                        .g_vector_smooth(s.ng, s.ns, s.ns, wi, self.params);
+                }
+            } else {
+                self.technique.g_many(cosines, self.params, g);
+            }
+            let radiance = |(&l, &g): (&f32, &f32)| if l.is_nan() { BACKGROUND } else { l * g };
+            if spp == 1 {
+                out.extend(lobe.iter().zip(g.iter()).map(radiance));
+            } else {
+                for (ls, gs) in lobe.chunks_exact(spp).zip(g.chunks_exact(spp)) {
+                    out.push(ls.iter().zip(gs).map(radiance).sum::<f32>() * inv);
+                }
+            }
+        }
+    }
+}
+
+/// The shading normal, Ns·ωi and the cosines of a sample that hits the sphere; `tilt` is
+/// [`Shading::tilt`], computed once per shade.
+#[inline(always)]
+fn sample_shading(s: &SampleGeom, wi: Vec3, tilt: Option<(f32, f32)>) -> (Vec3, f32, Cosines) {
+    let sin_xy_of = |c: f32| (1.0 - c * c).max(0.0).sqrt();
+    let tilted = tilt.is_some();
+    let (ns, cos_x, sin_x) = if let Some((sin_x, cos_x)) = tilt {
+        (
+            tilt_with(s.ng, wi, sin_x, cos_x),
+            cos_x.max(0.0),
+            sin_x.max(0.0),
+        )
+    } else {
+        (s.ns, s.cos_x, s.sin_x)
+    };
+    let n_l = ns.dot(wi);
+    let cos_xy = s.ng.dot(wi).clamp(-1.0, 1.0);
+    let c = Cosines {
+        cos_x,
+        sin_x,
+        cos_y: n_l.clamp(0.0, 1.0),
+        cos_xy,
+        sin_xy: sin_xy_of(cos_xy),
+        // Tilt leans Ns toward ωi's tangential part, so ωi·t̂ = |sin(x + y)| there.
+        wi_t: if tilted {
+            sin_xy_of(cos_xy)
+        } else {
+            wi.dot(s.t_hat)
+        },
+    };
+    (ns, n_l, c)
+}
+
+/// A progress report: `(done, total)` steps, called in order and never concurrently, though
+/// from whichever thread finished a step. See [`render_streamed_into`] for what a step is.
+pub type Progress<'a> = &'a (dyn Fn(u64, u64) + Sync);
+
+/// A [`Progress`] that reports nothing.
+pub fn no_progress(_done: u64, _total: u64) {}
+
+/// Pixels of one row that one worker of the streamed render samples and shades at once: as
+/// many as hold [`SPAN_SAMPLES`] samples at `spp`, at least one and at most the row. With
+/// `spp` ≤ 256 that is at least 256 pixels, so a span still fills the shading's blocks.
+pub fn span_pixels(size: u32, spp: u32) -> usize {
+    (SPAN_SAMPLES / spp.max(1) as usize).clamp(1, size.max(1) as usize)
+}
+
+/// Renders one technique's sphere at the scene's surface, size and sample count, streamed (see
+/// [`render_streamed_into`]): the same bytes as [`Geometry::build`] then [`Geometry::render`],
+/// in size² · 3 bytes for the image plus one span per worker thread.
+pub fn render_streamed(
+    technique: impl Into<TechniqueRef>,
+    params: &Params,
+    scene: &Scene,
+    progress: Progress,
+) -> RgbImage {
+    let mut image = RgbImage::new(scene.size, scene.size);
+    let technique = [technique.into()];
+    render_streamed_into(&mut image, 0, &[0], &technique, params, scene, progress);
+    image
+}
+
+/// Renders one sphere per technique into `canvas`, sphere k's top-left corner at
+/// (`lefts[k]`, `top`), each the same bytes as [`Geometry::build`] then [`Geometry::render`]
+/// at the scene's surface, size and sample count, without ever holding every sample.
+///
+/// A first pass over all samples keeps only the largest bump gradient (bumps only), so the
+/// bump scale is the cached path's. Then the image rows, in parallel over rayon's threads:
+/// each row, a span of [`span_pixels`] at a time, is sampled once, shaded for every technique
+/// and encoded straight into the canvas, and its samples dropped. Memory: the canvas (width ·
+/// height · 3 bytes, size² · 3 per sphere) plus, per worker thread, one span of at most
+/// [`SPAN_SAMPLES`] samples (44 bytes each) and its shading buffers (32 bytes a sample): about
+/// 5 MB a thread, whatever the size and sample count.
+///
+/// `progress` hears a step per image row per pass: `size` steps, `2 · size` for bumps.
+///
+/// # Panics
+/// If `lefts` and `techniques` differ in length, a sphere does not fit in the canvas, or the
+/// scene has no samples per pixel.
+pub fn render_streamed_into(
+    canvas: &mut RgbImage,
+    top: u32,
+    lefts: &[u32],
+    techniques: &[TechniqueRef],
+    params: &Params,
+    scene: &Scene,
+    progress: Progress,
+) {
+    let span = span_pixels(scene.size, scene.spp);
+    Stream::new(scene, progress).draw(canvas, (top, lefts), techniques, params, span);
+}
+
+/// The streamed render's state once the bump scale is known.
+struct Stream<'a> {
+    scene: Scene,
+    sampler: Sampler,
+    offsets: Vec<Vec2>,
+    bump_scale: f32,
+    ticker: Ticker<'a>,
+}
+
+impl<'a> Stream<'a> {
+    /// Runs the first pass: the largest bump gradient over all samples.
+    fn new(scene: &Scene, progress: Progress<'a>) -> Self {
+        assert!(scene.spp >= 1, "at least one sample per pixel");
+        let sampler = Sampler::new(&scene.surface);
+        let offsets = sample_offsets(scene.spp);
+        let bumps = scene.surface.kind == SurfaceKind::Bumps;
+        let passes = if bumps { 2 } else { 1 };
+        let ticker = Ticker::new(passes * u64::from(scene.size), progress);
+        let max_grad = if bumps {
+            max_gradient(&sampler, &offsets, scene.size, &ticker)
+        } else {
+            0.0
+        };
+        Self {
+            scene: *scene,
+            bump_scale: bump_scale(&scene.surface, max_grad),
+            sampler,
+            offsets,
+            ticker,
+        }
+    }
+
+    /// The second pass: rows in parallel, `span` pixels of a row at a time, into the canvas
+    /// at (`lefts[k]`, `top`) for technique k.
+    fn draw(
+        &self,
+        canvas: &mut RgbImage,
+        (top, lefts): (u32, &[u32]),
+        techniques: &[TechniqueRef],
+        params: &Params,
+        span: usize,
+    ) {
+        let size = self.scene.size as usize;
+        let width = canvas.width() as usize;
+        assert_eq!(lefts.len(), techniques.len(), "one position per sphere");
+        assert!(
+            top as usize + size <= canvas.height() as usize
+                && lefts.iter().all(|&l| l as usize + size <= width),
+            "the spheres fit in the canvas"
+        );
+        let (surface, spp) = (self.scene.surface, self.scene.spp);
+        let shadings: Vec<(Shading, usize)> = techniques
+            .iter()
+            .zip(lefts)
+            .map(|(t, &l)| {
+                (
+                    Shading::new(t, params, &self.scene, surface, spp),
+                    l as usize,
+                )
+            })
+            .collect();
+        let span = span.clamp(1, size.max(1));
+        let (sampler, offsets, k) = (&self.sampler, &self.offsets, self.bump_scale);
+        canvas
+            .par_chunks_exact_mut(width * 3)
+            .skip(top as usize)
+            .take(size)
+            .enumerate()
+            .for_each_init(
+                || (Vec::new(), Scratch::default(), Vec::new()),
+                |(samples, scratch, radiance), (py, line)| {
+                    for x0 in (0..size).step_by(span) {
+                        let x1 = (x0 + span).min(size);
+                        samples.clear();
+                        samples.extend((x0..x1).flat_map(|px| {
+                            offsets.iter().map(move |o| {
+                                let uv = image_to_plane(
+                                    px as f32 + o.x,
+                                    py as f32 + o.y,
+                                    self.scene.size,
+                                );
+                                finish(sampler.raw(uv), k)
+                            })
+                        }));
+                        for (shading, left) in &shadings {
+                            radiance.clear();
+                            shading.shade(samples, scratch, radiance);
+                            let out = &mut line[(left + x0) * 3..(left + x1) * 3];
+                            for (px, &l) in out.chunks_exact_mut(3).zip(radiance.iter()) {
+                                px.fill(srgb::encode_u8(l));
+                            }
+                        }
+                    }
+                    self.ticker.tick();
+                },
+            );
+    }
+}
+
+/// The largest |∇ₜh| over every sample of the image, rows in parallel, keeping only the
+/// running maximum: what [`Geometry::build`] finds in its buffer of all samples.
+fn max_gradient(sampler: &Sampler, offsets: &[Vec2], size: u32, ticker: &Ticker) -> f32 {
+    (0..size)
+        .into_par_iter()
+        .map(|py| {
+            let row = (0..size)
+                .flat_map(|px| offsets.iter().map(move |o| (px, o)))
+                .filter_map(|(px, o)| {
+                    match sampler.raw(image_to_plane(px as f32 + o.x, py as f32 + o.y, size)) {
+                        Some(Raw::Gradient { grad_t, .. }) => Some(grad_t.length()),
+                        _ => None,
+                    }
+                })
+                .fold(0.0f32, f32::max);
+            ticker.tick();
+            row
+        })
+        .reduce(|| 0.0, f32::max)
+}
+
+/// Counts steps and reports them in order.
+struct Ticker<'a> {
+    done: Mutex<u64>,
+    total: u64,
+    report: Progress<'a>,
+}
+
+impl<'a> Ticker<'a> {
+    /// Reports (0, total) at once.
+    fn new(total: u64, report: Progress<'a>) -> Self {
+        report(0, total);
+        Self {
+            done: Mutex::new(0),
+            total,
+            report,
+        }
+    }
+
+    fn tick(&self) {
+        let mut done = self.done.lock().unwrap_or_else(PoisonError::into_inner);
+        *done += 1;
+        (self.report)(*done, self.total);
+    }
+}
+
+/// The bump scale k that makes the steepest gradient, `max_grad`, lean exactly `strength`
+/// from Ng (0 with no gradient).
+fn bump_scale(surface: &Surface, max_grad: f32) -> f32 {
+    if max_grad > 0.0 {
+        surface.strength.to_radians().tan() / max_grad
+    } else {
+        0.0
     }
 }
 
@@ -415,6 +677,7 @@ pub fn plane_to_image(uv: Vec2, size: u32) -> Option<(u32, u32)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::technique::Technique;
 
     #[test]
     fn offsets_are_inside_the_pixel_and_distinct() {
@@ -454,6 +717,78 @@ mod tests {
             .map(|s| s.ng.dot(s.ns).clamp(-1.0, 1.0).acos().to_degrees())
             .fold(0.0f32, f32::max);
         assert!((max - 25.0).abs() < 0.01, "largest angle {max}");
+    }
+
+    #[test]
+    fn a_span_holds_at_most_span_samples_and_fills_them() {
+        for size in [
+            *Scene::SIZES.start(),
+            48,
+            255,
+            256,
+            257,
+            1000,
+            *Scene::SIZES.end(),
+        ] {
+            for spp in Scene::SPP {
+                let span = span_pixels(size, spp);
+                let spp = spp as usize;
+                assert!((1..=size as usize).contains(&span), "{size} {spp}: {span}");
+                assert!(span * spp <= SPAN_SAMPLES, "{size} {spp}: {span}");
+                // As wide as allowed: the whole row, or one more pixel would overflow.
+                assert!(
+                    span == size as usize || (span + 1) * spp > SPAN_SAMPLES,
+                    "{size} {spp}: {span}"
+                );
+            }
+        }
+    }
+
+    /// The documented bound: 44 bytes a sample, 32 of shading buffers, and at the largest
+    /// settings, even with 16 worker threads, the image and the spans stay under 1 GB.
+    #[test]
+    fn the_streamed_render_fits_in_a_gigabyte() {
+        let sample = std::mem::size_of::<SampleGeom>();
+        let buffers = std::mem::size_of::<Cosines>() + 2 * std::mem::size_of::<f32>();
+        assert_eq!((sample, buffers), (44, 32));
+        let size = *Scene::SIZES.end() as usize;
+        let per_thread = SPAN_SAMPLES * (sample + buffers) + 4 * size;
+        let image = size * size * 3;
+        assert!(image + 16 * per_thread < 1 << 30);
+        assert!(per_thread < 6 << 20);
+    }
+
+    /// Spans of any width, dividing the row or not, give the cached path's bytes.
+    #[test]
+    fn streamed_spans_of_any_width_match_the_cache() {
+        let p = Params::default();
+        for kind in SurfaceKind::ALL {
+            let scene = Scene {
+                surface: Surface {
+                    kind,
+                    ..Surface::default()
+                },
+                size: 48,
+                spp: 4,
+                ..Scene::default()
+            };
+            let techniques = [
+                Technique::DreamWorks.into(),
+                Technique::EstevezSmooth.into(),
+            ];
+            let g = Geometry::build(scene.surface, scene.size, scene.spp);
+            let want: Vec<RgbImage> = techniques.iter().map(|t| g.render(t, &p, &scene)).collect();
+            for span in [1, 5, 48, 1000] {
+                // Both spheres side by side, a pixel apart, below one spare row.
+                let mut canvas = RgbImage::new(97, 49);
+                let stream = Stream::new(&scene, &no_progress);
+                stream.draw(&mut canvas, (1, &[0, 49]), &techniques, &p, span);
+                for (k, want) in want.iter().enumerate() {
+                    let got = image::imageops::crop_imm(&canvas, 49 * k as u32, 1, 48, 48);
+                    assert_eq!(&got.to_image(), want, "{kind} span {span} sphere {k}");
+                }
+            }
+        }
     }
 
     #[test]

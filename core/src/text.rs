@@ -1,0 +1,133 @@
+//! Text that comes from outside (technique names, descriptions, expressions, paths) on its way
+//! into messages, generated code and file metadata: one line, printable, bounded.
+
+/// The longest technique name accepted, in characters.
+pub const MAX_NAME: usize = 64;
+/// The longest technique description accepted, in characters.
+pub const MAX_DESCRIPTION: usize = 1024;
+
+/// `s` on one line with every control character (newlines, tabs, NUL, escapes) shown as a
+/// space, cut to at most `max` characters with "…" where it was cut: safe to print in a
+/// one-line message.
+pub fn excerpt(s: &str, max: usize) -> String {
+    let mut out: String = s
+        .chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .take(max.saturating_add(1))
+        .collect();
+    if out.chars().count() > max {
+        out = out.chars().take(max.saturating_sub(1)).collect();
+        out.push('…');
+    }
+    out
+}
+
+/// `s` around character `pos`, at most `max` characters, with "…" on each side that was cut:
+/// where an error in a long expression is, without echoing all of it.
+pub fn excerpt_at(s: &str, pos: usize, max: usize) -> String {
+    let len = s.chars().count();
+    if len <= max {
+        return excerpt(s, max);
+    }
+    let half = max / 2;
+    let start = pos.saturating_sub(half).min(len.saturating_sub(max));
+    let window: String = s.chars().skip(start).take(max).collect();
+    let lead = if start > 0 { "…" } else { "" };
+    let tail = if start + max < len { "…" } else { "" };
+    format!("{lead}{}{tail}", excerpt(&window, max))
+}
+
+/// `s` as the text of a `//` or `#` comment line in generated code: one line, no control
+/// characters, and no `*/` that could end an enclosing block comment.
+pub fn comment_safe(s: &str) -> String {
+    excerpt(s, usize::MAX).replace("*/", "* /")
+}
+
+/// Checks a technique's name: printable, on one line, not empty, at most [`MAX_NAME`]
+/// characters. `Err` says what is wrong.
+pub fn check_name(name: &str) -> Result<(), String> {
+    let len = name.chars().count();
+    if name.trim().is_empty() {
+        return Err("the name is empty".to_owned());
+    }
+    if len > MAX_NAME {
+        return Err(format!(
+            "the name '{}' is {len} characters long: at most {MAX_NAME} are allowed",
+            excerpt(name, 24)
+        ));
+    }
+    if name.chars().any(char::is_control) {
+        return Err(format!(
+            "the name '{}' holds a control character (a newline, tab or NUL): names are one line of printable text",
+            excerpt(name, 24)
+        ));
+    }
+    Ok(())
+}
+
+/// Checks a technique's description: at most [`MAX_DESCRIPTION`] characters, no control
+/// characters other than newlines and tabs. `Err` says what is wrong.
+pub fn check_description(description: &str) -> Result<(), String> {
+    let len = description.chars().count();
+    if len > MAX_DESCRIPTION {
+        return Err(format!(
+            "the description is {len} characters long: at most {MAX_DESCRIPTION} are allowed"
+        ));
+    }
+    if description
+        .chars()
+        .any(|c| c.is_control() && c != '\n' && c != '\t')
+    {
+        return Err(
+            "the description holds a control character other than a newline or tab".to_owned(),
+        );
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn excerpts_are_one_bounded_line() {
+        assert_eq!(excerpt("short", 10), "short");
+        assert_eq!(excerpt("a\nb\0c", 10), "a b c");
+        assert_eq!(excerpt("abcdefghijkl", 5), "abcd…");
+        assert_eq!(excerpt("abcdefghijkl", 5).chars().count(), 5);
+        let long = "x+".repeat(50_000);
+        let e = excerpt_at(&long, 70_000, 40);
+        assert!(
+            e.starts_with('…') && e.ends_with('…') && e.chars().count() <= 42,
+            "{e}"
+        );
+        assert_eq!(excerpt_at("1 +", 3, 40), "1 +");
+    }
+
+    #[test]
+    fn comments_cannot_escape() {
+        let evil = "x */\n#error boom\r\n/*";
+        let c = comment_safe(evil);
+        assert!(
+            !c.contains("*/") && !c.contains('\n') && !c.contains('\r'),
+            "{c}"
+        );
+    }
+
+    #[test]
+    fn names_are_checked() {
+        assert!(check_name("mine v2").is_ok());
+        assert!(check_name("").is_err());
+        assert!(check_name("   ").is_err());
+        assert!(check_name("a\nb").unwrap_err().contains("control"));
+        assert!(check_name("nul\0").is_err());
+        assert!(
+            check_name(&"n".repeat(65))
+                .unwrap_err()
+                .contains("at most 64")
+        );
+        assert!(check_description("line one\nline two").is_ok());
+        assert!(check_description("bell\u{7}").is_err());
+        assert!(check_description(&"d".repeat(1025)).is_err());
+    }
+}

@@ -1,6 +1,8 @@
 //! Sphere preview speed: re-shading five 256² spheres (the (a)–(e) row) at one sample per pixel
 //! after a light or parameter change, on one core; building the cached geometry; and the full
 //! 16-sample refinement the window runs in the background; and one user technique's sphere.
+//! Beside the refinement, the same five spheres streamed as the export renders them (a span of
+//! samples at a time, never the whole geometry).
 //!
 //! `cargo bench -p terminator-core --bench preview`
 
@@ -9,6 +11,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
+use terminator_core::shading::preview::{no_progress, render_streamed_into};
 use terminator_core::{
     Geometry, Params, Scene, SurfaceKind, Technique, TechniqueRef, UserRef, UserTechnique,
 };
@@ -52,6 +55,17 @@ fn preview(c: &mut Criterion) {
             for t in Technique::FIGURE_1 {
                 black_box(g.render(t, &Params::default(), &scene));
             }
+        })
+    });
+    group.bench_function("stream_five_16spp/bumps", |b| {
+        let scene = Scene { spp: 16, ..scene };
+        let five = Technique::FIGURE_1.map(TechniqueRef::from);
+        let lefts = [0, 256, 512, 768, 1024];
+        b.iter(|| {
+            let mut canvas = image::RgbImage::new(5 * 256, 256);
+            let p = Params::default();
+            render_streamed_into(&mut canvas, 0, &lefts, &five, &p, &scene, &no_progress);
+            black_box(canvas)
         })
     });
     group.finish();

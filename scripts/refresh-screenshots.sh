@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every picture in screenshots/: the app views (egui_kittest snapshots, rendered
-# headless through wgpu) and the CLI's Figure 1 montage. Open them afterwards and look.
+# headless through wgpu), the CLI's figures and sphere rows. Open them afterwards and look.
+# (The example maps in assets/ come from scripts/make-example-maps.py.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 UPDATE_SNAPSHOTS=force cargo test --test snapshots
@@ -8,6 +9,8 @@ cargo run --release -- figure --out screenshots/figure-1.png
 cargo run --release -- figure --out screenshots/figure-1-shaded.png --quantity shaded --colormap magma
 cargo run --release -- figure --out screenshots/compare-dreamworks-chiang.png --compare dreamworks,chiang
 cargo run --release -- sphere --row --out screenshots/spheres-bumps.png
+cargo run --release -- sphere --row --out screenshots/spheres-rivets.png --normal-map assets/rivets-normal.png --map-tiles 2 --no-close-up
+cargo run --release -- sphere --row --out screenshots/spheres-plane.png --surface plane --normal-map assets/rivets-normal.png --no-close-up
 cargo run --release -- sphere --row --out screenshots/spheres-lowpoly.png --surface lowpoly --segments 10 --light=-70,20
 cargo run --release -- sphere --row --out screenshots/spheres-tilt.png --surface tilt --strength 40 --specular 0.3
 cargo run --release -- figure --out screenshots/figure-user.png --technique-file techniques/cosine-power.toml --param k=3 --compare user,chiang

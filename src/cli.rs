@@ -9,13 +9,14 @@ use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use terminator_core::export::{self, Montage, export_sphere};
+use terminator_core::export::{self, Montage};
 use terminator_core::expr::{Clamped, UserTechnique};
 use terminator_core::metrics;
 use terminator_core::snippet::{self, Lang};
 use terminator_core::{
-    Colormap, Error, Field, GridSize, Light, Material, Params, Preset, Quantity, Scene, Surface,
-    SurfaceKind, Technique, TechniqueRef, UserRef,
+    Colormap, Error, Field, GridSize, Light, MapKind, Material, NormalMap, Params, Preset,
+    Quantity, Scene, Surface, SurfaceKind, SurfaceMap, Technique, TechniqueRef, UserRef,
+    YConvention,
 };
 
 /// See, compare and tune shadow-terminator fixes for bump and normal mapping.
@@ -39,7 +40,8 @@ pub enum Command {
     /// panels (a) none to (e) dreamworks; or one technique (--technique); or two and their
     /// difference (--compare).
     Figure(FigureArgs),
-    /// Render the sphere preview (one technique, or the (a)–(e) row) as PNG.
+    /// Render the sphere preview (one technique, or the (a)–(e) row with close-ups) as PNG, or
+    /// one sphere as EXR with the framework per pixel.
     Sphere(SphereArgs),
     /// Print the analysis metrics of one technique or all of them.
     Metrics(MetricsArgs),
@@ -369,6 +371,7 @@ pub fn metrics_report(
 
 /// `sphere`.
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("map").args(["normal_map", "bump_map"])))]
 pub struct SphereArgs {
     /// Technique id or alias, or `user` (not needed with --row, or with --expr or
     /// --technique-file, which it then defaults to).
@@ -377,21 +380,43 @@ pub struct SphereArgs {
     /// A user technique: the sphere's technique, or with --row a sphere after the others.
     #[command(flatten)]
     pub user: UserArgs,
-    /// Output PNG file.
+    /// Output file: .png, or .exr for one sphere (linear RGBA with the framework per pixel).
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
-    /// bumps (procedural bump map), tilt (Ns tilted by one x toward the light) or lowpoly
-    /// (coarse facets with interpolated normals).
+    /// bumps (a bump-mapped sphere), plane (a bump-mapped tile lit at grazing), tilt (Ns
+    /// tilted by one x toward the light) or lowpoly (coarse facets with interpolated normals).
     #[arg(long, value_name = "S", default_value = "bumps", value_parser = parse_surface)]
     pub surface: SurfaceKind,
-    /// Degrees: the largest ∠(Ns, Ng) for bumps, the tilt x for tilt; 0 to 89.
+    /// Degrees: the largest ∠(Ns, Ng) for bumps and bump maps, the tilt x for tilt; 0 to 89.
     #[arg(
         long,
         value_name = "DEG",
-        default_value_t = 30.0,
+        default_value_t = Surface::DEFAULT_STRENGTH,
         allow_negative_numbers = true
     )]
     pub strength: f32,
+    /// A tangent-space normal map (PNG, JPEG, TIFF or EXR) in place of the procedural bumps on
+    /// the sphere, or on the plane with --surface plane.
+    #[arg(long, value_name = "FILE", conflicts_with = "bump_map")]
+    pub normal_map: Option<PathBuf>,
+    /// A height map (grayscale) read as a bump map, its steepest texel leaning --strength.
+    #[arg(long, value_name = "FILE")]
+    pub bump_map: Option<PathBuf>,
+    /// Which way the normal map's green channel points: gl (OpenGL, up) or dx (DirectX, down).
+    #[arg(long, value_name = "Y", default_value = "gl", value_parser = parse_y, requires = "normal_map")]
+    pub normal_y: YConvention,
+    /// Scale of the normal map's tangent-plane part, 0 to 8.
+    #[arg(
+        long,
+        value_name = "K",
+        default_value_t = 1.0,
+        allow_negative_numbers = true,
+        requires = "normal_map"
+    )]
+    pub map_strength: f32,
+    /// Copies of the map across the visible half of the sphere, or across the plane; 1 to 64.
+    #[arg(long, value_name = "N", default_value_t = 1, requires = "map")]
+    pub map_tiles: u32,
     /// Facets around the equator for lowpoly, 3 to 256.
     #[arg(long, value_name = "N", default_value_t = 12)]
     pub segments: u32,
@@ -425,20 +450,49 @@ pub struct SphereArgs {
     /// With --row, add the other shipped techniques as (f)–(i) after (e).
     #[arg(long)]
     pub extras: bool,
+    /// With --row, leave out the second row of close-ups of the terminator band.
+    #[arg(long)]
+    pub no_close_up: bool,
     /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
 }
 
 impl SphereArgs {
-    /// The scene asked for, validated.
+    /// The map asked for, loaded (after the scene's other settings are checked).
+    fn map(&self) -> Result<Option<SurfaceMap>, Error> {
+        let (path, kind) = match (&self.normal_map, &self.bump_map) {
+            (Some(p), _) => (p, MapKind::Normal(self.normal_y)),
+            (None, Some(p)) => (p, MapKind::Height),
+            (None, None) => return Ok(None),
+        };
+        if !self.surface.bumps() {
+            return Err(Error::OptionNotAllowed {
+                option: if kind == MapKind::Height {
+                    "--bump-map"
+                } else {
+                    "--normal-map"
+                },
+                allowed: "with --surface bumps (the sphere) or plane",
+            });
+        }
+        let map = SurfaceMap {
+            strength: self.map_strength,
+            tiles: self.map_tiles,
+            ..SurfaceMap::new(std::sync::Arc::new(NormalMap::load(path, kind)?))
+        };
+        Ok(Some(map))
+    }
+
+    /// The scene asked for, validated, with its map loaded.
     pub fn scene(&self) -> Result<Scene, Error> {
-        let scene = Scene {
+        let mut scene = Scene {
             surface: Surface {
                 kind: self.surface,
                 strength: self.strength,
                 segments: self.segments,
                 seed: self.seed,
+                map: None,
             },
             material: Material {
                 specular: self.specular.is_some(),
@@ -451,11 +505,18 @@ impl SphereArgs {
             spp: self.spp,
         };
         scene.validate()?;
+        // The cheap checks first, so a bad flag is named before a large map is read.
+        SurfaceMap::check(self.map_strength, self.map_tiles)?;
+        scene.surface.map = self.map()?;
         Ok(scene)
     }
 }
 
 fn parse_surface(s: &str) -> Result<SurfaceKind, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
+fn parse_y(s: &str) -> Result<YConvention, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
 
@@ -517,8 +578,8 @@ fn one_line(err: &clap::Error) -> String {
 
 /// What `main` should do after parsing.
 pub enum Parsed {
-    /// Run a subcommand (or open the window for `None`).
-    Run(Option<Command>),
+    /// Run a subcommand (or open the window for `None`); boxed, as commands are large.
+    Run(Option<Box<Command>>),
     /// Parsing ended the program (help, version, or a usage error already reported).
     Exit(ExitCode),
 }
@@ -530,7 +591,7 @@ where
     T: Into<OsString> + Clone,
 {
     match Cli::try_parse_from(args) {
-        Ok(cli) => Parsed::Run(cli.command),
+        Ok(cli) => Parsed::Run(cli.command.map(Box::new)),
         Err(err) => match err.kind() {
             ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
                 let _ = err.print();
@@ -639,7 +700,13 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
             allowed: "only with --row (the extra spheres go after (e) of the row)",
         });
     }
-    export::require_png(&a.out)?;
+    if a.no_close_up && !a.row {
+        return Err(Error::OptionNotAllowed {
+            option: "--no-close-up",
+            allowed: "only with --row (a single sphere has no close-up)",
+        });
+    }
+    export::sphere::sphere_format(&a.out, if a.row { 2 } else { 1 })?;
     let params = a.params.params()?;
     let scene = a.scene()?;
     let user = a.user.user()?;
@@ -649,6 +716,9 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
         (true, _) => terminator_core::panels(a.extras, user.clone().map(Into::into)),
     };
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
+    let options = export::sphere::SphereOptions {
+        close_ups: !a.no_close_up,
+    };
     // A bar on a terminal; nothing when stderr is a file or a pipe.
     let what = if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
         let style = indicatif::ProgressStyle::with_template(
@@ -666,22 +736,24 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
                 bar.set_message("writing PNG");
             }
         };
-        let what = export::sphere::export_sphere_with_progress(
+        let what = export::sphere::export_sphere_with(
             &a.out,
             &techniques,
             &params,
             &scene,
+            options,
             &report,
         );
         bar.finish_and_clear();
         what?
     } else {
-        export_sphere(&a.out, &techniques, &params, &scene)?
+        let quiet = export::sphere::no_progress;
+        export::sphere::export_sphere_with(&a.out, &techniques, &params, &scene, options, &quiet)?
     };
     println!(
-        "wrote {} (sphere, {what}, {} surface)",
+        "wrote {} (sphere, {what}; {})",
         a.out.display(),
-        scene.surface.kind
+        scene.surface.summary()
     );
     Ok(())
 }

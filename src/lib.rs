@@ -14,7 +14,7 @@ where
 {
     match cli::parse(args) {
         cli::Parsed::Exit(code) => code,
-        cli::Parsed::Run(Some(command)) => cli::run(command),
+        cli::Parsed::Run(Some(command)) => cli::run(*command),
         cli::Parsed::Run(None) => match app::run_window() {
             Ok(()) => ExitCode::SUCCESS,
             Err(msg) => {

@@ -9,14 +9,28 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::View;
 use terminator_explorer::app::textures::Timings;
 
+/// Frames `Harness::run` may take to settle: egui's own few plus the workers' repaints.
+const MAX_STEPS: u64 = 16;
+
 fn snapshot(name: &str, app: ExplorerApp) {
     let mut h = Harness::builder()
         .with_size([1360.0, 860.0])
+        // The preview's refinement and its analysis finish on worker threads and ask for a
+        // repaint when they land: a change can start up to two jobs on each (the one under
+        // way, then its successor), each a repaint at a moment `run` cannot predict.
+        .with_max_steps(MAX_STEPS)
         .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
     h.run();
-    // Wait for the refined spheres so the picture does not depend on timing.
+    // Wait for the refined spheres and the analysis (changed pixels, density, close-ups) so the
+    // picture does not depend on timing.
     let start = std::time::Instant::now();
-    while h.state().previews.refining() || h.state().previews.shown_spp == 1 {
+    let pending = |app: &ExplorerApp| {
+        app.previews.refining()
+            || app.previews.shown_spp == 1
+            || !app.analysis.current()
+            || app.analysis.busy()
+    };
+    while pending(h.state()) {
         assert!(start.elapsed().as_secs() < 120, "the preview never refined");
         std::thread::sleep(Duration::from_millis(20));
         h.step();
@@ -63,7 +77,7 @@ fn sphere_row_tab() {
     app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::SphereRow;
     app.settings.preview.scene.surface.kind = terminator_core::SurfaceKind::Tilt;
     app.settings.preview.scene.surface.strength = 35.0;
-    app.settings.preview.scatter = true;
+    app.settings.preview.overlay = terminator_explorer::app::state::PixelOverlay::Points;
     snapshot("app-sphere-row", app);
 }
 
@@ -125,4 +139,17 @@ fn expression_editor() {
     app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Expression;
     app.settings.pinned = Some((0.9, 0.4));
     snapshot("app-expression", app);
+}
+
+#[test]
+fn a_loaded_normal_map_with_its_density() {
+    let mut app = ExplorerApp::default();
+    let map = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/rivets-normal.png");
+    app.load_map(
+        &map,
+        terminator_core::MapKind::Normal(terminator_core::YConvention::Gl),
+    )
+    .expect("the example map loads");
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::SphereRow;
+    snapshot("app-normal-map", app);
 }

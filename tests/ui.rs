@@ -6,11 +6,18 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
 use terminator_core::{Colormap, Field, GridSize, Preset, Quantity, Technique};
 use terminator_explorer::app::ExplorerApp;
-use terminator_explorer::app::state::View;
+use terminator_explorer::app::state::{PixelOverlay, View};
+
+/// Frames `Harness::run` may take to settle: egui's own few plus the workers' repaints.
+const MAX_STEPS: u64 = 16;
 
 fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
     let mut h = Harness::builder()
         .with_size([1360.0, 860.0])
+        // The preview's refinement and its analysis finish on worker threads and ask for a
+        // repaint when they land: a change can start up to two jobs on each (the one under
+        // way, then its successor), each a repaint at a moment `run` cannot predict.
+        .with_max_steps(MAX_STEPS)
         .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
     h.run();
     h
@@ -315,14 +322,14 @@ fn dragging_a_sphere_moves_the_light_and_reshades() {
 #[test]
 fn scatter_overlay_and_sphere_row() {
     let mut app = ExplorerApp::default();
-    app.settings.preview.scatter = true;
+    app.settings.preview.overlay = PixelOverlay::Points;
     let mut h = harness(app);
     h.get_by_label("Spheres (a)–(e)").click();
     h.run();
     for t in Technique::FIGURE_1 {
         assert!(h.state().previews.texture(t).is_some(), "no sphere for {t}");
     }
-    let scene = h.state().settings.preview.scene;
+    let scene = h.state().settings.preview.scene();
     assert!(h.state_mut().previews.scatter(&scene).len() > 500);
 }
 
@@ -583,4 +590,377 @@ fn technique_files_load_and_save_from_the_editor() {
     let status = h.state().editor.status.clone().unwrap().unwrap_err();
     assert!(status.contains("missing.toml"), "{status}");
     assert_eq!(h.state().settings.user.len(), 1);
+}
+
+// ---- The user's maps, the density of lit pixels, the changed pixels and the close-ups ----
+
+/// Steps until the spheres are refined and the analysis (changed pixels, density, close-ups)
+/// is for what the window shows: both land from worker threads.
+fn settle(h: &mut Harness<'_, ExplorerApp>) {
+    let start = std::time::Instant::now();
+    loop {
+        h.run();
+        let app = h.state();
+        let refined = !app.previews.refining() && app.previews.shown_spp > 1;
+        if refined && app.analysis.current() && !app.analysis.busy() {
+            return;
+        }
+        assert!(start.elapsed().as_secs() < 300, "the preview never settled");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        h.step();
+    }
+}
+
+/// Writes a 64×64 RGB8 normal map (OpenGL convention): a tilt toward +s with a ripple along t.
+fn write_normal_map(path: &std::path::Path) {
+    let enc = |v: f32| ((v * 0.5 + 0.5) * 255.0).round() as u8;
+    let img = image::RgbImage::from_fn(64, 64, |_, y| {
+        let ripple = 0.5 * (y as f32 / 64.0 * std::f32::consts::TAU * 4.0).sin();
+        let n = terminator_core::Vec3::new(0.6, ripple, 1.0).normalize();
+        image::Rgb([enc(n.x), enc(n.y), enc(n.z)])
+    });
+    img.save(path).expect("the map is written");
+}
+
+/// The selected sphere as the window's one-sample geometry renders it now.
+fn sphere_pixels(h: &Harness<'_, ExplorerApp>) -> Vec<u8> {
+    let app = h.state();
+    let key = app.preview_key();
+    let g = app.previews.geometry().expect("a geometry");
+    assert_eq!(
+        g.surface, key.scene.surface,
+        "the geometry is of the scene shown"
+    );
+    g.render(app.settings.selected(), &key.params, &key.scene)
+        .into_raw()
+}
+
+#[test]
+fn loading_a_normal_map_puts_it_on_the_spheres() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("tilt-normal.png");
+    write_normal_map(&path);
+    let mut h = harness(ExplorerApp::default());
+    let before = sphere_pixels(&h);
+    let shades = h.state().previews.reshades;
+    let kind = terminator_core::MapKind::Normal(terminator_core::YConvention::Gl);
+    h.state_mut().load_map(&path, kind).unwrap();
+    h.run();
+    let app = h.state();
+    let texture = app.settings.preview.texture().expect("loaded").clone();
+    assert_eq!((texture.width, texture.height), (64, 64));
+    // The scene the spheres, the refinement and the exports use carries it…
+    let scene = app.preview_key().scene;
+    let map = scene
+        .surface
+        .map
+        .as_ref()
+        .expect("the map is on the surface");
+    assert!(std::sync::Arc::ptr_eq(&map.texture, &texture));
+    // …the spheres were shaded again with it, and their pixels changed.
+    assert!(app.previews.reshades > shades);
+    assert_ne!(sphere_pixels(&h), before, "the sphere did not change");
+    // The panel shows its thumbnail's caption and its controls.
+    h.get_by_label("tilt-normal.png, 64×64, normal (gl)");
+    assert_eq!(
+        h.query_all_by_role_and_label(Role::Slider, "map strength K")
+            .count(),
+        1
+    );
+    assert_eq!(
+        h.query_all_by_role_and_label(Role::Slider, "tiles").count(),
+        1
+    );
+    // The strength and the tiles reach the surface.
+    h.state_mut().settings.preview.map.as_mut().unwrap().tiles = 4;
+    h.run();
+    let tiles = h
+        .state()
+        .previews
+        .geometry()
+        .unwrap()
+        .surface
+        .map
+        .as_ref()
+        .unwrap()
+        .tiles;
+    assert_eq!(tiles, 4);
+    // Switching the green convention reads the file again; Clear goes back to the bumps.
+    h.get_by_label("dx (down)").click_accesskit();
+    h.run();
+    let again = h.state().settings.preview.texture().unwrap().clone();
+    assert!(!std::sync::Arc::ptr_eq(&again, &texture));
+    assert_eq!(
+        again.kind,
+        terminator_core::MapKind::Normal(terminator_core::YConvention::Dx)
+    );
+    assert_eq!(h.state().settings.preview.map.as_ref().unwrap().tiles, 4);
+    h.get_by_label("Clear").click_accesskit();
+    h.run();
+    assert!(h.state().settings.preview.map.is_none());
+    assert!(h.state().previews.geometry().unwrap().surface.map.is_none());
+}
+
+#[test]
+fn a_bad_map_file_leaves_the_surface_and_says_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = dir.path().join("good.png");
+    write_normal_map(&good);
+    let bad = dir.path().join("garbage.png");
+    std::fs::write(&bad, b"this is not a picture at all").unwrap();
+    let mut h = harness(ExplorerApp::default());
+    h.state_mut()
+        .load_map(&good, terminator_core::MapKind::Height)
+        .unwrap();
+    h.run();
+    let loaded = h.state().settings.preview.clone();
+    let err = h
+        .state_mut()
+        .load_map(&bad, terminator_core::MapKind::Height)
+        .unwrap_err();
+    assert!(!err.contains('\n') && err.contains("garbage.png"), "{err}");
+    h.run();
+    let now = &h.state().settings.preview;
+    assert_eq!(now.map, loaded.map, "the previous map stays");
+    assert!(std::sync::Arc::ptr_eq(
+        now.texture().unwrap(),
+        loaded.texture().unwrap()
+    ));
+    assert_eq!(h.state().maps.note.as_deref(), Some(err.as_str()));
+    // In the panel and in the status bar.
+    assert_eq!(h.query_all_by_label(&err).count(), 2);
+    // A missing file too; a good load clears the note.
+    let missing = dir.path().join("missing.png");
+    let err = h
+        .state_mut()
+        .load_map(&missing, terminator_core::MapKind::Height)
+        .unwrap_err();
+    assert!(err.contains("missing.png"), "{err}");
+    h.state_mut()
+        .load_map(&good, terminator_core::MapKind::Height)
+        .unwrap();
+    h.run();
+    assert!(h.state().maps.note.is_none());
+    assert_eq!(h.query_all_by_label(&err).count(), 0);
+}
+
+#[test]
+fn a_saved_map_is_loaded_again_at_start() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("saved-normal.png");
+    write_normal_map(&path);
+    let mut app = ExplorerApp::default();
+    let kind = terminator_core::MapKind::Normal(terminator_core::YConvention::Dx);
+    app.load_map(&path, kind).unwrap();
+    app.settings.preview.scene.surface.kind = terminator_core::SurfaceKind::Plane;
+    let source = app.settings.preview.map.as_mut().unwrap();
+    (source.strength, source.tiles) = (2.5, 8);
+    let json = app.settings.to_json();
+    // The path, kind, strength and tiles are saved; the texture is not.
+    let back = terminator_explorer::app::state::Settings::from_json(&json).unwrap();
+    let saved = back.preview.map.as_ref().expect("the map is saved");
+    assert_eq!(saved.path, std::path::absolute(&path).unwrap());
+    assert_eq!((saved.kind, saved.strength, saved.tiles), (kind, 2.5, 8));
+    assert!(saved.texture.is_none());
+    assert_eq!(back.preview.overlay, PixelOverlay::Density);
+    // Starting from it reads the file again.
+    let restored = ExplorerApp::from_saved(Some(&json));
+    assert_eq!(restored.settings, app.settings);
+    let texture = restored.settings.preview.texture().expect("loaded again");
+    assert_eq!((texture.kind, texture.width), (kind, 64));
+    assert!(restored.maps.note.is_none());
+    let scene = restored.preview_key().scene;
+    assert_eq!(scene.surface.map.as_ref().unwrap().tiles, 8);
+    // With the file gone: the procedural bumps, and a note that says so.
+    std::fs::remove_file(&path).unwrap();
+    let fallback = ExplorerApp::from_saved(Some(&json));
+    assert!(fallback.settings.preview.map.is_none());
+    assert!(fallback.preview_key().scene.surface.map.is_none());
+    let note = fallback.maps.note.clone().expect("a note");
+    assert!(
+        note.contains("saved-normal.png")
+            && note.contains("procedural bumps")
+            && !note.contains('\n'),
+        "{note}"
+    );
+    let h = harness(fallback);
+    assert!(h.query_all_by_label(&note).count() >= 1);
+}
+
+#[test]
+fn a_loaded_map_shows_the_density_of_lit_pixels_on_the_heatmaps() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("density-normal.png");
+    write_normal_map(&path);
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Compare;
+    let mut h = harness(app);
+    assert_eq!(h.state().settings.preview.overlay, PixelOverlay::Off);
+    let kind = terminator_core::MapKind::Normal(terminator_core::YConvention::Gl);
+    h.state_mut().load_map(&path, kind).unwrap();
+    assert_eq!(h.state().settings.preview.overlay, PixelOverlay::Density);
+    settle(&mut h);
+    let app = h.state();
+    let key = app.analysis.key().expect("analysed");
+    assert_eq!(
+        key.preview,
+        app.preview_key(),
+        "the density is of the map's spheres"
+    );
+    let density = app.analysis.density().expect("a density");
+    assert_eq!((density.columns, density.rows), (64, 128));
+    assert!(
+        density.total > 1000 && density.peak() > 0,
+        "{}",
+        density.total
+    );
+    assert!(app.analysis.density_texture().is_some());
+    // The user can take it off again, and choose it back, in the controls.
+    h.get_by_label("Off").click_accesskit();
+    h.run();
+    assert_eq!(h.state().settings.preview.overlay, PixelOverlay::Off);
+    h.get_by_label("Density").click_accesskit();
+    h.run();
+    assert_eq!(h.state().settings.preview.overlay, PixelOverlay::Density);
+}
+
+#[test]
+fn the_changes_table_has_a_row_per_technique() {
+    let mut app = ExplorerApp::default();
+    app.settings.extras = true;
+    let mut h = harness(app);
+    settle(&mut h);
+    let app = h.state();
+    let ids: Vec<_> = app.analysis.changes().iter().map(|(id, _)| *id).collect();
+    assert_eq!(ids, app.settings.figure_techniques());
+    assert_eq!(ids.len(), 9);
+    for (id, c) in app.analysis.changes() {
+        let t = app.settings.resolve(*id);
+        assert!(c.lit > 1000 && c.changed <= c.lit, "{t}: {c:?}");
+        if t.is(Technique::Harsh) {
+            assert_eq!(c.changed, 0);
+        }
+        if t.is(Technique::DreamWorks) {
+            assert_eq!(c.outside_band, Some(0));
+        }
+    }
+    h.get_by_label("outside band");
+    let dw = h.state().analysis.changes()[4].1;
+    h.get_by_label(&terminator_explorer::app::changes_table::summary(
+        "dreamworks",
+        &dw,
+    ));
+    h.get_by_label_contains("Changed pixels (of ");
+    // Moving α works them out again.
+    let runs = h.state().analysis.runs;
+    h.state_mut().settings.params.alpha = 0.2;
+    settle(&mut h);
+    assert!(h.state().analysis.runs > runs);
+    assert_eq!(h.state().analysis.key().unwrap().preview.params.alpha, 0.2);
+}
+
+#[test]
+fn the_close_up_shows_under_the_sphere_and_toggles() {
+    let mut h = harness(ExplorerApp::default());
+    assert!(h.state().settings.preview.close_up, "on by default");
+    settle(&mut h);
+    let selected = h.state().settings.technique;
+    assert!(h.state().analysis.close_up(selected).is_some());
+    assert_eq!(h.state().analysis.key().unwrap().close_ups, vec![selected]);
+    let tex = h.state().analysis.close_up(selected).unwrap().size();
+    assert_eq!(tex, [256, 256]);
+    h.get_by_label("Close-up of the terminator band")
+        .click_accesskit();
+    h.run();
+    assert!(!h.state().settings.preview.close_up);
+    settle(&mut h);
+    assert!(h.state().analysis.close_up(selected).is_none());
+    // On again, with the sphere row showing: every sphere of the row gets one.
+    h.get_by_label("Close-up of the terminator band")
+        .click_accesskit();
+    h.get_by_label("Spheres (a)–(e)").click();
+    settle(&mut h);
+    for t in Technique::FIGURE_1 {
+        assert!(
+            h.state().analysis.close_up(t).is_some(),
+            "no close-up for {t}"
+        );
+    }
+    // The toggle is saved.
+    let mut s = h.state().settings.clone();
+    s.preview.close_up = false;
+    let back = terminator_explorer::app::state::Settings::from_json(&s.to_json()).unwrap();
+    assert!(!back.preview.close_up);
+}
+
+/// A file dropped on the window, as the windowing system hands it over.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+#[test]
+fn dropped_images_are_maps_and_dropped_toml_files_are_techniques() {
+    let dir = tempfile::tempdir().unwrap();
+    let image = dir.path().join("dropped-normal.PNG");
+    write_normal_map(&image);
+    let technique =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("techniques/cosine-power.toml");
+    let mut app = ExplorerApp::default();
+    app.settings.preview.scene.surface.kind = terminator_core::SurfaceKind::Tilt;
+    let mut h = harness(app);
+    for path in [image.clone(), technique] {
+        h.input_mut()
+            .dropped_files
+            .push(std::sync::Arc::new(Dropped(path)));
+    }
+    h.run();
+    let app = h.state();
+    let texture = app
+        .settings
+        .preview
+        .texture()
+        .expect("the image loaded as a map");
+    assert_eq!(
+        texture.kind,
+        terminator_core::MapKind::Normal(terminator_core::YConvention::Gl)
+    );
+    assert_eq!(
+        app.settings.preview.scene.surface.kind,
+        terminator_core::SurfaceKind::Bumps
+    );
+    assert_eq!(
+        app.settings.user.len(),
+        1,
+        "only the technique file went to the editor"
+    );
+    assert_eq!(app.settings.selected().id(), "cosine-power");
+}
+
+#[test]
+fn the_map_buttons_open_the_file_dialog() {
+    let mut h = harness(ExplorerApp::default());
+    assert_eq!(
+        h.query_all_by_label_contains("Load a bump (height) map")
+            .count(),
+        0
+    );
+    h.get_by_label("Bump map…").click_accesskit();
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("Load a bump (height) map")
+            .count()
+            >= 1
+    );
+    // The map controls show only for the surfaces that take a map.
+    h.state_mut().settings.preview.scene.surface.kind = terminator_core::SurfaceKind::LowPoly;
+    h.run();
+    assert_eq!(h.query_all_by_label("Normal map…").count(), 0);
 }

@@ -22,7 +22,7 @@ fn preview(c: &mut Criterion) {
     for kind in SurfaceKind::ALL {
         let mut scene = Scene::default();
         scene.surface.kind = kind;
-        let g1 = Geometry::build(scene.surface, 256, 1);
+        let g1 = Geometry::build(&scene.surface, 256, 1);
         let mut k = 0u32;
         group.bench_function(format!("reshade_five_1spp/{kind}"), |b| {
             b.iter(|| {
@@ -34,12 +34,12 @@ fn preview(c: &mut Criterion) {
             })
         });
         group.bench_function(format!("geometry_1spp/{kind}"), |b| {
-            b.iter(|| Geometry::build(black_box(scene.surface), 256, 1))
+            b.iter(|| Geometry::build(black_box(&scene.surface), 256, 1))
         });
     }
     let scene = Scene::default();
     // One user technique's sphere (an expression, evaluated per sample) beside one built-in's.
-    let g1 = Geometry::build(scene.surface, 256, 1);
+    let g1 = Geometry::build(&scene.surface, 256, 1);
     let examples = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../techniques");
     let power: TechniqueRef =
         UserRef::new(UserTechnique::load(&examples.join("cosine-power.toml")).unwrap()).into();
@@ -51,14 +51,17 @@ fn preview(c: &mut Criterion) {
     });
     group.bench_function("refine_five_16spp/bumps", |b| {
         b.iter(|| {
-            let g = Geometry::build(scene.surface, 256, 16);
+            let g = Geometry::build(&scene.surface, 256, 16);
             for t in Technique::FIGURE_1 {
                 black_box(g.render(t, &Params::default(), &scene));
             }
         })
     });
     group.bench_function("stream_five_16spp/bumps", |b| {
-        let scene = Scene { spp: 16, ..scene };
+        let scene = Scene {
+            spp: 16,
+            ..scene.clone()
+        };
         let five = Technique::FIGURE_1.map(TechniqueRef::from);
         let lefts = [0, 256, 512, 768, 1024];
         b.iter(|| {

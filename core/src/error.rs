@@ -44,7 +44,7 @@ pub enum Error {
     )]
     InvalidLight(String),
     /// A surface name that is not known.
-    #[error("unknown surface '{0}': expected one of bumps, tilt, lowpoly")]
+    #[error("unknown surface '{0}': expected one of {list}", list = crate::SurfaceKind::id_list())]
     UnknownSurface(String),
     /// A snippet language that is not known.
     #[error("invalid language '{0}': expected one of cpp, glsl, hlsl, osl, rust")]
@@ -145,6 +145,14 @@ pub enum Error {
         /// The limit.
         max: u64,
     },
+    /// A map file that is not an image this tool reads, or too large an image.
+    #[error("cannot read map '{path}': {message}", path = path.display())]
+    MapFile {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        message: String,
+    },
     /// A file that cannot be read.
     #[error("cannot read '{path}': {source}", path = path.display())]
     Read {
@@ -188,6 +196,7 @@ impl Error {
             Error::Io { .. }
                 | Error::Encode { .. }
                 | Error::Read { .. }
+                | Error::MapFile { .. }
                 | Error::NotARegularFile { .. }
                 | Error::FileTooLarge { .. }
         )

@@ -48,7 +48,10 @@ pub use glam::Vec3;
 pub use grid::{Grid, GridSize};
 pub use panels::panels;
 pub use params::{Params, Preset, Quantity};
-pub use shading::{Geometry, Light, Material, Scene, Surface, SurfaceKind};
+pub use shading::{
+    Geometry, Light, MapKind, Material, NormalMap, Scene, Surface, SurfaceKind, SurfaceMap,
+    YConvention,
+};
 pub use technique::Technique;
 pub use technique_ref::{TechniqueRef, UserRef};
 pub use techniques::{Spec, Uses};

@@ -232,6 +232,12 @@ impl TechniqueRef {
             .is_some_and(|t| t.spec().reads_smooth_normal())
     }
 
+    /// The technique's band at a column, if it declares one (see
+    /// [`crate::techniques::Spec::band`]); user techniques declare none.
+    pub fn band(&self, cos_x: f32, p: &Params) -> Option<f32> {
+        self.builtin().and_then(|t| t.spec().band(cos_x, p))
+    }
+
     /// G from the shared cosines (see [`Technique::g`] and [`UserTechnique::g_cosines`]).
     pub fn g(&self, c: Cosines, p: &Params) -> f32 {
         match self {

@@ -12,6 +12,7 @@ fn scene(kind: SurfaceKind, strength: f32, light: Light) -> Scene {
             strength,
             segments: 10,
             seed: 3,
+            map: None,
         },
         light,
         size: SIZE,
@@ -42,7 +43,7 @@ fn without_bumps_every_fix_but_dreamworks_is_the_harsh_cut() {
     let p = Params::default();
     for light in lights() {
         let s = scene(SurfaceKind::Bumps, 0.0, light);
-        let g = Geometry::build(s.surface, SIZE, 1);
+        let g = Geometry::build(&s.surface, SIZE, 1);
         let harsh = g.shade(Technique::Harsh, &p, &s);
         for t in [
             Technique::None,
@@ -84,7 +85,7 @@ fn no_technique_brightens_beyond_none() {
                 specular: true,
                 ..Material::default()
             };
-            let g = Geometry::build(s.surface, SIZE, 1);
+            let g = Geometry::build(&s.surface, SIZE, 1);
             let none = g.shade(Technique::None, &p, &s);
             for t in Technique::ALL {
                 for (a, b) in g.shade(t, &p, &s).iter().zip(&none) {
@@ -101,7 +102,7 @@ fn every_fix_is_black_below_the_geometric_horizon() {
     for kind in SurfaceKind::ALL {
         for light in lights() {
             let s = scene(kind, 35.0, light);
-            let g = Geometry::build(s.surface, SIZE, 1);
+            let g = Geometry::build(&s.surface, SIZE, 1);
             let wi = light.direction();
             let none = g.shade(Technique::None, &p, &s);
             let mut leaks = 0;
@@ -116,7 +117,9 @@ fn every_fix_is_black_below_the_geometric_horizon() {
                 }
             }
             // Bumps and tilt leak light past the horizon without a fix; make sure the test saw it.
-            if kind != SurfaceKind::LowPoly && light != lights()[3] {
+            // (The plane's one Ng is above or below the horizon for every pixel at once.)
+            let leaky = matches!(kind, SurfaceKind::Bumps | SurfaceKind::Tilt);
+            if leaky && light != lights()[3] {
                 assert!(leaks > 0, "{kind}: no leak to cull under {light:?}");
             }
         }
@@ -133,7 +136,7 @@ fn a_light_from_the_left_lights_the_left_side() {
             elevation: 0.0,
         },
     );
-    let g = Geometry::build(s.surface, SIZE, 1);
+    let g = Geometry::build(&s.surface, SIZE, 1);
     for t in Technique::ALL {
         let img = g.shade(t, &Params::default(), &s);
         let half = |left: bool| -> f32 {
@@ -159,7 +162,7 @@ fn a_light_from_the_left_lights_the_left_side() {
             elevation: 80.0,
         },
     );
-    let g = Geometry::build(s.surface, SIZE, 1);
+    let g = Geometry::build(&s.surface, SIZE, 1);
     let img = g.shade(Technique::Harsh, &Params::default(), &s);
     let row = |r: u32| -> f32 {
         img[(r * SIZE) as usize..((r + 1) * SIZE) as usize]
@@ -174,7 +177,7 @@ fn the_tilt_surface_maps_every_pixel_to_one_x() {
     for strength in [5.0f32, 30.0, 70.0] {
         for light in lights() {
             let s = scene(SurfaceKind::Tilt, strength, light);
-            let g = Geometry::build(s.surface, SIZE, 1);
+            let g = Geometry::build(&s.surface, SIZE, 1);
             let points = g.points(&light, 1);
             assert!(points.len() > 100);
             for p in points {
@@ -194,8 +197,8 @@ fn renders_are_byte_identical_across_runs() {
     for kind in SurfaceKind::ALL {
         let mut s = scene(kind, 30.0, Light::default());
         s.spp = 4;
-        let a = Geometry::build(s.surface, SIZE, 4).render(Technique::DreamWorks, &p, &s);
-        let b = Geometry::build(s.surface, SIZE, 4).render(Technique::DreamWorks, &p, &s);
+        let a = Geometry::build(&s.surface, SIZE, 4).render(Technique::DreamWorks, &p, &s);
+        let b = Geometry::build(&s.surface, SIZE, 4).render(Technique::DreamWorks, &p, &s);
         assert_eq!(a.as_raw(), b.as_raw(), "{kind}");
     }
 }
@@ -219,13 +222,14 @@ fn no_nan_anywhere() {
                 strength,
                 segments: 3,
                 seed: 9,
+                map: None,
             };
             for spp in [1, 3] {
-                let g = Geometry::build(surface, 48, spp);
+                let g = Geometry::build(&surface, 48, spp);
                 for light in lights() {
                     for specular in [false, true] {
                         let s = Scene {
-                            surface,
+                            surface: surface.clone(),
                             light,
                             size: 48,
                             spp,
@@ -255,7 +259,7 @@ fn no_nan_anywhere() {
 #[test]
 fn the_background_is_left_alone() {
     let s = scene(SurfaceKind::Bumps, 30.0, Light::default());
-    let g = Geometry::build(s.surface, SIZE, 1);
+    let g = Geometry::build(&s.surface, SIZE, 1);
     let img = g.shade(Technique::DreamWorks, &Params::default(), &s);
     assert_eq!(img[0], BACKGROUND);
     assert_eq!(img[(SIZE * SIZE - 1) as usize], BACKGROUND);
@@ -265,7 +269,7 @@ fn the_background_is_left_alone() {
 fn estevez_smooth_does_nothing_for_facets_and_equals_estevez_elsewhere() {
     let p = Params::default();
     let low = scene(SurfaceKind::LowPoly, 0.0, Light::default());
-    let g = Geometry::build(low.surface, SIZE, 1);
+    let g = Geometry::build(&low.surface, SIZE, 1);
     let smooth = g.shade(Technique::EstevezSmooth, &p, &low);
     let harsh = g.shade(Technique::Harsh, &p, &low);
     let estevez = g.shade(Technique::Estevez, &p, &low);
@@ -283,7 +287,7 @@ fn estevez_smooth_does_nothing_for_facets_and_equals_estevez_elsewhere() {
         "and true-Ng Estevez differs"
     );
     let bumps = scene(SurfaceKind::Bumps, 30.0, Light::default());
-    let g = Geometry::build(bumps.surface, SIZE, 1);
+    let g = Geometry::build(&bumps.surface, SIZE, 1);
     assert_eq!(
         g.shade(Technique::EstevezSmooth, &p, &bumps),
         g.shade(Technique::Estevez, &p, &bumps)
@@ -324,7 +328,7 @@ fn user_techniques_shade_like_their_built_in_twins() {
                     spp: 2,
                     ..scene(kind, 30.0, light)
                 };
-                let g = Geometry::build(s.surface, SIZE, s.spp);
+                let g = Geometry::build(&s.surface, SIZE, s.spp);
                 let (a, b) = (g.shade(&user, &p, &s), g.shade(builtin, &p, &s));
                 let worst = a
                     .iter()
@@ -366,7 +370,7 @@ fn streamed_renders_equal_the_cached_render_byte_for_byte() {
                 spp: 4,
                 ..scene(kind, 30.0, light)
             };
-            let g = Geometry::build(s.surface, s.size, s.spp);
+            let g = Geometry::build(&s.surface, s.size, s.spp);
             for t in &techniques {
                 let cached = g.render(t, &p, &s);
                 let streamed = render_streamed(t, &p, &s, &no_progress);
@@ -392,7 +396,8 @@ fn streamed_progress_counts_every_row_in_order() {
         let report = |done, total| calls.lock().unwrap().push((done, total));
         render_streamed(Technique::DreamWorks, &Params::default(), &s, &report);
         let calls = calls.into_inner().unwrap();
-        let total = if kind == SurfaceKind::Bumps { 80 } else { 40 };
+        // The procedural bumps take a first pass for their steepest gradient.
+        let total = if kind.bumps() { 80 } else { 40 };
         let want: Vec<(u64, u64)> = (0..=total).map(|d| (d, total)).collect();
         assert_eq!(calls, want, "{kind}");
     }

@@ -274,6 +274,23 @@ proptest! {
         prop_assert_eq!(Technique::DreamWorks.g_planar(Point::new(x, y), &p), 1.0);
     }
 
+    /// A technique that declares a band (`Spec::band`) is `harsh` at and above it: the
+    /// changes table's "outside its band" counts on it.
+    #[test]
+    fn a_declared_band_holds_every_change(
+        t in technique_strategy(),
+        x in 0.0f32..std::f32::consts::FRAC_PI_2,
+        y in -std::f32::consts::FRAC_PI_2..std::f32::consts::FRAC_PI_2,
+        p in params_strategy(),
+    ) {
+        let c = Cosines::planar(Point::new(x, y));
+        let t = terminator_core::TechniqueRef::from(t);
+        if let Some(band) = t.band(c.cos_x, &p) {
+            prop_assume!(c.cos_xy >= band * (1.0 + 1e-5));
+            prop_assert_eq!(t.g(c, &p), Technique::Harsh.g(c, &p));
+        }
+    }
+
     #[test]
     fn dreamworks_paper_preset_matches_the_talk_snippet(
         x in 0.0f32..std::f32::consts::FRAC_PI_2,

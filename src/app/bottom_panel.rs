@@ -17,6 +17,8 @@ use terminator_core::metrics::Region;
 pub struct TabInputs<'a> {
     /// The sphere preview's textures (the sphere-row tab).
     pub previews: &'a Previews,
+    /// The spheres' close-ups (the sphere-row tab).
+    pub analysis: &'a super::analysis::Analyses,
     /// The metrics of every technique (the metrics tab's cache).
     pub metrics: &'a mut MetricsCache,
     /// The expression editor's state.
@@ -57,7 +59,7 @@ impl BottomPanel {
                 cross_section::cross_section_ui(ui, settings, at);
             }
             BottomTab::SphereRow => {
-                events.sphere = preview::sphere_row(ui, settings, t.previews);
+                events.sphere = preview::sphere_row(ui, settings, t.previews, t.analysis);
             }
             BottomTab::Metrics => {
                 events.region = metrics_table::metrics_ui(ui, settings, t.metrics);

@@ -22,9 +22,9 @@ pub enum ExportTarget {
 }
 
 /// Writes the sphere preview (one sphere or the row) as PNG at the window's size, refined to
-/// 16 samples per pixel.
+/// 16 samples per pixel, with the loaded map if there is one.
 pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<String, Error> {
-    let mut scene = settings.preview.scene;
+    let mut scene = settings.preview.scene();
     scene.spp = super::preview::REFINED_SPP;
     let techniques: Vec<TechniqueRef> = if row {
         settings.figure_refs()
@@ -286,6 +286,30 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(err.contains(".png"), "{err}");
+    }
+
+    #[test]
+    fn the_sphere_export_uses_the_loaded_map() {
+        use crate::app::state::MapSource;
+        use terminator_core::{MapKind, NormalMap};
+        let dir = tempfile::tempdir().unwrap();
+        let (plain, mapped) = (dir.path().join("plain.png"), dir.path().join("mapped.png"));
+        let mut s = Settings::default();
+        s.preview.scene.size = 32;
+        export_sphere(&s, &plain, false).unwrap();
+        let img = image::RgbImage::from_fn(8, 8, |x, _| image::Rgb([60 + 20 * x as u8, 128, 200]));
+        let map = NormalMap::from_image(
+            image::DynamicImage::ImageRgb8(img),
+            MapKind::Normal(Default::default()),
+            "m.png".into(),
+        );
+        let mut source = MapSource::new("m.png".into(), map.kind);
+        source.texture = Some(std::sync::Arc::new(map));
+        s.preview.map = Some(source);
+        export_sphere(&s, &mapped, false).unwrap();
+        let (a, b) = (image::open(&plain).unwrap(), image::open(&mapped).unwrap());
+        assert_eq!((a.width(), a.height()), (b.width(), b.height()));
+        assert_ne!(a.as_bytes(), b.as_bytes());
     }
 
     #[test]

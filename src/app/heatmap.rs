@@ -39,6 +39,15 @@ pub fn full_curve(settings: &Settings) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The preview's lit pixels as a heatmap shows them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LitPixels<'a> {
+    /// A point per pixel (of a subset), at its (x, y).
+    Points(&'a [[f64; 2]]),
+    /// Their density over the square, as a texture covering it (row 0 at y = π/2).
+    Density(egui::TextureId),
+}
+
 /// One technique's heatmap plot: where it goes and what it is linked to.
 pub struct HeatmapPlot<'a> {
     /// The plot's id.
@@ -51,8 +60,8 @@ pub struct HeatmapPlot<'a> {
     pub link: Option<Id>,
     /// The point of the sphere pixel under the pointer, if any.
     pub marker: Option<Point>,
-    /// The lit preview pixels' (x, y), when the scatter overlay is on.
-    pub scatter: Option<&'a [[f64; 2]]>,
+    /// The lit preview pixels, when their overlay is on.
+    pub lit: Option<LitPixels<'a>>,
     /// The region a hovered metric sums over, shaded.
     pub region: Option<&'a [[f32; 2]]>,
 }
@@ -83,7 +92,7 @@ fn show_plot(
         size,
         link,
         marker,
-        scatter,
+        lit,
         region,
     } = spec;
     let plot = axes(Plot::new(id), size, link);
@@ -103,7 +112,7 @@ fn show_plot(
             settings,
             cursor,
             region,
-            scatter,
+            lit,
             marker,
             pinned,
         };
@@ -156,7 +165,7 @@ struct Marks<'a> {
     settings: &'a Settings,
     cursor: Option<Point>,
     region: Option<&'a [[f32; 2]]>,
-    scatter: Option<&'a [[f64; 2]]>,
+    lit: Option<LitPixels<'a>>,
     marker: Option<Point>,
     pinned: Option<Point>,
 }
@@ -165,8 +174,15 @@ impl Marks<'_> {
     fn draw(&self, plot_ui: &mut egui_plot::PlotUi<'_>) {
         let overlays = self.settings.overlays;
         let (technique, settings, cursor) = (self.technique, self.settings, self.cursor);
-        let (region, scatter, marker, pinned) =
-            (self.region, self.scatter, self.marker, self.pinned);
+        let (region, marker, pinned) = (self.region, self.marker, self.pinned);
+        if let Some(LitPixels::Density(texture)) = self.lit {
+            plot_ui.image(PlotImage::new(
+                "lit preview pixels (density)",
+                texture,
+                PlotPoint::new(FRAC_PI_4, 0.0),
+                Vec2::new(FRAC_PI_2, PI),
+            ));
+        }
         if overlays.horizon {
             let pts = PlotPoints::from(vec![[0.0, FRAC_PI_2 as f64], [FRAC_PI_2 as f64, 0.0]]);
             plot_ui.line(
@@ -202,7 +218,7 @@ impl Marks<'_> {
                     .stroke(egui::Stroke::new(1.5, Color32::WHITE)),
             );
         }
-        if let Some(pts) = scatter {
+        if let Some(LitPixels::Points(pts)) = self.lit {
             plot_ui.points(
                 Points::new("lit preview pixels", pts.to_vec())
                     .radius(1.2)

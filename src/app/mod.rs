@@ -1,7 +1,9 @@
 //! The explorer window: menu bar, controls on the left, heatmaps in the centre, the
 //! cross-section below them, and a status bar with the cost of the last refresh.
 
+pub mod analysis;
 pub mod bottom_panel;
+pub mod changes_table;
 pub mod commands;
 pub mod controls;
 pub mod cross_section;
@@ -10,6 +12,7 @@ pub mod framework_panel;
 pub mod heatmap;
 pub mod help;
 pub mod legend;
+pub mod map_panel;
 pub mod metrics_table;
 pub mod palette;
 pub mod preview;
@@ -23,7 +26,7 @@ pub mod views;
 
 use commands::Command;
 use egui::{CentralPanel, Context, Panel, Ui};
-use state::{STORAGE_KEY, Settings, View};
+use state::{PixelOverlay, STORAGE_KEY, Settings, View};
 use terminator_core::Point;
 use textures::Heatmaps;
 use user::TechniqueId;
@@ -60,6 +63,11 @@ pub struct ExplorerApp {
     pub copied: Option<(terminator_core::snippet::Lang, String)>,
     /// The expression editor's own state (file path, messages, clamped-cell counts).
     pub editor: user_panel::Editor,
+    /// The map controls' state (file dialog, thumbnail, the last failure's note).
+    pub maps: map_panel::MapPanel,
+    /// The changed pixels, the density of lit pixels and the close-ups, worked out off the UI
+    /// thread.
+    pub analysis: analysis::Analyses,
     legend: legend::Legend,
     views: Views,
     bottom: bottom_panel::BottomPanel,
@@ -74,9 +82,11 @@ impl Default for ExplorerApp {
 }
 
 impl ExplorerApp {
-    /// An app with the given settings and an optional note to show.
+    /// An app with the given settings and an optional note to show. A saved map is read
+    /// again from its file; one that cannot be read falls back to the procedural bumps with a
+    /// note.
     pub fn with_settings(settings: Settings, note: Option<String>) -> Self {
-        Self {
+        let mut app = Self {
             settings: settings.sanitized(),
             heatmaps: Heatmaps::default(),
             export: Default::default(),
@@ -88,12 +98,27 @@ impl ExplorerApp {
             metric_region: None,
             copied: None,
             editor: Default::default(),
+            maps: Default::default(),
+            analysis: Default::default(),
             legend: Default::default(),
             views: Views::default(),
             bottom: Default::default(),
             hovered: None,
             fonts_ready: false,
-        }
+        };
+        app.maps.restore(&mut app.settings.preview);
+        app
+    }
+
+    /// Loads a map file onto the preview's surface, as the dialog and a dropped file do (see
+    /// [`map_panel::MapPanel::load`]): `Err` is the one-line reason, also kept as the note,
+    /// and the surface is left as it was.
+    pub fn load_map(
+        &mut self,
+        path: &std::path::Path,
+        kind: terminator_core::MapKind,
+    ) -> Result<(), String> {
+        self.maps.load(&mut self.settings.preview, path, kind)
     }
 
     /// An app from saved state: defaults when there is none, defaults and a note when it is
@@ -151,10 +176,25 @@ impl ExplorerApp {
             techniques.push(self.settings.technique);
         }
         preview::PreviewKey {
-            scene: self.settings.preview.scene,
+            scene: self.settings.preview.scene(),
             params: self.settings.params,
             techniques: self.settings.resolved(techniques),
         }
+    }
+
+    /// What the analysis works out for the spheres of `preview`: the changes and density, and
+    /// with the close-up on, the selected sphere's close-up and, while the sphere row shows,
+    /// every sphere's.
+    pub fn analysis_key(&self, preview: preview::PreviewKey) -> analysis::AnalysisKey {
+        let mut close_ups = Vec::new();
+        if self.settings.preview.close_up {
+            close_ups.push(self.settings.technique);
+            if self.settings.bottom_tab == state::BottomTab::SphereRow {
+                let row = self.settings.figure_techniques();
+                close_ups.extend(row.into_iter().filter(|&t| t != self.settings.technique));
+            }
+        }
+        analysis::AnalysisKey { preview, close_ups }
     }
 
     fn cycle_technique(&mut self, step: isize) {
@@ -189,6 +229,7 @@ impl ExplorerApp {
     fn reset_all(&mut self) {
         self.settings = Settings::default();
         self.note = None;
+        self.maps.note = None;
         self.export.status = None;
     }
 
@@ -202,6 +243,7 @@ impl ExplorerApp {
         for command in Command::pressed(&ctx) {
             self.execute(&ctx, command);
         }
+        self.maps.update(&ctx, &mut self.settings.preview);
         self.menu_bar(ui);
         self.status_bar(ui);
         let cursor = self.hovered.or(self.settings.pinned_point());
@@ -228,15 +270,23 @@ impl ExplorerApp {
                     readout::readout_ui(ui, &self.settings, cursor, pinned);
                 });
             });
-        self.previews.ensure(&ctx, self.preview_key());
+        let key = self.preview_key();
+        self.previews.ensure(&ctx, key.clone());
+        let wanted = self.analysis_key(key);
+        self.analysis
+            .ensure(&ctx, self.previews.shared_geometry(), wanted);
         let mut sphere = preview::SphereHover::default();
         Panel::right("preview")
             .resizable(true)
             .default_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    let (hover, export) =
-                        preview::preview_panel(ui, &mut self.settings, &self.previews);
+                    let inputs = preview::PanelInputs {
+                        previews: &self.previews,
+                        analysis: &self.analysis,
+                        maps: &mut self.maps,
+                    };
+                    let (hover, export) = preview::preview_panel(ui, &mut self.settings, inputs);
                     sphere = hover;
                     if let Some(row) = export {
                         self.export.target = if row {
@@ -255,6 +305,7 @@ impl ExplorerApp {
             .show(ui, |ui| {
                 let inputs = bottom_panel::TabInputs {
                     previews: &self.previews,
+                    analysis: &self.analysis,
                     metrics: &mut self.metrics,
                     editor: &mut self.editor,
                     heatmaps: &self.heatmaps,
@@ -274,16 +325,26 @@ impl ExplorerApp {
             |id: TechniqueId| id.builtin().is_some() || self.settings.user_entry(id).is_some();
         self.heatmaps.retain(exists);
         self.previews.retain(exists);
+        self.analysis.retain(exists);
         self.export.ui(&ctx, &mut self.settings);
         self.help.ui(&ctx);
     }
 
     fn heatmaps_ui(&mut self, ui: &mut Ui, cursor: Option<Point>) {
-        let scatter = self
-            .settings
-            .preview
-            .scatter
-            .then(|| self.previews.scatter(&self.settings.preview.scene).to_vec());
+        let overlay = self.settings.preview.overlay;
+        let points = (overlay == PixelOverlay::Points).then(|| {
+            self.previews
+                .scatter(&self.settings.preview.scene())
+                .to_vec()
+        });
+        let lit = match overlay {
+            PixelOverlay::Points => points.as_deref().map(heatmap::LitPixels::Points),
+            PixelOverlay::Density => self
+                .analysis
+                .density_texture()
+                .map(heatmap::LitPixels::Density),
+            PixelOverlay::Off => None,
+        };
         let region: Option<Vec<[f32; 2]>> = self.metric_region.map(|r| r.polygon());
         let mut inputs = views::ViewInputs {
             settings: &self.settings,
@@ -291,7 +352,7 @@ impl ExplorerApp {
             legend: &mut self.legend,
             cursor,
             marker: self.sphere_marker,
-            scatter: scatter.as_deref(),
+            lit,
             region: region.as_deref(),
         };
         let events = match self.settings.view {
@@ -358,7 +419,7 @@ impl ExplorerApp {
                     ui.spinner();
                     ui.label("rendering in the background…");
                 }
-                if let Some(note) = &self.note {
+                for note in [&self.note, &self.maps.note].into_iter().flatten() {
                     ui.colored_label(ui.visuals().warn_fg_color, note);
                 }
                 if let Some((lang, code)) = &self.copied {

@@ -1,21 +1,25 @@
-//! The sphere preview in the window: the selected technique's sphere with its controls, the
-//! (a)–(e) row, light dragging, and the link from a sphere pixel back to its point (x, y).
+//! The sphere preview in the window: the selected technique's sphere with its close-up and its
+//! controls, the (a)–(e) row, light dragging, and the link from a sphere pixel back to its
+//! point (x, y).
 //!
 //! A change re-shades at one sample per pixel on the UI thread (the cached geometry makes that
 //! a few milliseconds for all spheres); a worker thread then refines to 16 samples per pixel
 //! and the sharper images replace the quick ones when they arrive, if nothing changed meanwhile.
 
-use super::state::{PreviewSettings, Settings};
+use super::analysis::Analyses;
+use super::map_panel::MapPanel;
+use super::state::{PixelOverlay, PreviewSettings, Settings};
 use super::ticks::rad_deg;
 use super::user::TechniqueId;
 use egui::{
-    Color32, ColorImage, Context, Grid, RichText, Sense, Slider, TextureHandle, TextureOptions, Ui,
-    vec2,
+    Color32, ColorImage, Context, Grid, Rect, RichText, Sense, Slider, TextureHandle,
+    TextureOptions, Ui, pos2, vec2,
 };
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
+use terminator_core::shading::close_up;
 use terminator_core::{Frame, Geometry, Light, Params, Point, Scene, SurfaceKind, TechniqueRef};
 
 /// Samples per pixel of the refined images.
@@ -74,9 +78,9 @@ impl Previews {
         self.poll(ctx, &key);
         let up_to_date = self.shown.as_ref().is_some_and(|(k, _)| *k == key);
         if !up_to_date {
-            let surface = key.scene.surface;
+            let surface = &key.scene.surface;
             let geometry = match &self.geometry {
-                Some(g) if g.surface == surface && g.size == key.scene.size => g.clone(),
+                Some(g) if g.surface == *surface && g.size == key.scene.size => g.clone(),
                 _ => {
                     let g = Arc::new(Geometry::build(surface, key.scene.size, 1));
                     self.geometry = Some(g.clone());
@@ -106,7 +110,7 @@ impl Previews {
         std::thread::spawn(move || {
             let geometry = cached.unwrap_or_else(|| {
                 Arc::new(Geometry::build(
-                    job_key.scene.surface,
+                    &job_key.scene.surface,
                     job_key.scene.size,
                     REFINED_SPP,
                 ))
@@ -168,6 +172,11 @@ impl Previews {
         self.geometry.as_deref()
     }
 
+    /// The one-sample geometry on screen, to share with a worker thread.
+    pub fn shared_geometry(&self) -> Option<Arc<Geometry>> {
+        self.geometry.clone()
+    }
+
     /// The lit pixels' (x, y), every 4th pixel each way, cached by scene.
     pub fn scatter(&mut self, scene: &Scene) -> &[[f64; 2]] {
         let stale = self.scatter.as_ref().is_none_or(|(s, _)| s != scene);
@@ -177,7 +186,7 @@ impl Previews {
                 .into_iter()
                 .map(|p| [p.x as f64, p.y as f64])
                 .collect();
-            self.scatter = Some((*scene, pts));
+            self.scatter = Some((scene.clone(), pts));
         }
         self.scatter
             .as_ref()
@@ -193,13 +202,28 @@ pub struct SphereHover {
     pub frame: Option<Frame>,
 }
 
+/// The close-up's square on a sphere, as fractions of the image (0 to 1 across and down).
+pub fn close_up_square(scene: &Scene) -> Rect {
+    let size = scene.size.max(1);
+    let (left, top, side) = close_up::pixel_square(close_up::window(scene), size);
+    let s = size as f32;
+    Rect::from_min_size(
+        pos2(left as f32 / s, top as f32 / s),
+        vec2(side as f32 / s, side as f32 / s),
+    )
+}
+
+/// The colour of the close-up's square on the spheres.
+const SQUARE: Color32 = Color32::from_rgb(110, 200, 255);
+
 /// Shows one sphere image; dragging it moves the light, hovering reports the pixel's frame.
+/// `square` (fractions of the image, see [`close_up_square`]) is outlined on it.
 pub fn sphere_image(
     ui: &mut Ui,
     previews: &Previews,
     technique: TechniqueId,
     preview: &mut PreviewSettings,
-    side: f32,
+    (side, square): (f32, Option<Rect>),
 ) -> SphereHover {
     let Some(tex) = previews.texture(technique) else {
         ui.allocate_space(vec2(side, side));
@@ -212,6 +236,14 @@ pub fn sphere_image(
                 .sense(Sense::click_and_drag()),
         )
         .on_hover_text("Drag to move the light");
+    if let Some(sq) = square {
+        let r = response.rect;
+        let at = |p: egui::Pos2| r.min + p.to_vec2() * r.size();
+        let outline = Rect::from_min_max(at(sq.min), at(sq.max));
+        let stroke = egui::Stroke::new(1.5, SQUARE);
+        ui.painter()
+            .rect_stroke(outline, 0.0, stroke, egui::StrokeKind::Middle);
+    }
     let mut hover = SphereHover::default();
     if response.dragged() {
         let d = response.drag_delta();
@@ -290,34 +322,54 @@ pub fn pixel_readout(ui: &mut Ui, settings: &Settings, frame: Option<Frame>) {
     );
 }
 
-/// The controls of the preview: surface, strength, light, material, exposure, scatter.
-pub fn preview_controls(ui: &mut Ui, preview: &mut PreviewSettings) {
-    let scene = &mut preview.scene;
-    egui::ComboBox::from_label("Surface")
-        .selected_text(scene.surface.kind.label())
-        .show_ui(ui, |ui| {
-            for k in SurfaceKind::ALL {
-                ui.selectable_value(&mut scene.surface.kind, k, k.label());
-            }
-        });
-    match scene.surface.kind {
-        SurfaceKind::Bumps => {
-            ui.add(
-                Slider::new(&mut scene.surface.strength, 0.0..=89.0)
+/// The surface's own controls: for the bumps and the plane the map (see [`MapPanel`]), the
+/// bump strength (the procedural bumps' and a height map's) and the seed; the tilt's x; the
+/// low-poly's segments.
+fn surface_controls(ui: &mut Ui, preview: &mut PreviewSettings, maps: &mut MapPanel) {
+    match preview.scene.surface.kind {
+        SurfaceKind::Bumps | SurfaceKind::Plane => {
+            maps.ui(ui, preview);
+            let kind = preview.texture().map(|m| m.kind);
+            let surface = &mut preview.scene.surface;
+            ui.add_enabled(
+                !matches!(kind, Some(terminator_core::MapKind::Normal(_))),
+                Slider::new(&mut surface.strength, 0.0..=89.0)
                     .text("bump strength")
                     .suffix("°"),
             )
-            .on_hover_text("The largest angle between Ns and Ng.");
-            ui.add(egui::DragValue::new(&mut scene.surface.seed).prefix("seed "));
+            .on_hover_text("The largest angle between Ns and Ng (of the bumps or the height map).")
+            .on_disabled_hover_text("A normal map leans by its strength K instead.");
+            ui.add_enabled(
+                kind.is_none(),
+                egui::DragValue::new(&mut surface.seed).prefix("seed "),
+            )
+            .on_disabled_hover_text("The map replaces the procedural bumps.");
         }
         SurfaceKind::Tilt => {
-            ui.add(Slider::new(&mut scene.surface.strength, 0.0..=89.0).text("tilt x").suffix("°"))
+            let strength = &mut preview.scene.surface.strength;
+            ui.add(Slider::new(strength, 0.0..=89.0).text("tilt x").suffix("°"))
                 .on_hover_text("Every Ns leans this far from Ng toward the light: one vertical line of the heatmap.");
         }
         SurfaceKind::LowPoly => {
-            ui.add(Slider::new(&mut scene.surface.segments, 3..=64).text("segments"));
+            let segments = &mut preview.scene.surface.segments;
+            ui.add(Slider::new(segments, 3..=64).text("segments"));
         }
     }
+}
+
+/// The controls of the preview: surface (and map), light, material, exposure, the lit pixels
+/// on the heatmaps and the close-up.
+pub fn preview_controls(ui: &mut Ui, preview: &mut PreviewSettings, maps: &mut MapPanel) {
+    let kind = &mut preview.scene.surface.kind;
+    egui::ComboBox::from_label("Surface")
+        .selected_text(kind.label())
+        .show_ui(ui, |ui| {
+            for k in SurfaceKind::ALL {
+                ui.selectable_value(kind, k, k.label());
+            }
+        });
+    surface_controls(ui, preview, maps);
+    let scene = &mut preview.scene;
     ui.add(
         Slider::new(&mut scene.light.azimuth, -180.0..=180.0)
             .text("light azimuth")
@@ -342,21 +394,54 @@ pub fn preview_controls(ui: &mut Ui, preview: &mut PreviewSettings) {
             .text("exposure")
             .suffix(" EV"),
     );
-    ui.checkbox(&mut preview.scatter, "Scatter lit pixels on the heatmap");
+    ui.horizontal(|ui| {
+        ui.label("Lit pixels on the heatmaps");
+        for o in PixelOverlay::ALL {
+            ui.radio_value(&mut preview.overlay, o, o.label());
+        }
+    })
+    .response
+    .on_hover_text(
+        "Where the preview's lit pixels fall on the square: a point each (every 4th pixel), \
+         or how many fall in each part (brighter is more).",
+    );
+    ui.checkbox(&mut preview.close_up, "Close-up of the terminator band")
+        .on_hover_text(format!(
+            "Under the sphere, the square outlined on it rendered {}× finer.",
+            close_up::MAGNIFICATION
+        ));
 }
 
-/// The preview side panel: the selected sphere, the pixel readout and the controls. Also
-/// returns `Some(row?)` when an export of the sphere (false) or the row (true) was asked for.
+/// What the preview panel reads and keeps besides the settings.
+pub struct PanelInputs<'a> {
+    /// The spheres' textures.
+    pub previews: &'a Previews,
+    /// The changed pixels and the close-ups.
+    pub analysis: &'a Analyses,
+    /// The map controls' state.
+    pub maps: &'a mut MapPanel,
+}
+
+/// The preview side panel: the selected sphere and its close-up, the pixel readout, the
+/// changed pixels and the controls. Also returns `Some(row?)` when an export of the sphere
+/// (false) or the row (true) was asked for.
 pub fn preview_panel(
     ui: &mut Ui,
     settings: &mut Settings,
-    previews: &Previews,
+    inputs: PanelInputs<'_>,
 ) -> (SphereHover, Option<bool>) {
+    let PanelInputs {
+        previews,
+        analysis,
+        maps,
+    } = inputs;
     ui.heading("Preview");
     let t = settings.technique;
     ui.label(RichText::new(settings.resolve(t).panel_label()).strong());
     let side = ui.available_width().min(280.0);
-    let hover = sphere_image(ui, previews, t, &mut settings.preview, side);
+    let scene = settings.preview.scene();
+    let square = settings.preview.close_up.then(|| close_up_square(&scene));
+    let hover = sphere_image(ui, previews, t, &mut settings.preview, (side, square));
     let status = if previews.refining() {
         "1 sample per pixel, refining…".to_owned()
     } else {
@@ -370,10 +455,6 @@ pub fn preview_panel(
         .weak()
         .small(),
     );
-    ui.separator();
-    pixel_readout(ui, settings, hover.frame);
-    ui.separator();
-    preview_controls(ui, &mut settings.preview);
     let mut export = None;
     ui.horizontal(|ui| {
         if ui.button("Export sphere…").clicked() {
@@ -383,27 +464,75 @@ pub fn preview_panel(
             export = Some(true);
         }
     });
+    if settings.preview.close_up {
+        close_up_image(ui, analysis, t, side);
+    }
+    ui.separator();
+    pixel_readout(ui, settings, hover.frame);
+    ui.separator();
+    super::changes_table::changes_ui(ui, settings, analysis);
+    ui.separator();
+    preview_controls(ui, &mut settings.preview, maps);
     (hover, export)
 }
 
-/// The (a)–(e) row, filling the width it is given.
-pub fn sphere_row(ui: &mut Ui, settings: &mut Settings, previews: &Previews) -> SphereHover {
+/// A technique's close-up, `side` points square, with its caption; room for it while it is
+/// first rendered.
+pub fn close_up_image(ui: &mut Ui, analysis: &Analyses, technique: TechniqueId, side: f32) {
+    match analysis.close_up(technique) {
+        Some(tex) => {
+            ui.add(egui::Image::new(tex).fit_to_exact_size(vec2(side, side)))
+                .on_hover_text(format!(
+                    "The square outlined on the sphere, rendered {}× finer: the terminator band.",
+                    close_up::MAGNIFICATION
+                ));
+        }
+        None => {
+            let (rect, _) = ui.allocate_exact_size(vec2(side, side), Sense::hover());
+            let c = ui.visuals().weak_text_color();
+            let font = egui::FontId::proportional(12.0);
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "rendering the close-up…",
+                font,
+                c,
+            );
+        }
+    }
+}
+
+/// The (a)–(e) row, filling the width it is given; with the close-up on, each sphere's
+/// close-up under it.
+pub fn sphere_row(
+    ui: &mut Ui,
+    settings: &mut Settings,
+    previews: &Previews,
+    analysis: &Analyses,
+) -> SphereHover {
     let panels = settings.figure_techniques();
     let n = panels.len() as f32;
     let side = ((ui.available_width() - 8.0 * n) / n).clamp(32.0, 190.0);
+    let close = settings.preview.close_up;
+    let square = close.then(|| close_up_square(&settings.preview.scene()));
     let mut hover = SphereHover::default();
-    ui.horizontal_top(|ui| {
-        for t in panels {
-            ui.vertical(|ui| {
-                ui.set_width(side);
-                let text = RichText::new(settings.resolve(t).panel_label())
-                    .strong()
-                    .color(Color32::LIGHT_GRAY);
-                ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Truncate));
-                let h = sphere_image(ui, previews, t, &mut settings.preview, side);
-                hover.frame = hover.frame.or(h.frame);
-            });
-        }
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.horizontal_top(|ui| {
+            for t in panels {
+                ui.vertical(|ui| {
+                    ui.set_width(side);
+                    let text = RichText::new(settings.resolve(t).panel_label())
+                        .strong()
+                        .color(Color32::LIGHT_GRAY);
+                    ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Truncate));
+                    let h = sphere_image(ui, previews, t, &mut settings.preview, (side, square));
+                    hover.frame = hover.frame.or(h.frame);
+                    if close {
+                        close_up_image(ui, analysis, t, side);
+                    }
+                });
+            }
+        });
     });
     hover
 }

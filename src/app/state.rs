@@ -3,7 +3,12 @@
 
 use super::user::{TechniqueId, UserEntry, UserSource};
 use serde::{Deserialize, Serialize};
-use terminator_core::{Colormap, Params, Point, Quantity, Scene, Technique, TechniqueRef};
+use std::path::PathBuf;
+use std::sync::Arc;
+use terminator_core::{
+    Colormap, MapKind, NormalMap, Params, Point, Quantity, Scene, SurfaceMap, Technique,
+    TechniqueRef,
+};
 
 /// The key under which settings are stored in eframe's storage.
 pub const STORAGE_KEY: &str = "terminator-explorer/settings";
@@ -105,14 +110,183 @@ impl Default for MetricsSettings {
     }
 }
 
+/// What the heatmaps show of the preview's lit pixels: where they fall on the square.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase", from = "OverlayRepr")]
+pub enum PixelOverlay {
+    /// Nothing.
+    #[default]
+    Off,
+    /// A point per lit pixel (every 4th pixel each way).
+    Points,
+    /// How many lit pixels fall in each part of the square, as a white veil.
+    Density,
+}
+
+impl PixelOverlay {
+    /// Every choice, in the order the controls offer them.
+    pub const ALL: [PixelOverlay; 3] = [
+        PixelOverlay::Off,
+        PixelOverlay::Points,
+        PixelOverlay::Density,
+    ];
+
+    /// The choice's label.
+    pub fn label(self) -> &'static str {
+        match self {
+            PixelOverlay::Off => "Off",
+            PixelOverlay::Points => "Points",
+            PixelOverlay::Density => "Density",
+        }
+    }
+}
+
+/// How [`PixelOverlay`] reads: a name, or the boolean `scatter` of older sessions (true was
+/// the points).
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum OverlayRepr {
+    Scatter(bool),
+    Named(OverlayName),
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum OverlayName {
+    Off,
+    Points,
+    Density,
+}
+
+impl From<OverlayRepr> for PixelOverlay {
+    fn from(r: OverlayRepr) -> Self {
+        match r {
+            OverlayRepr::Scatter(false) | OverlayRepr::Named(OverlayName::Off) => PixelOverlay::Off,
+            OverlayRepr::Scatter(true) | OverlayRepr::Named(OverlayName::Points) => {
+                PixelOverlay::Points
+            }
+            OverlayRepr::Named(OverlayName::Density) => PixelOverlay::Density,
+        }
+    }
+}
+
+/// The user's map as the settings keep it: the file and how to use it. The texture is loaded
+/// from the file at start (and whenever the user loads one); it is not saved.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct MapSource {
+    /// The file.
+    pub path: PathBuf,
+    /// A normal map (and its green convention) or a height map.
+    pub kind: MapKind,
+    /// K, the normal map's strength (a height map leans by the surface's bump strength).
+    #[serde(default = "default_map_strength")]
+    pub strength: f32,
+    /// Copies across the visible half of the sphere, or across the plane.
+    #[serde(default = "default_map_tiles")]
+    pub tiles: u32,
+    /// The loaded texture (runtime state), `None` until the file is read.
+    #[serde(skip)]
+    pub texture: Option<Arc<NormalMap>>,
+}
+
+fn default_map_strength() -> f32 {
+    1.0
+}
+
+fn default_map_tiles() -> u32 {
+    1
+}
+
+impl PartialEq for MapSource {
+    /// The same file used the same way; the loaded texture does not take part.
+    fn eq(&self, other: &Self) -> bool {
+        self.path == other.path
+            && self.kind == other.kind
+            && self.strength == other.strength
+            && self.tiles == other.tiles
+    }
+}
+
+impl MapSource {
+    /// A source for `path` at the default strength and tiles, nothing loaded yet.
+    pub fn new(path: PathBuf, kind: MapKind) -> Self {
+        Self {
+            path,
+            kind,
+            strength: default_map_strength(),
+            tiles: default_map_tiles(),
+            texture: None,
+        }
+    }
+
+    /// The map as the surface takes it, once loaded.
+    pub fn surface_map(&self) -> Option<SurfaceMap> {
+        self.texture.clone().map(|texture| SurfaceMap {
+            texture,
+            strength: self.strength,
+            tiles: self.tiles,
+        })
+    }
+
+    /// Pulls strength and tiles into the sliders' ranges (NaN to the default).
+    fn sanitize(&mut self) {
+        let k = SurfaceMap::STRENGTH;
+        self.strength = if self.strength.is_finite() {
+            self.strength.clamp(*k.start(), *k.end())
+        } else {
+            default_map_strength()
+        };
+        self.tiles = self
+            .tiles
+            .clamp(*SurfaceMap::TILES.start(), *SurfaceMap::TILES.end());
+    }
+}
+
 /// The sphere preview's settings.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct PreviewSettings {
-    /// Surface, material, light and exposure (the window sets size and samples itself).
+    /// Surface, material, light and exposure (the window sets size and samples itself). Its
+    /// surface never holds the map; [`PreviewSettings::scene`] adds it.
     pub scene: Scene,
-    /// Scatter the lit pixels' (x, y) over the heatmaps.
-    pub scatter: bool,
+    /// The lit pixels over the heatmaps (sessions before the choice saved a boolean
+    /// `scatter`, read as the points).
+    #[serde(alias = "scatter")]
+    pub overlay: PixelOverlay,
+    /// The close-up of the terminator band under the selected sphere.
+    pub close_up: bool,
+    /// The user's map in place of the procedural bumps, on the bumps and plane surfaces.
+    pub map: Option<MapSource>,
+}
+
+impl Default for PreviewSettings {
+    fn default() -> Self {
+        Self {
+            scene: Scene::default(),
+            overlay: PixelOverlay::Off,
+            close_up: true,
+            map: None,
+        }
+    }
+}
+
+impl PreviewSettings {
+    /// The scene the spheres, the row, the refinement and the sphere exports render: the
+    /// saved scene with the loaded map on its surface, if the surface takes one.
+    pub fn scene(&self) -> Scene {
+        let mut scene = self.scene.clone();
+        scene.surface.map = self
+            .map
+            .as_ref()
+            .filter(|_| scene.surface.kind.bumps())
+            .and_then(MapSource::surface_map);
+        scene
+    }
+
+    /// The loaded map's texture, if there is one.
+    pub fn texture(&self) -> Option<&Arc<NormalMap>> {
+        self.map.as_ref().and_then(|m| m.texture.as_ref())
+    }
 }
 
 /// Toggleable overlays on the heatmaps.
@@ -372,6 +546,10 @@ impl Settings {
         }
         self.preview.scene.size = scene_size();
         self.preview.scene.spp = 1;
+        self.preview.scene.surface.map = None;
+        if let Some(map) = &mut self.preview.map {
+            map.sanitize();
+        }
         let notes = self.sanitize_users();
         (self, notes)
     }
@@ -494,6 +672,66 @@ mod tests {
             let err = Settings::from_json(bad).unwrap_err();
             assert!(err.contains("defaults loaded"), "{err}");
         }
+    }
+
+    #[test]
+    fn older_sessions_scatter_reads_as_the_points() {
+        let on = Settings::from_json(r#"{"preview":{"scatter":true}}"#).unwrap();
+        assert_eq!(on.preview.overlay, PixelOverlay::Points);
+        let off = Settings::from_json(r#"{"preview":{"scatter":false}}"#).unwrap();
+        assert_eq!(off.preview.overlay, PixelOverlay::Off);
+        let mut s = Settings::default();
+        s.preview.overlay = PixelOverlay::Density;
+        let json = s.to_json();
+        assert!(json.contains(r#""overlay":"density""#), "{json}");
+        assert_eq!(Settings::from_json(&json).unwrap(), s);
+        assert!(Settings::default().preview.close_up);
+    }
+
+    #[test]
+    fn a_saved_map_keeps_its_file_and_settings_in_range() {
+        let text = r#"{"preview":{"map":{"path":"/maps/rivets.png","kind":{"normal":"dx"},"strength":50.0,"tiles":0}}}"#;
+        let s = Settings::from_json(text).unwrap();
+        let m = s.preview.map.as_ref().unwrap();
+        assert_eq!(m.path, PathBuf::from("/maps/rivets.png"));
+        assert_eq!(m.kind, MapKind::Normal(terminator_core::YConvention::Dx));
+        assert_eq!((m.strength, m.tiles), (8.0, 1));
+        assert!(m.texture.is_none() && s.preview.scene().surface.map.is_none());
+        // Strength and tiles default when absent.
+        let s =
+            Settings::from_json(r#"{"preview":{"map":{"path":"h.png","kind":"height"}}}"#).unwrap();
+        let m = s.preview.map.unwrap();
+        assert_eq!((m.kind, m.strength, m.tiles), (MapKind::Height, 1.0, 1));
+    }
+
+    #[test]
+    fn the_map_goes_on_the_surfaces_that_take_one() {
+        let img = image::RgbImage::from_pixel(4, 4, image::Rgb([200, 128, 220]));
+        let map = NormalMap::from_image(
+            image::DynamicImage::ImageRgb8(img),
+            MapKind::Height,
+            "h.png".into(),
+        );
+        let mut p = PreviewSettings::default();
+        let mut source = MapSource::new("h.png".into(), MapKind::Height);
+        source.tiles = 3;
+        source.texture = Some(Arc::new(map));
+        p.map = Some(source);
+        for (kind, takes) in [
+            (terminator_core::SurfaceKind::Bumps, true),
+            (terminator_core::SurfaceKind::Plane, true),
+            (terminator_core::SurfaceKind::Tilt, false),
+            (terminator_core::SurfaceKind::LowPoly, false),
+        ] {
+            p.scene.surface.kind = kind;
+            let scene = p.scene();
+            assert_eq!(scene.surface.map.is_some(), takes, "{kind}");
+            assert!(scene.validate().is_ok(), "{kind}");
+        }
+        assert!(
+            p.scene.surface.map.is_none(),
+            "the saved scene never holds it"
+        );
     }
 
     #[test]

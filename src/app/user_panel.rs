@@ -97,12 +97,13 @@ impl Editor {
         self.status = Some(result);
     }
 
-    /// Loads any technique files dropped on the window.
+    /// Loads any technique files dropped on the window (images are maps, which
+    /// [`super::map_panel::MapPanel::update`] takes).
     pub fn take_dropped_files(&mut self, ctx: &Context, settings: &mut Settings) {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         for file in dropped {
             let path = file.path();
-            if !path.as_os_str().is_empty() {
+            if !path.as_os_str().is_empty() && !super::map_panel::is_map_file(path) {
                 self.load(settings, path);
                 settings.bottom_tab = super::state::BottomTab::Expression;
             }

@@ -33,7 +33,27 @@ fn option() -> impl Strategy<Value = Vec<&'static str>> {
         ),
         values("--lang", vec!["glsl", "rust", "cobol"]),
         values("--guard", vec!["0.1", "-5", "nan"]),
-        values("--surface", vec!["tilt", "lowpoly", "torus"]),
+        values("--surface", vec!["tilt", "lowpoly", "plane", "torus"]),
+        values(
+            "--normal-map",
+            vec![
+                concat!(env!("CARGO_MANIFEST_DIR"), "/assets/rivets-normal.png"),
+                concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"),
+                "/dev/zero",
+                "/nonexistent.png",
+                "",
+            ]
+        ),
+        values(
+            "--bump-map",
+            vec![
+                concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scales-height.png"),
+                "/"
+            ]
+        ),
+        values("--normal-y", vec!["dx", "gl", "sideways"]),
+        values("--map-strength", vec!["2", "-1", "nan", "8.5"]),
+        values("--map-tiles", vec!["3", "0", "65", "-2"]),
         values("--light", vec!["80,15", "0,-90", "999,0", "-,-"]),
         values("--spp", vec!["1", "0", "300"]),
         values("--strength", vec!["30", "-1", "89", "90"]),
@@ -43,7 +63,8 @@ fn option() -> impl Strategy<Value = Vec<&'static str>> {
             "--extras",
             "--json",
             "--no-clamp",
-            "--no-smoothing"
+            "--no-smoothing",
+            "--no-close-up"
         ])
         .prop_map(|f| vec![f]),
     ]

@@ -11,6 +11,7 @@ mod extras;
 mod figure;
 mod help;
 mod hostile;
+mod maps;
 mod metrics;
 mod sphere;
 mod techniques;

@@ -1,76 +1,141 @@
 //! The sphere preview as a file: one technique's sphere, or a row of them labelled like the
-//! talk's Figure 3, as PNG with the scene in text chunks.
+//! talk's Figure 3, as PNG with the scene in text chunks; or one technique's sphere as OpenEXR
+//! with the framework per pixel ([`crate::shading::channels`]).
 
-use crate::Result;
+use super::Format;
 use crate::params::Params;
+use crate::raster;
 use crate::raster::text::{HAlign, VAlign, draw_text, line_height};
-use crate::shading::preview::{
-    BACKGROUND, Progress, no_progress, render_streamed, render_streamed_into,
-};
+use crate::shading::channels::render_channels;
+use crate::shading::close_up;
+pub use crate::shading::preview::no_progress;
+use crate::shading::preview::{BACKGROUND, Progress, Stream, render_streamed, span_pixels};
 use crate::shading::{Scene, srgb};
 use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
+use crate::{Error, Result};
 use image::{Rgb, RgbImage};
+use std::path::Path;
 
 /// Renders the preview — one technique's sphere, or a labelled row when given several — at the
-/// scene's size and samples, and writes it as PNG with its settings in text chunks. Atomic.
-/// Returns what was drawn, e.g. "chiang", "row (a)–(e)" or "row (a)–(e), mine".
+/// scene's size and samples, and writes it as PNG with its settings in text chunks, or (one
+/// sphere, `.exr`) as linear float channels with the framework per pixel and the settings in
+/// the header. Atomic. Returns what was drawn, e.g. "chiang", "row (a)–(e)" or
+/// "row (a)–(e), mine".
 ///
-/// The spheres are streamed ([`render_streamed_into`]), so memory is the image (size² · 3
+/// The spheres are streamed ([`render_streamed_into`](crate::shading::preview::render_streamed_into)), so memory is the image (size² · 3
 /// bytes a sphere, about 50 MB at 4096²) and its PNG encoding, plus about 5 MB a worker thread,
 /// at any sample count.
 pub fn export_sphere(
-    path: &std::path::Path,
+    path: &Path,
     techniques: &[TechniqueRef],
     params: &Params,
     scene: &Scene,
 ) -> Result<String> {
-    export_sphere_with_progress(path, techniques, params, scene, &no_progress)
+    let options = SphereOptions::default();
+    export_sphere_with(path, techniques, params, scene, options, &no_progress)
 }
 
-/// [`export_sphere`], telling `progress` how far the render has got (see
-/// [`render_streamed_into`] for its steps); the PNG is written after the last step.
-pub fn export_sphere_with_progress(
-    path: &std::path::Path,
+/// How a sphere file is drawn, beyond the scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SphereOptions {
+    /// A row gets a second row of close-ups of the terminator band
+    /// ([`crate::shading::close_up`]), and a square on each sphere where its close-up is.
+    pub close_ups: bool,
+}
+
+impl Default for SphereOptions {
+    fn default() -> Self {
+        Self { close_ups: true }
+    }
+}
+
+/// [`export_sphere`] with `options`, telling `progress` how far the render has got (see
+/// [`render_streamed_into`](crate::shading::preview::render_streamed_into) for its steps); the file is written after the last step.
+pub fn export_sphere_with(
+    path: &Path,
     techniques: &[TechniqueRef],
     params: &Params,
     scene: &Scene,
+    options: SphereOptions,
     progress: Progress,
 ) -> Result<String> {
-    super::require_png(path)?;
+    let format = sphere_format(path, techniques.len())?;
     params.validate()?;
     scene.validate()?;
+    let meta = metadata(techniques, params, scene);
+    if let (Format::Exr, [t]) = (format, techniques) {
+        let c = render_channels(t, params, scene, progress);
+        let size = (c.size as usize, c.size as usize);
+        let planes = vec![
+            ("R", c.radiance.clone()),
+            ("G", c.radiance.clone()),
+            ("B", c.radiance),
+            ("A", c.alpha),
+            ("framework.x", c.x),
+            ("framework.y", c.y),
+            ("framework.ng_wi", c.ng_wi),
+            ("framework.ns_wi", c.ns_wi),
+            ("framework.g", c.g),
+        ];
+        super::exr::write_exr_planes(path, size, planes, &meta)?;
+        return Ok(t.id().to_owned());
+    }
     let (image, what) = match techniques {
         [t] => (
             render_streamed(t, params, scene, progress),
             t.id().to_owned(),
         ),
         row => (
-            render_row(row, params, scene, progress),
+            render_row(row, params, scene, options.close_ups, progress),
             row_description(row),
         ),
     };
+    super::png::write_png(path, &image, &meta)?;
+    Ok(what)
+}
 
+/// The sphere export's format: `.png`, or `.exr` for one sphere.
+pub fn sphere_format(path: &Path, spheres: usize) -> Result<Format> {
+    match (Format::from_path(path), spheres) {
+        (Ok(Format::Png), _) => Ok(Format::Png),
+        (Ok(Format::Exr), 1) => Ok(Format::Exr),
+        (Ok(Format::Exr), _) => Err(Error::UnsupportedExtension {
+            path: path.to_path_buf(),
+            allowed: ".png (a row is PNG only; .exr writes one sphere)",
+        }),
+        _ => Err(Error::UnsupportedExtension {
+            path: path.to_path_buf(),
+            allowed: ".png, or .exr for one sphere",
+        }),
+    }
+}
+
+/// The settings a sphere file carries: software, techniques, parameters and scene.
+fn metadata(techniques: &[TechniqueRef], params: &Params, scene: &Scene) -> super::Metadata {
     let mut meta = super::Metadata::software();
+    let what = match techniques {
+        [t] => t.id().to_owned(),
+        row => row_description(row),
+    };
     meta.push("Technique", &what);
     for u in techniques.iter().filter_map(|t| t.user()) {
         meta.push_user(u);
     }
     meta.push("Parameters", &params.summary());
-    meta.push("Surface", &format!("{:?}", scene.surface));
+    meta.push("Surface", &scene.surface.summary());
     let light = format!(
         "azimuth={} elevation={}",
         scene.light.azimuth, scene.light.elevation
     );
     meta.push("Light", &light);
-    meta.push("Material", &format!("{:?}", scene.material));
+    meta.push("Material", &scene.material.summary());
     let sampling = format!(
         "size={} spp={} exposure={}",
         scene.size, scene.spp, scene.exposure
     );
     meta.push("Sampling", &sampling);
-    super::png::write_png(path, &image, &meta)?;
-    Ok(what)
+    meta
 }
 
 /// What a row shows: "row (a)–(e)" for the figure's built-ins, then any user techniques by
@@ -91,49 +156,124 @@ fn row_description(row: &[TechniqueRef]) -> String {
 }
 
 /// A row of spheres, one per technique, labelled like Figure 3 of the talk, at the scene's
-/// surface, size and samples. The spheres are streamed straight into the row
-/// ([`render_streamed_into`]: each sampled once per span, shaded for every technique), so
-/// memory is the row image plus about 5 MB a worker thread.
+/// surface, size and samples; with `close_ups`, a second row beneath of each sphere's
+/// close-up of the terminator band, whose square is outlined on the sphere. The spheres are
+/// streamed straight into the row ([`render_streamed_into`](crate::shading::preview::render_streamed_into): each sampled once per span,
+/// shaded for every technique), so memory is the row image plus about 5 MB a worker thread.
+///
+/// `progress` hears the spheres' steps, then `size` more for the close-ups.
 pub fn render_row(
     techniques: &[TechniqueRef],
     params: &Params,
     scene: &Scene,
+    close_ups: bool,
     progress: Progress,
 ) -> RgbImage {
-    let n = scene.size;
-    let px = (n as f32 / 14.0).clamp(11.0, 28.0);
-    let label_h = (line_height(px) * 1.4).ceil() as u32;
-    let gap = (n / 24).max(4);
-    let count = techniques.len() as u32;
-    let width = count * n + (count + 1) * gap;
-    let height = n + label_h + 2 * gap;
+    let layout = RowLayout::new(scene.size, techniques.len() as u32, close_ups);
     let bg = srgb::encode_u8(BACKGROUND);
-    let mut img = RgbImage::from_pixel(width, height, Rgb([bg; 3]));
-    let lefts: Vec<u32> = (0..count).map(|k| gap + k * (n + gap)).collect();
-    render_streamed_into(
-        &mut img,
-        gap + label_h,
-        &lefts,
-        techniques,
-        params,
-        scene,
-        progress,
-    );
+    let mut img = RgbImage::from_pixel(layout.width, layout.height, Rgb([bg; 3]));
+    let extra = if close_ups { u64::from(scene.size) } else { 0 };
+    let mut stream = Stream::with_steps(scene, progress, extra);
+    let span = span_pixels(scene.size, scene.spp);
+    let lefts = layout.lefts();
+    stream.draw(&mut img, (layout.top, &lefts), techniques, params, span);
     for (t, &x0) in techniques.iter().zip(&lefts) {
+        layout.label(&mut img, &t.panel_label(), x0, layout.gap);
+    }
+    if close_ups {
+        let top = layout.close_up_top();
+        close_up::draw_close_ups(
+            &mut stream,
+            &mut img,
+            (top, &lefts),
+            techniques,
+            params,
+            scene,
+        );
+        let (x, y, side) = close_up::pixel_square(close_up::window(scene), scene.size);
+        for &x0 in &lefts {
+            let (x, y) = (i64::from(x0 + x), i64::from(layout.top + y));
+            raster::frame(&mut img, x, y, side, side, SQUARE);
+        }
+        let caption = format!(
+            "close-ups, {}× finer, of the squares on the spheres: the terminator band",
+            close_up::MAGNIFICATION
+        );
         let centre = (
-            x0 as f32 + n as f32 / 2.0,
-            gap as f32 + label_h as f32 / 2.0,
+            layout.width as f32 / 2.0,
+            (layout.top + scene.size + layout.gap) as f32 + layout.label_h as f32 / 2.0,
         );
         draw_text(
             &mut img,
-            &t.panel_label(),
+            &caption,
             centre,
-            px,
+            layout.px,
             (HAlign::Center, VAlign::Middle),
-            [230, 230, 230],
+            [200; 3],
         );
     }
     img
+}
+
+/// The colour of the close-up squares on the spheres.
+const SQUARE: [u8; 3] = [110, 200, 255];
+
+/// Where a row's parts go: a label line, the spheres, and (with close-ups) a caption line and
+/// the close-ups, `gap` apart.
+struct RowLayout {
+    size: u32,
+    count: u32,
+    px: f32,
+    label_h: u32,
+    gap: u32,
+    top: u32,
+    width: u32,
+    height: u32,
+}
+
+impl RowLayout {
+    fn new(size: u32, count: u32, close_ups: bool) -> Self {
+        let px = (size as f32 / 14.0).clamp(11.0, 28.0);
+        let label_h = (line_height(px) * 1.4).ceil() as u32;
+        let gap = (size / 24).max(4);
+        let rows = if close_ups { 2 } else { 1 };
+        Self {
+            size,
+            count,
+            px,
+            label_h,
+            gap,
+            top: gap + label_h,
+            width: count * size + (count + 1) * gap,
+            height: rows * (size + label_h) + (rows + 1) * gap,
+        }
+    }
+
+    fn lefts(&self) -> Vec<u32> {
+        (0..self.count)
+            .map(|k| self.gap + k * (self.size + self.gap))
+            .collect()
+    }
+
+    fn close_up_top(&self) -> u32 {
+        self.top + self.size + self.gap + self.label_h
+    }
+
+    /// A sphere's label, centred over it in the line starting at `y`.
+    fn label(&self, img: &mut RgbImage, text: &str, x0: u32, y: u32) {
+        let centre = (
+            x0 as f32 + self.size as f32 / 2.0,
+            y as f32 + self.label_h as f32 / 2.0,
+        );
+        draw_text(
+            img,
+            text,
+            centre,
+            self.px,
+            (HAlign::Center, VAlign::Middle),
+            [230; 3],
+        );
+    }
 }
 
 #[cfg(test)]
@@ -145,7 +285,7 @@ mod tests {
     /// The row as it was drawn from the cached geometry: each sphere rendered whole, pasted,
     /// then its label.
     fn cached_row(techniques: &[TechniqueRef], params: &Params, scene: &Scene) -> RgbImage {
-        let geometry = Geometry::build(scene.surface, scene.size, scene.spp);
+        let geometry = Geometry::build(&scene.surface, scene.size, scene.spp);
         let n = scene.size;
         let px = (n as f32 / 14.0).clamp(11.0, 28.0);
         let label_h = (line_height(px) * 1.4).ceil() as u32;
@@ -187,7 +327,7 @@ mod tests {
                 ..Scene::default()
             };
             let p = Params::default();
-            let streamed = render_row(&row, &p, &scene, &no_progress);
+            let streamed = render_row(&row, &p, &scene, false, &no_progress);
             assert_eq!(streamed, cached_row(&row, &p, &scene), "{kind}");
         }
     }

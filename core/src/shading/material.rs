@@ -29,6 +29,21 @@ impl Default for Material {
 }
 
 impl Material {
+    /// The material in words, as the files' metadata give it, e.g. "diffuse, albedo 0.8" or
+    /// "diffuse + GGX roughness 0.35, albedo 0.8".
+    pub fn summary(&self) -> String {
+        if self.specular {
+            format!(
+                "diffuse + GGX roughness {}, albedo {}",
+                self.roughness, self.albedo
+            )
+        } else {
+            format!("diffuse, albedo {}", self.albedo)
+        }
+    }
+}
+
+impl Material {
     /// The BRDF f(ns; ωi, ωo) times cos θi = max(Ns·ωi, 0). Unit vectors.
     pub fn brdf_cos(&self, ns: Vec3, wi: Vec3, wo: Vec3) -> f32 {
         self.brdf_cos_with(ns, wi, wo, ns.dot(wi))

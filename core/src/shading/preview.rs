@@ -42,7 +42,7 @@ const BLOCK_PIXELS: usize = 1024;
 pub const SPAN_SAMPLES: usize = 1 << 16;
 
 /// Everything the preview shows except the technique and its parameters.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Scene {
     /// The surface.
@@ -190,8 +190,8 @@ impl Geometry {
     /// Builds the normals of every sample (rows in parallel). It holds `size² · spp` samples
     /// (44 bytes each, and the surface's raw normals beside them while it builds): for the
     /// window's sizes; an export streams with [`render_streamed`] instead.
-    pub fn build(surface: Surface, size: u32, spp: u32) -> Self {
-        let sampler = Sampler::new(&surface);
+    pub fn build(surface: &Surface, size: u32, spp: u32) -> Self {
+        let sampler = Sampler::new(surface);
         let offsets = sample_offsets(spp);
         let n = size as usize;
         let raws: Vec<Option<Raw>> = (0..n * n)
@@ -212,10 +212,10 @@ impl Geometry {
                 _ => None,
             })
             .fold(0.0f32, f32::max);
-        let bump_scale = bump_scale(&surface, max_grad);
+        let bump_scale = bump_scale(surface, max_grad);
         let samples = raws.into_iter().map(|r| finish(r, bump_scale)).collect();
         Self {
-            surface,
+            surface: surface.clone(),
             size,
             spp,
             samples,
@@ -224,8 +224,12 @@ impl Geometry {
         }
     }
 
-    /// The normals at the centre of pixel (px, py), whatever the sample count.
+    /// The normals at the centre of pixel (px, py), whatever the sample count (at one sample
+    /// per pixel, the cached sample itself: the same numbers, computed once).
     pub fn centre(&self, px: u32, py: u32) -> SampleGeom {
+        if self.spp == 1 && px < self.size && py < self.size {
+            return self.samples[(py * self.size + px) as usize];
+        }
         let uv = image_to_plane(px as f32 + 0.5, py as f32 + 0.5, self.size);
         finish(self.sampler.raw(uv), self.bump_scale)
     }
@@ -283,7 +287,7 @@ impl Geometry {
     ) -> Vec<f32> {
         let mut out = Vec::with_capacity(self.samples.len() / self.spp.max(1) as usize);
         let technique = technique.into();
-        let shading = Shading::new(&technique, params, scene, self.surface, self.spp);
+        let shading = Shading::new(&technique, params, scene, &self.surface, self.spp);
         shading.shade(&self.samples, &mut Scratch::default(), &mut out);
         out
     }
@@ -306,7 +310,7 @@ impl Geometry {
 
 /// What shading needs beside the samples: the technique, and what depends on the light, the
 /// material and the parameters alone, worked out once per shade.
-struct Shading<'a> {
+pub(crate) struct Shading<'a> {
     technique: &'a TechniqueRef,
     params: &'a Params,
     material: Material,
@@ -322,18 +326,18 @@ struct Shading<'a> {
 
 /// The buffers of one block of samples, reused from block to block and span to span.
 #[derive(Default)]
-struct Scratch {
+pub(crate) struct Scratch {
     lobe: Vec<f32>,
     cosines: Vec<Cosines>,
     g: Vec<f32>,
 }
 
 impl<'a> Shading<'a> {
-    fn new(
+    pub(crate) fn new(
         technique: &'a TechniqueRef,
         params: &'a Params,
         scene: &Scene,
-        surface: Surface,
+        surface: &Surface,
         spp: u32,
     ) -> Self {
         let tilted = surface.kind == SurfaceKind::Tilt;
@@ -353,10 +357,32 @@ impl<'a> Shading<'a> {
     /// Appends the linear radiance of the whole pixels in `samples` (`spp` each) to `out`,
     /// a block of [`BLOCK_PIXELS`] pixels at a time (see [`Geometry::shade`]).
     fn shade(&self, samples: &[SampleGeom], scratch: &mut Scratch, out: &mut Vec<f32>) {
-        let (wi, spp) = (self.wi, self.spp);
-        let miss = Cosines::planar(Point::new(0.0, 0.0));
+        let spp = self.spp;
         let inv = 1.0 / spp as f32;
-        let block_len = (BLOCK_PIXELS * spp).min(samples.len()).max(1);
+        self.blocks(samples, scratch, |_, lobe, g| {
+            let radiance = |(&l, &g): (&f32, &f32)| if l.is_nan() { BACKGROUND } else { l * g };
+            if spp == 1 {
+                out.extend(lobe.iter().zip(g.iter()).map(radiance));
+            } else {
+                for (ls, gs) in lobe.chunks_exact(spp).zip(g.chunks_exact(spp)) {
+                    out.push(ls.iter().zip(gs).map(radiance).sum::<f32>() * inv);
+                }
+            }
+        });
+    }
+
+    /// Works through `samples` a block of [`BLOCK_PIXELS`] whole pixels at a time, handing
+    /// `visit` each block's samples, their lit lobes e · f · cos (NaN for background) and their
+    /// G, in order.
+    pub(crate) fn blocks(
+        &self,
+        samples: &[SampleGeom],
+        scratch: &mut Scratch,
+        mut visit: impl FnMut(&[SampleGeom], &[f32], &[f32]),
+    ) {
+        let wi = self.wi;
+        let miss = Cosines::planar(Point::new(0.0, 0.0));
+        let block_len = (BLOCK_PIXELS * self.spp).min(samples.len()).max(1);
         if scratch.lobe.len() < block_len {
             scratch.lobe.resize(block_len, 0.0);
             scratch.cosines.resize(block_len, miss);
@@ -389,14 +415,16 @@ impl<'a> Shading<'a> {
             } else {
                 self.technique.g_many(cosines, self.params, g);
             }
-            let radiance = |(&l, &g): (&f32, &f32)| if l.is_nan() { BACKGROUND } else { l * g };
-            if spp == 1 {
-                out.extend(lobe.iter().zip(g.iter()).map(radiance));
-            } else {
-                for (ls, gs) in lobe.chunks_exact(spp).zip(g.chunks_exact(spp)) {
-                    out.push(ls.iter().zip(gs).map(radiance).sum::<f32>() * inv);
-                }
-            }
+            visit(block, lobe, g);
+        }
+    }
+
+    /// The shading normal of a sample that hits: its Ns, or on the tilt surface Ns formed from
+    /// Ng and the light.
+    pub(crate) fn normal(&self, s: &SampleGeom) -> Vec3 {
+        match self.tilt {
+            Some((sin_x, cos_x)) => tilt_with(s.ng, self.wi, sin_x, cos_x),
+            None => s.ns,
         }
     }
 }
@@ -493,41 +521,79 @@ pub fn render_streamed_into(
     Stream::new(scene, progress).draw(canvas, (top, lefts), techniques, params, span);
 }
 
+/// The part of the image plane an image shows: the square `centre` ± `half`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Window {
+    /// The centre, on the image plane.
+    pub centre: Vec2,
+    /// Half the side, on the image plane.
+    pub half: f32,
+}
+
+impl Window {
+    /// The whole frame: the preview's image.
+    pub const FULL: Window = Window {
+        centre: Vec2::ZERO,
+        half: FRAME,
+    };
+
+    /// Image position (pixels of a `size`-pixel image, y down) to the image plane (y up).
+    fn to_plane(self, px: f32, py: f32, size: u32) -> Vec2 {
+        let s = size as f32;
+        Vec2::new(
+            (px / s * 2.0 - 1.0) * self.half + self.centre.x,
+            (1.0 - py / s * 2.0) * self.half + self.centre.y,
+        )
+    }
+}
+
 /// The streamed render's state once the bump scale is known.
-struct Stream<'a> {
+pub(crate) struct Stream<'a> {
     scene: Scene,
     sampler: Sampler,
     offsets: Vec<Vec2>,
     bump_scale: f32,
     ticker: Ticker<'a>,
+    window: Window,
 }
 
 impl<'a> Stream<'a> {
     /// Runs the first pass: the largest bump gradient over all samples.
-    fn new(scene: &Scene, progress: Progress<'a>) -> Self {
+    pub(crate) fn new(scene: &Scene, progress: Progress<'a>) -> Self {
+        Self::with_steps(scene, progress, 0)
+    }
+
+    /// [`Stream::new`], its progress counting `extra` more steps for draws beyond the first.
+    pub(crate) fn with_steps(scene: &Scene, progress: Progress<'a>, extra: u64) -> Self {
         assert!(scene.spp >= 1, "at least one sample per pixel");
         let sampler = Sampler::new(&scene.surface);
         let offsets = sample_offsets(scene.spp);
-        let bumps = scene.surface.kind == SurfaceKind::Bumps;
+        let bumps = matches!(sampler, Sampler::Bumps(..));
         let passes = if bumps { 2 } else { 1 };
-        let ticker = Ticker::new(passes * u64::from(scene.size), progress);
+        let ticker = Ticker::new(passes * u64::from(scene.size) + extra, progress);
         let max_grad = if bumps {
             max_gradient(&sampler, &offsets, scene.size, &ticker)
         } else {
             0.0
         };
         Self {
-            scene: *scene,
+            scene: scene.clone(),
             bump_scale: bump_scale(&scene.surface, max_grad),
             sampler,
             offsets,
             ticker,
+            window: Window::FULL,
         }
+    }
+
+    /// Makes later draws show `window` of the image plane (the same surface and bump scale).
+    pub(crate) fn set_window(&mut self, window: Window) {
+        self.window = window;
     }
 
     /// The second pass: rows in parallel, `span` pixels of a row at a time, into the canvas
     /// at (`lefts[k]`, `top`) for technique k.
-    fn draw(
+    pub(crate) fn draw(
         &self,
         canvas: &mut RgbImage,
         (top, lefts): (u32, &[u32]),
@@ -543,7 +609,7 @@ impl<'a> Stream<'a> {
                 && lefts.iter().all(|&l| l as usize + size <= width),
             "the spheres fit in the canvas"
         );
-        let (surface, spp) = (self.scene.surface, self.scene.spp);
+        let (surface, spp) = (&self.scene.surface, self.scene.spp);
         let shadings: Vec<(Shading, usize)> = techniques
             .iter()
             .zip(lefts)
@@ -555,7 +621,6 @@ impl<'a> Stream<'a> {
             })
             .collect();
         let span = span.clamp(1, size.max(1));
-        let (sampler, offsets, k) = (&self.sampler, &self.offsets, self.bump_scale);
         canvas
             .par_chunks_exact_mut(width * 3)
             .skip(top as usize)
@@ -566,17 +631,7 @@ impl<'a> Stream<'a> {
                 |(samples, scratch, radiance), (py, line)| {
                     for x0 in (0..size).step_by(span) {
                         let x1 = (x0 + span).min(size);
-                        samples.clear();
-                        samples.extend((x0..x1).flat_map(|px| {
-                            offsets.iter().map(move |o| {
-                                let uv = image_to_plane(
-                                    px as f32 + o.x,
-                                    py as f32 + o.y,
-                                    self.scene.size,
-                                );
-                                finish(sampler.raw(uv), k)
-                            })
-                        }));
+                        self.samples(py, x0..x1, samples);
                         for (shading, left) in &shadings {
                             radiance.clear();
                             shading.shade(samples, scratch, radiance);
@@ -586,9 +641,30 @@ impl<'a> Stream<'a> {
                             }
                         }
                     }
-                    self.ticker.tick();
+                    self.tick();
                 },
             );
+    }
+}
+
+impl Stream<'_> {
+    /// Replaces `out` with the samples of pixels `xs` of row `py`, `spp` each.
+    pub(crate) fn samples(&self, py: usize, xs: std::ops::Range<usize>, out: &mut Vec<SampleGeom>) {
+        let (sampler, offsets, k) = (&self.sampler, &self.offsets, self.bump_scale);
+        out.clear();
+        out.extend(xs.flat_map(|px| {
+            offsets.iter().map(move |o| {
+                let uv = self
+                    .window
+                    .to_plane(px as f32 + o.x, py as f32 + o.y, self.scene.size);
+                finish(sampler.raw(uv), k)
+            })
+        }));
+    }
+
+    /// Counts one row done.
+    pub(crate) fn tick(&self) {
+        self.ticker.tick();
     }
 }
 
@@ -693,6 +769,23 @@ mod tests {
         assert_eq!(sample_offsets(1), vec![Vec2::splat(0.5)]);
     }
 
+    /// At one sample per pixel the cached sample is the pixel centre's, as computed afresh.
+    #[test]
+    fn the_cached_centre_is_the_computed_centre() {
+        for kind in SurfaceKind::ALL {
+            let surface = Surface {
+                kind,
+                ..Surface::default()
+            };
+            let g = Geometry::build(&surface, 40, 1);
+            for (px, py) in [(0, 0), (20, 20), (13, 31), (39, 5)] {
+                let uv = image_to_plane(px as f32 + 0.5, py as f32 + 0.5, 40);
+                let fresh = finish(g.sampler.raw(uv), g.bump_scale);
+                assert_eq!(g.centre(px, py), fresh, "{kind} ({px}, {py})");
+            }
+        }
+    }
+
     #[test]
     fn plane_and_image_round_trip() {
         let size = 64;
@@ -709,7 +802,7 @@ mod tests {
             strength: 25.0,
             ..Surface::default()
         };
-        let g = Geometry::build(surface, 96, 1);
+        let g = Geometry::build(&surface, 96, 1);
         let max = g
             .samples
             .iter()
@@ -776,7 +869,7 @@ mod tests {
                 Technique::DreamWorks.into(),
                 Technique::EstevezSmooth.into(),
             ];
-            let g = Geometry::build(scene.surface, scene.size, scene.spp);
+            let g = Geometry::build(&scene.surface, scene.size, scene.spp);
             let want: Vec<RgbImage> = techniques.iter().map(|t| g.render(t, &p, &scene)).collect();
             for span in [1, 5, 48, 1000] {
                 // Both spheres side by side, a pixel apart, below one spare row.

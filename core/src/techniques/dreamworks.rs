@@ -53,6 +53,11 @@ impl Spec for DreamWorks {
         }
     }
 
+    /// d(x): G = 1 wherever cos(x + y) ≥ d.
+    fn band(&self, cos_x: f32, p: &Params) -> Option<f32> {
+        Some(threshold(cos_x, p))
+    }
+
     /// 1 / d.
     fn column(&self, cos_x: f32, _sin_x: f32, p: &Params) -> f32 {
         1.0 / threshold(cos_x, p).max(f32::MIN_POSITIVE)

@@ -156,6 +156,13 @@ pub trait Spec: Sync {
         self.g(from_ng, p)
     }
 
+    /// A targeted technique's band at a column: the largest cos(x + y) = Ng·ωi at which it may
+    /// change anything against `harsh` (G = V at and above it). `None` for a technique that
+    /// declares no band, whose reach can then only be measured.
+    fn band(&self, _cos_x: f32, _p: &Params) -> Option<f32> {
+        None
+    }
+
     /// The per-column factor k the grid kernel hoists out of its inner loop (see
     /// [`Columns`]); 1 when nothing beyond cos x and sin x varies per column.
     fn column(&self, _cos_x: f32, _sin_x: f32, _p: &Params) -> f32 {

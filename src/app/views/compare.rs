@@ -37,10 +37,10 @@ impl CompareView {
                 let label = format!("A − B: {} − {}", ra.id(), rb.id());
                 let texture = v.heatmaps.difference().map(|d| d.texture.id());
                 let plot = ("compare-difference", ra.clone(), texture);
-                // The scatter of lit pixels belongs to the techniques' panels, not the difference.
-                let scatter = v.scatter.take();
+                // The lit pixels belong to the techniques' panels, not the difference.
+                let lit = v.lit.take();
                 events = events.merge(v.plot(ui, label, plot, size, Some(link)));
-                v.scatter = scatter;
+                v.lit = lit;
             });
             let m = v.heatmaps.difference().map_or(1.0, |d| d.range);
             v.legend.diverging_ui(ui, m, size.y);

@@ -6,7 +6,7 @@ pub mod compare;
 pub mod figure;
 pub mod single;
 
-use super::heatmap::{HeatmapPlot, PlotEvents};
+use super::heatmap::{HeatmapPlot, LitPixels, PlotEvents};
 use super::legend::Legend;
 use super::state::Settings;
 use super::textures::Heatmaps;
@@ -30,8 +30,8 @@ pub struct ViewInputs<'a> {
     pub cursor: Option<Point>,
     /// The framework point of the sphere pixel under the pointer.
     pub marker: Option<Point>,
-    /// The lit sphere pixels' (x, y), when the scatter is on.
-    pub scatter: Option<&'a [[f64; 2]]>,
+    /// The lit sphere pixels, when their overlay is on (the techniques' panels only).
+    pub lit: Option<LitPixels<'a>>,
     /// The region of the metric under the pointer, as a polygon.
     pub region: Option<&'a [[f32; 2]]>,
 }
@@ -59,7 +59,7 @@ impl ViewInputs<'_> {
             size,
             link,
             marker: self.marker,
-            scatter: self.scatter,
+            lit: self.lit,
             region: self.region,
         };
         plot.show(ui, texture, self.settings, self.cursor)

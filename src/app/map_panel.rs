@@ -1,0 +1,323 @@
+//! The user's own map in the preview panel: a normal map or a height (bump) map loaded by file
+//! dialog or by dropping the image on the window, shown as a thumbnail with its name and size,
+//! and its controls (green convention, strength K, tiles). A file that cannot be used leaves
+//! the surface as it was and says why in one line. The map's path is saved with the window's
+//! settings and the file is read again at the next start.
+
+use super::state::{MapSource, PixelOverlay, PreviewSettings};
+use egui::{Color32, ColorImage, Context, RichText, Slider, TextureHandle, TextureOptions, Ui};
+use egui_file_dialog::{FileDialog, Filter};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use terminator_core::{MapKind, NormalMap, SurfaceKind, SurfaceMap, Vec3, YConvention};
+
+/// The file name extensions of the images a map may be (compared without case).
+pub const MAP_EXTENSIONS: [&str; 6] = ["png", "jpg", "jpeg", "tif", "tiff", "exr"];
+
+/// The longest side of a map's thumbnail, pixels.
+pub const THUMBNAIL_SIDE: u32 = 96;
+
+/// Whether a file's name says it is an image a map may be loaded from.
+pub fn is_map_file(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| MAP_EXTENSIONS.iter().any(|m| e.eq_ignore_ascii_case(m)))
+}
+
+/// A small picture of a map as the surfaces read it: each pixel the shading normal of its
+/// texel at strength 1, coloured as a normal map with green up, at most [`THUMBNAIL_SIDE`]
+/// pixels a side (the map's aspect kept).
+pub fn thumbnail(map: &NormalMap) -> ColorImage {
+    let longest = map.width.max(map.height).max(1) as f32;
+    let scale = (THUMBNAIL_SIDE as f32 / longest).min(1.0);
+    let side = |n: u32| ((n as f32 * scale).round() as usize).max(1);
+    let (w, h) = (side(map.width), side(map.height));
+    let mut pixels = Vec::with_capacity(w * h);
+    for y in 0..h {
+        for x in 0..w {
+            let (s, t) = ((x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32);
+            // The core's vector types come through its `Vec3`: (s, t) is its x and y.
+            let n = map.sample(Vec3::new(s, t, 0.0).truncate(), 1.0);
+            let c = |v: f32| ((v * 0.5 + 0.5).clamp(0.0, 1.0) * 255.0).round() as u8;
+            pixels.push(Color32::from_rgb(c(n.x), c(n.y), c(n.z)));
+        }
+    }
+    ColorImage::new([w, h], pixels)
+}
+
+/// A map's caption: "rivets-normal.png, 512×512, normal (gl)".
+pub fn caption(map: &NormalMap) -> String {
+    let kind = match map.kind {
+        MapKind::Normal(y) => format!("normal ({y})"),
+        MapKind::Height => "bump (height)".to_owned(),
+    };
+    format!("{}, {}×{}, {kind}", map.name, map.width, map.height)
+}
+
+/// A thumbnail's texture and the load it shows.
+struct Thumbnail {
+    map: Arc<NormalMap>,
+    texture: TextureHandle,
+}
+
+/// The map controls' own state: the file dialog, the thumbnail and the last failure.
+#[derive(Default)]
+pub struct MapPanel {
+    /// Why the last load failed, one line, until a load succeeds or the map is cleared.
+    pub note: Option<String>,
+    dialog: Option<FileDialog>,
+    asked: Option<MapKind>,
+    thumbnail: Option<Thumbnail>,
+}
+
+impl MapPanel {
+    /// Reads a map file and puts it on the surface (switching to the bumps if the surface
+    /// takes no map), keeping the strength and tiles of the map it replaces; shows the density
+    /// of lit pixels on the heatmaps. A file that cannot be used changes nothing but the note,
+    /// and the one-line reason is returned.
+    pub fn load(
+        &mut self,
+        preview: &mut PreviewSettings,
+        path: &Path,
+        kind: MapKind,
+    ) -> Result<(), String> {
+        let map = match NormalMap::load(path, kind) {
+            Ok(map) => map,
+            Err(e) => {
+                let message = e.to_string();
+                self.note = Some(message.clone());
+                return Err(message);
+            }
+        };
+        let path = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+        let mut source = MapSource::new(path, kind);
+        if let Some(old) = &preview.map {
+            (source.strength, source.tiles) = (old.strength, old.tiles);
+        }
+        source.texture = Some(Arc::new(map));
+        preview.map = Some(source);
+        if !preview.scene.surface.kind.bumps() {
+            preview.scene.surface.kind = SurfaceKind::Bumps;
+        }
+        preview.overlay = PixelOverlay::Density;
+        self.note = None;
+        Ok(())
+    }
+
+    /// Takes the map off the surface: the procedural bumps again.
+    pub fn clear(&mut self, preview: &mut PreviewSettings) {
+        preview.map = None;
+        self.note = None;
+    }
+
+    /// Reads the saved map's file again (at start). A file that is gone or unreadable drops
+    /// the map, so the surface falls back to the procedural bumps, and leaves a note.
+    pub fn restore(&mut self, preview: &mut PreviewSettings) {
+        let Some(source) = &mut preview.map else {
+            return;
+        };
+        if source.texture.is_some() {
+            return;
+        }
+        match NormalMap::load(&source.path, source.kind) {
+            Ok(map) => source.texture = Some(Arc::new(map)),
+            Err(e) => {
+                self.note = Some(format!(
+                    "the saved map could not be loaded ({e}); showing the procedural bumps"
+                ));
+                preview.map = None;
+            }
+        }
+    }
+
+    /// Runs the file dialog and loads what it picked, and loads map images dropped on the
+    /// window (as normal maps, in the green convention of the map loaded, if any).
+    pub fn update(&mut self, ctx: &Context, preview: &mut PreviewSettings) {
+        let mut picked = None;
+        if let Some(dialog) = &mut self.dialog {
+            dialog.update(ctx);
+            if let Some(path) = dialog.take_picked() {
+                let kind = self
+                    .asked
+                    .take()
+                    .unwrap_or(MapKind::Normal(YConvention::Gl));
+                picked = Some((path, kind));
+            }
+        }
+        let y = match preview.map.as_ref().map(|m| m.kind) {
+            Some(MapKind::Normal(y)) => y,
+            _ => YConvention::Gl,
+        };
+        let dropped: Vec<PathBuf> = ctx.input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|f| f.path())
+                .filter(|p| is_map_file(p))
+                .map(Path::to_path_buf)
+                .collect()
+        });
+        let dropped = dropped.into_iter().map(|p| (p, MapKind::Normal(y)));
+        for (path, kind) in picked.into_iter().chain(dropped) {
+            // A failure is kept in the note, which the panel and the status bar show.
+            let _ = self.load(preview, &path, kind);
+            ctx.request_repaint();
+        }
+    }
+
+    fn open_dialog(&mut self, kind: MapKind, from: Option<&Path>) {
+        let dialog = self.dialog.get_or_insert_with(|| {
+            let images = "Images (PNG, JPEG, TIFF, OpenEXR)";
+            let mut d = FileDialog::new()
+                .add_file_filter(images, Filter::new(|p: &Path| is_map_file(p)))
+                .default_file_filter(images);
+            if let Some(dir) = from.and_then(Path::parent) {
+                d = d.initial_directory(dir.to_path_buf());
+            }
+            d
+        });
+        let title = match kind {
+            MapKind::Normal(_) => "Load a normal map",
+            MapKind::Height => "Load a bump (height) map",
+        };
+        dialog.config_mut().title = Some(title.to_owned());
+        self.asked = Some(kind);
+        dialog.pick_file();
+    }
+
+    /// Draws the map controls (for the bumps and plane surfaces): the load buttons, the note,
+    /// and for a loaded map its thumbnail, caption and settings.
+    pub fn ui(&mut self, ui: &mut Ui, preview: &mut PreviewSettings) {
+        let current = preview.map.as_ref().map(|m| (m.path.clone(), m.kind));
+        let y = match current.as_ref().map(|c| c.1) {
+            Some(MapKind::Normal(y)) => y,
+            _ => YConvention::Gl,
+        };
+        let from = current.as_ref().map(|c| c.0.as_path());
+        ui.horizontal(|ui| {
+            let normal = ui.button("Normal map…").on_hover_text(
+                "Load a tangent-space normal map (PNG, JPEG, TIFF or OpenEXR) onto the surface.",
+            );
+            if normal.clicked() {
+                self.open_dialog(MapKind::Normal(y), from);
+            }
+            let bump = ui.button("Bump map…").on_hover_text(
+                "Load a height map (grey levels, white high): its slopes lean the normals.",
+            );
+            if bump.clicked() {
+                self.open_dialog(MapKind::Height, from);
+            }
+            if ui
+                .add_enabled(preview.map.is_some(), egui::Button::new("Clear"))
+                .on_hover_text("Back to the procedural bumps.")
+                .clicked()
+            {
+                self.clear(preview);
+            }
+        });
+        if let Some(note) = &self.note {
+            ui.colored_label(ui.visuals().warn_fg_color, note);
+        }
+        match preview.texture().cloned() {
+            Some(map) => self.loaded_ui(ui, preview, &map),
+            None => {
+                ui.label(
+                    RichText::new("Or drop an image on the window.")
+                        .weak()
+                        .small(),
+                );
+            }
+        }
+    }
+
+    /// The loaded map: thumbnail and caption, then its settings.
+    fn loaded_ui(&mut self, ui: &mut Ui, preview: &mut PreviewSettings, map: &Arc<NormalMap>) {
+        let texture = self.thumbnail_texture(ui.ctx(), map);
+        ui.horizontal(|ui| {
+            let size = texture.size_vec2();
+            ui.add(egui::Image::new(&texture).fit_to_exact_size(size))
+                .on_hover_text("The map as the surface reads it (green up).");
+            ui.add(egui::Label::new(caption(map)).wrap());
+        });
+        let Some(source) = preview.map.as_mut() else {
+            return;
+        };
+        let mut reload = None;
+        if let MapKind::Normal(y) = source.kind {
+            ui.horizontal(|ui| {
+                ui.label("green");
+                for c in YConvention::ALL {
+                    let text = match c {
+                        YConvention::Gl => "gl (up)",
+                        YConvention::Dx => "dx (down)",
+                    };
+                    if ui.radio(y == c, text).clicked() && y != c {
+                        reload = Some(MapKind::Normal(c));
+                    }
+                }
+            })
+            .response
+            .on_hover_text("Which way the map's green channel points: OpenGL and Blender up, DirectX and Unreal down. Changing it reads the file again.");
+            ui.add(Slider::new(&mut source.strength, SurfaceMap::STRENGTH).text("map strength K"))
+                .on_hover_text("Scales the map's lean: 0 is flat, 1 the map as painted.");
+        }
+        ui.add(Slider::new(&mut source.tiles, SurfaceMap::TILES).text("tiles"))
+            .on_hover_text(
+                "Copies of the map across the visible half of the sphere, or across the plane.",
+            );
+        if let Some(kind) = reload {
+            let path = source.path.clone();
+            // A failure is kept in the note, which the panel and the status bar show.
+            let _ = self.load(preview, &path, kind);
+        }
+    }
+
+    /// The thumbnail of `map`, made and uploaded once per load.
+    fn thumbnail_texture(&mut self, ctx: &Context, map: &Arc<NormalMap>) -> TextureHandle {
+        match &self.thumbnail {
+            Some(t) if Arc::ptr_eq(&t.map, map) => t.texture.clone(),
+            _ => {
+                let texture =
+                    ctx.load_texture("map-thumbnail", thumbnail(map), TextureOptions::LINEAR);
+                self.thumbnail = Some(Thumbnail {
+                    map: map.clone(),
+                    texture: texture.clone(),
+                });
+                texture
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn map_files_are_told_by_their_extension() {
+        for ok in ["a.png", "b.JPG", "c.jpeg", "d.tif", "e.TIFF", "f.exr"] {
+            assert!(is_map_file(Path::new(ok)), "{ok}");
+        }
+        for no in ["a.toml", "b", "c.png.toml", "d.gif"] {
+            assert!(!is_map_file(Path::new(no)), "{no}");
+        }
+    }
+
+    #[test]
+    fn a_thumbnail_keeps_the_aspect_and_the_colours() {
+        let img = image::RgbImage::from_pixel(300, 150, image::Rgb([128, 128, 255]));
+        let map = NormalMap::from_image(
+            image::DynamicImage::ImageRgb8(img),
+            MapKind::Normal(YConvention::Gl),
+            "flat.png".into(),
+        );
+        let t = thumbnail(&map);
+        assert_eq!(t.size, [96, 48]);
+        assert!(
+            t.pixels
+                .iter()
+                .all(|c| c.b() == 255 && c.r().abs_diff(128) <= 1)
+        );
+        assert_eq!(caption(&map), "flat.png, 300×150, normal (gl)");
+    }
+}

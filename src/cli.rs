@@ -149,9 +149,9 @@ impl UserArgs {
                 return Err(Error::UnknownParameter {
                     name: name.clone(),
                     allowed: if names.is_empty() {
-                        "none: this technique declares no parameters"
+                        "none: this technique declares no parameters".to_owned()
                     } else {
-                        "one the technique file declares"
+                        format!("one of those the technique declares: {}", names.join(", "))
                     },
                 });
             };
@@ -371,7 +371,6 @@ pub fn metrics_report(
 
 /// `sphere`.
 #[derive(Debug, Args)]
-#[command(group(clap::ArgGroup::new("map").args(["normal_map", "bump_map"])))]
 pub struct SphereArgs {
     /// Technique id or alias, or `user` (not needed with --row, or with --expr or
     /// --technique-file, which it then defaults to).
@@ -387,14 +386,10 @@ pub struct SphereArgs {
     /// tilted by one x toward the light) or lowpoly (coarse facets with interpolated normals).
     #[arg(long, value_name = "S", default_value = "bumps", value_parser = parse_surface)]
     pub surface: SurfaceKind,
-    /// Degrees: the largest ∠(Ns, Ng) for bumps and bump maps, the tilt x for tilt; 0 to 89.
-    #[arg(
-        long,
-        value_name = "DEG",
-        default_value_t = Surface::DEFAULT_STRENGTH,
-        allow_negative_numbers = true
-    )]
-    pub strength: f32,
+    /// Degrees: the largest ∠(Ns, Ng) for bumps and bump maps (default 40), the tilt x for tilt
+    /// (default 40); 0 to 89. Not with --normal-map, whose lean is --map-strength.
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub strength: Option<f32>,
     /// A tangent-space normal map (PNG, JPEG, TIFF or EXR) in place of the procedural bumps on
     /// the sphere, or on the plane with --surface plane.
     #[arg(long, value_name = "FILE", conflicts_with = "bump_map")]
@@ -402,21 +397,17 @@ pub struct SphereArgs {
     /// A height map (grayscale) read as a bump map, its steepest texel leaning --strength.
     #[arg(long, value_name = "FILE")]
     pub bump_map: Option<PathBuf>,
-    /// Which way the normal map's green channel points: gl (OpenGL, up) or dx (DirectX, down).
-    #[arg(long, value_name = "Y", default_value = "gl", value_parser = parse_y, requires = "normal_map")]
-    pub normal_y: YConvention,
-    /// Scale of the normal map's tangent-plane part, 0 to 8.
-    #[arg(
-        long,
-        value_name = "K",
-        default_value_t = 1.0,
-        allow_negative_numbers = true,
-        requires = "normal_map"
-    )]
-    pub map_strength: f32,
-    /// Copies of the map across the visible half of the sphere, or across the plane; 1 to 64.
-    #[arg(long, value_name = "N", default_value_t = 1, requires = "map")]
-    pub map_tiles: u32,
+    /// With --normal-map: which way its green channel points, gl (OpenGL, up; the default) or
+    /// dx (DirectX, down).
+    #[arg(long, value_name = "Y", value_parser = parse_y)]
+    pub normal_y: Option<YConvention>,
+    /// With --normal-map: the scale of its tangent-plane part, 0 to 8 (default 1).
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
+    pub map_strength: Option<f32>,
+    /// With a map: copies of it across the visible half of the sphere, or across the plane;
+    /// 1 to 64 (default 1).
+    #[arg(long, value_name = "N")]
+    pub map_tiles: Option<u32>,
     /// Facets around the equator for lowpoly, 3 to 256.
     #[arg(long, value_name = "N", default_value_t = 12)]
     pub segments: u32,
@@ -459,26 +450,53 @@ pub struct SphereArgs {
 }
 
 impl SphereArgs {
+    /// Refuses the map options that would be ignored: the normal map's own options without
+    /// one, tiles without a map, a map on a surface that takes none, and --strength with a
+    /// normal map (its lean is --map-strength).
+    fn check_map_options(&self) -> Result<(), Error> {
+        let refuse = |option, allowed| Err(Error::OptionNotAllowed { option, allowed });
+        let normal = self.normal_map.is_some();
+        if self.normal_y.is_some() && !normal {
+            return refuse(
+                "--normal-y",
+                "only with --normal-map (a bump map has no green channel)",
+            );
+        }
+        if self.map_strength.is_some() && !normal {
+            return refuse(
+                "--map-strength",
+                "only with --normal-map (a bump map's lean is --strength)",
+            );
+        }
+        if self.map_tiles.is_some() && !normal && self.bump_map.is_none() {
+            return refuse("--map-tiles", "only with --normal-map or --bump-map");
+        }
+        if self.strength.is_some() && normal {
+            return refuse(
+                "--strength",
+                "not with --normal-map: scale a normal map with --map-strength",
+            );
+        }
+        if (normal || self.bump_map.is_some()) && !self.surface.bumps() {
+            let option = if normal { "--normal-map" } else { "--bump-map" };
+            return refuse(
+                option,
+                "only with --surface bumps (the sphere) or plane, not tilt or lowpoly",
+            );
+        }
+        Ok(())
+    }
+
     /// The map asked for, loaded (after the scene's other settings are checked).
     fn map(&self) -> Result<Option<SurfaceMap>, Error> {
         let (path, kind) = match (&self.normal_map, &self.bump_map) {
-            (Some(p), _) => (p, MapKind::Normal(self.normal_y)),
+            (Some(p), _) => (p, MapKind::Normal(self.normal_y.unwrap_or_default())),
             (None, Some(p)) => (p, MapKind::Height),
             (None, None) => return Ok(None),
         };
-        if !self.surface.bumps() {
-            return Err(Error::OptionNotAllowed {
-                option: if kind == MapKind::Height {
-                    "--bump-map"
-                } else {
-                    "--normal-map"
-                },
-                allowed: "with --surface bumps (the sphere) or plane",
-            });
-        }
         let map = SurfaceMap {
-            strength: self.map_strength,
-            tiles: self.map_tiles,
+            strength: self.map_strength.unwrap_or(1.0),
+            tiles: self.map_tiles.unwrap_or(1),
             ..SurfaceMap::new(std::sync::Arc::new(NormalMap::load(path, kind)?))
         };
         Ok(Some(map))
@@ -489,7 +507,7 @@ impl SphereArgs {
         let mut scene = Scene {
             surface: Surface {
                 kind: self.surface,
-                strength: self.strength,
+                strength: self.strength.unwrap_or(Surface::DEFAULT_STRENGTH),
                 segments: self.segments,
                 seed: self.seed,
                 map: None,
@@ -506,7 +524,11 @@ impl SphereArgs {
         };
         scene.validate()?;
         // The cheap checks first, so a bad flag is named before a large map is read.
-        SurfaceMap::check(self.map_strength, self.map_tiles)?;
+        self.check_map_options()?;
+        SurfaceMap::check(
+            self.map_strength.unwrap_or(1.0),
+            self.map_tiles.unwrap_or(1),
+        )?;
         scene.surface.map = self.map()?;
         Ok(scene)
     }
@@ -639,7 +661,7 @@ fn export(a: ExportArgs) -> Result<(), Error> {
     let field = Field::new(&technique, params, a.quantity);
     let (format, clamped) = export::export_grid(&a.out, &field, a.size, a.colormap)?;
     println!(
-        "wrote {} ({:?}, {} cells, {} {})",
+        "wrote {} ({}, {} cells, {} {})",
         a.out.display(),
         format,
         a.size,
@@ -755,6 +777,12 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
         a.out.display(),
         scene.surface.summary()
     );
+    // A sphere samples G anywhere on the square; the heatmap's cells say how often the user's
+    // expression leaves [0, 1] there.
+    let grid = GridSize::square(SPHERE_CLAMP_GRID)?;
+    for t in techniques.iter().filter(|t| t.user().is_some()) {
+        note_clamped_in(t, t.clamped_cells(grid, &params), grid, "of its heatmap");
+    }
     Ok(())
 }
 
@@ -783,6 +811,10 @@ fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
         "{}",
         metrics_report(&techniques, &params, size, a.guard, a.json)
     );
+    // The metrics sum over the same grid, so its clamped cells are the ones that counted.
+    for t in techniques.iter().filter(|t| t.user().is_some()) {
+        note_clamped(t, t.clamped_cells(size, &params), size);
+    }
     Ok(())
 }
 
@@ -807,11 +839,24 @@ fn snippet_command(a: SnippetArgs) -> Result<(), Error> {
     Ok(())
 }
 
+/// The heatmap a `sphere` of a user technique checks for clamped values: 256² cells.
+const SPHERE_CLAMP_GRID: u32 = 256;
+
 /// Tells, on stderr, how many cells of a user technique's grid were clamped into [0, 1].
 fn note_clamped(technique: &TechniqueRef, clamped: Clamped, size: GridSize) {
+    note_clamped_in(technique, clamped, size, "");
+}
+
+/// [`note_clamped`], saying which grid (`of`, e.g. "of its heatmap"; empty for the output's).
+fn note_clamped_in(technique: &TechniqueRef, clamped: Clamped, size: GridSize, of: &str) {
     if clamped.total() > 0 {
+        let of = if of.is_empty() {
+            String::new()
+        } else {
+            format!(" {of}")
+        };
         eprintln!(
-            "note: {}: {} of {} cells were clamped into [0, 1] ({} not finite, {} out of range)",
+            "note: {}: {} of {} cells{of} were clamped into [0, 1] ({} not finite, {} out of range)",
             terminator_core::text::excerpt(technique.id(), 40),
             clamped.total(),
             size.cells(),

@@ -80,7 +80,7 @@ pub enum Error {
         /// The name given.
         name: String,
         /// What the technique declares.
-        allowed: &'static str,
+        allowed: String,
     },
     /// A declared parameter set twice on the command line.
     #[error("invalid option --param {name}=…: {name} is set twice; give each parameter once")]

@@ -77,8 +77,10 @@ pub fn changes_ui(ui: &mut Ui, settings: &Settings, analysis: &Analyses) {
                 ui.label(summary(settings.selected().id(), c));
             }
             let note = if analysis.current() {
-                "Lit pixels whose shade moves by more than 1/255 against (b) harsh, at one \
-                 sample per pixel; reach: the highest above the horizon."
+                "Lit pixels (Ng·ωi > 0) whose shade moves by more than 1/255 against (b) \
+                 harsh, at one sample per pixel; reach: how far above the horizon the highest \
+                 of them lies. (a) none differs from harsh only below the horizon, which is \
+                 not counted."
             } else {
                 "updating…"
             };

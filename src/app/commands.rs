@@ -9,7 +9,7 @@ use egui::{Button, Context, Key, KeyboardShortcut, Modifiers, Ui};
 pub enum Command {
     /// Open the export window for the current view.
     Export,
-    /// Restore every setting to its default.
+    /// Restore every setting to its default, keeping the user's own techniques.
     ResetAll,
     /// Close the window (settings are saved).
     Quit,
@@ -66,7 +66,10 @@ impl Command {
     pub fn tooltip(self) -> &'static str {
         match self {
             Command::Export => "Export the current view: PNG, CSV or EXR",
-            Command::ResetAll => "Restore every setting to its default",
+            Command::ResetAll => {
+                "Restore every setting to its default; keeps your own techniques (delete those \
+                 in the Expression tab)"
+            }
             Command::Quit => "Close the window (settings are saved)",
             Command::ViewSingle => "Single view: one technique, large",
             Command::ViewFigure1 => "Figure 1 view: panels (a)–(e) with linked axes",

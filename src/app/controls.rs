@@ -4,7 +4,7 @@
 use super::commands::Command;
 use super::state::{BottomTab, Settings, View};
 use super::user::TechniqueId;
-use egui::{ComboBox, RichText, Slider, Ui};
+use egui::{ComboBox, PointerButton, Response, RichText, Slider, Ui};
 use terminator_core::{Colormap, Params, Preset, Quantity, Technique};
 
 /// What the controls asked the app to do beyond editing settings.
@@ -46,11 +46,24 @@ fn angle_slider(ui: &mut Ui, value: &mut f32, default: f32, label: &str, hint: &
                     .clamping(egui::SliderClamping::Always),
             )
             .on_hover_text(format!("{hint}\nDouble-click to reset to {default} rad."));
-        if r.double_clicked() {
+        if reset_requested(ui, &r) {
             *value = default;
         }
     });
     ui.label(RichText::new(format!("= {:.2}°", value.to_degrees())).weak());
+}
+
+/// Whether a slider was double-clicked, to reset it: on its rail (which senses drags only,
+/// so its response never reports clicks) or on its number box. The box's first click began an
+/// edit; the reset ends it, so that the box shows the default and not the stale text.
+fn reset_requested(ui: &Ui, r: &Response) -> bool {
+    let double = r.double_clicked()
+        || (r.hovered() && ui.input(|i| i.pointer.button_double_clicked(PointerButton::Primary)));
+    if double {
+        // While the box edits, the slider's response carries the box's id.
+        ui.memory_mut(|m| m.surrender_focus(r.id));
+    }
+    double
 }
 
 /// Draws the controls and applies edits to `settings`.
@@ -151,7 +164,7 @@ fn parameters(ui: &mut Ui, settings: &mut Settings) {
             Slider::new(&mut settings.params.offset, 0.0..=1.0).text("shading offset s"),
         )
         .on_hover_text("appleseed / Cycles: the cosine becomes cos(f θ), f = 1 / (1 − 0.5 s). Double-click to reset to 0.5.");
-    if r.double_clicked() {
+    if reset_requested(ui, &r) {
         settings.params.offset = Params::DEFAULT_OFFSET;
     }
     ui.checkbox(&mut settings.params.clamp_alpha2, "Estevez α² clamp")
@@ -183,7 +196,7 @@ fn display(ui: &mut Ui, settings: &mut Settings) {
                 .clamping(egui::SliderClamping::Always),
         )
         .on_hover_text("Cells per side of each heatmap. Double-click to reset to 512.");
-    if r.double_clicked() {
+    if reset_requested(ui, &r) {
         settings.resolution = Settings::DEFAULT_RESOLUTION;
     }
 
@@ -221,10 +234,12 @@ fn overlays(ui: &mut Ui, settings: &mut Settings) {
 fn actions(ui: &mut Ui) -> ControlActions {
     let mut actions = ControlActions::default();
     ui.horizontal(|ui| {
-        for command in [Command::Export, Command::ResetAll] {
-            if command.button(ui) {
-                actions.commands.push(command);
-            }
+        if Command::Export.button(ui) {
+            actions.commands.push(Command::Export);
+        }
+        let reset = ui.button(Command::ResetAll.label());
+        if reset.on_hover_text(Command::ResetAll.tooltip()).clicked() {
+            actions.commands.push(Command::ResetAll);
         }
         ui.menu_button("Copy code", |ui| {
             for lang in terminator_core::snippet::Lang::ALL {

@@ -60,9 +60,7 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
         View::Single => {
             let field = Field::new(&selected, p, q);
             let (format, _) = export::export_grid(path, &field, size, c)?;
-            Ok(format!(
-                "Exported {selected} {format:?} ({size}) to {shown}"
-            ))
+            Ok(format!("Exported {selected} {format} ({size}) to {shown}"))
         }
         View::Figure1 => {
             let mut m = Montage::figure_1(p, q, c, panel)?;
@@ -89,6 +87,86 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
     }
 }
 
+/// The formats `target` can write from `view`, PNG (the default) first: what the Browse button
+/// offers and the quick buttons switch between. Asked of the core's own checks, so that the
+/// window offers exactly what the export then accepts.
+pub fn formats(target: ExportTarget, view: View) -> Vec<Format> {
+    let writes = |f: Format| {
+        let path = PathBuf::from(format!("terminator.{}", extension(f)));
+        match (target, view) {
+            (ExportTarget::View, View::Single) => Format::from_path(&path).is_ok(),
+            (ExportTarget::View, View::Figure1 | View::Compare) => {
+                export::figure_format(&path).is_ok()
+            }
+            (ExportTarget::Sphere, _) => export::sphere::sphere_format(&path, 1).is_ok(),
+            (ExportTarget::SphereRow, _) => export::sphere::sphere_format(&path, 2).is_ok(),
+        }
+    };
+    [Format::Png, Format::Csv, Format::Exr]
+        .into_iter()
+        .filter(|&f| writes(f))
+        .collect()
+}
+
+/// The file extension of a format, without its dot.
+pub fn extension(format: Format) -> &'static str {
+    match format {
+        Format::Png => "png",
+        Format::Csv => "csv",
+        Format::Exr => "exr",
+    }
+}
+
+/// The format of a typed path when it is one of `formats`.
+fn typed_format(path: &str, formats: &[Format]) -> Option<Format> {
+    Format::from_path(Path::new(path.trim()))
+        .ok()
+        .filter(|f| formats.contains(f))
+}
+
+/// The extensions of `formats` in words, each followed by its `note` if it has one:
+/// ".png (colour-mapped), .csv or .exr".
+fn extension_list(formats: &[Format], note: impl Fn(Format) -> Option<&'static str>) -> String {
+    let items: Vec<String> = formats
+        .iter()
+        .map(|&f| match note(f) {
+            Some(n) => format!(".{} ({n})", extension(f)),
+            None => format!(".{}", extension(f)),
+        })
+        .collect();
+    match items.split_last() {
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    }
+}
+
+/// The file name the browser proposes for a typed `path`: its name when its extension is one of
+/// `formats`, else its stem (or "terminator") with the first format's extension.
+pub fn proposed_name(path: &str, formats: &[Format]) -> String {
+    let typed = Path::new(path.trim());
+    if typed_format(path, formats).is_some()
+        && let Some(name) = typed.file_name()
+    {
+        return name.to_string_lossy().into_owned();
+    }
+    let stem = typed
+        .file_stem()
+        .map_or("terminator".into(), |s| s.to_string_lossy());
+    let ext = formats.first().map_or("png", |f| extension(*f));
+    format!("{stem}.{ext}")
+}
+
+/// A path picked in the browser, with `ext` added when it has no extension (the browser lets
+/// one type a bare name), so that the export does not then fail on it.
+pub fn completed(path: PathBuf, ext: &str) -> PathBuf {
+    if path.extension().is_some() {
+        path
+    } else {
+        path.with_extension(ext)
+    }
+}
+
 /// The export window.
 #[derive(Default)]
 pub struct ExportDialog {
@@ -100,7 +178,8 @@ pub struct ExportDialog {
     pub target: ExportTarget,
     /// Single view PNG: the annotated figure instead of the raw cells.
     pub annotated: bool,
-    browser: Option<FileDialog>,
+    /// The file browser, and the extension a bare name picked in it gets.
+    browser: Option<(FileDialog, &'static str)>,
 }
 
 impl ExportDialog {
@@ -115,12 +194,38 @@ impl ExportDialog {
         self.status = Some(result.map_err(|e| e.to_string()));
     }
 
+    /// Opens the file browser to save what the window would export: it proposes the typed
+    /// path's name with an extension the target writes (see [`proposed_name`]), in the typed
+    /// path's folder when there is one, and offers each format the target writes.
+    pub fn browse(&mut self, settings: &Settings) {
+        let formats = formats(self.target, settings.view);
+        let name = proposed_name(&settings.export_path, &formats);
+        let format = typed_format(&name, &formats).unwrap_or(Format::Png);
+        let mut browser = FileDialog::new()
+            .title("Export to")
+            .default_file_name(&name);
+        // Pinned folders and the like carry over from the last time it was open.
+        if let Some((old, _)) = &mut self.browser {
+            browser = browser.storage(old.storage_mut().clone());
+        }
+        for f in &formats {
+            browser = browser.add_save_extension(&f.to_string(), extension(*f));
+        }
+        browser = browser.default_save_extension(&format.to_string());
+        let folder = Path::new(settings.export_path.trim()).parent();
+        if let Some(folder) = folder.filter(|f| f.is_dir()) {
+            browser = browser.initial_directory(folder.to_path_buf());
+        }
+        browser.save_file();
+        self.browser = Some((browser, extension(format)));
+    }
+
     /// Draws the window (and the file browser when it is open).
     pub fn ui(&mut self, ctx: &Context, settings: &mut Settings) {
-        if let Some(browser) = &mut self.browser {
+        if let Some((browser, ext)) = &mut self.browser {
             browser.update(ctx);
             if let Some(path) = browser.take_picked() {
-                settings.export_path = path.display().to_string();
+                settings.export_path = completed(path, ext).display().to_string();
             }
         }
         if !self.open {
@@ -131,77 +236,89 @@ impl ExportDialog {
             .open(&mut open)
             .resizable(false)
             .collapsible(false)
-            .show(ctx, |ui| {
-                ui.horizontal(|ui| {
-                    ui.selectable_value(&mut self.target, ExportTarget::View, "Heatmap view");
-                    ui.selectable_value(&mut self.target, ExportTarget::Sphere, "Sphere");
-                    ui.selectable_value(&mut self.target, ExportTarget::SphereRow, "Sphere row");
-                });
-                let what = match (self.target, settings.view) {
-                    (ExportTarget::Sphere, _) => format!(
-                        "{} sphere, 16 samples per pixel: .png",
-                        settings.selected().name()
-                    ),
-                    (ExportTarget::SphereRow, _) => {
-                        "Spheres (a)–(e), 16 samples per pixel: .png".to_owned()
-                    }
-                    (ExportTarget::View, v) => match v {
-                        View::Single => format!(
-                            "{} heatmap, {}² cells: .png (colour-mapped), .csv or .exr",
-                            settings.selected().name(),
-                            settings.resolution
-                        ),
-                        View::Figure1 => {
-                            "Figure 1 montage: .png, or .csv with one column per panel".to_owned()
-                        }
-                        View::Compare => format!(
-                            "{} vs {} and their difference: .png (annotated) or .csv",
-                            settings.selected().name(),
-                            settings.resolve(settings.compare_with).name()
-                        ),
-                    },
-                };
-                ui.label(what);
-                if self.target == ExportTarget::View && settings.view == View::Single {
-                    ui.checkbox(
-                        &mut self.annotated,
-                        "Annotated figure (axes, colour bar, caption) for .png",
-                    );
-                }
-                ui.horizontal(|ui| {
-                    ui.label("File");
-                    ui.add(
-                        egui::TextEdit::singleline(&mut settings.export_path).desired_width(320.0),
-                    )
-                    .labelled_by(ui.label("path").id);
-                    if ui.button("Browse…").clicked() {
-                        let browser = self
-                            .browser
-                            .get_or_insert_with(|| FileDialog::new().title("Export to"));
-                        browser.save_file();
-                    }
-                });
-                ui.horizontal(|ui| {
-                    for ext in ["png", "csv"] {
-                        if ui.small_button(format!(".{ext}")).clicked() {
-                            settings.export_path = with_extension(&settings.export_path, ext);
-                        }
-                    }
-                });
-                if ui.button(RichText::new("Export").strong()).clicked() {
-                    self.export(settings);
-                }
-                match &self.status {
-                    Some(Ok(msg)) => {
-                        ui.colored_label(ui.visuals().hyperlink_color, msg);
-                    }
-                    Some(Err(msg)) => {
-                        ui.colored_label(ui.visuals().error_fg_color, msg);
-                    }
-                    None => {}
-                }
-            });
+            .show(ctx, |ui| self.window_ui(ui, settings));
         self.open = open;
+    }
+
+    /// What the window shows, under its title bar.
+    fn window_ui(&mut self, ui: &mut egui::Ui, settings: &mut Settings) {
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut self.target, ExportTarget::View, "Heatmap view");
+            ui.selectable_value(&mut self.target, ExportTarget::Sphere, "Sphere");
+            ui.selectable_value(&mut self.target, ExportTarget::SphereRow, "Sphere row");
+        });
+        let formats = formats(self.target, settings.view);
+        let list = extension_list(&formats, |f| self.note(settings.view, f));
+        ui.label(format!("{}: {list}", self.description(settings)));
+        if self.target == ExportTarget::View && settings.view == View::Single {
+            ui.checkbox(
+                &mut self.annotated,
+                "Annotated figure (axes, colour bar, caption) for .png",
+            );
+        }
+        ui.horizontal(|ui| {
+            let label = ui.label("path");
+            ui.add(egui::TextEdit::singleline(&mut settings.export_path).desired_width(320.0))
+                .labelled_by(label.id);
+            if ui.button("Browse…").clicked() {
+                self.browse(settings);
+            }
+        });
+        ui.horizontal(|ui| {
+            let typed = typed_format(&settings.export_path, &formats);
+            for &f in &formats {
+                let ext = extension(f);
+                if ui
+                    .selectable_label(typed == Some(f), format!(".{ext}"))
+                    .on_hover_text(format!("Export as {f}"))
+                    .clicked()
+                {
+                    settings.export_path = with_extension(&settings.export_path, ext);
+                }
+            }
+        });
+        if ui.button(RichText::new("Export").strong()).clicked() {
+            self.export(settings);
+        }
+        match &self.status {
+            Some(Ok(msg)) => {
+                ui.colored_label(ui.visuals().hyperlink_color, msg);
+            }
+            Some(Err(msg)) => {
+                ui.colored_label(ui.visuals().error_fg_color, msg);
+            }
+            None => {}
+        }
+    }
+
+    /// What the target writes from the current view, in words.
+    fn description(&self, settings: &Settings) -> String {
+        let name = settings.selected().name().to_owned();
+        match (self.target, settings.view) {
+            (ExportTarget::Sphere, _) => format!("{name} sphere, 16 samples per pixel"),
+            (ExportTarget::SphereRow, _) => "Spheres (a)–(e), 16 samples per pixel".to_owned(),
+            (ExportTarget::View, View::Single) => {
+                format!("{name} heatmap, {}² cells", settings.resolution)
+            }
+            (ExportTarget::View, View::Figure1) => "Figure 1 montage".to_owned(),
+            (ExportTarget::View, View::Compare) => format!(
+                "{name} vs {} and their difference",
+                settings.resolve(settings.compare_with).name()
+            ),
+        }
+    }
+
+    /// What a format holds for the target and view, where that needs saying.
+    fn note(&self, view: View, format: Format) -> Option<&'static str> {
+        match (self.target, view, format) {
+            (ExportTarget::View, View::Single, Format::Png) if self.annotated => Some("annotated"),
+            (ExportTarget::View, View::Single, Format::Png) => Some("colour-mapped"),
+            (ExportTarget::View, View::Single, Format::Exr) => Some("32-bit values"),
+            (ExportTarget::View, View::Figure1, Format::Csv) => Some("a column per panel"),
+            (ExportTarget::View, View::Compare, Format::Png) => Some("annotated"),
+            (ExportTarget::Sphere, _, Format::Exr) => Some("radiance and the framework per pixel"),
+            _ => None,
+        }
     }
 }
 
@@ -218,6 +335,94 @@ fn with_extension(path: &str, ext: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_browser_proposes_a_name_the_view_can_write() {
+        let single = &formats(ExportTarget::View, View::Single);
+        let figure = &formats(ExportTarget::View, View::Figure1);
+        assert_eq!(proposed_name("out/fig.csv", figure), "fig.csv");
+        assert_eq!(proposed_name("out/fig.EXR", single), "fig.EXR");
+        // An extension the view cannot write, or none, gives way to the view's first format.
+        assert_eq!(proposed_name("out/fig.exr", figure), "fig.png");
+        assert_eq!(proposed_name("out/fig", single), "fig.png");
+        assert_eq!(proposed_name("", single), "terminator.png");
+        assert_eq!(proposed_name("  ", figure), "terminator.png");
+        let row = &formats(ExportTarget::SphereRow, View::Single);
+        assert_eq!(proposed_name("x.exr", row), "x.png");
+        for f in single {
+            let name = proposed_name("a/b", &[*f]);
+            assert_eq!(Format::from_path(Path::new(&name)).unwrap(), *f);
+        }
+    }
+
+    #[test]
+    fn a_bare_name_picked_in_the_browser_gets_the_extension() {
+        assert_eq!(
+            completed(PathBuf::from("/tmp/out/fig"), "csv"),
+            PathBuf::from("/tmp/out/fig.csv")
+        );
+        assert_eq!(
+            completed(PathBuf::from("/tmp/out/fig.png"), "csv"),
+            PathBuf::from("/tmp/out/fig.png")
+        );
+    }
+
+    #[test]
+    fn the_extensions_in_words() {
+        let list = |t, v| extension_list(&formats(t, v), |_| None);
+        assert_eq!(list(ExportTarget::View, View::Single), ".png, .csv or .exr");
+        assert_eq!(list(ExportTarget::View, View::Figure1), ".png or .csv");
+        assert_eq!(list(ExportTarget::View, View::Compare), ".png or .csv");
+        assert_eq!(list(ExportTarget::Sphere, View::Compare), ".png or .exr");
+        assert_eq!(list(ExportTarget::SphereRow, View::Figure1), ".png");
+        let dialog = ExportDialog::default();
+        let notes = extension_list(&formats(ExportTarget::View, View::Single), |f| {
+            dialog.note(View::Single, f)
+        });
+        assert_eq!(notes, ".png (colour-mapped), .csv or .exr (32-bit values)");
+    }
+
+    #[test]
+    fn every_format_offered_exports_and_no_other_does() {
+        let dir = tempfile::tempdir().unwrap();
+        for view in View::ALL {
+            let s = Settings {
+                view,
+                resolution: 64,
+                ..Settings::default()
+            };
+            let offered = formats(ExportTarget::View, view);
+            assert_eq!(offered[0], Format::Png);
+            for f in [Format::Png, Format::Csv, Format::Exr] {
+                let path = dir.path().join(format!("{view:?}.{}", extension(f)));
+                let result = export_current(&s, &path, false);
+                assert_eq!(
+                    result.is_ok(),
+                    offered.contains(&f),
+                    "{view:?} {f}: {result:?}"
+                );
+                assert_eq!(path.exists(), offered.contains(&f));
+            }
+        }
+        let mut s = Settings::default();
+        s.preview.scene.size = 16;
+        for (target, row) in [
+            (ExportTarget::Sphere, false),
+            (ExportTarget::SphereRow, true),
+        ] {
+            let offered = formats(target, View::Single);
+            assert_eq!(offered[0], Format::Png);
+            for f in [Format::Png, Format::Csv, Format::Exr] {
+                let path = dir.path().join(format!("{target:?}.{}", extension(f)));
+                let result = export_sphere(&s, &path, row);
+                assert_eq!(
+                    result.is_ok(),
+                    offered.contains(&f),
+                    "{target:?} {f}: {result:?}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn extension_buttons_replace_the_extension() {

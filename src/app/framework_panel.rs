@@ -5,22 +5,94 @@
 use super::palette::technique_color;
 use super::state::Settings;
 use egui::{
-    Align2, Color32, FontId, Pos2, Rect, RichText, Sense, Shape, Stroke, Ui, Vec2, pos2, vec2,
+    Align2, Color32, FontId, Painter, Pos2, Rect, RichText, ScrollArea, Sense, Shape, Stroke, Ui,
+    Vec2, Visuals, vec2,
 };
 use std::f32::consts::FRAC_PI_2;
-use terminator_core::Point;
+use terminator_core::{Cosines, Params, Point, TechniqueRef};
 
 /// A unit direction at angle θ from straight up, positive to the right, in screen space.
 fn dir(theta: f32) -> Vec2 {
     vec2(theta.sin(), -theta.cos())
 }
 
-fn arrow(painter: &egui::Painter, from: Pos2, to: Pos2, stroke: Stroke) {
-    painter.line_segment([from, to], stroke);
+/// Room between the panel's edge and the drawing, points.
+const PAD: f32 = 4.0;
+/// Room past the unit circle for the labels that sit on it (half a label at the largest font,
+/// and a little), points.
+const MARGIN: f32 = 14.0;
+/// The drawing's half-width in units of its radius: the geometric horizon's line.
+const HALF_WIDTH: f32 = 1.05;
+/// How far along its vector a vector's label sits, in units of the radius.
+const LABEL_RADIUS: f32 = 0.88;
+/// The tallest the drawing gets, points.
+const MAX_HEIGHT: f32 = 260.0;
+
+/// Where the drawing sits in its rect: the origin of the three vectors and the radius.
+///
+/// Whatever the point, everything drawn lies within `r` of the origin (the red wedge reaches
+/// straight down at x = π/2), plus the labels on the circle: so the rect must hold a circle
+/// of `r + MARGIN` each way, and `HALF_WIDTH r + MARGIN` to the sides.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fit {
+    /// Where Ng, Ns and ωi start.
+    pub origin: Pos2,
+    /// The unit length, points.
+    pub r: f32,
+}
+
+impl Fit {
+    /// The largest drawing that fits `rect`, centred in it.
+    pub fn new(rect: Rect) -> Self {
+        let room = rect.shrink(PAD + MARGIN);
+        let r = (room.width() / (2.0 * HALF_WIDTH))
+            .min(room.height() / 2.0)
+            .max(0.0);
+        Fit {
+            origin: rect.center(),
+            r,
+        }
+    }
+
+    /// The size to allocate for the drawing in `available` room: as tall as the room (up to
+    /// [`MAX_HEIGHT`]) and as wide as that height needs, but at most half the room's width.
+    pub fn size(available: Vec2) -> Vec2 {
+        let h = available.y.clamp(0.0, MAX_HEIGHT);
+        let edge = 2.0 * (PAD + MARGIN);
+        let r = ((h - edge) / 2.0).max(0.0);
+        let w = 2.0 * HALF_WIDTH * r + edge;
+        vec2(w.min(available.x * 0.5).max(0.0), h)
+    }
+
+    /// The font of the vector labels and the smaller one of the rest, shrunk with the drawing.
+    fn fonts(self) -> (FontId, FontId) {
+        let s = (self.r / 80.0).clamp(0.6, 1.0);
+        (
+            FontId::proportional(15.0 * s),
+            FontId::proportional(13.0 * s),
+        )
+    }
+}
+
+/// A text shape anchored at `pos`, and its rect.
+fn text(
+    painter: &Painter,
+    pos: Pos2,
+    anchor: Align2,
+    s: &str,
+    font: FontId,
+    color: Color32,
+) -> (Shape, Rect) {
+    let galley = painter.layout_no_wrap(s.to_owned(), font, color);
+    let rect = anchor.anchor_size(pos, galley.size());
+    (Shape::galley(rect.min, galley, color), rect)
+}
+
+fn arrow(shapes: &mut Vec<Shape>, from: Pos2, to: Pos2, stroke: Stroke, head: f32) {
+    shapes.push(Shape::line_segment([from, to], stroke));
     let d = (to - from).normalized();
     let n = vec2(-d.y, d.x);
-    let head = 9.0;
-    painter.add(Shape::convex_polygon(
+    shapes.push(Shape::convex_polygon(
         vec![
             to,
             to - d * head + n * head * 0.45,
@@ -31,141 +103,410 @@ fn arrow(painter: &egui::Painter, from: Pos2, to: Pos2, stroke: Stroke) {
     ));
 }
 
-fn arc(painter: &egui::Painter, centre: Pos2, r: f32, from: f32, to: f32, stroke: Stroke) {
+fn arc(centre: Pos2, r: f32, from: f32, to: f32, stroke: Stroke) -> Shape {
     let n = 32;
     let pts: Vec<Pos2> = (0..=n)
         .map(|k| centre + dir(from + (to - from) * k as f32 / n as f32) * r)
         .collect();
-    painter.add(Shape::line(pts, stroke));
+    Shape::line(pts, stroke)
 }
 
-/// Draws the diagram for `point` and the per-technique lines.
-pub fn framework_ui(ui: &mut Ui, point: Point, settings: &Settings, pinned: bool) {
+/// Turns of a label around the origin tried in turn when it overlaps one placed before.
+const LABEL_STEP: f32 = 2.0 * std::f32::consts::PI / 180.0;
+const LABEL_TRIES: usize = 90;
+
+/// The rects of the labels of vectors at `angles` (Ng, Ns, ωi), of `sizes`: each centred
+/// [`LABEL_RADIUS`] `r` along its vector, or, if that overlaps a label placed before it, turned
+/// around the origin a couple of degrees at a time, away from the nearest label first, then
+/// the other way, to the nearest place that overlaps none (the least overlap if none is free).
+pub fn place_labels(origin: Pos2, r: f32, angles: [f32; 3], sizes: [Vec2; 3]) -> [Rect; 3] {
+    let mut placed: Vec<(f32, Rect)> = Vec::with_capacity(3);
+    for (angle, size) in angles.into_iter().zip(sizes) {
+        let at = |theta: f32| Rect::from_center_size(origin + dir(theta) * r * LABEL_RADIUS, size);
+        let overlap = |rect: Rect| -> f32 {
+            placed
+                .iter()
+                .map(|(_, p)| {
+                    let i = p.expand(1.0).intersect(rect);
+                    if i.is_positive() { i.area() } else { 0.0 }
+                })
+                .sum()
+        };
+        // Away from the nearest label placed before, clockwise when level with it.
+        let nearest = placed
+            .iter()
+            .map(|&(a, _)| a)
+            .min_by(|a, b| (a - angle).abs().total_cmp(&(b - angle).abs()));
+        let away = match nearest {
+            Some(a) if angle < a => -1.0,
+            _ => 1.0,
+        };
+        let turns = (0..=LABEL_TRIES).flat_map(|k| [away * k as f32, -away * k as f32]);
+        let mut best = (f32::INFINITY, angle);
+        for turn in turns {
+            let theta = angle + turn * LABEL_STEP;
+            let o = overlap(at(theta));
+            if o < best.0 {
+                best = (o, theta);
+            }
+            if o == 0.0 {
+                break;
+            }
+        }
+        placed.push((best.1, at(best.1)));
+    }
+    [placed[0].1, placed[1].1, placed[2].1]
+}
+
+/// The colours of Ng, Ns and ωi.
+const NG: Color32 = Color32::from_rgb(120, 200, 255);
+const NS: Color32 = Color32::from_rgb(120, 230, 140);
+const WI: Color32 = Color32::from_rgb(255, 210, 90);
+
+/// Draws the diagram for `point` and the per-technique lines. Returns the drawing's rect.
+pub fn framework_ui(
+    ui: &mut Ui,
+    point: Point,
+    settings: &Settings,
+    source: super::bottom_panel::PointSource,
+) -> Rect {
     let params = &settings.params;
     let p = point.clamped();
     ui.horizontal_top(|ui| {
-        let side = ui.available_height().clamp(120.0, 260.0);
-        let (rect, _) = ui.allocate_exact_size(vec2(side * 1.6, side), Sense::hover());
-        draw(ui, rect, p);
-        ui.vertical(|ui| {
-            ui.label(
-                RichText::new(format!(
-                    "x = {:.1}°, y = {:.1}°, ∠(Ng, ωi) = x + y = {:.1}° ({})",
-                    p.x.to_degrees(),
-                    p.y.to_degrees(),
-                    (p.x + p.y).to_degrees(),
-                    if pinned { "pinned" } else { "under the cursor" }
-                ))
-                .strong(),
-            );
-            for id in settings.all_techniques() {
-                let t = settings.resolve(id);
-                ui.label(RichText::new(t.explain(p, params)).color(technique_color(id)));
-            }
-        });
-    });
+        let (rect, _) = ui.allocate_exact_size(Fit::size(ui.available_size()), Sense::hover());
+        let shapes = diagram(ui.painter(), ui.visuals(), rect, p);
+        ui.painter_at(rect).extend(shapes);
+        ScrollArea::vertical()
+            .id_salt("framework-lines")
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                ui.vertical(|ui| {
+                    ui.label(
+                        RichText::new(format!(
+                            "x = {:.1}°, y = {:.1}°, ∠(Ng, ωi) = x + y = {:.1}° ({})",
+                            p.x.to_degrees(),
+                            p.y.to_degrees(),
+                            (p.x + p.y).to_degrees(),
+                            source.point_caption()
+                        ))
+                        .strong(),
+                    );
+                    for id in settings.all_techniques() {
+                        let line = explanation(&settings.resolve(id), p, params);
+                        ui.label(RichText::new(line).color(technique_color(id)));
+                    }
+                });
+            });
+        rect
+    })
+    .inner
 }
 
-fn draw(ui: &Ui, rect: Rect, p: Point) {
-    let painter = ui.painter_at(rect);
-    let visuals = ui.visuals();
-    painter.rect_filled(rect, 4.0, visuals.extreme_bg_color);
-    let text = visuals.text_color();
-    let o = pos2(rect.center().x, rect.bottom() - rect.height() * 0.36);
-    let r = rect.height() * 0.56;
-    let font = FontId::proportional(13.0);
+/// How close to 1 a G may be and still print as 1: the last few bits of an f32 near 1 (its
+/// spacing there is 6e-8), below what the formulas resolve.
+const ONE_WITHIN: f64 = 5e-7;
+
+/// G printed with as many decimals as it takes (three to six) not to round a value short of 1
+/// up to 1, or one above 0 down to 0: a "dimmed" or "smoothstep" verdict never sits beside a
+/// printed 1.000 (unless G is within [`ONE_WITHIN`] of 1). A value closer to 0 than six
+/// decimals show is written in scientific notation, e.g. "1.0e-9".
+pub fn format_g(g: f32) -> String {
+    let g64 = f64::from(g);
+    if !g.is_finite() {
+        return format!("{g}");
+    }
+    if (1.0 - g64).abs() < ONE_WITHIN {
+        return "1.000".to_owned();
+    }
+    for decimals in 3..=6 {
+        let scale = 10f64.powi(decimals);
+        let rounded = (g64 * scale).round() / scale;
+        if (rounded != 0.0 || g == 0.0) && rounded != 1.0 {
+            return format!("{g:.prec$}", prec = decimals as usize);
+        }
+    }
+    format!("{g64:.1e}")
+}
+
+/// A technique's line: its name, G at `p` (see [`format_g`]) and why, in the core's words
+/// ([`terminator_core::Spec::why`]; for a user technique, its expression).
+pub fn explanation(t: &TechniqueRef, p: Point, params: &Params) -> String {
+    let c = Cosines::planar(p);
+    let why = match t {
+        TechniqueRef::Builtin(b) => b.spec().why(p, c, params),
+        TechniqueRef::User(u) => format!("your expression {}", u.technique.expr),
+    };
+    let g = match t {
+        TechniqueRef::Builtin(b) => b.g(c, params),
+        TechniqueRef::User(_) => t.g_planar(p, params),
+    };
+    format!("{}: G = {} — {why}", t.name(), format_g(g))
+}
+
+/// The shapes of the diagram for `p` in `rect`, all inside it (see [`Fit`]).
+fn diagram(painter: &Painter, visuals: &Visuals, rect: Rect, p: Point) -> Vec<Shape> {
+    let fit = Fit::new(rect);
+    let (o, r) = (fit.origin, fit.r);
+    let (label_font, font) = fit.fonts();
+    let text_color = visuals.text_color();
+    let mut shapes = vec![Shape::rect_filled(rect, 4.0, visuals.extreme_bg_color)];
     // The region lit through Ns but below the geometric horizon: where terminators live.
     let ns_angle = p.x;
     let wedge: Vec<Pos2> = std::iter::once(o)
         .chain((0..=24).map(|k| o + dir(FRAC_PI_2 + ns_angle * k as f32 / 24.0) * r))
         .collect();
-    painter.add(Shape::convex_polygon(
+    shapes.push(Shape::convex_polygon(
         wedge,
         Color32::from_rgba_unmultiplied(220, 80, 60, 50),
         Stroke::NONE,
     ));
     // Geometric horizon (the tangent plane of Ng) and the shading hemisphere around Ns.
-    painter.line_segment(
-        [o - vec2(r * 1.05, 0.0), o + vec2(r * 1.05, 0.0)],
-        Stroke::new(1.5, text),
-    );
-    painter.text(
-        o + vec2(-r * 1.05, 4.0),
-        Align2::LEFT_TOP,
-        "geometric horizon",
-        font.clone(),
-        text,
-    );
-    arc(
-        &painter,
+    let half = HALF_WIDTH * r;
+    shapes.push(Shape::line_segment(
+        [o - vec2(half, 0.0), o + vec2(half, 0.0)],
+        Stroke::new(1.5, text_color),
+    ));
+    // Its name, shortened or left out where the drawing is too small for it.
+    for name in ["geometric horizon", "horizon"] {
+        let (shape, at) = text(
+            painter,
+            o + vec2(-half, 4.0),
+            Align2::LEFT_TOP,
+            name,
+            font.clone(),
+            text_color,
+        );
+        if rect.shrink(PAD).contains_rect(at) {
+            shapes.push(shape);
+            break;
+        }
+    }
+    let grey = |g: u8| Stroke::new(1.0, Color32::from_gray(g));
+    shapes.push(arc(
         o,
         r * 0.95,
         ns_angle - FRAC_PI_2,
         ns_angle + FRAC_PI_2,
-        Stroke::new(1.0, Color32::from_gray(140)),
-    );
+        grey(140),
+    ));
     let shading_horizon = [
         o + dir(ns_angle - FRAC_PI_2) * r * 0.95,
         o + dir(ns_angle + FRAC_PI_2) * r * 0.95,
     ];
-    painter.add(Shape::dashed_line(
-        &shading_horizon,
-        Stroke::new(1.0, Color32::from_gray(150)),
-        6.0,
-        4.0,
-    ));
-    // The three vectors.
-    let ng_c = Color32::from_rgb(120, 200, 255);
-    let ns_c = Color32::from_rgb(120, 230, 140);
-    let wi_c = Color32::from_rgb(255, 210, 90);
+    shapes.extend(Shape::dashed_line(&shading_horizon, grey(150), 6.0, 4.0));
+    // The three vectors and their labels, kept apart when two directions nearly agree.
     let wi_angle = p.x + p.y;
-    arrow(&painter, o, o + dir(0.0) * r * 0.8, Stroke::new(2.5, ng_c));
-    arrow(
-        &painter,
-        o,
-        o + dir(ns_angle) * r * 0.8,
-        Stroke::new(2.5, ns_c),
-    );
-    arrow(
-        &painter,
-        o,
-        o + dir(wi_angle) * r * 0.8,
-        Stroke::new(2.5, wi_c),
-    );
-    let label = |angle: f32, s: &str, c: Color32| {
-        painter.text(
-            o + dir(angle) * r * 0.88,
-            Align2::CENTER_CENTER,
-            s,
-            FontId::proportional(15.0),
-            c,
+    let angles = [0.0, ns_angle, wi_angle];
+    let head = (r * 0.1).clamp(4.0, 9.0);
+    let names = [("Ng", NG), ("Ns", NS), ("ωi", WI)];
+    for (angle, (_, c)) in angles.into_iter().zip(names) {
+        arrow(
+            &mut shapes,
+            o,
+            o + dir(angle) * r * 0.8,
+            Stroke::new(2.5, c),
+            head,
         );
-    };
-    label(0.0, "Ng", ng_c);
-    label(ns_angle, "Ns", ns_c);
-    label(wi_angle, "ωi", wi_c);
+    }
+    let galleys = names.map(|(s, c)| painter.layout_no_wrap(s.to_owned(), label_font.clone(), c));
+    let rects = place_labels(o, r, angles, galleys.clone().map(|g| g.size()));
+    for ((galley, at), (_, c)) in galleys.into_iter().zip(rects).zip(names) {
+        shapes.push(Shape::galley(at.min, galley, c));
+    }
     // Angle arcs.
-    arc(&painter, o, r * 0.3, 0.0, ns_angle, Stroke::new(1.5, ns_c));
-    painter.text(
-        o + dir(ns_angle / 2.0) * r * 0.38,
-        Align2::CENTER_CENTER,
-        "x",
-        font.clone(),
-        ns_c,
-    );
-    arc(
-        &painter,
-        o,
-        r * 0.45,
-        ns_angle,
-        wi_angle,
-        Stroke::new(1.5, wi_c),
-    );
-    painter.text(
-        o + dir(ns_angle + p.y / 2.0) * r * 0.53,
-        Align2::CENTER_CENTER,
-        "y",
-        font,
-        wi_c,
-    );
+    shapes.push(arc(o, r * 0.3, 0.0, ns_angle, Stroke::new(1.5, NS)));
+    let x_at = o + dir(ns_angle / 2.0) * r * 0.38;
+    shapes.push(text(painter, x_at, Align2::CENTER_CENTER, "x", font.clone(), NS).0);
+    shapes.push(arc(o, r * 0.45, ns_angle, wi_angle, Stroke::new(1.5, WI)));
+    let y_at = o + dir(ns_angle + p.y / 2.0) * r * 0.53;
+    shapes.push(text(painter, y_at, Align2::CENTER_CENTER, "y", font, WI).0);
+    shapes
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egui::pos2;
+    use terminator_core::Technique;
+
+    #[test]
+    fn g_is_printed_with_the_digits_its_verdict_needs() {
+        assert_eq!(format_g(0.5), "0.500");
+        assert_eq!(format_g(1.0), "1.000");
+        assert_eq!(format_g(0.0), "0.000");
+        assert_eq!(format_g(0.9999), "0.9999");
+        assert_eq!(format_g(0.99996), "0.99996");
+        assert_eq!(format_g(0.999_999_4), "0.999999");
+        assert_eq!(format_g(0.0004), "0.0004");
+        assert_eq!(format_g(1e-9), "1.0e-9");
+        // Within f32 rounding of 1, it is 1.
+        assert_eq!(format_g(0.999_999_94), "1.000");
+        // Wherever it is short of 1 (beyond rounding) or above 0, the printing says so.
+        for k in 0..=100_000u32 {
+            let g = 1.0 - k as f32 * 1e-7;
+            let s = format_g(g);
+            let one = 1.0 - f64::from(g) < ONE_WITHIN;
+            assert_eq!(s == "1.000", one, "{g} → {s}");
+            assert!(s.starts_with("0.") || one, "{g} → {s}");
+            let g = k as f32 * 1e-7;
+            let s = format_g(g);
+            assert_eq!(s.trim_start_matches(['0', '.']).is_empty(), k == 0, "{s}");
+            let v: f64 = s.parse().unwrap();
+            assert!(
+                (v - f64::from(g)).abs() <= 5e-4 && (v > 0.0) == (k > 0),
+                "{g} → {s}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_dimmed_verdict_never_sits_beside_a_printed_one() {
+        // x = 0.1, y = 0.07: cos(x+y) / (cos x · cos y) = 0.993, dimmed; Chiang's smoothing
+        // takes G to 0.9999, which three decimals print as 1.000.
+        let p = Point::new(0.1, 0.07);
+        let params = Params {
+            smoothing: true,
+            ..Params::default()
+        };
+        let line = explanation(&Technique::Chiang.into(), p, &params);
+        assert!(line.contains("0.9930: dimmed"), "{line}");
+        assert!(line.contains("G = 0.9999 "), "{line}");
+        // Everywhere, for every technique: a verdict that changes G comes with a printed G
+        // short of 1, and "untouched" with exactly 1.
+        for smoothing in [false, true] {
+            let params = Params {
+                smoothing,
+                ..Params::default()
+            };
+            for i in 0..=60 {
+                for j in 0..=120 {
+                    let p = Point::new(
+                        i as f32 * FRAC_PI_2 / 60.0,
+                        (j as f32 / 60.0 - 1.0) * FRAC_PI_2,
+                    );
+                    for t in Technique::ALL {
+                        let line = explanation(&t.into(), p, &params);
+                        let g = t.g(Cosines::planar(p), &params);
+                        let one = line.contains("G = 1.000 ");
+                        // Beyond the last bits of an f32: where the core's ratio and its G
+                        // round differently the verdict can go either way.
+                        let short = 1.0 - f64::from(g) >= ONE_WITHIN;
+                        assert_eq!(one, !short, "{line}");
+                        if line.contains("dimmed") || line.contains("smoothstep") {
+                            assert!(!one || !short, "{line}");
+                        }
+                        if line.contains("untouched") {
+                            assert!(one, "{line}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_line_is_the_cores_explanation_where_three_decimals_suffice() {
+        let params = Params::default();
+        for p in [
+            Point::new(1.0, 0.8),
+            Point::new(0.6, 0.5),
+            Point::new(0.3, -0.4),
+        ] {
+            for t in Technique::ALL {
+                let g = t.g(Cosines::planar(p), &params);
+                if g == 0.0 || g == 1.0 || (0.001..=0.999).contains(&g) {
+                    assert_eq!(explanation(&t.into(), p, &params), t.explain(p, &params));
+                }
+            }
+        }
+    }
+
+    fn apart(rects: &[Rect]) -> bool {
+        rects
+            .iter()
+            .enumerate()
+            .all(|(i, a)| rects[i + 1..].iter().all(|b| !a.intersects(*b)))
+    }
+
+    #[test]
+    fn labels_of_nearly_equal_directions_are_kept_apart() {
+        let o = pos2(200.0, 150.0);
+        let sizes = [vec2(19.0, 18.0), vec2(18.0, 18.0), vec2(15.0, 18.0)];
+        for r in [30.0, 60.0, 110.0] {
+            // y ≈ 0: Ns and ωi agree; x ≈ 0 too: all three do.
+            for (x, y) in [
+                (0.6, 0.0),
+                (0.6, 0.01),
+                (0.6, -0.03),
+                (0.0, 0.0),
+                (0.02, 0.0),
+            ] {
+                let rects = place_labels(o, r, [0.0, x, x + y], sizes);
+                assert!(apart(&rects), "r = {r}, x = {x}, y = {y}: {rects:?}");
+                // Still beside their arrows: within a label's size of where they would sit.
+                for (rect, angle) in rects.iter().zip([0.0, x, x + y]) {
+                    let home = o + dir(angle) * r * LABEL_RADIUS;
+                    assert!(rect.center().distance(home) < 45.0, "{rect:?}");
+                }
+            }
+        }
+        // Directions far apart: every label where it would be without the others.
+        let rects = place_labels(o, 100.0, [0.0, 0.8, 1.9], sizes);
+        for (rect, angle) in rects.iter().zip([0.0, 0.8, 1.9]) {
+            assert_eq!(rect.center(), o + dir(angle) * 100.0 * LABEL_RADIUS);
+        }
+    }
+
+    /// Runs `f` with a painter that has fonts.
+    fn with_painter(f: impl Fn(&Painter, &Visuals)) {
+        let ctx = egui::Context::default();
+        let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+            f(ui.painter(), ui.visuals());
+        });
+        out.textures_delta.clear();
+    }
+
+    #[test]
+    fn the_drawing_stays_inside_its_rect_however_small() {
+        let points = [
+            Point::new(FRAC_PI_2, FRAC_PI_2),
+            Point::new(FRAC_PI_2, -FRAC_PI_2),
+            Point::new(0.0, FRAC_PI_2),
+            Point::new(0.0, 0.0),
+            Point::new(0.6, 0.5),
+            Point::new(0.6, 0.0),
+            Point::new(1.2, 0.9),
+        ];
+        with_painter(|painter, visuals| {
+            for h in [40.0, 60.0, 90.0, 130.0, 200.0, 400.0] {
+                for w in [120.0, 300.0, 1200.0] {
+                    let size = Fit::size(vec2(w, h));
+                    assert!(size.x <= w * 0.5 && size.y <= h, "{size:?} in {w} × {h}");
+                    let rect = Rect::from_min_size(pos2(10.0, 20.0), size);
+                    for p in points {
+                        for shape in diagram(painter, visuals, rect, p) {
+                            let b = shape.visual_bounding_rect();
+                            assert!(
+                                rect.expand(0.01).contains_rect(b),
+                                "{w} × {h} at {p:?}: {b:?} outside {rect:?}"
+                            );
+                        }
+                    }
+                }
+            }
+        });
+    }
+
+    #[test]
+    fn the_drawing_takes_the_room_it_is_given() {
+        // The radius grows with the height until the width limits it.
+        let r = |w: f32, h: f32| Fit::new(Rect::from_min_size(Pos2::ZERO, vec2(w, h))).r;
+        assert!(r(1000.0, 100.0) < r(1000.0, 200.0));
+        assert!(r(100.0, 400.0) < r(300.0, 400.0));
+        let edge = 2.0 * (PAD + MARGIN);
+        assert_eq!(r(1000.0, 200.0), (200.0 - edge) / 2.0);
+        // The default panel (about 210 points for the tab) draws as large as the old fixed
+        // layout's unclipped part.
+        assert!(r(1000.0, 210.0) > 80.0);
+    }
 }

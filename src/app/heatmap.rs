@@ -16,6 +16,9 @@ pub struct PlotEvents {
     pub hovered: Option<Point>,
     /// A point clicked (to pin it).
     pub clicked: Option<Point>,
+    /// A plot was double-clicked (egui_plot resets its view): the click before it was not
+    /// meant to pin.
+    pub double_clicked: bool,
 }
 
 impl PlotEvents {
@@ -24,6 +27,38 @@ impl PlotEvents {
         PlotEvents {
             hovered: self.hovered.or(other.hovered),
             clicked: self.clicked.or(other.clicked),
+            double_clicked: self.double_clicked || other.double_clicked,
+        }
+    }
+}
+
+/// Pins the point a click on a heatmap chose, and takes that pin back when the click proves
+/// to be the first of a double-click, which resets the plot's view and leaves the pin alone.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Pinning {
+    /// The input time of the last click that pinned, and the pin it replaced.
+    undo: Option<(f64, Option<(f32, f32)>)>,
+}
+
+impl Pinning {
+    /// Applies a frame's `events` to `pinned`. `clock` is the frame's input time and egui's
+    /// double-click delay, seconds: only a click within that delay is taken back.
+    pub fn apply(
+        &mut self,
+        events: &PlotEvents,
+        (now, delay): (f64, f64),
+        pinned: &mut Option<(f32, f32)>,
+    ) {
+        if events.double_clicked {
+            // The second click pins nothing; the first is undone if it was on a heatmap.
+            if let Some((at, before)) = self.undo.take()
+                && now - at <= delay
+            {
+                *pinned = before;
+            }
+        } else if let Some(p) = events.clicked {
+            self.undo = Some((now, *pinned));
+            *pinned = Some((p.x, p.y));
         }
     }
 }
@@ -120,10 +155,10 @@ fn show_plot(
         let pointer = plot_ui
             .pointer_coordinate()
             .filter(|_| plot_ui.response().hovered());
-        let clicked = plot_ui.response().clicked();
-        (pointer, clicked)
+        let r = plot_ui.response();
+        (pointer, r.clicked(), r.double_clicked())
     });
-    let (pointer, clicked) = response.inner;
+    let (pointer, clicked, double_clicked) = response.inner;
     let to_point = |p: PlotPoint| Point::new(p.x as f32, p.y as f32);
     let inside =
         |p: &Point| (0.0..=FRAC_PI_2).contains(&p.x) && (-FRAC_PI_2..=FRAC_PI_2).contains(&p.y);
@@ -131,6 +166,7 @@ fn show_plot(
     PlotEvents {
         hovered,
         clicked: if clicked { hovered } else { None },
+        double_clicked,
     }
 }
 
@@ -240,5 +276,38 @@ impl Marks<'_> {
                     .color(Color32::from_rgb(255, 80, 80)),
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn click(x: f32) -> PlotEvents {
+        PlotEvents {
+            clicked: Some(Point::new(x, 0.0)),
+            ..PlotEvents::default()
+        }
+    }
+
+    #[test]
+    fn a_double_click_takes_back_its_first_click() {
+        let mut pin = Pinning::default();
+        let mut pinned = None;
+        pin.apply(&click(0.1), (1.0, 0.3), &mut pinned);
+        assert_eq!(pinned, Some((0.1, 0.0)));
+        // The two clicks of a double-click: the first pins, the second takes it back.
+        pin.apply(&click(0.5), (5.0, 0.3), &mut pinned);
+        let double = PlotEvents {
+            double_clicked: true,
+            ..click(0.5)
+        };
+        pin.apply(&double, (5.2, 0.3), &mut pinned);
+        assert_eq!(pinned, Some((0.1, 0.0)));
+        // A double-click whose first click was not on a heatmap, long after the last one that
+        // was, changes nothing.
+        pin.apply(&click(0.7), (8.0, 0.3), &mut pinned);
+        pin.apply(&double, (20.0, 0.3), &mut pinned);
+        assert_eq!(pinned, Some((0.7, 0.0)));
     }
 }

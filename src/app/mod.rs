@@ -18,6 +18,7 @@ pub mod palette;
 pub mod preview;
 pub mod readout;
 pub mod state;
+pub mod status;
 pub mod textures;
 pub mod ticks;
 pub mod user;
@@ -68,10 +69,13 @@ pub struct ExplorerApp {
     /// The changed pixels, the density of lit pixels and the close-ups, worked out off the UI
     /// thread.
     pub analysis: analysis::Analyses,
+    /// The status bar's messages: the ones showing and the last few.
+    pub status: status::StatusLog,
     legend: legend::Legend,
     views: Views,
     bottom: bottom_panel::BottomPanel,
     hovered: Option<Point>,
+    pinning: heatmap::Pinning,
     fonts_ready: bool,
 }
 
@@ -100,10 +104,12 @@ impl ExplorerApp {
             editor: Default::default(),
             maps: Default::default(),
             analysis: Default::default(),
+            status: Default::default(),
             legend: Default::default(),
             views: Views::default(),
             bottom: Default::default(),
             hovered: None,
+            pinning: Default::default(),
             fonts_ready: false,
         };
         app.maps.restore(&mut app.settings.preview);
@@ -226,8 +232,14 @@ impl ExplorerApp {
         }
     }
 
+    /// Every setting back to its default, except the user's own techniques, which are theirs
+    /// to delete (in the Expression tab).
     fn reset_all(&mut self) {
-        self.settings = Settings::default();
+        let user = std::mem::take(&mut self.settings.user);
+        self.settings = Settings {
+            user,
+            ..Settings::default()
+        };
         self.note = None;
         self.maps.note = None;
         self.export.status = None;
@@ -263,6 +275,9 @@ impl ExplorerApp {
                             lang,
                         );
                         ui.ctx().copy_text(code.clone());
+                        let now = ui.input(|i| i.time);
+                        let text = copied_message(lang, &code);
+                        self.status.push(now, status::Level::Info, text);
                         self.copied = Some((lang, code));
                     }
                     ui.separator();
@@ -298,10 +313,14 @@ impl ExplorerApp {
                     }
                 });
             });
+        // One height, the user's to drag: the tabs scroll inside it rather than resize it, so the
+        // tab bar never moves on its own.
+        let max =
+            (ui.available_height() * bottom_panel::MAX_FRACTION).max(bottom_panel::MIN_HEIGHT);
         Panel::bottom("cross-section")
             .resizable(true)
-            .default_size(240.0)
-            .min_size(210.0)
+            .default_size(bottom_panel::DEFAULT_HEIGHT)
+            .size_range(bottom_panel::MIN_HEIGHT..=max)
             .show(ui, |ui| {
                 let inputs = bottom_panel::TabInputs {
                     previews: &self.previews,
@@ -328,6 +347,10 @@ impl ExplorerApp {
         self.analysis.retain(exists);
         self.export.ui(&ctx, &mut self.settings);
         self.help.ui(&ctx);
+        // What this frame set (an export's outcome, a note) shows from the next one.
+        if self.watch_messages(ctx.input(|i| i.time)) {
+            ctx.request_repaint();
+        }
     }
 
     fn heatmaps_ui(&mut self, ui: &mut Ui, cursor: Option<Point>) {
@@ -361,9 +384,12 @@ impl ExplorerApp {
             View::Compare => self.views.compare.ui(ui, &mut inputs),
         };
         self.hovered = events.hovered;
-        if let Some(p) = events.clicked {
-            self.settings.pinned = Some((p.x, p.y));
-        }
+        let (now, delay) = (
+            ui.input(|i| i.time),
+            ui.ctx().options(|o| o.input_options.max_double_click_delay),
+        );
+        self.pinning
+            .apply(&events, (now, delay), &mut self.settings.pinned);
     }
 
     fn menu_bar(&mut self, ui: &mut Ui) {
@@ -402,41 +428,64 @@ impl ExplorerApp {
         }
     }
 
+    /// Logs the messages other parts keep in their own state when they change: the note about
+    /// saved state, the map controls' note, the export's outcome. Whether any was new.
+    fn watch_messages(&mut self, now: f64) -> bool {
+        use status::{Level, Source};
+        let log = &mut self.status;
+        let note = self.note.as_deref().map(|n| (Level::Warning, n));
+        let map = self.maps.note.as_deref().map(|n| (Level::Warning, n));
+        let export = self.export.status.as_ref().map(|r| match r {
+            Ok(m) => (Level::Info, m.as_str()),
+            Err(m) => (Level::Error, m.as_str()),
+        });
+        let a = log.watch(now, Source::Note, note);
+        let b = log.watch(now, Source::MapNote, map);
+        let c = log.watch(now, Source::Export, export);
+        a || b || c
+    }
+
+    /// The bar at the foot of the window: recent messages (they fade; clicking the text shows
+    /// the last few), then the cost of the last refresh, on one line that elides at the edge.
     fn status_bar(&mut self, ui: &mut Ui) {
+        let now = ui.input(|i| i.time);
+        self.watch_messages(now);
+        let t = self.heatmaps.last;
+        let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+        let r = self.settings.resolution;
+        let mut tail = format!(
+            "grid {r}×{r} · last refresh: {} panel(s), evaluate {:.2} ms, colour {:.2} ms, upload {:.2} ms",
+            t.panels,
+            ms(t.evaluate),
+            ms(t.colorize),
+            ms(t.upload)
+        );
+        let busy = self.heatmaps.busy();
+        if busy {
+            tail.push_str(" · rendering in the background…");
+        }
         Panel::bottom("status").show(ui, |ui| {
             ui.horizontal(|ui| {
-                let t = self.heatmaps.last;
-                let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
-                let r = self.settings.resolution;
-                ui.label(format!(
-                    "grid {r}×{r} · last refresh: {} panel(s), evaluate {:.2} ms, colour {:.2} ms, upload {:.2} ms",
-                    t.panels,
-                    ms(t.evaluate),
-                    ms(t.colorize),
-                    ms(t.upload)
-                ));
-                if self.heatmaps.busy() {
+                if busy {
                     ui.spinner();
-                    ui.label("rendering in the background…");
                 }
-                for note in [&self.note, &self.maps.note].into_iter().flatten() {
-                    ui.colored_label(ui.visuals().warn_fg_color, note);
-                }
-                if let Some((lang, code)) = &self.copied {
-                    ui.label(format!("Copied the {} snippet ({} lines) to the clipboard", lang.label(), code.lines().count()));
-                }
-                match &self.export.status {
-                    Some(Ok(msg)) => {
-                        ui.label(msg);
-                    }
-                    Some(Err(msg)) => {
-                        ui.colored_label(ui.visuals().error_fg_color, msg);
-                    }
-                    None => {}
-                }
+                self.status.ui(ui, now, &tail);
             });
         });
+        if let Some(secs) = self.status.next_change(now) {
+            ui.ctx()
+                .request_repaint_after(std::time::Duration::from_secs_f64(secs));
+        }
     }
+}
+
+/// The status message for a snippet copied to the clipboard.
+fn copied_message(lang: terminator_core::snippet::Lang, code: &str) -> String {
+    format!(
+        "Copied the {} snippet ({} lines) to the clipboard",
+        lang.label(),
+        code.lines().count()
+    )
 }
 
 impl eframe::App for ExplorerApp {
@@ -483,9 +532,11 @@ pub fn display_available() -> bool {
 /// Opens the window. Returns a one-line error when no window can be opened.
 pub fn run_window() -> Result<(), String> {
     if !display_available() {
-        return Err("no display found (neither DISPLAY nor WAYLAND_DISPLAY is set); \
-             use `terminator-explorer export` or `terminator-explorer figure` to render without a window"
-            .to_owned());
+        return Err(
+            "no display found (neither DISPLAY nor WAYLAND_DISPLAY is set); \
+             use `terminator-explorer export`, `figure` or `sphere` to render without a window"
+                .to_owned(),
+        );
     }
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()

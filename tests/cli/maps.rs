@@ -39,14 +39,15 @@ fn a_normal_map_replaces_the_bumps_and_is_named_in_the_file() {
     ]);
     let said = stdout(&o);
     assert!(
-        said.contains("rivets-normal.png (512×512, dx)") && said.contains("2 tiles"),
+        said.contains("sphere, normal map rivets-normal.png (512×512, dx)")
+            && said.contains("2 tiles"),
         "{said}"
     );
     let (info, rgb) = decode_png(&with);
     let surface = text_chunk(&info, "Surface").unwrap();
     assert_eq!(
         surface,
-        "bumps, normal map rivets-normal.png (512×512, dx), strength 1, 2 tiles"
+        "sphere, normal map rivets-normal.png (512×512, dx), strength 1, 2 tiles"
     );
     let without = dir.path().join("without.png");
     run_ok(&[
@@ -289,6 +290,18 @@ fn map_and_exr_misuse_gets_one_line_and_no_file() {
         ),
         (then(&with, &["--bump-map", map]), vec!["--bump-map"]),
         (then(&one, &["--map-tiles", "2"]), vec!["--normal-map"]),
+        (
+            then(&one, &["--bump-map", map, "--normal-y", "dx"]),
+            vec!["--normal-y", "only with --normal-map"],
+        ),
+        (
+            then(&one, &["--bump-map", map, "--map-strength", "2"]),
+            vec!["--map-strength", "--strength"],
+        ),
+        (
+            then(&with, &["--strength", "10"]),
+            vec!["--strength", "--map-strength"],
+        ),
         (
             then(&one, &["--no-close-up"]),
             vec!["--no-close-up", "--row"],

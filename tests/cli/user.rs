@@ -326,3 +326,49 @@ fn user_mistakes_are_refused(path: &dyn Fn(&str) -> String) {
     );
     assert!(!Path::new(&bad).exists());
 }
+
+/// Every command that evaluates a user technique says how many of its values left [0, 1] and
+/// were clamped: `x` reaches π/2 at the right edge of the square, so a tenth or more of it does.
+#[test]
+fn every_command_reports_clamped_cells() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = |name: &str| dir.path().join(name).display().to_string();
+    let (png, csv, sphere) = (out("e.png"), out("f.csv"), out("s.png"));
+    let runs: [Vec<&str>; 4] = [
+        vec!["export", "--expr", "x", "-o", &png, "--size", "64"],
+        vec![
+            "figure",
+            "--expr",
+            "x",
+            "-t",
+            "user",
+            "-o",
+            &csv,
+            "--panel-size",
+            "32",
+        ],
+        vec!["metrics", "--expr", "x", "-t", "user", "--size", "64"],
+        vec![
+            "sphere", "--expr", "x", "-o", &sphere, "--size", "32", "--spp", "1",
+        ],
+    ];
+    for args in runs {
+        let o = run_ok(&args);
+        let err = stderr(&o);
+        assert!(
+            err.contains("note: expr:") && err.contains("clamped into [0, 1]"),
+            "{args:?}: {err}"
+        );
+    }
+    // A technique that stays in range says nothing.
+    let o = run_ok(&[
+        "metrics",
+        "--expr",
+        "max(ng_wi, 0)",
+        "-t",
+        "user",
+        "--size",
+        "32",
+    ]);
+    assert!(!stderr(&o).contains("clamped"), "{}", stderr(&o));
+}

@@ -59,6 +59,17 @@ impl Format {
     }
 }
 
+impl std::fmt::Display for Format {
+    /// The format's name as people write it: "PNG", "CSV", "EXR".
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Format::Png => "PNG",
+            Format::Csv => "CSV",
+            Format::Exr => "EXR",
+        })
+    }
+}
+
 /// The format of an annotated figure's path: `.png` or `.csv`, or an error naming the path and
 /// both (see [`export_montage`]).
 pub fn figure_format(path: &Path) -> Result<Format> {

@@ -8,7 +8,9 @@ use crate::expr::Clamped;
 use crate::field::Field;
 use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
-use crate::raster::text::{HAlign, VAlign, draw_text, draw_text_vertical, line_height, text_width};
+use crate::raster::text::{
+    HAlign, VAlign, draw_text, draw_text_vertical, fit, line_height, text_width, wrap,
+};
 use crate::raster::{frame, hline, vline};
 use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
@@ -19,6 +21,26 @@ use std::f32::consts::PI;
 const WHITE: [u8; 3] = [255, 255, 255];
 const INK: [u8; 3] = [20, 20, 20];
 const MUTED: [u8; 3] = [90, 90, 90];
+/// The x axis's title.
+const X_TITLE: &str = "x = ∠(Ns, Ng)";
+
+/// The ticks a panel of `n` pixels labels: all five from 160 px, every other one from 64 px,
+/// the two ends below, so that labels never run into each other.
+fn ticks(all: &[(f32, &'static str); 5], n: u32) -> Vec<(f32, &'static str)> {
+    all.iter()
+        .enumerate()
+        .filter(|&(k, _)| labelled(k, n))
+        .map(|(_, t)| *t)
+        .collect()
+}
+
+/// Whether the `k`-th of five evenly spaced labels is drawn along a side of `n` pixels.
+fn labelled(k: usize, n: u32) -> bool {
+    n >= 160 || (n >= 64 && k.is_multiple_of(2)) || k == 0 || k == 4
+}
+
+/// What joins the caption's parts, and where it may wrap.
+pub const CAPTION_SEPARATOR: &str = "   ·   ";
 
 /// Ticks along x: (value in radians, label).
 pub const X_TICKS: [(f32, &str); 5] = [
@@ -128,12 +150,12 @@ impl Montage {
         })
     }
 
-    /// The caption line: quantity and parameters.
+    /// The caption: quantity and parameters, parts joined by [`CAPTION_SEPARATOR`].
     pub fn caption(&self) -> String {
         let p = &self.params;
         let on = |b: bool| if b { "on" } else { "off" };
         let mut caption = format!(
-            "{}   ·   α = {} rad, δ = {} rad   ·   Chiang smoothing {}   ·   Estevez α² clamp {}",
+            "{}{CAPTION_SEPARATOR}α = {} rad, δ = {} rad{CAPTION_SEPARATOR}Chiang smoothing {}{CAPTION_SEPARATOR}Estevez α² clamp {}",
             self.quantity.label(),
             trim(p.alpha),
             trim(p.delta),
@@ -155,7 +177,7 @@ impl Montage {
             }
         }
         for part in parts {
-            caption += &format!("   ·   {part}");
+            caption += &format!("{CAPTION_SEPARATOR}{part}");
         }
         caption
     }
@@ -239,29 +261,22 @@ impl Montage {
         let mut img =
             RgbImage::from_pixel(l.width.ceil() as u32, l.height.ceil() as u32, Rgb(WHITE));
 
-        // Caption, top left.
-        draw_text(
-            &mut img,
-            &self.caption(),
-            (left, pad),
-            f,
-            (HAlign::Left, VAlign::Top),
-            MUTED,
-        );
+        // Caption, top left, a line at a time.
+        for (k, line) in l.caption.iter().enumerate() {
+            let at = (left, pad + k as f32 * l.lh);
+            draw_text(&mut img, line, at, f, (HAlign::Left, VAlign::Top), MUTED);
+        }
 
         let lut = self.colormap.lut();
-        let x_ticks: Vec<_> = X_TICKS
-            .iter()
-            .enumerate()
-            .filter(|(k, _)| n >= 160 || k % 2 == 0)
-            .map(|(_, t)| *t)
-            .collect();
+        let x_ticks = ticks(&X_TICKS, n);
         let top_px = top.round();
+        // Each panel's x title if it fits under its panel, or else one under the whole row.
+        let titles_fit = text_width(X_TITLE, f) <= nf + gap * 0.8;
         for (p, (technique, grid)) in self.techniques.iter().zip(&grids).enumerate() {
             let x0 = (left + p as f32 * (nf + gap)).round();
             let panel = Panel {
                 label: &technique.panel_label(),
-                x_title: true,
+                x_title: titles_fit,
                 y_labels: p == 0,
             };
             panel.draw(&mut img, &l, &lut.colorize(grid), (x0, top_px), &x_ticks);
@@ -269,6 +284,19 @@ impl Montage {
                 let cx = pad + lh / 2.0;
                 draw_text_vertical(&mut img, "y = ∠(Ns, ωi)", (cx, top_px + nf / 2.0), f, MUTED);
             }
+        }
+
+        if !titles_fit {
+            let row = panels * nf + (panels - 1.0) * gap;
+            let at = (left + row / 2.0, top_px + nf + tick + 3.0 + lh);
+            draw_text(
+                &mut img,
+                X_TITLE,
+                at,
+                f,
+                (HAlign::Center, VAlign::Top),
+                MUTED,
+            );
         }
 
         // Shared colour bar: 1 at the top, 0 at the bottom.
@@ -340,11 +368,14 @@ impl Panel<'_> {
         image::imageops::replace(img, heat, x0 as i64, y0 as i64);
         frame(img, x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
         let above = (x0 + nf / 2.0, y0 - l.pad * 0.3);
+        // A label wider than its panel and the gap beside it shrinks to fit, so that labels
+        // never run into each other.
+        let px = fit(self.label, l.fl, nf + l.gap * 0.8, 6.0);
         draw_text(
             img,
             self.label,
             above,
-            l.fl,
+            px,
             (HAlign::Center, VAlign::Bottom),
             INK,
         );
@@ -356,16 +387,9 @@ impl Panel<'_> {
         }
         if self.x_title {
             let at = (x0 + nf / 2.0, y0 + nf + tick + 3.0 + l.lh);
-            draw_text(
-                img,
-                "x = ∠(Ns, Ng)",
-                at,
-                f,
-                (HAlign::Center, VAlign::Top),
-                MUTED,
-            );
+            draw_text(img, X_TITLE, at, f, (HAlign::Center, VAlign::Top), MUTED);
         }
-        for &(y, text) in &Y_TICKS {
+        for &(y, text) in &ticks(&Y_TICKS, n) {
             let v = (y0 + (PI / 2.0 - y) / PI * (nf - 1.0)).round() as i64;
             hline(img, x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
             if self.y_labels {
@@ -395,7 +419,11 @@ fn colorbar(
         }
     }
     frame(img, bx - 1, by - 1, bar_w as u32 + 2, n + 2, INK);
+    // As the axes: see `labelled`.
     for (k, label) in labels.iter().enumerate() {
+        if !labelled(k, n) {
+            continue;
+        }
         let v = k as f32 / 4.0;
         let row = by + ((1.0 - v) * (l.n - 1.0)).round() as i64;
         hline(img, bx + bar_w + 1, row, l.tick as i64, INK);
@@ -428,6 +456,8 @@ fn trim(v: f32) -> String {
 
 /// Where each part of a montage goes, in pixels.
 struct Layout {
+    /// The caption, broken into lines that fit the figure.
+    caption: Vec<String>,
     n: f32,
     f: f32,
     fl: f32,
@@ -456,7 +486,6 @@ impl Layout {
             .map(|t| text_width(t.1, f))
             .fold(0.0, f32::max);
         let left = pad + lh + pad * 0.5 + y_label_w + tick + 4.0;
-        let top = pad + lh + pad * 0.6 + line_height(fl) + pad * 0.4;
         let gap = (pad * 1.6).round();
         let bar_w = (f * 1.1).round();
         let panels = m.techniques.len() as f32;
@@ -465,8 +494,14 @@ impl Layout {
         if m.difference.is_some() {
             width += gap + 4.0 + n + gap + bar_w + tick + 4.0 + bar_label_w + pad;
         }
+        // The caption wraps at its "·" separators to the figure's width, and the figure grows
+        // by a line for each line it needs: text is never cut.
+        let caption = wrap(&m.caption(), f, width - left - pad, CAPTION_SEPARATOR);
+        let lines = caption.len().max(1) as f32;
+        let top = pad + lines * lh + pad * 0.6 + line_height(fl) + pad * 0.4;
         let height = top + n + tick + 4.0 + lh * 2.1 + pad;
         Self {
+            caption,
             n,
             f,
             fl,
@@ -542,6 +577,60 @@ mod tests {
             img.get_pixel(x0 + 5, y0 + 60).0,
             Colormap::Viridis.lut().color(grid.at(5, 60))
         );
+    }
+
+    /// The caption is never cut: a figure too narrow for it on one line wraps it and grows.
+    #[test]
+    fn a_narrow_figure_wraps_its_caption() {
+        let p = Params::default();
+        let single =
+            Montage::single(Technique::Chiang, p, Quantity::G, Colormap::Viridis, 64).unwrap();
+        let l = Layout::new(&single);
+        assert!(l.caption.len() > 1, "{:?}", l.caption);
+        assert!(
+            l.caption
+                .iter()
+                .all(|line| text_width(line, l.f) <= l.width - l.left - l.pad)
+        );
+        assert_eq!(
+            l.caption
+                .join(" ")
+                .split_whitespace()
+                .filter(|w| *w != "·")
+                .count(),
+            single
+                .caption()
+                .split_whitespace()
+                .filter(|w| *w != "·")
+                .count()
+        );
+        // The panels move down by the extra lines (against a wider figure at the same size).
+        let wide = Montage::figure_1(p, Quantity::G, Colormap::Viridis, 64).unwrap();
+        let lw = Layout::new(&wide);
+        let extra = (l.caption.len() - lw.caption.len()) as f32;
+        assert!(extra >= 1.0 && (l.top - lw.top - extra * l.lh).abs() < 1e-3);
+        let img = single.render();
+        assert_eq!(img.height(), l.height.ceil() as u32);
+    }
+
+    /// At the smallest panels the labels shrink and the axis title is said once, so no text
+    /// runs into its neighbour.
+    #[test]
+    fn small_panels_keep_their_text_apart() {
+        assert_eq!(ticks(&X_TICKS, 256).len(), 5);
+        assert_eq!(ticks(&X_TICKS, 100).len(), 3);
+        assert_eq!(ticks(&Y_TICKS, 32).len(), 2);
+        let m = Montage::figure_1(Params::default(), Quantity::G, Colormap::Viridis, 32).unwrap();
+        let l = Layout::new(&m);
+        assert!(
+            text_width(X_TITLE, l.f) > l.n + l.gap * 0.8,
+            "the title must not fit here"
+        );
+        // Two tick labels at the ends of a 32-pixel panel do not touch.
+        let (a, b) = (text_width(X_TICKS[0].1, l.f), text_width(X_TICKS[4].1, l.f));
+        assert!(a / 2.0 + b / 2.0 < l.n);
+        let img = m.render();
+        assert_eq!(img.height(), l.height.ceil() as u32);
     }
 
     #[test]

@@ -195,10 +195,16 @@ pub fn render_row(
             let (x, y) = (i64::from(x0 + x), i64::from(layout.top + y));
             raster::frame(&mut img, x, y, side, side, SQUARE);
         }
-        let caption = format!(
-            "close-ups, {}× finer, of the squares on the spheres: the terminator band",
-            close_up::MAGNIFICATION
-        );
+        let caption = match scene.surface.kind {
+            crate::shading::SurfaceKind::Plane => format!(
+                "close-ups, {}× finer, of the squares on the tiles",
+                close_up::MAGNIFICATION
+            ),
+            _ => format!(
+                "close-ups, {}× finer, of the squares on the spheres: the terminator band",
+                close_up::MAGNIFICATION
+            ),
+        };
         let centre = (
             layout.width as f32 / 2.0,
             (layout.top + scene.size + layout.gap) as f32 + layout.label_h as f32 / 2.0,

@@ -88,6 +88,65 @@ pub fn text_width(text: &str, px: f32) -> f32 {
     layout(text, px).1
 }
 
+/// Breaks `text` into lines of at most `max_width` pixels at `px`: at its `separator`s first
+/// (kept at the end of the line they close), then at spaces; a word wider than the line gets a
+/// line of its own, whole (text is never cut).
+pub fn wrap(text: &str, px: f32, max_width: f32, separator: &str) -> Vec<String> {
+    let mut pieces: Vec<String> = Vec::new();
+    let parts: Vec<&str> = text.split(separator).collect();
+    for (k, part) in parts.iter().enumerate() {
+        let sep = if k + 1 < parts.len() {
+            separator.trim_end()
+        } else {
+            ""
+        };
+        pieces.push(format!("{part}{sep}"));
+    }
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for piece in pieces {
+        let joined = if line.is_empty() {
+            piece.clone()
+        } else {
+            format!("{line}{}{piece}", &separator[separator.trim_end().len()..])
+        };
+        if text_width(&joined, px) <= max_width {
+            line = joined;
+            continue;
+        }
+        if !line.is_empty() {
+            lines.push(std::mem::take(&mut line));
+        }
+        // The piece alone: at spaces if it is still too wide.
+        for word in piece.split(' ').filter(|w| !w.is_empty()) {
+            let joined = if line.is_empty() {
+                word.to_owned()
+            } else {
+                format!("{line} {word}")
+            };
+            if text_width(&joined, px) <= max_width || line.is_empty() {
+                line = joined;
+            } else {
+                lines.push(std::mem::replace(&mut line, word.to_owned()));
+            }
+        }
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// The largest size up to `px` (and at least `min_px`) at which `text` fits in `max_width`.
+pub fn fit(text: &str, px: f32, max_width: f32, min_px: f32) -> f32 {
+    let w = text_width(text, px);
+    if w <= max_width || w <= 0.0 {
+        px
+    } else {
+        (px * max_width / w).floor().max(min_px)
+    }
+}
+
 /// Renders a line of text as coverage in a grey image just big enough to hold it.
 pub fn render_mask(text: &str, px: f32) -> GrayImage {
     let (glyphs, width) = layout(text, px);
@@ -173,6 +232,47 @@ pub fn draw_text_vertical(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn wrapping_keeps_every_word_and_fits_the_width() {
+        let sep = "   ·   ";
+        let text =
+            "G   ·   α = 0.05 rad, δ = 0.1 rad   ·   Chiang smoothing on   ·   Estevez α² clamp on";
+        let px = 14.0;
+        // Wide enough: one line, unchanged.
+        assert_eq!(wrap(text, px, 10_000.0, sep), vec![text.to_owned()]);
+        for width in [120.0, 200.0, 300.0] {
+            let lines = wrap(text, px, width, sep);
+            assert!(lines.len() > 1, "{width}: {lines:?}");
+            // Every line fits (no single word here is wider than 120 px).
+            assert!(
+                lines.iter().all(|l| text_width(l, px) <= width),
+                "{width}: {lines:?}"
+            );
+            // Nothing lost: the words, in order, are the text's.
+            let words = |s: &str| {
+                s.split_whitespace()
+                    .filter(|w| *w != "·")
+                    .map(str::to_owned)
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(words(&lines.join(" ")), words(text), "{width}");
+        }
+        // A word wider than the line stands whole on its own line.
+        let lines = wrap("a verylongwordindeed b", px, 30.0, sep);
+        assert!(
+            lines.contains(&"verylongwordindeed".to_owned()),
+            "{lines:?}"
+        );
+    }
+
+    #[test]
+    fn fitting_shrinks_only_what_is_too_wide() {
+        assert_eq!(fit("(a) none", 14.0, 1000.0, 6.0), 14.0);
+        let px = fit("(e) dreamworks", 14.0, 40.0, 6.0);
+        assert!(px < 14.0 && (text_width("(e) dreamworks", px) <= 40.0 || px == 6.0));
+        assert_eq!(fit("(e) dreamworks", 14.0, 1.0, 6.0), 6.0);
+    }
 
     #[test]
     fn embedded_fonts_cover_the_figure_labels() {

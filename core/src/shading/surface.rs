@@ -208,10 +208,14 @@ impl Surface {
     /// The range of segments.
     pub const SEGMENTS: std::ops::RangeInclusive<u32> = 3..=256;
 
-    /// The surface in words, as the files' metadata give it, e.g. "bumps, strength 50°, seed 1"
-    /// or "plane, normal map bricks.png (2048×2048, gl), strength 1, 2 tiles".
+    /// The surface in words, as the files' metadata give it, e.g. "bumps, strength 40°, seed 1",
+    /// "sphere, normal map bricks.png (2048×2048, gl), strength 1, 2 tiles" (a map replaces the
+    /// bumps, so the sphere is named as such) or "plane, bump map …".
     pub fn summary(&self) -> String {
-        let kind = self.kind.id();
+        let kind = match (self.kind, &self.map) {
+            (SurfaceKind::Bumps, Some(_)) => "sphere",
+            _ => self.kind.id(),
+        };
         match (self.kind, &self.map) {
             (SurfaceKind::Bumps | SurfaceKind::Plane, Some(m)) => {
                 let t = &m.texture;

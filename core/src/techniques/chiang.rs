@@ -62,11 +62,12 @@ impl Spec for Chiang {
         ratio_body(per_x, f32::MIN_POSITIVE, p.smoothing)
     }
 
-    fn why(&self, at: Point, c: Cosines, _p: &Params) -> String {
-        if c.visible() && at.y <= 0.0 {
+    fn why(&self, at: Point, c: Cosines, p: &Params) -> String {
+        // y ≤ 0 gives a ratio of at least 1, up to rounding: say why, where G agrees.
+        if c.visible() && at.y <= 0.0 && g(c, p) >= 1.0 {
             return "light on the Ng side of Ns (y ≤ 0): no dimming".to_owned();
         }
-        why_ratio(c, c.cos_x, "cos x")
+        why_ratio(c, c.cos_x, f32::MIN_POSITIVE, p.smoothing, "cos x")
     }
 }
 
@@ -135,18 +136,29 @@ pub(super) fn ratio_body(
     Body::new(lets, result)
 }
 
-/// What the ratio does at a point, for the Figure 2 panel; `per_x` is cos x or sin x, named
-/// `name`.
-pub(super) fn why_ratio(c: Cosines, per_x: f32, name: &str) -> String {
+/// The Figure 2 line of a ratio technique: its ratio cos(x + y) · (1 / per_x) · (1 / cos y),
+/// computed exactly as [`ratio_g`] computes it (the same guarded reciprocals), and the verdict
+/// G itself gives: "untouched" exactly where G = V. The ratio is printed with as many decimals
+/// as keep a dimmed one from reading 1 (a ratio beyond 10⁶, a guard at x = 0 for sine, reads
+/// "≫ 1").
+pub(super) fn why_ratio(c: Cosines, per_x: f32, floor: f32, smoothing: bool, name: &str) -> String {
     if !c.visible() {
         return CULLED.to_owned();
     }
-    let ratio = c.cos_xy / (per_x * c.cos_y).max(f32::MIN_POSITIVE);
-    if ratio >= 1.0 {
-        format!("cos(x+y) / ({name} · cos y) = {ratio:.3} ≥ 1: untouched")
-    } else {
-        format!("cos(x+y) / ({name} · cos y) = {ratio:.3}: dimmed")
+    let ratio = c.cos_xy * guarded_recip(per_x, floor) * guarded_recip(c.cos_y, floor);
+    let lhs = format!("cos(x+y) / ({name} · cos y)");
+    if ratio_g(per_x, c, floor, smoothing) >= 1.0 {
+        return if ratio > 1e6 {
+            format!("{lhs} ≫ 1: untouched")
+        } else {
+            format!("{lhs} = {ratio:.3}, G = 1: untouched")
+        };
     }
+    let mut shown = format!("{ratio:.4}");
+    if shown == "1.0000" {
+        shown = format!("{ratio:.7}");
+    }
+    format!("{lhs} = {shown}: dimmed")
 }
 
 /// The ratio-and-clamp loop: `cols.k` holds the per-column reciprocal, `inv_row` the per-row
@@ -168,6 +180,45 @@ fn fill<const SMOOTH: bool>(out: &mut [f32], cols: &Columns, row: Row, inv_row: 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    use crate::framework::{X_MAX, Y_MAX, Y_MIN};
+
+    /// The Figure 2 line agrees with G everywhere: "untouched" or "no dimming" exactly where
+    /// G = V, "dimmed" exactly where G < V, and a dimmed ratio never prints as 1.
+    #[test]
+    fn the_verdict_is_the_one_g_gives() {
+        for smoothing in [true, false] {
+            let p = Params {
+                smoothing,
+                ..Params::default()
+            };
+            for i in 0..=90 {
+                for j in 0..=180 {
+                    let at = Point::new(
+                        i as f32 / 90.0 * X_MAX,
+                        Y_MIN + j as f32 / 180.0 * (Y_MAX - Y_MIN),
+                    );
+                    let c = Cosines::planar(at);
+                    for (t, g) in [
+                        (&Chiang as &dyn Spec, super::g(c, &p)),
+                        (&super::super::sine::Sine, super::super::sine::g(c, &p)),
+                    ] {
+                        let why = t.why(at, c, &p);
+                        let v = if c.visible() { 1.0 } else { 0.0 };
+                        if g >= v {
+                            assert!(!why.contains("dimmed"), "{at:?} G = {g}: {why}");
+                        } else {
+                            assert!(
+                                why.contains("dimmed") && !why.contains("= 1.0000:"),
+                                "{at:?} G = {g}: {why}"
+                            );
+                        }
+                        assert!(why.len() < 120, "{why}");
+                    }
+                }
+            }
+        }
+    }
     use std::f32::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_4};
 
     const PI_12: f32 = std::f32::consts::PI / 12.0;

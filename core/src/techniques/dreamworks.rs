@@ -33,7 +33,7 @@ static INFO: Info = Info {
         ..Uses::NOTHING
     },
     culls: true,
-    colour: [240, 228, 66],
+    colour: [230, 159, 0],
 };
 
 impl Spec for DreamWorks {

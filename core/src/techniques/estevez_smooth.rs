@@ -33,7 +33,7 @@ static INFO: Info = Info {
         ..Uses::NOTHING
     },
     culls: true,
-    colour: [120, 200, 255],
+    colour: [240, 228, 66],
 };
 
 impl Spec for EstevezSmooth {

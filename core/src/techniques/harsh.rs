@@ -24,7 +24,7 @@ static INFO: Info = Info {
     lesson: None,
     uses: Uses::NOTHING,
     culls: true,
-    colour: [230, 159, 0],
+    colour: [240, 240, 240],
 };
 
 impl Spec for Harsh {

@@ -23,7 +23,7 @@ static INFO: Info = Info {
     lesson: None,
     uses: Uses::NOTHING,
     culls: false,
-    colour: [160, 160, 160],
+    colour: [153, 153, 153],
 };
 
 impl Spec for NoneSpec {

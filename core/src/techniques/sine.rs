@@ -64,8 +64,8 @@ impl Spec for Sine {
         ratio_body(per_x, EPSILON, p.smoothing)
     }
 
-    fn why(&self, _at: Point, c: Cosines, _p: &Params) -> String {
-        why_ratio(c, c.sin_x, "sin x")
+    fn why(&self, _at: Point, c: Cosines, p: &Params) -> String {
+        why_ratio(c, c.sin_x, EPSILON, p.smoothing, "sin x")
     }
 }
 

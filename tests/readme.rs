@@ -1,0 +1,134 @@
+//! The README's samples are the program's: the `metrics` output it shows is what `metrics`
+//! prints, and every command of its example blocks runs (at a small size, so the test stays
+//! quick) and succeeds.
+
+// Test helpers unwrap: a panic here is the failure report.
+#![allow(clippy::unwrap_used)]
+
+#[path = "common/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses a few
+mod common;
+
+use common::{run, stderr};
+use std::path::Path;
+
+fn readme() -> String {
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap()
+}
+
+/// The fenced block right after the first line of the README containing `marker`.
+fn block_after(readme: &str, marker: &str) -> String {
+    let start = readme
+        .find(marker)
+        .unwrap_or_else(|| panic!("no {marker:?} in the README"));
+    let rest = &readme[start..];
+    let open = rest.find("```").unwrap();
+    let body = &rest[open..];
+    let body = &body[body.find('\n').unwrap() + 1..];
+    body[..body.find("```").unwrap()].to_owned()
+}
+
+#[test]
+fn the_metrics_sample_is_what_metrics_prints() {
+    let shown = block_after(&readme(), "`terminator-explorer metrics` at the defaults");
+    let o = run(&["metrics"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let printed = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(
+        shown, printed,
+        "update the README's metrics sample to this output"
+    );
+}
+
+/// A README command made quick: sizes and sample counts cut down, paths left as written.
+fn quick(args: Vec<String>) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut it = args.into_iter().peekable();
+    let mut sized = false;
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--size" => {
+                it.next();
+                out.extend(["--size".to_owned(), "16".to_owned()]);
+                sized = true;
+            }
+            "--spp" | "--panel-size" => {
+                it.next();
+                let v = if a == "--spp" { "1" } else { "32" };
+                out.extend([a, v.to_owned()]);
+            }
+            _ => out.push(a),
+        }
+    }
+    let command = out.first().cloned().unwrap_or_default();
+    if !sized && matches!(command.as_str(), "export" | "sphere" | "metrics") {
+        out.extend(["--size".to_owned(), "16".to_owned()]);
+    }
+    if command == "sphere" && !out.iter().any(|a| a == "--spp") {
+        out.extend(["--spp".to_owned(), "1".to_owned()]);
+    }
+    out
+}
+
+/// The commands of a `sh` block: each line starting `terminator-explorer`, comments dropped,
+/// split at spaces (with double quotes kept together).
+fn commands(block: &str) -> Vec<Vec<String>> {
+    block
+        .lines()
+        .filter_map(|l| l.strip_prefix("terminator-explorer "))
+        .map(|l| {
+            let l = l.split("  #").next().unwrap();
+            let mut args = Vec::new();
+            let (mut word, mut quoted) = (String::new(), false);
+            for ch in l.chars() {
+                match ch {
+                    '"' => quoted = !quoted,
+                    ' ' if !quoted => {
+                        if !word.is_empty() {
+                            args.push(std::mem::take(&mut word));
+                        }
+                    }
+                    _ => word.push(ch),
+                }
+            }
+            if !word.is_empty() {
+                args.push(word);
+            }
+            args
+        })
+        .collect()
+}
+
+#[test]
+fn every_example_command_runs() {
+    let readme = readme();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().unwrap();
+    // The examples name the repository's folders and one file of the user's own.
+    #[cfg(unix)]
+    for folder in ["techniques", "assets"] {
+        std::os::unix::fs::symlink(root.join(folder), dir.path().join(folder)).unwrap();
+    }
+    std::fs::copy(
+        root.join("assets/rivets-normal.png"),
+        dir.path().join("my-asset-normal.png"),
+    )
+    .unwrap();
+    let mut ran = 0;
+    for marker in [
+        "from a checkout.) Examples:",
+        "`--bump-map FILE` reads a grayscale",
+    ] {
+        for args in commands(&block_after(&readme, marker)) {
+            let args = quick(args);
+            let o = common::bin()
+                .args(&args)
+                .current_dir(dir.path())
+                .output()
+                .unwrap();
+            assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+            ran += 1;
+        }
+    }
+    assert!(ran >= 15, "only {ran} example commands found");
+}

@@ -1,0 +1,550 @@
+//! UI polish: a bottom panel that keeps its height, a pinned point a double-click leaves alone,
+//! honest cross-section captions, sliders that reset on a double-click, a Reset all that keeps
+//! the user's techniques, and a status bar whose messages fade into a history.
+
+use egui::accesskit::Role;
+use egui::{Event, Key, Modifiers, PointerButton, Pos2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::{By, NodeT, Queryable};
+use terminator_core::{Params, Technique};
+use terminator_explorer::app::ExplorerApp;
+use terminator_explorer::app::state::{BottomTab, Section};
+use terminator_explorer::app::user::UserSource;
+
+/// Frames `Harness::run` may take to settle: egui's own few plus the workers' repaints.
+const MAX_STEPS: u64 = 16;
+
+/// Seconds of input time a `Harness::step` advances (kittest's default).
+const STEP_DT: f64 = 0.25;
+
+fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
+    let mut h = Harness::builder()
+        .with_size([1360.0, 860.0])
+        // The preview's refinement and its analysis finish on worker threads and ask for a
+        // repaint when they land: a change can start up to two jobs on each (the one under
+        // way, then its successor), each a repaint at a moment `run` cannot predict.
+        .with_max_steps(MAX_STEPS)
+        .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
+    h.run();
+    h
+}
+
+/// The top of the bottom panel's tab bar.
+fn tab_bar_y(h: &Harness<'_, ExplorerApp>) -> f32 {
+    h.get_by_label(BottomTab::CrossSection.label()).rect().top()
+}
+
+/// Replaces the expression in the editor by typing, as a user would.
+fn type_expression(h: &mut Harness<'_, ExplorerApp>, text: &str) {
+    h.get_by_role(Role::MultilineTextInput).focus();
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    h.run();
+    h.get_by_role(Role::MultilineTextInput).type_text(text);
+    h.run();
+}
+
+/// Two primary clicks at `pos`, a frame (0.25 s of input time) apart: a double-click to egui.
+/// Each click's press and release go in one frame, so the second release comes within egui's
+/// double-click delay of the first.
+fn double_click_at(h: &mut Harness<'_, ExplorerApp>, pos: Pos2) {
+    h.hover_at(pos);
+    h.step();
+    for _ in 0..2 {
+        for pressed in [true, false] {
+            h.input_mut().events.push(Event::PointerButton {
+                pos,
+                button: PointerButton::Primary,
+                pressed,
+                modifiers: Modifiers::NONE,
+            });
+        }
+        h.step();
+    }
+    h.run();
+}
+
+/// A point inside the Single view's heatmap, `dx`, `dy` points from a reference spot.
+fn in_heatmap(h: &Harness<'_, ExplorerApp>, dx: f32, dy: f32) -> Pos2 {
+    let heading = h
+        .get_by_label_contains("(e) dreamworks — DreamWorks")
+        .rect();
+    egui::pos2(heading.left() + 250.0 + dx, heading.bottom() + 200.0 + dy)
+}
+
+/// Somewhere away from every plot (the left panel's empty lower part).
+const AWAY: Pos2 = egui::pos2(5.0, 700.0);
+
+// ---- 1. The bottom panel keeps its height ----
+
+#[test]
+fn the_tab_bar_stays_put_across_tabs_and_while_typing() {
+    let mut h = harness(ExplorerApp::default());
+    let y = tab_bar_y(&h);
+    for tab in BottomTab::ALL.into_iter().chain([BottomTab::CrossSection]) {
+        h.get_by_label(tab.label()).click();
+        h.run();
+        assert_eq!(h.state().settings.bottom_tab, tab);
+        assert_eq!(tab_bar_y(&h), y, "the tab bar moved on {}", tab.label());
+    }
+    // Typing an expression: the error text comes and goes, the tabs do not move.
+    h.get_by_label("✏ Write your own").click();
+    h.run();
+    assert_eq!(h.state().settings.bottom_tab, BottomTab::Expression);
+    assert_eq!(tab_bar_y(&h), y, "the tab bar moved on opening the editor");
+    type_expression(&mut h, "max(ng_wi, 0) ^");
+    assert!(
+        h.query_all_by_label_contains("✖ expression at column")
+            .next()
+            .is_some(),
+        "the error shows"
+    );
+    assert_eq!(tab_bar_y(&h), y, "the tab bar moved with the error");
+    type_expression(&mut h, "max(ng_wi, 0)");
+    assert_eq!(tab_bar_y(&h), y, "the tab bar moved when the error went");
+}
+
+#[test]
+fn the_bottom_panel_is_resized_by_dragging_and_keeps_the_size() {
+    let mut h = harness(ExplorerApp::default());
+    let y = tab_bar_y(&h);
+    // The resize handle is the panel's top edge, just above the tab bar.
+    let x = h
+        .get_by_label(BottomTab::CrossSection.label())
+        .rect()
+        .center()
+        .x;
+    let edge = egui::pos2(x, y - 4.0);
+    h.hover_at(edge);
+    h.run();
+    h.drag_at(edge);
+    h.run();
+    for k in 1..=5 {
+        h.hover_at(egui::pos2(x, edge.y - 20.0 * k as f32));
+        h.step();
+    }
+    h.drop_at(egui::pos2(x, edge.y - 100.0));
+    h.run();
+    let moved = tab_bar_y(&h);
+    assert!(
+        (y - moved - 100.0).abs() < 3.0,
+        "dragged 100 points up, the tabs moved {}",
+        y - moved
+    );
+    for tab in BottomTab::ALL {
+        h.get_by_label(tab.label()).click();
+        h.run();
+        assert_eq!(tab_bar_y(&h), moved, "the new size did not hold on {tab:?}");
+    }
+}
+
+// ---- 2. The pinned point and the cross-section's caption ----
+
+#[test]
+fn a_double_click_resets_the_view_without_moving_the_pin() {
+    let mut h = harness(ExplorerApp::default());
+    let a = in_heatmap(&h, 0.0, 0.0);
+    h.hover_at(a);
+    h.run();
+    h.drag_at(a);
+    h.run();
+    h.drop_at(a);
+    h.run();
+    let pinned = h.state().settings.pinned.expect("a click pins the point");
+    // A double-click elsewhere on the heatmap (it resets the plot's view) leaves the pin.
+    let b = in_heatmap(&h, 80.0, -60.0);
+    double_click_at(&mut h, b);
+    assert_eq!(h.state().settings.pinned, Some(pinned));
+    // With nothing pinned, a double-click pins nothing.
+    h.state_mut().settings.pinned = None;
+    h.run();
+    let c = in_heatmap(&h, -40.0, 30.0);
+    double_click_at(&mut h, c);
+    assert_eq!(h.state().settings.pinned, None);
+    // A single click still pins.
+    let b = in_heatmap(&h, 50.0, 50.0);
+    h.hover_at(b);
+    h.run();
+    h.drag_at(b);
+    h.run();
+    h.drop_at(b);
+    h.run();
+    let moved = h.state().settings.pinned.expect("a click pins");
+    assert_ne!(moved, pinned);
+}
+
+/// The text a label shows.
+fn text_of(node: &egui_kittest::Node<'_>) -> String {
+    let n = node.accesskit_node();
+    n.label()
+        .or_else(|| n.value())
+        .unwrap_or_default()
+        .to_string()
+}
+
+/// The cross-section's caption (the label beside "Against y" / "Against x").
+fn caption(h: &Harness<'_, ExplorerApp>) -> String {
+    text_of(&h.get_by_label_contains(" at "))
+}
+
+#[test]
+fn the_cross_section_caption_says_what_it_shows() {
+    let mut h = harness(ExplorerApp::default());
+    h.hover_at(AWAY);
+    h.run();
+    // Nothing hovered, nothing pinned: the default line.
+    assert!(caption(&h).ends_with("(default x)"), "{}", caption(&h));
+    h.state_mut().settings.section = Section::AlongX;
+    h.run();
+    assert!(caption(&h).ends_with("(default y)"), "{}", caption(&h));
+    h.state_mut().settings.section = Section::AlongY;
+    // Hovering the heatmap: the cursor.
+    let a = in_heatmap(&h, 0.0, 0.0);
+    h.hover_at(a);
+    h.run();
+    assert!(
+        caption(&h).ends_with("(under the cursor)"),
+        "{}",
+        caption(&h)
+    );
+    // Pinned, but the cursor is still on the heatmap: the section follows the cursor.
+    h.drag_at(a);
+    h.run();
+    h.drop_at(a);
+    h.run();
+    assert!(h.state().settings.pinned.is_some());
+    h.hover_at(in_heatmap(&h, 60.0, 0.0));
+    h.run();
+    assert!(
+        caption(&h).ends_with("(under the cursor)"),
+        "{}",
+        caption(&h)
+    );
+    // Away from the heatmap, the pinned point.
+    h.hover_at(AWAY);
+    h.run();
+    assert!(caption(&h).ends_with("(pinned)"), "{}", caption(&h));
+    let (x, _) = h.state().settings.pinned.expect("pinned");
+    let at = format!("at x = {}", terminator_explorer::app::ticks::rad_deg(x));
+    assert!(caption(&h).contains(&at), "{} lacks {at}", caption(&h));
+}
+
+/// The Figure 2 panel says where its point comes from, as the cross-section does.
+#[test]
+fn the_framework_panel_says_what_point_it_shows() {
+    let mut app = ExplorerApp::default();
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Framework;
+    let mut h = harness(app);
+    h.hover_at(AWAY);
+    h.run();
+    let heading =
+        |h: &Harness<'_, ExplorerApp>| text_of(&h.get_by_label_contains("∠(Ng, ωi) = x + y"));
+    assert!(heading(&h).ends_with("(default point)"), "{}", heading(&h));
+    let a = in_heatmap(&h, 0.0, 0.0);
+    h.hover_at(a);
+    h.run();
+    assert!(
+        heading(&h).ends_with("(under the cursor)"),
+        "{}",
+        heading(&h)
+    );
+    h.drag_at(a);
+    h.run();
+    h.drop_at(a);
+    h.run();
+    h.hover_at(AWAY);
+    h.run();
+    assert!(heading(&h).ends_with("(pinned)"), "{}", heading(&h));
+}
+
+// ---- 3. Sliders reset on a double-click ----
+
+/// No widget has the keyboard focus (no number box is being edited).
+fn nothing_focused(h: &Harness<'_, ExplorerApp>) -> bool {
+    h.ctx.memory(|m| m.focused()).is_none()
+}
+
+#[test]
+fn double_clicking_the_alpha_slider_resets_it() {
+    let mut app = ExplorerApp::default();
+    app.settings.params.alpha = 0.4;
+    app.settings.params.delta = 0.3;
+    let mut h = harness(app);
+    let rail = h.get_by_role_and_label(Role::Slider, "α").rect();
+    // Off the rail's centre, so that the click's own jump is not the default by chance.
+    double_click_at(
+        &mut h,
+        egui::pos2(rail.left() + rail.width() * 0.7, rail.center().y),
+    );
+    let d = Params::default();
+    assert_eq!(h.state().settings.params.alpha, d.alpha);
+    assert_eq!(h.state().settings.params.delta, 0.3, "δ is left alone");
+    assert!(nothing_focused(&h));
+    for _ in 0..4 {
+        h.step();
+    }
+    assert_eq!(h.state().settings.params.alpha, d.alpha);
+    // δ's rail too.
+    let rail = h.get_by_role_and_label(Role::Slider, "δ").rect();
+    double_click_at(
+        &mut h,
+        egui::pos2(rail.left() + rail.width() * 0.1, rail.center().y),
+    );
+    assert_eq!(h.state().settings.params.delta, d.delta);
+}
+
+#[test]
+fn double_clicking_the_number_box_resets_and_stops_editing() {
+    let mut app = ExplorerApp::default();
+    app.settings.params.alpha = 0.4;
+    let mut h = harness(app);
+    let rail = h.get_by_role_and_label(Role::Slider, "α").rect();
+    // The number box sits just right of the rail.
+    let boxed = egui::pos2(rail.right() + 30.0, rail.center().y);
+    double_click_at(&mut h, boxed);
+    let d = Params::default();
+    assert_eq!(h.state().settings.params.alpha, d.alpha);
+    assert!(nothing_focused(&h), "the number box is still being edited");
+    // Leaving the (stale) edit does not bring the old value back.
+    h.hover_at(AWAY);
+    for _ in 0..4 {
+        h.step();
+    }
+    assert_eq!(h.state().settings.params.alpha, d.alpha);
+    let shown = h
+        .get_by_role_and_label(Role::Slider, "α")
+        .accesskit_node()
+        .numeric_value()
+        .expect("a value");
+    assert!(
+        (shown - d.alpha as f64).abs() < 1e-6,
+        "the slider shows {shown}"
+    );
+    // A single click still opens the box for typing.
+    h.hover_at(boxed);
+    h.run();
+    h.drag_at(boxed);
+    h.run();
+    h.drop_at(boxed);
+    h.run();
+    assert!(!nothing_focused(&h), "a click edits the number");
+}
+
+// ---- 4. Reset all keeps the user's techniques ----
+
+#[test]
+fn reset_all_keeps_the_users_techniques() {
+    let mut app = ExplorerApp::default();
+    let id = app
+        .settings
+        .add_user(UserSource {
+            name: "mine".into(),
+            expr: "max(ng_wi, 0) ^ 2".into(),
+            ..UserSource::default()
+        })
+        .expect("compiles");
+    app.settings.params.alpha = 0.4;
+    app.settings.compare_with = id;
+    let mut h = harness(app);
+    assert_eq!(h.state().settings.technique, id);
+    let button = h
+        .query_all_by_label("Reset all")
+        .find(|n| n.accesskit_node().role() == Role::Button)
+        .expect("the Reset all button");
+    button.hover();
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("keeps your own techniques")
+            .next()
+            .is_some(),
+        "the tooltip says what it keeps"
+    );
+    h.query_all_by_label("Reset all")
+        .find(|n| n.accesskit_node().role() == Role::Button)
+        .expect("the Reset all button")
+        .click();
+    h.run();
+    let s = &h.state().settings;
+    assert_eq!(s.params.alpha, Params::default().alpha);
+    assert_eq!(s.technique, Technique::DreamWorks.into());
+    assert_eq!(s.user.len(), 1, "the user's technique is kept");
+    assert!(s.user_entry(id).is_some());
+    assert_eq!(
+        s.resolve(id)
+            .user()
+            .expect("a user technique")
+            .technique
+            .expr,
+        "max(ng_wi, 0) ^ 2"
+    );
+    // Everything else is the defaults.
+    let expected = terminator_explorer::app::state::Settings {
+        user: s.user.clone(),
+        ..Default::default()
+    };
+    assert_eq!(*s, expected);
+}
+
+// ---- 5. The status bar ----
+
+/// The status bar's labels, left to right: the row of the one with the grid's cost.
+fn status_labels<'h>(h: &'h Harness<'_, ExplorerApp>) -> Vec<egui_kittest::Node<'h>> {
+    let row = h.get_by_label_contains("grid ").rect();
+    let mut labels: Vec<_> = h
+        .query_all(By::new().role(Role::Label))
+        .filter(|n| (n.rect().center().y - row.center().y).abs() < 4.0)
+        .collect();
+    labels.sort_by(|a, b| a.rect().left().total_cmp(&b.rect().left()));
+    labels
+}
+
+/// The status bar's text, its labels joined.
+fn status_text(h: &Harness<'_, ExplorerApp>) -> String {
+    let texts: Vec<String> = status_labels(h).iter().map(text_of).collect();
+    texts.join(" | ")
+}
+
+#[test]
+fn status_messages_fade_and_stay_in_the_history() {
+    let mut h = harness(ExplorerApp::default());
+    h.get_by_label("Copy code").click();
+    h.run();
+    h.get_by_label("GLSL").click_accesskit();
+    h.run();
+    assert!(h.state().copied.is_some());
+    h.hover_at(AWAY);
+    h.run();
+    assert!(
+        status_text(&h).contains("Copied the GLSL snippet"),
+        "{}",
+        status_text(&h)
+    );
+    // Still there a little later.
+    for _ in 0..(3.0 / STEP_DT) as usize {
+        h.step();
+    }
+    assert!(status_text(&h).contains("Copied the GLSL snippet"));
+    // Gone after the fade time.
+    let fade = terminator_explorer::app::status::FADE_SECS;
+    for _ in 0..((fade - 3.0) / STEP_DT) as usize + 2 {
+        h.step();
+    }
+    assert!(
+        !status_text(&h).contains("Copied"),
+        "the message outlived the fade: {}",
+        status_text(&h)
+    );
+    assert_eq!(h.query_all_by_label_contains("Copied the GLSL").count(), 0);
+    // Clicking the status text shows the history, with the message and its age.
+    h.get_by_label_contains("grid ").click();
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("Copied the GLSL snippet")
+            .count()
+            == 1,
+        "the history lists the message"
+    );
+    // A second click closes it, a third opens it again.
+    h.get_by_label_contains("grid ").click();
+    h.run();
+    assert_eq!(h.query_all_by_label_contains("Copied the GLSL").count(), 0);
+    h.get_by_label_contains("grid ").click();
+    h.run();
+    let entry = h
+        .query_all_by_label_contains("Copied the GLSL snippet")
+        .next()
+        .expect("the message in the history");
+    let _ = entry;
+    assert!(
+        h.query_all_by_label_contains(" s ago").next().is_some(),
+        "the history gives each message's age"
+    );
+}
+
+#[test]
+fn the_history_keeps_the_last_ten_messages() {
+    let mut log = terminator_explorer::app::status::StatusLog::default();
+    for k in 0..15 {
+        log.push(
+            k as f64,
+            terminator_explorer::app::status::Level::Info,
+            format!("message {k}"),
+        );
+    }
+    let kept: Vec<&str> = log.history().map(|m| m.text.as_str()).collect();
+    assert_eq!(kept.len(), 10);
+    assert_eq!(kept.first(), Some(&"message 14"), "newest first");
+    assert_eq!(kept.last(), Some(&"message 5"));
+    let live: Vec<&str> = log.live(16.0).map(|m| m.text.as_str()).collect();
+    assert!(
+        live.contains(&"message 14") && !live.contains(&"message 5"),
+        "{live:?}"
+    );
+}
+
+#[test]
+fn the_status_bar_elides_instead_of_running_off_the_edge() {
+    let mut h = harness(ExplorerApp::default());
+    let y = tab_bar_y(&h);
+    // The largest grid renders in the background (a spinner in the bar) for a while.
+    h.state_mut().settings.resolution = 2048;
+    h.hover_at(AWAY);
+    let start = std::time::Instant::now();
+    h.step();
+    while h.state().heatmaps.busy() {
+        assert!(
+            start.elapsed().as_secs() < 120,
+            "the 2048² grid never landed"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        h.step();
+    }
+    // A long message on top of the long line (the note is logged when it appears).
+    h.state_mut().note = Some(format!(
+        "a long note about the map: {}",
+        "details ".repeat(40)
+    ));
+    h.run();
+    let width = 1360.0;
+    let labels = status_labels(&h);
+    assert!(
+        status_text(&h).contains("a long note about the map"),
+        "{}",
+        status_text(&h)
+    );
+    assert!(
+        status_text(&h).contains("grid 2048×2048"),
+        "{}",
+        status_text(&h)
+    );
+    for node in &labels {
+        let rect = node.rect();
+        assert!(
+            rect.right() <= width + 0.5,
+            "{} runs to x = {}",
+            text_of(node),
+            rect.right()
+        );
+        assert!(
+            rect.bottom() <= 860.5,
+            "{} is off the window: {rect:?}",
+            text_of(node)
+        );
+    }
+    // The note was cut short, not the refresh costs dropped.
+    let note = labels
+        .iter()
+        .find(|n| text_of(n).contains("a long note"))
+        .expect("the note");
+    assert!(note.rect().width() < width - 200.0, "{:?}", note.rect());
+    // A note that no longer holds (its source cleared) leaves the bar at once.
+    h.state_mut().note = None;
+    h.run();
+    assert!(
+        !status_text(&h).contains("a long note"),
+        "{}",
+        status_text(&h)
+    );
+    // And the bar is one line: the tab bar has not moved.
+    assert_eq!(tab_bar_y(&h), y);
+}

@@ -6,16 +6,9 @@
 set -euo pipefail
 bin=$1
 out=$2
-mkdir -p "$out"
-display=:${SMOKE_DISPLAY:-97}
-Xvfb "$display" -screen 0 1400x900x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null || true' EXIT
-for _ in $(seq 50); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
-data=$(mktemp -d)
-DISPLAY=$display XDG_DATA_HOME=$data "$bin" >"$out/app.log" 2>&1 &
-app=$!
-sleep "${SMOKE_WAIT:-6}"
+# shellcheck source=.ci/window-lib.sh
+source "$(dirname "$0")/window-lib.sh"
+open_window "$bin" "$out" ":${SMOKE_DISPLAY:-97}" "${SMOKE_WAIT:-6}"
 if ! kill -0 $app 2>/dev/null; then
   echo "smoke: the app exited early:"; cat "$out/app.log"; exit 1
 fi

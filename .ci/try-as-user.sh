@@ -8,16 +8,9 @@
 set -euo pipefail
 bin=$1
 out=$2
-mkdir -p "$out"
-display=:${TRY_DISPLAY:-96}
-Xvfb "$display" -screen 0 1400x900x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null || true' EXIT
-for _ in $(seq 50); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
-data=$(mktemp -d)
-DISPLAY=$display XDG_DATA_HOME=$data "$bin" >"$out/app.log" 2>&1 &
-app=$!
-sleep "${TRY_WAIT:-6}"
+# shellcheck source=.ci/window-lib.sh
+source "$(dirname "$0")/window-lib.sh"
+open_window "$bin" "$out" ":${TRY_DISPLAY:-96}" "${TRY_WAIT:-6}"
 x() { DISPLAY=$display xdotool "$@"; }
 alive() {
   if ! kill -0 $app 2>/dev/null; then

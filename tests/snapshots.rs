@@ -2,25 +2,20 @@
 //! The snapshots live in `screenshots/` and are the pictures the README shows; refresh them with
 //! `UPDATE_SNAPSHOTS=1 cargo test --test snapshots` and look at them.
 
-use egui_kittest::{Harness, SnapshotOptions};
+use egui_kittest::SnapshotOptions;
 use std::time::Duration;
 use terminator_core::{Quantity, Technique};
 use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::View;
 use terminator_explorer::app::textures::Timings;
 
-/// Frames `Harness::run` may take to settle: egui's own few plus the workers' repaints.
-const MAX_STEPS: u64 = 16;
+#[path = "app_harness/mod.rs"]
+mod app_harness;
+
+use app_harness::harness;
 
 fn snapshot(name: &str, app: ExplorerApp) {
-    let mut h = Harness::builder()
-        .with_size([1360.0, 860.0])
-        // The preview's refinement and its analysis finish on worker threads and ask for a
-        // repaint when they land: a change can start up to two jobs on each (the one under
-        // way, then its successor), each a repaint at a moment `run` cannot predict.
-        .with_max_steps(MAX_STEPS)
-        .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
-    h.run();
+    let mut h = harness(app);
     // Wait for the refined spheres and the analysis (changed pixels, density, close-ups) so the
     // picture does not depend on timing.
     let start = std::time::Instant::now();

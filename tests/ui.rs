@@ -8,20 +8,10 @@ use terminator_core::{Colormap, Field, GridSize, Preset, Quantity, Technique};
 use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::{PixelOverlay, View};
 
-/// Frames `Harness::run` may take to settle: egui's own few plus the workers' repaints.
-const MAX_STEPS: u64 = 16;
+#[path = "app_harness/mod.rs"]
+mod app_harness;
 
-fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
-    let mut h = Harness::builder()
-        .with_size([1360.0, 860.0])
-        // The preview's refinement and its analysis finish on worker threads and ask for a
-        // repaint when they land: a change can start up to two jobs on each (the one under
-        // way, then its successor), each a repaint at a moment `run` cannot predict.
-        .with_max_steps(MAX_STEPS)
-        .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
-    h.run();
-    h
-}
+use app_harness::harness;
 
 fn generation(h: &Harness<'_, ExplorerApp>, t: Technique) -> u64 {
     h.state()
@@ -611,6 +601,17 @@ fn settle(h: &mut Harness<'_, ExplorerApp>) {
     }
 }
 
+/// Steps until the map picked, dropped or reloaded has been read on its worker thread.
+fn read_maps(h: &mut Harness<'_, ExplorerApp>) {
+    let start = std::time::Instant::now();
+    while h.state().maps.loading().is_some() {
+        assert!(start.elapsed().as_secs() < 60, "the map was never read");
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        h.step();
+    }
+    h.run();
+}
+
 /// Writes a 64×64 RGB8 normal map (OpenGL convention): a tilt toward +s with a ripple along t.
 fn write_normal_map(path: &std::path::Path) {
     let enc = |v: f32| ((v * 0.5 + 0.5) * 255.0).round() as u8;
@@ -688,6 +689,7 @@ fn loading_a_normal_map_puts_it_on_the_spheres() {
     // Switching the green convention reads the file again; Clear goes back to the bumps.
     h.get_by_label("dx (down)").click_accesskit();
     h.run();
+    read_maps(&mut h);
     let again = h.state().settings.preview.texture().unwrap().clone();
     assert!(!std::sync::Arc::ptr_eq(&again, &texture));
     assert_eq!(
@@ -922,6 +924,8 @@ fn dropped_images_are_maps_and_dropped_toml_files_are_techniques() {
             .push(std::sync::Arc::new(Dropped(path)));
     }
     h.run();
+    // The image is read on a worker thread, the window going on meanwhile.
+    read_maps(&mut h);
     let app = h.state();
     let texture = app
         .settings

@@ -11,23 +11,13 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::{BottomTab, Section};
 use terminator_explorer::app::user::UserSource;
 
-/// Frames `Harness::run` may take to settle: egui's own few plus the workers' repaints.
-const MAX_STEPS: u64 = 16;
+#[path = "app_harness/mod.rs"]
+mod app_harness;
+
+use app_harness::harness;
 
 /// Seconds of input time a `Harness::step` advances (kittest's default).
 const STEP_DT: f64 = 0.25;
-
-fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
-    let mut h = Harness::builder()
-        .with_size([1360.0, 860.0])
-        // The preview's refinement and its analysis finish on worker threads and ask for a
-        // repaint when they land: a change can start up to two jobs on each (the one under
-        // way, then its successor), each a repaint at a moment `run` cannot predict.
-        .with_max_steps(MAX_STEPS)
-        .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
-    h.run();
-    h
-}
 
 /// The top of the bottom panel's tab bar.
 fn tab_bar_y(h: &Harness<'_, ExplorerApp>) -> f32 {
@@ -547,4 +537,22 @@ fn the_status_bar_elides_instead_of_running_off_the_edge() {
     );
     // And the bar is one line: the tab bar has not moved.
     assert_eq!(tab_bar_y(&h), y);
+}
+
+/// Escape closes the help and export windows, as it closes dialogs everywhere.
+#[test]
+fn escape_closes_the_help_and_export_windows() {
+    let mut h = harness(ExplorerApp::default());
+    h.key_press(Key::F1);
+    h.run();
+    assert!(h.state().help.shortcuts, "F1 opens the shortcuts");
+    h.key_press(Key::Escape);
+    h.run();
+    assert!(!h.state().help.shortcuts, "Escape closes them");
+    h.key_press_modifiers(Modifiers::COMMAND, Key::E);
+    h.run();
+    assert!(h.state().export.open, "Ctrl+E opens the export window");
+    h.key_press(Key::Escape);
+    h.run();
+    assert!(!h.state().export.open, "Escape closes it");
 }

@@ -15,20 +15,10 @@ use terminator_explorer::app::framework_panel;
 use terminator_explorer::app::state::{BottomTab, Settings, View};
 use terminator_explorer::app::user::UserSource;
 
-/// Frames `Harness::run` may take to settle: egui's own few plus the workers' repaints.
-const MAX_STEPS: u64 = 16;
+#[path = "app_harness/mod.rs"]
+mod app_harness;
 
-fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
-    let mut h = Harness::builder()
-        .with_size([1360.0, 860.0])
-        // The preview's refinement and its analysis finish on worker threads and ask for a
-        // repaint when they land: a change can start up to two jobs on each (the one under
-        // way, then its successor), each a repaint at a moment `run` cannot predict.
-        .with_max_steps(MAX_STEPS)
-        .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
-    h.run();
-    h
-}
+use app_harness::{MAX_STEPS, harness};
 
 /// Settings with the three example user techniques added (three distinct names).
 fn with_users() -> Settings {

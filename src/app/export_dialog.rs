@@ -231,6 +231,15 @@ impl ExportDialog {
         if !self.open {
             return;
         }
+        // Escape closes the window (the file browser, when open, takes it first).
+        let browsing = self
+            .browser
+            .as_ref()
+            .is_some_and(|(b, _)| *b.state() == egui_file_dialog::DialogState::Open);
+        if !browsing && ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
+            self.open = false;
+            return;
+        }
         let mut open = self.open;
         egui::Window::new("Export")
             .open(&mut open)

@@ -13,8 +13,11 @@ pub struct Help {
 }
 
 impl Help {
-    /// Draws whichever windows are open.
+    /// Draws whichever windows are open; Escape closes them.
     pub fn ui(&mut self, ctx: &Context) {
+        if ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
+            (self.shortcuts, self.about) = (false, false);
+        }
         egui::Window::new("Keyboard shortcuts")
             .open(&mut self.shortcuts)
             .resizable(false)

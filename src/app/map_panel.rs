@@ -9,6 +9,7 @@ use egui::{Color32, ColorImage, Context, RichText, Slider, TextureHandle, Textur
 use egui_file_dialog::{FileDialog, Filter};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use terminator_core::{MapKind, NormalMap, SurfaceKind, SurfaceMap, Vec3, YConvention};
 
 /// The file name extensions of the images a map may be (compared without case).
@@ -60,7 +61,15 @@ struct Thumbnail {
     texture: TextureHandle,
 }
 
-/// The map controls' own state: the file dialog, the thumbnail and the last failure.
+/// A map file being read on a worker thread.
+struct Pending {
+    path: PathBuf,
+    kind: MapKind,
+    rx: Receiver<Result<NormalMap, String>>,
+}
+
+/// The map controls' own state: the file dialog, the thumbnail, a load under way and the last
+/// failure.
 #[derive(Default)]
 pub struct MapPanel {
     /// Why the last load failed, one line, until a load succeeds or the map is cleared.
@@ -68,6 +77,7 @@ pub struct MapPanel {
     dialog: Option<FileDialog>,
     asked: Option<MapKind>,
     thumbnail: Option<Thumbnail>,
+    pending: Option<Pending>,
 }
 
 impl MapPanel {
@@ -81,10 +91,21 @@ impl MapPanel {
         path: &Path,
         kind: MapKind,
     ) -> Result<(), String> {
-        let map = match NormalMap::load(path, kind) {
+        let read = NormalMap::load(path, kind).map_err(|e| e.to_string());
+        self.apply(preview, path, kind, read)
+    }
+
+    /// Puts a read map on the surface as [`MapPanel::load`] says, or keeps the failure.
+    fn apply(
+        &mut self,
+        preview: &mut PreviewSettings,
+        path: &Path,
+        kind: MapKind,
+        read: Result<NormalMap, String>,
+    ) -> Result<(), String> {
+        let map = match read {
             Ok(map) => map,
-            Err(e) => {
-                let message = e.to_string();
+            Err(message) => {
                 self.note = Some(message.clone());
                 return Err(message);
             }
@@ -104,10 +125,30 @@ impl MapPanel {
         Ok(())
     }
 
-    /// Takes the map off the surface: the procedural bumps again.
+    /// Takes the map off the surface: the procedural bumps again (and forgets a load under
+    /// way).
     pub fn clear(&mut self, preview: &mut PreviewSettings) {
         preview.map = None;
         self.note = None;
+        self.pending = None;
+    }
+
+    /// The file being read, if a load is under way.
+    pub fn loading(&self) -> Option<&Path> {
+        self.pending.as_ref().map(|p| p.path.as_path())
+    }
+
+    /// Starts reading a map on a worker thread, so that a large file never freezes the window;
+    /// [`MapPanel::update`] puts it on the surface when it arrives. A newer load replaces one
+    /// under way.
+    pub fn load_in_background(&mut self, ctx: &Context, path: PathBuf, kind: MapKind) {
+        let (tx, rx) = channel();
+        let (job, repaint) = (path.clone(), ctx.clone());
+        std::thread::spawn(move || {
+            let _ = tx.send(NormalMap::load(&job, kind).map_err(|e| e.to_string()));
+            repaint.request_repaint();
+        });
+        self.pending = Some(Pending { path, kind, rx });
     }
 
     /// Reads the saved map's file again (at start). A file that is gone or unreadable drops
@@ -131,8 +172,22 @@ impl MapPanel {
     }
 
     /// Runs the file dialog and loads what it picked, and loads map images dropped on the
-    /// window (as normal maps, in the green convention of the map loaded, if any).
+    /// window (as normal maps, in the green convention of the map loaded, if any), each on a
+    /// worker thread; puts a map that has been read on the surface.
     pub fn update(&mut self, ctx: &Context, preview: &mut PreviewSettings) {
+        if let Some(p) = &self.pending {
+            match p.rx.try_recv() {
+                Ok(read) => {
+                    let (path, kind) = (p.path.clone(), p.kind);
+                    self.pending = None;
+                    // A failure is kept in the note, which the panel and the status bar show.
+                    let _ = self.apply(preview, &path, kind, read);
+                    ctx.request_repaint();
+                }
+                Err(TryRecvError::Disconnected) => self.pending = None,
+                Err(TryRecvError::Empty) => {}
+            }
+        }
         let mut picked = None;
         if let Some(dialog) = &mut self.dialog {
             dialog.update(ctx);
@@ -158,10 +213,9 @@ impl MapPanel {
                 .collect()
         });
         let dropped = dropped.into_iter().map(|p| (p, MapKind::Normal(y)));
-        for (path, kind) in picked.into_iter().chain(dropped) {
-            // A failure is kept in the note, which the panel and the status bar show.
-            let _ = self.load(preview, &path, kind);
-            ctx.request_repaint();
+        // The last of several picked or dropped at once is the one that stays.
+        if let Some((path, kind)) = picked.into_iter().chain(dropped).last() {
+            self.load_in_background(ctx, path, kind);
         }
     }
 
@@ -215,6 +269,16 @@ impl MapPanel {
                 self.clear(preview);
             }
         });
+        if let Some(path) = self.loading() {
+            let name = path.file_name().map_or_else(
+                || path.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            ui.horizontal(|ui| {
+                ui.spinner();
+                ui.label(format!("reading {name}…"));
+            });
+        }
         if let Some(note) = &self.note {
             ui.colored_label(ui.visuals().warn_fg_color, note);
         }
@@ -267,8 +331,7 @@ impl MapPanel {
             );
         if let Some(kind) = reload {
             let path = source.path.clone();
-            // A failure is kept in the note, which the panel and the status bar show.
-            let _ = self.load(preview, &path, kind);
+            self.load_in_background(ui.ctx(), path, kind);
         }
     }
 

@@ -4,8 +4,9 @@
 //! heatmaps' square ([`Density`]); and the close-ups of the terminator band
 //! ([`terminator_core::shading::close_up`]) of the spheres that show one.
 //!
-//! Each takes tens of milliseconds (the close-ups and the changes re-evaluate the surface at
-//! every pixel), too long for a frame, so one worker thread does them for the newest key while
+//! Together they take tens of milliseconds (a close-up renders its square of the surface again,
+//! three times finer, and the changes shade every technique once more), too long for a frame,
+//! so one worker thread does them for the newest key while
 //! the window keeps showing the last results; results for a key that has gone stale are shown
 //! until the fresh ones land, and the next job starts at once.
 

@@ -107,6 +107,16 @@ pub enum Error {
         /// What is allowed.
         allowed: &'static str,
     },
+    /// A technique a renderer profile does not ship.
+    #[error("{renderer} does not ship {technique}: it ships {ships}")]
+    NotShipped {
+        /// The technique's id.
+        technique: &'static str,
+        /// The renderer's name.
+        renderer: &'static str,
+        /// The ids of what it ships, comma-separated.
+        ships: String,
+    },
     /// A numeric setting outside its range.
     #[error("invalid {name} {value}: expected {allowed}")]
     OutOfRange {

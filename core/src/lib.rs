@@ -31,6 +31,7 @@ pub mod panels;
 pub mod params;
 pub mod raster;
 pub mod read;
+pub mod renderer;
 pub mod shading;
 pub mod snippet;
 pub mod technique;

@@ -1,0 +1,225 @@
+//! Renderer profiles: each technique exactly as a production renderer ships it — its
+//! constants, guards, absolute values, early returns and hemisphere tests — beside the paper's
+//! planar framework, which stays the default. A TD porting or checking a fix compares the
+//! renderer's numbers with the framework's here.
+//!
+//! Profiles read the three unit vectors' dot products ([`Dots`]), so one profile serves the
+//! heatmaps (coplanar vectors from a point (x, y)), the sphere, the mesh and `eval` (vectors a
+//! renderer dumped).
+
+pub mod cycles;
+pub mod moonray;
+
+use crate::framework::Point;
+use crate::params::Params;
+use crate::technique::Technique;
+use crate::{Error, Result};
+use glam::Vec3;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// Whose numbers a technique gives.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Renderer {
+    /// The paper's planar framework (Deshmukh & Green 2020) and the techniques' papers: the
+    /// tool's own evaluation.
+    #[default]
+    Paper,
+    /// MoonRay's vectorised (ISPC) path, what renders run.
+    #[serde(rename = "moonray")]
+    MoonRay,
+    /// MoonRay's scalar C++ path.
+    #[serde(rename = "moonray-scalar")]
+    MoonRayScalar,
+    /// Blender Cycles.
+    Cycles,
+}
+
+/// The dot products of unit Ng, Ns and ωi that every profile reads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dots {
+    /// Ng·Ns (cos x).
+    pub ng_ns: f32,
+    /// Ng·ωi (cos(x + y)).
+    pub ng_wi: f32,
+    /// Ns·ωi (cos y), unclamped.
+    pub ns_wi: f32,
+    /// |Ng × Ns| (sin x).
+    pub sin_x: f32,
+}
+
+impl Dots {
+    /// The dot products of `ng`, `ns` and `wi`, each normalised first; `None` if one is zero
+    /// or not finite.
+    pub fn of(ng: Vec3, ns: Vec3, wi: Vec3) -> Option<Self> {
+        let unit = |v: Vec3| v.is_finite().then(|| v.try_normalize()).flatten();
+        let (ng, ns, wi) = (unit(ng)?, unit(ns)?, unit(wi)?);
+        Some(Self {
+            ng_ns: ng.dot(ns),
+            ng_wi: ng.dot(wi),
+            ns_wi: ns.dot(wi),
+            sin_x: ng.cross(ns).length(),
+        })
+    }
+
+    /// The coplanar configuration of the framework's point (x, y): Ng·Ns = cos x,
+    /// Ng·ωi = cos(x + y), Ns·ωi = cos y, |Ng × Ns| = sin x.
+    pub fn planar(p: Point) -> Self {
+        Self {
+            ng_ns: p.x.cos(),
+            ng_wi: (p.x + p.y).cos(),
+            ns_wi: p.y.cos(),
+            sin_x: p.x.sin(),
+        }
+    }
+}
+
+impl Renderer {
+    /// Every profile, the default first.
+    pub const ALL: [Renderer; 4] = [
+        Renderer::Paper,
+        Renderer::MoonRay,
+        Renderer::MoonRayScalar,
+        Renderer::Cycles,
+    ];
+
+    /// The id on the command line and in saved settings.
+    pub fn id(self) -> &'static str {
+        match self {
+            Renderer::Paper => "paper",
+            Renderer::MoonRay => "moonray",
+            Renderer::MoonRayScalar => "moonray-scalar",
+            Renderer::Cycles => "cycles",
+        }
+    }
+
+    /// A name for menus and captions.
+    pub fn name(self) -> &'static str {
+        match self {
+            Renderer::Paper => "The paper",
+            Renderer::MoonRay => "MoonRay (ISPC)",
+            Renderer::MoonRayScalar => "MoonRay (C++)",
+            Renderer::Cycles => "Blender Cycles",
+        }
+    }
+
+    /// The source files the profile mirrors.
+    pub fn source(self) -> &'static str {
+        match self {
+            Renderer::Paper => "Deshmukh & Green 2020 and each technique's paper",
+            Renderer::MoonRay => "moonray lib/rendering/shading/ispc/bsdf/BsdfSlice.ispc",
+            Renderer::MoonRayScalar => "moonray lib/rendering/shading/bsdf/BsdfSlice.cc",
+            Renderer::Cycles => "cycles intern/cycles/kernel/closure/bsdf.h",
+        }
+    }
+
+    /// The techniques the renderer ships, in the order of the tool's panels.
+    pub fn ships(self) -> &'static [Technique] {
+        match self {
+            Renderer::Paper => &Technique::ALL,
+            Renderer::MoonRay | Renderer::MoonRayScalar => &[
+                Technique::None,
+                Technique::Estevez,
+                Technique::Chiang,
+                Technique::DreamWorks,
+                Technique::Sine,
+            ],
+            Renderer::Cycles => &[
+                Technique::Harsh,
+                Technique::Estevez,
+                Technique::Chiang,
+                Technique::ShadingOffset,
+            ],
+        }
+    }
+
+    /// What the renderer calls each technique it ships, e.g. "shadow_terminator_fix = Custom".
+    pub fn calls(self, t: Technique) -> Option<&'static str> {
+        use Technique as T;
+        Some(match (self, t) {
+            (Renderer::MoonRay | Renderer::MoonRayScalar, T::None) => "shadow_terminator_fix = Off",
+            (Renderer::MoonRay | Renderer::MoonRayScalar, T::DreamWorks) => {
+                "shadow_terminator_fix = Custom"
+            }
+            (Renderer::MoonRay | Renderer::MoonRayScalar, T::Sine) => {
+                "shadow_terminator_fix = Sine compensation"
+            }
+            (Renderer::MoonRay | Renderer::MoonRayScalar, T::Estevez) => {
+                "shadow_terminator_fix = GGX"
+            }
+            (Renderer::MoonRay | Renderer::MoonRayScalar, T::Chiang) => {
+                "shadow_terminator_fix = Cosine compensation"
+            }
+            (Renderer::Cycles, T::Harsh) => "bump_shadowing_term, Bump Map Correction off",
+            (Renderer::Cycles, T::Estevez) => "bump_shadowing_term, Bump Map Correction on (4.x)",
+            (Renderer::Cycles, T::Chiang) => "bump_shadowing_term before 4.x",
+            (Renderer::Cycles, T::ShadingOffset) => "Shadow Terminator Shading Offset",
+            _ => return None,
+        })
+    }
+
+    /// Checks that the renderer ships `t`; the error lists what it does ship.
+    pub fn check(self, t: Technique) -> Result<()> {
+        if self.ships().contains(&t) {
+            return Ok(());
+        }
+        let ids: Vec<&str> = self.ships().iter().map(|t| t.id()).collect();
+        Err(Error::NotShipped {
+            technique: t.id(),
+            renderer: self.name(),
+            ships: ids.join(", "),
+        })
+    }
+
+    /// G as the renderer computes it, or `None` where the profile is the paper's own (the
+    /// technique's formula) or the renderer does not ship the technique.
+    pub fn g(self, t: Technique, d: Dots, p: &Params) -> Option<f32> {
+        use Technique as T;
+        let k = match self {
+            Renderer::Paper => return None,
+            Renderer::MoonRay => moonray::ISPC,
+            Renderer::MoonRayScalar => moonray::SCALAR,
+            Renderer::Cycles => {
+                return match t {
+                    T::Harsh => Some(cycles::uncorrected(d)),
+                    T::Estevez => Some(cycles::bump_shadowing_term(d)),
+                    T::Chiang => Some(cycles::legacy_chiang(d)),
+                    T::ShadingOffset => Some(cycles::shift_cos_in(d, p.offset)),
+                    _ => None,
+                };
+            }
+        };
+        match t {
+            T::None => Some(1.0),
+            T::DreamWorks => Some(moonray::custom(d, k)),
+            T::Sine => Some(moonray::sine(d, k)),
+            T::Estevez => Some(moonray::ggx(d, k)),
+            T::Chiang => Some(moonray::cosine(d, k)),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for Renderer {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.id())
+    }
+}
+
+impl FromStr for Renderer {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Self> {
+        let s = s.trim();
+        Renderer::ALL
+            .into_iter()
+            .find(|r| r.id().eq_ignore_ascii_case(s))
+            .ok_or_else(|| Error::UnknownChoice {
+                name: "renderer",
+                value: s.to_owned(),
+                allowed: "paper, moonray (the ISPC path), moonray-scalar (the C++ path) or cycles",
+            })
+    }
+}

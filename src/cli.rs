@@ -10,14 +10,17 @@ use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod eval;
 mod map_args;
 mod render;
 
+pub use eval::EvalArgs;
 pub use map_args::MapArgs;
 pub use render::RenderArgs;
 use terminator_core::export::{self, Montage};
 use terminator_core::expr::{Clamped, UserTechnique};
 use terminator_core::metrics;
+use terminator_core::renderer::Renderer;
 use terminator_core::snippet::{self, Lang};
 use terminator_core::{
     Colormap, Error, Field, GridSize, Light, Material, Params, Preset, Quantity, Scene, Surface,
@@ -51,6 +54,9 @@ pub enum Command {
     /// Render your own mesh (OBJ, glTF or GLB) with real shadow rays: one technique, or the
     /// (a)–(e) row, as PNG, or one technique as EXR with the framework per pixel.
     Render(RenderArgs),
+    /// Evaluate G for (Ng, Ns, ωi) rows of a CSV file (or stdin): the same columns, then one
+    /// per technique, as CSV (or JSON) on stdout, streamed.
+    Eval(EvalArgs),
     /// Print the analysis metrics of one technique or all of them.
     Metrics(MetricsArgs),
     /// Print a self-contained shadow_terminator(ng, ns, wi) with the parameters baked in.
@@ -68,8 +74,9 @@ pub struct ParamArgs {
     /// δ in radians, the lerp threshold (extra width toward x = π/2) [default: 0.1].
     #[arg(long, value_name = "RAD", value_parser = parse_angle, allow_negative_numbers = true)]
     pub delta: Option<f64>,
-    /// Take α and δ from a preset: paper (0.05, 0.1), moonray (0.02, 0.13), eq3 (0.05, 0);
-    /// --alpha and --delta override it.
+    /// Take α and δ from a preset: paper (0.05, 0.1), moonray (MoonRay's ISPC path: 0.02,
+    /// 0.1300), moonray-scalar (its C++ path: 0.02, 0.1298), eq3 (0.05, 0); --alpha and --delta
+    /// override it.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub preset: Option<Preset>,
     /// Turn off Chiang's −g³ + g² + g smoothing (chiang, sine): the talk's Eq. 1.
@@ -81,6 +88,11 @@ pub struct ParamArgs {
     /// s of the shading offset (shading-offset), 0 to 1 [default: 0.5].
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub offset: Option<f32>,
+    /// Evaluate each technique as a renderer ships it: paper (the framework's own formulas,
+    /// the default), moonray (MoonRay's ISPC path), moonray-scalar (its C++ path) or cycles
+    /// (Blender Cycles). A technique the renderer does not ship is refused.
+    #[arg(long, value_name = "R", value_parser = parse_renderer)]
+    pub renderer: Option<Renderer>,
 }
 
 impl ParamArgs {
@@ -104,9 +116,14 @@ impl ParamArgs {
         p.smoothing = !self.no_smoothing;
         p.clamp_alpha2 = !self.no_clamp;
         p.offset = self.offset.unwrap_or(p.offset);
+        p.renderer = self.renderer.unwrap_or_default();
         p.validate()?;
         Ok(p)
     }
+}
+
+fn parse_renderer(s: &str) -> Result<Renderer, String> {
+    s.parse().map_err(|e: Error| e.to_string())
 }
 
 /// A user-defined technique, from an expression or a file, and its parameter values.
@@ -206,6 +223,27 @@ fn check_used(user: &Option<UserRef>, picked: &[&TechniqueRef]) -> Result<(), Er
         }),
         _ => Ok(()),
     }
+}
+
+/// Refuses a built-in technique the chosen renderer does not ship (the error lists what it
+/// does ship); a user technique is the user's own under any renderer.
+fn check_shipped(params: &Params, picked: &[&TechniqueRef]) -> Result<(), Error> {
+    picked
+        .iter()
+        .filter_map(|t| t.builtin())
+        .try_for_each(|t| params.renderer.check(t))
+}
+
+/// The panels (a)… (and with `extras` the others, then the user's technique), keeping under a
+/// renderer only the techniques it ships.
+fn panels_for(params: &Params, extras: bool, user: Option<&UserRef>) -> Vec<TechniqueRef> {
+    terminator_core::panels::<TechniqueRef>(extras, user.cloned().map(Into::into))
+        .into_iter()
+        .filter(|t| {
+            t.builtin()
+                .is_none_or(|b| params.renderer.ships().contains(&b))
+        })
+        .collect()
 }
 
 fn parse_pick(s: &str) -> Result<Pick, String> {
@@ -602,6 +640,7 @@ fn execute(command: Command) -> Result<(), Error> {
         Command::Figure(a) => figure(a),
         Command::Sphere(a) => sphere(a),
         Command::Render(a) => render::render(a),
+        Command::Eval(a) => eval::eval(a),
         Command::Metrics(a) => metrics_command(a),
         Command::Snippet(a) => snippet_command(a),
         Command::Techniques => {
@@ -617,6 +656,7 @@ fn export(a: ExportArgs) -> Result<(), Error> {
     let user = a.user.user()?;
     let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
     check_used(&user, &[&technique])?;
+    check_shipped(&params, &[&technique])?;
     let field = Field::new(&technique, params, a.quantity);
     let (format, clamped) = export::export_grid(&a.out, &field, a.size, a.colormap)?;
     println!(
@@ -650,7 +690,7 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
         }
         (None, None) => {
             let mut m = Montage::figure_1(p, q, c, n)?;
-            m.techniques = terminator_core::panels(a.extras, user.clone().map(Into::into));
+            m.techniques = panels_for(&p, a.extras, user.as_ref());
             let mut what = "Figure 1".to_owned();
             if let Some(u) = &user {
                 what += &format!(" and {}", u.technique.name);
@@ -659,6 +699,7 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
         }
     };
     check_used(&user, &montage.techniques.iter().collect::<Vec<_>>())?;
+    check_shipped(&p, &montage.techniques.iter().collect::<Vec<_>>())?;
     let clamped = export::export_montage(&a.out, &montage)?;
     let cells = if format == export::Format::Csv {
         "cells"
@@ -694,9 +735,10 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
     let techniques: Vec<TechniqueRef> = match (a.row, a.technique) {
         (false, Some(t)) => vec![t.resolve(user.as_ref())?],
         (false, None) => vec![Pick::User.resolve(user.as_ref())?],
-        (true, _) => terminator_core::panels(a.extras, user.clone().map(Into::into)),
+        (true, _) => panels_for(&params, a.extras, user.as_ref()),
     };
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
+    check_shipped(&params, &techniques.iter().collect::<Vec<_>>())?;
     let options = export::sphere::SphereOptions {
         close_ups: !a.no_close_up,
     };
@@ -749,10 +791,13 @@ fn with_progress<T>(
 /// `metrics`: the table or JSON.
 fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
     let user = a.user.user()?;
+    let params = a.params.params()?;
     let techniques: Vec<TechniqueRef> = if a.technique.trim().eq_ignore_ascii_case("all") {
-        Technique::ALL
-            .map(TechniqueRef::from)
-            .into_iter()
+        params
+            .renderer
+            .ships()
+            .iter()
+            .map(|&t| TechniqueRef::from(t))
             .chain(user.clone().map(TechniqueRef::from))
             .collect()
     } else {
@@ -764,7 +809,7 @@ fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
         vec![pick.resolve(user.as_ref())?]
     };
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-    let params = a.params.params()?;
+    check_shipped(&params, &techniques.iter().collect::<Vec<_>>())?;
     metrics::validate_guard(a.guard)?;
     let size = GridSize::square(a.size)?;
     print!(
@@ -783,7 +828,14 @@ fn snippet_command(a: SnippetArgs) -> Result<(), Error> {
     let user = a.user.user()?;
     let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
     check_used(&user, &[&technique])?;
-    let code = snippet::snippet(&technique, &a.params.params()?, a.lang);
+    let params = a.params.params()?;
+    if params.renderer != Renderer::Paper {
+        return Err(Error::OptionNotAllowed {
+            option: "--renderer",
+            allowed: "not with snippet yet: snippets print the framework's formulas",
+        });
+    }
+    let code = snippet::snippet(&technique, &params, a.lang);
     match &a.out {
         Some(path) => {
             export::write_atomic(path, |f| std::io::Write::write_all(f, code.as_bytes()))?;

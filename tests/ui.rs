@@ -104,7 +104,7 @@ fn switching_technique_and_view() {
 #[test]
 fn presets_set_both_sliders() {
     let mut h = harness(ExplorerApp::default());
-    h.get_by_label("MoonRay shipped").click_accesskit();
+    h.get_by_label("MoonRay (ISPC)").click_accesskit();
     h.run();
     let p = h.state().settings.params;
     assert!(Preset::MoonRay.matches(&p));

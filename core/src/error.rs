@@ -203,6 +203,29 @@ pub enum Error {
         /// What the encoder said.
         message: String,
     },
+    /// `eval`'s input is not the CSV it reads: a bad header, row or value (see
+    /// [`crate::eval`]).
+    #[error("invalid CSV in {input}: {message}")]
+    InvalidCsv {
+        /// The input: a quoted path, or "standard input".
+        input: String,
+        /// Where and what, e.g. "row 3, column ng_y: 'abc' is not a number".
+        message: String,
+    },
+    /// Standard input cannot be read.
+    #[error("cannot read standard input: {0}")]
+    ReadStdin(std::io::Error),
+    /// Standard output cannot be written.
+    #[error("cannot write to standard output: {0}")]
+    WriteStdout(std::io::Error),
+    /// Two of `eval`'s output columns would have the same name.
+    #[error(
+        "invalid technique '{name}': its column would appear twice; name each technique once (a user technique's name must differ from the techniques' ids and from the input columns)"
+    )]
+    RepeatedColumn {
+        /// The column's name: a technique id or a user technique's name.
+        name: String,
+    },
 }
 
 impl Error {
@@ -218,6 +241,8 @@ impl Error {
                 | Error::MeshFile { .. }
                 | Error::NotARegularFile { .. }
                 | Error::FileTooLarge { .. }
+                | Error::ReadStdin(_)
+                | Error::WriteStdout(_)
         )
     }
 }

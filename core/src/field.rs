@@ -8,6 +8,7 @@
 use crate::expr::Clamped;
 use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
+use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
 use crate::techniques::{Columns, Row, Spec};
 use rayon::prelude::*;
@@ -30,6 +31,23 @@ impl Field {
             technique: technique.into(),
             params,
             quantity,
+        }
+    }
+
+    /// Evaluates a renderer's own code cell by cell at the cell centres (a renderer's term has
+    /// no grid kernel): the planar form of [`Technique::value_planar`].
+    fn evaluate_cells(&self, t: Technique, size: GridSize, out: &mut [f32], parallel: bool) {
+        let (p, q) = (&self.params, self.quantity);
+        let row = |(j, row): (usize, &mut [f32])| {
+            for (i, v) in row.iter_mut().enumerate() {
+                *v = t.value_planar(q, size.point(i as u32, j as u32), p);
+            }
+        };
+        let width = size.width as usize;
+        if parallel {
+            out.par_chunks_mut(width).enumerate().for_each(row);
+        } else {
+            out.chunks_mut(width).enumerate().for_each(row);
         }
     }
 
@@ -77,6 +95,10 @@ impl Field {
             "buffer does not match the grid size"
         );
         let spec = match &self.technique {
+            TechniqueRef::Builtin(t) if self.params.renderer.ships_own(*t) => {
+                self.evaluate_cells(*t, size, out, parallel);
+                return Clamped::default();
+            }
             TechniqueRef::Builtin(t) => t.spec(),
             TechniqueRef::User(u) => {
                 return u.technique.evaluate_into(

@@ -19,6 +19,7 @@
 // The layers, lowest first; each module imports only from those above it in this list.
 pub mod colormap;
 pub mod error;
+pub mod eval;
 pub mod export;
 pub mod expr;
 pub mod field;

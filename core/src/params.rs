@@ -1,5 +1,6 @@
 //! The parameters every technique reads, the named presets, and the quantity a grid shows.
 
+use crate::renderer::Renderer;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::f32::consts::FRAC_PI_2;
@@ -22,6 +23,9 @@ pub struct Params {
     /// s of the shading offset (appleseed, Cycles "Shading Offset"), in [0, 1]: the cosine
     /// becomes cos(f θ) with f = 1 / (1 − 0.5 s).
     pub offset: f32,
+    /// Whose numbers the techniques give: the paper's framework (the default) or a renderer's
+    /// shipped code ([`crate::renderer`]).
+    pub renderer: Renderer,
 }
 
 impl Default for Params {
@@ -33,6 +37,7 @@ impl Default for Params {
             smoothing: true,
             clamp_alpha2: true,
             offset: Self::DEFAULT_OFFSET,
+            renderer: Renderer::Paper,
         }
     }
 }
@@ -53,6 +58,7 @@ impl Params {
             smoothing: false,
             clamp_alpha2: false,
             offset: 1.0,
+            renderer: Renderer::Paper,
         }
     }
 
@@ -120,14 +126,18 @@ impl Params {
     /// `alpha=0.05 delta=0.1 smoothing=on clamp_alpha2=on offset=0.5`.
     pub fn summary(&self) -> String {
         let on = |b: bool| if b { "on" } else { "off" };
-        format!(
+        let mut s = format!(
             "alpha={} delta={} smoothing={} clamp_alpha2={} offset={}",
             self.alpha,
             self.delta,
             on(self.smoothing),
             on(self.clamp_alpha2),
             self.offset
-        )
+        );
+        if self.renderer != Renderer::Paper {
+            s += &format!(" renderer={}", self.renderer);
+        }
+        s
     }
 }
 
@@ -137,22 +147,33 @@ impl Params {
 pub enum Preset {
     /// The talk's code snippet: α = 0.05, δ = 0.1.
     Paper,
-    /// MoonRay's shipped constants sin α = 0.01999 and sin(α + δ) = 0.14944, i.e. α ≈ 0.02 and
-    /// δ ≈ 0.13 (stored as the exact arcsines so that the thresholds match MoonRay's).
+    /// MoonRay's vectorised (ISPC) path, what renders run: sin α = 0.01999 and
+    /// sin(α + δ) = 0.14944, i.e. α ≈ 0.02 and δ ≈ 0.13 (stored as the exact arcsines so that
+    /// the thresholds match MoonRay's).
     MoonRay,
+    /// MoonRay's scalar C++ path: sin α = 0.01999 and sin(α + δ) = 0.14922 (its constant
+    /// differs from the ISPC path's; see [`crate::renderer::moonray`]).
+    #[serde(rename = "moonray-scalar")]
+    MoonRayScalar,
     /// The talk's Eq. 3: α = 0.05 and no lerp (δ = 0).
     Eq3,
 }
 
 impl Preset {
     /// Every preset, in menu order.
-    pub const ALL: [Preset; 3] = [Preset::Paper, Preset::MoonRay, Preset::Eq3];
+    pub const ALL: [Preset; 4] = [
+        Preset::Paper,
+        Preset::MoonRay,
+        Preset::MoonRayScalar,
+        Preset::Eq3,
+    ];
 
     /// The id used on the command line.
     pub fn id(self) -> &'static str {
         match self {
             Preset::Paper => "paper",
             Preset::MoonRay => "moonray",
+            Preset::MoonRayScalar => "moonray-scalar",
             Preset::Eq3 => "eq3",
         }
     }
@@ -161,7 +182,8 @@ impl Preset {
     pub fn label(self) -> &'static str {
         match self {
             Preset::Paper => "Paper (α 0.05, δ 0.1)",
-            Preset::MoonRay => "MoonRay shipped (α 0.02, δ 0.13)",
+            Preset::MoonRay => "MoonRay (ISPC) (α 0.02, δ 0.1300)",
+            Preset::MoonRayScalar => "MoonRay (C++) (α 0.02, δ 0.1298)",
             Preset::Eq3 => "Eq. 3 (α 0.05, δ 0)",
         }
     }
@@ -170,7 +192,7 @@ impl Preset {
     pub fn alpha(self) -> f32 {
         match self {
             Preset::Paper | Preset::Eq3 => 0.05,
-            Preset::MoonRay => 0.01999f32.asin(),
+            Preset::MoonRay | Preset::MoonRayScalar => 0.01999f32.asin(),
         }
     }
 
@@ -179,6 +201,7 @@ impl Preset {
         match self {
             Preset::Paper => 0.1,
             Preset::MoonRay => 0.14944f32.asin() - 0.01999f32.asin(),
+            Preset::MoonRayScalar => 0.14922f32.asin() - 0.01999f32.asin(),
             Preset::Eq3 => 0.0,
         }
     }

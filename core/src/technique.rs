@@ -4,6 +4,7 @@
 
 use crate::framework::{Cosines, Point};
 use crate::params::{Params, Quantity};
+use crate::renderer::Dots;
 use crate::techniques::{self as t, Spec, Uses};
 use crate::{Error, Result};
 use glam::Vec3;
@@ -159,11 +160,20 @@ impl Technique {
 
     /// G from the shared cosines.
     pub fn g(self, c: Cosines, p: &Params) -> f32 {
+        if let Some(g) = p.renderer.g(self, Dots::from_cosines(c), p) {
+            return g;
+        }
         self.spec().g(c, p)
     }
 
     /// G for many configurations at once, into `out` (see [`Spec::g_many`]).
     pub fn g_many(self, c: &[Cosines], p: &Params, out: &mut [f32]) {
+        if p.renderer.ships_own(self) {
+            for (g, c) in out.iter_mut().zip(c) {
+                *g = self.g(*c, p);
+            }
+            return;
+        }
         self.spec().g_many(c, p, out);
     }
 
@@ -193,6 +203,9 @@ impl Technique {
 
     /// The planar form G(x, y); the point is clamped into the framework square first.
     pub fn g_planar(self, point: Point, p: &Params) -> f32 {
+        if let Some(g) = p.renderer.g(self, Dots::planar(point.clamped()), p) {
+            return g;
+        }
         self.g(Cosines::planar(point), p)
     }
 
@@ -200,6 +213,12 @@ impl Technique {
     /// (zero or non-finite) gives 1 for `none` and 0 for every technique that culls; see
     /// [`Cosines::from_vectors`] for the other degenerate cases.
     pub fn g_vector(self, ng: Vec3, ns: Vec3, wi: Vec3, p: &Params) -> f32 {
+        if p.renderer.ships_own(self) {
+            return match Dots::of(ng, ns, wi) {
+                Some(d) => p.renderer.g(self, d, p).unwrap_or(0.0),
+                None => self.g_degenerate(),
+            };
+        }
         match Cosines::from_vectors(ng, ns, wi) {
             Some(c) => self.g(c, p),
             None => self.g_degenerate(),
@@ -209,7 +228,7 @@ impl Technique {
     /// The chosen quantity at a planar point: G or G · cos y.
     pub fn value_planar(self, quantity: Quantity, point: Point, p: &Params) -> f32 {
         let c = Cosines::planar(point);
-        quantity.apply(self.g(c, p), c.cos_y)
+        quantity.apply(self.g_planar(point, p), c.cos_y)
     }
 
     /// What the technique does at a point, in one line, e.g.

@@ -213,6 +213,7 @@ fn no_nan_anywhere() {
             smoothing: false,
             clamp_alpha2: false,
             offset: 1.0,
+            ..Params::default()
         },
     ];
     for kind in SurfaceKind::ALL {

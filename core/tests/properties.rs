@@ -119,6 +119,7 @@ fn params_strategy() -> impl Strategy<Value = Params> {
             smoothing: s,
             clamp_alpha2: c,
             offset,
+            ..Params::default()
         })
 }
 
@@ -225,7 +226,7 @@ proptest! {
         ns in wild_vec(),
         wi in wild_vec(),
     ) {
-        let p = Params { alpha, delta, smoothing, clamp_alpha2, offset: alpha };
+        let p = Params { alpha, delta, smoothing, clamp_alpha2, offset: alpha, ..Params::default() };
         let planar = t.g_planar(Point::new(x, y), &p);
         prop_assert!(in_unit(planar), "{t} planar ({x}, {y}) {p:?} = {planar}");
         let vector = t.g_vector(ng, ns, wi, &p);
@@ -362,6 +363,7 @@ fn grids_are_finite_and_in_range_at_the_size_limits() {
                     smoothing: false,
                     clamp_alpha2: false,
                     offset: 1.0,
+                    ..Params::default()
                 },
             ] {
                 let g = Field::new(t, p, Quantity::G).evaluate(size);

@@ -144,7 +144,8 @@ fn parameters(ui: &mut Ui, settings: &mut Settings) {
             let active = preset.matches(&settings.params);
             let name = match preset {
                 Preset::Paper => "Paper",
-                Preset::MoonRay => "MoonRay shipped",
+                Preset::MoonRay => "MoonRay (ISPC)",
+                Preset::MoonRayScalar => "MoonRay (C++)",
                 Preset::Eq3 => "Eq. 3",
             };
             if ui
@@ -156,6 +157,7 @@ fn parameters(ui: &mut Ui, settings: &mut Settings) {
             }
         }
     });
+    renderer_menu(ui, settings);
     ui.checkbox(&mut settings.params.smoothing, "Chiang smoothing")
         .on_hover_text("−g³ + g² + g, as published (chiang, sine). Off: the talk's Eq. 1.");
     let r = ui
@@ -257,4 +259,37 @@ fn actions(ui: &mut Ui) -> ControlActions {
         .on_hover_text("A self-contained shadow_terminator(ng, ns, wi) for the selected technique");
     });
     actions
+}
+
+/// Whose numbers the techniques give: the paper's framework, or a renderer's shipped code
+/// ([`terminator_core::renderer`]). A technique the renderer does not ship keeps the paper's
+/// formula, and the menu says which those are.
+fn renderer_menu(ui: &mut Ui, settings: &mut Settings) {
+    use terminator_core::renderer::Renderer;
+    ui.horizontal(|ui| {
+        let current = settings.params.renderer;
+        ComboBox::from_id_salt("renderer")
+            .selected_text(current.name())
+            .show_ui(ui, |ui| {
+                for r in Renderer::ALL {
+                    ui.selectable_value(&mut settings.params.renderer, r, r.name())
+                        .on_hover_text(r.source());
+                }
+            });
+        ui.label("Renderer");
+    });
+    let r = settings.params.renderer;
+    if r != Renderer::Paper {
+        let ships: Vec<&str> = r.ships().iter().map(|t| t.id()).collect();
+        ui.label(
+            RichText::new(format!(
+                "As {} ships it ({}): {}. Other techniques keep the paper's formula.",
+                r.name(),
+                r.source(),
+                ships.join(", ")
+            ))
+            .weak()
+            .small(),
+        );
+    }
 }

@@ -6,6 +6,7 @@
 mod common;
 
 mod errors;
+mod eval;
 mod export;
 mod extras;
 mod figure;
@@ -14,6 +15,7 @@ mod hostile;
 mod maps;
 mod mesh;
 mod metrics;
+mod renderers;
 mod sphere;
 mod techniques;
 mod user;

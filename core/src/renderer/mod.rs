@@ -10,7 +10,7 @@
 pub mod cycles;
 pub mod moonray;
 
-use crate::framework::Point;
+use crate::framework::{Cosines, Point};
 use crate::params::Params;
 use crate::technique::Technique;
 use crate::{Error, Result};
@@ -62,6 +62,18 @@ impl Dots {
             ns_wi: ns.dot(wi),
             sin_x: ng.cross(ns).length(),
         })
+    }
+
+    /// The dot products the shared cosines hold. Their cos y is clamped to [0, 1] and their
+    /// cos x to at least 0 (see [`Cosines::from_vectors`]): where Ns faces away from ωi (or from
+    /// Ng) the profile sees 0, which changes no rendered pixel (the BRDF is 0 there).
+    pub fn from_cosines(c: Cosines) -> Self {
+        Self {
+            ng_ns: c.cos_x,
+            ng_wi: c.cos_xy,
+            ns_wi: c.cos_y,
+            sin_x: c.sin_x,
+        }
     }
 
     /// The coplanar configuration of the framework's point (x, y): Ng·Ns = cos x,
@@ -133,6 +145,13 @@ impl Renderer {
                 Technique::ShadingOffset,
             ],
         }
+    }
+
+    /// Whether G of `t` comes from this renderer's own code: a renderer other than the paper
+    /// that ships `t`. (A technique a renderer does not ship keeps the paper's formula; the
+    /// command line refuses it with [`Renderer::check`].)
+    pub fn ships_own(self, t: Technique) -> bool {
+        self != Renderer::Paper && self.ships().contains(&t)
     }
 
     /// What the renderer calls each technique it ships, e.g. "shadow_terminator_fix = Custom".

@@ -68,6 +68,8 @@ impl Uses {
                 d.clamp_alpha2
             },
             offset: if of { params.offset } else { d.offset },
+            // A renderer's code may read what the paper's formula does not (its own constants).
+            renderer: params.renderer,
         }
     }
 

@@ -1,0 +1,773 @@
+//! `eval`: G for (Ng, Ns, ωi) triples a renderer dumped, read as CSV and written back as CSV or
+//! JSON with one column per technique, streamed in bounded memory. It is how a TD checks their
+//! renderer's numbers against the tool's.
+//!
+//! The input is CSV with exactly the header [`HEADER`] (whitespace around each name allowed),
+//! then one row per triple. Vectors need not be unit length: each is normalised; a zero vector,
+//! or a component that is not a finite number, is an error naming its row (and column). Rows
+//! are counted from 1 after the header. Blank lines are allowed only at the end. A line longer
+//! than [`MAX_LINE`] bytes is refused as soon as the bound is passed, never read whole.
+//!
+//! The output repeats the nine input columns, each value as parsed (the shortest text that
+//! reads back as the same `f32`), then G of each technique in a column named by its id:
+//! [`TechniqueRef::g_vector`] on the row's vectors, so under a renderer profile
+//! ([`Params::renderer`]) a built-in it ships gives [`crate::renderer::Renderer::g`] of the
+//! row's dot products.
+//!
+//! Streaming: the input is read in chunks of whole lines, at most [`CHUNK_BYTES`] each; while
+//! one chunk is split into lines, parsed, evaluated and formatted in parallel (rayon, pieces of
+//! about 192 KiB), the next is read on the calling thread; each chunk's output is written with
+//! a few large writes. Memory is bounded by two chunks and their output, never by the file. On
+//! a bad row, every row before it has been written, and nothing after.
+
+use crate::framework::Cosines;
+use crate::params::Params;
+use crate::technique_ref::TechniqueRef;
+use crate::text::excerpt;
+use crate::{Error, Result as CoreResult};
+use glam::Vec3;
+use rayon::prelude::*;
+use std::fmt;
+use std::io::{self, BufRead, ErrorKind, Read, Write};
+use std::path::Path;
+
+/// The input's columns, in order: Ng, Ns and ωi, x, y and z each.
+pub const COLUMNS: [&str; 9] = [
+    "ng_x", "ng_y", "ng_z", "ns_x", "ns_y", "ns_z", "wi_x", "wi_y", "wi_z",
+];
+
+/// The header the input must start with (whitespace around each name is allowed).
+pub const HEADER: &str = "ng_x,ng_y,ng_z,ns_x,ns_y,ns_z,wi_x,wi_y,wi_z";
+
+/// The longest input line accepted, in bytes (without its line ending).
+pub const MAX_LINE: usize = 4096;
+
+/// The most bytes read into one chunk (about 80 Ki rows of a typical dump). A chunk holds
+/// whole lines: the start of a line it cuts is carried into the next.
+pub const CHUNK_BYTES: usize = 8 << 20;
+
+/// How `eval` writes its rows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum EvalFormat {
+    /// CSV: the header, then one line per row.
+    #[default]
+    Csv,
+    /// A JSON array with one object per row (keys: the column names), one object a line.
+    Json,
+}
+
+/// Where in the input a mistake is, and what it is.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InputError {
+    /// The row, counted from 1 after the header; `None` for the header (or the empty input).
+    pub row: Option<u64>,
+    /// The column, where one value is at fault.
+    pub column: Option<&'static str>,
+    /// What is wrong, e.g. "'abc' is not a number".
+    pub message: String,
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.row, self.column) {
+            (None, _) => f.write_str(&self.message),
+            (Some(r), None) => write!(f, "row {r}: {}", self.message),
+            (Some(r), Some(c)) => write!(f, "row {r}, column {c}: {}", self.message),
+        }
+    }
+}
+
+/// Why [`eval_csv`] stopped.
+#[derive(Debug, thiserror::Error)]
+pub enum EvalError {
+    /// The input is not what `eval` reads: a usage error.
+    #[error("{0}")]
+    Input(InputError),
+    /// Reading the input failed.
+    #[error("cannot read the input: {0}")]
+    Read(io::Error),
+    /// Writing the output failed (a closed pipe shows as [`ErrorKind::BrokenPipe`]).
+    #[error("cannot write the output: {0}")]
+    Write(io::Error),
+}
+
+impl EvalError {
+    /// The core error for this failure, `input` being the file read (`None`: standard input):
+    /// [`Error::InvalidCsv`] (usage), [`Error::Read`] or [`Error::ReadStdin`], and
+    /// [`Error::WriteStdout`] (I/O).
+    pub fn into_error(self, input: Option<&Path>) -> Error {
+        match (self, input) {
+            (EvalError::Input(e), _) => Error::InvalidCsv {
+                input: input.map_or_else(
+                    || "standard input".to_owned(),
+                    |p| format!("'{}'", p.display()),
+                ),
+                message: e.to_string(),
+            },
+            (EvalError::Read(source), Some(path)) => Error::Read {
+                path: path.to_path_buf(),
+                source,
+            },
+            (EvalError::Read(source), None) => Error::ReadStdin(source),
+            (EvalError::Write(source), _) => Error::WriteStdout(source),
+        }
+    }
+}
+
+/// Checks that the techniques' columns are distinct from each other and from the input's (a
+/// user technique is named by its name), so every CSV column and JSON key is unique.
+pub fn check_columns(techniques: &[TechniqueRef]) -> CoreResult<()> {
+    for (k, t) in techniques.iter().enumerate() {
+        let id = t.id();
+        if COLUMNS.contains(&id) || techniques[..k].iter().any(|u| u.id() == id) {
+            return Err(Error::RepeatedColumn {
+                name: excerpt(id, 40),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Reads the CSV rows of `input` and writes, for each, its nine values and G of each of
+/// `techniques` under `params` to `output` as `format`; returns the number of rows written.
+/// See the [module documentation](self) for the input, the output and the bounds.
+///
+/// Pass `output` unbuffered or with a large buffer: each chunk is written with a few large
+/// writes. It is flushed at the end. Rows before a bad one are written before the error is
+/// returned.
+pub fn eval_csv(
+    mut input: impl BufRead,
+    mut output: impl Write,
+    techniques: &[TechniqueRef],
+    params: &Params,
+    format: EvalFormat,
+) -> Result<u64, EvalError> {
+    check_header(&read_header(&mut input)?)?;
+    let layout = Layout::new(techniques, format);
+    let mut sink = Sink::default();
+    output.write_all(&layout.start).map_err(EvalError::Write)?;
+    let mut reader = Reader {
+        input,
+        carry: Vec::new(),
+        eof: false,
+    };
+    let (mut chunk, mut next) = (Vec::new(), Vec::new());
+    let mut read = reader.fill(&mut chunk);
+    loop {
+        let too_long = match read {
+            Ok(too_long) => too_long,
+            Err(e) => return Err(e),
+        };
+        if chunk.is_empty() && !too_long {
+            break;
+        }
+        let more = !too_long && !reader.eof;
+        let (pieces, next_read) = std::thread::scope(|s| {
+            let work = s.spawn(|| process(&chunk, techniques, params, &layout));
+            let next_read = if more {
+                reader.fill(&mut next)
+            } else {
+                next.clear();
+                Ok(false)
+            };
+            let pieces = work
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (pieces, next_read)
+        });
+        sink.write(&mut output, pieces, format)?;
+        if too_long {
+            return Err(EvalError::Input(InputError {
+                row: Some(sink.lines + 1),
+                column: None,
+                message: format!("the line is longer than {MAX_LINE} bytes"),
+            }));
+        }
+        read = next_read;
+        std::mem::swap(&mut chunk, &mut next);
+    }
+    output
+        .write_all(layout.end(sink.rows))
+        .and_then(|()| output.flush())
+        .map_err(EvalError::Write)?;
+    Ok(sink.rows)
+}
+
+/// Reads the header line, at most [`MAX_LINE`] bytes of it, without its line ending.
+fn read_header<R: BufRead>(input: &mut R) -> Result<Vec<u8>, EvalError> {
+    let mut line = Vec::new();
+    Read::take(&mut *input, MAX_LINE as u64 + 1)
+        .read_until(b'\n', &mut line)
+        .map_err(EvalError::Read)?;
+    let ended = line.ends_with(b"\n");
+    if ended {
+        line.pop();
+    }
+    if !ended && line.len() > MAX_LINE {
+        return Err(EvalError::Input(InputError {
+            row: None,
+            column: None,
+            message: format!("the header line is longer than {MAX_LINE} bytes"),
+        }));
+    }
+    if line.is_empty() && !ended {
+        return Err(EvalError::Input(InputError {
+            row: None,
+            column: None,
+            message: format!(
+                "it is empty: expected the header {HEADER}, then one row per (Ng, Ns, ωi)"
+            ),
+        }));
+    }
+    Ok(line)
+}
+
+/// The header line's check: exactly [`COLUMNS`], whitespace around each allowed, after a
+/// UTF-8 byte-order mark if there is one.
+fn check_header(line: &[u8]) -> Result<(), EvalError> {
+    let line = line.strip_suffix(b"\r").unwrap_or(line);
+    let line = line.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(line);
+    let text = String::from_utf8_lossy(line);
+    let names: Vec<&str> = text.split(',').map(str::trim).collect();
+    if names != COLUMNS {
+        return Err(EvalError::Input(InputError {
+            row: None,
+            column: None,
+            message: format!(
+                "the header must be {HEADER} (spaces around names allowed), got '{}'",
+                excerpt(&text, 80)
+            ),
+        }));
+    }
+    Ok(())
+}
+
+/// Reads the input in chunks of whole lines.
+struct Reader<R> {
+    /// The input.
+    input: R,
+    /// The start of a line that the last chunk cut.
+    carry: Vec<u8>,
+    /// Whether the input has ended.
+    eof: bool,
+}
+
+impl<R: BufRead> Reader<R> {
+    /// Replaces `chunk` with the next whole lines: about [`CHUNK_BYTES`] of them, or the rest
+    /// of the input. Returns `true` if it stopped at a line longer than [`MAX_LINE`] bytes (as
+    /// soon as the bound was passed), `chunk` then holding the lines before it.
+    fn fill(&mut self, chunk: &mut Vec<u8>) -> Result<bool, EvalError> {
+        chunk.clear();
+        chunk.append(&mut self.carry);
+        let mut line_start = 0;
+        while chunk.len() < CHUNK_BYTES && !self.eof {
+            let buf = match self.input.fill_buf() {
+                Ok(buf) => buf,
+                Err(e) if e.kind() == ErrorKind::Interrupted => continue,
+                Err(e) => return Err(EvalError::Read(e)),
+            };
+            if buf.is_empty() {
+                self.eof = true;
+                break;
+            }
+            let n = buf.len().min(CHUNK_BYTES - chunk.len());
+            let old = chunk.len();
+            chunk.extend_from_slice(&buf[..n]);
+            self.input.consume(n);
+            if let Some(i) = memchr::memrchr(b'\n', &chunk[old..]) {
+                line_start = old + i + 1;
+            }
+            if chunk.len() - line_start > MAX_LINE {
+                chunk.truncate(line_start);
+                return Ok(true);
+            }
+        }
+        if !self.eof {
+            self.carry.extend_from_slice(&chunk[line_start..]);
+            chunk.truncate(line_start);
+        }
+        Ok(false)
+    }
+}
+
+/// The fixed text around the values: what starts the output, each value's prefix, each row's
+/// end, and what ends it.
+struct Layout {
+    format: EvalFormat,
+    /// What the output starts with: the CSV header, or `[`.
+    start: Vec<u8>,
+    /// The text before each value of a row (its key in JSON), input columns first.
+    before: Vec<Vec<u8>>,
+    /// The text after each row.
+    row_end: &'static [u8],
+}
+
+impl Layout {
+    fn new(techniques: &[TechniqueRef], format: EvalFormat) -> Self {
+        let names: Vec<&str> = COLUMNS
+            .iter()
+            .copied()
+            .chain(techniques.iter().map(TechniqueRef::id))
+            .collect();
+        match format {
+            EvalFormat::Csv => {
+                let header: Vec<String> = names.iter().map(|n| csv_field(n)).collect();
+                let before = (0..names.len())
+                    .map(|k| if k == 0 { vec![] } else { b",".to_vec() })
+                    .collect();
+                Self {
+                    format,
+                    start: format!("{}\n", header.join(",")).into_bytes(),
+                    before,
+                    row_end: b"\n",
+                }
+            }
+            EvalFormat::Json => {
+                let before = names
+                    .iter()
+                    .enumerate()
+                    .map(|(k, n)| {
+                        let lead = if k == 0 { ",\n{" } else { "," };
+                        format!("{lead}{}:", json_string(n)).into_bytes()
+                    })
+                    .collect();
+                Self {
+                    format,
+                    start: b"[".to_vec(),
+                    before,
+                    row_end: b"}",
+                }
+            }
+        }
+    }
+
+    /// What ends the output after `rows` rows.
+    fn end(&self, rows: u64) -> &'static [u8] {
+        match (self.format, rows) {
+            (EvalFormat::Csv, _) => b"",
+            (EvalFormat::Json, 0) => b"]\n",
+            (EvalFormat::Json, _) => b"\n]\n",
+        }
+    }
+}
+
+/// A CSV field: as it is, or quoted (RFC 4180) if it holds a comma, a quote or a line break.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_owned()
+    }
+}
+
+/// A JSON string literal of `s` (RFC 8259: quote, backslash and control characters escaped).
+fn json_string(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if u32::from(c) < 0x20 => out.push_str(&format!("\\u{:04x}", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// Why a piece stopped before its end.
+enum Stop {
+    /// A bad row (its row counted from 1 in the piece).
+    Bad(InputError),
+    /// Every line from this one (counted from 1 in the piece) to the piece's end is blank.
+    BlankFrom(u64),
+}
+
+/// The output of one piece of a chunk: its rows' text, how many lines it read and how many
+/// rows it wrote, and where it stopped.
+struct Piece {
+    out: Vec<u8>,
+    lines: u64,
+    rows: u64,
+    stop: Option<Stop>,
+}
+
+/// The bytes of a chunk each parallel piece takes (whole lines, so a little more).
+const PIECE_BYTES: usize = 192 << 10;
+
+/// Parses, evaluates and formats a chunk of whole lines, in pieces of about [`PIECE_BYTES`]
+/// over rayon.
+fn process(
+    chunk: &[u8],
+    techniques: &[TechniqueRef],
+    params: &Params,
+    layout: &Layout,
+) -> Vec<Piece> {
+    let mut ranges = Vec::new();
+    let mut start = 0;
+    while start < chunk.len() {
+        let end = (start + PIECE_BYTES).min(chunk.len());
+        let end = memchr::memchr(b'\n', &chunk[end..]).map_or(chunk.len(), |i| end + i + 1);
+        ranges.push(start..end);
+        start = end;
+    }
+    ranges
+        .into_par_iter()
+        .map(|r| piece(&chunk[r], techniques, params, layout))
+        .collect()
+}
+
+/// One row's values as parsed, and its three vectors normalised.
+struct Row {
+    values: [f32; 9],
+    unit: [Vec3; 3],
+}
+
+/// The whole lines `text`: parsed up to the first bad one, evaluated and formatted.
+fn piece(text: &[u8], techniques: &[TechniqueRef], params: &Params, layout: &Layout) -> Piece {
+    let mut rows = Vec::with_capacity(text.len() / 64);
+    let (mut stop, mut blank) = (None, None);
+    let (mut pos, mut lines) = (0, 0u64);
+    while pos < text.len() {
+        let end = memchr::memchr(b'\n', &text[pos..]).map_or(text.len(), |i| pos + i);
+        let line = &text[pos..end];
+        let line = line.strip_suffix(b"\r").unwrap_or(line);
+        pos = end + 1;
+        lines += 1;
+        if line.iter().all(u8::is_ascii_whitespace) {
+            blank = blank.or(Some(lines));
+            continue;
+        }
+        let parsed = match blank {
+            Some(b) => Err(blank_before_rows(b)),
+            None if line.len() > MAX_LINE => Err(InputError {
+                row: Some(lines),
+                column: None,
+                message: format!("the line is longer than {MAX_LINE} bytes"),
+            }),
+            None => parse_row(line, lines),
+        };
+        match parsed {
+            Ok(r) => rows.push(r),
+            Err(e) => {
+                stop = Some(Stop::Bad(e));
+                break;
+            }
+        }
+    }
+    if stop.is_none() {
+        stop = blank.map(Stop::BlankFrom);
+    }
+    let g = evaluate(&rows, techniques, params);
+    Piece {
+        out: format_rows(&rows, &g, layout),
+        lines,
+        rows: rows.len() as u64,
+        stop,
+    }
+}
+
+/// The error for a blank line at `row` that more rows follow.
+fn blank_before_rows(row: u64) -> InputError {
+    InputError {
+        row: Some(row),
+        column: None,
+        message: "blank line before more rows (only blank lines at the end are allowed)".into(),
+    }
+}
+
+/// Parses one row: nine finite numbers, no vector zero.
+fn parse_row(line: &[u8], row: u64) -> Result<Row, InputError> {
+    let bad = |column, message| InputError {
+        row: Some(row),
+        column,
+        message,
+    };
+    let text = std::str::from_utf8(line).map_err(|_| bad(None, "it is not UTF-8 text".into()))?;
+    let mut values = [0.0f32; 9];
+    let (bytes, mut start, mut count) = (text.as_bytes(), 0, 0);
+    while start <= bytes.len() {
+        let end = bytes[start..]
+            .iter()
+            .position(|&b| b == b',')
+            .map_or(bytes.len(), |i| start + i);
+        if count < 9 {
+            let field = text[start..end].trim_matches([' ', '\t']);
+            values[count] = parse_value(field).map_err(|m| bad(Some(COLUMNS[count]), m))?;
+        }
+        count += 1;
+        start = end + 1;
+    }
+    if count != 9 {
+        return Err(bad(None, format!("{count} values, expected 9 ({HEADER})")));
+    }
+    let mut unit = [Vec3::ZERO; 3];
+    for (k, name) in ["ng", "ns", "wi"].into_iter().enumerate() {
+        let v = Vec3::from_slice(&values[3 * k..3 * k + 3]);
+        unit[k] = normalise(v).ok_or_else(|| bad(None, format!("{name} is zero")))?;
+    }
+    Ok(Row { values, unit })
+}
+
+/// One value: a finite number; `Err` says what it is instead.
+fn parse_value(field: &str) -> Result<f32, String> {
+    if field.is_empty() {
+        return Err("the value is empty, expected a number".into());
+    }
+    if let Some(v) = parse_fast(field.as_bytes()) {
+        return Ok(v);
+    }
+    match field.parse::<f32>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("'{}' is not a finite number", excerpt(field, 40))),
+        Err(_) => Err(format!("'{}' is not a number", excerpt(field, 40))),
+    }
+}
+
+/// A decimal number of at most 19 significant digits and a decimal exponent of at most 22
+/// either way (what renderers dump), parsed exactly as `str::parse::<f32>` does but faster:
+/// Clinger's fast path (Clinger 1990, "How to Read Floating Point Numbers Accurately": an
+/// integer below 2⁵³ times or over an exact power of ten is one correctly rounded f64
+/// operation), then rounded to f32. Rounding twice is exact unless the f64 lands exactly on a
+/// midpoint between two f32s (midpoints are f64 numbers, so rounding to f64 cannot cross one);
+/// then, and for anything else, it returns `None` and the caller uses the standard library.
+fn parse_fast(s: &[u8]) -> Option<f32> {
+    const POW10: [f64; 23] = [
+        1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+        1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+    ];
+    let (negative, mut s) = match s.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        Some((b'+', rest)) => (false, rest),
+        _ => (false, s),
+    };
+    let (mut m, mut digits, mut exp, mut any) = (0u64, 0u32, 0i32, false);
+    let mut seen_dot = false;
+    while let Some((&c, rest)) = s.split_first() {
+        match c {
+            b'0'..=b'9' => {
+                any = true;
+                if m > 0 || c != b'0' {
+                    digits += 1;
+                    if digits > 19 {
+                        return None;
+                    }
+                }
+                m = m * 10 + u64::from(c - b'0');
+                exp -= i32::from(seen_dot);
+            }
+            b'.' if !seen_dot => seen_dot = true,
+            _ => break,
+        }
+        s = rest;
+    }
+    if !any {
+        return None;
+    }
+    if let Some((b'e' | b'E', rest)) = s.split_first() {
+        let (sign, mut rest) = match rest.split_first() {
+            Some((b'-', r)) => (-1, r),
+            Some((b'+', r)) => (1, r),
+            _ => (1, rest),
+        };
+        let mut e = 0i32;
+        let mut any = false;
+        while let Some((&c @ b'0'..=b'9', r)) = rest.split_first() {
+            e = (e * 10 + i32::from(c - b'0')).min(10_000);
+            any = true;
+            rest = r;
+        }
+        if !any {
+            return None;
+        }
+        exp += sign * e;
+        s = rest;
+    }
+    if !s.is_empty() || m >= 1 << 53 {
+        return None;
+    }
+    let v = if m == 0 {
+        0.0
+    } else if (0..=22).contains(&exp) {
+        m as f64 * POW10[exp as usize]
+    } else if (-22..0).contains(&exp) {
+        m as f64 / POW10[(-exp) as usize]
+    } else {
+        return None;
+    };
+    if v.to_bits() & ((1 << 29) - 1) == 1 << 28 {
+        return None;
+    }
+    let v = v as f32;
+    Some(if negative { -v } else { v })
+}
+
+/// `v` at unit length, scaled first so that neither a huge nor a tiny finite vector overflows
+/// or underflows; `None` for the zero vector.
+fn normalise(v: Vec3) -> Option<Vec3> {
+    let m = v.abs().max_element();
+    (m > 0.0).then(|| (v / m).normalize())
+}
+
+/// G of each technique for each row: technique-major, `rows.len()` values each. A built-in
+/// whose renderer profile has its own code runs [`TechniqueRef::g_vector`] row by row;
+/// everything else runs over the rows' cosines at once ([`TechniqueRef::g_many`]), the same
+/// values as `g_vector`.
+fn evaluate(rows: &[Row], techniques: &[TechniqueRef], params: &Params) -> Vec<Vec<f32>> {
+    let cosines: Vec<Cosines> = rows
+        .iter()
+        .map(|r| {
+            let [ng, ns, wi] = r.unit;
+            Cosines::from_vectors(ng, ns, wi).expect("parse_row gives unit vectors")
+        })
+        .collect();
+    techniques
+        .iter()
+        .map(|t| {
+            let mut g = vec![0.0; rows.len()];
+            match t.builtin() {
+                Some(b) if params.renderer.ships_own(b) => {
+                    for (g, r) in g.iter_mut().zip(rows) {
+                        let [ng, ns, wi] = r.unit;
+                        *g = t.g_vector(ng, ns, wi, params);
+                    }
+                }
+                _ => t.g_many(&cosines, params, &mut g),
+            }
+            g
+        })
+        .collect()
+}
+
+/// The rows' text: each value after its prefix, shortest round-trip (zmij), then the row's end.
+fn format_rows(rows: &[Row], g: &[Vec<f32>], layout: &Layout) -> Vec<u8> {
+    let mut out = Vec::with_capacity(rows.len() * (12 * (9 + g.len()) + 8));
+    let mut buf = zmij::Buffer::new();
+    for (k, r) in rows.iter().enumerate() {
+        let values = r.values.iter().copied().chain(g.iter().map(|g| g[k]));
+        for (before, v) in layout.before.iter().zip(values) {
+            match before.as_slice() {
+                [] => {}
+                [b] => out.push(*b),
+                b => out.extend_from_slice(b),
+            }
+            out.extend_from_slice(buf.format(v).as_bytes());
+        }
+        out.extend_from_slice(layout.row_end);
+    }
+    out
+}
+
+/// Writes pieces in order and tracks what crosses them: the lines read and rows written, and a
+/// blank line that must be followed by blank lines only.
+#[derive(Default)]
+struct Sink {
+    lines: u64,
+    rows: u64,
+    blank: Option<u64>,
+}
+
+impl Sink {
+    /// Writes the pieces' rows up to the first problem, which it returns with its row counted
+    /// from the header.
+    fn write(
+        &mut self,
+        output: &mut impl Write,
+        pieces: Vec<Piece>,
+        format: EvalFormat,
+    ) -> Result<(), EvalError> {
+        for p in pieces {
+            if let Some(b) = self.blank {
+                let all_blank = matches!(p.stop, Some(Stop::BlankFrom(1)));
+                if p.rows > 0 || !all_blank {
+                    return Err(EvalError::Input(blank_before_rows(b)));
+                }
+                self.lines += p.lines;
+                continue;
+            }
+            // JSON: every row starts ",\n{"; the first row of the output drops the comma.
+            let skip = usize::from(format == EvalFormat::Json && self.rows == 0 && p.rows > 0);
+            output.write_all(&p.out[skip..]).map_err(EvalError::Write)?;
+            self.rows += p.rows;
+            match p.stop {
+                Some(Stop::Bad(mut e)) => {
+                    e.row = e.row.map(|r| r + self.lines);
+                    return Err(EvalError::Input(e));
+                }
+                Some(Stop::BlankFrom(r)) => self.blank = Some(self.lines + r),
+                None => {}
+            }
+            self.lines += p.lines;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The fast path agrees with the standard library bit for bit wherever it answers.
+    #[test]
+    fn fast_parse_is_exact() {
+        let fixed = [
+            "0",
+            "-0",
+            "+0.0",
+            "1",
+            "0.1",
+            "-0.5",
+            "1.5e3",
+            "2E-7",
+            ".5",
+            "5.",
+            "123456789",
+            "0.83712345",
+            "3.4028235e38",
+            "1.1754944e-38",
+            "9007199254740991",
+            "0000.0001",
+            "1e22",
+            "1e-22",
+            "16777217",
+            "33554431",
+            "1.00000005960464477539",
+        ];
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut cases: Vec<String> = fixed.iter().map(|s| (*s).to_owned()).collect();
+        for _ in 0..200_000 {
+            let r = next();
+            let v = f32::from_bits(r as u32);
+            if v.is_finite() {
+                cases.push(v.to_string());
+                cases.push(format!("{v:e}"));
+                cases.push(format!("{:.9}", v));
+            }
+            let digits = (r >> 32) % 10_000_000_000;
+            let e = ((r >> 48) % 30) as i32 - 15;
+            cases.push(format!("{digits}e{e}"));
+            cases.push(format!("-0.{digits:010}"));
+        }
+        let mut fast = 0;
+        for c in &cases {
+            let want: f32 = c.parse().unwrap();
+            if let Some(got) = parse_fast(c.as_bytes()) {
+                assert_eq!(got.to_bits(), want.to_bits(), "{c}");
+                fast += 1;
+            }
+        }
+        assert!(fast > cases.len() / 2, "{fast} of {}", cases.len());
+        for bad in [
+            "", "-", ".", "e5", "1e", "1e+", "1..2", "1,2", "inf", "NaN", "0x10", "1 ",
+        ] {
+            assert_eq!(parse_fast(bad.as_bytes()), None, "{bad}");
+        }
+    }
+}

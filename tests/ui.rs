@@ -968,3 +968,21 @@ fn the_map_buttons_open_the_file_dialog() {
     h.run();
     assert_eq!(h.query_all_by_label("Normal map…").count(), 0);
 }
+
+#[test]
+fn under_a_renderer_the_readout_shows_the_papers_value_beside_the_renderers() {
+    let mut app = ExplorerApp::default();
+    app.settings.params.renderer = terminator_core::renderer::Renderer::MoonRay;
+    // In DreamWorks' band at x = 0.6: MoonRay's fixed constants and the paper's α, δ differ.
+    app.settings.pinned = Some((0.6, 0.95));
+    let mut h = harness(app);
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("(paper ").count() >= 1,
+        "the paper's value beside MoonRay's"
+    );
+    assert!(h.query_all_by_label_contains("As MoonRay (ISPC) ships it").count() >= 1);
+    h.state_mut().settings.params.renderer = terminator_core::renderer::Renderer::Paper;
+    h.run();
+    assert_eq!(h.query_all_by_label_contains("(paper ").count(), 0);
+}

@@ -471,3 +471,28 @@ fn columns_must_be_distinct() {
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v[0]["a,\"b\""], serde_json::json!(1.0));
 }
+
+/// Rows per second on 1 M generated rows, one technique, best of five; run in release with
+/// `cargo test --release -p terminator-core --test eval -- --ignored --nocapture speed`.
+#[test]
+#[ignore = "a timing, for release builds"]
+fn speed() {
+    let triples = random_triples(1_000_000);
+    let input = csv(&triples, [1.0, 2.0, 0.5]);
+    let t = [Technique::DreamWorks.into()];
+    let p = Params::default();
+    let best = (0..5)
+        .map(|_| {
+            let start = Instant::now();
+            eval_csv(input.as_bytes(), std::io::sink(), &t, &p, EvalFormat::Csv).unwrap();
+            start.elapsed()
+        })
+        .min()
+        .unwrap();
+    let rate = triples.len() as f64 / best.as_secs_f64();
+    println!(
+        "eval: {:.2} M rows/s ({} rows in {best:?})",
+        rate / 1e6,
+        triples.len()
+    );
+}

@@ -1,10 +1,12 @@
-//! The hover readout: the point in radians and degrees and every technique's value there.
+//! The hover readout: the point in radians and degrees and every technique's value there (under
+//! a renderer profile, the paper's value beside the renderer's where they differ).
 
 use super::palette::technique_color;
 use super::state::Settings;
 use super::ticks::rad_deg;
 use egui::{Grid, RichText, Ui};
-use terminator_core::Point;
+use terminator_core::renderer::Renderer;
+use terminator_core::{Params, Point};
 
 /// Draws the readout for `at`, or a hint when there is no point.
 pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: bool) {
@@ -33,11 +35,28 @@ pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: b
             ui.label("x + y");
             ui.label(rad_deg(p.x + p.y));
             ui.end_row();
+            let params = &settings.params;
+            let paper = Params {
+                renderer: Renderer::Paper,
+                ..*params
+            };
             for id in settings.all_techniques() {
                 let t = settings.resolve(id);
-                let v = t.value_planar(settings.quantity, p, &settings.params);
+                let v = t.value_planar(settings.quantity, p, params);
                 ui.label(RichText::new(t.name()).color(technique_color(id)));
-                ui.label(format!("{v:.4}"));
+                // Under a renderer, the paper's value beside the renderer's where they differ.
+                let own = t.builtin().is_some_and(|b| params.renderer.ships_own(b));
+                let w = t.value_planar(settings.quantity, p, &paper);
+                if own && (v - w).abs() >= 5e-5 {
+                    ui.label(format!("{v:.4} (paper {w:.4})"))
+                        .on_hover_text(format!(
+                            "{} as {} ships it; the paper's formula gives {w:.6}",
+                            t.name(),
+                            params.renderer.name()
+                        ));
+                } else {
+                    ui.label(format!("{v:.4}"));
+                }
                 ui.end_row();
             }
         });

@@ -20,6 +20,7 @@ fn variants() -> [Params; 2] {
             smoothing: false,
             clamp_alpha2: false,
             offset: 0.9,
+            ..Params::default()
         },
     ]
 }

@@ -981,7 +981,11 @@ fn under_a_renderer_the_readout_shows_the_papers_value_beside_the_renderers() {
         h.query_all_by_label_contains("(paper ").count() >= 1,
         "the paper's value beside MoonRay's"
     );
-    assert!(h.query_all_by_label_contains("As MoonRay (ISPC) ships it").count() >= 1);
+    assert!(
+        h.query_all_by_label_contains("As MoonRay (ISPC) ships it")
+            .count()
+            >= 1
+    );
     h.state_mut().settings.params.renderer = terminator_core::renderer::Renderer::Paper;
     h.run();
     assert_eq!(h.query_all_by_label_contains("(paper ").count(), 0);

@@ -8,6 +8,7 @@
 #![allow(clippy::unwrap_used)]
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use std::f32::consts::FRAC_PI_2;
 use std::fmt::Write;
 use terminator_core::eval::{EvalFormat, HEADER, eval_csv};
 use terminator_core::{Params, Technique, TechniqueRef};
@@ -29,7 +30,7 @@ fn input(rows: usize) -> Vec<u8> {
         (state >> 40) as f32 / (1u64 << 24) as f32
     };
     for _ in 0..rows {
-        let (x, y) = (next() * 1.57, next() * 3.14 - 1.57);
+        let (x, y) = (next() * FRAC_PI_2, (next() * 2.0 - 1.0) * FRAC_PI_2);
         let (tilt, len) = (next() * 0.2 - 0.1, 0.5 + 1.5 * next());
         let v = [
             0.0,

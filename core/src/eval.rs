@@ -154,10 +154,7 @@ pub fn eval_csv(
     let (mut chunk, mut next) = (Vec::new(), Vec::new());
     let mut read = reader.fill(&mut chunk);
     loop {
-        let too_long = match read {
-            Ok(too_long) => too_long,
-            Err(e) => return Err(e),
-        };
+        let too_long = read?;
         if chunk.is_empty() && !too_long {
             break;
         }
@@ -642,21 +639,30 @@ fn evaluate(rows: &[Row], techniques: &[TechniqueRef], params: &Params) -> Vec<V
 
 /// The rows' text: each value after its prefix, shortest round-trip (zmij), then the row's end.
 fn format_rows(rows: &[Row], g: &[Vec<f32>], layout: &Layout) -> Vec<u8> {
-    let mut out = Vec::with_capacity(rows.len() * (12 * (9 + g.len()) + 8));
+    let mut out = Vec::with_capacity(rows.len() * (16 * (9 + g.len()) + 8));
     let mut buf = zmij::Buffer::new();
+    let (inputs, outputs) = layout.before.split_at(9);
     for (k, r) in rows.iter().enumerate() {
-        let values = r.values.iter().copied().chain(g.iter().map(|g| g[k]));
-        for (before, v) in layout.before.iter().zip(values) {
-            match before.as_slice() {
-                [] => {}
-                [b] => out.push(*b),
-                b => out.extend_from_slice(b),
-            }
-            out.extend_from_slice(buf.format(v).as_bytes());
+        for (before, v) in inputs.iter().zip(r.values) {
+            put_value(&mut out, before, &mut buf, v);
+        }
+        for (before, g) in outputs.iter().zip(g) {
+            put_value(&mut out, before, &mut buf, g[k]);
         }
         out.extend_from_slice(layout.row_end);
     }
     out
+}
+
+/// Appends `before` (a CSV comma is pushed, not copied), then `v` as zmij writes it.
+#[inline]
+fn put_value(out: &mut Vec<u8>, before: &[u8], buf: &mut zmij::Buffer, v: f32) {
+    match before {
+        [] => {}
+        [b] => out.push(*b),
+        b => out.extend_from_slice(b),
+    }
+    out.extend_from_slice(buf.format(v).as_bytes());
 }
 
 /// Writes pieces in order and tracks what crosses them: the lines read and rows written, and a

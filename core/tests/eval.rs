@@ -198,7 +198,7 @@ fn a_user_technique_reads_the_rows_cosines() {
     let p = Params::default();
     let rows = rows(&run(
         &csv(&triples, [1.0; 3]),
-        &[t.clone()],
+        std::slice::from_ref(&t),
         &p,
         EvalFormat::Csv,
     ));
@@ -327,11 +327,9 @@ fn malformed_input_names_its_row_and_column() {
 
 #[test]
 fn spaces_crlf_a_bom_and_trailing_blank_lines_are_fine() {
-    let input = format!(
-        "\u{feff} ng_x , ng_y,ng_z,ns_x,ns_y,ns_z,wi_x,wi_y,\twi_z\r\n0,2,0,0,1,0,0,1,0\r\n1,1,0,1,1,0,0,1,0\r\n\r\n  \n\n"
-    );
+    let input = "\u{feff} ng_x , ng_y,ng_z,ns_x,ns_y,ns_z,wi_x,wi_y,\twi_z\r\n0,2,0,0,1,0,0,1,0\r\n1,1,0,1,1,0,0,1,0\r\n\r\n  \n\n";
     let out = run(
-        &input,
+        input,
         &[Technique::Harsh.into()],
         &Params::default(),
         EvalFormat::Csv,

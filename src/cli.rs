@@ -225,13 +225,51 @@ fn check_used(user: &Option<UserRef>, picked: &[&TechniqueRef]) -> Result<(), Er
     }
 }
 
-/// Refuses a built-in technique the chosen renderer does not ship (the error lists what it
-/// does ship); a user technique is the user's own under any renderer.
-fn check_shipped(params: &Params, picked: &[&TechniqueRef]) -> Result<(), Error> {
-    picked
-        .iter()
-        .filter_map(|t| t.builtin())
-        .try_for_each(|t| params.renderer.check(t))
+impl ParamArgs {
+    /// Under a renderer profile: refuses a built-in technique the renderer does not ship (the
+    /// error lists what it does ship; a user technique is the user's own under any renderer),
+    /// and an option given that none of `picked` reads there. The renderers' code has its
+    /// constants built in: only a user technique reads α and δ, and only Cycles'
+    /// shading-offset reads --offset.
+    pub fn check_profile(&self, params: &Params, picked: &[&TechniqueRef]) -> Result<(), Error> {
+        let r = params.renderer;
+        if r == Renderer::Paper {
+            return Ok(());
+        }
+        for t in picked.iter().filter_map(|t| t.builtin()) {
+            r.check(t)?;
+        }
+        let angles = picked
+            .iter()
+            .any(|t| t.user().is_some_and(|u| u.technique.reads_alpha_delta()));
+        let offset = r == Renderer::Cycles
+            && picked
+                .iter()
+                .any(|t| t.builtin() == Some(Technique::ShadingOffset));
+        const CONSTANTS: &str =
+            "the renderer's code has its constants built in (only a user technique reads α and δ)";
+        const OPTIONS: &str = "the renderer's code has no such option";
+        const OFFSET: &str = "only Cycles' shading-offset reads it";
+        let given = [
+            ("--alpha", self.alpha.is_some(), angles, CONSTANTS),
+            ("--delta", self.delta.is_some(), angles, CONSTANTS),
+            ("--preset", self.preset.is_some(), angles, CONSTANTS),
+            ("--no-smoothing", self.no_smoothing, false, OPTIONS),
+            ("--no-clamp", self.no_clamp, false, OPTIONS),
+            ("--offset", self.offset.is_some(), offset, OFFSET),
+        ];
+        match given
+            .into_iter()
+            .find(|(_, given, read, _)| *given && !read)
+        {
+            Some((option, _, _, why)) => Err(Error::IgnoredUnderRenderer {
+                option,
+                renderer: r.id(),
+                why,
+            }),
+            None => Ok(()),
+        }
+    }
 }
 
 /// The panels (a)… (and with `extras` the others, then the user's technique), keeping under a
@@ -367,8 +405,14 @@ pub struct MetricsArgs {
 #[derive(serde::Serialize)]
 struct MetricsRow {
     technique: String,
-    alpha: f32,
-    delta: f32,
+    /// The renderer profile, when not the paper's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    renderer: Option<&'static str>,
+    /// α and δ, where the technique reads them (under a renderer profile, user techniques only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    alpha: Option<f32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    delta: Option<f32>,
     #[serde(flatten)]
     metrics: metrics::Metrics,
 }
@@ -383,11 +427,16 @@ pub fn metrics_report(
 ) -> String {
     let rows: Vec<MetricsRow> = techniques
         .iter()
-        .map(|t| MetricsRow {
-            technique: t.id().to_owned(),
-            alpha: params.alpha,
-            delta: params.delta,
-            metrics: metrics::compute(t, params, size, guard),
+        .map(|t| {
+            let paper = params.renderer == Renderer::Paper;
+            let angles = paper || t.user().is_some_and(|u| u.technique.reads_alpha_delta());
+            MetricsRow {
+                technique: t.id().to_owned(),
+                renderer: (!paper).then(|| params.renderer.id()),
+                alpha: angles.then_some(params.alpha),
+                delta: angles.then_some(params.delta),
+                metrics: metrics::compute(t, params, size, guard),
+            }
         })
         .collect();
     if json {
@@ -397,9 +446,21 @@ pub fn metrics_report(
         .iter()
         .map(|r| r.technique.chars().count())
         .fold(12, usize::max);
+    let angles = if params.renderer == Renderer::Paper {
+        format!("alpha = {} rad, delta = {} rad", params.alpha, params.delta)
+    } else {
+        let mut a = format!("as {} ships it", params.renderer.name());
+        if rows.iter().any(|r| r.alpha.is_some()) {
+            a += &format!(
+                " (user techniques: alpha = {} rad, delta = {} rad)",
+                params.alpha, params.delta
+            );
+        }
+        a
+    };
     let mut out = format!(
-        "alpha = {} rad, delta = {} rad, guard = {guard} rad, grid {size}\n\n{:<width$}",
-        params.alpha, params.delta, "technique"
+        "{angles}, guard = {guard} rad, grid {size}\n\n{:<width$}",
+        "technique"
     );
     for m in metrics::Metric::ALL {
         out += &format!(" {:>23}", m.name());
@@ -656,7 +717,7 @@ fn export(a: ExportArgs) -> Result<(), Error> {
     let user = a.user.user()?;
     let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
     check_used(&user, &[&technique])?;
-    check_shipped(&params, &[&technique])?;
+    a.params.check_profile(&params, &[&technique])?;
     let field = Field::new(&technique, params, a.quantity);
     let (format, clamped) = export::export_grid(&a.out, &field, a.size, a.colormap)?;
     println!(
@@ -699,7 +760,8 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
         }
     };
     check_used(&user, &montage.techniques.iter().collect::<Vec<_>>())?;
-    check_shipped(&p, &montage.techniques.iter().collect::<Vec<_>>())?;
+    a.params
+        .check_profile(&p, &montage.techniques.iter().collect::<Vec<_>>())?;
     let clamped = export::export_montage(&a.out, &montage)?;
     let cells = if format == export::Format::Csv {
         "cells"
@@ -738,7 +800,8 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
         (true, _) => panels_for(&params, a.extras, user.as_ref()),
     };
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-    check_shipped(&params, &techniques.iter().collect::<Vec<_>>())?;
+    a.params
+        .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
     let options = export::sphere::SphereOptions {
         close_ups: !a.no_close_up,
     };
@@ -809,7 +872,8 @@ fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
         vec![pick.resolve(user.as_ref())?]
     };
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-    check_shipped(&params, &techniques.iter().collect::<Vec<_>>())?;
+    a.params
+        .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
     metrics::validate_guard(a.guard)?;
     let size = GridSize::square(a.size)?;
     print!(
@@ -829,12 +893,7 @@ fn snippet_command(a: SnippetArgs) -> Result<(), Error> {
     let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
     check_used(&user, &[&technique])?;
     let params = a.params.params()?;
-    if params.renderer != Renderer::Paper {
-        return Err(Error::OptionNotAllowed {
-            option: "--renderer",
-            allowed: "not with snippet yet: snippets print the framework's formulas",
-        });
-    }
+    a.params.check_profile(&params, &[&technique])?;
     let code = snippet::snippet(&technique, &params, a.lang);
     match &a.out {
         Some(path) => {

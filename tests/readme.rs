@@ -11,6 +11,7 @@ mod common;
 
 use common::{run, stderr};
 use std::path::Path;
+use terminator_core::eval::HEADER;
 
 fn readme() -> String {
     std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap()
@@ -99,6 +100,20 @@ fn commands(block: &str) -> Vec<Vec<String>> {
         .collect()
 }
 
+/// The arguments without a shell's `< FILE` and `> FILE`, and those two files.
+fn redirections(args: Vec<String>) -> (Vec<String>, Option<String>, Option<String>) {
+    let (mut rest, mut stdin, mut stdout) = (Vec::new(), None, None);
+    let mut it = args.into_iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "<" => stdin = it.next(),
+            ">" => stdout = it.next(),
+            _ => rest.push(a),
+        }
+    }
+    (rest, stdin, stdout)
+}
+
 #[test]
 fn every_example_command_runs() {
     let readme = readme();
@@ -119,22 +134,34 @@ fn every_example_command_runs() {
         dir.path().join("my-asset.glb"),
     )
     .unwrap();
+    // A renderer's dump for the `eval` examples.
+    std::fs::write(
+        dir.path().join("dump.csv"),
+        format!("{HEADER}\n0,0,1,0.3,0,1,0.9,0,0.2\n0,0,2,0,0,1,0,0.5,1\n"),
+    )
+    .unwrap();
     let mut ran = 0;
     for marker in [
         "from a checkout.) Examples:",
         "`--bump-map FILE` reads a grayscale",
         "`render --mesh FILE` ray traces your OBJ or",
+        "A TD dumps (Ng, Ns, ωi) from their renderer",
     ] {
         for args in commands(&block_after(&readme, marker)) {
-            let args = quick(args);
-            let o = common::bin()
-                .args(&args)
-                .current_dir(dir.path())
-                .output()
-                .unwrap();
+            let (args, stdin, stdout) = redirections(quick(args));
+            let mut cmd = common::bin();
+            cmd.args(&args).current_dir(dir.path());
+            if let Some(f) = stdin {
+                cmd.stdin(std::fs::File::open(dir.path().join(f)).unwrap());
+            }
+            let o = cmd.output().unwrap();
             assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+            if let Some(f) = stdout {
+                assert!(!o.stdout.is_empty(), "{args:?} wrote nothing to {f}");
+                std::fs::write(dir.path().join(f), &o.stdout).unwrap();
+            }
             ran += 1;
         }
     }
-    assert!(ran >= 19, "only {ran} example commands found");
+    assert!(ran >= 21, "only {ran} example commands found");
 }

@@ -158,3 +158,13 @@ fn a_mapped_gltf_mesh_with_its_row() {
     app.settings.pinned = Some((0.3, 0.9));
     snapshot("app-mesh", app);
 }
+
+#[test]
+fn figure_1_as_moonray_ships_it() {
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Figure1;
+    app.settings.params.renderer = terminator_core::renderer::Renderer::MoonRay;
+    // In DreamWorks' band, where MoonRay's fixed constants and the paper's α, δ differ.
+    app.settings.pinned = Some((0.6, 0.95));
+    snapshot("app-renderer-moonray", app);
+}

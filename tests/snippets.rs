@@ -8,6 +8,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
+use terminator_core::renderer::Renderer;
 use terminator_core::snippet::{Lang, snippet};
 use terminator_core::{Params, Technique, TechniqueRef, UserRef, UserTechnique, Vec3};
 
@@ -63,6 +64,15 @@ fn cases() -> Vec<(String, TechniqueRef, Params)> {
         for t in user_techniques() {
             out.push((module_name(t.id(), n), t, p));
         }
+        // Each renderer's own code for what it ships (and a user technique, its own under
+        // any renderer).
+        for renderer in Renderer::ALL.into_iter().skip(1) {
+            let p = Params { renderer, ..p };
+            for &t in renderer.ships() {
+                let name = module_name(&format!("{}_{}", renderer.id(), t.id()), n);
+                out.push((name, t.into(), p));
+            }
+        }
     }
     out
 }
@@ -85,10 +95,17 @@ fn samples() -> Vec<[Vec3; 3]> {
         (1.57, -0.3),
         (0.7, 0.8707),
         (0.3, -1.5),
+        // Grazing the geometric horizon, and below it.
+        (0.4, 1.1707963),
+        (0.4, 1.3),
     ] {
         let f = terminator_core::Point::new(x, y).frame();
         out.push([f.ng, f.ns, f.wi]);
     }
+    // Ns = Ng with the light below, and Ns facing away from Ng.
+    let z = Vec3::Z;
+    out.push([z, z, Vec3::new(0.6, 0.0, -0.8)]);
+    out.push([z, -z, Vec3::new(0.6, 0.0, 0.8)]);
     out
 }
 

@@ -990,3 +990,35 @@ fn under_a_renderer_the_readout_shows_the_papers_value_beside_the_renderers() {
     h.run();
     assert_eq!(h.query_all_by_label_contains("(paper ").count(), 0);
 }
+
+#[test]
+fn under_a_renderer_what_it_does_not_ship_is_greyed_and_says_so() {
+    use terminator_core::renderer::Renderer;
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Figure1;
+    app.settings.params.renderer = Renderer::MoonRay;
+    let mut h = harness(app);
+    h.run();
+    // MoonRay ships no harsh cut (its "Off" is G = 1): panel (b) keeps the paper's formula.
+    assert_eq!(h.query_all_by_label("(b) harsh · paper").count(), 1);
+    // The published options are the renderer's own under a profile: greyed.
+    for option in ["Chiang smoothing", "Estevez α² clamp"] {
+        assert!(
+            h.get_by_label(option).accesskit_node().is_disabled(),
+            "{option}"
+        );
+    }
+    assert_eq!(h.query_all_by_label_contains("(d) chiang ·").count(), 0);
+    h.state_mut().settings.params.renderer = Renderer::Cycles;
+    h.run();
+    assert_eq!(
+        h.query_all_by_label_contains(" · paper").count(),
+        2,
+        "(a) none and (e) dreamworks"
+    );
+    assert_eq!(h.query_all_by_label("(e) dreamworks · paper").count(), 1);
+    h.state_mut().settings.params.renderer = Renderer::Paper;
+    h.run();
+    assert_eq!(h.query_all_by_label_contains(" · paper").count(), 0);
+    assert!(!h.get_by_label("Chiang smoothing").accesskit_node().is_disabled());
+}

@@ -117,6 +117,16 @@ pub enum Error {
         /// The ids of what it ships, comma-separated.
         ships: String,
     },
+    /// An option that no technique asked for reads under a renderer profile.
+    #[error("{option} has no effect under --renderer {renderer}: {why}")]
+    IgnoredUnderRenderer {
+        /// The option, e.g. "--alpha".
+        option: &'static str,
+        /// The renderer's id.
+        renderer: &'static str,
+        /// Why, and what would read it.
+        why: &'static str,
+    },
     /// A numeric setting outside its range.
     #[error("invalid {name} {value}: expected {allowed}")]
     OutOfRange {

@@ -6,10 +6,13 @@
 //! then one row per triple. Vectors need not be unit length: each is normalised; a zero vector,
 //! or a component that is not a finite number, is an error naming its row (and column). Rows
 //! are counted from 1 after the header. Blank lines are allowed only at the end. A line longer
-//! than [`MAX_LINE`] bytes is refused as soon as the bound is passed, never read whole.
+//! than [`MAX_LINE`] bytes is refused once the chunk that passes the bound is read (at most
+//! [`CHUNK_BYTES`]), never read whole.
 //!
-//! The output repeats the nine input columns, each value as parsed (the shortest text that
-//! reads back as the same `f32`), then G of each technique in a column named by its id:
+//! The output repeats the nine input columns, each value as the input wrote it (so a row's
+//! first nine fields can be diffed against the dump; in JSON a value that is not a JSON
+//! number, such as `.5`, is written as the shortest text that reads back as the same `f32`),
+//! then G of each technique in a column named by its id:
 //! [`TechniqueRef::g_vector`] on the row's vectors, so under a renderer profile
 //! ([`Params::renderer`]) a built-in it ships gives [`crate::renderer::Renderer::g`] of the
 //! row's dot products.
@@ -28,7 +31,7 @@ use crate::{Error, Result as CoreResult};
 use glam::Vec3;
 use rayon::prelude::*;
 use std::fmt;
-use std::io::{self, BufRead, ErrorKind, Read, Write};
+use std::io::{self, BufRead, Read, Write};
 use std::path::Path;
 
 /// The input's columns, in order: Ng, Ns and ωi, x, y and z each.
@@ -86,7 +89,7 @@ pub enum EvalError {
     /// Reading the input failed.
     #[error("cannot read the input: {0}")]
     Read(io::Error),
-    /// Writing the output failed (a closed pipe shows as [`ErrorKind::BrokenPipe`]).
+    /// Writing the output failed (a closed pipe shows as [`io::ErrorKind::BrokenPipe`]).
     #[error("cannot write the output: {0}")]
     Write(io::Error),
 }
@@ -134,7 +137,7 @@ pub fn check_columns(techniques: &[TechniqueRef]) -> CoreResult<()> {
 ///
 /// Pass `output` unbuffered or with a large buffer: each chunk is written with a few large
 /// writes. It is flushed at the end. Rows before a bad one are written before the error is
-/// returned.
+/// returned, and in JSON the array is closed, so what was written is a valid document.
 pub fn eval_csv(
     mut input: impl BufRead,
     mut output: impl Write,
@@ -172,13 +175,25 @@ pub fn eval_csv(
                 .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
             (pieces, next_read)
         });
-        sink.write(&mut output, pieces, format)?;
-        if too_long {
-            return Err(EvalError::Input(InputError {
-                row: Some(sink.lines + 1),
-                column: None,
-                message: format!("the line is longer than {MAX_LINE} bytes"),
-            }));
+        let written = sink.write(&mut output, pieces, format).and_then(|()| {
+            if too_long {
+                Err(EvalError::Input(InputError {
+                    row: Some(sink.lines + 1),
+                    column: None,
+                    message: format!("the line is longer than {MAX_LINE} bytes"),
+                }))
+            } else {
+                Ok(())
+            }
+        });
+        if let Err(e) = written {
+            // The rows before a bad one stay a whole document: JSON's array is closed.
+            if matches!(e, EvalError::Input(_)) {
+                let _ = output
+                    .write_all(layout.end(sink.rows))
+                    .and_then(|()| output.flush());
+            }
+            return Err(e);
         }
         read = next_read;
         std::mem::swap(&mut chunk, &mut next);
@@ -226,6 +241,13 @@ fn check_header(line: &[u8]) -> Result<(), EvalError> {
     let line = line.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(line);
     let text = String::from_utf8_lossy(line);
     let names: Vec<&str> = text.split(',').map(str::trim).collect();
+    if names != COLUMNS && text.contains('\r') {
+        return Err(EvalError::Input(InputError {
+            row: None,
+            column: None,
+            message: "its lines end with a carriage return alone: end them with LF or CRLF".into(),
+        }));
+    }
     if names != COLUMNS {
         return Err(EvalError::Input(InputError {
             row: None,
@@ -251,33 +273,24 @@ struct Reader<R> {
 
 impl<R: BufRead> Reader<R> {
     /// Replaces `chunk` with the next whole lines: about [`CHUNK_BYTES`] of them, or the rest
-    /// of the input. Returns `true` if it stopped at a line longer than [`MAX_LINE`] bytes (as
-    /// soon as the bound was passed), `chunk` then holding the lines before it.
+    /// of the input. Returns `true` if it stopped at a line longer than [`MAX_LINE`] bytes
+    /// (within the chunk that passed the bound), `chunk` then holding the lines before it.
     fn fill(&mut self, chunk: &mut Vec<u8>) -> Result<bool, EvalError> {
         chunk.clear();
         chunk.append(&mut self.carry);
-        let mut line_start = 0;
-        while chunk.len() < CHUNK_BYTES && !self.eof {
-            let buf = match self.input.fill_buf() {
-                Ok(buf) => buf,
-                Err(e) if e.kind() == ErrorKind::Interrupted => continue,
-                Err(e) => return Err(EvalError::Read(e)),
-            };
-            if buf.is_empty() {
-                self.eof = true;
-                break;
-            }
-            let n = buf.len().min(CHUNK_BYTES - chunk.len());
-            let old = chunk.len();
-            chunk.extend_from_slice(&buf[..n]);
-            self.input.consume(n);
-            if let Some(i) = memchr::memrchr(b'\n', &chunk[old..]) {
-                line_start = old + i + 1;
-            }
-            if chunk.len() - line_start > MAX_LINE {
-                chunk.truncate(line_start);
-                return Ok(true);
-            }
+        if !self.eof {
+            // Straight into the chunk's spare room (a buffered reader passes a read this large
+            // through), never copied twice.
+            let want = CHUNK_BYTES.saturating_sub(chunk.len());
+            let got = Read::take(&mut self.input, want as u64)
+                .read_to_end(chunk)
+                .map_err(EvalError::Read)?;
+            self.eof = got < want;
+        }
+        let line_start = memchr::memrchr(b'\n', chunk).map_or(0, |i| i + 1);
+        if chunk.len() - line_start > MAX_LINE {
+            chunk.truncate(line_start);
+            return Ok(true);
         }
         if !self.eof {
             self.carry.extend_from_slice(&chunk[line_start..]);
@@ -415,9 +428,11 @@ fn process(
         .collect()
 }
 
-/// One row's values as parsed, and its three vectors normalised.
+/// One row: where its nine values stand in the piece's text, and its three vectors
+/// normalised.
 struct Row {
-    values: [f32; 9],
+    /// Each value's text (trimmed), as a byte range of the piece.
+    fields: [(u32, u32); 9],
     unit: [Vec3; 3],
 }
 
@@ -428,6 +443,7 @@ fn piece(text: &[u8], techniques: &[TechniqueRef], params: &Params, layout: &Lay
     let (mut pos, mut lines) = (0, 0u64);
     while pos < text.len() {
         let end = memchr::memchr(b'\n', &text[pos..]).map_or(text.len(), |i| pos + i);
+        let line_start = pos;
         let line = &text[pos..end];
         let line = line.strip_suffix(b"\r").unwrap_or(line);
         pos = end + 1;
@@ -443,7 +459,7 @@ fn piece(text: &[u8], techniques: &[TechniqueRef], params: &Params, layout: &Lay
                 column: None,
                 message: format!("the line is longer than {MAX_LINE} bytes"),
             }),
-            None => parse_row(line, lines),
+            None => parse_row(line, line_start, lines),
         };
         match parsed {
             Ok(r) => rows.push(r),
@@ -458,7 +474,7 @@ fn piece(text: &[u8], techniques: &[TechniqueRef], params: &Params, layout: &Lay
     }
     let g = evaluate(&rows, techniques, params);
     Piece {
-        out: format_rows(&rows, &g, layout),
+        out: format_rows(text, &rows, &g, layout),
         lines,
         rows: rows.len() as u64,
         stop,
@@ -474,130 +490,122 @@ fn blank_before_rows(row: u64) -> InputError {
     }
 }
 
-/// Parses one row: nine finite numbers, no vector zero.
-fn parse_row(line: &[u8], row: u64) -> Result<Row, InputError> {
+/// Parses one row, `line` starting at byte `offset` of its piece: nine finite numbers, no
+/// vector zero.
+///
+/// One pass: each value is read where it starts (`fast-float2`'s partial parse), and must be
+/// followed by blanks and a comma (or the line's end). Anything else is looked at again as a
+/// whole field, to say what is wrong with it.
+fn parse_row(line: &[u8], offset: usize, row: u64) -> Result<Row, InputError> {
     let bad = |column, message| InputError {
         row: Some(row),
         column,
         message,
     };
-    let text = std::str::from_utf8(line).map_err(|_| bad(None, "it is not UTF-8 text".into()))?;
+    let blank = |b: u8| b == b' ' || b == b'\t';
     let mut values = [0.0f32; 9];
-    let (bytes, mut start, mut count) = (text.as_bytes(), 0, 0);
-    while start <= bytes.len() {
-        let end = bytes[start..]
-            .iter()
-            .position(|&b| b == b',')
-            .map_or(bytes.len(), |i| start + i);
-        if count < 9 {
-            let field = text[start..end].trim_matches([' ', '\t']);
-            values[count] = parse_value(field).map_err(|m| bad(Some(COLUMNS[count]), m))?;
+    let mut fields = [(0u32, 0u32); 9];
+    let mut pos = 0;
+    for (k, column) in COLUMNS.into_iter().enumerate() {
+        while pos < line.len() && blank(line[pos]) {
+            pos += 1;
         }
-        count += 1;
-        start = end + 1;
-    }
-    if count != 9 {
-        return Err(bad(None, format!("{count} values, expected 9 ({HEADER})")));
+        let start = pos;
+        let read = fast_float2::parse_partial::<f32, _>(&line[start..])
+            .ok()
+            .filter(|(v, _)| v.is_finite())
+            .and_then(|(v, n)| {
+                let mut after = start + n;
+                while after < line.len() && blank(line[after]) {
+                    after += 1;
+                }
+                (after == line.len() || line[after] == b',').then_some((v, start + n, after))
+            });
+        let Some((v, end, after)) = read else {
+            let field_end = memchr::memchr(b',', &line[start..]).map_or(line.len(), |i| start + i);
+            let mut field = &line[start..field_end];
+            while let [rest @ .., last] = field
+                && blank(*last)
+            {
+                field = rest;
+            }
+            if k == 0 && !line.contains(&b',') {
+                let sep = [b';', b'\t', b' ', b'|']
+                    .into_iter()
+                    .find(|b| line.contains(b));
+                let hint = sep.map_or(String::new(), |b| {
+                    format!(", this line seems to use {:?}", char::from(b))
+                });
+                return Err(bad(
+                    None,
+                    format!("1 value, expected 9 separated by commas{hint}"),
+                ));
+            }
+            let message = match parse_value(field) {
+                Err(m) => m,
+                Ok(_) => format!("'{}' is not a number", String::from_utf8_lossy(field)),
+            };
+            return Err(bad(Some(column), message));
+        };
+        values[k] = v;
+        // A line is at most MAX_LINE bytes and a piece a few hundred KiB: u32 holds both.
+        fields[k] = ((offset + start) as u32, (offset + end) as u32);
+        let more = after < line.len();
+        if more != (k < 8) {
+            let count = memchr::memchr_iter(b',', line).count() + 1;
+            return Err(bad(None, format!("{count} values, expected 9 ({HEADER})")));
+        }
+        pos = after + 1;
     }
     let mut unit = [Vec3::ZERO; 3];
     for (k, name) in ["ng", "ns", "wi"].into_iter().enumerate() {
         let v = Vec3::from_slice(&values[3 * k..3 * k + 3]);
-        unit[k] = normalise(v).ok_or_else(|| bad(None, format!("{name} is zero")))?;
+        unit[k] = normalise(v).ok_or_else(|| {
+            let why = if line_has_nonzero(line, 3 * k) {
+                " (its components are below the smallest 32-bit float, 1.4e-45)"
+            } else {
+                ""
+            };
+            bad(None, format!("{name} is zero{why}"))
+        })?;
     }
-    Ok(Row { values, unit })
+    Ok(Row { fields, unit })
 }
 
-/// One value: a finite number; `Err` says what it is instead.
-fn parse_value(field: &str) -> Result<f32, String> {
+/// Whether any of the three values from field `first` of `line` has a non-zero digit: a
+/// vector that reads as zero in f32 without being written as zero.
+fn line_has_nonzero(line: &[u8], first: usize) -> bool {
+    line.split(|&b| b == b',').skip(first).take(3).any(|field| {
+        let mantissa = field
+            .split(|&b| b == b'e' || b == b'E')
+            .next()
+            .unwrap_or(field);
+        mantissa.iter().any(|b| (b'1'..=b'9').contains(b))
+    })
+}
+
+/// One value: a finite decimal number (as Rust's `f32` parsing reads it: an optional sign,
+/// digits with an optional point, an optional exponent); `Err` says what it is instead.
+/// `fast-float2` (Lemire's algorithm) parses it, correctly rounded, much faster than the
+/// standard library; the words it also knows (`inf`, `nan`) are refused as not finite.
+fn parse_value(field: &[u8]) -> Result<f32, String> {
     if field.is_empty() {
         return Err("the value is empty, expected a number".into());
     }
-    if let Some(v) = parse_fast(field.as_bytes()) {
-        return Ok(v);
-    }
-    match field.parse::<f32>() {
+    let text = || excerpt(&String::from_utf8_lossy(field), 40);
+    let word = field.iter().any(u8::is_ascii_alphabetic)
+        && !field
+            .iter()
+            .all(|b| b.is_ascii_digit() || b".+-eE".contains(b));
+    match fast_float2::parse::<f32, _>(field) {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(format!("'{}' is not a finite number", excerpt(field, 40))),
-        Err(_) => Err(format!("'{}' is not a number", excerpt(field, 40))),
+        Ok(_) if word => Err(format!("'{}' is not a finite number", text())),
+        Ok(_) => Err(format!(
+            "'{}' is beyond the 32-bit float range (±3.4e38)",
+            text()
+        )),
+        Err(_) => Err(format!("'{}' is not a number", text())),
     }
-}
-
-/// A decimal number of at most 19 significant digits and a decimal exponent of at most 22
-/// either way (what renderers dump), parsed exactly as `str::parse::<f32>` does but faster:
-/// Clinger's fast path (Clinger 1990, "How to Read Floating Point Numbers Accurately": an
-/// integer below 2⁵³ times or over an exact power of ten is one correctly rounded f64
-/// operation), then rounded to f32. Rounding twice is exact unless the f64 lands exactly on a
-/// midpoint between two f32s (midpoints are f64 numbers, so rounding to f64 cannot cross one);
-/// then, and for anything else, it returns `None` and the caller uses the standard library.
-fn parse_fast(s: &[u8]) -> Option<f32> {
-    const POW10: [f64; 23] = [
-        1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
-        1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
-    ];
-    let (negative, mut s) = match s.split_first() {
-        Some((b'-', rest)) => (true, rest),
-        Some((b'+', rest)) => (false, rest),
-        _ => (false, s),
-    };
-    let (mut m, mut digits, mut exp, mut any) = (0u64, 0u32, 0i32, false);
-    let mut seen_dot = false;
-    while let Some((&c, rest)) = s.split_first() {
-        match c {
-            b'0'..=b'9' => {
-                any = true;
-                if m > 0 || c != b'0' {
-                    digits += 1;
-                    if digits > 19 {
-                        return None;
-                    }
-                }
-                m = m * 10 + u64::from(c - b'0');
-                exp -= i32::from(seen_dot);
-            }
-            b'.' if !seen_dot => seen_dot = true,
-            _ => break,
-        }
-        s = rest;
-    }
-    if !any {
-        return None;
-    }
-    if let Some((b'e' | b'E', rest)) = s.split_first() {
-        let (sign, mut rest) = match rest.split_first() {
-            Some((b'-', r)) => (-1, r),
-            Some((b'+', r)) => (1, r),
-            _ => (1, rest),
-        };
-        let mut e = 0i32;
-        let mut any = false;
-        while let Some((&c @ b'0'..=b'9', r)) = rest.split_first() {
-            e = (e * 10 + i32::from(c - b'0')).min(10_000);
-            any = true;
-            rest = r;
-        }
-        if !any {
-            return None;
-        }
-        exp += sign * e;
-        s = rest;
-    }
-    if !s.is_empty() || m >= 1 << 53 {
-        return None;
-    }
-    let v = if m == 0 {
-        0.0
-    } else if (0..=22).contains(&exp) {
-        m as f64 * POW10[exp as usize]
-    } else if (-22..0).contains(&exp) {
-        m as f64 / POW10[(-exp) as usize]
-    } else {
-        return None;
-    };
-    if v.to_bits() & ((1 << 29) - 1) == 1 << 28 {
-        return None;
-    }
-    let v = v as f32;
-    Some(if negative { -v } else { v })
 }
 
 /// `v` at unit length, scaled first so that neither a huge nor a tiny finite vector overflows
@@ -637,32 +645,73 @@ fn evaluate(rows: &[Row], techniques: &[TechniqueRef], params: &Params) -> Vec<V
         .collect()
 }
 
-/// The rows' text: each value after its prefix, shortest round-trip (zmij), then the row's end.
-fn format_rows(rows: &[Row], g: &[Vec<f32>], layout: &Layout) -> Vec<u8> {
-    let mut out = Vec::with_capacity(rows.len() * (16 * (9 + g.len()) + 8));
+/// The rows' text: each input value as the input wrote it (in JSON, rewritten by zmij where
+/// the input's text is not a JSON number, such as `.5` or `+1`), then each G, shortest
+/// round-trip (zmij), each after its prefix, then the row's end.
+fn format_rows(text: &[u8], rows: &[Row], g: &[Vec<f32>], layout: &Layout) -> Vec<u8> {
+    let mut out = Vec::with_capacity(rows.len() * (12 * (9 + g.len()) + 8) + text.len());
     let mut buf = zmij::Buffer::new();
     let (inputs, outputs) = layout.before.split_at(9);
+    let json = layout.format == EvalFormat::Json;
     for (k, r) in rows.iter().enumerate() {
-        for (before, v) in inputs.iter().zip(r.values) {
-            put_value(&mut out, before, &mut buf, v);
+        for (before, &(a, b)) in inputs.iter().zip(&r.fields) {
+            put_before(&mut out, before);
+            let field = &text[a as usize..b as usize];
+            if json && !is_json_number(field) {
+                let v = fast_float2::parse::<f32, _>(field).unwrap_or(0.0);
+                out.extend_from_slice(buf.format(v).as_bytes());
+            } else {
+                out.extend_from_slice(field);
+            }
         }
         for (before, g) in outputs.iter().zip(g) {
-            put_value(&mut out, before, &mut buf, g[k]);
+            put_before(&mut out, before);
+            out.extend_from_slice(buf.format(g[k]).as_bytes());
         }
         out.extend_from_slice(layout.row_end);
     }
     out
 }
 
-/// Appends `before` (a CSV comma is pushed, not copied), then `v` as zmij writes it.
+/// Appends a value's prefix (a CSV comma is pushed, not copied).
 #[inline]
-fn put_value(out: &mut Vec<u8>, before: &[u8], buf: &mut zmij::Buffer, v: f32) {
+fn put_before(out: &mut Vec<u8>, before: &[u8]) {
     match before {
         [] => {}
         [b] => out.push(*b),
         b => out.extend_from_slice(b),
     }
-    out.extend_from_slice(buf.format(v).as_bytes());
+}
+
+/// Whether `s` is a number as JSON writes one (RFC 8259 §6): `-`? (`0` | [1-9] digits)
+/// (`.` digits)? ([eE] [+-]? digits)?.
+fn is_json_number(s: &[u8]) -> bool {
+    let digits = |s: &[u8]| s.iter().take_while(|c| c.is_ascii_digit()).count();
+    let s = s.strip_prefix(b"-").unwrap_or(s);
+    let n = digits(s);
+    if n == 0 || (n > 1 && s[0] == b'0') {
+        return false;
+    }
+    let mut s = &s[n..];
+    if let Some(rest) = s.strip_prefix(b".") {
+        let n = digits(rest);
+        if n == 0 {
+            return false;
+        }
+        s = &rest[n..];
+    }
+    if let Some(rest) = s.strip_prefix(b"e").or_else(|| s.strip_prefix(b"E")) {
+        let rest = rest
+            .strip_prefix(b"+")
+            .or_else(|| rest.strip_prefix(b"-"))
+            .unwrap_or(rest);
+        let n = digits(rest);
+        if n == 0 {
+            return false;
+        }
+        s = &rest[n..];
+    }
+    s.is_empty()
 }
 
 /// Writes pieces in order and tracks what crosses them: the lines read and rows written, and a
@@ -714,9 +763,9 @@ impl Sink {
 mod tests {
     use super::*;
 
-    /// The fast path agrees with the standard library bit for bit wherever it answers.
+    /// `parse_value` reads what the standard library reads, bit for bit, and refuses the rest.
     #[test]
-    fn fast_parse_is_exact() {
+    fn values_parse_as_std_does() {
         let fixed = [
             "0",
             "-0",
@@ -732,12 +781,10 @@ mod tests {
             "0.83712345",
             "3.4028235e38",
             "1.1754944e-38",
+            "1e-45",
             "9007199254740991",
             "0000.0001",
-            "1e22",
-            "1e-22",
             "16777217",
-            "33554431",
             "1.00000005960464477539",
         ];
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
@@ -748,32 +795,50 @@ mod tests {
             state
         };
         let mut cases: Vec<String> = fixed.iter().map(|s| (*s).to_owned()).collect();
-        for _ in 0..200_000 {
+        for _ in 0..100_000 {
             let r = next();
             let v = f32::from_bits(r as u32);
             if v.is_finite() {
                 cases.push(v.to_string());
                 cases.push(format!("{v:e}"));
-                cases.push(format!("{:.9}", v));
+                cases.push(format!("{v:.9}"));
             }
             let digits = (r >> 32) % 10_000_000_000;
             let e = ((r >> 48) % 30) as i32 - 15;
             cases.push(format!("{digits}e{e}"));
             cases.push(format!("-0.{digits:010}"));
         }
-        let mut fast = 0;
         for c in &cases {
             let want: f32 = c.parse().unwrap();
-            if let Some(got) = parse_fast(c.as_bytes()) {
-                assert_eq!(got.to_bits(), want.to_bits(), "{c}");
-                fast += 1;
-            }
+            let got = parse_value(c.as_bytes()).unwrap();
+            assert_eq!(got.to_bits(), want.to_bits(), "{c}");
         }
-        assert!(fast > cases.len() / 2, "{fast} of {}", cases.len());
         for bad in [
-            "", "-", ".", "e5", "1e", "1e+", "1..2", "1,2", "inf", "NaN", "0x10", "1 ",
+            "", "-", ".", "e5", "1e", "1e+", "1..2", "1,2", "0x10", "1 2", "abc",
         ] {
-            assert_eq!(parse_fast(bad.as_bytes()), None, "{bad}");
+            let e = parse_value(bad.as_bytes()).unwrap_err();
+            assert!(e.contains("number"), "{bad}: {e}");
+        }
+        for huge in ["1e39", "-3.5e38", "1e400"] {
+            let e = parse_value(huge.as_bytes()).unwrap_err();
+            assert!(e.contains("beyond the 32-bit float range"), "{huge}: {e}");
+        }
+        for word in ["inf", "-inf", "NaN", "infinity"] {
+            let e = parse_value(word.as_bytes()).unwrap_err();
+            assert!(e.contains("not a finite number"), "{word}: {e}");
+        }
+    }
+
+    /// JSON's number grammar: what the input may pass through as it is.
+    #[test]
+    fn json_numbers() {
+        for ok in ["0", "-0", "1", "0.5", "-12.25e-3", "1E5", "3e+2", "100"] {
+            assert!(is_json_number(ok.as_bytes()), "{ok}");
+        }
+        for not in [
+            "", "-", ".5", "5.", "+1", "01", "1e", "1e+", "0x1", "1.e3", "--1",
+        ] {
+            assert!(!is_json_number(not.as_bytes()), "{not}");
         }
     }
 }

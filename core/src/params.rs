@@ -123,21 +123,34 @@ impl Params {
     }
 
     /// A short human-readable summary, e.g.
-    /// `alpha=0.05 delta=0.1 smoothing=on clamp_alpha2=on offset=0.5`.
+    /// `alpha=0.05 delta=0.1 smoothing=on clamp_alpha2=on offset=0.5`. Under a renderer profile
+    /// it starts `renderer=moonray` and says that the rest is what user techniques read (the
+    /// renderer's code has its own constants), Cycles' offset apart.
     pub fn summary(&self) -> String {
         let on = |b: bool| if b { "on" } else { "off" };
-        let mut s = format!(
+        match self.renderer {
+            Renderer::Paper => {}
+            Renderer::Cycles => {
+                return format!(
+                    "renderer=cycles offset={} (user techniques: alpha={} delta={})",
+                    self.offset, self.alpha, self.delta
+                );
+            }
+            r => {
+                return format!(
+                    "renderer={r} (user techniques: alpha={} delta={})",
+                    self.alpha, self.delta
+                );
+            }
+        }
+        format!(
             "alpha={} delta={} smoothing={} clamp_alpha2={} offset={}",
             self.alpha,
             self.delta,
             on(self.smoothing),
             on(self.clamp_alpha2),
             self.offset
-        );
-        if self.renderer != Renderer::Paper {
-            s += &format!(" renderer={}", self.renderer);
-        }
-        s
+        )
     }
 }
 

@@ -197,10 +197,11 @@ pub fn user_body(u: &UserRef, p: &Params) -> Body {
     Body::new(lets, result)
 }
 
-/// The body of any technique.
+/// The body of any technique: under a renderer profile ([`Params::renderer`]), a built-in the
+/// renderer ships is its code ([`crate::renderer::Renderer::body`]).
 pub fn body_of(technique: &TechniqueRef, p: &Params) -> Body {
     match technique {
-        TechniqueRef::Builtin(t) => body(*t, p),
+        TechniqueRef::Builtin(t) => p.renderer.body(*t, p).unwrap_or_else(|| body(*t, p)),
         TechniqueRef::User(u) => user_body(u, p),
     }
 }
@@ -354,16 +355,29 @@ fn header(technique: Technique, p: &Params, comment: &str) -> String {
         technique.id()
     ));
     line(&format!("Source: {}.", technique.citation()));
-    line(&format!("Formula: {}", technique.formula()));
-    let baked = technique.uses().baked(p);
-    if !baked.is_empty() {
-        line(&format!("Parameters baked in: {}.", baked.join("; ")));
+    let shipped = p.renderer.snippet_notes(technique, p);
+    if shipped.is_empty() {
+        line(&format!("Formula: {}", technique.formula()));
+        let baked = technique.uses().baked(p);
+        if !baked.is_empty() {
+            line(&format!("Parameters baked in: {}.", baked.join("; ")));
+        }
+    } else {
+        line(&format!(
+            "As {} ships it, step for step: its constants and guards, not the paper's.",
+            p.renderer.name()
+        ));
+        for note in &shipped {
+            line(note);
+        }
     }
     line(
         "ng: geometric normal, ns: shading normal, wi: direction toward the light; all unit length.",
     );
-    for note in technique.spec().snippet_notes() {
-        line(note);
+    if shipped.is_empty() {
+        for note in technique.spec().snippet_notes() {
+            line(note);
+        }
     }
     line("Multiply the light's contribution by the result (in [0, 1]).");
     line(concat!(

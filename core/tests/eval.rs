@@ -101,7 +101,7 @@ fn coplanar_triples_give_the_heatmap() {
 }
 
 #[test]
-fn values_are_written_back_as_parsed() {
+fn values_are_written_back_as_written() {
     let input = format!("{HEADER}\n 1.50 ,0.1,0, 0,2e0,+0, 1e-3 ,.5,-0\n");
     let out = run(
         &input,
@@ -113,8 +113,22 @@ fn values_are_written_back_as_parsed() {
     let want = [1.5, 0.1, 0.0, 0.0, 2.0, 0.0, 0.001, 0.5, -0.0];
     assert_eq!(&row[..9], &want);
     assert!(row[8].is_sign_negative());
-    // Shortest round-trip text: 0.1 stays "0.1", not 0.100000001.
-    assert!(out.lines().nth(1).unwrap().starts_with("1.5,0.1,"), "{out}");
+    // CSV: each value as the dump wrote it (trimmed), so the columns diff against the input.
+    assert_eq!(
+        out.lines().nth(1).unwrap(),
+        "1.50,0.1,0,0,2e0,+0,1e-3,.5,-0,1.0",
+        "{out}"
+    );
+    // JSON: the same, except where the text is not a JSON number (+0, .5): there the
+    // shortest text that reads back as the same f32.
+    let json = run(
+        &input,
+        &[Technique::Harsh.into()],
+        &Params::default(),
+        EvalFormat::Json,
+    );
+    let want = r#"{"ng_x":1.50,"ng_y":0.1,"ng_z":0,"ns_x":0,"ns_y":2e0,"ns_z":0.0,"wi_x":1e-3,"wi_y":0.5,"wi_z":-0,"harsh":1.0}"#;
+    assert_eq!(json, format!("[\n{want}\n]\n"));
 }
 
 #[test]
@@ -252,6 +266,34 @@ fn input_error(input: impl BufRead) -> InputError {
 }
 
 #[test]
+fn json_stays_a_whole_document_when_a_row_is_bad() {
+    let input = format!("{HEADER}\n0,1,0,0,1,0,0,1,0\n0,1,0,0,abc,0,0,1,0\n");
+    let mut out = Vec::new();
+    let t = [Technique::Chiang.into()];
+    let e = eval_csv(
+        input.as_bytes(),
+        &mut out,
+        &t,
+        &Params::default(),
+        EvalFormat::Json,
+    );
+    assert!(matches!(e, Err(EvalError::Input(_))));
+    let rows: serde_json::Value = serde_json::from_slice(&out).expect("valid JSON");
+    assert_eq!(rows.as_array().map(Vec::len), Some(1), "the good row");
+    // A bad first row: an empty array.
+    let mut out = Vec::new();
+    let bad_first = format!("{HEADER}\nabc,1,0,0,1,0,0,1,0\n");
+    let _ = eval_csv(
+        bad_first.as_bytes(),
+        &mut out,
+        &t,
+        &Params::default(),
+        EvalFormat::Json,
+    );
+    assert_eq!(String::from_utf8(out).unwrap(), "[]\n");
+}
+
+#[test]
 fn malformed_input_names_its_row_and_column() {
     let ok = "0,1,0,0,1,0,0,1,0";
     let cases: Vec<(String, &str)> = vec![
@@ -282,12 +324,28 @@ fn malformed_input_names_its_row_and_column() {
             "row 1, column ns_x: 'NaN' is not a finite number",
         ),
         (
+            format!("{HEADER}\n0,1,0,0,1e39,0,0,1,0\n"),
+            "row 1, column ns_y: '1e39' is beyond the 32-bit float range (±3.4e38)",
+        ),
+        (
+            format!("{HEADER}\n0,1,0,0,1,0,1e-50,-2e-46,0\n"),
+            "row 1: wi is zero (its components are below the smallest 32-bit float",
+        ),
+        (
+            format!("{HEADER}\n0;1;0;0;1;0;0;1;0\n"),
+            "row 1: 1 value, expected 9 separated by commas, this line seems to use ';'",
+        ),
+        (
+            format!("{HEADER}\r{ok}\r"),
+            "its lines end with a carriage return alone",
+        ),
+        (
             format!("{HEADER}\n0,1,0,0,1,0,0,1,-inf\n"),
             "row 1, column wi_z: '-inf' is not a finite",
         ),
         (
             format!("{HEADER}\n0,1,0,0,1,0,0,1e39,0\n"),
-            "row 1, column wi_y: '1e39' is not a finite",
+            "row 1, column wi_y: '1e39' is beyond the 32-bit float range",
         ),
         (
             format!("{HEADER}\n0,1,0,0,,0,0,1,0\n"),
@@ -319,9 +377,10 @@ fn malformed_input_names_its_row_and_column() {
         assert!(e.contains(want), "{input:?}: {e}");
     }
     let bytes = [HEADER.as_bytes(), b"\n0,1,0,0,1,0,0,1,\xff\n"].concat();
+    // A byte that is not UTF-8 is shown as U+FFFD, in one line.
     assert_eq!(
         input_error(&bytes[..]).to_string(),
-        "row 1: it is not UTF-8 text"
+        "row 1, column wi_z: '\u{fffd}' is not a number"
     );
 }
 
@@ -468,29 +527,4 @@ fn columns_must_be_distinct() {
     let json = run(&input, &odd, &Params::default(), EvalFormat::Json);
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v[0]["a,\"b\""], serde_json::json!(1.0));
-}
-
-/// Rows per second on 1 M generated rows, one technique, best of five; run in release with
-/// `cargo test --release -p terminator-core --test eval -- --ignored --nocapture speed`.
-#[test]
-#[ignore = "a timing, for release builds"]
-fn speed() {
-    let triples = random_triples(1_000_000);
-    let input = csv(&triples, [1.0, 2.0, 0.5]);
-    let t = [Technique::DreamWorks.into()];
-    let p = Params::default();
-    let best = (0..5)
-        .map(|_| {
-            let start = Instant::now();
-            eval_csv(input.as_bytes(), std::io::sink(), &t, &p, EvalFormat::Csv).unwrap();
-            start.elapsed()
-        })
-        .min()
-        .unwrap();
-    let rate = triples.len() as f64 / best.as_secs_f64();
-    println!(
-        "eval: {:.2} M rows/s ({} rows in {best:?})",
-        rate / 1e6,
-        triples.len()
-    );
 }

@@ -37,7 +37,12 @@ fn moonray_f64(t: Technique, ng: DVec3, n: DVec3, wi: DVec3, width: f64, eps: f6
 
 /// The Cycles terms in f64, from `bsdf.h`: smooth normal `ng` (Cycles' sd->N), bumped `n`.
 fn cycles_f64(t: Technique, ng: DVec3, n: DVec3, wi: DVec3, s: f64) -> f64 {
-    let below = ng.dot(wi) * ng.dot(n) * n.dot(wi) < 0.0;
+    // `isequal(sc->N, sd->N)`: bump_shadowing_term is 1, and so the old term's caller skips it.
+    let same = ng == n;
+    let below = !same && ng.dot(wi) * ng.dot(n) * n.dot(wi) < 0.0;
+    if same && t != Technique::ShadingOffset {
+        return 1.0;
+    }
     match t {
         Technique::Harsh => f64::from(u8::from(!below)),
         Technique::Estevez => {
@@ -67,7 +72,7 @@ fn cycles_f64(t: Technique, ng: DVec3, n: DVec3, wi: DVec3, s: f64) -> f64 {
         }
         Technique::ShadingOffset => {
             let c = n.dot(wi).min(1.0);
-            if c <= 0.0 {
+            if c <= 0.0 || below {
                 return 0.0;
             }
             let f = 1.0 / (1.0 - 0.5 * s);
@@ -169,6 +174,41 @@ proptest! {
 }
 
 #[test]
+fn cycles_equal_normals_skip_the_term_as_isequal_does() {
+    // Bit-identical normals whose f32 self-dot is 0.99999994, the light perpendicular to them:
+    // Cycles' isequal returns 1 before any cosine is looked at.
+    let n = Vec3::new(0.6, 0.8, 0.1);
+    let wi = Vec3::new(0.8, -0.6, 0.0);
+    let d = Dots::of(n, n, wi).unwrap();
+    assert!(d.same_normals());
+    let p = Params::default();
+    for t in [Technique::Harsh, Technique::Estevez, Technique::Chiang] {
+        assert_eq!(Renderer::Cycles.g(t, d, &p), Some(1.0), "{t:?}");
+    }
+    // The smallest tilt is a different normal: the terms apply again.
+    let tilted = Dots::of(n, Vec3::new(0.6, 0.8, 0.1001), wi).unwrap();
+    assert!(!tilted.same_normals());
+    assert_eq!(
+        Renderer::Cycles.g(Technique::Estevez, tilted, &p),
+        Some(0.0),
+        "cos_i < 1e-6"
+    );
+    // The shading offset keeps the hemisphere test of bump_shadowing_term: no light leaks
+    // below the smooth surface (Ns tilted 0.46 rad, light 0.05 below the smooth horizon).
+    let below = Dots::of(
+        Vec3::Z,
+        Vec3::new(0.5, 0.0, 1.0),
+        Vec3::new(1.0, 0.0, -0.05),
+    )
+    .unwrap();
+    assert_eq!(
+        Renderer::Cycles.g(Technique::ShadingOffset, below, &p),
+        Some(0.0)
+    );
+    assert_eq!(Renderer::Paper.g(Technique::ShadingOffset, below, &p), None);
+}
+
+#[test]
 fn degenerate_configurations_stay_in_range() {
     let p = Params::default();
     let up = Vec3::Z;
@@ -216,7 +256,10 @@ fn moonrays_two_paths_disagree_by_up_to_1_3e_3_in_the_custom_fix() {
             worst = worst.max((a - b).abs());
         }
     }
-    assert!((1.2e-3..1.4e-3).contains(&worst), "{worst}");
+    // At cos x = 0 the widths differ by Δ = 0.00022; G = t²(3 − 2t), t = c/d, moves by
+    // |dG/dd|·Δ = 6t²(1 − t)·Δ/d, at most (8/9)·Δ/d at t = 2/3: 1.309e-3.
+    let analytic = 8.0 / 9.0 * 0.00022 / 0.14933;
+    assert!((worst - analytic).abs() < 1e-5, "{worst} vs {analytic}");
 }
 
 #[test]
@@ -237,8 +280,21 @@ fn a_technique_a_renderer_does_not_ship_is_an_error_listing_what_it_ships() {
         msg.contains("Blender Cycles does not ship dreamworks"),
         "{msg}"
     );
+    // Each shipped id, in order, with Cycles' name for it.
+    let ids: Vec<&str> = msg
+        .split(": it ships ")
+        .nth(1)
+        .unwrap()
+        .split("), ")
+        .map(|part| part.split(" (").next().unwrap())
+        .collect();
+    assert_eq!(
+        ids,
+        ["harsh", "estevez", "chiang", "shading-offset"],
+        "{msg}"
+    );
     assert!(
-        msg.contains("harsh, estevez, chiang, shading-offset"),
+        msg.contains("estevez (bump_shadowing_term, Bump Map Correction on"),
         "{msg}"
     );
     assert!(e.is_usage());

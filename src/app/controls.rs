@@ -22,10 +22,19 @@ fn technique_combo(ui: &mut Ui, label: &str, value: &mut TechniqueId, settings: 
     ComboBox::from_label(label)
         .selected_text(current.name())
         .show_ui(ui, |ui| {
+            let renderer = settings.params.renderer;
             for id in settings.all_techniques() {
                 let t = settings.resolve(id);
-                ui.selectable_value(value, id, t.name())
-                    .on_hover_text(t.tooltip());
+                // Under a renderer, what it does not ship is greyed (it keeps the paper's
+                // formula).
+                if t.builtin().is_some_and(|b| !renderer.ships().contains(&b)) {
+                    let text = RichText::new(format!("{} (not in {})", t.name(), renderer.name()));
+                    ui.selectable_value(value, id, text.weak())
+                        .on_hover_text(format!("{}\n\nThe paper's formula.", t.tooltip()));
+                } else {
+                    ui.selectable_value(value, id, t.name())
+                        .on_hover_text(t.tooltip());
+                }
             }
         })
         .response
@@ -158,8 +167,15 @@ fn parameters(ui: &mut Ui, settings: &mut Settings) {
         }
     });
     renderer_menu(ui, settings);
-    ui.checkbox(&mut settings.params.smoothing, "Chiang smoothing")
-        .on_hover_text("−g³ + g² + g, as published (chiang, sine). Off: the talk's Eq. 1.");
+    // Under a renderer profile the shipped code fixes its own options.
+    let paper = settings.params.renderer == terminator_core::renderer::Renderer::Paper;
+    let fixed = "The renderer's code fixes this: it applies under the paper's framework only.";
+    ui.add_enabled(
+        paper,
+        egui::Checkbox::new(&mut settings.params.smoothing, "Chiang smoothing"),
+    )
+    .on_hover_text("−g³ + g² + g, as published (chiang, sine). Off: the talk's Eq. 1.")
+    .on_disabled_hover_text(fixed);
     let r = ui
         .add_enabled(
             uses.offset || settings.view != View::Single,
@@ -169,10 +185,12 @@ fn parameters(ui: &mut Ui, settings: &mut Settings) {
     if reset_requested(ui, &r) {
         settings.params.offset = Params::DEFAULT_OFFSET;
     }
-    ui.checkbox(&mut settings.params.clamp_alpha2, "Estevez α² clamp")
-        .on_hover_text(
-            "Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.",
-        );
+    ui.add_enabled(
+        paper,
+        egui::Checkbox::new(&mut settings.params.clamp_alpha2, "Estevez α² clamp"),
+    )
+    .on_hover_text("Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.")
+    .on_disabled_hover_text(fixed);
 }
 
 /// Quantity, colour map, grid resolution and the extra panels.
@@ -283,7 +301,8 @@ fn renderer_menu(ui: &mut Ui, settings: &mut Settings) {
         let ships: Vec<&str> = r.ships().iter().map(|t| t.id()).collect();
         ui.label(
             RichText::new(format!(
-                "As {} ships it ({}): {}. Other techniques keep the paper's formula.",
+                "As {} ships it ({}): {}, its constants built in (α and δ move user \
+                 techniques only). Other techniques keep the paper's formula.",
                 r.name(),
                 r.source(),
                 ships.join(", ")

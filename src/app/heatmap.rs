@@ -99,6 +99,8 @@ pub struct HeatmapPlot<'a> {
     pub lit: Option<LitPixels<'a>>,
     /// The region a hovered metric sums over, shaded.
     pub region: Option<&'a [[f32; 2]]>,
+    /// Whether the image is greyed (a technique the chosen renderer does not ship).
+    pub dimmed: bool,
 }
 
 impl HeatmapPlot<'_> {
@@ -129,6 +131,7 @@ fn show_plot(
         marker,
         lit,
         region,
+        dimmed,
     } = spec;
     let plot = axes(Plot::new(id), size, link);
     let pinned = settings.pinned_point();
@@ -140,6 +143,11 @@ fn show_plot(
                 PlotPoint::new(FRAC_PI_4, 0.0),
                 Vec2::new(FRAC_PI_2, PI),
             );
+            let image = if dimmed {
+                image.tint(Color32::from_gray(90))
+            } else {
+                image
+            };
             plot_ui.image(image);
         }
         let marks = Marks {

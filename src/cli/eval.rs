@@ -52,6 +52,15 @@ fn techniques(
             .map(|t| TechniqueRef::from(*t));
         return Ok(shipped.chain(user.cloned().map(Into::into)).collect());
     }
+    if list
+        .split(',')
+        .any(|t| t.trim().eq_ignore_ascii_case("all"))
+    {
+        return Err(Error::OptionNotAllowed {
+            option: "--technique all",
+            allowed: "`all` alone (every technique the renderer ships; --expr or --technique-file adds a user technique)",
+        });
+    }
     list.split(',')
         .map(|name| {
             let pick = parse_pick(name).map_err(|_| Error::UnknownChoice {
@@ -71,9 +80,8 @@ pub(super) fn eval(a: EvalArgs) -> Result<(), Error> {
     let user = a.user.user()?;
     let techniques = techniques(a.technique.as_deref(), user.as_ref(), &params)?;
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-    for t in techniques.iter().filter_map(TechniqueRef::builtin) {
-        params.renderer.check(t)?;
-    }
+    a.params
+        .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
     check_columns(&techniques)?;
     let format = if a.json {
         EvalFormat::Json

@@ -2,8 +2,8 @@
 //! PNG, or one technique as EXR with the framework per pixel.
 
 use super::{
-    MapArgs, ParamArgs, Pick, SPHERE_CLAMP_GRID, UserArgs, check_shipped, check_used, material,
-    note_clamped_in, panels_for, parse_light, parse_pick, with_progress,
+    MapArgs, ParamArgs, Pick, SPHERE_CLAMP_GRID, UserArgs, check_used, material, note_clamped_in,
+    panels_for, parse_light, parse_pick, with_progress,
 };
 use clap::Args;
 use std::path::PathBuf;
@@ -138,7 +138,8 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
         (true, _) => panels_for(&params, a.extras, user.as_ref()),
     };
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-    check_shipped(&params, &techniques.iter().collect::<Vec<_>>())?;
+    a.params
+        .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
     let (scene, view) = a.scene()?;
     let start = Instant::now();
     let asset = MeshAsset::new(Mesh::load(&a.mesh)?);

@@ -287,3 +287,9 @@ fn eval_stops_quietly_when_stdout_closes() {
         String::from_utf8_lossy(&o.stderr)
     );
 }
+
+#[test]
+fn all_goes_alone() {
+    let o = run_with_stdin(&["eval", "-t", "all,chiang"], input().as_bytes());
+    assert_fails(&o, 2, &["--technique all", "`all` alone"]);
+}

@@ -71,7 +71,7 @@ fn a_technique_the_renderer_does_not_ship_is_refused_with_what_it_ships() {
         2,
         &[
             "Blender Cycles does not ship dreamworks",
-            "harsh, estevez, chiang, shading-offset",
+            "harsh (bump_shadowing_term, Bump Map Correction off), estevez (",
         ],
     );
     assert!(!out.exists());
@@ -87,8 +87,46 @@ fn a_technique_the_renderer_does_not_ship_is_refused_with_what_it_ships() {
     assert_fails(&o, 2, &["MoonRay (ISPC) does not ship schussler"]);
     let o = run(&["metrics", "--technique", "all", "--renderer", "arnold"]);
     assert_fails(&o, 2, &["'arnold'", "moonray-scalar"]);
-    let o = run(&["snippet", "-t", "chiang", "--renderer", "moonray"]);
-    assert_fails(&o, 2, &["--renderer", "snippet"]);
+    let o = run(&["snippet", "-t", "schussler", "--renderer", "cycles"]);
+    assert_fails(&o, 2, &["Blender Cycles does not ship schussler"]);
+}
+
+/// `snippet --renderer` prints the renderer's own code: its constants and guards, and a
+/// comment naming the source it mirrors. (tests/snippets.rs compiles them all.)
+#[test]
+fn snippets_follow_the_renderer() {
+    let code = |args: &[&str]| stdout(&run_ok(&[&["snippet"], args].concat()));
+    let scalar = code(&["-t", "dreamworks", "--renderer", "moonray-scalar"]);
+    for want in [
+        "lib/rendering/shading/bsdf/BsdfSlice.cc",
+        "shadow_terminator_fix = Custom",
+        "0.14922f",
+        "0.01999f",
+        "0.14944 (sin 0.15)",
+    ] {
+        assert!(scalar.contains(want), "{want}:\n{scalar}");
+    }
+    let ispc = code(&["-t", "dreamworks", "--renderer", "moonray"]);
+    assert!(
+        ispc.contains("BsdfSlice.ispc") && ispc.contains("0.14944f"),
+        "{ispc}"
+    );
+    assert!(!ispc.contains("0.14922"), "{ispc}");
+    let ggx = code(&["-t", "estevez", "--renderer", "moonray-scalar"]);
+    assert!(
+        ggx.contains("sEpsilon = FLT_EPSILON") && ggx.contains("1.1920929e-7f"),
+        "{ggx}"
+    );
+    let cycles = code(&["-t", "estevez", "--renderer", "cycles", "--lang", "osl"]);
+    for want in ["kernel/closure/bsdf.h", "sd->N", "1e-6", "vector ng"] {
+        assert!(cycles.contains(want), "{want}:\n{cycles}");
+    }
+    // The paper's snippet of the same technique is the framework's formula, not Cycles' code.
+    let paper = code(&["-t", "estevez", "--lang", "osl"]);
+    assert!(
+        !paper.contains("bsdf.h") && paper.contains("Formula:"),
+        "{paper}"
+    );
 }
 
 #[test]
@@ -143,4 +181,148 @@ fn all_and_the_figure_are_what_the_renderer_ships() {
         "moonray",
     ]);
     assert_ne!(stdout(&a), stdout(&c));
+}
+
+/// Under a profile the renderer's code has its own constants: an option none of the picked
+/// techniques reads there is refused, not silently ignored.
+#[test]
+fn options_a_profile_does_not_read_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("dw.png");
+    let out = png.to_str().unwrap();
+    for (args, want) in [
+        (
+            vec![
+                "export",
+                "-t",
+                "dreamworks",
+                "--renderer",
+                "moonray",
+                "--alpha",
+                "0.3",
+                "-o",
+                out,
+            ],
+            "--alpha has no effect under --renderer moonray",
+        ),
+        (
+            vec![
+                "metrics",
+                "-t",
+                "all",
+                "--renderer",
+                "moonray-scalar",
+                "--preset",
+                "moonray",
+            ],
+            "--preset has no effect under --renderer moonray-scalar",
+        ),
+        (
+            vec![
+                "snippet",
+                "-t",
+                "chiang",
+                "--renderer",
+                "moonray",
+                "--no-smoothing",
+            ],
+            "--no-smoothing has no effect",
+        ),
+        (
+            vec!["figure", "--renderer", "cycles", "--no-clamp", "-o", out],
+            "--no-clamp has no effect under --renderer cycles",
+        ),
+        (
+            vec![
+                "metrics",
+                "-t",
+                "estevez",
+                "--renderer",
+                "cycles",
+                "--offset",
+                "0.7",
+            ],
+            "only Cycles' shading-offset reads it",
+        ),
+    ] {
+        let o = run(&args);
+        assert_fails(&o, 2, &[want]);
+    }
+    assert!(!png.exists());
+}
+
+/// What does read an option under a profile takes it, and the metrics say whose numbers they
+/// are, with α and δ only where a technique reads them.
+#[test]
+fn under_a_profile_what_reads_an_option_takes_it() {
+    // Cycles' shading offset reads s; a user technique α.
+    run_ok(&[
+        "metrics",
+        "-t",
+        "shading-offset",
+        "--renderer",
+        "cycles",
+        "--offset",
+        "0.7",
+        "--size",
+        "16",
+    ]);
+    run_ok(&[
+        "metrics",
+        "--expr",
+        "smoothstep(0, sin(alpha), ng_wi)",
+        "--renderer",
+        "moonray",
+        "--alpha",
+        "0.1",
+        "--size",
+        "16",
+    ]);
+    let text = stdout(&run_ok(&[
+        "metrics",
+        "-t",
+        "all",
+        "--renderer",
+        "moonray",
+        "--size",
+        "16",
+    ]));
+    assert!(
+        text.starts_with("as MoonRay (ISPC) ships it, guard"),
+        "{text}"
+    );
+    let json = stdout(&run_ok(&[
+        "metrics",
+        "-t",
+        "dreamworks",
+        "--renderer",
+        "moonray",
+        "--size",
+        "16",
+        "--json",
+    ]));
+    let rows: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(rows[0]["renderer"], "moonray");
+    assert!(rows[0].get("alpha").is_none(), "{json}");
+}
+
+/// The refusal names each shipped technique with the renderer's own name for it, so a TD who
+/// types MoonRay's "off" finds `none`.
+#[test]
+fn a_refusal_names_the_renderers_own_modes() {
+    let o = run(&["metrics", "-t", "off", "--renderer", "moonray"]);
+    assert_fails(
+        &o,
+        2,
+        &["does not ship harsh", "none (shadow_terminator_fix = Off)"],
+    );
+    let o = run(&["metrics", "-t", "cycles", "--renderer", "cycles"]);
+    assert_fails(
+        &o,
+        2,
+        &[
+            "does not ship estevez-smooth",
+            "Cycles' own term is estevez here",
+        ],
+    );
 }

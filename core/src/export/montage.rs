@@ -154,14 +154,29 @@ impl Montage {
     pub fn caption(&self) -> String {
         let p = &self.params;
         let on = |b: bool| if b { "on" } else { "off" };
-        let mut caption = format!(
-            "{}{CAPTION_SEPARATOR}α = {} rad, δ = {} rad{CAPTION_SEPARATOR}Chiang smoothing {}{CAPTION_SEPARATOR}Estevez α² clamp {}",
-            self.quantity.label(),
-            trim(p.alpha),
-            trim(p.delta),
-            on(p.smoothing),
-            on(p.clamp_alpha2)
-        );
+        let angles = format!("α = {} rad, δ = {} rad", trim(p.alpha), trim(p.delta));
+        let mut caption = if p.renderer == crate::renderer::Renderer::Paper {
+            format!(
+                "{}{CAPTION_SEPARATOR}{angles}{CAPTION_SEPARATOR}Chiang smoothing {}{CAPTION_SEPARATOR}Estevez α² clamp {}",
+                self.quantity.label(),
+                on(p.smoothing),
+                on(p.clamp_alpha2)
+            )
+        } else {
+            // The renderer's code has its constants built in: α and δ only for user techniques.
+            let mut c = format!(
+                "{}{CAPTION_SEPARATOR}as {} ships it",
+                self.quantity.label(),
+                p.renderer.name()
+            );
+            let user_angles = self
+                .shown()
+                .any(|t| t.user().is_some_and(|u| u.technique.reads_alpha_delta()));
+            if user_angles {
+                c += &format!("{CAPTION_SEPARATOR}user techniques: {angles}");
+            }
+            c
+        };
         // The parameters only some panels read, each said once, in panel order.
         let mut parts: Vec<String> = Vec::new();
         for t in self.shown() {

@@ -11,6 +11,7 @@ pub mod cycles;
 pub mod moonray;
 
 use crate::framework::{Cosines, Point};
+use crate::ir::Body;
 use crate::params::Params;
 use crate::technique::Technique;
 use crate::{Error, Result};
@@ -76,6 +77,12 @@ impl Dots {
         }
     }
 
+    /// Whether Ng and Ns are the same vector, as far as dot products tell: |Ng × Ns| = 0 with
+    /// Ng·Ns > 0. Exactly equal vectors give it; Cycles' `isequal` asks it.
+    pub fn same_normals(self) -> bool {
+        self.sin_x == 0.0 && self.ng_ns > 0.0
+    }
+
     /// The coplanar configuration of the framework's point (x, y): Ng·Ns = cos x,
     /// Ng·ωi = cos(x + y), Ns·ωi = cos y, |Ng × Ns| = sin x.
     pub fn planar(p: Point) -> Self {
@@ -123,7 +130,7 @@ impl Renderer {
             Renderer::Paper => "Deshmukh & Green 2020 and each technique's paper",
             Renderer::MoonRay => "moonray lib/rendering/shading/ispc/bsdf/BsdfSlice.ispc",
             Renderer::MoonRayScalar => "moonray lib/rendering/shading/bsdf/BsdfSlice.cc",
-            Renderer::Cycles => "cycles intern/cycles/kernel/closure/bsdf.h",
+            Renderer::Cycles => "cycles src/kernel/closure/bsdf.h (Blender: intern/cycles/)",
         }
     }
 
@@ -172,23 +179,40 @@ impl Renderer {
                 "shadow_terminator_fix = Cosine compensation"
             }
             (Renderer::Cycles, T::Harsh) => "bump_shadowing_term, Bump Map Correction off",
-            (Renderer::Cycles, T::Estevez) => "bump_shadowing_term, Bump Map Correction on (4.x)",
-            (Renderer::Cycles, T::Chiang) => "bump_shadowing_term before 4.x",
-            (Renderer::Cycles, T::ShadingOffset) => "Shadow Terminator Shading Offset",
+            (Renderer::Cycles, T::Estevez) => {
+                "bump_shadowing_term, Bump Map Correction on (Blender 4.5 on)"
+            }
+            (Renderer::Cycles, T::Chiang) => "bump_shadowing_term before Blender 4.5",
+            (Renderer::Cycles, T::ShadingOffset) => {
+                "Shadow Terminator Shading Offset, Bump Map Correction off"
+            }
             _ => return None,
         })
     }
 
-    /// Checks that the renderer ships `t`; the error lists what it does ship.
+    /// Checks that the renderer ships `t`; the error lists what it does ship, each with the
+    /// renderer's name for it.
     pub fn check(self, t: Technique) -> Result<()> {
         if self.ships().contains(&t) {
             return Ok(());
         }
-        let ids: Vec<&str> = self.ships().iter().map(|t| t.id()).collect();
+        // Each with the renderer's own name for it, so a TD finds the mode they know.
+        let ids: Vec<String> = self
+            .ships()
+            .iter()
+            .map(|&t| match self.calls(t) {
+                Some(calls) => format!("{} ({calls})", t.id()),
+                None => t.id().to_owned(),
+            })
+            .collect();
+        let mut ships = ids.join(", ");
+        if self == Renderer::Cycles && t == Technique::EstevezSmooth {
+            ships += "; Cycles' own term is estevez here, its Ng being the smooth normal";
+        }
         Err(Error::NotShipped {
             technique: t.id(),
             renderer: self.name(),
-            ships: ids.join(", "),
+            ships,
         })
     }
 
@@ -218,6 +242,105 @@ impl Renderer {
             T::Chiang => Some(moonray::cosine(d, k)),
             _ => None,
         }
+    }
+}
+
+impl Renderer {
+    /// The snippet body of `t` as the renderer ships it, step for step as [`Renderer::g`]
+    /// computes it; `None` where [`Renderer::g`] is `None`.
+    pub fn body(self, t: Technique, p: &Params) -> Option<Body> {
+        match self {
+            Renderer::Paper => None,
+            Renderer::MoonRay => moonray::body(t, moonray::ISPC),
+            Renderer::MoonRayScalar => moonray::body(t, moonray::SCALAR),
+            Renderer::Cycles => cycles::body(t, p.offset),
+        }
+    }
+
+    /// What a snippet of `t` under this renderer says about it, one line each: the function
+    /// it mirrors, the renderer's names for the three vectors, its constants and where the fix
+    /// applies. Empty for the paper.
+    pub fn snippet_notes(self, t: Technique, p: &Params) -> Vec<String> {
+        let mut notes = Vec::new();
+        let Some(calls) = self.calls(t) else {
+            return notes;
+        };
+        match self {
+            Renderer::Paper => {}
+            Renderer::MoonRay | Renderer::MoonRayScalar => {
+                let (function, k, eps) = if self == Renderer::MoonRay {
+                    ("computeShadowTerminatorFix (ISPC)", moonray::ISPC, "1e-6")
+                } else {
+                    (
+                        "BsdfSlice::computeShadowTerminatorFix",
+                        moonray::SCALAR,
+                        "FLT_EPSILON",
+                    )
+                };
+                notes.push(format!("Mirrors {} ({function}): {calls}.", self.source()));
+                notes.push(
+                    "MoonRay's names: ng = Ng, ns = N (the lobe's shading normal), wi = wi."
+                        .to_owned(),
+                );
+                match t {
+                    Technique::DreamWorks => notes.push(format!(
+                        "Constants of this path: width {} at cos x = 0, {} at cos x = 1.",
+                        k.width_at_0,
+                        moonray::WIDTH_AT_1
+                    )),
+                    Technique::None => {}
+                    _ => notes.push(format!("Guard of this path: sEpsilon = {eps}.")),
+                }
+                if self == Renderer::MoonRayScalar && t == Technique::DreamWorks {
+                    notes.push(
+                        "The ISPC path, which renders run, uses 0.14944 (sin 0.15); this C++ path \
+                         0.14922: up to 1.3e-3 apart in G."
+                            .to_owned(),
+                    );
+                }
+                if self == Renderer::MoonRayScalar && t == Technique::Estevez {
+                    notes.push(
+                        "The source takes this square root in double (sqrt(1.0 + ...)); here \
+                         in float, within an ulp of G."
+                            .to_owned(),
+                    );
+                }
+                notes.push(
+                    "MoonRay multiplies every lobe that calls it: Lambert (reflection), \
+                     Oren-Nayar, flat diffuse, toon, retro-reflection, eye caustic, fabrics, \
+                     Cook-Torrance, Ashikhmin-Shirley, Ward."
+                        .to_owned(),
+                );
+            }
+            Renderer::Cycles => {
+                notes.push(format!("Mirrors {}: {calls}.", self.source()));
+                if t == Technique::ShadingOffset {
+                    notes.push(format!(
+                        "shift_cos_in(dot(N, I), 1 / (1 - 0.5 * {})) with fast_acosf from \
+                         src/util/math_fast.h, times bump_shadowing_term's hemisphere test \
+                         (Bump Map Correction off).",
+                        p.offset
+                    ));
+                    notes.push(
+                        "Cycles' names: ng = sd->N (the smooth interpolated normal), ns = the \
+                         closure's N, wi = I."
+                            .to_owned(),
+                    );
+                } else {
+                    notes.push(
+                        "Cycles' names: ng = sd->N (the smooth interpolated normal), ns = the \
+                         closure's N (bumped), wi = I."
+                            .to_owned(),
+                    );
+                    notes.push(
+                        "Cycles applies the softening to diffuse closures only; the hemisphere \
+                         test to every closure."
+                            .to_owned(),
+                    );
+                }
+            }
+        }
+        notes
     }
 }
 

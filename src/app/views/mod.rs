@@ -50,10 +50,25 @@ impl ViewInputs<'_> {
         size: Vec2,
         link: Option<Id>,
     ) -> PlotEvents {
-        let label =
-            egui::Label::new(RichText::new(label).strong()).wrap_mode(egui::TextWrapMode::Truncate);
-        ui.add(label).on_hover_text(technique.tooltip());
+        // Under a renderer, a built-in it does not ship keeps the paper's formula: greyed, and
+        // its label says so.
+        let renderer = self.settings.params.renderer;
+        let unshipped = technique
+            .builtin()
+            .is_some_and(|t| !renderer.ships().contains(&t));
+        let (text, tooltip) = if unshipped {
+            let note = format!("{} does not ship it: the paper's formula", renderer.name());
+            (
+                RichText::new(format!("{label} · paper")).weak(),
+                format!("{}\n\n{note}.", technique.tooltip()),
+            )
+        } else {
+            (RichText::new(label).strong(), technique.tooltip())
+        };
+        let label = egui::Label::new(text).wrap_mode(egui::TextWrapMode::Truncate);
+        ui.add(label).on_hover_text(tooltip);
         let plot = HeatmapPlot {
+            dimmed: unshipped,
             id,
             technique,
             size,

@@ -1020,5 +1020,9 @@ fn under_a_renderer_what_it_does_not_ship_is_greyed_and_says_so() {
     h.state_mut().settings.params.renderer = Renderer::Paper;
     h.run();
     assert_eq!(h.query_all_by_label_contains(" · paper").count(), 0);
-    assert!(!h.get_by_label("Chiang smoothing").accesskit_node().is_disabled());
+    assert!(
+        !h.get_by_label("Chiang smoothing")
+            .accesskit_node()
+            .is_disabled()
+    );
 }

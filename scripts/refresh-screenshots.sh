@@ -9,6 +9,7 @@ UPDATE_SNAPSHOTS=force cargo test --test snapshots
 cargo run --release -- figure --out screenshots/figure-1.png
 cargo run --release -- figure --out screenshots/figure-1-shaded.png --quantity shaded --colormap magma
 cargo run --release -- figure --out screenshots/compare-dreamworks-chiang.png --compare dreamworks,chiang
+cargo run --release -- figure --out screenshots/figure-window-band.png --compare dreamworks,chiang --preset moonray --window 0.18:0.22,1.32:1.40 --panel-size 320
 cargo run --release -- sphere --row --out screenshots/spheres-bumps.png
 cargo run --release -- sphere --row --out screenshots/spheres-rivets.png --normal-map assets/rivets-normal.png --map-tiles 2 --no-close-up
 cargo run --release -- sphere --row --out screenshots/spheres-plane.png --surface plane --normal-map assets/rivets-normal.png --no-close-up

@@ -24,7 +24,7 @@ use terminator_core::renderer::Renderer;
 use terminator_core::snippet::{self, Lang};
 use terminator_core::{
     Colormap, Error, Field, GridSize, Light, Material, Params, Preset, Quantity, Scene, Surface,
-    SurfaceKind, Technique, TechniqueRef, UserRef,
+    SurfaceKind, Technique, TechniqueRef, UserRef, Window,
 };
 
 /// See, compare and tune shadow-terminator fixes for bump and normal mapping.
@@ -309,6 +309,10 @@ pub struct ExportArgs {
     /// Grid size, WxH cells (or N for N×N), each side 1 to 8192.
     #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: GridSize,
+    /// Only this window of the square, X0:X1,Y0:Y1 in radians (e.g. 0.5:0.6,0.9:1.1): the
+    /// grid's cells then lie inside it; each side at least 1e-5.
+    #[arg(long, value_name = "X0:X1,Y0:Y1", value_parser = parse_window, allow_hyphen_values = true)]
+    pub window: Option<Window>,
     /// g (G itself) or shaded (G · cos y).
     #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
     pub quantity: Quantity,
@@ -346,6 +350,10 @@ pub struct FigureArgs {
     /// Side of each panel in pixels (and grid cells), 32 to 2048.
     #[arg(long, value_name = "N", default_value_t = 256)]
     pub panel_size: u32,
+    /// Only this window of the square, X0:X1,Y0:Y1 in radians: each panel shows it, its axes
+    /// labelled for it (finer multiples of π, then decimal radians with degrees).
+    #[arg(long, value_name = "X0:X1,Y0:Y1", value_parser = parse_window, allow_hyphen_values = true)]
+    pub window: Option<Window>,
     /// Colour map: viridis, magma, inferno, plasma, cividis, turbo, greys.
     #[arg(long, value_name = "NAME", default_value = "viridis", value_parser = parse_colormap)]
     pub colormap: Colormap,
@@ -372,6 +380,10 @@ pub struct SnippetArgs {
     /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
+}
+
+fn parse_window(s: &str) -> Result<Window, String> {
+    s.parse().map_err(|e: Error| e.to_string())
 }
 
 fn parse_lang(s: &str) -> Result<Lang, String> {
@@ -719,9 +731,13 @@ fn export(a: ExportArgs) -> Result<(), Error> {
     check_used(&user, &[&technique])?;
     a.params.check_profile(&params, &[&technique])?;
     let field = Field::new(&technique, params, a.quantity);
-    let (format, clamped) = export::export_grid(&a.out, &field, a.size, a.colormap)?;
+    let size = a.size.with_window(a.window.unwrap_or_default());
+    let (format, clamped) = export::export_grid(&a.out, &field, size, a.colormap)?;
+    let window = a
+        .window
+        .map_or_else(String::new, |w| format!(" over the window {w}"));
     println!(
-        "wrote {} ({}, {} cells, {} {})",
+        "wrote {} ({}, {} cells{window}, {} {})",
         a.out.display(),
         format,
         a.size,
@@ -762,6 +778,10 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
     check_used(&user, &montage.techniques.iter().collect::<Vec<_>>())?;
     a.params
         .check_profile(&p, &montage.techniques.iter().collect::<Vec<_>>())?;
+    let montage = Montage {
+        window: a.window.unwrap_or_default(),
+        ..montage
+    };
     let clamped = export::export_montage(&a.out, &montage)?;
     let cells = if format == export::Format::Csv {
         "cells"
@@ -770,7 +790,7 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
     };
     println!("wrote {} ({what}, {n} {cells} panels)", a.out.display());
     for (t, c) in montage.techniques.iter().zip(clamped) {
-        note_clamped(t, c, GridSize::square(n)?);
+        note_clamped(t, c, GridSize::square(n)?.with_window(montage.window));
     }
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! Evaluating a technique over a grid: [`Field`] is everything that decides a grid's values.
 //!
-//! A built-in runs its own fast kernel (see [`crate::techniques::kernel`]): per column the
+//! A built-in runs its own fast kernel (see [`crate::tables`]): per column the
 //! tables of cos x, sin x and the technique's hoisted factor, per row cos y and sin y, and the
 //! technique's branch-free inner loop; rows are spread over threads with rayon. A user
 //! technique runs its compiled expression row by row (see [`crate::expr`]).
@@ -8,6 +8,7 @@
 use crate::expr::Clamped;
 use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
+use crate::renderer::Dots;
 use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
 use crate::techniques::{Columns, Row, Spec};
@@ -35,12 +36,21 @@ impl Field {
     }
 
     /// Evaluates a renderer's own code cell by cell at the cell centres (a renderer's term has
-    /// no grid kernel): the planar form of [`Technique::value_planar`].
+    /// no grid kernel): the planar form of [`Technique::value_planar`]; in a zoomed window its
+    /// dot products are taken in f64 from the centres' f64 angles, so that it stays exact.
     fn evaluate_cells(&self, t: Technique, size: GridSize, out: &mut [f32], parallel: bool) {
         let (p, q) = (&self.params, self.quantity);
+        let full = size.window.is_full();
         let row = |(j, row): (usize, &mut [f32])| {
+            let y = size.y64(j as u32);
+            let cos_y = (y.cos() as f32).clamp(0.0, 1.0);
             for (i, v) in row.iter_mut().enumerate() {
-                *v = t.value_planar(q, size.point(i as u32, j as u32), p);
+                *v = if full {
+                    t.value_planar(q, size.point(i as u32, j as u32), p)
+                } else {
+                    let d = Dots::planar64(size.x64(i as u32), y);
+                    q.apply(p.renderer.g(t, d, p).unwrap_or(0.0), cos_y)
+                };
             }
         };
         let width = size.width as usize;

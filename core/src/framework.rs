@@ -139,6 +139,28 @@ impl Cosines {
         }
     }
 
+    /// [`Cosines::planar`] of a point given in f64, each cosine computed in f64 and rounded
+    /// once: what a cell of a deeply zoomed grid holds (its centre needs more digits than an
+    /// f32, and cos(x + y) near the horizon more than f32 arithmetic keeps). The point is
+    /// clamped into the square as [`Point::clamped`] does.
+    pub fn planar64(x: f64, y: f64) -> Self {
+        let x = x.clamp(0.0, f64::from(X_MAX));
+        let y = y.clamp(f64::from(Y_MIN), f64::from(Y_MAX));
+        let f = |v: f64| v as f32;
+        Self {
+            cos_x: f(x.cos()).clamp(0.0, 1.0),
+            sin_x: f(x.sin()).clamp(0.0, 1.0),
+            cos_y: f(y.cos()).clamp(0.0, 1.0),
+            cos_xy: f((x + y).cos()).clamp(-1.0, 1.0),
+            sin_xy: f((x + y).sin()).abs().min(1.0),
+            wi_t: if x > 0.0 {
+                f((x + y).sin()).clamp(-1.0, 1.0)
+            } else {
+                0.0
+            },
+        }
+    }
+
     /// The cosines of a 3D configuration; vectors are normalised first.
     ///
     /// Degenerate input is defined, never NaN:

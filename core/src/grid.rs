@@ -1,23 +1,26 @@
 //! Cell-centre grids over the framework square: their shape ([`GridSize`]) and their values
 //! ([`Grid`]). Evaluating a technique on one is [`crate::Field`]'s work.
 //!
-//! A grid of W×H cells samples cell centres:
-//!   x_i = (i + ½) · (π/2) / W,   y_j = π/2 − (j + ½) · π / H,
+//! A grid of W×H cells over a window [x0, x1] × [y0, y1] of the square (the whole square
+//! [0, π/2] × [−π/2, π/2] unless it says otherwise, see [`Window`]) samples cell centres:
+//!   x_i = x0 + (i + ½) · (x1 − x0) / W,   y_j = y1 − (j + ½) · (y1 − y0) / H,
 //! so row 0 is the top (largest y) and x grows to the right, as the paper's axes read.
 
-use crate::framework::{Point, X_MAX, Y_MAX};
+use crate::framework::Point;
+use crate::window::Window;
 use crate::{Error, Result};
-use std::f32::consts::PI;
 use std::fmt;
 use std::str::FromStr;
 
-/// The number of cells across and down.
+/// The number of cells across and down, and the window of the square they cover.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct GridSize {
     /// Cells along x.
     pub width: u32,
     /// Cells along y.
     pub height: u32,
+    /// The rectangle of the square the cells cover: the whole square unless a grid zooms in.
+    pub window: Window,
 }
 
 impl GridSize {
@@ -28,7 +31,11 @@ impl GridSize {
     pub fn new(width: u32, height: u32) -> Result<Self> {
         let ok = |v: u32| (1..=Self::MAX_SIDE).contains(&v);
         if ok(width) && ok(height) {
-            Ok(Self { width, height })
+            Ok(Self {
+                width,
+                height,
+                window: Window::FULL,
+            })
         } else {
             Err(Error::InvalidSize(format!("{width}x{height}")))
         }
@@ -44,14 +51,31 @@ impl GridSize {
         self.width as usize * self.height as usize
     }
 
+    /// The same cells over `window`.
+    pub fn with_window(self, window: Window) -> Self {
+        Self { window, ..self }
+    }
+
+    /// x at the centre of column i, in f64 (what the kernels' tables start from).
+    pub fn x64(self, i: u32) -> f64 {
+        let w = self.window;
+        w.x0 + (i as f64 + 0.5) * w.width() / self.width as f64
+    }
+
+    /// y at the centre of row j (row 0 is the top), in f64.
+    pub fn y64(self, j: u32) -> f64 {
+        let w = self.window;
+        w.y1 - (j as f64 + 0.5) * w.height() / self.height as f64
+    }
+
     /// x at the centre of column i.
     pub fn x(self, i: u32) -> f32 {
-        ((i as f64 + 0.5) * (X_MAX as f64) / self.width as f64) as f32
+        self.x64(i) as f32
     }
 
     /// y at the centre of row j (row 0 is the top).
     pub fn y(self, j: u32) -> f32 {
-        (Y_MAX as f64 - (j as f64 + 0.5) * std::f64::consts::PI / self.height as f64) as f32
+        self.y64(j) as f32
     }
 
     /// The centre of cell (i, j).
@@ -59,10 +83,11 @@ impl GridSize {
         Point::new(self.x(i), self.y(j))
     }
 
-    /// The cell containing a point, if it lies in the square.
+    /// The cell containing a point, if it lies in the window.
     pub fn cell_at(self, point: Point) -> Option<(u32, u32)> {
-        let u = point.x / X_MAX;
-        let v = (Y_MAX - point.y) / PI;
+        let w = self.window;
+        let u = ((f64::from(point.x) - w.x0) / w.width()) as f32;
+        let v = ((w.y1 - f64::from(point.y)) / w.height()) as f32;
         if !(0.0..=1.0).contains(&u) || !(0.0..=1.0).contains(&v) {
             return None;
         }
@@ -118,7 +143,7 @@ impl Grid {
             .flat_map(move |j| (0..size.width).map(move |i| (size.x(i), size.y(j), self.at(i, j))))
     }
 
-    /// A − B cell by cell, and the symmetric range m = max |A − B| (at least 1e-6) to show it
+    /// A − B cell by cell (over the same cells), and the symmetric range m = max |A − B| (at least 1e-6) to show it
     /// over.
     ///
     /// # Panics
@@ -140,6 +165,24 @@ impl Grid {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f32::consts::PI;
+
+    #[test]
+    fn a_window_places_its_cells_inside_it() {
+        let w = Window::new(1.0, 1.00001, 0.5, 0.50002).unwrap();
+        let s = GridSize::new(4, 2).unwrap().with_window(w);
+        assert!((s.x64(0) - (1.0 + 0.125e-5)).abs() < 1e-15);
+        assert!((s.x64(3) - (1.0 + 0.875e-5)).abs() < 1e-15);
+        assert!((s.y64(0) - (0.5 + 1.5e-5)).abs() < 1e-15);
+        assert!((s.y64(1) - (0.5 + 0.5e-5)).abs() < 1e-15);
+        assert_eq!(s.cell_at(Point::new(1.000009, 0.500001)), Some((3, 1)));
+        assert_eq!(s.cell_at(Point::new(0.9, 0.5)), None);
+        assert_ne!(
+            s,
+            GridSize::new(4, 2).unwrap(),
+            "the window is part of the grid"
+        );
+    }
 
     #[test]
     fn cell_centres_follow_the_convention() {

@@ -35,12 +35,15 @@ pub mod read;
 pub mod renderer;
 pub mod shading;
 pub mod snippet;
+pub mod tables;
 pub mod technique;
 pub mod technique_ref;
 pub mod techniques;
 #[cfg(test)]
 mod test_rng;
 pub mod text;
+pub mod ticks;
+pub mod window;
 
 pub use colormap::{Colormap, Lut};
 pub use error::{Error, Result};
@@ -58,3 +61,4 @@ pub use shading::{
 pub use technique::Technique;
 pub use technique_ref::{TechniqueRef, UserRef};
 pub use techniques::{Spec, Uses};
+pub use window::Window;

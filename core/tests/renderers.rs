@@ -90,7 +90,9 @@ fn unit(v: [f32; 3]) -> Option<Vec3> {
 /// f64 may land on different sides.
 fn near_a_switch(d: Dots) -> bool {
     let e = 2e-3;
-    d.ng_wi.abs() < e || d.ns_wi.abs() < e || d.ng_ns.abs() < e || (1.0 - d.ng_ns) < 1e-5
+    // Ns within 1e-5 of ±Ng: tan² of the deviation is 1 − cos² over cos², which an ulp of the
+    // normalised vectors moves by its whole size.
+    d.ng_wi.abs() < e || d.ns_wi.abs() < e || d.ng_ns.abs() < e || (1.0 - d.ng_ns.abs()) < 1e-5
 }
 
 fn check(
@@ -152,8 +154,15 @@ proptest! {
             check(r, ng * scale, ns, wi * (1.0 / scale), &p)?;
             let d1 = Dots::of(ng * scale, ns, wi).unwrap();
             let d2 = Dots::of(ng, ns, wi).unwrap();
+            if near_a_switch(d2) {
+                continue;
+            }
+            // The tolerance of `check`: at grazing light an ulp of the normalised vectors moves
+            // GGX's tan² terms (3.5e-5 in G where Ns is 1° from −Ng and ωi 0.45° from the
+            // horizon).
             for &t in r.ships() {
-                prop_assert!((r.g(t, d1, &p).unwrap() - r.g(t, d2, &p).unwrap()).abs() < 1e-5);
+                let (g1, g2) = (r.g(t, d1, &p).unwrap(), r.g(t, d2, &p).unwrap());
+                prop_assert!((g1 - g2).abs() < 2e-4, "{r} {t:?}: {g1} vs {g2} at {d2:?}");
             }
         }
     }

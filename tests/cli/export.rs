@@ -111,3 +111,63 @@ fn export_exr_holds_float_values() {
         Field::new(Technique::Estevez, p, Quantity::G).evaluate(GridSize::new(16, 8).unwrap());
     assert_eq!(values, grid.values);
 }
+
+/// `--window`: the grid's cells lie inside the window, placed in f64 (the CSV's x and y keep
+/// their digits), the colours are the core's over that window, and the file says so.
+#[test]
+fn export_a_window_of_the_square() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("w.csv");
+    let window = "0.4:0.40001,1.17079:1.17081";
+    run_ok(&[
+        "export",
+        "-t",
+        "harsh",
+        "--window",
+        window,
+        "--size",
+        "8x4",
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 32);
+    let w: terminator_core::Window = window.parse().unwrap();
+    for r in &rows {
+        assert!(
+            w.x0 < r[0] && r[0] < w.x1 && w.y0 < r[1] && r[1] < w.y1,
+            "{r:?}"
+        );
+        // The cut exactly at the horizon x + y = π/2 (1.5707963…).
+        let above = r[0] + r[1] < std::f64::consts::FRAC_PI_2;
+        assert_eq!(r[2] == 1.0, above, "{r:?}");
+    }
+    let xs: std::collections::BTreeSet<u64> = rows.iter().map(|r| r[0].to_bits()).collect();
+    assert_eq!(xs.len(), 8, "eight distinct columns 1.25e-6 apart");
+    let png = dir.path().join("w.png");
+    run_ok(&[
+        "export",
+        "-t",
+        "chiang",
+        "--window",
+        window,
+        "--size",
+        "16",
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    let (info, rgb) = decode_png_sized(&png, 16, 16);
+    let recorded = text_chunk(&info, "Window").unwrap();
+    assert!(recorded.contains("0.4:0.40001"), "{recorded}");
+    let size = GridSize::square(16).unwrap().with_window(w);
+    let grid = Field::new(Technique::Chiang, Params::default(), Quantity::G).evaluate(size);
+    let lut = Colormap::Viridis.lut();
+    for (n, &v) in grid.values.iter().enumerate() {
+        assert_eq!(rgb[n * 3..n * 3 + 3], lut.color(v), "cell {n}");
+    }
+}

@@ -119,3 +119,66 @@ fn figure_writes_its_panels_as_csv_columns() {
         )
     );
 }
+
+/// `figure --window`: the panels show the window, the caption and metadata name it, and a
+/// window outside the square is one line and exit 2 with nothing written.
+#[test]
+fn figure_of_a_window() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("zoom.png");
+    let o = run_ok(&[
+        "figure",
+        "-t",
+        "dreamworks",
+        "--window",
+        "0.9:0.92,0.62:0.68",
+        "--panel-size",
+        "128",
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert!(stdout(&o).contains("dreamworks"), "{}", stdout(&o));
+    let (info, _) = decode_png(&png);
+    assert!(text_chunk(&info, "Window").unwrap().contains("0.9:0.92"));
+    // The zoomed figure differs from the whole square's at the same size.
+    let whole = dir.path().join("whole.png");
+    run_ok(&[
+        "figure",
+        "-t",
+        "dreamworks",
+        "--panel-size",
+        "128",
+        "-o",
+        whole.to_str().unwrap(),
+    ]);
+    assert_ne!(decode_png(&whole).1, decode_png(&png).1);
+    let csv = dir.path().join("zoom.csv");
+    run_ok(&[
+        "figure",
+        "--window",
+        "0.5:0.7,0.8:1.1",
+        "--panel-size",
+        "32",
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let first: Vec<f64> = text
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .take(2)
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(
+        (0.5..0.7).contains(&first[0]) && (0.8..1.1).contains(&first[1]),
+        "{first:?}"
+    );
+    for bad in ["0:2,0:1", "0.5:0.4,0:1", "0.5,0.6", "0.5:0.500001,0:1"] {
+        let out = dir.path().join("bad.png");
+        let o = run(&["figure", "--window", bad, "-o", out.to_str().unwrap()]);
+        assert_fails(&o, 2, &["invalid window", "X0:X1,Y0:Y1"]);
+        assert!(!out.exists());
+    }
+}

@@ -1,4 +1,6 @@
-//! CSV: a header `x,y,<quantity>` and one row per cell, x and y in radians.
+//! CSV: a header `x,y,<quantity>` and one row per cell, x and y in radians: the shortest text
+//! of their f32 over the whole square, of their f64 in a zoomed window (whose cells an f32
+//! could not tell apart).
 
 use super::atomic::write_atomic;
 use crate::Result;
@@ -13,11 +15,25 @@ pub fn write_csv(path: &Path, grid: &Grid, quantity: Quantity) -> Result<()> {
     write_atomic(path, |file| {
         let mut out = BufWriter::new(file);
         writeln!(out, "x,y,{}", quantity.id())?;
-        for (x, y, v) in grid.cells() {
-            writeln!(out, "{x},{y},{v}")?;
+        let size = grid.size;
+        for j in 0..size.height {
+            let y = coordinate(size, size.y64(j));
+            for i in 0..size.width {
+                let x = coordinate(size, size.x64(i));
+                writeln!(out, "{x},{y},{}", grid.at(i, j))?;
+            }
         }
         out.flush()
     })
+}
+
+/// A cell centre's coordinate as text: its f32 over the whole square, its f64 in a window.
+fn coordinate(size: crate::GridSize, v: f64) -> String {
+    if size.window.is_full() {
+        (v as f32).to_string()
+    } else {
+        v.to_string()
+    }
 }
 
 /// A header field as RFC 4180 writes it: quoted (with quotes doubled) when it holds a comma, a
@@ -46,9 +62,9 @@ pub fn write_csv_columns(path: &Path, columns: &[(&str, &Grid)]) -> Result<()> {
         let names: Vec<String> = columns.iter().map(|(n, _)| quoted(n)).collect();
         writeln!(out, "x,y,{}", names.join(","))?;
         for j in 0..size.height {
-            let y = size.y(j);
+            let y = coordinate(size, size.y64(j));
             for i in 0..size.width {
-                write!(out, "{},{y}", size.x(i))?;
+                write!(out, "{},{y}", coordinate(size, size.x64(i)))?;
                 for (_, g) in columns {
                     write!(out, ",{}", g.at(i, j))?;
                 }

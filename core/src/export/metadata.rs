@@ -32,6 +32,15 @@ impl Metadata {
         m.push("Parameters", &field.params.summary());
         m.push("Quantity", field.quantity.id());
         m.push("Grid", &size.to_string());
+        if !size.window.is_full() {
+            m.push(
+                "Window",
+                &format!(
+                    "x {}:{}, y {}:{} (radians)",
+                    size.window.x0, size.window.x1, size.window.y0, size.window.y1
+                ),
+            );
+        }
         if let Some(c) = colormap {
             m.push("Colormap", c.name());
         }

@@ -140,6 +140,11 @@ pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
     meta.push("Parameters", &montage.params.summary());
     meta.push("Quantity", montage.quantity.id());
     meta.push("Colormap", montage.colormap.name());
+    if !montage.window.is_full() {
+        let w = montage.window;
+        let window = format!("x {}:{}, y {}:{} (radians)", w.x0, w.x1, w.y0, w.y1);
+        meta.push("Window", &window);
+    }
     if let Some((a, b)) = &montage.difference {
         meta.push("Difference", &format!("{a} - {b}"));
     }

@@ -14,25 +14,16 @@ use crate::raster::text::{
 use crate::raster::{frame, hline, vline};
 use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
+use crate::ticks::{Tick, axis_ticks};
+use crate::window::Window;
 use crate::{Error, Result};
 use image::{Rgb, RgbImage};
-use std::f32::consts::PI;
 
 const WHITE: [u8; 3] = [255, 255, 255];
 const INK: [u8; 3] = [20, 20, 20];
 const MUTED: [u8; 3] = [90, 90, 90];
 /// The x axis's title.
 const X_TITLE: &str = "x = ∠(Ns, Ng)";
-
-/// The ticks a panel of `n` pixels labels: all five from 160 px, every other one from 64 px,
-/// the two ends below, so that labels never run into each other.
-fn ticks(all: &[(f32, &'static str); 5], n: u32) -> Vec<(f32, &'static str)> {
-    all.iter()
-        .enumerate()
-        .filter(|&(k, _)| labelled(k, n))
-        .map(|(_, t)| *t)
-        .collect()
-}
 
 /// Whether the `k`-th of five evenly spaced labels is drawn along a side of `n` pixels.
 fn labelled(k: usize, n: u32) -> bool {
@@ -42,23 +33,48 @@ fn labelled(k: usize, n: u32) -> bool {
 /// What joins the caption's parts, and where it may wrap.
 pub const CAPTION_SEPARATOR: &str = "   ·   ";
 
-/// Ticks along x: (value in radians, label).
-pub const X_TICKS: [(f32, &str); 5] = [
-    (0.0, "0"),
-    (PI / 8.0, "π/8"),
-    (PI / 4.0, "π/4"),
-    (3.0 * PI / 8.0, "3π/8"),
-    (PI / 2.0, "π/2"),
-];
+/// The ticks of the window's axes, x then y, for panels of `n` pixels: up to five from 160 px,
+/// three from 64 px, the two ends below (as the colour bar, see [`labelled`]), and fewer while
+/// the x labels (long, in a deep zoom) would not fit side by side under the panel.
+fn axes_ticks(window: Window, n: u32, f: f32) -> (Vec<Tick>, Vec<Tick>) {
+    let most = if n >= 160 {
+        5
+    } else if n >= 64 {
+        3
+    } else {
+        2
+    };
+    let mut x = axis_ticks(window.x0, window.x1, most);
+    // Each label's extent, as `label_centre` places it; neighbours keep half a letter apart.
+    let span = |t: &Tick| {
+        let at = ((t.value - window.x0) / window.width()) as f32 * n as f32;
+        let half = text_width(&t.label, f) / 2.0;
+        let c = label_centre(at, half, n as f32, f);
+        (c - half, c + half)
+    };
+    let fits = |t: &[Tick]| {
+        t.windows(2)
+            .all(|p| span(&p[0]).1 + f * 0.5 <= span(&p[1]).0)
+    };
+    let mut max = most;
+    while !fits(&x) && max > 2 {
+        max -= 1;
+        x = axis_ticks(window.x0, window.x1, max);
+    }
+    let mut y = axis_ticks(window.y0, window.y1, most);
+    // Top to bottom, as the rows run.
+    y.reverse();
+    (x, y)
+}
 
-/// Ticks along y: (value in radians, label).
-pub const Y_TICKS: [(f32, &str); 5] = [
-    (PI / 2.0, "π/2"),
-    (PI / 4.0, "π/4"),
-    (0.0, "0"),
-    (-PI / 4.0, "−π/4"),
-    (-PI / 2.0, "−π/2"),
-];
+/// Where a tick label of half-width `half` at `at` along a panel of `n` pixels is centred: on
+/// its tick, or moved inward just enough that it reaches no further than 30 % into the gap
+/// beside the panel (the layout's gap is 1.6 f), so the end labels of neighbouring panels
+/// never meet.
+fn label_centre(at: f32, half: f32, n: f32, f: f32) -> f32 {
+    let edge = 0.3 * (1.6 * f).round();
+    at.max(half - edge).min(n + edge - half)
+}
 
 /// The grids of a montage (see [`Montage::grids`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -87,6 +103,9 @@ pub struct Montage {
     /// An extra panel A − B after the others, in a diverging colour map over a symmetric range
     /// with its own colour bar (the Compare view).
     pub difference: Option<(TechniqueRef, TechniqueRef)>,
+    /// The window of the square the panels show (the whole square unless zoomed; a grid of
+    /// `panel_size` cells a side over it), its axes labelled for it.
+    pub window: Window,
 }
 
 impl Montage {
@@ -116,6 +135,7 @@ impl Montage {
             colormap,
             panel_size,
             difference: None,
+            window: Window::FULL,
         })
     }
 
@@ -177,6 +197,13 @@ impl Montage {
             }
             c
         };
+        if !self.window.is_full() {
+            let w = self.window;
+            caption += &format!(
+                "{CAPTION_SEPARATOR}window x {}–{}, y {}–{} rad",
+                w.x0, w.x1, w.y0, w.y1
+            );
+        }
         // The parameters only some panels read, each said once, in panel order.
         let mut parts: Vec<String> = Vec::new();
         for t in self.shown() {
@@ -219,7 +246,9 @@ impl Montage {
     /// cells a user expression needed clamped, and A − B with its symmetric range, from the
     /// panels' grids where A and B are among them.
     pub fn grids(&self) -> MontageGrids {
-        let size = GridSize::square(self.panel_size).expect("panel size is within grid limits");
+        let size = GridSize::square(self.panel_size)
+            .expect("panel size is within grid limits")
+            .with_window(self.window);
         let (panels, clamped): (Vec<_>, Vec<_>) = self
             .techniques
             .iter()
@@ -283,7 +312,6 @@ impl Montage {
         }
 
         let lut = self.colormap.lut();
-        let x_ticks = ticks(&X_TICKS, n);
         let top_px = top.round();
         // Each panel's x title if it fits under its panel, or else one under the whole row.
         let titles_fit = text_width(X_TITLE, f) <= nf + gap * 0.8;
@@ -294,7 +322,7 @@ impl Montage {
                 x_title: titles_fit,
                 y_labels: p == 0,
             };
-            panel.draw(&mut img, &l, &lut.colorize(grid), (x0, top_px), &x_ticks);
+            panel.draw(&mut img, &l, &lut.colorize(grid), (x0, top_px));
             if p == 0 {
                 let cx = pad + lh / 2.0;
                 draw_text_vertical(&mut img, "y = ∠(Ns, ωi)", (cx, top_px + nf / 2.0), f, MUTED);
@@ -345,7 +373,7 @@ impl Montage {
                 x_title: false,
                 y_labels: false,
             };
-            panel.draw(&mut img, &l, &heat, (x0, top_px), &x_ticks);
+            panel.draw(&mut img, &l, &heat, (x0, top_px));
             let dbx = (x0 + nf + gap).round() as i64;
             let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(trim);
             colorbar(
@@ -371,14 +399,7 @@ struct Panel<'a> {
 }
 
 impl Panel<'_> {
-    fn draw(
-        &self,
-        img: &mut RgbImage,
-        l: &Layout,
-        heat: &RgbImage,
-        (x0, y0): (f32, f32),
-        x_ticks: &[(f32, &str)],
-    ) {
+    fn draw(&self, img: &mut RgbImage, l: &Layout, heat: &RgbImage, (x0, y0): (f32, f32)) {
         let (n, nf, f, tick) = (l.n as u32, l.n, l.f, l.tick);
         image::imageops::replace(img, heat, x0 as i64, y0 as i64);
         frame(img, x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
@@ -394,22 +415,27 @@ impl Panel<'_> {
             (HAlign::Center, VAlign::Bottom),
             INK,
         );
-        for &(x, text) in x_ticks {
-            let u = (x0 + x / (PI / 2.0) * (nf - 1.0)).round() as i64;
+        let w = l.window;
+        for t in &l.x_ticks {
+            let along = ((t.value - w.x0) / w.width()) as f32;
+            let u = (x0 + along * (nf - 1.0)).round() as i64;
             vline(img, u, y0 as i64 + n as i64 + 1, tick as i64, INK);
-            let at = (u as f32, y0 + nf + tick + 3.0);
-            draw_text(img, text, at, f, (HAlign::Center, VAlign::Top), INK);
+            let half = text_width(&t.label, f) / 2.0;
+            let centre = x0 + label_centre(u as f32 - x0, half, nf, f);
+            let at = (centre, y0 + nf + tick + 3.0);
+            draw_text(img, &t.label, at, f, (HAlign::Center, VAlign::Top), INK);
         }
         if self.x_title {
             let at = (x0 + nf / 2.0, y0 + nf + tick + 3.0 + l.lh);
             draw_text(img, X_TITLE, at, f, (HAlign::Center, VAlign::Top), MUTED);
         }
-        for &(y, text) in &ticks(&Y_TICKS, n) {
-            let v = (y0 + (PI / 2.0 - y) / PI * (nf - 1.0)).round() as i64;
+        for t in &l.y_ticks {
+            let down = ((w.y1 - t.value) / w.height()) as f32;
+            let v = (y0 + down * (nf - 1.0)).round() as i64;
             hline(img, x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
             if self.y_labels {
                 let at = (x0 - tick - 4.0, v as f32);
-                draw_text(img, text, at, f, (HAlign::Right, VAlign::Middle), INK);
+                draw_text(img, &t.label, at, f, (HAlign::Right, VAlign::Middle), INK);
             }
         }
     }
@@ -486,6 +512,10 @@ struct Layout {
     bar_label_w: f32,
     width: f32,
     height: f32,
+    /// The window the panels show, and its axes' ticks (y top to bottom).
+    window: Window,
+    x_ticks: Vec<Tick>,
+    y_ticks: Vec<Tick>,
 }
 
 impl Layout {
@@ -496,9 +526,10 @@ impl Layout {
         let pad = f;
         let tick = (f * 0.4).round().max(3.0);
         let lh = line_height(f);
-        let y_label_w = Y_TICKS
+        let (x_ticks, y_ticks) = axes_ticks(m.window, m.panel_size, f);
+        let y_label_w = y_ticks
             .iter()
-            .map(|t| text_width(t.1, f))
+            .map(|t| text_width(&t.label, f))
             .fold(0.0, f32::max);
         let left = pad + lh + pad * 0.5 + y_label_w + tick + 4.0;
         let gap = (pad * 1.6).round();
@@ -516,6 +547,9 @@ impl Layout {
         let top = pad + lines * lh + pad * 0.6 + line_height(fl) + pad * 0.4;
         let height = top + n + tick + 4.0 + lh * 2.1 + pad;
         Self {
+            window: m.window,
+            x_ticks,
+            y_ticks,
             caption,
             n,
             f,
@@ -632,9 +666,10 @@ mod tests {
     /// runs into its neighbour.
     #[test]
     fn small_panels_keep_their_text_apart() {
-        assert_eq!(ticks(&X_TICKS, 256).len(), 5);
-        assert_eq!(ticks(&X_TICKS, 100).len(), 3);
-        assert_eq!(ticks(&Y_TICKS, 32).len(), 2);
+        let count = |n| axes_ticks(Window::FULL, n, 14.0);
+        assert_eq!(count(256).0.len(), 5);
+        assert_eq!(count(100).0.len(), 3);
+        assert_eq!(count(32).1.len(), 2);
         let m = Montage::figure_1(Params::default(), Quantity::G, Colormap::Viridis, 32).unwrap();
         let l = Layout::new(&m);
         assert!(
@@ -642,7 +677,11 @@ mod tests {
             "the title must not fit here"
         );
         // Two tick labels at the ends of a 32-pixel panel do not touch.
-        let (a, b) = (text_width(X_TICKS[0].1, l.f), text_width(X_TICKS[4].1, l.f));
+        let ends = axis_ticks(0.0, std::f64::consts::FRAC_PI_2, 5);
+        let (a, b) = (
+            text_width(&ends[0].label, l.f),
+            text_width(&ends[4].label, l.f),
+        );
         assert!(a / 2.0 + b / 2.0 < l.n);
         let img = m.render();
         assert_eq!(img.height(), l.height.ceil() as u32);

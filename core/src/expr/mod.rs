@@ -25,6 +25,7 @@ pub mod program;
 use crate::framework::{Cosines, Point};
 use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
+use crate::tables::{Columns, Row};
 use crate::{Error, Result};
 pub use parse::ParseError;
 pub use program::Program;
@@ -330,22 +331,25 @@ impl UserTechnique {
         );
         let w = size.width as usize;
         let xs: Vec<f32> = (0..size.width).map(|i| size.x(i)).collect();
-        let (sx, cx): (Vec<f32>, Vec<f32>) = xs.iter().map(|x| x.sin_cos()).unzip();
+        // The kernels' tables: cos(x + y) stays exact near the horizon in a zoomed window.
+        let cols = Columns::new(size, |_, _| 0.0);
         let consts = self.constants(params, values);
         let row = |j: usize, row: &mut [f32], scratch: &mut Vec<Vec<f32>>| -> Clamped {
             let y = size.y(j as u32);
-            let (sy, cy) = y.sin_cos();
+            let r = Row::new(size, j as u32);
+            let cy = r.cos_y;
             self.program.eval_row(row, scratch, |s, buf| match s {
                 slot::X => buf.copy_from_slice(&xs),
                 slot::Y => buf.fill(y),
                 slot::NG_WI => {
-                    for ((b, c), s) in buf.iter_mut().zip(&cx).zip(&sx) {
-                        *b = c * cy - s * sy;
+                    let uv = cols.cos_u.iter().zip(&cols.sin_u);
+                    for (b, (&cu, &su)) in buf.iter_mut().zip(uv) {
+                        *b = r.cos_xy(cu, su);
                     }
                 }
                 slot::NS_WI => buf.fill(cy),
-                slot::NG_NS => buf.copy_from_slice(&cx),
-                slot::SIN_X => buf.copy_from_slice(&sx),
+                slot::NG_NS => buf.copy_from_slice(&cols.cos_x),
+                slot::SIN_X => buf.copy_from_slice(&cols.sin_x),
                 s => buf.fill(consts.get(s - slot::ALPHA).copied().unwrap_or(0.0)),
             });
             let mut clamped = Clamped::default();

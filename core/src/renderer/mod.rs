@@ -83,6 +83,17 @@ impl Dots {
         self.sin_x == 0.0 && self.ng_ns > 0.0
     }
 
+    /// [`Dots::planar`] of a point given in f64, each product computed in f64 and rounded
+    /// once (a deeply zoomed grid's cells; see [`Cosines::planar64`]).
+    pub fn planar64(x: f64, y: f64) -> Self {
+        Self {
+            ng_ns: x.cos() as f32,
+            ng_wi: (x + y).cos() as f32,
+            ns_wi: y.cos() as f32,
+            sin_x: x.sin() as f32,
+        }
+    }
+
     /// The coplanar configuration of the framework's point (x, y): Ng·Ns = cos x,
     /// Ng·ωi = cos(x + y), Ns·ωi = cos y, |Ng × Ns| = sin x.
     pub fn planar(p: Point) -> Self {

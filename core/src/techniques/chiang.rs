@@ -167,11 +167,11 @@ pub(super) fn why_ratio(c: Cosines, per_x: f32, floor: f32, smoothing: bool, nam
 fn fill<const SMOOTH: bool>(out: &mut [f32], cols: &Columns, row: Row, inv_row: f32) {
     let iter = out
         .iter_mut()
-        .zip(&cols.cos_x)
-        .zip(&cols.sin_x)
+        .zip(&cols.cos_u)
+        .zip(&cols.sin_u)
         .zip(&cols.k);
-    for (((o, &cx), &sx), &k) in iter {
-        let c = cx * row.cos_y - sx * row.sin_y;
+    for (((o, &cu), &su), &k) in iter {
+        let c = row.cos_xy(cu, su);
         let g = (c * k * inv_row).clamp(0.0, 1.0);
         *o = if SMOOTH { smooth(g) } else { g };
     }

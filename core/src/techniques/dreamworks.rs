@@ -67,11 +67,11 @@ impl Spec for DreamWorks {
     fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, _p: &Params) {
         let iter = out
             .iter_mut()
-            .zip(&cols.cos_x)
-            .zip(&cols.sin_x)
+            .zip(&cols.cos_u)
+            .zip(&cols.sin_u)
             .zip(&cols.k);
-        for (((o, &cx), &sx), &inv_d) in iter {
-            let c = cx * row.cos_y - sx * row.sin_y;
+        for (((o, &cu), &su), &inv_d) in iter {
+            let c = row.cos_xy(cu, su);
             *o = smoothstep(c, inv_d);
         }
     }

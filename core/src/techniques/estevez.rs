@@ -97,12 +97,12 @@ pub fn alpha2(cos_x: f32, sin_x: f32, p: &Params) -> f32 {
 pub(super) fn fill_row(out: &mut [f32], cols: &Columns, row: Row) {
     let iter = out
         .iter_mut()
-        .zip(&cols.cos_x)
-        .zip(&cols.sin_x)
+        .zip(&cols.cos_u)
+        .zip(&cols.sin_u)
         .zip(&cols.k);
-    for (((o, &cx), &sx), &alpha2) in iter {
-        let c = cx * row.cos_y - sx * row.sin_y;
-        let s = sx * row.cos_y + cx * row.sin_y;
+    for (((o, &cu), &su), &alpha2) in iter {
+        let c = row.cos_xy(cu, su);
+        let s = row.sin_xy(cu, su);
         *o = masking(alpha2, c, s);
     }
 }

@@ -39,8 +39,8 @@ impl Spec for Harsh {
 
     /// Fills one grid row: cos(x + y) = cos x cos y − sin x sin y from the tables.
     fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, _p: &Params) {
-        for ((o, &cx), &sx) in out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x) {
-            let c = cx * row.cos_y - sx * row.sin_y;
+        for ((o, &cu), &su) in out.iter_mut().zip(&cols.cos_u).zip(&cols.sin_u) {
+            let c = row.cos_xy(cu, su);
             *o = if c > 0.0 { 1.0 } else { 0.0 };
         }
     }

@@ -13,13 +13,12 @@ pub mod dreamworks;
 pub mod estevez;
 pub mod estevez_smooth;
 pub mod harsh;
-pub mod kernel;
 pub mod none;
 pub mod schussler;
 pub mod shading_offset;
 pub mod sine;
 
-pub use kernel::{Columns, Row};
+pub use crate::tables::{Columns, Row};
 
 use crate::framework::{Cosines, Point};
 use crate::ir::Body;

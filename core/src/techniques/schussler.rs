@@ -54,8 +54,11 @@ impl Spec for Schussler {
     /// Fills one grid row: ωi·ωt = −sin y.
     fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, _p: &Params) {
         let wi_wt = -row.sin_y;
-        for ((o, &cx), &sx) in out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x) {
-            let c = cx * row.cos_y - sx * row.sin_y;
+        let uv = cols.cos_u.iter().zip(&cols.sin_u);
+        for (((o, &cx), &sx), (&cu, &su)) in
+            out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x).zip(uv)
+        {
+            let c = row.cos_xy(cu, su);
             *o = g1p(cx, sx, row.cos_y, c, wi_wt);
         }
     }

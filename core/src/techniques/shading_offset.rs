@@ -46,8 +46,8 @@ impl Spec for ShadingOffset {
     /// Fills one grid row: the squeeze is one number per row, the horizon cut per cell.
     fn fill_row(&self, out: &mut [f32], cols: &Columns, row: Row, p: &Params) {
         let k = squeeze(row.cos_y, frequency(p));
-        for ((o, &cx), &sx) in out.iter_mut().zip(&cols.cos_x).zip(&cols.sin_x) {
-            let c = cx * row.cos_y - sx * row.sin_y;
+        for ((o, &cu), &su) in out.iter_mut().zip(&cols.cos_u).zip(&cols.sin_u) {
+            let c = row.cos_xy(cu, su);
             *o = if c > 0.0 { k } else { 0.0 };
         }
     }

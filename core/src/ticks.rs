@@ -1,0 +1,182 @@
+//! Axis ticks for any window of the square: multiples of π/8 (down to π/64) while at least
+//! three fit, then decimal radians at 1, 2, 2.5 or 5 × 10ᵏ with the angle in degrees beside them,
+//! so a deep zoom is labelled as well as the whole square.
+
+use std::f64::consts::PI;
+
+/// One labelled tick.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tick {
+    /// Where it is, radians.
+    pub value: f64,
+    /// Its label: "3π/8", or "0.5025 (28.79°)" in a deep zoom.
+    pub label: String,
+}
+
+/// Ticks over [lo, hi]: the finest evenly spaced set with 3 to `max` ticks (with `max` of 2 or
+/// less, the outermost two of those for 3). Multiples of π/2ᵏ (k ≤ 6) are preferred while one of them
+/// fits; below that, decimal steps of 1, 2, 2.5 or 5 × 10ᵏ. Where no step gives 3 to `max` (a jump
+/// in a small `max`), the finest with at most `max`. Values within 1e-12 of zero are 0.
+pub fn axis_ticks(lo: f64, hi: f64, max: usize) -> Vec<Tick> {
+    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    if max <= 2 {
+        // The two outermost of a set of three or so: the ends where they are multiples.
+        let mut t = axis_ticks(lo, hi, 3);
+        if t.len() > 2 {
+            t.drain(1..t.len() - 1);
+        }
+        return t;
+    }
+    let max = max as i64;
+    let min = 3.min(max);
+    let count = |step: f64| ((hi / step + 1e-9).floor() - (lo / step - 1e-9).ceil()) as i64 + 1;
+    let pi_steps = (1..=6).map(|k| (PI / f64::from(1u32 << k), Some(1u64 << k)));
+    let span = (hi - lo).max(1e-300);
+    let top = span.log10().floor() as i32 + 1;
+    let decimal_steps = (0..40).flat_map(|d| {
+        let e = top - d;
+        [5.0, 2.5, 2.0, 1.0].map(|m| (m * 10f64.powi(e), None))
+    });
+    // Coarse to fine within each family; the finest that fits wins, π first.
+    let fits = |steps: &mut dyn Iterator<Item = (f64, Option<u64>)>, lo_count: i64| {
+        steps
+            .take_while(|&(step, _)| count(step) <= max)
+            .filter(|&(step, _)| count(step) >= lo_count)
+            .last()
+    };
+    let chosen = fits(&mut pi_steps.clone(), min)
+        .or_else(|| fits(&mut decimal_steps.clone(), min))
+        .or_else(|| fits(&mut decimal_steps.clone(), 1));
+    match chosen {
+        Some((step, Some(den))) => marks(lo, hi, step, |v| pi_label(v, den)),
+        Some((step, None)) => marks(lo, hi, step, |v| decimal_label(v, step)),
+        None => Vec::new(),
+    }
+}
+
+/// The multiples of `step` in [lo, hi], labelled.
+fn marks(lo: f64, hi: f64, step: f64, label: impl Fn(f64) -> String) -> Vec<Tick> {
+    let first = (lo / step - 1e-9).ceil() as i64;
+    let last = (hi / step + 1e-9).floor() as i64;
+    (first..=last)
+        .map(|k| {
+            let v = k as f64 * step;
+            // Multiples a rounding outside the range are its ends.
+            let value = if v.abs() < 1e-12 {
+                0.0
+            } else {
+                v.clamp(lo, hi)
+            };
+            Tick {
+                value,
+                label: label(value),
+            }
+        })
+        .collect()
+}
+
+/// A multiple of π/`den` written with π: 0, π/8, 3π/8, −π/4, π/2, 5π/64, …
+pub fn pi_label(value: f64, den: u64) -> String {
+    let k = (value / (PI / den as f64)).round() as i64;
+    if k == 0 {
+        return "0".to_owned();
+    }
+    let sign = if k < 0 { "−" } else { "" };
+    let n = k.unsigned_abs();
+    let g = gcd(n, den);
+    let (num, den) = (n / g, den / g);
+    let num = if num == 1 {
+        String::new()
+    } else {
+        num.to_string()
+    };
+    if den == 1 {
+        format!("{sign}{num}π")
+    } else {
+        format!("{sign}{num}π/{den}")
+    }
+}
+
+/// A decimal tick: as many digits as the step needs, then the angle in degrees.
+fn decimal_label(value: f64, step: f64) -> String {
+    // The fewest digits that write every multiple of the step (2.5 × 10ᵏ needs one more).
+    let digits = (0..=20)
+        .find(|&d| {
+            let scaled = step * 10f64.powi(d);
+            (scaled - scaled.round()).abs() < 1e-6 * scaled.max(1.0)
+        })
+        .unwrap_or(20) as usize;
+    let degrees = value.to_degrees();
+    let deg_digits = digits.saturating_sub(1).min(12);
+    let minus = |s: String| s.replacen('-', "−", 1);
+    minus(format!(
+        "{value:.digits$} ({})",
+        minus(format!("{degrees:.deg_digits$}°"))
+    ))
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 { a } else { gcd(b, a % b) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn labels(t: &[Tick]) -> Vec<&str> {
+        t.iter().map(|t| t.label.as_str()).collect()
+    }
+
+    #[test]
+    fn the_whole_square_is_labelled_in_eighths_of_pi() {
+        let x = axis_ticks(0.0, PI / 2.0, 5);
+        assert_eq!(labels(&x), ["0", "π/8", "π/4", "3π/8", "π/2"]);
+        assert_eq!(labels(&axis_ticks(0.0, PI / 2.0, 3)), ["0", "π/4", "π/2"]);
+        assert_eq!(labels(&axis_ticks(0.0, PI / 2.0, 2)), ["0", "π/2"]);
+        let y = axis_ticks(-PI / 2.0, PI / 2.0, 5);
+        assert_eq!(labels(&y), ["−π/2", "−π/4", "0", "π/4", "π/2"]);
+    }
+
+    #[test]
+    fn zooming_in_goes_to_finer_multiples_of_pi_then_to_decimals() {
+        let t = axis_ticks(0.3, 0.5, 5);
+        assert_eq!(labels(&t), ["7π/64", "π/8", "9π/64", "5π/32"]);
+        // Narrower than three π/64 steps: decimals with degrees.
+        let t = axis_ticks(0.5, 0.52, 5);
+        assert_eq!(labels(&t)[0], "0.500 (28.65°)");
+        assert!(t.len() >= 3 && t.len() <= 5, "{t:?}");
+        // A window of 1e-5 rad still has at least three labelled ticks, distinct.
+        for lo in [0.0, 0.4, 1.0, 1.570786] {
+            let t = axis_ticks(lo, lo + 1e-5, 5);
+            assert!((3..=5).contains(&t.len()), "{lo}: {t:?}");
+            for w in t.windows(2) {
+                assert!(w[0].value < w[1].value && w[0].label != w[1].label, "{t:?}");
+            }
+            assert!(
+                t.iter().all(|t| (lo..=lo + 1e-5).contains(&t.value)),
+                "{t:?}"
+            );
+        }
+        assert_eq!(axis_ticks(-0.2, -0.1, 5)[0].label, "−0.200 (−11.46°)");
+    }
+
+    /// Three to `max` ticks at every scale for `max` ≥ 5 (consecutive steps are at most 2×
+    /// apart); with `max` = 3 a jump can leave two.
+    #[test]
+    fn between_three_and_max_at_every_scale() {
+        let mut span = PI;
+        while span > 1e-6 {
+            for lo in [-1.5, -0.3, 0.0, 0.77] {
+                for max in [3, 5, 8] {
+                    let t = axis_ticks(lo, lo + span, max);
+                    let least = if max >= 5 { 3 } else { 2 };
+                    assert!(
+                        (least..=max).contains(&t.len()),
+                        "{lo} + {span}, max {max}: {t:?}"
+                    );
+                }
+            }
+            span *= 0.83;
+        }
+    }
+}

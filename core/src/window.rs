@@ -1,0 +1,158 @@
+//! A window of the framework square: the rectangle x0 ≤ x ≤ x1, y0 ≤ y ≤ y1 a grid samples, the
+//! whole square [0, π/2] × [−π/2, π/2] by default.
+//!
+//! The corners are f64: a window of 1e-5 rad split into 2048 cells has cells 5e-9 rad apart,
+//! below an f32's resolution near x = 1 (1.2e-7), so the cells' centres are placed in f64 and
+//! the grid kernels read them through angles measured from the window's middle (see
+//! [`Window::x_ref`] and [`crate::techniques::Columns`]).
+
+use crate::framework::{X_MAX, Y_MAX, Y_MIN};
+use crate::{Error, Result};
+use std::fmt;
+use std::hash::{Hash, Hasher};
+use std::str::FromStr;
+
+/// A rectangle of the framework square, in radians.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Window {
+    /// The left edge, x.
+    pub x0: f64,
+    /// The right edge, x.
+    pub x1: f64,
+    /// The bottom edge, y.
+    pub y0: f64,
+    /// The top edge, y.
+    pub y1: f64,
+}
+
+impl Eq for Window {}
+
+impl Hash for Window {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        for v in [self.x0, self.x1, self.y0, self.y1] {
+            v.to_bits().hash(state);
+        }
+    }
+}
+
+impl Default for Window {
+    fn default() -> Self {
+        Self::FULL
+    }
+}
+
+impl Window {
+    /// The whole square, its corners at the f32 π/2 the framework uses ([`X_MAX`], [`Y_MAX`]).
+    pub const FULL: Window = Window {
+        x0: 0.0,
+        x1: X_MAX as f64,
+        y0: Y_MIN as f64,
+        y1: Y_MAX as f64,
+    };
+
+    /// The narrowest window accepted on either axis, radians.
+    pub const MIN_SPAN: f64 = 1e-5;
+
+    /// A window, checked: finite corners inside the square, x0 < x1 and y0 < y1, each side at
+    /// least [`Window::MIN_SPAN`].
+    pub fn new(x0: f64, x1: f64, y0: f64, y1: f64) -> Result<Self> {
+        let w = Self { x0, x1, y0, y1 };
+        let inside = |lo: f64, hi: f64, a: f64, b: f64| {
+            // A span written as 1e-5 may come out a rounding below it.
+            a.is_finite()
+                && b.is_finite()
+                && lo <= a
+                && b <= hi
+                && b - a >= Self::MIN_SPAN * (1.0 - 1e-9)
+        };
+        let full = Self::FULL;
+        if inside(full.x0, full.x1, x0, x1) && inside(full.y0, full.y1, y0, y1) {
+            Ok(w)
+        } else {
+            Err(Error::InvalidWindow(w.to_string()))
+        }
+    }
+
+    /// The width in x.
+    pub fn width(&self) -> f64 {
+        self.x1 - self.x0
+    }
+
+    /// The height in y.
+    pub fn height(&self) -> f64 {
+        self.y1 - self.y0
+    }
+
+    /// Whether this is the whole square.
+    pub fn is_full(&self) -> bool {
+        *self == Self::FULL
+    }
+
+    /// The angle the kernels measure x from: 0 for the whole square (so its grids are what they
+    /// always were), else the window's middle. With u = x − x_ref small and v = y + x_ref,
+    /// cos(x + y) = cos u cos v − sin u sin v keeps its relative precision near the horizon,
+    /// where cos x cos y − sin x sin y cancels to an f32 ulp of 1.
+    pub fn x_ref(&self) -> f64 {
+        if self.is_full() {
+            0.0
+        } else {
+            0.5 * (self.x0 + self.x1)
+        }
+    }
+}
+
+impl fmt::Display for Window {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{},{}:{}", self.x0, self.x1, self.y0, self.y1)
+    }
+}
+
+impl FromStr for Window {
+    type Err = Error;
+
+    /// Parses `X0:X1,Y0:Y1` in radians, e.g. `0.5:0.6,0.9:1.1`.
+    fn from_str(s: &str) -> Result<Self> {
+        let bad = || Error::InvalidWindow(crate::text::excerpt(s.trim(), 60));
+        let (x, y) = s.split_once(',').ok_or_else(bad)?;
+        let pair = |p: &str| -> Result<(f64, f64)> {
+            let (a, b) = p.split_once(':').ok_or_else(bad)?;
+            let num = |t: &str| t.trim().parse::<f64>().map_err(|_| bad());
+            Ok((num(a)?, num(b)?))
+        };
+        let ((x0, x1), (y0, y1)) = (pair(x)?, pair(y)?);
+        Self::new(x0, x1, y0, y1).map_err(|_| bad())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn windows_parse_and_reject() {
+        let w: Window = " 0.5:0.6 , -0.1:0.25".parse().unwrap();
+        assert_eq!(w, Window::new(0.5, 0.6, -0.1, 0.25).unwrap());
+        assert!((w.x_ref() - 0.55).abs() < 1e-15);
+        assert_eq!(Window::FULL.x_ref(), 0.0);
+        assert_eq!(
+            format!("{}", Window::FULL).parse::<Window>().unwrap(),
+            Window::FULL
+        );
+        for bad in [
+            "",
+            "0.5:0.6",
+            "0.6:0.5,0:1",
+            "0:2,0:1",
+            "0:1,-2:0",
+            "0:1,0:1,0:1",
+            "a:b,c:d",
+            "0:NaN,0:1",
+            "0.5:0.500001,0:1",
+            "0:inf,0:1",
+        ] {
+            let e = bad.parse::<Window>().unwrap_err().to_string();
+            assert!(e.contains("X0:X1,Y0:Y1"), "{bad}: {e}");
+        }
+        assert!(Window::new(0.5, 0.50001, 0.0, 0.00001).is_ok());
+    }
+}

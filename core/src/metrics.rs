@@ -19,6 +19,7 @@ use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
 use crate::technique_ref::TechniqueRef;
 use crate::{Error, Point, Result};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::f32::consts::{FRAC_PI_2, PI};
 
@@ -214,45 +215,34 @@ pub fn compute(
 }
 
 /// The metrics of a grid of G values.
+///
+/// One pass over the rows, in parallel: every region is a run of columns from x = 0 in each
+/// row (its bounds grow with x), found by a binary search over the columns' x with the
+/// region's own test, so a row's sums are prefix sums of G; band cells are counted per column
+/// and slopes taken against the row above, row-major throughout.
 pub fn from_grid(grid: &Grid, guard: f32) -> Metrics {
     let size = grid.size;
+    let w = size.width as usize;
     let dy = PI / size.height as f32;
-    let regions = [
-        Region::AwayFromHorizon { guard },
-        Region::NgSide,
-        Region::SmallDeviation { guard },
-    ];
-    let mut loss = [(0.0f64, 0.0f64); 3];
-    let (mut kept, mut visible) = (0.0f64, 0.0f64);
-    for j in 0..size.height {
-        let y = size.y(j);
-        let w = y.cos().max(0.0) as f64;
-        for i in 0..size.width {
-            let p = Point::new(size.x(i), y);
-            let g = grid.at(i, j) as f64;
-            for (r, acc) in regions.iter().zip(loss.iter_mut()) {
-                if r.contains(p) {
-                    acc.0 += w * (1.0 - g);
-                    acc.1 += w;
-                }
-            }
-            kept += w * g;
-            if p.is_visible() {
-                visible += w;
-            }
-        }
-    }
+    let xs: Vec<f32> = (0..size.width).map(|i| size.x(i)).collect();
+    let acc = grid
+        .values
+        .par_chunks(w)
+        .enumerate()
+        .fold(
+            || Sums::new(w),
+            |mut acc, (j, row)| {
+                let above = j.checked_sub(1).map(|k| &grid.values[k * w..(k + 1) * w]);
+                acc.add_row(row, above, &xs, size.y(j as u32), guard, dy);
+                acc
+            },
+        )
+        .reduce(|| Sums::new(w), Sums::merge);
     let mean = |(num, den): (f64, f64)| if den > 0.0 { (num / den) as f32 } else { 0.0 };
-    let mut widths: Vec<f32> = (0..size.width)
-        .map(|i| {
-            let n = (0..size.height)
-                .filter(|&j| {
-                    let g = grid.at(i, j);
-                    g > 0.05 && g < 0.95
-                })
-                .count();
-            n as f32 * dy.to_degrees()
-        })
+    let mut widths: Vec<f32> = acc
+        .band
+        .iter()
+        .map(|&n| n as f32 * dy.to_degrees())
         .collect();
     widths.sort_by(f32::total_cmp);
     let median = match widths.len() {
@@ -260,23 +250,110 @@ pub fn from_grid(grid: &Grid, guard: f32) -> Metrics {
         n if n % 2 == 1 => widths[n / 2],
         n => 0.5 * (widths[n / 2 - 1] + widths[n / 2]),
     };
-    let mut slope = 0.0f32;
-    for i in 0..size.width {
-        for j in 1..size.height {
-            slope = slope.max((grid.at(i, j - 1) - grid.at(i, j)).abs() / dy);
-        }
-    }
     Metrics {
-        loss_away_from_horizon: mean(loss[0]),
-        loss_ng_side: mean(loss[1]),
-        loss_small_deviation: mean(loss[2]),
+        loss_away_from_horizon: mean(acc.loss[0]),
+        loss_ng_side: mean(acc.loss[1]),
+        loss_small_deviation: mean(acc.loss[2]),
         band_width_deg: median,
-        max_slope_per_rad: slope,
-        energy_kept: if visible > 0.0 {
-            (kept / visible) as f32
+        max_slope_per_rad: acc.slope,
+        energy_kept: if acc.visible > 0.0 {
+            (acc.kept / acc.visible) as f32
         } else {
             0.0
         },
+    }
+}
+
+/// The running sums of [`from_grid`]: per region Σ cos y · (1 − G) and Σ cos y, Σ cos y · G,
+/// Σ cos y · V, band cells per column, and the steepest step.
+struct Sums {
+    loss: [(f64, f64); 3],
+    kept: f64,
+    visible: f64,
+    band: Vec<u32>,
+    slope: f32,
+}
+
+impl Sums {
+    fn new(width: usize) -> Self {
+        Self {
+            loss: [(0.0, 0.0); 3],
+            kept: 0.0,
+            visible: 0.0,
+            band: vec![0; width],
+            slope: 0.0,
+        }
+    }
+
+    /// Adds one row of G at height `y`, `above` the row before it.
+    fn add_row(
+        &mut self,
+        row: &[f32],
+        above: Option<&[f32]>,
+        xs: &[f32],
+        y: f32,
+        guard: f32,
+        dy: f32,
+    ) {
+        let weight = f64::from(y.cos().max(0.0));
+        // The regions' tests, as `Region::contains` and `Point::is_visible` write them; each
+        // holds for a run of columns from x = 0.
+        let away = Region::AwayFromHorizon { guard };
+        let small = Region::SmallDeviation { guard };
+        let run = |r: Region| xs.partition_point(|&x| r.contains(Point::new(x, y)));
+        let (k_away, k_small) = (run(away), run(small));
+        let k_visible = xs.partition_point(|&x| Point::new(x, y).is_visible());
+        let ng_side = Region::NgSide.contains(Point::new(0.0, y));
+        let (mut sum, mut sum_away, mut sum_small) = (0.0f64, 0.0f64, 0.0f64);
+        for (i, (&g, band)) in row.iter().zip(self.band.iter_mut()).enumerate() {
+            if i == k_away {
+                sum_away = sum;
+            }
+            if i == k_small {
+                sum_small = sum;
+            }
+            sum += f64::from(g);
+            *band += u32::from(g > 0.05 && g < 0.95);
+        }
+        if k_away == row.len() {
+            sum_away = sum;
+        }
+        if k_small == row.len() {
+            sum_small = sum;
+        }
+        let cells = |k: usize| k as f64;
+        let mut add = |r: usize, k: usize, s: f64| {
+            self.loss[r].0 += weight * (cells(k) - s);
+            self.loss[r].1 += weight * cells(k);
+        };
+        add(0, k_away, sum_away);
+        if ng_side {
+            add(1, row.len(), sum);
+        }
+        add(2, k_small, sum_small);
+        self.kept += weight * sum;
+        self.visible += weight * cells(k_visible);
+        if let Some(above) = above {
+            let step = above
+                .iter()
+                .zip(row)
+                .fold(0.0f32, |m, (a, b)| m.max((a - b).abs()));
+            self.slope = self.slope.max(step / dy);
+        }
+    }
+
+    fn merge(mut self, other: Self) -> Self {
+        for (a, b) in self.loss.iter_mut().zip(other.loss) {
+            a.0 += b.0;
+            a.1 += b.1;
+        }
+        self.kept += other.kept;
+        self.visible += other.visible;
+        for (a, b) in self.band.iter_mut().zip(&other.band) {
+            *a += b;
+        }
+        self.slope = self.slope.max(other.slope);
+        self
     }
 }
 
@@ -389,6 +466,93 @@ mod tests {
             "{} vs {want}",
             v.band_width_deg
         );
+    }
+
+    /// The metrics cell by cell, straight from their definitions (the module's table).
+    fn by_definition(grid: &Grid, guard: f32) -> Metrics {
+        let size = grid.size;
+        let dy = PI / size.height as f32;
+        let regions = [
+            Region::AwayFromHorizon { guard },
+            Region::NgSide,
+            Region::SmallDeviation { guard },
+        ];
+        let mut loss = [(0.0f64, 0.0f64); 3];
+        let (mut kept, mut visible) = (0.0f64, 0.0f64);
+        for j in 0..size.height {
+            let y = size.y(j);
+            let w = y.cos().max(0.0) as f64;
+            for i in 0..size.width {
+                let p = Point::new(size.x(i), y);
+                let g = grid.at(i, j) as f64;
+                for (r, acc) in regions.iter().zip(loss.iter_mut()) {
+                    if r.contains(p) {
+                        acc.0 += w * (1.0 - g);
+                        acc.1 += w;
+                    }
+                }
+                kept += w * g;
+                if p.is_visible() {
+                    visible += w;
+                }
+            }
+        }
+        let mean = |(n, d): (f64, f64)| if d > 0.0 { (n / d) as f32 } else { 0.0 };
+        let mut widths: Vec<f32> = (0..size.width)
+            .map(|i| {
+                let n = (0..size.height)
+                    .filter(|&j| grid.at(i, j) > 0.05 && grid.at(i, j) < 0.95)
+                    .count();
+                n as f32 * dy.to_degrees()
+            })
+            .collect();
+        widths.sort_by(f32::total_cmp);
+        let n = widths.len();
+        let median = if n % 2 == 1 {
+            widths[n / 2]
+        } else {
+            0.5 * (widths[n / 2 - 1] + widths[n / 2])
+        };
+        let mut slope = 0.0f32;
+        for i in 0..size.width {
+            for j in 1..size.height {
+                slope = slope.max((grid.at(i, j - 1) - grid.at(i, j)).abs() / dy);
+            }
+        }
+        Metrics {
+            loss_away_from_horizon: mean(loss[0]),
+            loss_ng_side: mean(loss[1]),
+            loss_small_deviation: mean(loss[2]),
+            band_width_deg: median,
+            max_slope_per_rad: slope,
+            energy_kept: (kept / visible) as f32,
+        }
+    }
+
+    /// The one-pass, row-parallel metrics are the definitions', technique by technique, on
+    /// square and oblong grids, for guards from 0 to 0.5.
+    #[test]
+    fn the_fast_pass_is_the_definition() {
+        for size in [
+            GridSize::square(96).unwrap(),
+            GridSize::new(37, 211).unwrap(),
+        ] {
+            for p in Params::spread() {
+                for t in Technique::ALL {
+                    let grid = Field::new(t, p, Quantity::G).evaluate(size);
+                    for guard in [0.0, 0.25, 0.5] {
+                        let (a, b) = (from_grid(&grid, guard), by_definition(&grid, guard));
+                        for m in Metric::ALL {
+                            let (x, y) = (m.of(&a), m.of(&b));
+                            assert!(
+                                (x - y).abs() <= 1e-6 * y.abs().max(1.0),
+                                "{t} {m:?} {size} guard {guard}: {x} vs {y}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -784,11 +784,17 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
     };
     let clamped = export::export_montage(&a.out, &montage)?;
     let cells = if format == export::Format::Csv {
-        "cells"
+        "cell"
     } else {
         "px"
     };
-    println!("wrote {} ({what}, {n} {cells} panels)", a.out.display());
+    let window = a
+        .window
+        .map_or_else(String::new, |w| format!(", window {w}"));
+    println!(
+        "wrote {} ({what}, {n} {cells} panels{window})",
+        a.out.display()
+    );
     for (t, c) in montage.techniques.iter().zip(clamped) {
         note_clamped(t, c, GridSize::square(n)?.with_window(montage.window));
     }

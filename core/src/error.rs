@@ -119,9 +119,14 @@ pub enum Error {
     },
     /// A window of the square that is malformed, outside the square or too narrow.
     #[error(
-        "invalid window '{0}': expected X0:X1,Y0:Y1 in radians inside the square (0 ≤ x ≤ π/2, −π/2 ≤ y ≤ π/2), x0 < x1 and y0 < y1, each side at least 1e-5"
+        "invalid window '{window}': {why} (expected X0:X1,Y0:Y1 in radians inside the square, each side at least 1e-5)"
     )]
-    InvalidWindow(String),
+    InvalidWindow {
+        /// The window as given.
+        window: String,
+        /// Which rule it breaks.
+        why: String,
+    },
     /// An option that no technique asked for reads under a renderer profile.
     #[error("{option} has no effect under --renderer {renderer}: {why}")]
     IgnoredUnderRenderer {

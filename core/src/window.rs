@@ -56,21 +56,58 @@ impl Window {
     /// A window, checked: finite corners inside the square, x0 < x1 and y0 < y1, each side at
     /// least [`Window::MIN_SPAN`].
     pub fn new(x0: f64, x1: f64, y0: f64, y1: f64) -> Result<Self> {
-        let w = Self { x0, x1, y0, y1 };
-        let inside = |lo: f64, hi: f64, a: f64, b: f64| {
-            // A span written as 1e-5 may come out a rounding below it.
-            a.is_finite()
-                && b.is_finite()
-                && lo <= a
-                && b <= hi
-                && b - a >= Self::MIN_SPAN * (1.0 - 1e-9)
+        // −0 is 0 (+ 0.0 turns it), so it never prints.
+        let w = Self {
+            x0: x0 + 0.0,
+            x1: x1 + 0.0,
+            y0: y0 + 0.0,
+            y1: y1 + 0.0,
         };
-        let full = Self::FULL;
-        if inside(full.x0, full.x1, x0, x1) && inside(full.y0, full.y1, y0, y1) {
-            Ok(w)
-        } else {
-            Err(Error::InvalidWindow(w.to_string()))
+        match w.fault() {
+            None => Ok(w),
+            Some(why) => Err(Error::InvalidWindow {
+                window: w.to_string(),
+                why,
+            }),
         }
+    }
+
+    /// What is wrong with a window, if anything.
+    fn fault(&self) -> Option<String> {
+        let full = Self::FULL;
+        let sides = [
+            (
+                "x",
+                self.x0,
+                self.x1,
+                full.x0,
+                full.x1,
+                "0 to π/2 (1.5707964)",
+            ),
+            (
+                "y",
+                self.y0,
+                self.y1,
+                full.y0,
+                full.y1,
+                "−π/2 to π/2 (±1.5707964)",
+            ),
+        ];
+        for (axis, a, b, lo, hi, range) in sides {
+            if !a.is_finite() || !b.is_finite() {
+                return Some(format!("{axis} must be finite numbers"));
+            }
+            if a < lo || b > hi {
+                return Some(format!("{axis} runs {range}"));
+            }
+            // A span written as 1e-5 may come out a rounding below it.
+            if b - a < Self::MIN_SPAN * (1.0 - 1e-9) {
+                return Some(format!(
+                    "{axis}0 must be below {axis}1 by at least 1e-5 rad"
+                ));
+            }
+        }
+        None
     }
 
     /// The width in x.
@@ -112,7 +149,10 @@ impl FromStr for Window {
 
     /// Parses `X0:X1,Y0:Y1` in radians, e.g. `0.5:0.6,0.9:1.1`.
     fn from_str(s: &str) -> Result<Self> {
-        let bad = || Error::InvalidWindow(crate::text::excerpt(s.trim(), 60));
+        let bad = || Error::InvalidWindow {
+            window: crate::text::excerpt(s.trim(), 60),
+            why: "write four numbers in radians as X0:X1,Y0:Y1 with ASCII digits and '-'".into(),
+        };
         let (x, y) = s.split_once(',').ok_or_else(bad)?;
         let pair = |p: &str| -> Result<(f64, f64)> {
             let (a, b) = p.split_once(':').ok_or_else(bad)?;
@@ -120,7 +160,7 @@ impl FromStr for Window {
             Ok((num(a)?, num(b)?))
         };
         let ((x0, x1), (y0, y1)) = (pair(x)?, pair(y)?);
-        Self::new(x0, x1, y0, y1).map_err(|_| bad())
+        Self::new(x0, x1, y0, y1)
     }
 }
 
@@ -151,8 +191,25 @@ mod tests {
             "0:inf,0:1",
         ] {
             let e = bad.parse::<Window>().unwrap_err().to_string();
-            assert!(e.contains("X0:X1,Y0:Y1"), "{bad}: {e}");
+            assert!(
+                e.contains("X0:X1,Y0:Y1") && e.contains("invalid window"),
+                "{bad}: {e}"
+            );
         }
         assert!(Window::new(0.5, 0.50001, 0.0, 0.00001).is_ok());
+        // Each refusal says which rule failed.
+        let why = |s: &str| s.parse::<Window>().unwrap_err().to_string();
+        assert!(
+            why("0:1.5708,0:1").contains("x runs 0 to π/2"),
+            "{}",
+            why("0:1.5708,0:1")
+        );
+        assert!(why("0.6:0.5,0:1").contains("x0 must be below x1"));
+        assert!(why("0:1,0:NaN").contains("y must be finite"));
+        assert!(why("0.1:0.2,−0.5:0.5").contains("ASCII"));
+        assert_eq!(
+            Window::new(-0.0, 0.5, -1.0, -0.0).unwrap().to_string(),
+            "0:0.5,-1:0"
+        );
     }
 }

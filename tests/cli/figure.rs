@@ -84,7 +84,7 @@ fn figure_writes_its_panels_as_csv_columns() {
         "32",
     ];
     let o = run_ok(&[&args[..], &["-o", path.to_str().unwrap()]].concat());
-    assert!(stdout(&o).contains("32 cells panels"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("32 cell panels"), "{}", stdout(&o));
     let text = std::fs::read_to_string(&path).unwrap();
     let mut lines = text.lines();
     assert_eq!(

@@ -61,6 +61,16 @@ fn axes_ticks(window: Window, n: u32, f: f32) -> (Vec<Tick>, Vec<Tick>) {
         max -= 1;
         x = axis_ticks(window.x0, window.x1, max);
     }
+    // Two long labels on a narrow panel: the outermost pair, then the first alone, then none
+    // that would reach past the gap beside the panel.
+    if !fits(&x) && x.len() > 2 {
+        x.drain(1..x.len() - 1);
+    }
+    if !fits(&x) {
+        x.truncate(1);
+    }
+    let wide = |t: &Tick| text_width(&t.label, f) > n as f32 + 2.0 * 0.3 * (1.6 * f).round();
+    x.retain(|t| !wide(t));
     let mut y = axis_ticks(window.y0, window.y1, most);
     // Top to bottom, as the rows run.
     y.reverse();
@@ -199,9 +209,13 @@ impl Montage {
         };
         if !self.window.is_full() {
             let w = self.window;
+            let r = |v: f64| short(v);
             caption += &format!(
-                "{CAPTION_SEPARATOR}window x {}–{}, y {}–{} rad",
-                w.x0, w.x1, w.y0, w.y1
+                "{CAPTION_SEPARATOR}window x {} to {}, y {} to {} rad",
+                r(w.x0),
+                r(w.x1),
+                r(w.y0),
+                r(w.y1)
             );
         }
         // The parameters only some panels read, each said once, in panel order.
@@ -375,7 +389,7 @@ impl Montage {
             };
             panel.draw(&mut img, &l, &heat, (x0, top_px));
             let dbx = (x0 + nf + gap).round() as i64;
-            let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(trim);
+            let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(|v| bar_label(v, m));
             colorbar(
                 &mut img,
                 &l,
@@ -490,6 +504,33 @@ fn colorbar(
 }
 
 /// A number without trailing zeros, at most 4 decimals.
+/// A window corner for the caption: at most 8 significant digits (enough for any window a
+/// figure can show), a typographic minus sign.
+fn short(v: f64) -> String {
+    let digits = (8 - (v.abs().max(1e-300).log10().floor() as i32 + 1)).clamp(0, 15) as usize;
+    let s = format!("{v:.digits$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        s
+    };
+    s.replace('-', "−")
+}
+
+/// A label of the difference's colour bar, its range ±`m`: four decimals, or for a range
+/// below 0.001 the value in scientific notation (1.5e-5), so a tiny difference never reads 0.
+/// The signs are typographic minus signs; zero is "0".
+fn bar_label(v: f32, m: f32) -> String {
+    let text = if v == 0.0 {
+        "0".to_owned()
+    } else if m < 1e-3 {
+        format!("{v:.1e}")
+    } else {
+        trim(v)
+    };
+    text.replace('-', "−")
+}
+
 fn trim(v: f32) -> String {
     let s = format!("{v:.4}");
     s.trim_end_matches('0').trim_end_matches('.').to_owned()

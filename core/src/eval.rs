@@ -542,7 +542,7 @@ fn parse_row(line: &[u8], offset: usize, row: u64) -> Result<Row, InputError> {
                 ));
             }
             let message = match parse_value(field) {
-                Err(m) => m,
+                Err(m) => m.to_string(),
                 Ok(_) => format!("'{}' is not a number", String::from_utf8_lossy(field)),
             };
             return Err(bad(Some(column), message));
@@ -584,13 +584,30 @@ fn line_has_nonzero(line: &[u8], first: usize) -> bool {
     })
 }
 
+/// Why a field is not a value.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+enum ValueFault {
+    /// Nothing between the commas.
+    #[error("the value is empty, expected a number")]
+    Empty,
+    /// A word for a number that is not finite (`inf`, `nan`).
+    #[error("'{0}' is not a finite number")]
+    NotFinite(String),
+    /// Digits beyond the f32 range.
+    #[error("'{0}' is beyond the 32-bit float range (±3.4e38)")]
+    OutOfRange(String),
+    /// Not a number at all.
+    #[error("'{0}' is not a number")]
+    NotANumber(String),
+}
+
 /// One value: a finite decimal number (as Rust's `f32` parsing reads it: an optional sign,
 /// digits with an optional point, an optional exponent); `Err` says what it is instead.
 /// `fast-float2` (Lemire's algorithm) parses it, correctly rounded, much faster than the
 /// standard library; the words it also knows (`inf`, `nan`) are refused as not finite.
-fn parse_value(field: &[u8]) -> Result<f32, String> {
+fn parse_value(field: &[u8]) -> Result<f32, ValueFault> {
     if field.is_empty() {
-        return Err("the value is empty, expected a number".into());
+        return Err(ValueFault::Empty);
     }
     let text = || excerpt(&String::from_utf8_lossy(field), 40);
     let word = field.iter().any(u8::is_ascii_alphabetic)
@@ -599,12 +616,9 @@ fn parse_value(field: &[u8]) -> Result<f32, String> {
             .all(|b| b.is_ascii_digit() || b".+-eE".contains(b));
     match fast_float2::parse::<f32, _>(field) {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) if word => Err(format!("'{}' is not a finite number", text())),
-        Ok(_) => Err(format!(
-            "'{}' is beyond the 32-bit float range (±3.4e38)",
-            text()
-        )),
-        Err(_) => Err(format!("'{}' is not a number", text())),
+        Ok(_) if word => Err(ValueFault::NotFinite(text())),
+        Ok(_) => Err(ValueFault::OutOfRange(text())),
+        Err(_) => Err(ValueFault::NotANumber(text())),
     }
 }
 
@@ -816,15 +830,15 @@ mod tests {
         for bad in [
             "", "-", ".", "e5", "1e", "1e+", "1..2", "1,2", "0x10", "1 2", "abc",
         ] {
-            let e = parse_value(bad.as_bytes()).unwrap_err();
+            let e = parse_value(bad.as_bytes()).unwrap_err().to_string();
             assert!(e.contains("number"), "{bad}: {e}");
         }
         for huge in ["1e39", "-3.5e38", "1e400"] {
-            let e = parse_value(huge.as_bytes()).unwrap_err();
+            let e = parse_value(huge.as_bytes()).unwrap_err().to_string();
             assert!(e.contains("beyond the 32-bit float range"), "{huge}: {e}");
         }
         for word in ["inf", "-inf", "NaN", "infinity"] {
-            let e = parse_value(word.as_bytes()).unwrap_err();
+            let e = parse_value(word.as_bytes()).unwrap_err().to_string();
             assert!(e.contains("not a finite number"), "{word}: {e}");
         }
     }

@@ -43,44 +43,73 @@ pub fn comment_safe(s: &str) -> String {
     excerpt(s, usize::MAX).replace("*/", "* /")
 }
 
+/// What is wrong with a technique's name or description, as [`check_name`] and
+/// [`check_description`] find it.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum TextFault {
+    /// The name is empty or only white space.
+    #[error("the name is empty")]
+    EmptyName,
+    /// The name is longer than [`MAX_NAME`] characters.
+    #[error("the name '{excerpt}' is {len} characters long: at most {MAX_NAME} are allowed")]
+    LongName {
+        /// The start of the name, on one line.
+        excerpt: String,
+        /// Its length in characters.
+        len: usize,
+    },
+    /// The name holds a control character.
+    #[error(
+        "the name '{excerpt}' holds a control character (a newline, tab or NUL): names are one line of printable text"
+    )]
+    ControlInName {
+        /// The start of the name, control characters shown as spaces.
+        excerpt: String,
+    },
+    /// The description is longer than [`MAX_DESCRIPTION`] characters.
+    #[error("the description is {len} characters long: at most {MAX_DESCRIPTION} are allowed")]
+    LongDescription {
+        /// Its length in characters.
+        len: usize,
+    },
+    /// The description holds a control character other than a newline or tab.
+    #[error("the description holds a control character other than a newline or tab")]
+    ControlInDescription,
+}
+
 /// Checks a technique's name: printable, on one line, not empty, at most [`MAX_NAME`]
-/// characters. `Err` says what is wrong.
-pub fn check_name(name: &str) -> Result<(), String> {
+/// characters.
+pub fn check_name(name: &str) -> Result<(), TextFault> {
     let len = name.chars().count();
     if name.trim().is_empty() {
-        return Err("the name is empty".to_owned());
+        return Err(TextFault::EmptyName);
     }
     if len > MAX_NAME {
-        return Err(format!(
-            "the name '{}' is {len} characters long: at most {MAX_NAME} are allowed",
-            excerpt(name, 24)
-        ));
+        return Err(TextFault::LongName {
+            excerpt: excerpt(name, 24),
+            len,
+        });
     }
     if name.chars().any(char::is_control) {
-        return Err(format!(
-            "the name '{}' holds a control character (a newline, tab or NUL): names are one line of printable text",
-            excerpt(name, 24)
-        ));
+        return Err(TextFault::ControlInName {
+            excerpt: excerpt(name, 24),
+        });
     }
     Ok(())
 }
 
 /// Checks a technique's description: at most [`MAX_DESCRIPTION`] characters, no control
-/// characters other than newlines and tabs. `Err` says what is wrong.
-pub fn check_description(description: &str) -> Result<(), String> {
+/// characters other than newlines and tabs.
+pub fn check_description(description: &str) -> Result<(), TextFault> {
     let len = description.chars().count();
     if len > MAX_DESCRIPTION {
-        return Err(format!(
-            "the description is {len} characters long: at most {MAX_DESCRIPTION} are allowed"
-        ));
+        return Err(TextFault::LongDescription { len });
     }
     if description
         .chars()
         .any(|c| c.is_control() && c != '\n' && c != '\t')
     {
-        return Err(
-            "the description holds a control character other than a newline or tab".to_owned(),
-        );
+        return Err(TextFault::ControlInDescription);
     }
     Ok(())
 }
@@ -119,11 +148,17 @@ mod tests {
         assert!(check_name("mine v2").is_ok());
         assert!(check_name("").is_err());
         assert!(check_name("   ").is_err());
-        assert!(check_name("a\nb").unwrap_err().contains("control"));
+        assert!(
+            check_name("a\nb")
+                .unwrap_err()
+                .to_string()
+                .contains("control")
+        );
         assert!(check_name("nul\0").is_err());
         assert!(
             check_name(&"n".repeat(65))
                 .unwrap_err()
+                .to_string()
                 .contains("at most 64")
         );
         assert!(check_description("line one\nline two").is_ok());

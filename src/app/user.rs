@@ -90,8 +90,8 @@ impl UserSource {
         if name.is_empty() {
             return Err("name: give the technique a name".to_owned());
         }
-        terminator_core::text::check_name(name)?;
-        terminator_core::text::check_description(&self.description)?;
+        terminator_core::text::check_name(name).map_err(|e| e.to_string())?;
+        terminator_core::text::check_description(&self.description).map_err(|e| e.to_string())?;
         check_params(&self.params).map_err(|e| e.to_string())?;
         UserTechnique::new(name, &self.expr, self.params.clone(), &self.description)
             .map_err(|e| format!("expression {e}"))

@@ -189,8 +189,8 @@ impl UserTechnique {
             message,
         };
         let f: File = toml::from_str(text).map_err(|e| bad(e.message().to_owned()))?;
-        crate::text::check_name(&f.name).map_err(bad)?;
-        crate::text::check_description(&f.description).map_err(bad)?;
+        crate::text::check_name(&f.name).map_err(|e| bad(e.to_string()))?;
+        crate::text::check_description(&f.description).map_err(|e| bad(e.to_string()))?;
         check_params(&f.param).map_err(|e| bad(e.to_string()))?;
         Self::new(&f.name, &f.expr, f.param, &f.description).map_err(|e| bad(format!("expr {e}")))
     }

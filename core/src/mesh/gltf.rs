@@ -24,6 +24,7 @@
 //! Primitives without normals get smooth area-weighted ones; with texture coordinates but no
 //! tangents, MikkTSpace tangents (see [`tangents`]); each is noted.
 
+use super::fault::Fault;
 use super::obj::file_name;
 use super::triangle_mesh::{MAX_MESH_FILE, MAX_TRIANGLES, Mesh, MeshTexture};
 use super::{smooth_normals, tangents};
@@ -42,8 +43,8 @@ const MAX_VERTICES: usize = 3 * MAX_TRIANGLES;
 /// The most notes kept (a file with many instances could repeat one per node).
 const MAX_NOTES: usize = 24;
 
-/// A message for [`Error::MeshFile`], before the path is attached.
-type Msg<T> = std::result::Result<T, String>;
+/// A reader's result before the path is attached and a [`Fault`] becomes [`Error::MeshFile`].
+type Msg<T> = std::result::Result<T, Fault>;
 
 /// Reads a `.gltf` or `.glb` file (at most [`MAX_MESH_FILE`] bytes; external buffers and
 /// images relative to its folder) into a checked [`Mesh`].
@@ -60,17 +61,18 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
         path: path.to_path_buf(),
         message,
     };
-    let (json, bin) = split_glb(bytes).map_err(bad)?;
+    let (json, bin) = split_glb(bytes).map_err(|f| bad(f.to_string()))?;
     let root: gltf::json::Root = gltf::json::deserialize::from_slice(json)
         .map_err(|e| bad(format!("it is neither glTF 2.0 JSON nor a GLB file ({e})")))?;
     let mut notes = Notes::default();
-    validate(&root, &mut notes).map_err(bad)?;
+    validate(&root, &mut notes).map_err(|f| bad(f.to_string()))?;
     let doc = gltf::Document::from_json_without_validation(root);
     let buffers = load_buffers(&doc, bin, path, base_dir)?;
-    let instances = instances(&doc).map_err(bad)?;
+    let instances = instances(&doc).map_err(|f| bad(f.to_string()))?;
     let choice = choose_texture(&doc, &instances, &mut notes);
     let uv_set = choice.as_ref().map_or(0, |c| c.tex_coord);
-    let parts = read_parts(&instances, &buffers, uv_set, &mut notes).map_err(bad)?;
+    let parts =
+        read_parts(&instances, &buffers, uv_set, &mut notes).map_err(|f| bad(f.to_string()))?;
     let mut built = assemble(parts, &mut notes);
     built.mesh.check(path)?;
     derive(&mut built);
@@ -120,10 +122,10 @@ fn validate(root: &gltf::json::Root, notes: &mut Notes) -> Msg<()> {
     use gltf::json::validation::{Checked, Error as Problem, Validate};
     for ext in &root.extensions_required {
         if GEOMETRY_EXTENSIONS.contains(&ext.as_str()) {
-            return Err(format!(
+            return Err(Fault::Unsupported(format!(
                 "it requires the extension {ext}, and this tool reads only uncompressed, \
                  unquantized glTF 2.0 geometry"
-            ));
+            )));
         }
         notes.push(format!(
             "the file requires the extension {ext}, which is not read: ignored"
@@ -138,10 +140,10 @@ fn validate(root: &gltf::json::Root, notes: &mut Notes) -> Msg<()> {
                 .map(|i| i.value())
                 .filter(|&i| i >= root.accessors.len())
             {
-                return Err(format!(
+                return Err(Fault::Inconsistent(format!(
                     "mesh {m} primitive {p}: POSITION is accessor {i}, but the file has {} accessors",
                     root.accessors.len()
-                ));
+                )));
             }
         }
     }
@@ -161,7 +163,7 @@ fn validate(root: &gltf::json::Root, notes: &mut Notes) -> Msg<()> {
     }
     let more = problems.len().saturating_sub(3);
     problems.truncate(3);
-    Err(format!(
+    Err(Fault::Malformed(format!(
         "it is not valid glTF 2.0 ({}{})",
         problems.join("; "),
         if more > 0 {
@@ -169,7 +171,7 @@ fn validate(root: &gltf::json::Root, notes: &mut Notes) -> Msg<()> {
         } else {
             String::new()
         }
-    ))
+    )))
 }
 
 /// Splits a GLB (§4: a 12-byte header, a JSON chunk, an optional BIN chunk, unknown chunks
@@ -184,29 +186,31 @@ fn split_glb(bytes: &[u8]) -> Msg<(&[u8], Option<&[u8]>)> {
             .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
     };
     let (Some(version), Some(length)) = (word(4), word(8)) else {
-        return Err(format!(
+        return Err(Fault::Malformed(format!(
             "its GLB header is cut short: it needs 12 bytes and the file has {}",
             bytes.len()
-        ));
+        )));
     };
     if version != 2 {
-        return Err(format!(
+        return Err(Fault::Unsupported(format!(
             "it is GLB version {version}, and only version 2 (glTF 2.0) is read"
-        ));
+        )));
     }
     let length = length as usize;
     if length > bytes.len() || length < 12 {
-        return Err(format!(
+        return Err(Fault::Inconsistent(format!(
             "its GLB header gives a length of {length} bytes but the file has {} (truncated?)",
             bytes.len()
-        ));
+        )));
     }
     let mut rest = &bytes[12..length];
     let (mut json, mut bin) = (None, None);
     let mut index = 0usize;
     while !rest.is_empty() {
         let header = rest.get(..8).ok_or_else(|| {
-            format!("its GLB chunk {index} is cut short: a chunk header needs 8 bytes")
+            Fault::Malformed(format!(
+                "its GLB chunk {index} is cut short: a chunk header needs 8 bytes"
+            ))
         })?;
         let len = u32::from_le_bytes([header[0], header[1], header[2], header[3]]) as usize;
         let kind = &header[4..8];
@@ -214,10 +218,10 @@ fn split_glb(bytes: &[u8]) -> Msg<(&[u8], Option<&[u8]>)> {
             .get(8..8 + len.min(rest.len()))
             .filter(|d| d.len() == len);
         let Some(data) = data else {
-            return Err(format!(
+            return Err(Fault::Malformed(format!(
                 "its GLB chunk {index} claims {len} bytes but only {} remain (truncated?)",
                 rest.len() - 8
-            ));
+            )));
         };
         match (index, kind) {
             (0, b"JSON") => json = Some(data),
@@ -320,11 +324,11 @@ fn base64(text: &str) -> Msg<Vec<u8>> {
             b'+' | b'-' => 62,
             b'/' | b'_' => 63,
             _ => {
-                return Err(format!(
+                return Err(Fault::Malformed(format!(
                     "its base64 data has '{}' at character {i}, and base64 allows only A–Z, \
                      a–z, 0–9, + and /",
                     char::from(c).escape_default()
-                ));
+                )));
             }
         };
         acc = (acc << 6) | u32::from(v);
@@ -365,10 +369,10 @@ fn percent_decode(text: &str) -> Vec<u8> {
 /// `..` components, which would leave the glTF's folder.
 fn relative_file(uri: &str) -> Msg<PathBuf> {
     let refuse = |why: &str| {
-        Err(format!(
+        Err(Fault::Unsupported(format!(
             "its uri '{uri}' {why}: an external file must be a relative path inside the glTF's \
              folder (no absolute path, no '..', no scheme but data:)"
-        ))
+        )))
     };
     let Ok(decoded) = String::from_utf8(percent_decode(uri)) else {
         return refuse("is not UTF-8 once decoded");
@@ -420,11 +424,11 @@ fn instances(doc: &gltf::Document) -> Msg<Vec<Instance<'_>>> {
         match seen.get_mut(i) {
             Some(s) if !*s => *s = true,
             _ => {
-                return Err(format!(
+                return Err(Fault::Inconsistent(format!(
                     "node {i} is reached twice from scene {}: the node hierarchy must be a set \
                      of disjoint trees (glTF 2.0 §3.5.2)",
                     scene.index()
-                ));
+                )));
             }
         }
         let world = parent * local_matrix(&node);
@@ -557,7 +561,7 @@ fn load_texture(
             NormalMap::load(&dir.join(relative_file(uri)?), kind)
         }
     }
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| Fault::Malformed(e.to_string()))?;
     Ok(MeshTexture {
         texture: Arc::new(texture),
         scale: choice.scale,
@@ -568,21 +572,21 @@ fn load_texture(
 fn view_bytes<'b>(view: &gltf::buffer::View, buffers: &'b [Cow<[u8]>]) -> Msg<&'b [u8]> {
     let b = view.buffer().index();
     let buffer = buffers.get(b).ok_or_else(|| {
-        format!(
+        Fault::Inconsistent(format!(
             "buffer view {} names buffer {b}, which is missing",
             view.index()
-        )
+        ))
     })?;
     let end = view.offset().checked_add(view.length());
     end.and_then(|end| buffer.get(view.offset()..end))
         .ok_or_else(|| {
-            format!(
+            Fault::Inconsistent(format!(
                 "buffer view {} covers bytes {}.. (+{}) of buffer {b}, which holds {} bytes",
                 view.index(),
                 view.offset(),
                 view.length(),
                 buffer.len()
-            )
+            ))
         })
 }
 
@@ -608,16 +612,16 @@ impl Budget {
         let v = self.vertices.saturating_add(vertices);
         let t = self.triangles.saturating_add(triangles);
         if t > MAX_TRIANGLES {
-            return Err(format!(
+            return Err(Fault::TooLarge(format!(
                 "{label} brings the mesh to {t} triangles, and a mesh may have at most \
                  {MAX_TRIANGLES}"
-            ));
+            )));
         }
         if v > MAX_VERTICES {
-            return Err(format!(
+            return Err(Fault::TooLarge(format!(
                 "{label} brings the mesh to {v} vertices, and a mesh may have at most \
                  {MAX_VERTICES}"
-            ));
+            )));
         }
         (self.vertices, self.triangles) = (v, t);
         Ok(())
@@ -685,12 +689,12 @@ fn read_primitive(
     budget.take(n, triangles_wanted, label)?;
     let attribute = |semantic: Semantic| -> Msg<Option<gltf::Accessor>> {
         match prim.get(&semantic) {
-            Some(a) if a.count() != n => Err(format!(
+            Some(a) if a.count() != n => Err(Fault::Inconsistent(format!(
                 "{label}: its {} accessor has {} elements but POSITION has {n}, and a \
                  primitive's attributes must have the same count (glTF 2.0 §3.7.2.1)",
                 semantic_name(&semantic),
                 a.count()
-            )),
+            ))),
             other => Ok(other),
         }
     };
@@ -715,11 +719,11 @@ fn read_primitive(
         Some(a) => {
             let indices = read_indices(&a, buffers, label)?;
             if let Some((k, &i)) = indices.iter().enumerate().find(|&(_, &i)| i as usize >= n) {
-                return Err(format!(
+                return Err(Fault::Inconsistent(format!(
                     "{label}: index {k} is {i}, but the primitive has {n} vertices (indices run \
                      from 0 to {})",
                     n.saturating_sub(1)
-                ));
+                )));
             }
             indices
                 .chunks_exact(3)
@@ -848,27 +852,30 @@ fn raw<'b>(
     let i = acc.index();
     let at = || format!("{label}: accessor {i} ({what})");
     if acc.sparse().is_some() {
-        return Err(format!("{} is sparse, which this tool does not read", at()));
+        return Err(Fault::Unsupported(format!(
+            "{} is sparse, which this tool does not read",
+            at()
+        )));
     }
     if acc.dimensions().multiplicity() != dims || matches!(acc.dimensions(), Dimensions::Mat2) {
-        return Err(format!(
+        return Err(Fault::Malformed(format!(
             "{} is {}, and {what} must have {dims} component{}",
             at(),
             type_name(acc.dimensions()),
             if dims == 1 { "" } else { "s" }
-        ));
+        )));
     }
     let view = acc
         .view()
-        .ok_or_else(|| format!("{} has no buffer view", at()))?;
-    let bytes = view_bytes(&view, buffers).map_err(|m| format!("{}: {m}", at()))?;
+        .ok_or_else(|| Fault::Malformed(format!("{} has no buffer view", at())))?;
+    let bytes = view_bytes(&view, buffers).map_err(|m| m.within(at()))?;
     let elem = acc.data_type().size() * dims;
     let stride = view.stride().unwrap_or(elem);
     if stride < elem {
-        return Err(format!(
+        return Err(Fault::Inconsistent(format!(
             "{}: its buffer view's byteStride {stride} is less than the {elem} bytes of an element",
             at()
-        ));
+        )));
     }
     let count = acc.count();
     let span = match count {
@@ -881,14 +888,14 @@ fn raw<'b>(
         .and_then(|s| acc.offset().checked_add(s))
         .and_then(|end| bytes.get(acc.offset()..end))
         .ok_or_else(|| {
-            format!(
+            Fault::Inconsistent(format!(
                 "{} reaches past the end of buffer view {} ({count} elements of {elem} bytes, \
                  {stride} apart, from byte {}; the view has {} bytes)",
                 at(),
                 view.index(),
                 acc.offset(),
                 bytes.len()
-            )
+            ))
         })?;
     Ok(Raw {
         data,
@@ -914,7 +921,7 @@ fn read_floats<const N: usize>(
         (DataType::U8, true) => |b| f32::from(b[0]) / 255.0,
         (DataType::U16, true) => |b| f32::from(u16::from_le_bytes([b[0], b[1]])) / 65535.0,
         (c, _) => {
-            return Err(format!(
+            return Err(Fault::Unsupported(format!(
                 "{label}: accessor {} ({what}) holds {}{} components, and {what} must be \
                  FLOAT{}",
                 acc.index(),
@@ -925,7 +932,7 @@ fn read_floats<const N: usize>(
                 } else {
                     ""
                 }
-            ));
+            )));
         }
     };
     let size = raw.component.size();
@@ -945,12 +952,12 @@ fn read_indices(acc: &gltf::Accessor, buffers: &[Cow<[u8]>], label: &str) -> Msg
         DataType::U16 => |b| u32::from(u16::from_le_bytes([b[0], b[1]])),
         DataType::U32 => |b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]),
         c => {
-            return Err(format!(
+            return Err(Fault::Unsupported(format!(
                 "{label}: accessor {} (indices) holds {} components, and indices must be \
                  UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT",
                 acc.index(),
                 component_name(c)
-            ));
+            )));
         }
     };
     Ok((0..raw.count).map(|i| read(raw.element(i))).collect())

@@ -6,6 +6,7 @@
 pub mod bvh;
 pub mod camera;
 pub mod channels;
+pub mod fault;
 pub mod gltf;
 pub mod linked;
 pub mod obj;

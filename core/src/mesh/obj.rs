@@ -7,6 +7,7 @@
 //! index is in range (relative indices included), and the faces make at most
 //! [`MAX_TRIANGLES`] triangles, so a huge file is refused before its arrays are allocated.
 
+use super::fault::Fault;
 use super::triangle_mesh::{MAX_MESH_FILE, MAX_TRIANGLES, Mesh};
 use super::{smooth_normals, tangents};
 use crate::read::read_bounded;
@@ -38,7 +39,7 @@ pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Mesh> {
             e.valid_up_to()
         ))
     })?;
-    prescan(text).map_err(bad)?;
+    prescan(text).map_err(|f| bad(f.to_string()))?;
     // tobj's optional features (merging, reordering) add fields: keep the update.
     #[allow(clippy::needless_update)]
     let options = tobj::LoadOptions {
@@ -152,7 +153,7 @@ struct Counts {
 }
 
 /// Checks what `tobj` could trip on (see the module), naming the line of the first problem.
-fn prescan(text: &str) -> std::result::Result<(), String> {
+fn prescan(text: &str) -> std::result::Result<(), Fault> {
     let mut total = Counts::default();
     for (i, line) in text.lines().enumerate() {
         let mut words = line.split_whitespace();
@@ -164,26 +165,26 @@ fn prescan(text: &str) -> std::result::Result<(), String> {
                 let ok = numbers(3) && matches!(rest.len(), 3 | 4 | 6);
                 let w_ok = rest.len() != 4 || rest[3].parse::<f32>().is_ok_and(|w| w != 0.0);
                 if !ok || !w_ok {
-                    return Err(format!(
+                    return Err(Fault::Malformed(format!(
                         "line {at}: the vertex 'v {}' must be three numbers x y z (or x y z w \
                          with w ≠ 0, or x y z r g b)",
                         excerpt(&rest)
-                    ));
+                    )));
                 }
                 total.v += 1;
             }
             Some("vt") if !(rest.len() >= 2 && numbers(2)) => {
-                return Err(format!(
+                return Err(Fault::Malformed(format!(
                     "line {at}: the texture coordinate 'vt {}' must be two numbers u v",
                     excerpt(&rest)
-                ));
+                )));
             }
             Some("vt") => total.vt += 1,
             Some("vn") if !(rest.len() >= 3 && numbers(3)) => {
-                return Err(format!(
+                return Err(Fault::Malformed(format!(
                     "line {at}: the normal 'vn {}' must be three numbers x y z",
                     excerpt(&rest)
-                ));
+                )));
             }
             Some("vn") => total.vn += 1,
             _ => {}
@@ -194,7 +195,7 @@ fn prescan(text: &str) -> std::result::Result<(), String> {
 
 /// Checks every face (`f`) and line (`l`) index against the file's counts, relative indices
 /// against the counts before the line, and the number of triangles the faces make.
-fn check_faces(text: &str, total: Counts) -> std::result::Result<(), String> {
+fn check_faces(text: &str, total: Counts) -> std::result::Result<(), Fault> {
     let mut before = Counts::default();
     let mut triangles = 0usize;
     for (i, line) in text.lines().enumerate() {
@@ -208,7 +209,7 @@ fn check_faces(text: &str, total: Counts) -> std::result::Result<(), String> {
                 let mut corners = 0usize;
                 for word in words {
                     check_corner(word, before, total)
-                        .map_err(|m| format!("line {}: {m}", i + 1))?;
+                        .map_err(|m| m.within(format_args!("line {}", i + 1)))?;
                     corners += 1;
                 }
                 // tobj makes triangles of `l` lines with three or more corners too.
@@ -216,11 +217,11 @@ fn check_faces(text: &str, total: Counts) -> std::result::Result<(), String> {
                     triangles += corners - 2;
                 }
                 if triangles > MAX_TRIANGLES {
-                    return Err(format!(
+                    return Err(Fault::TooLarge(format!(
                         "its faces make more than {MAX_TRIANGLES} triangles (by line {}), and a \
                          mesh may have at most {MAX_TRIANGLES}",
                         i + 1
-                    ));
+                    )));
                 }
             }
             _ => {}
@@ -230,13 +231,13 @@ fn check_faces(text: &str, total: Counts) -> std::result::Result<(), String> {
 }
 
 /// Checks one face corner `v`, `v/vt`, `v//vn` or `v/vt/vn`.
-fn check_corner(word: &str, before: Counts, total: Counts) -> std::result::Result<(), String> {
+fn check_corner(word: &str, before: Counts, total: Counts) -> std::result::Result<(), Fault> {
     let parts: Vec<&str> = word.split('/').collect();
     if parts.len() > 3 || parts[0].is_empty() {
-        return Err(format!(
+        return Err(Fault::Malformed(format!(
             "the face corner '{word}' must be v, v/vt, v//vn or v/vt/vn (indices from 1, or \
              negative to count back)"
-        ));
+        )));
     }
     let kinds = [
         ("vertex", "vertices (v)", before.v, total.v),
@@ -253,9 +254,9 @@ fn check_corner(word: &str, before: Counts, total: Counts) -> std::result::Resul
             continue;
         }
         let Ok(index) = part.parse::<i64>() else {
-            return Err(format!(
+            return Err(Fault::Malformed(format!(
                 "the {what} index '{part}' in face corner '{word}' is not a whole number"
-            ));
+            )));
         };
         let ok = match index {
             0 => false,
@@ -271,10 +272,10 @@ fn check_corner(word: &str, before: Counts, total: Counts) -> std::result::Resul
             } else {
                 (total, "")
             };
-            return Err(format!(
+            return Err(Fault::Inconsistent(format!(
                 "the face corner '{word}' uses {what} {index}, but the file has {n} {list}{when} \
                  (indices run from 1, or back from -1)"
-            ));
+            )));
         }
     }
     Ok(())

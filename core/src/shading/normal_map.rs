@@ -186,7 +186,7 @@ impl NormalMap {
             ));
         }
         let (w, h) = r.into_dimensions().map_err(|e| bad(e.to_string()))?;
-        check_size(w, h).map_err(bad)?;
+        check_size(w, h).map_err(|e| bad(e.to_string()))?;
         let mut r = reader()?;
         let mut limits = image::Limits::default();
         limits.max_image_width = Some(MAX_MAP_SIDE);
@@ -265,18 +265,27 @@ impl NormalMap {
     }
 }
 
+/// Why an image's size cannot be a map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+enum SizeFault {
+    /// No pixels.
+    #[error("the image is {0}×{1}; a map needs at least one pixel")]
+    Empty(u32, u32),
+    /// Beyond [`MAX_MAP_SIDE`] a side or [`MAX_MAP_PIXELS`] in all.
+    #[error(
+        "the image is {0}×{1}; a map may be at most {MAX_MAP_SIDE} pixels a side and {mp} megapixels",
+        mp = MAX_MAP_PIXELS >> 20
+    )]
+    TooLarge(u32, u32),
+}
+
 /// Refuses an empty or too large image.
-fn check_size(w: u32, h: u32) -> std::result::Result<(), String> {
+fn check_size(w: u32, h: u32) -> std::result::Result<(), SizeFault> {
     if w == 0 || h == 0 {
-        return Err(format!(
-            "the image is {w}×{h}; a map needs at least one pixel"
-        ));
+        return Err(SizeFault::Empty(w, h));
     }
     if w > MAX_MAP_SIDE || h > MAX_MAP_SIDE || u64::from(w) * u64::from(h) > MAX_MAP_PIXELS {
-        return Err(format!(
-            "the image is {w}×{h}; a map may be at most {MAX_MAP_SIDE} pixels a side and {} megapixels",
-            MAX_MAP_PIXELS >> 20
-        ));
+        return Err(SizeFault::TooLarge(w, h));
     }
     Ok(())
 }

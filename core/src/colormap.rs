@@ -98,7 +98,10 @@ impl FromStr for Colormap {
         Colormap::ALL
             .into_iter()
             .find(|c| c.name() == key)
-            .ok_or_else(|| Error::UnknownColormap(s.to_owned()))
+            .ok_or_else(|| Error::UnknownColormap {
+                given: s.to_owned(),
+                expected: Colormap::name_list(),
+            })
     }
 }
 

@@ -7,11 +7,21 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// A technique id or alias that is not known.
-    #[error("unknown technique '{0}': expected one of {list}", list = crate::Technique::id_list())]
-    UnknownTechnique(String),
+    #[error("unknown technique '{given}': expected one of {expected}")]
+    UnknownTechnique {
+        /// The id given.
+        given: String,
+        /// The ids and aliases known.
+        expected: String,
+    },
     /// A colormap name that is not known.
-    #[error("unknown colormap '{0}': expected one of {list}", list = crate::Colormap::name_list())]
-    UnknownColormap(String),
+    #[error("unknown colormap '{given}': expected one of {expected}")]
+    UnknownColormap {
+        /// The name given.
+        given: String,
+        /// The names known.
+        expected: String,
+    },
     /// A preset name that is not known.
     #[error("unknown preset '{0}': expected one of paper, moonray, eq3")]
     UnknownPreset(String),
@@ -20,10 +30,14 @@ pub enum Error {
     UnknownQuantity(String),
     /// A grid size that cannot be parsed or is out of range.
     #[error(
-        "invalid size '{0}': expected WxH (or N for a square) with each side from 1 to {max}",
-        max = crate::GridSize::MAX_SIDE
+        "invalid size '{given}': expected WxH (or N for a square) with each side from 1 to {max}"
     )]
-    InvalidSize(String),
+    InvalidSize {
+        /// The size given.
+        given: String,
+        /// The largest side allowed.
+        max: u32,
+    },
     /// An angle parameter that is negative or not finite.
     #[error("invalid {name} {value}: expected a finite angle in radians, at least 0")]
     InvalidAngle {
@@ -44,8 +58,13 @@ pub enum Error {
     )]
     InvalidLight(String),
     /// A surface name that is not known.
-    #[error("unknown surface '{0}': expected one of {list}", list = crate::SurfaceKind::id_list())]
-    UnknownSurface(String),
+    #[error("unknown surface '{given}': expected one of {expected}")]
+    UnknownSurface {
+        /// The name given.
+        given: String,
+        /// The surfaces known.
+        expected: String,
+    },
     /// A snippet language that is not known.
     #[error("invalid language '{0}': expected one of cpp, glsl, hlsl, osl, rust")]
     UnknownLanguage(String),
@@ -58,7 +77,7 @@ pub enum Error {
         /// The expression as given.
         source_text: String,
         /// Where and why it does not compile.
-        error: crate::expr::parse::ParseError,
+        error: crate::expr_error::ParseError,
     },
     /// An option given where it cannot apply.
     #[error("invalid option {option}: expected {allowed}")]
@@ -96,7 +115,7 @@ pub enum Error {
     },
     /// A declared parameter that cannot be used.
     #[error("{0}")]
-    ParamDecl(#[from] crate::expr::ParamError),
+    ParamDecl(#[from] crate::expr_error::ParamError),
     /// A choice among names that is none of them (where the list is not a fixed enum's).
     #[error("invalid {name} '{value}': expected {allowed}")]
     UnknownChoice {

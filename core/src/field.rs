@@ -6,6 +6,7 @@
 //! technique runs its compiled expression row by row (see [`crate::expr`]).
 
 use crate::expr::Clamped;
+use crate::framework::Cosines;
 use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
 use crate::renderer::Dots;
@@ -36,7 +37,7 @@ impl Field {
     }
 
     /// Evaluates a renderer's own code cell by cell at the cell centres (a renderer's term has
-    /// no grid kernel): the planar form of [`Technique::value_planar`]; in a zoomed window its
+    /// no grid kernel): the planar form of [`TechniqueRef::value_planar`]; in a zoomed window its
     /// dot products are taken in f64 from the centres' f64 angles, so that it stays exact.
     fn evaluate_cells(&self, t: Technique, size: GridSize, out: &mut [f32], parallel: bool) {
         let (p, q) = (&self.params, self.quantity);
@@ -46,7 +47,9 @@ impl Field {
             let cos_y = (y.cos() as f32).clamp(0.0, 1.0);
             for (i, v) in row.iter_mut().enumerate() {
                 *v = if full {
-                    t.value_planar(q, size.point(i as u32, j as u32), p)
+                    let point = size.point(i as u32, j as u32);
+                    let g = p.renderer.g(t, Dots::planar(point.clamped()), p);
+                    q.apply(g.unwrap_or(0.0), Cosines::planar(point).cos_y)
                 } else {
                     let d = Dots::planar64(size.x64(i as u32), y);
                     q.apply(p.renderer.g(t, d, p).unwrap_or(0.0), cos_y)

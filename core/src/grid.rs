@@ -37,7 +37,10 @@ impl GridSize {
                 window: Window::FULL,
             })
         } else {
-            Err(Error::InvalidSize(format!("{width}x{height}")))
+            Err(Error::InvalidSize {
+                given: format!("{width}x{height}"),
+                max: Self::MAX_SIDE,
+            })
         }
     }
 
@@ -102,7 +105,10 @@ impl FromStr for GridSize {
 
     /// Parses `WxH` (also `W×H` or `W*H`) or a single `N` for a square.
     fn from_str(s: &str) -> Result<Self> {
-        let bad = || Error::InvalidSize(s.to_owned());
+        let bad = || Error::InvalidSize {
+            given: s.to_owned(),
+            max: Self::MAX_SIDE,
+        };
         let text = s.trim().to_ascii_lowercase();
         let parts: Vec<&str> = text.split(['x', '×', '*']).collect();
         let side = |p: &str| p.trim().parse::<u32>().map_err(|_| bad());

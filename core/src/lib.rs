@@ -16,34 +16,52 @@
 //! assert_eq!(grid.values.len(), 512 * 512);
 //! ```
 
-// The layers, lowest first; each module imports only from those above it in this list.
-pub mod colormap;
-pub mod error;
-pub mod eval;
-pub mod export;
-pub mod expr;
-pub mod field;
+// The layers, lowest first. A module imports only from the groups above its own, never from
+// its group or below, so no two modules depend on each other (`tests/layers.rs` checks it).
+// Foundations: nothing from the crate.
+pub mod expr_error;
 pub mod framework;
-pub mod grid;
-pub mod ir;
-pub mod mesh;
-pub mod metrics;
-pub mod panels;
-pub mod params;
 pub mod raster;
-pub mod read;
-pub mod renderer;
-pub mod shading;
-pub mod snippet;
-pub mod tables;
-pub mod technique;
-pub mod technique_ref;
-pub mod techniques;
 #[cfg(test)]
 mod test_rng;
 pub mod text;
 pub mod ticks;
+// The error type, and the dot products profiles read.
+pub mod dots;
+pub mod error;
+// Bounded reads, renderer ids, windows of the square.
+pub mod profile;
+pub mod read;
 pub mod window;
+// Grids of the square and the parameters.
+pub mod grid;
+pub mod params;
+// The kernels' tables and the colour maps.
+pub mod colormap;
+pub mod tables;
+// User expressions.
+pub mod expr;
+// Code bodies for snippets.
+pub mod ir;
+// One file per technique.
+pub mod techniques;
+// The registry.
+pub mod technique;
+// Renderer profiles and the panel list.
+pub mod panels;
+pub mod renderer;
+// Built-in or user technique, under a profile.
+pub mod technique_ref;
+// Whole grids, the preview's shading, snippets and `eval`.
+pub mod eval;
+pub mod field;
+pub mod shading;
+pub mod snippet;
+// Metrics over grids, and meshes.
+pub mod mesh;
+pub mod metrics;
+// Files: images, CSV, EXR, figures.
+pub mod export;
 
 pub use colormap::{Colormap, Lut};
 pub use error::{Error, Result};

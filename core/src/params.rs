@@ -1,6 +1,6 @@
 //! The parameters every technique reads, the named presets, and the quantity a grid shows.
 
-use crate::renderer::Renderer;
+use crate::profile::Renderer;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::f32::consts::FRAC_PI_2;

@@ -4,7 +4,6 @@
 
 use crate::framework::{Cosines, Point};
 use crate::params::{Params, Quantity};
-use crate::renderer::Dots;
 use crate::techniques::{self as t, Spec, Uses};
 use crate::{Error, Result};
 use glam::Vec3;
@@ -158,28 +157,20 @@ impl Technique {
         Technique::ALL.map(Technique::id).join(", ")
     }
 
-    /// G from the shared cosines.
+    /// G from the shared cosines, by the paper's formula (a renderer profile's own code is
+    /// [`crate::TechniqueRef::g`]).
     pub fn g(self, c: Cosines, p: &Params) -> f32 {
-        if let Some(g) = p.renderer.g(self, Dots::from_cosines(c), p) {
-            return g;
-        }
         self.spec().g(c, p)
     }
 
     /// G for many configurations at once, into `out` (see [`Spec::g_many`]).
     pub fn g_many(self, c: &[Cosines], p: &Params, out: &mut [f32]) {
-        if p.renderer.ships_own(self) {
-            for (g, c) in out.iter_mut().zip(c) {
-                *g = self.g(*c, p);
-            }
-            return;
-        }
         self.spec().g_many(c, p, out);
     }
 
     /// G when no horizon can be judged (a degenerate Ng or ωi): 0 for a technique that culls,
     /// 1 for `none`.
-    fn g_degenerate(self) -> f32 {
+    pub(crate) fn g_degenerate(self) -> f32 {
         if self.spec().info().culls { 0.0 } else { 1.0 }
     }
 
@@ -203,9 +194,6 @@ impl Technique {
 
     /// The planar form G(x, y); the point is clamped into the framework square first.
     pub fn g_planar(self, point: Point, p: &Params) -> f32 {
-        if let Some(g) = p.renderer.g(self, Dots::planar(point.clamped()), p) {
-            return g;
-        }
         self.g(Cosines::planar(point), p)
     }
 
@@ -213,12 +201,6 @@ impl Technique {
     /// (zero or non-finite) gives 1 for `none` and 0 for every technique that culls; see
     /// [`Cosines::from_vectors`] for the other degenerate cases.
     pub fn g_vector(self, ng: Vec3, ns: Vec3, wi: Vec3, p: &Params) -> f32 {
-        if p.renderer.ships_own(self) {
-            return match Dots::of(ng, ns, wi) {
-                Some(d) => p.renderer.g(self, d, p).unwrap_or(0.0),
-                None => self.g_degenerate(),
-            };
-        }
         match Cosines::from_vectors(ng, ns, wi) {
             Some(c) => self.g(c, p),
             None => self.g_degenerate(),
@@ -234,9 +216,13 @@ impl Technique {
     /// What the technique does at a point, in one line, e.g.
     /// "Harsh: G = 0.000 — below the geometric horizon: culled" (the Figure 2 panel).
     pub fn explain(self, point: Point, p: &Params) -> String {
-        let c = Cosines::planar(point);
-        let why = self.spec().why(point, c, p);
-        format!("{}: G = {:.3} — {why}", self.name(), self.g(c, p))
+        self.explain_value(point, p, self.g(Cosines::planar(point), p))
+    }
+
+    /// [`Technique::explain`] with G given (a renderer profile's value).
+    pub(crate) fn explain_value(self, point: Point, p: &Params, g: f32) -> String {
+        let why = self.spec().why(point, Cosines::planar(point), p);
+        format!("{}: G = {g:.3} — {why}", self.name())
     }
 }
 
@@ -249,7 +235,10 @@ impl FromStr for Technique {
         Technique::ALL
             .into_iter()
             .find(|t| t.id() == key || t.aliases().contains(&key.as_str()))
-            .ok_or_else(|| Error::UnknownTechnique(s.to_owned()))
+            .ok_or_else(|| Error::UnknownTechnique {
+                given: s.to_owned(),
+                expected: Technique::id_list(),
+            })
     }
 }
 

@@ -6,6 +6,7 @@ use crate::expr::{Clamped, UserTechnique};
 use crate::framework::{Cosines, Point};
 use crate::grid::GridSize;
 use crate::params::{Params, Quantity};
+use crate::renderer::Dots;
 use crate::technique::Technique;
 use crate::techniques::Uses;
 use glam::Vec3;
@@ -215,7 +216,7 @@ impl TechniqueRef {
     /// or a user technique's expression and value.
     pub fn explain(&self, point: Point, p: &Params) -> String {
         match self {
-            TechniqueRef::Builtin(t) => t.explain(point, p),
+            TechniqueRef::Builtin(t) => t.explain_value(point, p, self.g_planar(point, p)),
             TechniqueRef::User(u) => format!(
                 "{}: G = {:.3} — your expression {}",
                 u.technique.name,
@@ -238,10 +239,15 @@ impl TechniqueRef {
         self.builtin().and_then(|t| t.spec().band(cos_x, p))
     }
 
-    /// G from the shared cosines (see [`Technique::g`] and [`UserTechnique::g_cosines`]).
+    /// G from the shared cosines (see [`Technique::g`] and [`UserTechnique::g_cosines`]): a
+    /// built-in as the chosen renderer profile ships it ([`Params::renderer`]), else by the
+    /// paper's formula.
     pub fn g(&self, c: Cosines, p: &Params) -> f32 {
         match self {
-            TechniqueRef::Builtin(t) => t.g(c, p),
+            TechniqueRef::Builtin(t) => p
+                .renderer
+                .g(*t, Dots::from_cosines(c), p)
+                .unwrap_or_else(|| t.g(c, p)),
             TechniqueRef::User(u) => u.technique.g_cosines(c, None, p, &u.values),
         }
     }
@@ -251,6 +257,11 @@ impl TechniqueRef {
     /// all of them an instruction at a time).
     pub fn g_many(&self, c: &[Cosines], p: &Params, out: &mut [f32]) {
         match self {
+            TechniqueRef::Builtin(t) if p.renderer.ships_own(*t) => {
+                for (g, c) in out.iter_mut().zip(c) {
+                    *g = self.g(*c, p);
+                }
+            }
             TechniqueRef::Builtin(t) => t.g_many(c, p, out),
             TechniqueRef::User(u) => u.technique.g_many(c, p, &u.values, out),
         }
@@ -259,7 +270,10 @@ impl TechniqueRef {
     /// The planar form G(x, y); the point is clamped into the framework square first.
     pub fn g_planar(&self, point: Point, p: &Params) -> f32 {
         match self {
-            TechniqueRef::Builtin(t) => t.g_planar(point, p),
+            TechniqueRef::Builtin(t) => p
+                .renderer
+                .g(*t, Dots::planar(point.clamped()), p)
+                .unwrap_or_else(|| t.g_planar(point, p)),
             TechniqueRef::User(u) => u.technique.g_planar(point, p, &u.values),
         }
     }
@@ -267,6 +281,10 @@ impl TechniqueRef {
     /// The vector form G(ng, ns, wi) (see [`Technique::g_vector`]).
     pub fn g_vector(&self, ng: Vec3, ns: Vec3, wi: Vec3, p: &Params) -> f32 {
         match self {
+            TechniqueRef::Builtin(t) if p.renderer.ships_own(*t) => match Dots::of(ng, ns, wi) {
+                Some(d) => p.renderer.g(*t, d, p).unwrap_or(0.0),
+                None => t.g_degenerate(),
+            },
             TechniqueRef::Builtin(t) => t.g_vector(ng, ns, wi, p),
             TechniqueRef::User(u) => u.technique.g_vector(ng, ns, wi, p, &u.values),
         }
@@ -276,7 +294,10 @@ impl TechniqueRef {
     /// user technique reads Ng alone, like every built-in but `estevez-smooth`.
     pub fn g_vector_smooth(&self, ng: Vec3, n_smooth: Vec3, ns: Vec3, wi: Vec3, p: &Params) -> f32 {
         match self {
-            TechniqueRef::Builtin(t) => t.g_vector_smooth(ng, n_smooth, ns, wi, p),
+            TechniqueRef::Builtin(t) if t.spec().reads_smooth_normal() => {
+                t.g_vector_smooth(ng, n_smooth, ns, wi, p)
+            }
+            TechniqueRef::Builtin(_) => self.g_vector(ng, ns, wi, p),
             TechniqueRef::User(_) => self.g_vector(ng, ns, wi, p),
         }
     }
@@ -284,7 +305,10 @@ impl TechniqueRef {
     /// The chosen quantity at a planar point: G or G · cos y.
     pub fn value_planar(&self, quantity: Quantity, point: Point, p: &Params) -> f32 {
         match self {
-            TechniqueRef::Builtin(t) => t.value_planar(quantity, point, p),
+            TechniqueRef::Builtin(_) => {
+                let cos_y = Cosines::planar(point).cos_y;
+                quantity.apply(self.g_planar(point, p), cos_y)
+            }
             TechniqueRef::User(u) => {
                 let point = point.clamped();
                 let c = Cosines::planar(point);

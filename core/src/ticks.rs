@@ -11,6 +11,8 @@ pub struct Tick {
     pub value: f64,
     /// Its label: "3π/8", or "0.5025 (28.79°)" in a deep zoom.
     pub label: String,
+    /// The spacing of the set it belongs to, radians (π/8, 0.0025, …).
+    pub step: f64,
 }
 
 /// Ticks over [lo, hi]: the finest evenly spaced set with 3 to `max` ticks (with `max` of 2 or
@@ -48,14 +50,26 @@ pub fn axis_ticks(lo: f64, hi: f64, max: usize) -> Vec<Tick> {
         .or_else(|| fits(&mut decimal_steps.clone(), min))
         .or_else(|| fits(&mut decimal_steps.clone(), 1));
     match chosen {
-        Some((step, Some(den))) => marks(lo, hi, step, |v| pi_label(v, den)),
-        Some((step, None)) => marks(lo, hi, step, |v| decimal_label(v, step)),
+        Some((step, _)) => marks(lo, hi, step),
         None => Vec::new(),
     }
 }
 
+/// The label of the tick at `value` in a set spaced `step` apart: with π where the step is
+/// π/2ᵏ (k ≤ 6), else the decimal radians with the angle in degrees.
+pub fn label(value: f64, step: f64) -> String {
+    let den = PI / step;
+    let k = den.round();
+    if (den - k).abs() < 1e-6 * k.max(1.0) && k >= 1.0 && k <= 64.0 && (k as u64).is_power_of_two()
+    {
+        pi_label(value, k as u64)
+    } else {
+        decimal_label(value, step)
+    }
+}
+
 /// The multiples of `step` in [lo, hi], labelled.
-fn marks(lo: f64, hi: f64, step: f64, label: impl Fn(f64) -> String) -> Vec<Tick> {
+fn marks(lo: f64, hi: f64, step: f64) -> Vec<Tick> {
     let first = (lo / step - 1e-9).ceil() as i64;
     let last = (hi / step + 1e-9).floor() as i64;
     (first..=last)
@@ -69,7 +83,8 @@ fn marks(lo: f64, hi: f64, step: f64, label: impl Fn(f64) -> String) -> Vec<Tick
             };
             Tick {
                 value,
-                label: label(value),
+                label: label(value, step),
+                step,
             }
         })
         .collect()
@@ -125,6 +140,19 @@ mod tests {
 
     fn labels(t: &[Tick]) -> Vec<&str> {
         t.iter().map(|t| t.label.as_str()).collect()
+    }
+
+    #[test]
+    fn a_label_follows_from_its_value_and_step() {
+        for t in axis_ticks(0.0, PI / 2.0, 5)
+            .into_iter()
+            .chain(axis_ticks(0.5012, 0.5041, 5))
+            .chain(axis_ticks(-1e-4, 1e-4, 4))
+        {
+            assert_eq!(label(t.value, t.step), t.label, "{t:?}");
+        }
+        assert_eq!(label(3.0 * PI / 8.0, PI / 8.0), "3π/8");
+        assert_eq!(label(0.5025, 0.0025), "0.5025 (28.791°)");
     }
 
     #[test]

@@ -64,30 +64,7 @@ struct File {
     param: Vec<ParamDecl>,
 }
 
-/// Why a declared parameter cannot be used (see [`check_params`]).
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum ParamError {
-    /// The name is not letters, digits and `_`, or names a built-in variable.
-    #[error("parameter name '{0}' is not allowed (letters, digits and _, not a built-in variable)")]
-    BadName(String),
-    /// The name is declared twice.
-    #[error("parameter '{0}' is declared twice")]
-    Twice(String),
-    /// The range is empty or not finite, or the default lies outside it.
-    #[error(
-        "parameter '{name}' needs finite min < max and a default between them (min {min}, max {max}, default {default})"
-    )]
-    BadRange {
-        /// The parameter.
-        name: String,
-        /// Its declared minimum.
-        min: f32,
-        /// Its declared maximum.
-        max: f32,
-        /// Its declared default.
-        default: f32,
-    },
-}
+pub use crate::expr_error::ParamError;
 
 /// Checks declared parameters: names of letters, digits and `_` that are not built-in variables
 /// and not repeated; finite `min < max` with the default between them.

@@ -5,8 +5,6 @@
 //! `unary := '-' unary | power`, `power := atom ('^' unary)?` (right-associative),
 //! `atom := number | name | name '(' expr (',' expr)* ')' | '(' expr ')'`.
 
-use std::fmt;
-
 /// A parsed expression.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Ast {
@@ -122,22 +120,7 @@ impl Func {
     }
 }
 
-/// A parse error: where (0-based character index) and what was expected.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ParseError {
-    /// The character index of the problem.
-    pub pos: usize,
-    /// What went wrong and what was expected.
-    pub message: String,
-}
-
-impl fmt::Display for ParseError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "at column {}: {}", self.pos + 1, self.message)
-    }
-}
-
-impl std::error::Error for ParseError {}
+pub use crate::expr_error::ParseError;
 
 #[derive(Clone, Debug, PartialEq)]
 enum Tok {

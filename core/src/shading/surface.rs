@@ -88,7 +88,10 @@ impl FromStr for SurfaceKind {
         SurfaceKind::ALL
             .into_iter()
             .find(|k| k.id() == key)
-            .ok_or_else(|| Error::UnknownSurface(s.to_owned()))
+            .ok_or_else(|| Error::UnknownSurface {
+                given: s.to_owned(),
+                expected: SurfaceKind::id_list(),
+            })
     }
 }
 

@@ -17,6 +17,7 @@ mod render;
 pub use eval::EvalArgs;
 pub use map_args::MapArgs;
 pub use render::RenderArgs;
+use terminator_core::Uses;
 use terminator_core::export::{self, Montage};
 use terminator_core::expr::{Clamped, UserTechnique};
 use terminator_core::metrics;
@@ -239,13 +240,9 @@ impl ParamArgs {
         for t in picked.iter().filter_map(|t| t.builtin()) {
             r.check(t)?;
         }
-        let angles = picked
-            .iter()
-            .any(|t| t.user().is_some_and(|u| u.technique.reads_alpha_delta()));
-        let offset = r == Renderer::Cycles
-            && picked
-                .iter()
-                .any(|t| t.builtin() == Some(Technique::ShadingOffset));
+        let reads = |f: fn(Uses) -> bool| picked.iter().any(|t| f(t.uses_under(r)));
+        let angles = reads(|u| u.alpha_delta);
+        let offset = reads(|u| u.offset);
         const CONSTANTS: &str =
             "the renderer's code has its constants built in (only a user technique reads α and δ)";
         const OPTIONS: &str = "the renderer's code has no such option";
@@ -254,8 +251,18 @@ impl ParamArgs {
             ("--alpha", self.alpha.is_some(), angles, CONSTANTS),
             ("--delta", self.delta.is_some(), angles, CONSTANTS),
             ("--preset", self.preset.is_some(), angles, CONSTANTS),
-            ("--no-smoothing", self.no_smoothing, false, OPTIONS),
-            ("--no-clamp", self.no_clamp, false, OPTIONS),
+            (
+                "--no-smoothing",
+                self.no_smoothing,
+                reads(|u| u.smoothing),
+                OPTIONS,
+            ),
+            (
+                "--no-clamp",
+                self.no_clamp,
+                reads(|u| u.clamp_alpha2),
+                OPTIONS,
+            ),
             ("--offset", self.offset.is_some(), offset, OFFSET),
         ];
         match given
@@ -275,13 +282,7 @@ impl ParamArgs {
 /// The panels (a)… (and with `extras` the others, then the user's technique), keeping under a
 /// renderer only the techniques it ships.
 fn panels_for(params: &Params, extras: bool, user: Option<&UserRef>) -> Vec<TechniqueRef> {
-    terminator_core::panels::<TechniqueRef>(extras, user.cloned().map(Into::into))
-        .into_iter()
-        .filter(|t| {
-            t.builtin()
-                .is_none_or(|b| params.renderer.ships().contains(&b))
-        })
-        .collect()
+    terminator_core::panels_under(params.renderer, extras, user.cloned().map(Into::into))
 }
 
 fn parse_pick(s: &str) -> Result<Pick, String> {
@@ -441,7 +442,7 @@ pub fn metrics_report(
         .iter()
         .map(|t| {
             let paper = params.renderer == Renderer::Paper;
-            let angles = paper || t.user().is_some_and(|u| u.technique.reads_alpha_delta());
+            let angles = paper || t.uses_under(params.renderer).alpha_delta;
             MetricsRow {
                 technique: t.id().to_owned(),
                 renderer: (!paper).then(|| params.renderer.id()),
@@ -882,13 +883,7 @@ fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
     let user = a.user.user()?;
     let params = a.params.params()?;
     let techniques: Vec<TechniqueRef> = if a.technique.trim().eq_ignore_ascii_case("all") {
-        params
-            .renderer
-            .ships()
-            .iter()
-            .map(|&t| TechniqueRef::from(t))
-            .chain(user.clone().map(TechniqueRef::from))
-            .collect()
+        panels_for(&params, true, user.as_ref())
     } else {
         let pick = parse_pick(&a.technique).map_err(|_| Error::UnknownChoice {
             name: "technique",

@@ -4,55 +4,12 @@
 //! the temporary file.
 #![cfg(unix)]
 
+#[path = "common/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses some
+mod common;
+
+use common::{folder, names, one_line, run};
 use std::path::Path;
-use std::process::{Command, Output};
-
-/// Runs the binary with `args`, with no display so that it never opens a window.
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_terminator-explorer"))
-        .args(args)
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
-        .output()
-        .expect("binary runs")
-}
-
-/// A fresh folder whose own name has no `.tmp` in it (unlike `tempfile::tempdir`'s).
-fn folder() -> tempfile::TempDir {
-    tempfile::Builder::new()
-        .prefix("output-paths-")
-        .tempdir()
-        .expect("temporary folder")
-}
-
-/// The names in `dir`, hidden ones included, sorted.
-fn names(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .expect("directory reads")
-        .map(|e| {
-            e.expect("entry reads")
-                .file_name()
-                .to_string_lossy()
-                .into_owned()
-        })
-        .collect();
-    v.sort();
-    v
-}
-
-/// Asserts the exit code and exactly one line on stderr, and returns that line.
-#[track_caller]
-fn one_line(o: &Output, code: i32) -> String {
-    let err = String::from_utf8_lossy(&o.stderr).into_owned();
-    assert_eq!(o.status.code(), Some(code), "stderr: {err}");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "expected one line, got: {err}"
-    );
-    assert!(!err.contains("panicked"), "{err}");
-    err.trim_end().to_owned()
-}
 
 fn is_link(path: &Path) -> bool {
     std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink())
@@ -61,7 +18,7 @@ fn is_link(path: &Path) -> bool {
 #[test]
 fn export_through_a_symlink_writes_its_target_and_keeps_the_link() {
     use std::os::unix::fs::PermissionsExt;
-    let dir = folder();
+    let dir = folder("output-paths-");
     let real = dir.path().join("renders");
     std::fs::create_dir(&real).expect("folder");
     let target = real.join("heat.png");
@@ -101,7 +58,7 @@ fn export_through_a_symlink_writes_its_target_and_keeps_the_link() {
 
 #[test]
 fn snippet_through_a_symlink_writes_its_target() {
-    let dir = folder();
+    let dir = folder("output-paths-");
     let target = dir.path().join("fix.glsl");
     std::fs::write(&target, b"old").expect("target written");
     let link = dir.path().join("link.glsl");
@@ -123,7 +80,7 @@ fn snippet_through_a_symlink_writes_its_target() {
 
 #[test]
 fn a_dangling_symlink_is_refused_and_nothing_is_created() {
-    let dir = folder();
+    let dir = folder("output-paths-");
     let link = dir.path().join("out.png");
     std::os::unix::fs::symlink("gone/missing.png", &link).expect("link");
     let link_arg = link.to_string_lossy().into_owned();
@@ -142,7 +99,7 @@ fn a_dangling_symlink_is_refused_and_nothing_is_created() {
 
 #[test]
 fn a_file_where_the_folder_should_be_is_named_as_such() {
-    let dir = folder();
+    let dir = folder("output-paths-");
     let pf = dir.path().join("pf");
     std::fs::write(&pf, b"").expect("file written");
     for out in [pf.join("x.png"), pf.join("sub/x.png")] {

@@ -4,38 +4,20 @@
 //! the target. In every case the folder is left as it was: empty.
 #![cfg(unix)]
 
+#[path = "common/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses some
+mod common;
+
+use common::{folder, names, one_line};
 use std::path::Path;
-use std::process::{Child, Command, Output, Stdio};
+use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 /// The binary, with no display so that it never opens a window.
 fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_terminator-explorer"));
-    c.env_remove("DISPLAY").env_remove("WAYLAND_DISPLAY");
+    let mut c = common::bin();
     c.stdout(Stdio::piped()).stderr(Stdio::piped());
     c
-}
-
-/// A fresh folder whose own name has no `.tmp` in it (unlike `tempfile::tempdir`'s), so that a
-/// message can be checked for the temporary's suffix.
-fn folder() -> tempfile::TempDir {
-    tempfile::Builder::new()
-        .prefix("signals-")
-        .tempdir()
-        .expect("temporary folder")
-}
-
-/// The names in `dir`, hidden ones included.
-fn names(dir: &Path) -> Vec<String> {
-    std::fs::read_dir(dir)
-        .expect("directory reads")
-        .map(|e| {
-            e.expect("entry reads")
-                .file_name()
-                .to_string_lossy()
-                .into_owned()
-        })
-        .collect()
 }
 
 /// Sends `signal` (e.g. "INT") to the child with `kill -s`.
@@ -79,28 +61,9 @@ fn start_export(size: &str, out: &Path) -> Child {
         .expect("binary starts")
 }
 
-/// Asserts the exit code (not a death by signal) and exactly one line on stderr, and returns it.
-#[track_caller]
-fn one_line(o: &Output, code: i32) -> String {
-    let err = String::from_utf8_lossy(&o.stderr).into_owned();
-    assert_eq!(
-        o.status.code(),
-        Some(code),
-        "status {:?}, stderr: {err}",
-        o.status
-    );
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "expected one line, got: {err}"
-    );
-    assert!(!err.contains("panicked"), "{err}");
-    err.trim_end().to_owned()
-}
-
 /// Interrupts an export while it writes its file and checks the clean-up.
 fn interrupt_while_writing(signal: &str, code: i32) {
-    let dir = folder();
+    let dir = folder("signals-");
     let out = dir.path().join("big.exr");
     let mut child = start_export("4096x4096", &out);
     wait_for_temporary(&mut child, dir.path());
@@ -131,7 +94,7 @@ fn sigterm_while_writing_removes_the_temporary_and_exits_143() {
 
 #[test]
 fn sigint_early_exits_130_with_nothing_written() {
-    let dir = folder();
+    let dir = folder("signals-");
     let out = dir.path().join("big.exr");
     let child = start_export("8192x8192", &out);
     std::thread::sleep(Duration::from_millis(700));
@@ -148,7 +111,7 @@ fn sigint_early_exits_130_with_nothing_written() {
 
 #[test]
 fn a_file_size_limit_fails_with_one_line_naming_the_target() {
-    let dir = folder();
+    let dir = folder("signals-");
     let out = dir.path().join("x.exr");
     let script = format!(
         "ulimit -f 100; exec \"$0\" export -t estevez --size 2048 -o '{}'",

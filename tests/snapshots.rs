@@ -10,6 +10,7 @@ use terminator_explorer::app::state::View;
 use terminator_explorer::app::textures::Timings;
 
 #[path = "app_harness/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses some
 mod app_harness;
 
 use app_harness::harness;

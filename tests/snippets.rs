@@ -12,16 +12,14 @@ use terminator_core::renderer::Renderer;
 use terminator_core::snippet::{Lang, snippet};
 use terminator_core::{Params, Technique, TechniqueRef, UserRef, UserTechnique, Vec3};
 
+/// The defaults, and the options off with an offset short of 1 (so the shading offset's
+/// frequency is not 2).
 fn variants() -> [Params; 2] {
     [
         Params::default(),
         Params {
-            alpha: 0.2,
-            delta: 0.3,
-            smoothing: false,
-            clamp_alpha2: false,
             offset: 0.9,
-            ..Params::default()
+            ..Params::options_off()
         },
     ]
 }

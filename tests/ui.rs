@@ -9,9 +9,10 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::{PixelOverlay, View};
 
 #[path = "app_harness/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses some
 mod app_harness;
 
-use app_harness::harness;
+use app_harness::{harness, settle, text_of, type_expression};
 
 fn generation(h: &Harness<'_, ExplorerApp>, t: Technique) -> u64 {
     h.state()
@@ -445,25 +446,6 @@ fn hovering_the_heatmap_reads_out_every_technique_and_clicking_pins() {
     h.get_by_label("Pinned point");
 }
 
-/// The text a label shows.
-fn text_of(node: &egui_kittest::Node<'_>) -> String {
-    let n = node.accesskit_node();
-    n.label()
-        .or_else(|| n.value())
-        .unwrap_or_default()
-        .to_string()
-}
-
-/// Replaces the expression in the editor by typing, as a user would.
-fn type_expression(h: &mut Harness<'_, ExplorerApp>, text: &str) {
-    h.get_by_role(Role::MultilineTextInput).focus();
-    h.run();
-    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
-    h.run();
-    h.get_by_role(Role::MultilineTextInput).type_text(text);
-    h.run();
-}
-
 #[test]
 fn writing_a_technique_in_the_editor() {
     use terminator_explorer::app::state::BottomTab;
@@ -583,23 +565,6 @@ fn technique_files_load_and_save_from_the_editor() {
 }
 
 // ---- The user's maps, the density of lit pixels, the changed pixels and the close-ups ----
-
-/// Steps until the spheres are refined and the analysis (changed pixels, density, close-ups)
-/// is for what the window shows: both land from worker threads.
-fn settle(h: &mut Harness<'_, ExplorerApp>) {
-    let start = std::time::Instant::now();
-    loop {
-        h.run();
-        let app = h.state();
-        let refined = !app.previews.refining() && app.previews.shown_spp > 1;
-        if refined && app.analysis.current() && !app.analysis.busy() {
-            return;
-        }
-        assert!(start.elapsed().as_secs() < 300, "the preview never settled");
-        std::thread::sleep(std::time::Duration::from_millis(20));
-        h.step();
-    }
-}
 
 /// Steps until the map picked, dropped or reloaded has been read on its worker thread.
 fn read_maps(h: &mut Harness<'_, ExplorerApp>) {

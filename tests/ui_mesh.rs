@@ -17,9 +17,10 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::Settings;
 
 #[path = "app_harness/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses some
 mod app_harness;
 
-use app_harness::harness;
+use app_harness::{harness, settle};
 
 /// Writes an icosphere as OBJ with smooth (radial) vertex normals.
 fn write_icosphere(path: &Path, level: u32) {
@@ -112,22 +113,6 @@ fn read_meshes(h: &mut Harness<'_, ExplorerApp>) {
         h.step();
     }
     h.run();
-}
-
-/// Steps until the preview is refined and the analysis is for what the window shows.
-fn settle(h: &mut Harness<'_, ExplorerApp>) {
-    let start = Instant::now();
-    loop {
-        h.run();
-        let app = h.state();
-        let refined = !app.previews.refining() && app.previews.shown_spp > 1;
-        if refined && app.analysis.current() && !app.analysis.busy() {
-            return;
-        }
-        assert!(start.elapsed().as_secs() < 300, "the preview never settled");
-        std::thread::sleep(Duration::from_millis(20));
-        h.step();
-    }
 }
 
 #[test]

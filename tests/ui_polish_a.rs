@@ -12,9 +12,10 @@ use terminator_explorer::app::state::{BottomTab, Section};
 use terminator_explorer::app::user::UserSource;
 
 #[path = "app_harness/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses some
 mod app_harness;
 
-use app_harness::harness;
+use app_harness::{harness, text_of, type_expression};
 
 /// Seconds of input time a `Harness::step` advances (kittest's default).
 const STEP_DT: f64 = 0.25;
@@ -22,16 +23,6 @@ const STEP_DT: f64 = 0.25;
 /// The top of the bottom panel's tab bar.
 fn tab_bar_y(h: &Harness<'_, ExplorerApp>) -> f32 {
     h.get_by_label(BottomTab::CrossSection.label()).rect().top()
-}
-
-/// Replaces the expression in the editor by typing, as a user would.
-fn type_expression(h: &mut Harness<'_, ExplorerApp>, text: &str) {
-    h.get_by_role(Role::MultilineTextInput).focus();
-    h.run();
-    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
-    h.run();
-    h.get_by_role(Role::MultilineTextInput).type_text(text);
-    h.run();
 }
 
 /// Two primary clicks at `pos`, a frame (0.25 s of input time) apart: a double-click to egui.
@@ -161,15 +152,6 @@ fn a_double_click_resets_the_view_without_moving_the_pin() {
     h.run();
     let moved = h.state().settings.pinned.expect("a click pins");
     assert_ne!(moved, pinned);
-}
-
-/// The text a label shows.
-fn text_of(node: &egui_kittest::Node<'_>) -> String {
-    let n = node.accesskit_node();
-    n.label()
-        .or_else(|| n.value())
-        .unwrap_or_default()
-        .to_string()
 }
 
 /// The cross-section's caption (the label beside "Against y" / "Against x").

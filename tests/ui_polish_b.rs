@@ -16,6 +16,7 @@ use terminator_explorer::app::state::{BottomTab, Settings, View};
 use terminator_explorer::app::user::UserSource;
 
 #[path = "app_harness/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses some
 mod app_harness;
 
 use app_harness::{MAX_STEPS, harness};

@@ -190,14 +190,7 @@ mod tests {
     }
 
     #[test]
-    fn differences_are_symmetric_and_diverge() {
-        use crate::{Field, GridSize, Params, Quantity, Technique};
-        let size = GridSize::square(16).unwrap();
-        let a = Field::new(Technique::None, Params::default(), Quantity::G).evaluate(size);
-        let b = Field::new(Technique::Harsh, Params::default(), Quantity::G).evaluate(size);
-        let (d, m) = a.difference(&b);
-        assert_eq!(m, 1.0);
-        assert!(d.values.iter().all(|v| *v == 0.0 || *v == 1.0));
+    fn the_difference_map_diverges_from_white() {
         let lut = diverging_lut();
         let mid = lut.color(0.5);
         assert!(mid.iter().all(|&c| c > 230), "white in the middle: {mid:?}");

@@ -174,6 +174,20 @@ mod tests {
     use std::f32::consts::PI;
 
     #[test]
+    fn differences_are_cell_by_cell_with_their_largest_magnitude() {
+        use crate::{Field, Params, Quantity, Technique};
+        let size = GridSize::square(16).unwrap();
+        let a = Field::new(Technique::None, Params::default(), Quantity::G).evaluate(size);
+        let b = Field::new(Technique::Harsh, Params::default(), Quantity::G).evaluate(size);
+        let (d, m) = a.difference(&b);
+        assert_eq!(m, 1.0);
+        assert!(d.values.iter().all(|v| *v == 0.0 || *v == 1.0));
+        let (back, m2) = b.difference(&a);
+        assert_eq!(m2, m);
+        assert!(back.values.iter().zip(&d.values).all(|(x, y)| *x == -*y));
+    }
+
+    #[test]
     fn a_window_places_its_cells_inside_it() {
         let w = Window::new(1.0, 1.00001, 0.5, 0.50002).unwrap();
         let s = GridSize::new(4, 2).unwrap().with_window(w);

@@ -47,10 +47,10 @@ pub mod ir;
 pub mod techniques;
 // The registry.
 pub mod technique;
-// Renderer profiles and the panel list.
-pub mod panels;
+// Renderer profiles.
 pub mod renderer;
-// Built-in or user technique, under a profile.
+// The panel list, and a built-in or user technique under a profile.
+pub mod panels;
 pub mod technique_ref;
 // Whole grids, the preview's shading, snippets and `eval`.
 pub mod eval;
@@ -70,7 +70,7 @@ pub use field::Field;
 pub use framework::{Cosines, Frame, Point};
 pub use glam::Vec3;
 pub use grid::{Grid, GridSize};
-pub use panels::panels;
+pub use panels::{panels, panels_under};
 pub use params::{Params, Preset, Quantity};
 pub use shading::{
     Geometry, Light, MapKind, Material, NormalMap, Scene, Surface, SurfaceKind, SurfaceMap,

@@ -112,16 +112,6 @@ impl Params {
         Ok(())
     }
 
-    /// sin α, the DreamWorks threshold at x = 0.
-    pub fn sin_alpha(&self) -> f32 {
-        self.alpha.sin()
-    }
-
-    /// sin(α + δ), the DreamWorks threshold at x = π/2.
-    pub fn sin_alpha_delta(&self) -> f32 {
-        (self.alpha + self.delta).sin()
-    }
-
     /// A short human-readable summary, e.g.
     /// `alpha=0.05 delta=0.1 smoothing=on clamp_alpha2=on offset=0.5`. Under a renderer profile
     /// it starts `renderer=moonray` and says that the rest is what user techniques read (the
@@ -305,8 +295,8 @@ mod tests {
     #[test]
     fn moonray_preset_reproduces_the_shipped_sines() {
         let p = Params::default().with_preset(Preset::MoonRay);
-        assert!((p.sin_alpha() - 0.01999).abs() < 1e-7);
-        assert!((p.sin_alpha_delta() - 0.14944).abs() < 1e-7);
+        assert!((p.alpha.sin() - 0.01999).abs() < 1e-7);
+        assert!(((p.alpha + p.delta).sin() - 0.14944).abs() < 1e-7);
         // "i.e. α = 0.02, δ = 0.13"
         assert!((p.alpha - 0.02).abs() < 1e-4);
         assert!((p.delta - 0.13).abs() < 1e-4);

@@ -4,10 +4,10 @@
 
 use crate::framework::{Cosines, Point};
 use crate::params::{Params, Quantity};
-use crate::techniques::{self as t, Spec, Uses};
+use crate::techniques::{self as t, OptionText, Setting, Spec, Uses};
 use crate::{Error, Result};
 use glam::Vec3;
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::fmt;
 use std::str::FromStr;
 
@@ -17,8 +17,7 @@ macro_rules! registry {
     ($($(#[$doc:meta])* $variant:ident => $spec:expr,)*) => {
         /// A shadow-terminator technique: a factor G(Ng, Ns, ωi) in [0, 1] on the light's
         /// contribution.
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-        #[serde(rename_all = "lowercase")]
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
         pub enum Technique {
             $($(#[$doc])* $variant,)*
         }
@@ -152,6 +151,32 @@ impl Technique {
         text
     }
 
+    /// A shared parameter's control text, from the technique that introduces it, with that
+    /// technique.
+    pub fn option_text(setting: Setting) -> (Technique, &'static OptionText) {
+        Technique::ALL
+            .into_iter()
+            .find_map(|t| {
+                let info = t.spec().info();
+                info.introduces
+                    .iter()
+                    .find(|o| o.setting == setting)
+                    .map(|o| (t, o))
+            })
+            .expect("every setting is introduced by a technique (tested)")
+    }
+
+    /// The ids of the techniques that read a shared parameter, comma-separated, e.g.
+    /// "chiang, sine".
+    pub fn readers(setting: Setting) -> String {
+        let ids: Vec<&str> = Technique::ALL
+            .into_iter()
+            .filter(|t| setting.read_by(t.uses()))
+            .map(Technique::id)
+            .collect();
+        ids.join(", ")
+    }
+
     /// The ids, comma-separated, for error messages.
     pub fn id_list() -> String {
         Technique::ALL.map(Technique::id).join(", ")
@@ -222,7 +247,7 @@ impl Technique {
     /// [`Technique::explain`] with G given (a renderer profile's value).
     pub(crate) fn explain_value(self, point: Point, p: &Params, g: f32) -> String {
         let why = self.spec().why(point, Cosines::planar(point), p);
-        format!("{}: G = {g:.3} — {why}", self.name())
+        format!("{}: G = {} — {why}", self.name(), crate::text::g_text(g))
     }
 }
 
@@ -242,6 +267,27 @@ impl FromStr for Technique {
     }
 }
 
+/// Saved as its id, the one the command line takes (`shading-offset`).
+impl Serialize for Technique {
+    fn serialize<S: Serializer>(&self, serializer: S) -> std::result::Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.id())
+    }
+}
+
+/// Read back from an id or alias, or from the variant's name in lower case, which settings
+/// saved before they used ids (`shadingoffset`).
+impl<'de> Deserialize<'de> for Technique {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> std::result::Result<Self, D::Error> {
+        let s = String::deserialize(deserializer)?;
+        s.parse().or_else(|e: Error| {
+            Technique::ALL
+                .into_iter()
+                .find(|t| format!("{t:?}").eq_ignore_ascii_case(s.trim()))
+                .ok_or_else(|| serde::de::Error::custom(e))
+        })
+    }
+}
+
 impl fmt::Display for Technique {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.id())
@@ -251,6 +297,94 @@ impl fmt::Display for Technique {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f32::consts::FRAC_PI_2;
+
+    #[test]
+    fn every_shared_parameter_is_introduced_once_by_a_technique_that_reads_it() {
+        for setting in Setting::ALL {
+            let introducers: Vec<Technique> = Technique::ALL
+                .into_iter()
+                .filter(|t| {
+                    t.spec()
+                        .info()
+                        .introduces
+                        .iter()
+                        .any(|o| o.setting == setting)
+                })
+                .collect();
+            assert_eq!(introducers.len(), 1, "{setting:?}: {introducers:?}");
+            let (t, text) = Technique::option_text(setting);
+            assert!(
+                setting.read_by(t.uses()),
+                "{t} introduces {setting:?} but does not read it"
+            );
+            assert!(!text.label.is_empty() && !text.help.is_empty());
+            assert!(Technique::readers(setting).contains(t.id()));
+        }
+        assert_eq!(Technique::readers(Setting::Smoothing), "chiang, sine");
+    }
+
+    #[test]
+    fn saved_as_the_id_and_read_back_from_old_names_too() {
+        for t in Technique::ALL {
+            let json = serde_json::to_string(&t).unwrap();
+            assert_eq!(json, format!("\"{}\"", t.id()));
+            assert_eq!(serde_json::from_str::<Technique>(&json).unwrap(), t);
+            let old = format!("\"{}\"", format!("{t:?}").to_lowercase());
+            assert_eq!(serde_json::from_str::<Technique>(&old).unwrap(), t, "{old}");
+        }
+        assert_eq!(
+            serde_json::to_string(&Technique::ShadingOffset).unwrap(),
+            "\"shading-offset\""
+        );
+        let e = serde_json::from_str::<Technique>("\"nope\"").unwrap_err();
+        assert!(e.to_string().contains("unknown technique 'nope'"), "{e}");
+    }
+
+    #[test]
+    fn a_dimmed_verdict_never_sits_beside_a_printed_one() {
+        // x = 0.1, y = 0.07: cos(x+y) / (cos x · cos y) = 0.993, dimmed; Chiang's smoothing
+        // takes G to 0.9999, which three decimals print as 1.000.
+        let p = Point::new(0.1, 0.07);
+        let params = Params {
+            smoothing: true,
+            ..Params::default()
+        };
+        let line = Technique::Chiang.explain(p, &params);
+        assert!(line.contains("0.9930: dimmed"), "{line}");
+        assert!(line.contains("G = 0.9999 "), "{line}");
+        // Everywhere, for every technique: a verdict that changes G comes with a printed G
+        // short of 1, and "untouched" with exactly 1.
+        for smoothing in [false, true] {
+            let params = Params {
+                smoothing,
+                ..Params::default()
+            };
+            for i in 0..=60 {
+                for j in 0..=120 {
+                    let p = Point::new(
+                        i as f32 * FRAC_PI_2 / 60.0,
+                        (j as f32 / 60.0 - 1.0) * FRAC_PI_2,
+                    );
+                    for t in Technique::ALL {
+                        let line = t.explain(p, &params);
+                        let g = t.g(Cosines::planar(p), &params);
+                        let one = line.contains("G = 1.000 ");
+                        // Beyond the last bits of an f32: where the core's ratio and its G
+                        // round differently the verdict can go either way.
+                        let short = 1.0 - f64::from(g) >= crate::text::ONE_WITHIN;
+                        assert_eq!(one, !short, "{line}");
+                        if line.contains("dimmed") || line.contains("smoothstep") {
+                            assert!(!one || !short, "{line}");
+                        }
+                        if line.contains("untouched") {
+                            assert!(one, "{line}");
+                        }
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn ids_and_aliases_parse() {

@@ -6,7 +6,7 @@ use crate::expr::{Clamped, UserTechnique};
 use crate::framework::{Cosines, Point};
 use crate::grid::GridSize;
 use crate::params::{Params, Quantity};
-use crate::renderer::Dots;
+use crate::renderer::{Dots, Renderer};
 use crate::technique::Technique;
 use crate::techniques::Uses;
 use glam::Vec3;
@@ -187,10 +187,19 @@ impl TechniqueRef {
         }
     }
 
-    /// `params` with every shared parameter it does not read set to its default (see
-    /// [`Uses::mask`]): the parameters a cache of its results is keyed by.
+    /// Which shared parameters it reads under a renderer profile (see [`Renderer::uses`]); a
+    /// user technique reads the same under every profile.
+    pub fn uses_under(&self, renderer: Renderer) -> Uses {
+        match self {
+            TechniqueRef::Builtin(t) => renderer.uses(*t),
+            TechniqueRef::User(_) => self.uses(),
+        }
+    }
+
+    /// `params` with every shared parameter it does not read under `params`' renderer set to
+    /// its default (see [`Uses::mask`]): the parameters a cache of its results is keyed by.
     pub fn masked(&self, params: &Params) -> Params {
-        self.uses().mask(params)
+        self.uses_under(params.renderer).mask(params)
     }
 
     /// The hover text: a built-in's (see [`Technique::tooltip`]), or a user technique's name,
@@ -297,8 +306,7 @@ impl TechniqueRef {
             TechniqueRef::Builtin(t) if t.spec().reads_smooth_normal() => {
                 t.g_vector_smooth(ng, n_smooth, ns, wi, p)
             }
-            TechniqueRef::Builtin(_) => self.g_vector(ng, ns, wi, p),
-            TechniqueRef::User(_) => self.g_vector(ng, ns, wi, p),
+            TechniqueRef::Builtin(_) | TechniqueRef::User(_) => self.g_vector(ng, ns, wi, p),
         }
     }
 

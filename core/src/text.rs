@@ -114,6 +114,32 @@ pub fn check_description(description: &str) -> Result<(), TextFault> {
     Ok(())
 }
 
+/// How close to 1 a G may be and still print as 1: the last few bits of an f32 near 1 (its
+/// spacing there is 6e-8), below what the formulas resolve.
+pub const ONE_WITHIN: f64 = 5e-7;
+
+/// G printed with as many decimals as it takes (three to six) not to round a value short of 1
+/// up to 1, or one above 0 down to 0: a "dimmed" or "smoothstep" verdict never sits beside a
+/// printed 1.000 (unless G is within [`ONE_WITHIN`] of 1). A value closer to 0 than six
+/// decimals show is written in scientific notation, e.g. "1.0e-9".
+pub fn g_text(g: f32) -> String {
+    let g64 = f64::from(g);
+    if !g.is_finite() {
+        return format!("{g}");
+    }
+    if (1.0 - g64).abs() < ONE_WITHIN {
+        return "1.000".to_owned();
+    }
+    for decimals in 3..=6 {
+        let scale = 10f64.powi(decimals);
+        let rounded = (g64 * scale).round() / scale;
+        if (rounded != 0.0 || g == 0.0) && rounded != 1.0 {
+            return format!("{g:.prec$}", prec = decimals as usize);
+        }
+    }
+    format!("{g64:.1e}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -131,6 +157,36 @@ mod tests {
             "{e}"
         );
         assert_eq!(excerpt_at("1 +", 3, 40), "1 +");
+    }
+
+    #[test]
+    fn g_is_printed_with_the_digits_its_verdict_needs() {
+        assert_eq!(g_text(0.5), "0.500");
+        assert_eq!(g_text(1.0), "1.000");
+        assert_eq!(g_text(0.0), "0.000");
+        assert_eq!(g_text(0.9999), "0.9999");
+        assert_eq!(g_text(0.99996), "0.99996");
+        assert_eq!(g_text(0.999_999_4), "0.999999");
+        assert_eq!(g_text(0.0004), "0.0004");
+        assert_eq!(g_text(1e-9), "1.0e-9");
+        // Within f32 rounding of 1, it is 1.
+        assert_eq!(g_text(0.999_999_94), "1.000");
+        // Wherever it is short of 1 (beyond rounding) or above 0, the printing says so.
+        for k in 0..=100_000u32 {
+            let g = 1.0 - k as f32 * 1e-7;
+            let s = g_text(g);
+            let one = 1.0 - f64::from(g) < ONE_WITHIN;
+            assert_eq!(s == "1.000", one, "{g} → {s}");
+            assert!(s.starts_with("0.") || one, "{g} → {s}");
+            let g = k as f32 * 1e-7;
+            let s = g_text(g);
+            assert_eq!(s.trim_start_matches(['0', '.']).is_empty(), k == 0, "{s}");
+            let v: f64 = s.parse().unwrap();
+            assert!(
+                (v - f64::from(g)).abs() <= 5e-4 && (v > 0.0) == (k > 0),
+                "{g} → {s}"
+            );
+        }
     }
 
     #[test]

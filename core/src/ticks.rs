@@ -60,7 +60,9 @@ pub fn axis_ticks(lo: f64, hi: f64, max: usize) -> Vec<Tick> {
 pub fn label(value: f64, step: f64) -> String {
     let den = PI / step;
     let k = den.round();
-    if (den - k).abs() < 1e-6 * k.max(1.0) && k >= 1.0 && k <= 64.0 && (k as u64).is_power_of_two()
+    if (den - k).abs() < 1e-6 * k.max(1.0)
+        && (1.0..=64.0).contains(&k)
+        && (k as u64).is_power_of_two()
     {
         pi_label(value, k as u64)
     } else {

@@ -205,17 +205,8 @@ fn renders_are_byte_identical_across_runs() {
 
 #[test]
 fn no_nan_anywhere() {
-    let params = [
-        Params::default(),
-        Params {
-            alpha: 0.0,
-            delta: 0.0,
-            smoothing: false,
-            clamp_alpha2: false,
-            offset: 1.0,
-            ..Params::default()
-        },
-    ];
+    // The defaults, and a band of zero width with the options off.
+    let params = [Params::default(), Params::spread()[2]];
     for kind in SurfaceKind::ALL {
         for strength in [0.0, 45.0, 89.0] {
             let surface = Surface {

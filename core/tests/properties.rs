@@ -355,17 +355,8 @@ fn grids_are_finite_and_in_range_at_the_size_limits() {
         GridSize::new(2, 8192).unwrap(),
     ] {
         for t in Technique::ALL {
-            for p in [
-                Params::default(),
-                Params {
-                    alpha: 0.0,
-                    delta: 0.0,
-                    smoothing: false,
-                    clamp_alpha2: false,
-                    offset: 1.0,
-                    ..Params::default()
-                },
-            ] {
+            // The defaults, and a band of zero width with the options off.
+            for p in [Params::default(), Params::spread()[2]] {
                 let g = Field::new(t, p, Quantity::G).evaluate(size);
                 assert!(g.values.iter().all(|&v| in_unit(v)), "{t} {size}");
             }

@@ -95,49 +95,130 @@ pub struct TabEvents {
     pub region: Option<Region>,
 }
 
+/// One tab of the bottom panel: its own struct in its panel's file, drawn with what the tabs
+/// share, reporting into `events`.
+pub trait Tab {
+    /// Draws the tab.
+    fn ui(
+        &mut self,
+        ui: &mut Ui,
+        settings: &mut Settings,
+        t: &mut TabInputs,
+        events: &mut TabEvents,
+    );
+}
+
+/// The cross-section tab (see [`cross_section::cross_section_ui`]).
+pub struct CrossSectionTab;
+
+impl Tab for CrossSectionTab {
+    fn ui(&mut self, ui: &mut Ui, settings: &mut Settings, t: &mut TabInputs, _: &mut TabEvents) {
+        let at = t.cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
+        let source = PointSource::of(t.cursor, t.pinned);
+        cross_section::cross_section_ui(ui, settings, at, source);
+    }
+}
+
+/// The sphere-row tab (see [`preview::sphere_row`]).
+pub struct SphereRowTab;
+
+impl Tab for SphereRowTab {
+    fn ui(
+        &mut self,
+        ui: &mut Ui,
+        settings: &mut Settings,
+        t: &mut TabInputs,
+        events: &mut TabEvents,
+    ) {
+        events.sphere = preview::sphere_row(ui, settings, t.previews, t.analysis);
+    }
+}
+
+/// The metrics tab (see [`metrics_table::metrics_ui`]).
+pub struct MetricsTab;
+
+impl Tab for MetricsTab {
+    fn ui(
+        &mut self,
+        ui: &mut Ui,
+        settings: &mut Settings,
+        t: &mut TabInputs,
+        events: &mut TabEvents,
+    ) {
+        events.region = metrics_table::metrics_ui(ui, settings, t.metrics);
+    }
+}
+
+/// The Figure 2 tab (see [`framework_panel::framework_ui`]).
+pub struct FrameworkTab;
+
+impl Tab for FrameworkTab {
+    fn ui(&mut self, ui: &mut Ui, settings: &mut Settings, t: &mut TabInputs, _: &mut TabEvents) {
+        let at = t.cursor.unwrap_or(Point::new(0.6, 0.5));
+        let source = PointSource::of(t.cursor, t.pinned);
+        framework_panel::framework_ui(ui, at, settings, source);
+    }
+}
+
+/// The Expression tab (its state is the editor's, see [`Editor::ui`]).
+pub struct ExpressionTab;
+
+impl Tab for ExpressionTab {
+    fn ui(&mut self, ui: &mut Ui, settings: &mut Settings, t: &mut TabInputs, _: &mut TabEvents) {
+        t.editor.ui(ui, settings, t.heatmaps);
+    }
+}
+
 /// The bottom panel: tab bar and tab.
-#[derive(Default)]
-pub struct BottomPanel;
+pub struct BottomPanel {
+    cross_section: CrossSectionTab,
+    sphere_row: SphereRowTab,
+    metrics: MetricsTab,
+    framework: FrameworkTab,
+    expression: ExpressionTab,
+}
+
+impl Default for BottomPanel {
+    fn default() -> Self {
+        Self {
+            cross_section: CrossSectionTab,
+            sphere_row: SphereRowTab,
+            metrics: MetricsTab,
+            framework: FrameworkTab,
+            expression: ExpressionTab,
+        }
+    }
+}
 
 impl BottomPanel {
     /// Draws the tab bar and the selected tab, which fills the rest of the panel (scrolling
     /// when taller).
-    pub fn ui(&mut self, ui: &mut Ui, settings: &mut Settings, t: TabInputs) -> TabEvents {
+    pub fn ui(&mut self, ui: &mut Ui, settings: &mut Settings, mut t: TabInputs) -> TabEvents {
         ui.horizontal(|ui| {
             for tab in BottomTab::ALL {
                 ui.selectable_value(&mut settings.bottom_tab, tab, tab.label());
             }
         });
         let tab = settings.bottom_tab;
+        let mut events = TabEvents::default();
         // Not shrunk to the contents: the panel's size is the user's, never the tab's.
         ScrollArea::vertical()
             .id_salt(("bottom-tab", tab.label()))
             .auto_shrink([false, false])
-            .show(ui, |ui| Self::tab_ui(ui, tab, settings, t))
-            .inner
+            .show(ui, |ui| {
+                self.tab(tab).ui(ui, settings, &mut t, &mut events);
+            });
+        events
     }
 
-    fn tab_ui(ui: &mut Ui, tab: BottomTab, settings: &mut Settings, t: TabInputs) -> TabEvents {
-        let mut events = TabEvents::default();
+    /// The struct that draws `tab`.
+    fn tab(&mut self, tab: BottomTab) -> &mut dyn Tab {
         match tab {
-            BottomTab::CrossSection => {
-                let at = t.cursor.unwrap_or(Point::new(FRAC_PI_4, 0.0));
-                let source = PointSource::of(t.cursor, t.pinned);
-                cross_section::cross_section_ui(ui, settings, at, source);
-            }
-            BottomTab::SphereRow => {
-                events.sphere = preview::sphere_row(ui, settings, t.previews, t.analysis);
-            }
-            BottomTab::Metrics => {
-                events.region = metrics_table::metrics_ui(ui, settings, t.metrics);
-            }
-            BottomTab::Framework => {
-                let at = t.cursor.unwrap_or(Point::new(0.6, 0.5));
-                let source = PointSource::of(t.cursor, t.pinned);
-                framework_panel::framework_ui(ui, at, settings, source);
-            }
-            BottomTab::Expression => t.editor.ui(ui, settings, t.heatmaps),
+            BottomTab::CrossSection => &mut self.cross_section,
+            BottomTab::SphereRow => &mut self.sphere_row,
+            BottomTab::Metrics => &mut self.metrics,
+            BottomTab::Framework => &mut self.framework,
+            BottomTab::Expression => &mut self.expression,
         }
-        events
     }
 }

@@ -27,13 +27,16 @@ pub enum Command {
     Shortcuts,
     /// Show the About window.
     About,
+    /// Close the open window (help, About, export; the export's file browser first). Each
+    /// window answers it itself, so [`Command::pressed`] leaves the key to them.
+    CloseWindow,
 }
 
 impl Command {
     /// Every command, in the order the shortcut handler tries them and the help window lists
     /// them. A shortcut with more modifiers comes before one it contains (Ctrl+Shift+T before
     /// Ctrl+T), since egui matches Ctrl+T on Ctrl+Shift+T too.
-    pub const ALL: [Command; 10] = [
+    pub const ALL: [Command; 11] = [
         Command::Export,
         Command::PreviousTechnique,
         Command::NextTechnique,
@@ -44,6 +47,7 @@ impl Command {
         Command::Quit,
         Command::Shortcuts,
         Command::About,
+        Command::CloseWindow,
     ];
 
     /// The text of its menu entry or button.
@@ -59,6 +63,7 @@ impl Command {
             Command::NextTechnique => "Next technique",
             Command::Shortcuts => "Keyboard shortcuts",
             Command::About => "About",
+            Command::CloseWindow => "Close window",
         }
     }
 
@@ -78,6 +83,7 @@ impl Command {
             Command::NextTechnique => "Select the next technique",
             Command::Shortcuts => "This list",
             Command::About => "The tool and the papers it draws",
+            Command::CloseWindow => "Close the help, About or export window",
         }
     }
 
@@ -96,6 +102,7 @@ impl Command {
             )),
             Command::NextTechnique => ctrl(Key::T),
             Command::Shortcuts => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F1)),
+            Command::CloseWindow => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Escape)),
             Command::ResetAll | Command::About => None,
         }
     }
@@ -107,15 +114,35 @@ impl Command {
             .unwrap_or_default()
     }
 
-    /// The commands whose shortcut was pressed this frame, consuming the key presses.
+    /// The commands whose shortcut was pressed this frame, consuming the key presses
+    /// ([`Command::CloseWindow`] apart: the open window reads it, see [`Command::was_pressed`]).
     pub fn pressed(ctx: &Context) -> Vec<Command> {
         Command::ALL
             .into_iter()
+            .filter(|&c| c != Command::CloseWindow)
             .filter(|c| {
                 c.shortcut()
                     .is_some_and(|s| ctx.input_mut(|i| i.consume_shortcut(&s)))
             })
             .collect()
+    }
+
+    /// Whether its shortcut was pressed this frame, leaving the key press for others.
+    pub fn was_pressed(self, ctx: &Context) -> bool {
+        self.shortcut().is_some_and(|s| {
+            ctx.input(|i| {
+                i.modifiers.matches_logically(s.modifiers) && i.key_pressed(s.logical_key)
+            })
+        })
+    }
+
+    /// A selectable menu entry for the command (a view that can be the current one), showing
+    /// its shortcut and tooltip; whether it was clicked.
+    pub fn selectable_entry(self, ui: &mut Ui, selected: bool) -> bool {
+        let shortcut = self.shortcut_text(ui.ctx());
+        ui.add(Button::selectable(selected, self.label()).shortcut_text(shortcut))
+            .on_hover_text(self.tooltip())
+            .clicked()
     }
 
     /// A menu entry for the command, showing its shortcut and tooltip; whether it was

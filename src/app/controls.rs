@@ -5,6 +5,7 @@ use super::commands::Command;
 use super::state::{BottomTab, Settings, View};
 use super::user::TechniqueId;
 use egui::{ComboBox, PointerButton, Response, RichText, Slider, Ui};
+use terminator_core::techniques::Setting;
 use terminator_core::{Colormap, Params, Preset, Quantity, Technique};
 
 /// What the controls asked the app to do beyond editing settings.
@@ -125,25 +126,25 @@ fn view_and_technique(ui: &mut Ui, settings: &mut Settings) {
     }
 }
 
+/// A shared parameter's label, and its help with the techniques that read it, in the words of
+/// the technique that introduces it.
+fn option(setting: Setting) -> (String, String) {
+    let (_, text) = Technique::option_text(setting);
+    let readers = Technique::readers(setting);
+    (
+        text.label.to_owned(),
+        format!("{} Read by {readers}.", text.help),
+    )
+}
+
 /// α, δ, the user technique's own values, presets and the published options.
 fn parameters(ui: &mut Ui, settings: &mut Settings) {
     let uses = settings.selected().uses();
     let d = Params::default();
     ui.add_enabled_ui(uses.alpha_delta || settings.view == View::Figure1, |ui| {
-        angle_slider(
-            ui,
-            &mut settings.params.alpha,
-            d.alpha,
-            "α",
-            "Softening width at x = 0 (DreamWorks).",
-        );
-        angle_slider(
-            ui,
-            &mut settings.params.delta,
-            d.delta,
-            "δ",
-            "Lerp threshold: the width grows to α + δ as x → π/2.",
-        );
+        let (alpha, delta) = (option(Setting::Alpha), option(Setting::Delta));
+        angle_slider(ui, &mut settings.params.alpha, d.alpha, &alpha.0, &alpha.1);
+        angle_slider(ui, &mut settings.params.delta, d.delta, &delta.0, &delta.1);
     });
     let selected = settings.technique;
     super::user_panel::value_sliders(ui, settings, selected);
@@ -170,26 +171,32 @@ fn parameters(ui: &mut Ui, settings: &mut Settings) {
     // Under a renderer profile the shipped code fixes its own options.
     let paper = settings.params.renderer == terminator_core::renderer::Renderer::Paper;
     let fixed = "The renderer's code fixes this: it applies under the paper's framework only.";
+    let (label, help) = option(Setting::Smoothing);
     ui.add_enabled(
         paper,
-        egui::Checkbox::new(&mut settings.params.smoothing, "Chiang smoothing"),
+        egui::Checkbox::new(&mut settings.params.smoothing, label),
     )
-    .on_hover_text("−g³ + g² + g, as published (chiang, sine). Off: the talk's Eq. 1.")
+    .on_hover_text(help)
     .on_disabled_hover_text(fixed);
+    let (label, help) = option(Setting::Offset);
     let r = ui
         .add_enabled(
             uses.offset || settings.view != View::Single,
-            Slider::new(&mut settings.params.offset, 0.0..=1.0).text("shading offset s"),
+            Slider::new(&mut settings.params.offset, 0.0..=1.0).text(label),
         )
-        .on_hover_text("appleseed / Cycles: the cosine becomes cos(f θ), f = 1 / (1 − 0.5 s). Double-click to reset to 0.5.");
+        .on_hover_text(format!(
+            "{help}\nDouble-click to reset to {}.",
+            Params::DEFAULT_OFFSET
+        ));
     if reset_requested(ui, &r) {
         settings.params.offset = Params::DEFAULT_OFFSET;
     }
+    let (label, help) = option(Setting::ClampAlpha2);
     ui.add_enabled(
         paper,
-        egui::Checkbox::new(&mut settings.params.clamp_alpha2, "Estevez α² clamp"),
+        egui::Checkbox::new(&mut settings.params.clamp_alpha2, label),
     )
-    .on_hover_text("Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.")
+    .on_hover_text(help)
     .on_disabled_hover_text(fixed);
 }
 
@@ -257,8 +264,7 @@ fn actions(ui: &mut Ui) -> ControlActions {
         if Command::Export.button(ui) {
             actions.commands.push(Command::Export);
         }
-        let reset = ui.button(Command::ResetAll.label());
-        if reset.on_hover_text(Command::ResetAll.tooltip()).clicked() {
+        if Command::ResetAll.button(ui) {
             actions.commands.push(Command::ResetAll);
         }
         ui.menu_button("Copy code", |ui| {

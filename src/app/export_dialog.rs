@@ -29,7 +29,7 @@ fn preview_export(settings: &Settings, row: bool) -> (terminator_core::Scene, Ve
     let mut scene = settings.preview.scene();
     scene.spp = super::preview::REFINED_SPP;
     let techniques = if row {
-        settings.figure_refs()
+        settings.exported_figure_refs()
     } else {
         vec![settings.selected()]
     };
@@ -100,7 +100,7 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
         }
         View::Figure1 => {
             let mut m = Montage::figure_1(p, q, c, panel)?;
-            m.techniques = settings.figure_refs();
+            m.techniques = settings.exported_figure_refs();
             export::export_montage(path, &m)?;
             Ok(if csv {
                 format!(
@@ -277,7 +277,7 @@ impl ExportDialog {
             .browser
             .as_ref()
             .is_some_and(|(b, _)| *b.state() == egui_file_dialog::DialogState::Open);
-        if !browsing && ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
+        if !browsing && super::commands::Command::CloseWindow.was_pressed(ctx) {
             self.open = false;
             return;
         }

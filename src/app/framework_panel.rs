@@ -9,7 +9,7 @@ use egui::{
     Vec2, Visuals, vec2,
 };
 use std::f32::consts::FRAC_PI_2;
-use terminator_core::{Cosines, Params, Point, TechniqueRef};
+use terminator_core::Point;
 
 /// A unit direction at angle θ from straight up, positive to the right, in screen space.
 fn dir(theta: f32) -> Vec2 {
@@ -192,7 +192,7 @@ pub fn framework_ui(
                         .strong(),
                     );
                     for id in settings.all_techniques() {
-                        let line = explanation(&settings.resolve(id), p, params);
+                        let line = settings.resolve(id).explain(p, params);
                         ui.label(RichText::new(line).color(technique_color(id)));
                     }
                 });
@@ -200,47 +200,6 @@ pub fn framework_ui(
         rect
     })
     .inner
-}
-
-/// How close to 1 a G may be and still print as 1: the last few bits of an f32 near 1 (its
-/// spacing there is 6e-8), below what the formulas resolve.
-const ONE_WITHIN: f64 = 5e-7;
-
-/// G printed with as many decimals as it takes (three to six) not to round a value short of 1
-/// up to 1, or one above 0 down to 0: a "dimmed" or "smoothstep" verdict never sits beside a
-/// printed 1.000 (unless G is within [`ONE_WITHIN`] of 1). A value closer to 0 than six
-/// decimals show is written in scientific notation, e.g. "1.0e-9".
-pub fn format_g(g: f32) -> String {
-    let g64 = f64::from(g);
-    if !g.is_finite() {
-        return format!("{g}");
-    }
-    if (1.0 - g64).abs() < ONE_WITHIN {
-        return "1.000".to_owned();
-    }
-    for decimals in 3..=6 {
-        let scale = 10f64.powi(decimals);
-        let rounded = (g64 * scale).round() / scale;
-        if (rounded != 0.0 || g == 0.0) && rounded != 1.0 {
-            return format!("{g:.prec$}", prec = decimals as usize);
-        }
-    }
-    format!("{g64:.1e}")
-}
-
-/// A technique's line: its name, G at `p` (see [`format_g`]) and why, in the core's words
-/// ([`terminator_core::Spec::why`]; for a user technique, its expression).
-pub fn explanation(t: &TechniqueRef, p: Point, params: &Params) -> String {
-    let c = Cosines::planar(p);
-    let why = match t {
-        TechniqueRef::Builtin(b) => b.spec().why(p, c, params),
-        TechniqueRef::User(u) => format!("your expression {}", u.technique.expr),
-    };
-    let g = match t {
-        TechniqueRef::Builtin(b) => b.g(c, params),
-        TechniqueRef::User(_) => t.g_planar(p, params),
-    };
-    format!("{}: G = {} — {why}", t.name(), format_g(g))
 }
 
 /// The shapes of the diagram for `p` in `rect`, all inside it (see [`Fit`]).
@@ -327,99 +286,6 @@ fn diagram(painter: &Painter, visuals: &Visuals, rect: Rect, p: Point) -> Vec<Sh
 mod tests {
     use super::*;
     use egui::pos2;
-    use terminator_core::Technique;
-
-    #[test]
-    fn g_is_printed_with_the_digits_its_verdict_needs() {
-        assert_eq!(format_g(0.5), "0.500");
-        assert_eq!(format_g(1.0), "1.000");
-        assert_eq!(format_g(0.0), "0.000");
-        assert_eq!(format_g(0.9999), "0.9999");
-        assert_eq!(format_g(0.99996), "0.99996");
-        assert_eq!(format_g(0.999_999_4), "0.999999");
-        assert_eq!(format_g(0.0004), "0.0004");
-        assert_eq!(format_g(1e-9), "1.0e-9");
-        // Within f32 rounding of 1, it is 1.
-        assert_eq!(format_g(0.999_999_94), "1.000");
-        // Wherever it is short of 1 (beyond rounding) or above 0, the printing says so.
-        for k in 0..=100_000u32 {
-            let g = 1.0 - k as f32 * 1e-7;
-            let s = format_g(g);
-            let one = 1.0 - f64::from(g) < ONE_WITHIN;
-            assert_eq!(s == "1.000", one, "{g} → {s}");
-            assert!(s.starts_with("0.") || one, "{g} → {s}");
-            let g = k as f32 * 1e-7;
-            let s = format_g(g);
-            assert_eq!(s.trim_start_matches(['0', '.']).is_empty(), k == 0, "{s}");
-            let v: f64 = s.parse().unwrap();
-            assert!(
-                (v - f64::from(g)).abs() <= 5e-4 && (v > 0.0) == (k > 0),
-                "{g} → {s}"
-            );
-        }
-    }
-
-    #[test]
-    fn a_dimmed_verdict_never_sits_beside_a_printed_one() {
-        // x = 0.1, y = 0.07: cos(x+y) / (cos x · cos y) = 0.993, dimmed; Chiang's smoothing
-        // takes G to 0.9999, which three decimals print as 1.000.
-        let p = Point::new(0.1, 0.07);
-        let params = Params {
-            smoothing: true,
-            ..Params::default()
-        };
-        let line = explanation(&Technique::Chiang.into(), p, &params);
-        assert!(line.contains("0.9930: dimmed"), "{line}");
-        assert!(line.contains("G = 0.9999 "), "{line}");
-        // Everywhere, for every technique: a verdict that changes G comes with a printed G
-        // short of 1, and "untouched" with exactly 1.
-        for smoothing in [false, true] {
-            let params = Params {
-                smoothing,
-                ..Params::default()
-            };
-            for i in 0..=60 {
-                for j in 0..=120 {
-                    let p = Point::new(
-                        i as f32 * FRAC_PI_2 / 60.0,
-                        (j as f32 / 60.0 - 1.0) * FRAC_PI_2,
-                    );
-                    for t in Technique::ALL {
-                        let line = explanation(&t.into(), p, &params);
-                        let g = t.g(Cosines::planar(p), &params);
-                        let one = line.contains("G = 1.000 ");
-                        // Beyond the last bits of an f32: where the core's ratio and its G
-                        // round differently the verdict can go either way.
-                        let short = 1.0 - f64::from(g) >= ONE_WITHIN;
-                        assert_eq!(one, !short, "{line}");
-                        if line.contains("dimmed") || line.contains("smoothstep") {
-                            assert!(!one || !short, "{line}");
-                        }
-                        if line.contains("untouched") {
-                            assert!(one, "{line}");
-                        }
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn the_line_is_the_cores_explanation_where_three_decimals_suffice() {
-        let params = Params::default();
-        for p in [
-            Point::new(1.0, 0.8),
-            Point::new(0.6, 0.5),
-            Point::new(0.3, -0.4),
-        ] {
-            for t in Technique::ALL {
-                let g = t.g(Cosines::planar(p), &params);
-                if g == 0.0 || g == 1.0 || (0.001..=0.999).contains(&g) {
-                    assert_eq!(explanation(&t.into(), p, &params), t.explain(p, &params));
-                }
-            }
-        }
-    }
 
     fn apart(rects: &[Rect]) -> bool {
         rects

@@ -2,6 +2,7 @@
 
 use super::commands::Command;
 use egui::{Context, RichText};
+use terminator_core::Technique;
 
 /// Which help windows are open.
 #[derive(Default)]
@@ -15,7 +16,7 @@ pub struct Help {
 impl Help {
     /// Draws whichever windows are open; Escape closes them.
     pub fn ui(&mut self, ctx: &Context) {
-        if ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
+        if Command::CloseWindow.was_pressed(ctx) {
             (self.shortcuts, self.about) = (false, false);
         }
         egui::Window::new("Keyboard shortcuts")
@@ -38,12 +39,17 @@ impl Help {
                 ui.label(concat!("terminator-explorer ", env!("CARGO_PKG_VERSION")));
                 ui.label("See, compare and tune shadow-terminator fixes for bump and normal mapping.");
                 ui.separator();
-                ui.label(RichText::new("The framework and the targeted fix").strong());
-                ui.label("Deshmukh & Green 2020, \"Predictable and Targeted Softening of the Shadow Terminator\", SIGGRAPH 2020 Talks (DreamWorks; shipped in MoonRay).");
-                ui.label(RichText::new("Cosine compensation").strong());
-                ui.label("Chiang, Li & Burley 2019, \"Taming the Shadow Terminator\", SIGGRAPH 2019 Talks (Disney).");
-                ui.label(RichText::new("Microfacet shadowing").strong());
-                ui.label("Conty Estevez, Lecocq & Stein 2019, \"A Microfacet-Based Shadowing Function to Solve the Bump Terminator Problem\", Ray Tracing Gems ch. 12 (Sony Imageworks).");
+                ui.label(RichText::new("The framework").strong());
+                ui.label(Technique::DreamWorks.citation());
+                // Each technique's source, once (two may share a paper).
+                let mut cited = vec![Technique::DreamWorks.citation()];
+                for t in Technique::ALL {
+                    if !cited.contains(&t.citation()) {
+                        cited.push(t.citation());
+                        ui.label(RichText::new(t.name()).strong());
+                        ui.label(t.citation());
+                    }
+                }
                 ui.separator();
                 ui.label("x = ∠(Ns, Ng), y = signed ∠(Ns, ωi) (negative toward Ng), so ∠(Ng, ωi) = x + y.");
             });

@@ -255,6 +255,8 @@ impl ExplorerApp {
             Command::NextTechnique => self.cycle_technique(1),
             Command::Shortcuts => self.help.shortcuts = true,
             Command::About => self.help.about = true,
+            // The open windows answer Escape themselves (the file browser first).
+            Command::CloseWindow => {}
         }
     }
 
@@ -449,11 +451,8 @@ impl ExplorerApp {
                 });
                 ui.menu_button("View", |ui| {
                     for v in View::ALL {
-                        let c = v.command();
-                        let button = egui::Button::selectable(view == v, c.label())
-                            .shortcut_text(c.shortcut_text(ui.ctx()));
-                        if ui.add(button).on_hover_text(c.tooltip()).clicked() {
-                            clicked.push(c);
+                        if v.command().selectable_entry(ui, view == v) {
+                            clicked.push(v.command());
                         }
                     }
                     ui.separator();

@@ -47,7 +47,8 @@ pub fn builtin_color(t: Technique) -> Color32 {
 /// The line style of a technique (see the module's documentation).
 pub fn technique_style(t: TechniqueId) -> LineStyle {
     match t {
-        TechniqueId::Builtin(Technique::None) => LineStyle::Dotted { spacing: 6.0 },
+        // A technique that culls nothing (G = 1, light leaks) is the reference: dotted.
+        TechniqueId::Builtin(t) if !t.spec().info().culls => LineStyle::Dotted { spacing: 6.0 },
         TechniqueId::Builtin(t) if t.in_figure_1() => LineStyle::Solid,
         TechniqueId::Builtin(_) => LineStyle::Dashed { length: 10.0 },
         TechniqueId::User { user } => USER_STYLES[(user as usize / USER.len()) % USER_STYLES.len()],

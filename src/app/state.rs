@@ -461,6 +461,13 @@ impl Settings {
         ids.into_iter().map(|t| self.resolve(t)).collect()
     }
 
+    /// The panels an exported Figure 1 holds: the view's, less the built-ins the renderer
+    /// profile does not ship (greyed in the view), as the command line's `figure` makes it.
+    pub fn exported_figure_refs(&self) -> Vec<TechniqueRef> {
+        let ids = terminator_core::panels_under(self.params.renderer, self.extras, self.user_ids());
+        ids.into_iter().map(|t| self.resolve(t)).collect()
+    }
+
     /// The selected technique, resolved.
     pub fn selected(&self) -> TechniqueRef {
         self.resolve(self.technique)
@@ -672,6 +679,27 @@ pub const fn scene_size() -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_exported_figure_holds_what_the_renderer_ships() {
+        let mut s = Settings {
+            extras: true,
+            ..Settings::default()
+        };
+        let ids = |v: Vec<TechniqueRef>| v.iter().map(|t| t.id().to_owned()).collect::<Vec<_>>();
+        assert_eq!(ids(s.exported_figure_refs()), ids(s.figure_refs()));
+        s.params.renderer = terminator_core::renderer::Renderer::MoonRay;
+        let shipped = s.params.renderer.ships();
+        let exported = s.exported_figure_refs();
+        assert_eq!(exported.len(), shipped.len());
+        assert!(
+            exported
+                .iter()
+                .all(|t| t.builtin().is_some_and(|b| shipped.contains(&b)))
+        );
+        // The view keeps every panel (the unshipped ones greyed).
+        assert_eq!(s.figure_refs().len(), Technique::ALL.len());
+    }
 
     #[test]
     fn round_trips_through_json() {

@@ -45,12 +45,8 @@ fn techniques(
         return Ok(vec![Pick::User.resolve(user)?]);
     };
     if list.trim().eq_ignore_ascii_case("all") {
-        let shipped = params
-            .renderer
-            .ships()
-            .iter()
-            .map(|t| TechniqueRef::from(*t));
-        return Ok(shipped.chain(user.cloned().map(Into::into)).collect());
+        let user = user.cloned().map(Into::into);
+        return Ok(terminator_core::panels_under(params.renderer, true, user));
     }
     if list
         .split(',')

@@ -1,6 +1,10 @@
 //! The app under egui_kittest, as every UI test drives it.
 
+use egui::accesskit::Role;
+use egui::{Key, Modifiers};
 use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT, Queryable};
+use std::time::{Duration, Instant};
 use terminator_explorer::app::ExplorerApp;
 
 /// Frames `Harness::run` may take to settle: egui's own few plus the workers' repaints.
@@ -17,4 +21,40 @@ pub fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
         .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
     h.run();
     h
+}
+
+/// Steps until the preview is refined and the analysis is for what the window shows: both land
+/// from worker threads.
+pub fn settle(h: &mut Harness<'_, ExplorerApp>) {
+    let start = Instant::now();
+    loop {
+        h.run();
+        let app = h.state();
+        let refined = !app.previews.refining() && app.previews.shown_spp > 1;
+        if refined && app.analysis.current() && !app.analysis.busy() {
+            return;
+        }
+        assert!(start.elapsed().as_secs() < 300, "the preview never settled");
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+}
+
+/// The text a label shows.
+pub fn text_of(node: &egui_kittest::Node<'_>) -> String {
+    let n = node.accesskit_node();
+    n.label()
+        .or_else(|| n.value())
+        .unwrap_or_default()
+        .to_string()
+}
+
+/// Replaces the expression in the editor by typing, as a user would.
+pub fn type_expression(h: &mut Harness<'_, ExplorerApp>, text: &str) {
+    h.get_by_role(Role::MultilineTextInput).focus();
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    h.run();
+    h.get_by_role(Role::MultilineTextInput).type_text(text);
+    h.run();
 }

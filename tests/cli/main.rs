@@ -3,6 +3,7 @@
 //! all of them and the user-defined techniques every command takes.
 
 #[path = "../common/mod.rs"]
+#[allow(dead_code)] // the shared helpers; not every one is used here
 mod common;
 
 mod errors;

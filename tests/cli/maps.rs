@@ -2,18 +2,11 @@
 //! row's close-ups: what they write, and the bad input they refuse.
 
 use crate::common::{
-    assert_chunk, assert_fails, assert_usage_errors_leave_dir_empty, decode_png, dir_is_empty, run,
-    run_ok, stdout, text_chunk,
+    assert_chunk, assert_fails, assert_usage_errors_leave_dir_empty, asset, decode_png,
+    dir_is_empty, exr_channels, run, run_ok, stdout, text_chunk,
 };
-use std::collections::HashMap;
-use std::path::{Path, PathBuf};
 
-/// One of the example maps shipped in `assets/`.
-fn asset(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets")
-        .join(name)
-}
+use std::path::Path;
 
 #[test]
 fn a_normal_map_replaces_the_bumps_and_is_named_in_the_file() {
@@ -154,20 +147,6 @@ fn the_row_has_close_ups_unless_asked_not_to() {
         with.height,
         without.height
     );
-}
-
-/// The channels of an EXR by name.
-fn exr_channels(path: &Path) -> (usize, HashMap<String, Vec<f32>>) {
-    use exr::prelude::*;
-    let image = read_all_flat_layers_from_file(path).expect("the EXR reads back");
-    let layer = &image.layer_data[0];
-    let channels = layer
-        .channel_data
-        .list
-        .iter()
-        .map(|c| (c.name.to_string(), c.sample_data.values_as_f32().collect()))
-        .collect();
-    (layer.size.0, channels)
 }
 
 #[test]

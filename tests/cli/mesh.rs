@@ -3,17 +3,10 @@
 //! input it refuses, with nothing left behind.
 
 use crate::common::{
-    assert_chunk, assert_fails, assert_usage_errors_leave_dir_empty, decode_png, dir_is_empty, run,
-    run_ok, stderr, stdout, text_chunk,
+    assert_chunk, assert_fails, assert_usage_errors_leave_dir_empty, asset, decode_png,
+    dir_is_empty, run, run_ok, stderr, stdout, text_chunk,
 };
 use std::path::{Path, PathBuf};
-
-/// One of the example meshes shipped in `assets/`.
-fn asset(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets")
-        .join(name)
-}
 
 fn s(p: &Path) -> &str {
     p.to_str().expect("a UTF-8 temporary path")

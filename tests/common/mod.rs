@@ -1,6 +1,7 @@
 //! Helpers shared by the tests that run the real `terminator-explorer` binary: running it,
 //! checking how it failed, and decoding the files it writes.
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -140,4 +141,69 @@ pub fn example_technique(file: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("techniques")
         .join(file)
+}
+
+/// One of the example maps or meshes shipped in `assets/`.
+pub fn asset(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets")
+        .join(name)
+}
+
+/// An EXR's width and its channels by name.
+pub fn exr_channels(path: &Path) -> (usize, HashMap<String, Vec<f32>>) {
+    use exr::prelude::*;
+    let image = read_all_flat_layers_from_file(path).expect("the EXR reads back");
+    let layer = &image.layer_data[0];
+    let channels = layer
+        .channel_data
+        .list
+        .iter()
+        .map(|c| (c.name.to_string(), c.sample_data.values_as_f32().collect()))
+        .collect();
+    (layer.size.0, channels)
+}
+
+/// A fresh folder whose own name has no `.tmp` in it (unlike `tempfile::tempdir`'s), so that a
+/// message can be checked for a temporary's suffix.
+pub fn folder(prefix: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(prefix)
+        .tempdir()
+        .expect("temporary folder")
+}
+
+/// The names in `dir`, hidden ones included, sorted.
+pub fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .expect("directory reads")
+        .map(|e| {
+            e.expect("entry reads")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+/// Asserts the exit code (not a death by signal) and exactly one line on stderr, and returns
+/// that line.
+#[track_caller]
+pub fn one_line(o: &Output, code: i32) -> String {
+    let err = stderr(o);
+    assert_eq!(
+        o.status.code(),
+        Some(code),
+        "status {:?}, stderr: {err}",
+        o.status
+    );
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "expected one line, got: {err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    err.trim_end().to_owned()
 }

@@ -16,6 +16,7 @@ pub use crate::profile::Renderer;
 use crate::ir::Body;
 use crate::params::Params;
 use crate::technique::Technique;
+use crate::techniques::Uses;
 use crate::{Error, Result};
 
 impl Renderer {
@@ -44,6 +45,29 @@ impl Renderer {
     /// command line refuses it with [`Renderer::check`].)
     pub fn ships_own(self, t: Technique) -> bool {
         self != Renderer::Paper && self.ships().contains(&t)
+    }
+
+    /// Which shared parameters G of `t` reads under this profile: the technique's own
+    /// [`Uses`] where the paper's formula applies, and where the renderer's own code does, only
+    /// what that code reads: Cycles' shading offset takes s from the command line or the
+    /// window; every other shipped term has its constants built in.
+    pub fn uses(self, t: Technique) -> Uses {
+        if !self.ships_own(t) {
+            return t.uses();
+        }
+        match (self, t) {
+            (Renderer::Cycles, Technique::ShadingOffset) => Uses {
+                offset: true,
+                ..Uses::NOTHING
+            },
+            _ => Uses::NOTHING,
+        }
+    }
+
+    /// Whether the profile shows `t` among its panels and in "all": every technique under the
+    /// paper, what it ships under a renderer.
+    pub fn shows(self, t: Technique) -> bool {
+        self == Renderer::Paper || self.ships().contains(&t)
     }
 
     /// What the renderer calls each technique it ships, e.g. "shadow_terminator_fix = Custom".

@@ -11,7 +11,7 @@
 //! visible the ratio is taken as its limit +∞ (each factor is guarded by the smallest positive
 //! normal f32), so G = 1.
 
-use super::{CULLED, Columns, Info, Row, Spec, Uses};
+use super::{CULLED, Columns, Info, OptionText, Row, Setting, Spec, Uses};
 use crate::framework::{Cosines, Point};
 use crate::ir::{Body, Expr, add, clamp, cos_xy, cos_y, div, max, mul, num, sub, var};
 use crate::params::Params;
@@ -33,6 +33,11 @@ static INFO: Info = Info {
     },
     culls: true,
     colour: [0, 158, 115],
+    introduces: &[OptionText {
+        setting: Setting::Smoothing,
+        label: "Chiang smoothing",
+        help: "−g³ + g² + g, as published. Off: the talk's Eq. 1.",
+    }],
 };
 
 impl Spec for Chiang {

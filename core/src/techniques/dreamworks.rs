@@ -12,7 +12,7 @@
 //! (d = sin α everywhere). If d ≤ 0 (α = δ = 0) there is no band and G = V; d is guarded by the
 //! smallest positive normal f32 to get that.
 
-use super::{Columns, Info, Row, Spec, Uses};
+use super::{Columns, Info, OptionText, Row, Setting, Spec, Uses};
 use crate::framework::{Cosines, Point};
 use crate::ir::{Body, Expr, add, clamp, cos_xy, div, max, mul, num, sub, var};
 use crate::params::Params;
@@ -34,6 +34,18 @@ static INFO: Info = Info {
     },
     culls: true,
     colour: [230, 159, 0],
+    introduces: &[
+        OptionText {
+            setting: Setting::Alpha,
+            label: "α",
+            help: "Softening width at x = 0: the smoothstep runs over cos(x + y) from 0 to sin α.",
+        },
+        OptionText {
+            setting: Setting::Delta,
+            label: "δ",
+            help: "Lerp threshold: the width grows to α + δ as x → π/2.",
+        },
+    ],
 };
 
 impl Spec for DreamWorks {
@@ -47,7 +59,7 @@ impl Spec for DreamWorks {
 
     /// sin α and sin(α + δ) once for all points.
     fn g_many(&self, c: &[Cosines], p: &Params, out: &mut [f32]) {
-        let (sin_alpha, sin_alpha_delta) = (p.sin_alpha(), p.sin_alpha_delta());
+        let (sin_alpha, sin_alpha_delta) = (sin_alpha(p), sin_alpha_delta(p));
         for (o, &c) in out.iter_mut().zip(c) {
             *o = g_from_sines(c, sin_alpha, sin_alpha_delta);
         }
@@ -79,8 +91,8 @@ impl Spec for DreamWorks {
     fn body(&self, p: &Params) -> Body {
         let mut lets = vec![("cos_x", clamp(Expr::Dot("ng", "ns"), 0.0, 1.0))];
         let d = add(
-            mul(sub(num(1.0), var("cos_x")), num(p.sin_alpha_delta())),
-            mul(var("cos_x"), num(p.sin_alpha())),
+            mul(sub(num(1.0), var("cos_x")), num(sin_alpha_delta(p))),
+            mul(var("cos_x"), num(sin_alpha(p))),
         );
         lets.push(("d", d));
         let t = mul(
@@ -118,7 +130,17 @@ fn smoothstep(cos_xy: f32, inv_d: f32) -> f32 {
 
 /// The threshold d = (1 − cos x) · sin(α + δ) + cos x · sin α.
 pub fn threshold(cos_x: f32, p: &Params) -> f32 {
-    threshold_from_sines(cos_x, p.sin_alpha(), p.sin_alpha_delta())
+    threshold_from_sines(cos_x, sin_alpha(p), sin_alpha_delta(p))
+}
+
+/// sin α, the threshold at x = 0.
+pub fn sin_alpha(p: &Params) -> f32 {
+    p.alpha.sin()
+}
+
+/// sin(α + δ), the threshold at x = π/2.
+pub fn sin_alpha_delta(p: &Params) -> f32 {
+    (p.alpha + p.delta).sin()
 }
 
 /// The threshold from precomputed sin α and sin(α + δ).
@@ -129,7 +151,7 @@ pub fn threshold_from_sines(cos_x: f32, sin_alpha: f32, sin_alpha_delta: f32) ->
 
 /// G of Deshmukh & Green 2020.
 pub fn g(c: Cosines, p: &Params) -> f32 {
-    g_from_sines(c, p.sin_alpha(), p.sin_alpha_delta())
+    g_from_sines(c, sin_alpha(p), sin_alpha_delta(p))
 }
 
 /// G from precomputed sin α and sin(α + δ), for hot loops (see [`Spec::g_many`]).

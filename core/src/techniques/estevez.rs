@@ -13,7 +13,7 @@
 //! near c = 1. α² is capped at the largest f32, so at x = π/2 unclamped G is 1 only for
 //! ωi = Ng and vanishes (below 1e-18) elsewhere, following its limit.
 
-use super::{CULLED, Columns, Info, Row, Spec, Uses};
+use super::{CULLED, Columns, Info, OptionText, Row, Setting, Spec, Uses};
 use crate::framework::{Cosines, Point};
 use crate::ir::{Body, Expr, add, clamp, cos_sin_x, cos_xy, div, max, min, mul, num, select, var};
 use crate::params::Params;
@@ -35,6 +35,11 @@ static INFO: Info = Info {
     },
     culls: true,
     colour: [86, 180, 233],
+    introduces: &[OptionText {
+        setting: Setting::ClampAlpha2,
+        label: "Estevez α² clamp",
+        help: "Clamp α² = tan²x / 8 to [0, 1], as in Ray Tracing Gems. Off: the talk's Eq. 2.",
+    }],
 };
 
 impl Spec for Estevez {

@@ -34,6 +34,7 @@ static INFO: Info = Info {
     },
     culls: true,
     colour: [240, 228, 66],
+    introduces: &[],
 };
 
 impl Spec for EstevezSmooth {

@@ -25,6 +25,7 @@ static INFO: Info = Info {
     uses: Uses::NOTHING,
     culls: true,
     colour: [240, 240, 240],
+    introduces: &[],
 };
 
 impl Spec for Harsh {

@@ -82,8 +82,8 @@ impl Uses {
                 "alpha = {} rad, delta = {} rad (sin(alpha) = {}, sin(alpha + delta) = {})",
                 p.alpha,
                 p.delta,
-                p.sin_alpha(),
-                p.sin_alpha_delta()
+                dreamworks::sin_alpha(p),
+                dreamworks::sin_alpha_delta(p)
             ));
         }
         if self.smoothing {
@@ -125,6 +125,57 @@ pub struct Info {
     pub culls: bool,
     /// Its line colour in plots and legends, sRGB.
     pub colour: [u8; 3],
+    /// The shared parameters its paper introduces, with the words their controls show (α and
+    /// δ are DreamWorks', the smoothing Chiang's, the α² clamp Conty Estevez's, s the shading
+    /// offset's). Every parameter is introduced by exactly one technique.
+    pub introduces: &'static [OptionText],
+}
+
+/// One of the shared parameters of [`Params`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Setting {
+    /// α, the softening width at x = 0.
+    Alpha,
+    /// δ, the growth of the width toward x = π/2.
+    Delta,
+    /// Chiang's published smoothing.
+    Smoothing,
+    /// Conty Estevez's clamp of α².
+    ClampAlpha2,
+    /// The shading offset s.
+    Offset,
+}
+
+impl Setting {
+    /// Every shared parameter, in the order the controls show them.
+    pub const ALL: [Setting; 5] = [
+        Setting::Alpha,
+        Setting::Delta,
+        Setting::Smoothing,
+        Setting::ClampAlpha2,
+        Setting::Offset,
+    ];
+
+    /// Whether a technique that reads `uses` reads this parameter.
+    pub fn read_by(self, uses: Uses) -> bool {
+        match self {
+            Setting::Alpha | Setting::Delta => uses.alpha_delta,
+            Setting::Smoothing => uses.smoothing,
+            Setting::ClampAlpha2 => uses.clamp_alpha2,
+            Setting::Offset => uses.offset,
+        }
+    }
+}
+
+/// A shared parameter's control as the technique that introduces it words it.
+#[derive(Clone, Copy, Debug)]
+pub struct OptionText {
+    /// The parameter.
+    pub setting: Setting,
+    /// The control's label, e.g. "Chiang smoothing".
+    pub label: &'static str,
+    /// Its hover text: what it does, in the paper's terms.
+    pub help: &'static str,
 }
 
 /// Everything specific to one technique. Implemented by a unit struct in each file of this

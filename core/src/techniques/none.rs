@@ -24,6 +24,7 @@ static INFO: Info = Info {
     uses: Uses::NOTHING,
     culls: false,
     colour: [153, 153, 153],
+    introduces: &[],
 };
 
 impl Spec for NoneSpec {

@@ -39,6 +39,7 @@ static INFO: Info = Info {
     uses: Uses::NOTHING,
     culls: true,
     colour: [213, 94, 0],
+    introduces: &[],
 };
 
 impl Spec for Schussler {

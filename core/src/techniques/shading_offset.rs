@@ -8,7 +8,7 @@
 //! surfaces alike. That is its lesson. V is kept (the renderer culls below Ng regardless). Since
 //! f ≥ 1 and cos is decreasing on [0, π/2], cos(f y) ≤ cos y and G ≤ 1.
 
-use super::{CULLED, Columns, Info, Row, Spec, Uses};
+use super::{CULLED, Columns, Info, OptionText, Row, Setting, Spec, Uses};
 use crate::framework::{Cosines, Point};
 use crate::ir::{Body, Expr, cos_xy, cos_y, div, max, min, mul, num, select, var};
 use crate::params::Params;
@@ -32,6 +32,11 @@ static INFO: Info = Info {
     },
     culls: true,
     colour: [0, 114, 178],
+    introduces: &[OptionText {
+        setting: Setting::Offset,
+        label: "shading offset s",
+        help: "appleseed / Cycles: the cosine becomes cos(f θ), f = 1 / (1 − 0.5 s).",
+    }],
 };
 
 impl Spec for ShadingOffset {

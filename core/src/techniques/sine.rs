@@ -35,6 +35,7 @@ static INFO: Info = Info {
     },
     culls: true,
     colour: [204, 121, 167],
+    introduces: &[],
 };
 
 impl Spec for Sine {

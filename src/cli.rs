@@ -12,6 +12,7 @@ use std::process::ExitCode;
 
 mod eval;
 mod map_args;
+mod output;
 mod render;
 
 pub use eval::EvalArgs;
@@ -133,7 +134,12 @@ pub struct UserArgs {
     /// A user-defined technique as an expression over x, y, ng_wi, ns_wi, ng_ns, sin_x, alpha,
     /// delta and pi, e.g. "smoothstep(0, sin(alpha), ng_wi)" (functions: sin cos tan asin acos
     /// atan sqrt exp ln abs min max pow clamp lerp smoothstep step, GLSL argument orders).
-    #[arg(long, value_name = "EXPR", conflicts_with = "technique_file")]
+    #[arg(
+        long,
+        value_name = "EXPR",
+        conflicts_with = "technique_file",
+        allow_hyphen_values = true
+    )]
     pub expr: Option<String>,
     /// A user-defined technique from a TOML file (name, expr, description, [[param]]); see
     /// the examples in techniques/.
@@ -154,7 +160,19 @@ impl UserArgs {
                     error,
                 }
             })?,
-            (None, Some(path)) => UserTechnique::load(path)?,
+            (None, Some(path)) => {
+                let t = UserTechnique::load(path)?;
+                if let Some(builtin) = builtin_named(&t.name) {
+                    return Err(Error::TechniqueFile {
+                        path: path.clone(),
+                        message: format!(
+                            "its name '{}' is the built-in {builtin}'s: give your technique a name of its own",
+                            t.name
+                        ),
+                    });
+                }
+                t
+            }
             (None, None) if self.values.is_empty() => return Ok(None),
             (None, None) => {
                 return Err(Error::OptionNotAllowed {
@@ -279,6 +297,35 @@ impl ParamArgs {
     }
 }
 
+/// The built-in technique `name` would be taken for (its id or an alias, in any case), if any:
+/// a user technique of that name would stand beside it under the same label.
+pub(crate) fn builtin_named(name: &str) -> Option<Technique> {
+    name.parse().ok()
+}
+
+impl ParamArgs {
+    /// Refuses an option given that `technique` does not read (under `params`' renderer): the
+    /// snippet bakes the values it reads into the code, so an ignored one would mislead.
+    pub fn check_read(&self, params: &Params, technique: &TechniqueRef) -> Result<(), Error> {
+        let uses = technique.uses_under(params.renderer);
+        let given = [
+            ("--alpha", self.alpha.is_some(), uses.alpha_delta),
+            ("--delta", self.delta.is_some(), uses.alpha_delta),
+            ("--preset", self.preset.is_some(), uses.alpha_delta),
+            ("--no-smoothing", self.no_smoothing, uses.smoothing),
+            ("--no-clamp", self.no_clamp, uses.clamp_alpha2),
+            ("--offset", self.offset.is_some(), uses.offset),
+        ];
+        match given.into_iter().find(|(_, given, read)| *given && !read) {
+            Some((option, _, _)) => Err(Error::NotReadBy {
+                option,
+                technique: technique.id().to_owned(),
+            }),
+            None => Ok(()),
+        }
+    }
+}
+
 /// The panels (a)… (and with `extras` the others, then the user's technique), keeping under a
 /// renderer only the techniques it ships.
 fn panels_for(params: &Params, extras: bool, user: Option<&UserRef>) -> Vec<TechniqueRef> {
@@ -317,9 +364,9 @@ pub struct ExportArgs {
     /// g (G itself) or shaded (G · cos y).
     #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
     pub quantity: Quantity,
-    /// Colour map for PNG: viridis, magma, inferno, plasma, cividis, turbo, greys.
-    #[arg(long, value_name = "NAME", default_value = "viridis", value_parser = parse_colormap)]
-    pub colormap: Colormap,
+    /// Colour map for PNG: viridis (the default), magma, inferno, plasma, cividis, turbo, greys.
+    #[arg(long, value_name = "NAME", value_parser = parse_colormap)]
+    pub colormap: Option<Colormap>,
     /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
@@ -349,15 +396,15 @@ pub struct FigureArgs {
     #[arg(long, value_name = "Q", default_value = "g", value_parser = parse_quantity)]
     pub quantity: Quantity,
     /// Side of each panel in pixels (and grid cells), 32 to 2048.
-    #[arg(long, value_name = "N", default_value_t = 256)]
+    #[arg(long, value_name = "N", default_value_t = 256, value_parser = parse_panel_side)]
     pub panel_size: u32,
     /// Only this window of the square, X0:X1,Y0:Y1 in radians: each panel shows it, its axes
     /// labelled for it (finer multiples of π, then decimal radians with degrees).
     #[arg(long, value_name = "X0:X1,Y0:Y1", value_parser = parse_window, allow_hyphen_values = true)]
     pub window: Option<Window>,
-    /// Colour map: viridis, magma, inferno, plasma, cividis, turbo, greys.
-    #[arg(long, value_name = "NAME", default_value = "viridis", value_parser = parse_colormap)]
-    pub colormap: Colormap,
+    /// Colour map for PNG: viridis (the default), magma, inferno, plasma, cividis, turbo, greys.
+    #[arg(long, value_name = "NAME", value_parser = parse_colormap)]
+    pub colormap: Option<Colormap>,
     /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
@@ -404,7 +451,7 @@ pub struct MetricsArgs {
     #[arg(long, value_name = "RAD", default_value_t = metrics::DEFAULT_GUARD, allow_negative_numbers = true)]
     pub guard: f32,
     /// Grid cells per side, 1 to 8192.
-    #[arg(long, value_name = "N", default_value_t = 512)]
+    #[arg(long, value_name = "N", default_value_t = 512, value_parser = parse_grid_side)]
     pub size: u32,
     /// Print a JSON array instead of a table.
     #[arg(long)]
@@ -514,11 +561,11 @@ pub struct SphereArgs {
     #[command(flatten)]
     pub maps: MapArgs,
     /// Facets around the equator for lowpoly, 3 to 256.
-    #[arg(long, value_name = "N", default_value_t = 12)]
-    pub segments: u32,
-    /// Seed of the bump field.
-    #[arg(long, value_name = "N", default_value_t = 1)]
-    pub seed: u64,
+    #[arg(long, value_name = "N", value_parser = parse_segments)]
+    pub segments: Option<u32>,
+    /// Seed of the bump field (bumps and plane).
+    #[arg(long, value_name = "N", value_parser = parse_seed)]
+    pub seed: Option<u64>,
     /// Light direction AZ,EL in degrees: azimuth 0 from the camera, +90 from the right, −90
     /// from the left; elevation 0 level, +90 from above.
     #[arg(long, value_name = "AZ,EL", default_value = "80,15", value_parser = parse_light, allow_hyphen_values = true)]
@@ -535,10 +582,10 @@ pub struct SphereArgs {
     )]
     pub exposure: f32,
     /// Side of each sphere image in pixels, 16 to 4096.
-    #[arg(long, value_name = "N", default_value_t = 256)]
+    #[arg(long, value_name = "N", default_value_t = 256, value_parser = parse_image_side)]
     pub size: u32,
     /// Samples per pixel, 1 to 256.
-    #[arg(long, value_name = "N", default_value_t = 16)]
+    #[arg(long, value_name = "N", default_value_t = 16, value_parser = parse_spp)]
     pub spp: u32,
     /// Render the row (a) none to (e) dreamworks (and a user technique) instead of one technique.
     #[arg(long, conflicts_with = "technique")]
@@ -560,6 +607,26 @@ impl SphereArgs {
     fn check_map_options(&self) -> Result<(), Error> {
         self.maps.check(self.strength.is_some())?;
         let m = &self.maps;
+        let mapped = m.normal_map.is_some() || m.bump_map.is_some();
+        let kind = self.surface;
+        if self.segments.is_some() && kind != SurfaceKind::LowPoly {
+            return Err(Error::OptionNotAllowed {
+                option: "--segments",
+                allowed: "only with --surface lowpoly (the facets of the low-poly sphere)",
+            });
+        }
+        if self.seed.is_some() && (!kind.bumps() || mapped) {
+            return Err(Error::OptionNotAllowed {
+                option: "--seed",
+                allowed: "only with the procedural bumps (--surface bumps or plane, no map)",
+            });
+        }
+        if self.strength.is_some() && kind == SurfaceKind::LowPoly {
+            return Err(Error::OptionNotAllowed {
+                option: "--strength",
+                allowed: "only with --surface bumps, plane or tilt (lowpoly's facets have no lean)",
+            });
+        }
         if (m.normal_map.is_some() || m.bump_map.is_some()) && !self.surface.bumps() {
             let option = if m.normal_map.is_some() {
                 "--normal-map"
@@ -580,8 +647,8 @@ impl SphereArgs {
             surface: Surface {
                 kind: self.surface,
                 strength: self.strength.unwrap_or(Surface::DEFAULT_STRENGTH),
-                segments: self.segments,
-                seed: self.seed,
+                segments: self.segments.unwrap_or(Surface::default().segments),
+                seed: self.seed.unwrap_or(Surface::default().seed),
                 map: None,
             },
             material: material(self.specular),
@@ -620,6 +687,11 @@ fn parse_assignment(s: &str) -> Result<(String, f32), String> {
     let (name, value) = s
         .split_once('=')
         .ok_or_else(|| format!("expected NAME=VALUE, got '{s}'"))?;
+    if name.trim().is_empty() {
+        return Err(format!(
+            "expected NAME=VALUE with a name before '=', got '{s}'"
+        ));
+    }
     let v = value
         .trim()
         .parse::<f32>()
@@ -650,6 +722,57 @@ fn parse_colormap(s: &str) -> Result<Colormap, String> {
 
 fn parse_size(s: &str) -> Result<GridSize, String> {
     s.parse().map_err(|e: Error| e.to_string())
+}
+
+/// A whole number within `range`; the message names the range (clap's own names the type's).
+fn whole(s: &str, what: &str, range: std::ops::RangeInclusive<u64>) -> Result<u64, String> {
+    match s.trim().parse::<u64>() {
+        Ok(v) if range.contains(&v) => Ok(v),
+        _ => Err(format!(
+            "{what} {} is not a whole number from {} to {}",
+            s.trim(),
+            range.start(),
+            range.end()
+        )),
+    }
+}
+
+/// A whole number within a `u32` range.
+fn whole32(s: &str, what: &str, range: std::ops::RangeInclusive<u32>) -> Result<u32, String> {
+    let wide = u64::from(*range.start())..=u64::from(*range.end());
+    whole(s, what, wide).map(|v| v as u32)
+}
+
+/// An image's side in pixels (the sphere, the row, the mesh).
+pub(crate) fn parse_image_side(s: &str) -> Result<u32, String> {
+    whole32(s, "size", Scene::SIZES)
+}
+
+/// Samples per pixel.
+pub(crate) fn parse_spp(s: &str) -> Result<u32, String> {
+    whole32(s, "spp", Scene::SPP)
+}
+
+/// Facets around a low-poly sphere's equator.
+fn parse_segments(s: &str) -> Result<u32, String> {
+    whole32(s, "segments", Surface::SEGMENTS)
+}
+
+/// A figure panel's side.
+fn parse_panel_side(s: &str) -> Result<u32, String> {
+    whole32(s, "panel size", Montage::MIN_PANEL..=Montage::MAX_PANEL)
+}
+
+/// A square grid's side (a number out of range gets the grid's own message).
+fn parse_grid_side(s: &str) -> Result<u32, String> {
+    let side = whole32(s, "size", 0..=u32::MAX)?;
+    GridSize::square(side).map_err(|e| e.to_string())?;
+    Ok(side)
+}
+
+/// A seed: any whole number that fits 64 bits.
+fn parse_seed(s: &str) -> Result<u64, String> {
+    whole(s, "seed", 0..=u64::MAX)
 }
 
 /// An angle as typed, in f64, so that α + δ is checked on what the user wrote, not on its f32
@@ -690,7 +813,7 @@ where
                 Parsed::Exit(ExitCode::SUCCESS)
             }
             _ => {
-                eprintln!("{}", one_line(&err));
+                eprintln!("{}", terminator_core::text::message_line(&one_line(&err)));
                 Parsed::Exit(ExitCode::from(2))
             }
         },
@@ -702,7 +825,7 @@ pub fn run(command: Command) -> ExitCode {
     match execute(command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("error: {err}");
+            output::error(&err.to_string());
             ExitCode::from(if err.is_usage() { 2 } else { 1 })
         }
     }
@@ -717,10 +840,7 @@ fn execute(command: Command) -> Result<(), Error> {
         Command::Eval(a) => eval::eval(a),
         Command::Metrics(a) => metrics_command(a),
         Command::Snippet(a) => snippet_command(a),
-        Command::Techniques => {
-            print!("{}", techniques_listing());
-            Ok(())
-        }
+        Command::Techniques => output::say(&techniques_listing()),
     }
 }
 
@@ -731,22 +851,40 @@ fn export(a: ExportArgs) -> Result<(), Error> {
     let technique = a.technique.unwrap_or(Pick::User).resolve(user.as_ref())?;
     check_used(&user, &[&technique])?;
     a.params.check_profile(&params, &[&technique])?;
+    let colormap = colours_for(&a.out, a.colormap)?;
     let field = Field::new(&technique, params, a.quantity);
     let size = a.size.with_window(a.window.unwrap_or_default());
-    let (format, clamped) = export::export_grid(&a.out, &field, size, a.colormap)?;
+    let (format, clamped) = export::export_grid(&a.out, &field, size, colormap)?;
     let window = a
         .window
         .map_or_else(String::new, |w| format!(" over the window {w}"));
-    println!(
+    output::say_line(&format!(
         "wrote {} ({}, {} cells{window}, {} {})",
         a.out.display(),
         format,
         a.size,
         technique,
         a.quantity
-    );
+    ))?;
     note_clamped(&technique, clamped, a.size);
     Ok(())
+}
+
+/// The colour map for an output: the one given (only a PNG has colours), else viridis.
+fn colours_for(out: &std::path::Path, given: Option<Colormap>) -> Result<Colormap, Error> {
+    // A bad extension is the writer's to name.
+    let values = matches!(
+        export::Format::from_path(out),
+        Ok(export::Format::Csv | export::Format::Exr)
+    );
+    match given {
+        Some(_) if values => Err(Error::OptionNotAllowed {
+            option: "--colormap",
+            allowed: "only with a .png output (CSV and EXR hold the values themselves)",
+        }),
+        Some(c) => Ok(c),
+        None => Ok(Colormap::Viridis),
+    }
 }
 
 /// `figure`: an annotated figure as PNG, or its panels as CSV.
@@ -754,7 +892,7 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
     let format = export::figure_format(&a.out)?;
     let p = a.params.params()?;
     let user = a.user.user()?;
-    let (q, c, n) = (a.quantity, a.colormap, a.panel_size);
+    let (q, c, n) = (a.quantity, colours_for(&a.out, a.colormap)?, a.panel_size);
     let (montage, what) = match (a.technique, a.compare) {
         (Some(t), _) => {
             let t = t.resolve(user.as_ref())?;
@@ -792,10 +930,10 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
     let window = a
         .window
         .map_or_else(String::new, |w| format!(", window {w}"));
-    println!(
+    output::say_line(&format!(
         "wrote {} ({what}, {n} {cells} panels{window})",
         a.out.display()
-    );
+    ))?;
     for (t, c) in montage.techniques.iter().zip(clamped) {
         note_clamped(t, c, GridSize::square(n)?.with_window(montage.window));
     }
@@ -835,11 +973,11 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
     let what = with_progress("writing PNG", |report| {
         export::sphere::export_sphere_with(&a.out, &techniques, &params, &scene, options, report)
     })?;
-    println!(
+    output::say_line(&format!(
         "wrote {} (sphere, {what}; {})",
         a.out.display(),
         scene.surface.summary()
-    );
+    ))?;
     // A sphere samples G anywhere on the square; the heatmap's cells say how often the user's
     // expression leaves [0, 1] there.
     let grid = GridSize::square(SPHERE_CLAMP_GRID)?;
@@ -897,10 +1035,7 @@ fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
         .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
     metrics::validate_guard(a.guard)?;
     let size = GridSize::square(a.size)?;
-    print!(
-        "{}",
-        metrics_report(&techniques, &params, size, a.guard, a.json)
-    );
+    output::say(&metrics_report(&techniques, &params, size, a.guard, a.json))?;
     // The metrics sum over the same grid, so its clamped cells are the ones that counted.
     for t in techniques.iter().filter(|t| t.user().is_some()) {
         note_clamped(t, t.clamped_cells(size, &params), size);
@@ -915,18 +1050,19 @@ fn snippet_command(a: SnippetArgs) -> Result<(), Error> {
     check_used(&user, &[&technique])?;
     let params = a.params.params()?;
     a.params.check_profile(&params, &[&technique])?;
+    a.params.check_read(&params, &technique)?;
     let code = snippet::snippet(&technique, &params, a.lang);
     match &a.out {
         Some(path) => {
             export::write_atomic(path, |f| std::io::Write::write_all(f, code.as_bytes()))?;
-            println!(
+            output::say_line(&format!(
                 "wrote {} ({} {})",
                 path.display(),
                 a.lang.label(),
                 technique
-            );
+            ))?;
         }
-        None => print!("{code}"),
+        None => output::say(&code)?,
     }
     Ok(())
 }
@@ -947,14 +1083,37 @@ fn note_clamped_in(technique: &TechniqueRef, clamped: Clamped, size: GridSize, o
         } else {
             format!(" {of}")
         };
-        eprintln!(
-            "note: {}: {} of {} cells{of} were clamped into [0, 1] ({} not finite, {} out of range)",
+        output::note(&format!(
+            "{}: {} of {} cells{of} were clamped into [0, 1] ({} not finite, {} out of range)",
             terminator_core::text::excerpt(technique.id(), 40),
             clamped.total(),
             size.cells(),
             clamped.non_finite,
             clamped.out_of_range
-        );
+        ));
+    }
+}
+
+/// The options a technique reading `uses` takes, for the listing: "--alpha, --delta (or
+/// --preset)", or "none of the shared options".
+fn reads_options(uses: Uses) -> String {
+    let mut options = Vec::new();
+    if uses.alpha_delta {
+        options.push("--alpha, --delta (or --preset)");
+    }
+    if uses.smoothing {
+        options.push("--no-smoothing");
+    }
+    if uses.clamp_alpha2 {
+        options.push("--no-clamp");
+    }
+    if uses.offset {
+        options.push("--offset");
+    }
+    if options.is_empty() {
+        "none of the shared options".to_owned()
+    } else {
+        options.join(", ")
     }
 }
 
@@ -975,6 +1134,7 @@ pub fn techniques_listing() -> String {
             out += &format!("    MoonRay:  shadow_terminator_fix = {m}\n");
         }
         out += &format!("    formula:  {}\n", t.formula());
+        out += &format!("    reads:    {}\n", reads_options(t.uses()));
         out += &format!("    source:   {}\n\n", t.citation());
     }
     out

@@ -18,7 +18,7 @@ where
         cli::Parsed::Run(None) => match app::run_window() {
             Ok(()) => ExitCode::SUCCESS,
             Err(msg) => {
-                eprintln!("error: {msg}");
+                eprintln!("error: {}", terminator_core::text::message_line(&msg));
                 ExitCode::from(1)
             }
         },

@@ -1,7 +1,7 @@
-//! Stopping the real binary in the middle of a long export: Ctrl-C (SIGINT) and SIGTERM remove
-//! the unfinished temporary file and exit through the handler with 130 or 143 and one line; a
-//! file-size limit (`ulimit -f`, SIGXFSZ) makes the write fail with exit 1 and one line naming
-//! the target. In every case the folder is left as it was: empty.
+//! Stopping the real binary in the middle of a long export: Ctrl-C (SIGINT), Ctrl-\ (SIGQUIT)
+//! and SIGTERM remove the unfinished temporary file and exit through the handler with 130, 131
+//! or 143 and one line; a file-size limit (`ulimit -f`, SIGXFSZ) makes the write fail with exit
+//! 1 and one line naming the target. In every case the folder is left as it was: empty.
 #![cfg(unix)]
 
 #[path = "common/mod.rs"]
@@ -90,6 +90,11 @@ fn sigint_while_writing_removes_the_temporary_and_exits_130() {
 #[test]
 fn sigterm_while_writing_removes_the_temporary_and_exits_143() {
     interrupt_while_writing("TERM", 143);
+}
+
+#[test]
+fn sigquit_while_writing_removes_the_temporary_and_exits_131() {
+    interrupt_while_writing("QUIT", 131);
 }
 
 #[test]

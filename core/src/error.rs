@@ -23,8 +23,13 @@ pub enum Error {
         expected: String,
     },
     /// A preset name that is not known.
-    #[error("unknown preset '{0}': expected one of paper, moonray, eq3")]
-    UnknownPreset(String),
+    #[error("unknown preset '{given}': expected one of {expected}")]
+    UnknownPreset {
+        /// The name given.
+        given: String,
+        /// The presets' ids.
+        expected: String,
+    },
     /// A quantity name that is not known.
     #[error("unknown quantity '{0}': expected one of g, shaded")]
     UnknownQuantity(String),
@@ -254,6 +259,28 @@ pub enum Error {
     /// Standard input cannot be read.
     #[error("cannot read standard input: {0}")]
     ReadStdin(std::io::Error),
+    /// A row of spheres whose image would pass the export's pixel budget.
+    #[error(
+        "the row would be {width}×{height} pixels, and a row may be at most 256 megapixels (768 MB): use --size {fits} or less, --no-close-up, or fewer spheres"
+    )]
+    RowTooLarge {
+        /// The row image's width.
+        width: u32,
+        /// Its height.
+        height: u32,
+        /// The largest sphere size that fits.
+        fits: u32,
+    },
+    /// An option given that the chosen technique does not read.
+    #[error(
+        "{option} has no effect on {technique}: it does not read it (see `terminator-explorer techniques` for what each reads)"
+    )]
+    NotReadBy {
+        /// The option, e.g. "--alpha".
+        option: &'static str,
+        /// The technique's id.
+        technique: String,
+    },
     /// Standard output cannot be written.
     #[error("cannot write to standard output: {0}")]
     WriteStdout(std::io::Error),

@@ -221,7 +221,10 @@ impl FromStr for Preset {
         Preset::ALL
             .into_iter()
             .find(|p| p.id().eq_ignore_ascii_case(s.trim()))
-            .ok_or_else(|| Error::UnknownPreset(s.to_owned()))
+            .ok_or_else(|| Error::UnknownPreset {
+                given: s.to_owned(),
+                expected: Preset::ALL.map(Preset::id).join(", "),
+            })
     }
 }
 

@@ -6,13 +6,83 @@ pub const MAX_NAME: usize = 64;
 /// The longest technique description accepted, in characters.
 pub const MAX_DESCRIPTION: usize = 1024;
 
+/// Whether `c` must not reach a terminal, a generated comment or metadata as it is: a control
+/// character (newline, tab, NUL, ESC, BEL, DEL, C1) or an invisible one that changes how the
+/// text around it reads (zero-width characters, the bidirectional overrides and isolates, line
+/// and paragraph separators, the soft hyphen, the byte-order mark).
+pub fn is_hidden(c: char) -> bool {
+    c.is_control()
+        || matches!(
+            c,
+            '\u{00AD}'
+                | '\u{061C}'
+                | '\u{180E}'
+                | '\u{200B}'..='\u{200F}'
+                | '\u{2028}'..='\u{202E}'
+                | '\u{2060}'..='\u{2069}'
+                | '\u{FEFF}'
+        )
+}
+
+/// The longest run of characters without a space that [`message_line`] prints whole.
+pub const MAX_RUN: usize = 60;
+
+/// `s` as one line for a terminal: every control or invisible character ([`is_hidden`]) shown
+/// as a space; a number written with more than 20 characters (`1e308` typed out, a long
+/// fraction) in scientific notation; and any other run of more than [`MAX_RUN`] characters
+/// without a space cut to its first 40 and last 16 around "…". A value, path or name of any
+/// length, from any file, prints as one readable line.
+pub fn message_line(s: &str) -> String {
+    let clean: String = s
+        .chars()
+        .map(|c| if is_hidden(c) { ' ' } else { c })
+        .collect();
+    let mut out = String::with_capacity(clean.len().min(4096));
+    for (k, word) in clean.split(' ').enumerate() {
+        if k > 0 {
+            out.push(' ');
+        }
+        out.push_str(&short_word(word));
+    }
+    out
+}
+
+/// One word of [`message_line`].
+fn short_word(word: &str) -> String {
+    let n = word.chars().count();
+    if n <= 20 {
+        return word.to_owned();
+    }
+    // A long number at the start of the word (its punctuation after it kept).
+    let lead = word
+        .char_indices()
+        .take_while(|&(i, c)| c.is_ascii_digit() || c == '.' || ((c == '-' || c == '+') && i == 0))
+        .last()
+        .map_or(0, |(i, c)| i + c.len_utf8());
+    if lead > 20
+        && let Ok(v) = word[..lead].parse::<f64>()
+        && v.is_finite()
+    {
+        let sci = format!("{v:.6e}");
+        let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+        let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+        return short_word(&format!("{mantissa}e{exp}{}", &word[lead..]));
+    }
+    if n <= MAX_RUN {
+        return word.to_owned();
+    }
+    let head: String = word.chars().take(40).collect();
+    let tail: String = word.chars().skip(n - 16).collect();
+    format!("{head}…{tail}")
+}
+
 /// `s` on one line with every control character (newlines, tabs, NUL, escapes) shown as a
 /// space, cut to at most `max` characters with "…" where it was cut: safe to print in a
 /// one-line message.
 pub fn excerpt(s: &str, max: usize) -> String {
     let mut out: String = s
         .chars()
-        .map(|c| if c.is_control() { ' ' } else { c })
+        .map(|c| if is_hidden(c) { ' ' } else { c })
         .take(max.saturating_add(1))
         .collect();
     if out.chars().count() > max {
@@ -60,7 +130,7 @@ pub enum TextFault {
     },
     /// The name holds a control character.
     #[error(
-        "the name '{excerpt}' holds a control character (a newline, tab or NUL): names are one line of printable text"
+        "the name '{excerpt}' holds a control character or an invisible one (a newline, tab, NUL, escape or direction override): names are one line of printable text"
     )]
     ControlInName {
         /// The start of the name, control characters shown as spaces.
@@ -73,7 +143,9 @@ pub enum TextFault {
         len: usize,
     },
     /// The description holds a control character other than a newline or tab.
-    #[error("the description holds a control character other than a newline or tab")]
+    #[error(
+        "the description holds a control character (or an invisible one) other than a newline or tab"
+    )]
     ControlInDescription,
 }
 
@@ -90,7 +162,7 @@ pub fn check_name(name: &str) -> Result<(), TextFault> {
             len,
         });
     }
-    if name.chars().any(char::is_control) {
+    if name.chars().any(is_hidden) {
         return Err(TextFault::ControlInName {
             excerpt: excerpt(name, 24),
         });
@@ -107,7 +179,7 @@ pub fn check_description(description: &str) -> Result<(), TextFault> {
     }
     if description
         .chars()
-        .any(|c| c.is_control() && c != '\n' && c != '\t')
+        .any(|c| is_hidden(c) && c != '\n' && c != '\t')
     {
         return Err(TextFault::ControlInDescription);
     }
@@ -187,6 +259,43 @@ mod tests {
                 "{g} → {s}"
             );
         }
+    }
+
+    #[test]
+    fn messages_are_one_readable_line() {
+        let evil = "x\u{1b}]0;PWNED\u{7}\u{1b}[2J\nerror: fake\u{202E}dlrow";
+        let m = message_line(evil);
+        assert!(!m.chars().any(is_hidden), "{m:?}");
+        assert!(!m.contains('\n') && m.contains("error: fake"), "{m:?}");
+        let long = format!(
+            "unknown colormap '{}': expected one of viridis",
+            "a".repeat(5000)
+        );
+        let m = message_line(&long);
+        assert!(m.chars().count() < 120, "{m}");
+        assert!(m.starts_with("unknown colormap 'aaaa") && m.ends_with("expected one of viridis"));
+        assert!(m.contains('…'));
+        let huge = format!(
+            "invalid alpha {}: expected",
+            "1".to_owned() + &"0".repeat(308)
+        );
+        assert_eq!(message_line(&huge), "invalid alpha 1e308: expected");
+        let tiny = format!("window 0:0.{}1,0:1 is bad", "0".repeat(309));
+        assert!(
+            message_line(&tiny).chars().count() < 100,
+            "{}",
+            message_line(&tiny)
+        );
+        let n = format!("{}: not a number", "-0.".to_owned() + &"3".repeat(30));
+        assert_eq!(message_line(&n), "-3.333333e-1: not a number");
+        // Short words and ordinary numbers stay as written.
+        assert_eq!(
+            message_line("alpha 0.05 rad, 1.5707964"),
+            "alpha 0.05 rad, 1.5707964"
+        );
+        assert!(is_hidden('\u{202E}') && is_hidden('\u{200B}') && !is_hidden('é'));
+        assert!(check_name("ab\u{202E}cd").is_err());
+        assert!(check_description("x\u{2066}y").is_err());
     }
 
     #[test]

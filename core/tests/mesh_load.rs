@@ -532,6 +532,14 @@ fn bad_obj_values_are_named() {
             "not a finite number",
         ),
         (
+            "v 1e25 0 0\nv 0 1e25 0\nv 0 0 1e25\nf 1 2 3\n",
+            "vertex 0 has a coordinate of 1e25, and coordinates must be within ±1e15",
+        ),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 -3e38 0\nf 1 2 3\n",
+            "vertex 2 has a coordinate of 3e38",
+        ),
+        (
             "v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\nf 1 1 2\n",
             "all of its 2 triangles are degenerate",
         ),

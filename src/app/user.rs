@@ -91,6 +91,11 @@ impl UserSource {
             return Err("name: give the technique a name".to_owned());
         }
         terminator_core::text::check_name(name).map_err(|e| e.to_string())?;
+        if let Ok(builtin) = name.parse::<terminator_core::Technique>() {
+            return Err(format!(
+                "name: '{name}' is the built-in {builtin}'s; give your technique a name of its own"
+            ));
+        }
         terminator_core::text::check_description(&self.description).map_err(|e| e.to_string())?;
         check_params(&self.params).map_err(|e| e.to_string())?;
         UserTechnique::new(name, &self.expr, self.params.clone(), &self.description)
@@ -245,6 +250,23 @@ mod tests {
         e.draft.params[0].name = String::new();
         e.edited();
         assert!(e.error.as_deref().unwrap().contains("parameter name"));
+    }
+
+    #[test]
+    fn a_name_of_a_built_in_or_with_hidden_text_is_refused() {
+        for (name, says) in [
+            ("Chiang", "built-in chiang"),
+            ("off", "built-in harsh"),
+            ("a\u{202E}b", "invisible"),
+        ] {
+            let mut e = UserEntry::default();
+            let before = e.technique().unwrap();
+            e.draft.name = name.to_owned();
+            e.edited();
+            let error = e.error.clone().unwrap_or_default();
+            assert!(error.contains(says), "{name:?}: {error}");
+            assert_eq!(e.technique().unwrap(), before);
+        }
     }
 
     #[test]

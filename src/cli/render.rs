@@ -67,10 +67,10 @@ pub struct RenderArgs {
     )]
     pub exposure: f32,
     /// Side of each image in pixels, 16 to 4096.
-    #[arg(long, value_name = "N", default_value_t = 512)]
+    #[arg(long, value_name = "N", default_value_t = 512, value_parser = super::parse_image_side)]
     pub size: u32,
     /// Samples per pixel, 1 to 256.
-    #[arg(long, value_name = "N", default_value_t = 4)]
+    #[arg(long, value_name = "N", default_value_t = 4, value_parser = super::parse_spp)]
     pub spp: u32,
     /// α, δ, presets and the published options.
     #[command(flatten)]
@@ -155,7 +155,7 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
         });
     }
     for note in &asset.mesh.notes {
-        eprintln!("note: {}: {note}", asset.mesh.name);
+        super::output::note(&format!("{}: {note}", asset.mesh.name));
     }
     let what = with_progress("writing", |report| {
         export_mesh(
@@ -172,12 +172,12 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
         Some(c) => format!("geometry offset, cutoff {c}"),
         None => "plain shadow rays".to_owned(),
     };
-    println!(
+    super::output::say_line(&format!(
         "wrote {} (mesh, {what}; {}, {rays}; loaded in {} ms)",
         a.out.display(),
         terminator_core::export::mesh::summary(&asset, &scene),
         loaded.as_millis()
-    );
+    ))?;
     let grid = GridSize::square(SPHERE_CLAMP_GRID)?;
     for t in techniques.iter().filter(|t| t.user().is_some()) {
         note_clamped_in(t, t.clamped_cells(grid, &params), grid, "of its heatmap");

@@ -16,9 +16,11 @@ use std::sync::{Mutex, MutexGuard, PoisonError};
 
 /// Writes `path` atomically with `write`, which gets the open temporary file.
 ///
-/// The new file takes the permissions of the file it replaces, or `rw-r--r--` if there was none
-/// (temporary files are created private). When `path` is a symbolic link, the file it points to
-/// is written instead; a link to a missing file is refused.
+/// The new file takes the permissions of the file it replaces, or those the user's umask gives
+/// a new file (`rw-r--r--` under the usual 022; temporaries stay private while written). When
+/// `path` is a symbolic link, the file it points to is written instead; a link to a missing
+/// file is refused, and so is anything that is not a regular file (a FIFO, a device, a
+/// socket) or a stream such as `/dev/stdout`: it is never replaced by a file.
 pub fn write_atomic<F>(path: &Path, write: F) -> Result<()>
 where
     F: FnOnce(&mut File) -> io::Result<()>,
@@ -27,11 +29,18 @@ where
         path: path.to_path_buf(),
         source,
     };
+    refuse_streams(path).map_err(io_err)?;
     let target = resolve_link(path).map_err(io_err)?;
     if target.is_dir() {
         return Err(io_err(io::Error::new(
             io::ErrorKind::IsADirectory,
             "it is a directory",
+        )));
+    }
+    if std::fs::metadata(&target).is_ok_and(|m| !m.is_file()) {
+        return Err(io_err(io::Error::new(
+            io::ErrorKind::InvalidInput,
+            "it is not a regular file (a FIFO, device or socket), and only files are written",
         )));
     }
     let dir = match target.parent() {
@@ -44,8 +53,42 @@ where
         Temporary::create(dir, name.as_deref().unwrap_or("export"), path).map_err(io_err)?;
     write(tmp.file()).map_err(io_err)?;
     tmp.file().sync_all().map_err(io_err)?;
-    set_permissions(&target, tmp.file()).map_err(io_err)?;
+    let fresh = tmp.fresh.clone();
+    set_permissions(&target, tmp.file(), fresh).map_err(io_err)?;
     tmp.persist(&target).map_err(io_err)
+}
+
+/// Refuses a path that is, or links through, a stream rather than a file: `/dev/stdout` and
+/// its kin, `/dev/fd/N` or `/proc/…/fd/N`. Writing beside such a link and renaming would
+/// replace whatever file the shell had opened (`>> log` would lose the log).
+fn refuse_streams(path: &Path) -> io::Result<()> {
+    let stream = |p: &Path| {
+        let s = p.to_string_lossy();
+        s.starts_with("/dev/fd/")
+            || matches!(
+                &*s,
+                "/dev/stdout" | "/dev/stderr" | "/dev/stdin" | "/dev/fd"
+            )
+            || (s.starts_with("/proc/") && s.contains("/fd/"))
+    };
+    let mut hop = path.to_path_buf();
+    for _ in 0..40 {
+        if stream(&hop) {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                "it is a stream (standard output or an open descriptor), not a file: give a \
+                 file's path",
+            ));
+        }
+        let Ok(to) = std::fs::read_link(&hop) else {
+            return Ok(());
+        };
+        hop = match hop.parent() {
+            Some(dir) if to.is_relative() => dir.join(to),
+            _ => to,
+        };
+    }
+    Ok(())
 }
 
 /// The file to write for `path`: `path` itself, or the file a symbolic link at `path` points to
@@ -123,6 +166,8 @@ fn in_flight() -> MutexGuard<'static, Vec<InFlight>> {
 struct Temporary {
     path: PathBuf,
     file: Option<File>,
+    /// The permissions the user's umask gives a new file, read off the temporary as created.
+    fresh: std::fs::Permissions,
 }
 
 impl Temporary {
@@ -133,7 +178,7 @@ impl Temporary {
         loop {
             let path = dir.join(format!(".{name}.{}.tmp", random_suffix()));
             match open_new(&path) {
-                Ok(file) => {
+                Ok((file, fresh)) => {
                     list.push(InFlight {
                         temporary: path.clone(),
                         target: shown.to_path_buf(),
@@ -141,6 +186,7 @@ impl Temporary {
                     return Ok(Self {
                         path,
                         file: Some(file),
+                        fresh,
                     });
                 }
                 Err(e) if e.kind() == io::ErrorKind::AlreadyExists && attempts < 64 => {
@@ -188,13 +234,26 @@ fn unlist(list: &mut Vec<InFlight>, temporary: &Path) {
     list.retain(|f| f.temporary != temporary);
 }
 
-/// Opens a new file at `path`, failing if one exists; private (`rw-------`) on Unix.
-fn open_new(path: &Path) -> io::Result<File> {
+/// Opens a new file at `path`, failing if one exists, and makes it private (`rw-------`) on
+/// Unix while it is written; also returns the permissions it was created with (`rw-rw-rw-`
+/// less the user's umask), which a new output takes.
+fn open_new(path: &Path) -> io::Result<(File, std::fs::Permissions)> {
     let mut options = std::fs::OpenOptions::new();
     options.read(true).write(true).create_new(true);
     #[cfg(unix)]
-    std::os::unix::fs::OpenOptionsExt::mode(&mut options, 0o600);
-    options.open(path)
+    std::os::unix::fs::OpenOptionsExt::mode(&mut options, 0o666);
+    let file = options.open(path)?;
+    let fresh = file.metadata()?.permissions();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        if let Err(e) = file.set_permissions(std::fs::Permissions::from_mode(0o600)) {
+            drop(file);
+            let _ = std::fs::remove_file(path);
+            return Err(e);
+        }
+    }
+    Ok((file, fresh))
 }
 
 /// Six random letters and digits for a temporary's name.
@@ -228,31 +287,33 @@ fn interrupted_message(targets: &[&Path]) -> String {
     format!("interrupted: removed the unfinished {}", names.join(", "))
 }
 
-/// Makes Ctrl-C (SIGINT), SIGTERM and SIGHUP remove the temporaries of the writes in progress,
-/// print one line saying so, and exit with 128 + the signal's number (130 for SIGINT, 143 for
-/// SIGTERM). SIGXFSZ (a file past `ulimit -f`) no longer kills the process: the write fails with
-/// "File too large" and its error path removes the temporary. Call it once from a binary;
-/// later calls do nothing. Does nothing off Unix.
+/// Makes Ctrl-C (SIGINT), Ctrl-\\ (SIGQUIT), SIGTERM and SIGHUP remove the temporaries of the
+/// writes in progress, print one line saying so, and exit with 128 + the signal's number (130
+/// for SIGINT, 143 for SIGTERM). SIGXFSZ (a file past `ulimit -f`) no longer kills the process:
+/// the write fails with "File too large" and its error path removes the temporary. Call it once
+/// from a binary; later calls do nothing. Does nothing off Unix.
 #[cfg(unix)]
 pub fn install_cleanup_on_signals() -> io::Result<()> {
-    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM, SIGXFSZ};
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGXFSZ};
     use std::sync::atomic::{AtomicBool, Ordering};
     static INSTALLED: AtomicBool = AtomicBool::new(false);
     if INSTALLED.swap(true, Ordering::SeqCst) {
         return Ok(());
     }
-    let installed = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP, SIGXFSZ])
-        .and_then(|mut signals| {
-            std::thread::Builder::new()
-                .name("cleanup-on-signals".to_owned())
-                .spawn(move || {
-                    for signal in signals.forever() {
-                        if signal != SIGXFSZ {
-                            clean_up_and_exit(signal);
+    let installed =
+        signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGXFSZ]).and_then(
+            |mut signals| {
+                std::thread::Builder::new()
+                    .name("cleanup-on-signals".to_owned())
+                    .spawn(move || {
+                        for signal in signals.forever() {
+                            if signal != SIGXFSZ {
+                                clean_up_and_exit(signal);
+                            }
                         }
-                    }
-                })
-        });
+                    })
+            },
+        );
     if installed.is_err() {
         INSTALLED.store(false, Ordering::SeqCst);
     }
@@ -281,18 +342,19 @@ fn clean_up_and_exit(signal: i32) -> ! {
     std::process::exit(128 + signal)
 }
 
+/// Gives the written file the permissions of the file it replaces, or `fresh` (what the umask
+/// gives a new file) when there is none.
 #[cfg(unix)]
-fn set_permissions(target: &Path, file: &File) -> io::Result<()> {
-    use std::os::unix::fs::PermissionsExt;
+fn set_permissions(target: &Path, file: &File, fresh: std::fs::Permissions) -> io::Result<()> {
     let perms = match std::fs::metadata(target) {
         Ok(meta) => meta.permissions(),
-        Err(_) => std::fs::Permissions::from_mode(0o644),
+        Err(_) => fresh,
     };
     file.set_permissions(perms)
 }
 
 #[cfg(not(unix))]
-fn set_permissions(_target: &Path, _file: &File) -> io::Result<()> {
+fn set_permissions(_target: &Path, _file: &File, _fresh: std::fs::Permissions) -> io::Result<()> {
     Ok(())
 }
 
@@ -469,6 +531,63 @@ mod tests {
     }
 
     #[cfg(unix)]
+    #[cfg(unix)]
+    #[test]
+    fn streams_and_special_files_are_never_replaced() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("pipe");
+        assert!(
+            std::process::Command::new("mkfifo")
+                .arg(&fifo)
+                .status()
+                .unwrap()
+                .success()
+        );
+        let e = write_atomic(&fifo, |f| f.write_all(b"x"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("not a regular file"), "{e}");
+        use std::os::unix::fs::FileTypeExt;
+        assert!(
+            std::fs::symlink_metadata(&fifo)
+                .unwrap()
+                .file_type()
+                .is_fifo()
+        );
+        let link = dir.path().join("out.txt");
+        std::os::unix::fs::symlink("/dev/stdout", &link).unwrap();
+        for p in [
+            Path::new("/dev/stdout"),
+            link.as_path(),
+            Path::new("/proc/self/fd/1"),
+        ] {
+            let e = write_atomic(p, |f| f.write_all(b"x"))
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("a stream"), "{}: {e}", p.display());
+        }
+        assert_eq!(leftovers(dir.path()), Vec::<String>::new());
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_new_file_takes_the_umask_s_permissions() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("new.txt");
+        write_atomic(&path, |f| f.write_all(b"x")).unwrap();
+        // What the umask gives any new file here, as the kernel applies it.
+        let probe = dir.path().join("probe");
+        let made = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&probe)
+            .unwrap();
+        let want = made.metadata().unwrap().permissions().mode() & 0o777;
+        let got = std::fs::metadata(&path).unwrap().permissions().mode() & 0o777;
+        assert_eq!(got, want);
+    }
+
     #[test]
     fn a_symlink_is_written_through_and_stays_a_link() {
         use std::os::unix::fs::PermissionsExt;

@@ -76,13 +76,43 @@ pub fn export_sphere_with(
             render_streamed(t, params, scene, progress),
             t.id().to_owned(),
         ),
-        row => (
-            render_row(row, params, scene, options.close_ups, progress),
-            row_description(row),
-        ),
+        row => {
+            check_row_size(row.len(), scene.size, options.close_ups)?;
+            (
+                render_row(row, params, scene, options.close_ups, progress),
+                row_description(row),
+            )
+        }
     };
     super::png::write_png(path, &image, &meta)?;
     Ok(what)
+}
+
+/// The most pixels a row's image may have: 256 megapixels, 768 MB as 8-bit RGB, so that the
+/// export (the image, the PNG encoder's output and the worker threads) stays within 1 GB.
+pub const MAX_ROW_PIXELS: u64 = 256 << 20;
+
+/// Refuses a row of `count` spheres of `size` pixels whose image would pass
+/// [`MAX_ROW_PIXELS`], naming the largest size that fits.
+pub fn check_row_size(count: usize, size: u32, close_ups: bool) -> Result<()> {
+    let count = count as u32;
+    let pixels = |size: u32| {
+        let l = RowLayout::new(size, count, close_ups);
+        (l.width, l.height, u64::from(l.width) * u64::from(l.height))
+    };
+    let (width, height, n) = pixels(size);
+    if n <= MAX_ROW_PIXELS {
+        return Ok(());
+    }
+    let fits = (16..size)
+        .rev()
+        .find(|&s| pixels(s).2 <= MAX_ROW_PIXELS)
+        .unwrap_or(16);
+    Err(Error::RowTooLarge {
+        width,
+        height,
+        fits,
+    })
 }
 
 /// The sphere export's format: `.png`, or `.exr` for one sphere.
@@ -314,6 +344,20 @@ mod tests {
             draw_text(&mut img, &t.panel_label(), centre, px, align, [230; 3]);
         }
         img
+    }
+
+    #[test]
+    fn a_row_past_the_pixel_budget_is_refused_with_the_size_that_fits() {
+        let nine = Technique::ALL.len();
+        assert!(check_row_size(5, 4096, true).is_ok());
+        assert!(check_row_size(nine, 4096, false).is_ok());
+        let e = check_row_size(nine, 4096, true).unwrap_err().to_string();
+        assert!(e.contains("256 megapixels"), "{e}");
+        let Error::RowTooLarge { fits, .. } = check_row_size(nine, 4096, true).unwrap_err() else {
+            panic!("{e}")
+        };
+        assert!(check_row_size(nine, fits, true).is_ok());
+        assert!(check_row_size(nine, fits + 1, true).is_err());
     }
 
     #[test]

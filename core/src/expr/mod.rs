@@ -36,6 +36,7 @@ use std::path::Path;
 
 /// A declared parameter of a user technique.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
 pub struct ParamDecl {
     /// Its name in the expression.
     pub name: String,
@@ -55,6 +56,7 @@ fn one() -> f32 {
 }
 
 #[derive(Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
 struct File {
     name: String,
     expr: String,

@@ -15,6 +15,12 @@ pub const MAX_MESH_FILE: u64 = 1 << 30;
 /// meshes the tool is for.
 pub const MAX_TRIANGLES: usize = 8 << 20;
 
+/// The largest coordinate a mesh may have, in its file's units. Rays, bounds and the camera's
+/// distance square and add coordinates in f32 (whose limit is 3.4e38); within ±1e15 every one
+/// of those stays finite with room to spare, and any real scene (a city in millimetres is
+/// about 1e7) fits.
+pub const MAX_COORDINATE: f32 = 1e15;
+
 /// A normal map that came with the mesh (glTF's `normalTexture`).
 #[derive(Clone, Debug)]
 pub struct MeshTexture {
@@ -75,6 +81,17 @@ impl Mesh {
             return Err(bad(format!(
                 "vertex {i} has a position that is not a finite number ({:?})",
                 self.positions[i].to_array()
+            )));
+        }
+        if let Some(i) = self
+            .positions
+            .iter()
+            .position(|p| p.abs().max_element() > MAX_COORDINATE)
+        {
+            return Err(bad(format!(
+                "vertex {i} has a coordinate of {:e}, and coordinates must be within ±{MAX_COORDINATE:e} \
+                 (scale the mesh down)",
+                self.positions[i].abs().max_element()
             )));
         }
         for (name, len) in [

@@ -37,6 +37,7 @@ x key --clearmodifiers ctrl+1 && shot single
 x mousemove 640 300 click 4 click 4 click 4 && shot zoomed
 x mousemove 640 300 mousedown 1 mousemove 560 360 mouseup 1 && shot panned
 x mousemove 640 300 click --repeat 2 --delay 80 1 && shot reset
+x mousemove 640 300 click 4 click 4 && x key --clearmodifiers Home && shot home
 x mousemove 700 250 click 1 && shot pinned
 # The next technique, and back.
 x key --clearmodifiers ctrl+t && shot next-technique

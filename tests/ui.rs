@@ -133,7 +133,7 @@ fn presets_set_both_sliders() {
 }
 
 #[test]
-fn export_through_the_typed_path_writes_what_is_on_screen() {
+fn export_through_the_typed_path_writes_the_export_grid() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("from-window.png");
     let mut app = ExplorerApp::default();
@@ -152,18 +152,15 @@ fn export_through_the_typed_path_writes_what_is_on_screen() {
     h.run();
     let status = h.state().export.status.clone();
     assert!(matches!(status, Some(Ok(_))), "{status:?}");
-    // Decode and compare with the texture the window shows.
+    // Decode and compare with the core's values on the export grid, in the window's colours.
     let img = image::open(&path).unwrap().to_rgb8();
     assert_eq!(img.dimensions(), (128, 128));
-    let shown = h
-        .state()
-        .heatmaps
-        .get(Technique::DreamWorks)
-        .unwrap()
-        .image
-        .clone();
-    for (px, c) in img.pixels().zip(&shown.pixels) {
-        assert_eq!(px.0, [c.r(), c.g(), c.b()]);
+    let s = &h.state().settings;
+    let grid =
+        Field::new(s.selected(), s.params, s.quantity).evaluate(GridSize::square(128).unwrap());
+    let lut = Colormap::Inferno.lut();
+    for (px, &v) in img.pixels().zip(&grid.values) {
+        assert_eq!(px.0, lut.color(v));
     }
     // A failing export says so and writes nothing.
     let bad = dir.path().join("nope/x.png");
@@ -230,30 +227,50 @@ fn reset_all_restores_defaults() {
     );
 }
 
+/// The heatmap's texture is the core's `Field` on the plot's own pixels over the window in
+/// view, colour for colour: at the whole square, and after a zoom to a 1e-5 rad window at the
+/// horizon, where the grid's cells are 1e-8 rad apart.
 #[test]
-fn window_pixels_match_the_core_export() {
-    let h = harness(ExplorerApp::default());
-    let shown = h
-        .state()
-        .heatmaps
-        .get(Technique::DreamWorks)
-        .unwrap()
-        .image
-        .clone();
-    let s = &h.state().settings;
-    let grid = Field::new(s.selected(), s.params, s.quantity)
-        .evaluate(GridSize::square(s.resolution).unwrap());
-    let lut = s.colormap.lut();
-    for (c, &v) in shown.pixels.iter().zip(&grid.values) {
-        assert_eq!([c.r(), c.g(), c.b()], lut.color(v));
+fn window_pixels_match_the_core_at_screen_density_at_any_zoom() {
+    let mut h = harness(ExplorerApp::default());
+    let deep = terminator_core::Window::new(0.7, 0.70001, 0.87078, 0.87082).unwrap();
+    for window in [terminator_core::Window::FULL, deep] {
+        h.state_mut().window = window;
+        h.run();
+        let app = h.state();
+        let heatmap = app.heatmaps.get(Technique::DreamWorks).unwrap();
+        let size = heatmap.key.size();
+        assert_eq!(size.window, window);
+        // One cell a physical pixel of the plot area.
+        assert_eq!([size.width, size.height], app.panel_px);
+        assert!(size.width > 300 && size.height > 300, "{size:?}");
+        let s = &app.settings;
+        let grid = Field::new(s.selected(), s.params, s.quantity).evaluate(size);
+        let lut = s.colormap.lut();
+        let shown = &heatmap.image;
+        assert_eq!(shown.pixels.len(), grid.values.len());
+        for (c, &v) in shown.pixels.iter().zip(&grid.values) {
+            assert_eq!([c.r(), c.g(), c.b()], lut.color(v));
+        }
+        // The deep window straddles the horizon: culled cells above it, lit ones below.
+        if window == deep {
+            let (lo, hi) = grid
+                .values
+                .iter()
+                .fold((1f32, 0f32), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+            assert!(lo == 0.0 && hi > 0.0, "{lo}..{hi}");
+        }
     }
 }
 
 /// The centre of the preview panel's sphere, found below its label.
 fn sphere_centre(h: &Harness<'_, ExplorerApp>) -> egui::Pos2 {
+    // The topmost label of that name: the preview's (the changed-pixels table lists it too).
     let label = h
-        .get_by_label(&h.state().settings.selected().panel_label())
-        .rect();
+        .query_all_by_label(&h.state().settings.selected().panel_label())
+        .map(|n| n.rect())
+        .min_by(|a, b| a.top().total_cmp(&b.top()))
+        .expect("the preview's label");
     egui::pos2(label.left() + 130.0, label.bottom() + 135.0)
 }
 

@@ -3,7 +3,7 @@
 //! the user's techniques, and a status bar whose messages fade into a history.
 
 use egui::accesskit::Role;
-use egui::{Event, Key, Modifiers, PointerButton, Pos2};
+use egui::{Key, Modifiers, Pos2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT, Queryable};
 use terminator_core::{Params, Technique};
@@ -15,7 +15,7 @@ use terminator_explorer::app::user::UserSource;
 #[allow(dead_code)] // the shared helpers; this test uses some
 mod app_harness;
 
-use app_harness::{harness, text_of, type_expression};
+use app_harness::{double_click_at, harness, text_of, type_expression};
 
 /// Seconds of input time a `Harness::step` advances (kittest's default).
 const STEP_DT: f64 = 0.25;
@@ -23,26 +23,6 @@ const STEP_DT: f64 = 0.25;
 /// The top of the bottom panel's tab bar.
 fn tab_bar_y(h: &Harness<'_, ExplorerApp>) -> f32 {
     h.get_by_label(BottomTab::CrossSection.label()).rect().top()
-}
-
-/// Two primary clicks at `pos`, a frame (0.25 s of input time) apart: a double-click to egui.
-/// Each click's press and release go in one frame, so the second release comes within egui's
-/// double-click delay of the first.
-fn double_click_at(h: &mut Harness<'_, ExplorerApp>, pos: Pos2) {
-    h.hover_at(pos);
-    h.step();
-    for _ in 0..2 {
-        for pressed in [true, false] {
-            h.input_mut().events.push(Event::PointerButton {
-                pos,
-                button: PointerButton::Primary,
-                pressed,
-                modifiers: Modifiers::NONE,
-            });
-        }
-        h.step();
-    }
-    h.run();
 }
 
 /// A point inside the Single view's heatmap, `dx`, `dy` points from a reference spot.
@@ -156,7 +136,12 @@ fn a_double_click_resets_the_view_without_moving_the_pin() {
 
 /// The cross-section's caption (the label beside "Against y" / "Against x").
 fn caption(h: &Harness<'_, ExplorerApp>) -> String {
-    text_of(&h.get_by_label_contains(" at "))
+    let row = h.get_by_label("Against x").rect().center().y;
+    let node = h
+        .query_all_by_label_contains(" at ")
+        .find(|n| (n.rect().center().y - row).abs() < 4.0)
+        .expect("the caption beside the toggles");
+    text_of(&node)
 }
 
 #[test]
@@ -359,9 +344,9 @@ fn reset_all_keeps_the_users_techniques() {
 
 // ---- 5. The status bar ----
 
-/// The status bar's labels, left to right: the row of the one with the grid's cost.
+/// The status bar's labels, left to right: the row of the one with the refresh's cost.
 fn status_labels<'h>(h: &'h Harness<'_, ExplorerApp>) -> Vec<egui_kittest::Node<'h>> {
-    let row = h.get_by_label_contains("grid ").rect();
+    let row = h.get_by_label_contains("last refresh:").rect();
     let mut labels: Vec<_> = h
         .query_all(By::new().role(Role::Label))
         .filter(|n| (n.rect().center().y - row.center().y).abs() < 4.0)
@@ -408,7 +393,7 @@ fn status_messages_fade_and_stay_in_the_history() {
     );
     assert_eq!(h.query_all_by_label_contains("Copied the GLSL").count(), 0);
     // Clicking the status text shows the history, with the message and its age.
-    h.get_by_label_contains("grid ").click();
+    h.get_by_label_contains("last refresh:").click();
     h.run();
     assert!(
         h.query_all_by_label_contains("Copied the GLSL snippet")
@@ -417,10 +402,10 @@ fn status_messages_fade_and_stay_in_the_history() {
         "the history lists the message"
     );
     // A second click closes it, a third opens it again.
-    h.get_by_label_contains("grid ").click();
+    h.get_by_label_contains("last refresh:").click();
     h.run();
     assert_eq!(h.query_all_by_label_contains("Copied the GLSL").count(), 0);
-    h.get_by_label_contains("grid ").click();
+    h.get_by_label_contains("last refresh:").click();
     h.run();
     let entry = h
         .query_all_by_label_contains("Copied the GLSL snippet")
@@ -458,15 +443,15 @@ fn the_history_keeps_the_last_ten_messages() {
 fn the_status_bar_elides_instead_of_running_off_the_edge() {
     let mut h = harness(ExplorerApp::default());
     let y = tab_bar_y(&h);
-    // The largest grid renders in the background (a spinner in the bar) for a while.
-    h.state_mut().settings.resolution = 2048;
+    // A deep zoom: the window's readout makes the line long.
+    h.state_mut().window = terminator_core::Window::new(0.5, 0.5003, 0.1, 0.1006).unwrap();
     h.hover_at(AWAY);
     let start = std::time::Instant::now();
     h.step();
     while h.state().heatmaps.busy() {
         assert!(
             start.elapsed().as_secs() < 120,
-            "the 2048² grid never landed"
+            "the zoomed grids never landed"
         );
         std::thread::sleep(std::time::Duration::from_millis(20));
         h.step();
@@ -485,7 +470,7 @@ fn the_status_bar_elides_instead_of_running_off_the_edge() {
         status_text(&h)
     );
     assert!(
-        status_text(&h).contains("grid 2048×2048"),
+        status_text(&h).contains("view: x 0.5000"),
         "{}",
         status_text(&h)
     );

@@ -23,6 +23,8 @@ pub enum Command {
     PreviousTechnique,
     /// Select the next technique.
     NextTechnique,
+    /// Show the whole square again after a zoom or pan.
+    ResetView,
     /// Show the keyboard shortcuts.
     Shortcuts,
     /// Show the About window.
@@ -36,13 +38,14 @@ impl Command {
     /// Every command, in the order the shortcut handler tries them and the help window lists
     /// them. A shortcut with more modifiers comes before one it contains (Ctrl+Shift+T before
     /// Ctrl+T), since egui matches Ctrl+T on Ctrl+Shift+T too.
-    pub const ALL: [Command; 11] = [
+    pub const ALL: [Command; 12] = [
         Command::Export,
         Command::PreviousTechnique,
         Command::NextTechnique,
         Command::ViewSingle,
         Command::ViewFigure1,
         Command::ViewCompare,
+        Command::ResetView,
         Command::ResetAll,
         Command::Quit,
         Command::Shortcuts,
@@ -61,6 +64,7 @@ impl Command {
             Command::ViewCompare => "Compare",
             Command::PreviousTechnique => "Previous technique",
             Command::NextTechnique => "Next technique",
+            Command::ResetView => "Whole square",
             Command::Shortcuts => "Keyboard shortcuts",
             Command::About => "About",
             Command::CloseWindow => "Close window",
@@ -81,6 +85,9 @@ impl Command {
             Command::ViewCompare => "Compare view: A, B and their difference A − B",
             Command::PreviousTechnique => "Select the previous technique",
             Command::NextTechnique => "Select the next technique",
+            Command::ResetView => {
+                "Show the whole square again (a double-click on a heatmap does too)"
+            }
             Command::Shortcuts => "This list",
             Command::About => "The tool and the papers it draws",
             Command::CloseWindow => "Close the help, About or export window",
@@ -101,6 +108,7 @@ impl Command {
                 Key::T,
             )),
             Command::NextTechnique => ctrl(Key::T),
+            Command::ResetView => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Home)),
             Command::Shortcuts => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F1)),
             Command::CloseWindow => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Escape)),
             Command::ResetAll | Command::About => None,
@@ -116,10 +124,14 @@ impl Command {
 
     /// The commands whose shortcut was pressed this frame, consuming the key presses
     /// ([`Command::CloseWindow`] apart: the open window reads it, see [`Command::was_pressed`]).
+    /// A shortcut without modifiers on an editing key (Home) is left to a text field that has
+    /// the keyboard.
     pub fn pressed(ctx: &Context) -> Vec<Command> {
+        let typing = ctx.egui_wants_keyboard_input();
         Command::ALL
             .into_iter()
             .filter(|&c| c != Command::CloseWindow)
+            .filter(|c| !(typing && c.shortcut().is_some_and(|s| s.logical_key == Key::Home)))
             .filter(|c| {
                 c.shortcut()
                     .is_some_and(|s| ctx.input_mut(|i| i.consume_shortcut(&s)))

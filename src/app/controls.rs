@@ -218,14 +218,24 @@ fn display(ui: &mut Ui, settings: &mut Settings) {
     let r = ui
         .add(
             Slider::new(&mut settings.resolution, Settings::RESOLUTION_RANGE)
-                .text("grid")
+                .text("export grid")
                 .logarithmic(true)
                 .clamping(egui::SliderClamping::Always),
         )
-        .on_hover_text("Cells per side of each heatmap. Double-click to reset to 512.");
+        .on_hover_text(
+            "Cells per side of an exported heatmap or figure panel, over the whole square. On \
+             screen, heatmaps are evaluated at the screen's pixels over the window in view. \
+             Double-click to reset to 512.",
+        );
     if reset_requested(ui, &r) {
         settings.resolution = Settings::DEFAULT_RESOLUTION;
     }
+
+    ui.checkbox(&mut settings.true_angle, "True angles")
+        .on_hover_text(
+            "x and y to one scale: the whole square is twice as tall as wide. Off: square \
+             panels, as in the talk's Figure 1.",
+        );
 
     let extras: Vec<Technique> = Technique::extras().collect();
     let last = extras.last().map_or('e', |t| t.figure_letter());

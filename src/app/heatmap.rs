@@ -1,13 +1,23 @@
-//! The heatmap plots: egui_plot with a `PlotImage` over the cached texture, π-labelled axes,
-//! zoom and pan (double-click resets), overlays and the hover position.
+//! The heatmap plots: egui_plot with a `PlotImage` over the cached texture, axes labelled for
+//! any window of the square (multiples of π, then decimal radians with degrees), navigation as
+//! in an image viewer ([`super::navigation`]: the wheel zooms about the pointer, a drag pans,
+//! a double-click shows the whole square), overlays and the hover position.
+//!
+//! The plot's own navigation is off: the window is the app's, shared by every panel, and each
+//! frame sets the plot's bounds to it. A texture is placed at the window it was evaluated for,
+//! so while a new one is on its way the last one shows stretched where it belongs.
 
+use super::navigation::{drag_radians, input_factor, panned, point_at, zoomed};
 use super::state::Settings;
-use super::ticks::{pi_label, pi_marks};
-use egui::{Color32, Id, Ui, Vec2};
-use egui_plot::{HLine, Line, LineStyle, Plot, PlotImage, PlotPoint, PlotPoints, Points, VLine};
-use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+use egui::{Color32, Id, PointerButton, Ui, Vec2};
+use egui_plot::{
+    AxisHints, GridInput, GridMark, HLine, Line, LineStyle, Plot, PlotImage, PlotPoint, PlotPoints,
+    Points, VLine,
+};
+use std::f32::consts::FRAC_PI_2;
 use terminator_core::techniques::dreamworks;
-use terminator_core::{Point, Technique, TechniqueRef};
+use terminator_core::ticks::{axis_ticks, label};
+use terminator_core::{Point, Technique, TechniqueRef, Window};
 
 /// What the user did on a plot this frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -16,9 +26,13 @@ pub struct PlotEvents {
     pub hovered: Option<Point>,
     /// A point clicked (to pin it).
     pub clicked: Option<Point>,
-    /// A plot was double-clicked (egui_plot resets its view): the click before it was not
-    /// meant to pin.
+    /// A plot was double-clicked (the view goes back to the whole square): the click before
+    /// it was not meant to pin.
     pub double_clicked: bool,
+    /// The window the user moved the view to (wheel, drag or double-click), if it changed.
+    pub view: Option<Window>,
+    /// The size of the plot area in physical pixels.
+    pub frame_px: Option<[u32; 2]>,
 }
 
 impl PlotEvents {
@@ -28,6 +42,8 @@ impl PlotEvents {
             hovered: self.hovered.or(other.hovered),
             clicked: self.clicked.or(other.clicked),
             double_clicked: self.double_clicked || other.double_clicked,
+            view: self.view.or(other.view),
+            frame_px: self.frame_px.or(other.frame_px),
         }
     }
 }
@@ -101,6 +117,19 @@ pub struct HeatmapPlot<'a> {
     pub region: Option<&'a [[f32; 2]]>,
     /// Whether the image is greyed (a technique the chosen renderer does not ship).
     pub dimmed: bool,
+    /// The window of the square the plot shows.
+    pub window: Window,
+    /// Whether it draws its y axis (a Figure 1 panel after the first shares the first's).
+    pub y_axis: bool,
+}
+
+/// A texture with the window of the square it was evaluated for.
+pub type Shown = (egui::TextureId, Window);
+
+/// Where a texture of `w` goes in plot coordinates: its centre and size.
+fn placed(w: Window) -> (PlotPoint, Vec2) {
+    let centre = PlotPoint::new(0.5 * (w.x0 + w.x1), 0.5 * (w.y0 + w.y1));
+    (centre, Vec2::new(w.width() as f32, w.height() as f32))
 }
 
 impl HeatmapPlot<'_> {
@@ -108,7 +137,7 @@ impl HeatmapPlot<'_> {
     pub fn show(
         self,
         ui: &mut Ui,
-        texture: Option<egui::TextureId>,
+        texture: Option<Shown>,
         settings: &Settings,
         cursor: Option<Point>,
     ) -> PlotEvents {
@@ -116,10 +145,36 @@ impl HeatmapPlot<'_> {
     }
 }
 
+/// The window after this frame's input on a plot whose area is `frame`: a drag pans, the wheel
+/// or a pinch zooms about the pointer, a double-click shows the whole square.
+fn navigate(window: Window, response: &egui::Response, frame: egui::Rect) -> Window {
+    if response.double_clicked() {
+        return Window::FULL;
+    }
+    let mut next = window;
+    if response.dragged_by(PointerButton::Primary) {
+        let (dx, dy) = drag_radians(window, frame, response.drag_delta());
+        next = panned(next, dx, dy);
+    }
+    if let Some(pos) = response.hover_pos() {
+        let (scroll, zoom) = response
+            .ctx
+            .input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        if scroll != 0.0 || zoom != 1.0 {
+            next = zoomed(
+                next,
+                point_at(window, frame, pos),
+                input_factor(scroll, zoom),
+            );
+        }
+    }
+    next
+}
+
 fn show_plot(
     spec: HeatmapPlot<'_>,
     ui: &mut Ui,
-    texture: Option<egui::TextureId>,
+    texture: Option<Shown>,
     settings: &Settings,
     cursor: Option<Point>,
 ) -> PlotEvents {
@@ -132,17 +187,19 @@ fn show_plot(
         lit,
         region,
         dimmed,
+        window,
+        y_axis,
     } = spec;
-    let plot = axes(Plot::new(id), size, link);
+    let plot = axes(Plot::new(id), size, link).show_axes([true, y_axis]);
     let pinned = settings.pinned_point();
     let response = plot.show(ui, |plot_ui| {
-        if let Some(texture) = texture {
-            let image = PlotImage::new(
-                technique.panel_label(),
-                texture,
-                PlotPoint::new(FRAC_PI_4, 0.0),
-                Vec2::new(FRAC_PI_2, PI),
-            );
+        let frame = *plot_ui.transform().frame();
+        let next = navigate(window, plot_ui.response(), frame);
+        plot_ui.set_plot_bounds_x(next.x0..=next.x1);
+        plot_ui.set_plot_bounds_y(next.y0..=next.y1);
+        if let Some((texture, at)) = texture {
+            let (centre, size) = placed(at);
+            let image = PlotImage::new(technique.panel_label(), texture, centre, size);
             let image = if dimmed {
                 image.tint(Color32::from_gray(90))
             } else {
@@ -164,9 +221,15 @@ fn show_plot(
             .pointer_coordinate()
             .filter(|_| plot_ui.response().hovered());
         let r = plot_ui.response();
-        (pointer, r.clicked(), r.double_clicked())
+        (pointer, r.clicked(), r.double_clicked(), next)
     });
-    let (pointer, clicked, double_clicked) = response.inner;
+    let (pointer, clicked, double_clicked, next) = response.inner;
+    let ppp = ui.ctx().pixels_per_point();
+    let area = response.transform.frame().size() * ppp;
+    let frame_px = [
+        area.x.round().max(1.0) as u32,
+        area.y.round().max(1.0) as u32,
+    ];
     let to_point = |p: PlotPoint| Point::new(p.x as f32, p.y as f32);
     let inside =
         |p: &Point| (0.0..=FRAC_PI_2).contains(&p.x) && (-FRAC_PI_2..=FRAC_PI_2).contains(&p.y);
@@ -175,7 +238,61 @@ fn show_plot(
         hovered,
         clicked: if clicked { hovered } else { None },
         double_clicked,
+        view: (next != window).then_some(next),
+        frame_px: Some(frame_px),
     }
+}
+
+/// The most labelled ticks an axis `length` points long takes, at least three: x labels are
+/// wider than they are tall, and every label is two lines when decimal.
+fn most_ticks(length: f64, per_label: f64) -> usize {
+    ((length / per_label).floor() as usize).clamp(3, 9)
+}
+
+/// The labelled ticks of an axis over [lo, hi] that is `length` points long, at least three:
+/// the core's ticks for the range (see [`terminator_core::ticks::axis_ticks`]) with their
+/// labels as the plot writes them (the degrees under the radians).
+pub fn axis_marks(lo: f64, hi: f64, length: f64, x: bool) -> Vec<(GridMark, String)> {
+    let per_label = if x { 72.0 } else { 48.0 };
+    // A step's count can jump past a small limit (1 to 2.5 × 10ᵏ): allow one or two more then,
+    // so that an axis never has fewer than three.
+    let most = most_ticks(length, per_label);
+    let ticks = (most..=most + 3)
+        .map(|m| axis_ticks(lo, hi, m))
+        .find(|t| t.len() >= 3)
+        .unwrap_or_else(|| axis_ticks(lo, hi, most));
+    ticks
+        .into_iter()
+        .map(|t| {
+            let mark = GridMark {
+                value: t.value,
+                step_size: t.step,
+            };
+            (mark, tick_label(mark))
+        })
+        .collect()
+}
+
+/// The height of the x axis's tick labels, points: two lines (a value over its degrees).
+pub const X_LABELS_HEIGHT: f32 = 36.0;
+/// The width of the y axis's tick labels, points: the widest two-line label of a deep zoom.
+pub const Y_LABELS_WIDTH: f32 = 72.0;
+
+/// A tick's label: with π, or in decimal radians over the angle in degrees (two lines, so three
+/// labels fit a narrow panel).
+fn tick_label(mark: GridMark) -> String {
+    label(mark.value, mark.step_size).replacen(" (", "\n(", 1)
+}
+
+/// Grid marks for an axis (see [`axis_marks`]).
+fn marks(input: GridInput, x: bool) -> Vec<GridMark> {
+    let (lo, hi) = input.bounds;
+    // egui_plot's base step is the value spanned by its least grid spacing, 8 points.
+    let length = (hi - lo).abs() / input.base_step_size.max(1e-300) * 8.0;
+    axis_marks(lo, hi, length, x)
+        .into_iter()
+        .map(|(m, _)| m)
+        .collect()
 }
 
 /// The plot's axes: π-labelled ticks over the framework square, linked to `link`'s group.
@@ -183,22 +300,36 @@ fn axes(plot: Plot<'_>, size: Vec2, link: Option<egui::Id>) -> Plot<'_> {
     let mut plot = plot
         .width(size.x)
         .height(size.y)
-        .x_axis_label("x = ∠(Ns, Ng)")
+        // Labels two lines tall on x and a fixed width on y, so the plot area keeps its size
+        // (and its square) from π/8 to 0.500123 (28.6550°).
+        .custom_x_axes(vec![
+            AxisHints::new_x()
+                .label("x = ∠(Ns, Ng)")
+                .formatter(|m, _| tick_label(m))
+                .min_thickness(X_LABELS_HEIGHT)
+                // egui_plot hides labels closer than 60 points by default; these are short
+                // and a narrow Figure 1 panel has three 60 points apart.
+                .label_spacing(egui::Rangef::new(24.0, 40.0)),
+        ])
         .y_axis_label("y = ∠(Ns, ωi)")
-        .x_grid_spacer(pi_marks)
-        .y_grid_spacer(pi_marks)
-        .x_axis_formatter(|m, _| pi_label(m.value))
-        .y_axis_formatter(|m, _| pi_label(m.value))
+        .x_grid_spacer(|input| marks(input, true))
+        .y_grid_spacer(|input| marks(input, false))
+        .y_axis_formatter(|m, _| tick_label(m))
+        .y_axis_min_width(Y_LABELS_WIDTH)
         .default_x_bounds(0.0, FRAC_PI_2 as f64)
         .default_y_bounds(-FRAC_PI_2 as f64, FRAC_PI_2 as f64)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_drag(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .allow_axis_zoom_drag(false)
         .show_grid(false)
         .show_x(false)
         .show_y(false)
         .show_background(false);
     if let Some(group) = link {
-        plot = plot
-            .link_axis(group, [true, true])
-            .link_cursor(group, [true, true]);
+        plot = plot.link_cursor(group, [true, true]);
     }
     plot
 }
@@ -220,11 +351,12 @@ impl Marks<'_> {
         let (technique, settings, cursor) = (self.technique, self.settings, self.cursor);
         let (region, marker, pinned) = (self.region, self.marker, self.pinned);
         if let Some(LitPixels::Density(texture)) = self.lit {
+            let (centre, size) = placed(Window::FULL);
             plot_ui.image(PlotImage::new(
                 "lit preview pixels (density)",
                 texture,
-                PlotPoint::new(FRAC_PI_4, 0.0),
-                Vec2::new(FRAC_PI_2, PI),
+                centre,
+                size,
             ));
         }
         if overlays.horizon {
@@ -295,6 +427,43 @@ mod tests {
         PlotEvents {
             clicked: Some(Point::new(x, 0.0)),
             ..PlotEvents::default()
+        }
+    }
+
+    /// Ticks at every zoom, from the whole square to the narrowest window: at least three on
+    /// each axis, inside the range, in order, each label its own.
+    #[test]
+    fn every_zoom_has_three_labelled_ticks_an_axis() {
+        let mut w = Window::FULL;
+        let mut levels = Vec::new();
+        for k in 0..40 {
+            if k % 8 == 0 {
+                levels.push(w);
+            }
+            w = crate::app::navigation::zoomed(w, [0.61, 0.9], 0.5);
+        }
+        levels.push(w);
+        assert!(levels.len() >= 5 && (w.width() - Window::MIN_SPAN).abs() < 1e-12);
+        for w in levels {
+            for (lo, hi, x) in [(w.x0, w.x1, true), (w.y0, w.y1, false)] {
+                for length in [180.0, 400.0, 900.0] {
+                    let marks = axis_marks(lo, hi, length, x);
+                    assert!(marks.len() >= 3, "{lo}..{hi} over {length}: {marks:?}");
+                    let labels: Vec<&String> = marks.iter().map(|(_, l)| l).collect();
+                    for (i, (m, l)) in marks.iter().enumerate() {
+                        assert!((lo..=hi).contains(&m.value), "{l} outside {lo}..{hi}");
+                        assert!(!labels[i + 1..].contains(&l), "{l} twice in {labels:?}");
+                        assert!(m.step_size > 0.0);
+                    }
+                    // Coarse: multiples of π; deep: decimals with degrees.
+                    if w.is_full() {
+                        assert!(labels.iter().any(|l| l.contains('π')), "{labels:?}");
+                    }
+                    if w.width() < 1e-3 {
+                        assert!(labels.iter().all(|l| l.contains('°')), "{labels:?}");
+                    }
+                }
+            }
         }
     }
 

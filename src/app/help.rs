@@ -30,7 +30,7 @@ impl Help {
                         ui.end_row();
                     }
                 });
-                ui.label("On the heatmap: drag to pan, scroll to zoom, double-click to reset, click to pin a point.");
+                ui.label("On a heatmap: the wheel (or a pinch) zooms about the pointer, a drag pans, a double-click or Home shows the whole square, a click pins a point. The status bar shows the window.");
             });
         egui::Window::new("About terminator-explorer")
             .open(&mut self.about)

@@ -15,6 +15,7 @@ pub mod legend;
 pub mod map_panel;
 pub mod mesh_panel;
 pub mod metrics_table;
+pub mod navigation;
 pub mod palette;
 pub mod preview;
 pub mod preview_geometry;
@@ -30,7 +31,7 @@ pub mod views;
 use commands::Command;
 use egui::{CentralPanel, Context, Panel, Ui};
 use state::{PixelOverlay, STORAGE_KEY, Settings, View};
-use terminator_core::Point;
+use terminator_core::{GridSize, Point, Window};
 use textures::Heatmaps;
 use user::TechniqueId;
 
@@ -75,6 +76,12 @@ pub struct ExplorerApp {
     pub analysis: analysis::Analyses,
     /// The status bar's messages: the ones showing and the last few.
     pub status: status::StatusLog,
+    /// The window of the square every heatmap shows (the views share it); the whole square
+    /// until the user zooms. Not saved: a new session starts on the whole square.
+    pub window: Window,
+    /// The size, in physical pixels, of the plot area of the view's heatmaps as last drawn:
+    /// what their textures are evaluated at.
+    pub panel_px: [u32; 2],
     legend: legend::Legend,
     views: Views,
     bottom: bottom_panel::BottomPanel,
@@ -111,6 +118,8 @@ impl ExplorerApp {
             meshes: Default::default(),
             analysis: Default::default(),
             status: Default::default(),
+            window: Window::FULL,
+            panel_px: [512, 512],
             legend: Default::default(),
             views: Views::default(),
             bottom: Default::default(),
@@ -163,6 +172,11 @@ impl ExplorerApp {
         Self::from_saved(saved.as_deref())
     }
 
+    /// The framework point under the pointer on a heatmap, if any.
+    pub fn hovered(&self) -> Option<Point> {
+        self.hovered
+    }
+
     /// The techniques whose heatmaps the current view shows.
     pub fn visible_techniques(&self) -> Vec<TechniqueId> {
         match self.settings.view {
@@ -172,20 +186,27 @@ impl ExplorerApp {
         }
     }
 
-    /// Brings the visible heatmaps up to date with the settings (no work if nothing changed).
+    /// The grid the visible heatmaps are evaluated on: the window of the square they show, at
+    /// the plot area's size in physical pixels (one cell a pixel).
+    pub fn heatmap_grid(&self) -> GridSize {
+        let side = |px: u32| px.clamp(1, GridSize::MAX_SIDE);
+        let [w, h] = self.panel_px;
+        GridSize::new(side(w), side(h))
+            .unwrap_or(GridSize::square(512).expect("in range"))
+            .with_window(self.window)
+    }
+
+    /// Brings the visible heatmaps up to date with the settings and the view (no work if
+    /// nothing changed).
     pub fn refresh(&mut self, ctx: &Context) {
         let s = &self.settings;
+        let grid = self.heatmap_grid();
         let keys: Vec<_> = self
             .visible_techniques()
             .into_iter()
             .map(|t| {
-                let key = textures::Key::new(
-                    s.resolve(t),
-                    s.params,
-                    s.quantity,
-                    s.colormap,
-                    s.resolution,
-                );
+                let key =
+                    textures::Key::sized(s.resolve(t), s.params, s.quantity, s.colormap, grid);
                 (t, key)
             })
             .collect();
@@ -251,6 +272,7 @@ impl ExplorerApp {
             Command::ViewSingle => self.settings.view = View::Single,
             Command::ViewFigure1 => self.settings.view = View::Figure1,
             Command::ViewCompare => self.settings.view = View::Compare,
+            Command::ResetView => self.window = Window::FULL,
             Command::PreviousTechnique => self.cycle_technique(-1),
             Command::NextTechnique => self.cycle_technique(1),
             Command::Shortcuts => self.help.shortcuts = true,
@@ -416,6 +438,7 @@ impl ExplorerApp {
         let region: Option<Vec<[f32; 2]>> = self.metric_region.map(|r| r.polygon());
         let mut inputs = views::ViewInputs {
             settings: &self.settings,
+            window: self.window,
             heatmaps: &self.heatmaps,
             legend: &mut self.legend,
             cursor,
@@ -429,6 +452,16 @@ impl ExplorerApp {
             View::Compare => self.views.compare.ui(ui, &mut inputs),
         };
         self.hovered = events.hovered;
+        if let Some(w) = events.view {
+            self.window = w;
+            ui.ctx().request_repaint();
+        }
+        if let Some(px) = events.frame_px
+            && px != self.panel_px
+        {
+            self.panel_px = px;
+            ui.ctx().request_repaint();
+        }
         let (now, delay) = (
             ui.input(|i| i.time),
             ui.ctx().options(|o| o.input_options.max_double_click_delay),
@@ -458,6 +491,8 @@ impl ExplorerApp {
                     ui.separator();
                     let cycle = [Command::PreviousTechnique, Command::NextTechnique];
                     menu_entries(ui, &cycle, &mut clicked);
+                    ui.separator();
+                    menu_entries(ui, &[Command::ResetView], &mut clicked);
                 });
                 ui.menu_button("Help", |ui| {
                     menu_entries(ui, &[Command::Shortcuts, Command::About], &mut clicked);
@@ -502,7 +537,8 @@ impl ExplorerApp {
         self.watch_messages(now);
         let t = self.heatmaps.last;
         let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
-        let r = self.settings.resolution;
+        let grid = self.heatmap_grid();
+        let view = navigation::describe(self.window);
         let mesh = self
             .meshes
             .loaded()
@@ -510,7 +546,9 @@ impl ExplorerApp {
             .map(|m| format!("mesh {} · ", m.caption()))
             .unwrap_or_default();
         let mut tail = format!(
-            "{mesh}grid {r}×{r} · last refresh: {} panel(s), evaluate {:.2} ms, colour {:.2} ms, upload {:.2} ms",
+            "{mesh}{view} · {}×{} cells · last refresh: {} panel(s), evaluate {:.2} ms, colour {:.2} ms, upload {:.2} ms",
+            grid.width,
+            grid.height,
             t.panels,
             ms(t.evaluate),
             ms(t.colorize),

@@ -416,6 +416,9 @@ pub struct Settings {
     /// Show the shipped techniques beyond Figure 1 as panels (f)–(i) after (e), in the Figure 1
     /// view, the sphere row and the exported montage.
     pub extras: bool,
+    /// Heatmaps at true angles (x and y to one scale, so the whole square is twice as tall as
+    /// wide) instead of the talk's square panels.
+    pub true_angle: bool,
     /// The user-defined techniques, in the order they were added.
     pub user: Vec<UserEntry>,
 }
@@ -539,6 +542,7 @@ impl Default for Settings {
             metrics: MetricsSettings::default(),
             compare_with: Technique::Chiang.into(),
             extras: false,
+            true_angle: false,
             user: Vec::new(),
         }
     }

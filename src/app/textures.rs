@@ -1,10 +1,13 @@
 //! Heatmap textures, cached behind the inputs that produced them.
 //!
 //! Each technique's texture is keyed by exactly the inputs it depends on (its own parameters,
-//! the quantity, the colour map and the resolution), so an idle frame does no work and a change
-//! of α re-evaluates only `dreamworks`. Up to [`SYNC_CELLS`] cells a panel are evaluated on the UI
-//! thread (one core); larger grids go to a worker thread and the last image stays on screen until
-//! the new one is ready.
+//! the quantity, the colour map and the grid: the window of the square in view at the plot's
+//! size in pixels), so an idle frame does no work and a change of α re-evaluates only
+//! `dreamworks`. A built-in of up to [`SYNC_CELLS`] cells a panel is evaluated on the UI thread
+//! (over both cores), so a zoom or pan is exact in the next frame; a user technique or a
+//! renderer's cell-by-cell code past [`SYNC_SLOW_CELLS`] goes to a worker thread, one job a
+//! panel at a time, and the last image stays on screen, placed at its own window, until the
+//! new one is ready.
 
 use super::user::TechniqueId;
 use egui::{Color32, ColorImage, Context, TextureHandle, TextureOptions};
@@ -15,9 +18,13 @@ use std::time::{Duration, Instant};
 use terminator_core::expr::Clamped;
 use terminator_core::{Colormap, Field, GridSize, Params, Quantity, TechniqueRef};
 
-/// Grids up to this many cells are evaluated on the UI thread; 512² keeps five panels well
-/// under 8 ms on one core.
-pub const SYNC_CELLS: usize = 512 * 512;
+/// A built-in's grids up to this many cells (2 megapixels, a full-screen panel) are evaluated
+/// on the UI thread: its kernels do that in a few milliseconds on two cores.
+pub const SYNC_CELLS: usize = 2 << 20;
+
+/// A user expression's or a renderer profile's grids (interpreted, or cell by cell) up to this
+/// many cells are evaluated on the UI thread; larger ones on a worker.
+pub const SYNC_SLOW_CELLS: usize = 512 * 512;
 
 /// Everything a heatmap's pixels depend on.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,12 +37,13 @@ pub struct Key {
     pub quantity: Quantity,
     /// The colour map.
     pub colormap: Colormap,
-    /// Cells per side.
-    pub resolution: u32,
+    /// The cells: the window of the square and the pixels it is shown at.
+    pub size: GridSize,
 }
 
 impl Key {
-    /// The key for a technique under the given settings.
+    /// The key for a technique under the given settings, over the whole square at
+    /// `resolution` cells a side.
     pub fn new(
         technique: TechniqueRef,
         params: Params,
@@ -43,14 +51,37 @@ impl Key {
         colormap: Colormap,
         resolution: u32,
     ) -> Self {
+        let side = resolution.clamp(1, GridSize::MAX_SIDE);
+        let size = GridSize::square(side).expect("clamped");
+        Self::sized(technique, params, quantity, colormap, size)
+    }
+
+    /// The key for a technique under the given settings on the grid `size`.
+    pub fn sized(
+        technique: TechniqueRef,
+        params: Params,
+        quantity: Quantity,
+        colormap: Colormap,
+        size: GridSize,
+    ) -> Self {
         let params = technique.masked(&params);
         Self {
             technique,
             params,
             quantity,
             colormap,
-            resolution,
+            size,
         }
+    }
+
+    /// Whether its grid is evaluated on the UI thread (see [`SYNC_CELLS`]).
+    pub fn sync(&self) -> bool {
+        let fast = self
+            .technique
+            .builtin()
+            .is_some_and(|t| !self.params.renderer.ships_own(t));
+        let limit = if fast { SYNC_CELLS } else { SYNC_SLOW_CELLS };
+        self.size.cells() <= limit
     }
 
     /// The field these pixels show.
@@ -60,7 +91,7 @@ impl Key {
 
     /// The grid size.
     pub fn size(&self) -> GridSize {
-        GridSize::square(self.resolution.clamp(1, GridSize::MAX_SIDE)).expect("clamped")
+        self.size
     }
 }
 
@@ -156,14 +187,16 @@ impl Heatmaps {
                 self.pending.remove(id);
                 continue;
             }
-            if key.size().cells() <= SYNC_CELLS {
-                let (image, eval, colour, clamped) = render(key, false);
+            if key.sync() {
+                let (image, eval, colour, clamped) = render(key, true);
                 timings.evaluate += eval;
                 timings.colorize += colour;
                 timings.upload += self.upload(ctx, *id, key.clone(), image, clamped);
                 timings.panels += 1;
                 self.pending.remove(id);
-            } else if self.pending.get(id).map(|p| &p.key) != Some(key) {
+            } else if !self.pending.contains_key(id) {
+                // One job a panel at a time: during a drag the last one lands (and shows, at
+                // its own window) before the next starts from wherever the view is then.
                 let (tx, rx) = channel();
                 let (job, repaint) = (key.clone(), ctx.clone());
                 std::thread::spawn(move || {

@@ -110,20 +110,26 @@ impl Editor {
         }
     }
 
-    /// The clamped cells of the selected technique at the window's grid: from its heatmap when
-    /// that is current, else evaluated once per change.
-    fn clamped(&mut self, settings: &Settings, heatmaps: &Heatmaps) -> Clamped {
+    /// The clamped cells of the selected technique and the grid they were counted on: its
+    /// heatmap's when that is of the current technique and values (the window in view, at the
+    /// screen's pixels), else the export grid's, evaluated once per change.
+    fn clamped(&mut self, settings: &Settings, heatmaps: &Heatmaps) -> (Clamped, usize) {
         let s = settings;
         let key = Key::new(s.selected(), s.params, s.quantity, s.colormap, s.resolution);
-        if let Some(h) = heatmaps.get(s.technique).filter(|h| h.key == key) {
-            return h.clamped;
+        let current = |h: &&super::textures::Heatmap| {
+            (&h.key.technique, &h.key.params, h.key.quantity)
+                == (&key.technique, &key.params, key.quantity)
+        };
+        if let Some(h) = heatmaps.get(s.technique).filter(current) {
+            return (h.clamped, h.key.size().cells());
         }
+        let cells = key.size().cells();
         match &self.clamped {
-            Some((k, c)) if *k == key => *c,
+            Some((k, c)) if *k == key => (*c, cells),
             _ => {
                 let c = key.technique.clamped_cells(key.size(), &key.params);
                 self.clamped = Some((key, c));
-                c
+                (c, cells)
             }
         }
     }
@@ -229,12 +235,8 @@ fn expression_column(
     ui: &mut Ui,
     settings: &mut Settings,
     id: TechniqueId,
-    clamped: Clamped,
+    (clamped, cells): (Clamped, usize),
 ) -> bool {
-    let cells = {
-        let r = settings.resolution as usize;
-        r * r
-    };
     let Some(entry) = settings.user_entry_mut(id) else {
         return false;
     };

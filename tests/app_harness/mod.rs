@@ -1,7 +1,7 @@
 //! The app under egui_kittest, as every UI test drives it.
 
 use egui::accesskit::Role;
-use egui::{Key, Modifiers};
+use egui::{Event, Key, Modifiers, PointerButton, Pos2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
 use std::time::{Duration, Instant};
@@ -56,5 +56,25 @@ pub fn type_expression(h: &mut Harness<'_, ExplorerApp>, text: &str) {
     h.key_press_modifiers(Modifiers::COMMAND, Key::A);
     h.run();
     h.get_by_role(Role::MultilineTextInput).type_text(text);
+    h.run();
+}
+
+/// Two primary clicks at `pos`, a frame (0.25 s of input time) apart: a double-click to egui.
+/// Each click's press and release go in one frame, so the second release comes within egui's
+/// double-click delay of the first.
+pub fn double_click_at(h: &mut Harness<'_, ExplorerApp>, pos: Pos2) {
+    h.hover_at(pos);
+    h.step();
+    for _ in 0..2 {
+        for pressed in [true, false] {
+            h.input_mut().events.push(Event::PointerButton {
+                pos,
+                button: PointerButton::Primary,
+                pressed,
+                modifiers: Modifiers::NONE,
+            });
+        }
+        h.step();
+    }
     h.run();
 }

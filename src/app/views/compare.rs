@@ -15,7 +15,8 @@ impl CompareView {
         let avail = ui.available_size();
         let s = v.settings;
         let w = ((avail.x - 2.0 * ViewInputs::LEGEND_W) / 3.0 - 6.0).max(60.0);
-        let size = vec2(w, (avail.y - 24.0).max(100.0));
+        let size = super::fit(vec2(w, (avail.y - 24.0).max(100.0)), s.true_angle, v.window);
+        let w = size.x;
         let link = Id::new("compare-link");
         let (a, b) = (s.technique, s.compare_with);
         let (ra, rb) = (s.resolve(a), s.resolve(b));
@@ -28,18 +29,21 @@ impl CompareView {
                     let label = format!("{} {}", ["A", "B"][k], t.panel_label());
                     let id = format!("compare-{k}");
                     let plot = (id.as_str(), t, v.texture(tid));
-                    events = events.merge(v.plot(ui, label, plot, size, Some(link)));
+                    events = events.merge(v.plot(ui, label, plot, size, Some(link), true));
                 });
             }
             v.legend.ui(ui, s.colormap, s.quantity, size.y);
             ui.vertical(|ui| {
                 ui.set_width(w);
                 let label = format!("A − B: {} − {}", ra.id(), rb.id());
-                let texture = v.heatmaps.difference().map(|d| d.texture.id());
+                let texture = v
+                    .heatmaps
+                    .difference()
+                    .map(|d| (d.texture.id(), d.keys.0.size().window));
                 let plot = ("compare-difference", ra.clone(), texture);
                 // The lit pixels belong to the techniques' panels, not the difference.
                 let lit = v.lit.take();
-                events = events.merge(v.plot(ui, label, plot, size, Some(link)));
+                events = events.merge(v.plot(ui, label, plot, size, Some(link), true));
                 v.lit = lit;
             });
             let m = v.heatmaps.difference().map_or(1.0, |d| d.range);

@@ -1,10 +1,13 @@
 //! The Figure 1 view: the talk's panels (a)–(e) with linked axes, then (f)… and the user's
 //! techniques on a second row, and one colour legend.
 
-use super::ViewInputs;
+use super::{AXES, ViewInputs};
 use crate::app::heatmap::PlotEvents;
 use egui::{Id, Ui, vec2};
 use terminator_core::Technique;
+
+/// The room between two panels, points: their edge labels (π/2, 0) meet there.
+const GAP: f32 = 24.0;
 
 /// Figure 1's panels, linked.
 #[derive(Default)]
@@ -19,23 +22,36 @@ impl FigureView {
         let panels = s.figure_techniques();
         let per_row = panels.len().min(Technique::FIGURE_1.len());
         let rows = panels.len().div_ceil(per_row);
-        let w = ((avail.x - ViewInputs::LEGEND_W) / per_row as f32 - 6.0).max(60.0);
-        let h_each = ((avail.y - 24.0 * rows as f32) / rows as f32 - 4.0).max(100.0);
-        let size = vec2(w, h_each);
+        // One plot area for every panel, square (or at true angles): the first column also
+        // holds the y axis, which the others share.
+        let aspect = super::aspect(s.true_angle, v.window);
+        let room_w = (avail.x - ViewInputs::LEGEND_W - AXES.x) / per_row as f32 - GAP;
+        let room_h = (avail.y - 24.0 * rows as f32) / rows as f32 - 4.0 - AXES.y;
+        let side = room_w.min(room_h / aspect).max(40.0);
+        let area = vec2(side, side * aspect);
+        let h_each = area.y + AXES.y;
         let link = Id::new("figure-1-link");
         let mut events = PlotEvents::default();
         ui.horizontal_top(|ui| {
             ui.vertical(|ui| {
                 for row in panels.chunks(per_row) {
                     ui.horizontal_top(|ui| {
-                        for &tid in row {
+                        for (k, &tid) in row.iter().enumerate() {
                             let t = s.resolve(tid);
+                            let first = k == 0;
+                            let size = if first {
+                                area + AXES
+                            } else {
+                                // Room for the edge labels of both panels between them.
+                                ui.add_space(GAP);
+                                vec2(area.x, h_each)
+                            };
                             ui.vertical(|ui| {
-                                ui.set_width(w);
+                                ui.set_width(size.x);
                                 let id = format!("heatmap-{}", tid.key());
                                 let label = t.panel_label();
                                 let plot = (id.as_str(), t, v.texture(tid));
-                                let e = v.plot(ui, label, plot, size, Some(link));
+                                let e = v.plot(ui, label, plot, size, Some(link), first);
                                 events = events.merge(e);
                             });
                         }

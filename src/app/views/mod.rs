@@ -6,13 +6,13 @@ pub mod compare;
 pub mod figure;
 pub mod single;
 
-use super::heatmap::{HeatmapPlot, LitPixels, PlotEvents};
+use super::heatmap::{HeatmapPlot, LitPixels, PlotEvents, Shown};
 use super::legend::Legend;
 use super::state::Settings;
 use super::textures::Heatmaps;
 use super::user::TechniqueId;
 use egui::{Id, RichText, Ui, Vec2};
-use terminator_core::{Point, TechniqueRef};
+use terminator_core::{Point, TechniqueRef, Window};
 
 pub use compare::CompareView;
 pub use figure::FigureView;
@@ -22,6 +22,8 @@ pub use single::SingleView;
 pub struct ViewInputs<'a> {
     /// The window's settings.
     pub settings: &'a Settings,
+    /// The window of the square the heatmaps show.
+    pub window: Window,
     /// The heatmap textures.
     pub heatmaps: &'a Heatmaps,
     /// The colour legends.
@@ -36,6 +38,33 @@ pub struct ViewInputs<'a> {
     pub region: Option<&'a [[f32; 2]]>,
 }
 
+/// Room a heatmap's axes take around its plot area, points: the y axis's labels and title on
+/// the left, the x axis's two-line labels and title below.
+pub const AXES: Vec2 = Vec2::new(
+    super::heatmap::Y_LABELS_WIDTH + 26.0,
+    super::heatmap::X_LABELS_HEIGHT + 26.0,
+);
+
+/// A plot area's height over its width: 1 for the talk's square panels, or with `true_angle`
+/// the window's own (x and y to one scale).
+pub fn aspect(true_angle: bool, window: Window) -> f32 {
+    if true_angle {
+        (window.height() / window.width()) as f32
+    } else {
+        1.0
+    }
+}
+
+/// The size of a heatmap widget that fits `room`: its plot area square, as the talk draws
+/// Figure 1, or with `true_angle` as tall for its width as the window it shows (x and y to one
+/// scale), as large as fits.
+pub fn fit(room: Vec2, true_angle: bool, window: Window) -> Vec2 {
+    let aspect = aspect(true_angle, window);
+    let area = (room - AXES).max(Vec2::splat(40.0));
+    let w = area.x.min(area.y / aspect);
+    Vec2::new(w, w * aspect) + AXES
+}
+
 impl ViewInputs<'_> {
     /// The width a colour legend takes beside the plots.
     pub const LEGEND_W: f32 = Legend::WIDTH + 8.0;
@@ -46,9 +75,10 @@ impl ViewInputs<'_> {
         &self,
         ui: &mut Ui,
         label: String,
-        (id, technique, texture): (&str, TechniqueRef, Option<egui::TextureId>),
+        (id, technique, texture): (&str, TechniqueRef, Option<Shown>),
         size: Vec2,
         link: Option<Id>,
+        y_axis: bool,
     ) -> PlotEvents {
         // Under a renderer, a built-in it does not ship keeps the paper's formula: greyed, and
         // its label says so.
@@ -76,12 +106,16 @@ impl ViewInputs<'_> {
             marker: self.marker,
             lit: self.lit,
             region: self.region,
+            window: self.window,
+            y_axis,
         };
         plot.show(ui, texture, self.settings, self.cursor)
     }
 
-    /// The texture of a technique's heatmap, if it is ready.
-    fn texture(&self, id: TechniqueId) -> Option<egui::TextureId> {
-        self.heatmaps.get(id).map(|h| h.texture.id())
+    /// The texture of a technique's heatmap, if one is ready, with the window it covers.
+    fn texture(&self, id: TechniqueId) -> Option<Shown> {
+        self.heatmaps
+            .get(id)
+            .map(|h| (h.texture.id(), h.key.size().window))
     }
 }

@@ -15,16 +15,17 @@ impl SingleView {
         let s = v.settings;
         let id = s.technique;
         let t = s.resolve(id);
-        let size = vec2(
+        let room = vec2(
             (avail.x - ViewInputs::LEGEND_W).max(100.0),
             (avail.y - 24.0).max(100.0),
         );
+        let size = super::fit(room, s.true_angle, v.window);
         let mut events = PlotEvents::default();
         ui.horizontal_top(|ui| {
             ui.vertical(|ui| {
                 let label = format!("{} — {}", t.panel_label(), t.name());
                 let texture = v.texture(id);
-                events = v.plot(ui, label, ("heatmap-single", t, texture), size, None);
+                events = v.plot(ui, label, ("heatmap-single", t, texture), size, None, true);
             });
             v.legend.ui(ui, s.colormap, s.quantity, size.y);
         });

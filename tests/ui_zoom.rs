@@ -1,0 +1,152 @@
+//! Moving about the square in the window as in an image viewer: the wheel zooms about the
+//! pointer, a drag pans, Home and a double-click show the whole square, and the view never
+//! leaves the square or narrows past 1e-5 rad.
+
+use egui::{Event, Key, Modifiers, MouseWheelUnit, Pos2, TouchPhase, vec2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use terminator_core::Window;
+use terminator_explorer::app::ExplorerApp;
+
+#[path = "app_harness/mod.rs"]
+#[allow(dead_code)] // the shared helpers; this test uses some
+mod app_harness;
+
+use app_harness::{double_click_at, harness};
+
+/// A point inside the Single view's heatmap, below its label.
+fn inside_the_heatmap(h: &Harness<'_, ExplorerApp>) -> Pos2 {
+    let label = h.get_by_label("(e) dreamworks — DreamWorks").rect();
+    label.left_bottom() + vec2(260.0, 180.0)
+}
+
+/// The framework point under `pos`.
+fn point_under(h: &mut Harness<'_, ExplorerApp>, pos: Pos2) -> [f64; 2] {
+    h.hover_at(pos);
+    h.run();
+    let p = h.state().hovered().expect("the pointer is over a heatmap");
+    [f64::from(p.x), f64::from(p.y)]
+}
+
+/// A turn of the wheel by `lines`, with the frames egui spreads its smooth scrolling over.
+fn wheel(h: &mut Harness<'_, ExplorerApp>, lines: f32) {
+    h.event(Event::MouseWheel {
+        unit: MouseWheelUnit::Line,
+        delta: vec2(0.0, lines),
+        phase: TouchPhase::Move,
+        modifiers: Modifiers::NONE,
+    });
+    // Each frame re-evaluates the panels for the new window, so step only while egui still
+    // has scrolling to hand out.
+    for _ in 0..120 {
+        h.step();
+        if !h
+            .ctx
+            .input(|i| i.is_scrolling() || i.smooth_scroll_delta != egui::Vec2::ZERO)
+        {
+            break;
+        }
+    }
+    h.run();
+}
+
+fn within_square(w: Window) -> bool {
+    let f = Window::FULL;
+    w.x0 >= f.x0 && w.x1 <= f.x1 && w.y0 >= f.y0 && w.y1 <= f.y1 && w.x0 < w.x1 && w.y0 < w.y1
+}
+
+#[test]
+fn the_wheel_zooms_about_the_pointer_and_never_leaves_the_square() {
+    let mut h = harness(ExplorerApp::default());
+    let pos = inside_the_heatmap(&h);
+    let before = point_under(&mut h, pos);
+    for _ in 0..4 {
+        wheel(&mut h, 3.0);
+    }
+    let w = h.state().window;
+    assert!(w.width() < Window::FULL.width() / 4.0, "{w:?}");
+    assert!(within_square(w), "{w:?}");
+    // The point under the pointer stayed under it.
+    let after = point_under(&mut h, pos);
+    assert!(
+        (after[0] - before[0]).abs() < w.width() * 0.02
+            && (after[1] - before[1]).abs() < w.height() * 0.02,
+        "{before:?} → {after:?} in {w:?}"
+    );
+    // The status bar names the window.
+    assert!(h.query_by_label_contains("view: x ").is_some());
+    // Far in: the narrowest window, still inside the square.
+    wheel(&mut h, 400.0);
+    let w = h.state().window;
+    assert!((w.width() - Window::MIN_SPAN).abs() < 1e-12, "{w:?}");
+    assert!(within_square(w));
+    // Far out: the whole square, exactly.
+    wheel(&mut h, -400.0);
+    assert_eq!(h.state().window, Window::FULL);
+}
+
+#[test]
+fn a_drag_pans_within_the_square_and_home_or_a_double_click_resets() {
+    let mut h = harness(ExplorerApp::default());
+    let pos = inside_the_heatmap(&h);
+    h.hover_at(pos);
+    h.run();
+    for _ in 0..3 {
+        wheel(&mut h, 4.0);
+    }
+    let zoomed = h.state().window;
+    // A drag to the right moves the view left (the content follows the pointer) …
+    h.drag_at(pos);
+    h.run();
+    h.hover_at(pos + vec2(60.0, 0.0));
+    h.run();
+    h.drop_at(pos + vec2(60.0, 0.0));
+    h.run();
+    let dragged = h.state().window;
+    assert!(dragged.x0 < zoomed.x0, "{zoomed:?} → {dragged:?}");
+    assert!((dragged.width() - zoomed.width()).abs() < 1e-12);
+    // … and a long drag stops at the square's edge.
+    h.drag_at(pos);
+    h.run();
+    h.hover_at(pos + vec2(2000.0, -2000.0));
+    h.run();
+    h.drop_at(pos + vec2(2000.0, -2000.0));
+    h.run();
+    let w = h.state().window;
+    assert!(within_square(w), "{w:?}");
+    assert_eq!(w.x0, Window::FULL.x0);
+    // Home shows the whole square.
+    h.key_press(Key::Home);
+    h.run();
+    assert_eq!(h.state().window, Window::FULL);
+    // So does a double-click, after another zoom.
+    h.hover_at(pos);
+    wheel(&mut h, 4.0);
+    assert!(!h.state().window.is_full());
+    double_click_at(&mut h, pos);
+    assert_eq!(h.state().window, Window::FULL);
+}
+
+#[test]
+fn the_figure_panels_share_one_view() {
+    let mut h = harness(ExplorerApp::default());
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Num2);
+    h.run();
+    // The topmost label of that name: the panel's (the changed-pixels table lists it too).
+    let label = h
+        .query_all_by_label("(c) estevez")
+        .map(|n| n.rect())
+        .min_by(|a, b| a.top().total_cmp(&b.top()))
+        .expect("the panel's label");
+    let pos = label.left_bottom() + vec2(140.0, 50.0);
+    h.hover_at(pos);
+    h.run();
+    wheel(&mut h, 5.0);
+    let w = h.state().window;
+    assert!(!w.is_full());
+    // Every panel's texture covers that window.
+    for t in terminator_core::Technique::FIGURE_1 {
+        let heatmap = h.state().heatmaps.get(t).expect("a panel");
+        assert_eq!(heatmap.key.size().window, w, "{t}");
+    }
+}

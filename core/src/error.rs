@@ -261,7 +261,7 @@ pub enum Error {
     ReadStdin(std::io::Error),
     /// A row of spheres whose image would pass the export's pixel budget.
     #[error(
-        "the row would be {width}×{height} pixels, and a row may be at most 256 megapixels (768 MB): use --size {fits} or less, --no-close-up, or fewer spheres"
+        "the row would be {width}×{height} pixels, and a row may be at most 256 megapixels (768 MB): use --size {fits} or less, --no-close-up, or fewer spheres (without --extras)"
     )]
     RowTooLarge {
         /// The row image's width.

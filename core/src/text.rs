@@ -118,7 +118,7 @@ pub fn comment_safe(s: &str) -> String {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum TextFault {
     /// The name is empty or only white space.
-    #[error("the name is empty")]
+    #[error("the name is empty: a name is 1 to {MAX_NAME} printable characters on one line")]
     EmptyName,
     /// The name is longer than [`MAX_NAME`] characters.
     #[error("the name '{excerpt}' is {len} characters long: at most {MAX_NAME} are allowed")]

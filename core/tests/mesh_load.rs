@@ -533,11 +533,11 @@ fn bad_obj_values_are_named() {
         ),
         (
             "v 1e25 0 0\nv 0 1e25 0\nv 0 0 1e25\nf 1 2 3\n",
-            "vertex 0 has a coordinate of 1e25, and coordinates must be within ±1e15",
+            "vertex 0 (counting from 0) has a coordinate of 1e25, and coordinates must be within ±1e15",
         ),
         (
             "v 0 0 0\nv 1 0 0\nv 0 -3e38 0\nf 1 2 3\n",
-            "vertex 2 has a coordinate of 3e38",
+            "vertex 2 (counting from 0) has a coordinate of -3e38",
         ),
         (
             "v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\nf 1 1 2\n",

@@ -59,6 +59,15 @@ pub struct Mesh {
     pub notes: Vec<String>,
 }
 
+/// The first vertex with a coordinate beyond [`MAX_COORDINATE`], and that coordinate (signed).
+fn beyond_range(positions: &[Vec3]) -> Option<(usize, f32)> {
+    let i = positions
+        .iter()
+        .position(|p| p.abs().max_element() > MAX_COORDINATE)?;
+    let p = positions[i];
+    Some((i, p.to_array()[p.abs().max_position()]))
+}
+
 impl Mesh {
     /// Checks the arrays against each other and every value read from the file, and drops
     /// triangles without area (with a note). Errors name the file and the first bad value.
@@ -83,15 +92,10 @@ impl Mesh {
                 self.positions[i].to_array()
             )));
         }
-        if let Some(i) = self
-            .positions
-            .iter()
-            .position(|p| p.abs().max_element() > MAX_COORDINATE)
-        {
+        if let Some((i, c)) = beyond_range(&self.positions) {
             return Err(bad(format!(
-                "vertex {i} has a coordinate of {:e}, and coordinates must be within ±{MAX_COORDINATE:e} \
-                 (scale the mesh down)",
-                self.positions[i].abs().max_element()
+                "vertex {i} (counting from 0) has a coordinate of {c:e}, and coordinates must be \
+                 within ±{MAX_COORDINATE:e} (scale the mesh down)"
             )));
         }
         for (name, len) in [

@@ -2,7 +2,7 @@
 # System packages the tests need, from Debian's registry: a virtual X display and the tools to
 # drive and screenshot it (window smoke test), the X/GL libraries eframe opens at run time, and
 # Mesa's software Vulkan driver for egui_kittest's headless wgpu snapshots, and glslang to
-# validate the GLSL snippets.
+# validate the GLSL snippets, and poppler and librsvg to read back the PDF and SVG figures.
 set -euo pipefail
 packages=(
   xvfb x11-utils xdotool imagemagick
@@ -10,6 +10,7 @@ packages=(
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri
   mesa-vulkan-drivers libvulkan1
   glslang-tools
+  poppler-utils librsvg2-bin
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,18 +1,25 @@
 //! Time per frame of the real app, headless (egui without a renderer, so no GPU): the Figure 1
 //! view at 512² while α changes every frame (the `dreamworks` panel re-evaluates and the six
 //! preview spheres re-shade at one sample per pixel), while the colour map changes every frame
-//! (all five panels re-colour), and while idle.
+//! (all five panels re-colour), and while idle; a zoom-and-pan frame of the Single view in a
+//! 1920×1080 window (the heatmap re-evaluated at the screen's pixels over the new window); and
+//! the Figure 1 view's refresh at 1024² panels per slider change.
 //!
 //! `cargo bench --bench frame`
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use egui::{Context, Pos2, RawInput, Rect, vec2};
+use terminator_core::window::Window;
 use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::View;
 
 fn input() -> RawInput {
+    sized(1360.0, 860.0)
+}
+
+fn sized(w: f32, h: f32) -> RawInput {
     RawInput {
-        screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(1360.0, 860.0))),
+        screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(w, h))),
         ..Default::default()
     }
 }
@@ -84,5 +91,61 @@ fn frames(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, frames);
+/// A frame of the Single view at 1920×1080 whose window of the square moved: zoomed about a
+/// point near the DreamWorks band and panned a little each frame, so the heatmap (about a
+/// megapixel at the screen's density) is evaluated and coloured anew, and the frame laid out.
+fn zoom_and_pan(c: &mut Criterion) {
+    let mut group = c.benchmark_group("frame_single_1920x1080");
+    let ctx = Context::default();
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Single;
+    app.settings.technique = terminator_explorer::app::user::TechniqueId::Builtin(
+        terminator_core::Technique::DreamWorks,
+    );
+    let full = || sized(1920.0, 1080.0);
+    for _ in 0..2 {
+        let _ = ctx.run_ui(full(), |ui| app.ui(ui));
+    }
+    let base = Window::new(0.9, 1.1, 0.4, 0.6).expect("inside the square");
+    let mut k = 0u32;
+    let before = app.heatmaps.evaluations;
+    group.bench_function("zoom_and_pan", |b| {
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            let d = f64::from(k % 100) * 1e-4;
+            let zoom = 1.0 - f64::from(k % 7) * 0.02;
+            let (cx, cy) = (1.0 + d, 0.5 + d);
+            let (hw, hh) = (0.1 * zoom, 0.1 * zoom);
+            app.window = Window::new(cx - hw, cx + hw, cy - hh, cy + hh).unwrap_or(base);
+            ctx.run_ui(full(), |ui| app.ui(ui))
+        })
+    });
+    assert!(
+        app.heatmaps.evaluations > before,
+        "the zoom and pan never re-evaluated the heatmap"
+    );
+    group.finish();
+}
+
+/// The Figure 1 view's refresh after α changes, its panels 1024² cells (a large screen):
+/// `dreamworks` re-evaluated and coloured, uploaded; evaluate, colour, upload without layout.
+fn figure_1_at_1024(c: &mut Criterion) {
+    let mut group = c.benchmark_group("refresh_figure_1_1024");
+    let ctx = Context::default();
+    let mut app = app_in_figure_view(&ctx);
+    app.panel_px = [1024, 1024];
+    app.refresh(&ctx);
+    let mut k = 0u32;
+    group.bench_function("alpha_change", |b| {
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            app.settings.params.alpha = 0.01 + (k % 400) as f32 * 0.001;
+            app.refresh(&ctx);
+        })
+    });
+    assert_eq!(app.heatmap_grid().cells(), 1024 * 1024);
+    group.finish();
+}
+
+criterion_group!(benches, frames, zoom_and_pan, figure_1_at_1024);
 criterion_main!(benches);

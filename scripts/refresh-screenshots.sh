@@ -10,6 +10,11 @@ cargo run --release -- figure --out screenshots/figure-1.png
 cargo run --release -- figure --out screenshots/figure-1-shaded.png --quantity shaded --colormap magma
 cargo run --release -- figure --out screenshots/compare-dreamworks-chiang.png --compare dreamworks,chiang
 cargo run --release -- figure --out screenshots/figure-window-band.png --compare dreamworks,chiang --preset moonray --window 0.18:0.22,1.32:1.40 --panel-size 320
+# The same figure as PDF, rendered by poppler (cairo) at twice its size: its text stays sharp.
+band_pdf=$(mktemp -d)
+cargo run --release -- figure --out "$band_pdf/band.pdf" --compare dreamworks,chiang --preset moonray --window 0.18:0.22,1.32:1.40 --panel-size 320
+pdftocairo -png -r 192 -singlefile "$band_pdf/band.pdf" screenshots/figure-window-band-pdf
+rm -rf "$band_pdf"
 cargo run --release -- sphere --row --out screenshots/spheres-bumps.png
 cargo run --release -- sphere --row --out screenshots/spheres-rivets.png --normal-map assets/rivets-normal.png --map-tiles 2 --no-close-up
 cargo run --release -- sphere --row --out screenshots/spheres-plane.png --surface plane --normal-map assets/rivets-normal.png --no-close-up

@@ -375,8 +375,8 @@ pub struct ExportArgs {
 /// `figure`.
 #[derive(Debug, Args)]
 pub struct FigureArgs {
-    /// Output file: .png (the annotated figure) or .csv (x, y and a column per panel, then
-    /// A − B for --compare).
+    /// Output file: .png, .svg or .pdf (the annotated figure; vector text in SVG and PDF) or
+    /// .csv (x, y and a column per panel, then A − B for --compare).
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
     /// One technique's annotated heatmap instead of Figure 1 (`user` for --expr or
@@ -546,7 +546,8 @@ pub struct SphereArgs {
     /// A user technique: the sphere's technique, or with --row a sphere after the others.
     #[command(flatten)]
     pub user: UserArgs,
-    /// Output file: .png, or .exr for one sphere (linear RGBA with the framework per pixel).
+    /// Output file: .png, .svg or .pdf, or .exr for one sphere (linear RGBA with the framework
+    /// per pixel).
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
     /// bumps (a bump-mapped sphere), plane (a bump-mapped tile lit at grazing), tilt (Ns
@@ -887,7 +888,7 @@ fn colours_for(out: &std::path::Path, given: Option<Colormap>) -> Result<Colorma
     }
 }
 
-/// `figure`: an annotated figure as PNG, or its panels as CSV.
+/// `figure`: an annotated figure as PNG, SVG or PDF, or its panels as CSV.
 fn figure(a: FigureArgs) -> Result<(), Error> {
     let format = export::figure_format(&a.out)?;
     let p = a.params.params()?;

@@ -36,8 +36,7 @@ fn snapshot(name: &str, app: ExplorerApp) {
     // Real timings change from run to run; show fixed ones so the picture is reproducible.
     let panels = h.state().heatmaps.last.panels;
     h.state_mut().heatmaps.last = Timings {
-        evaluate: Duration::from_micros(420 * panels as u64),
-        colorize: Duration::from_micros(610 * panels as u64),
+        evaluate: Duration::from_micros(640 * panels as u64),
         upload: Duration::from_micros(30 * panels as u64),
         panels,
     };

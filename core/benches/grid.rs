@@ -35,9 +35,48 @@ fn colorize(c: &mut Criterion) {
     let mut rgb = vec![0u8; size.cells() * 3];
     let mut group = c.benchmark_group("colorize_1024");
     group.throughput(Throughput::Elements(size.cells() as u64));
-    group.bench_function("viridis", |b| {
+    group.bench_function("viridis_rgb", |b| {
         b.iter(|| lut.colorize_into(black_box(&grid.values), &mut rgb))
     });
+    let mut rgba = vec![[0u8; 4]; size.cells()];
+    group.bench_function("viridis_rgba", |b| {
+        b.iter(|| lut.colorize_rgba(black_box(&grid.values), &mut rgba))
+    });
+    group.finish();
+
+    // One row of a 1024² grid at a time, as the fused path colours it: values and pixels in
+    // the first-level cache, so this is the colouring itself, not the memory it streams.
+    let mut group = c.benchmark_group("colorize_row_1024");
+    group.throughput(Throughput::Elements(1024));
+    let row = &grid.values[600 * 1024..601 * 1024];
+    let mut px = vec![[0u8; 4]; 1024];
+    group.bench_function("viridis_rgba", |b| {
+        b.iter(|| lut.colorize_rgba(black_box(row), &mut px))
+    });
+    // A row where every value differs (a gradient): no block is one colour.
+    let gradient: Vec<f32> = (0..1024).map(|i| i as f32 / 1023.0).collect();
+    group.bench_function("viridis_rgba_gradient", |b| {
+        b.iter(|| lut.colorize_rgba(black_box(&gradient), &mut px))
+    });
+    let mut rgb_row = vec![0u8; 3 * 1024];
+    group.bench_function("viridis_rgb", |b| {
+        b.iter(|| lut.colorize_into(black_box(row), &mut rgb_row))
+    });
+    group.finish();
+
+    // Evaluate and colour, row by row, as the window's textures and the PNG export do.
+    let mut group = c.benchmark_group("pixels_1024");
+    group.throughput(Throughput::Elements(size.cells() as u64));
+    for t in [Technique::Chiang, Technique::DreamWorks] {
+        let field = Field::new(t, Params::default(), Quantity::G);
+        for (name, parallel) in [("serial", false), ("parallel", true)] {
+            group.bench_function(BenchmarkId::new(name, t.id()), |b| {
+                b.iter(|| {
+                    terminator_core::pixels::rgba(&field, size, lut, black_box(&mut rgba), parallel)
+                })
+            });
+        }
+    }
     group.finish();
 }
 

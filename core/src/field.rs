@@ -107,36 +107,71 @@ impl Field {
             size.cells(),
             "buffer does not match the grid size"
         );
-        let spec = match &self.technique {
-            TechniqueRef::Builtin(t) if self.params.renderer.ships_own(*t) => {
+        if let Some(rows) = self.rows(size) {
+            let width = size.width as usize;
+            if parallel {
+                out.par_chunks_mut(width)
+                    .enumerate()
+                    .for_each(|(j, row)| rows.fill(j as u32, row));
+            } else {
+                for (j, row) in out.chunks_mut(width).enumerate() {
+                    rows.fill(j as u32, row);
+                }
+            }
+            return Clamped::default();
+        }
+        match &self.technique {
+            TechniqueRef::Builtin(t) => {
                 self.evaluate_cells(*t, size, out, parallel);
-                return Clamped::default();
+                Clamped::default()
             }
-            TechniqueRef::Builtin(t) => t.spec(),
-            TechniqueRef::User(u) => {
-                return u.technique.evaluate_into(
-                    size,
-                    out,
-                    &self.params,
-                    &u.values,
-                    self.quantity,
-                    parallel,
-                );
-            }
+            TechniqueRef::User(u) => u.technique.evaluate_into(
+                size,
+                out,
+                &self.params,
+                &u.values,
+                self.quantity,
+                parallel,
+            ),
+        }
+    }
+
+    /// The field's rows one at a time, for a built-in evaluated by its own kernel (not a user
+    /// expression, nor a renderer's cell-by-cell code): the column tables are built once, and
+    /// each row can then be filled on any thread, in any order.
+    pub fn rows(&self, size: GridSize) -> Option<Rows<'_>> {
+        let spec = match &self.technique {
+            TechniqueRef::Builtin(t) if !self.params.renderer.ships_own(*t) => t.spec(),
+            _ => return None,
         };
         let p = &self.params;
         let cols = Columns::new(size, |cos_x, sin_x| spec.column(cos_x, sin_x, p));
-        let width = size.width as usize;
-        if parallel {
-            out.par_chunks_mut(width)
-                .enumerate()
-                .for_each(|(j, row)| self.fill_row(spec, row, &cols, size, j as u32));
-        } else {
-            for (j, row) in out.chunks_mut(width).enumerate() {
-                self.fill_row(spec, row, &cols, size, j as u32);
-            }
-        }
-        Clamped::default()
+        Some(Rows {
+            field: self,
+            spec,
+            cols,
+            size,
+        })
+    }
+}
+
+/// A built-in field's grid, row by row (see [`Field::rows`]).
+pub struct Rows<'a> {
+    field: &'a Field,
+    spec: &'static dyn Spec,
+    cols: Columns,
+    size: GridSize,
+}
+
+impl Rows<'_> {
+    /// Fills row j (0 on top) of the grid.
+    ///
+    /// # Panics
+    /// If `out` is not one row long.
+    pub fn fill(&self, j: u32, out: &mut [f32]) {
+        assert_eq!(out.len(), self.size.width as usize, "not one row");
+        self.field
+            .fill_row(self.spec, out, &self.cols, self.size, j);
     }
 }
 

@@ -26,6 +26,8 @@ pub mod raster;
 mod test_rng;
 pub mod text;
 pub mod ticks;
+// Figures as marks, drawn as pixels, SVG or PDF.
+pub mod canvas;
 // The error type, and the dot products profiles read.
 pub mod dots;
 pub mod error;
@@ -57,6 +59,8 @@ pub mod eval;
 pub mod field;
 pub mod shading;
 pub mod snippet;
+// A field's pixels, evaluated and coloured row by row.
+pub mod pixels;
 // Metrics over grids, and meshes.
 pub mod mesh;
 pub mod metrics;

@@ -72,9 +72,10 @@ pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<Stri
 }
 
 /// Writes the current view to `path`. Single: the heatmap as PNG (raw cells, or the annotated
-/// figure with axes, colour bar and caption when `annotated`), CSV or EXR. Figure 1: the
-/// annotated montage (PNG) or a CSV column per panel. Compare: the annotated A, B and A − B
-/// figure (PNG) or CSV columns A, B and A − B. Returns a one-line summary.
+/// figure with axes, colour bar and caption when `annotated`), the annotated figure as SVG or
+/// PDF, CSV or EXR. Figure 1: the annotated montage (PNG, SVG, PDF) or a CSV column per panel.
+/// Compare: the annotated A, B and A − B figure (PNG, SVG, PDF) or CSV columns A, B and A − B.
+/// Returns a one-line summary.
 pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Result<String, Error> {
     settings.params.validate()?;
     let size = GridSize::square(settings.resolution)?;
@@ -87,7 +88,10 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
     let shown = path.display();
     let csv = format == Format::Csv;
     match settings.view {
-        View::Single if format == Format::Png && annotated => {
+        View::Single
+            if matches!(format, Format::Svg | Format::Pdf)
+                || (format == Format::Png && annotated) =>
+        {
             export::export_montage(path, &Montage::single(&selected, p, q, c, panel)?)?;
             Ok(format!(
                 "Exported the annotated {selected} figure to {shown}"
@@ -138,10 +142,7 @@ pub fn formats(target: ExportTarget, view: View) -> Vec<Format> {
             (ExportTarget::SphereRow, _) => export::sphere::sphere_format(&path, 2).is_ok(),
         }
     };
-    [Format::Png, Format::Csv, Format::Exr]
-        .into_iter()
-        .filter(|&f| writes(f))
-        .collect()
+    Format::ALL.into_iter().filter(|&f| writes(f)).collect()
 }
 
 /// The file extension of a format, without its dot.
@@ -150,6 +151,8 @@ pub fn extension(format: Format) -> &'static str {
         Format::Png => "png",
         Format::Csv => "csv",
         Format::Exr => "exr",
+        Format::Svg => "svg",
+        Format::Pdf => "pdf",
     }
 }
 
@@ -384,6 +387,7 @@ impl ExportDialog {
             (ExportTarget::View, View::Single, Format::Png) if self.annotated => Some("annotated"),
             (ExportTarget::View, View::Single, Format::Png) => Some("colour-mapped"),
             (ExportTarget::View, View::Single, Format::Exr) => Some("32-bit values"),
+            (ExportTarget::View, _, Format::Svg | Format::Pdf) => Some("annotated, vector text"),
             (ExportTarget::View, View::Figure1, Format::Csv) => Some("a column per panel"),
             (ExportTarget::View, View::Compare, Format::Png) => Some("annotated"),
             (ExportTarget::Sphere, _, Format::Exr) => Some("radiance and the framework per pixel"),
@@ -440,16 +444,33 @@ mod tests {
     #[test]
     fn the_extensions_in_words() {
         let list = |t, v| extension_list(&formats(t, v), |_| None);
-        assert_eq!(list(ExportTarget::View, View::Single), ".png, .csv or .exr");
-        assert_eq!(list(ExportTarget::View, View::Figure1), ".png or .csv");
-        assert_eq!(list(ExportTarget::View, View::Compare), ".png or .csv");
-        assert_eq!(list(ExportTarget::Sphere, View::Compare), ".png or .exr");
-        assert_eq!(list(ExportTarget::SphereRow, View::Figure1), ".png");
+        let all = ".png, .svg, .pdf, .csv or .exr";
+        assert_eq!(list(ExportTarget::View, View::Single), all);
+        assert_eq!(
+            list(ExportTarget::View, View::Figure1),
+            ".png, .svg, .pdf or .csv"
+        );
+        assert_eq!(
+            list(ExportTarget::View, View::Compare),
+            ".png, .svg, .pdf or .csv"
+        );
+        assert_eq!(
+            list(ExportTarget::Sphere, View::Compare),
+            ".png, .svg, .pdf or .exr"
+        );
+        assert_eq!(
+            list(ExportTarget::SphereRow, View::Figure1),
+            ".png, .svg or .pdf"
+        );
         let dialog = ExportDialog::default();
         let notes = extension_list(&formats(ExportTarget::View, View::Single), |f| {
             dialog.note(View::Single, f)
         });
-        assert_eq!(notes, ".png (colour-mapped), .csv or .exr (32-bit values)");
+        assert_eq!(
+            notes,
+            ".png (colour-mapped), .svg (annotated, vector text), .pdf (annotated, vector text), \
+             .csv or .exr (32-bit values)"
+        );
     }
 
     #[test]
@@ -463,7 +484,7 @@ mod tests {
             };
             let offered = formats(ExportTarget::View, view);
             assert_eq!(offered[0], Format::Png);
-            for f in [Format::Png, Format::Csv, Format::Exr] {
+            for f in Format::ALL {
                 let path = dir.path().join(format!("{view:?}.{}", extension(f)));
                 let result = export_current(&s, &path, false);
                 assert_eq!(
@@ -482,7 +503,7 @@ mod tests {
         ] {
             let offered = formats(target, View::Single);
             assert_eq!(offered[0], Format::Png);
-            for f in [Format::Png, Format::Csv, Format::Exr] {
+            for f in Format::ALL {
                 let path = dir.path().join(format!("{target:?}.{}", extension(f)));
                 let result = export_sphere(&s, &path, row);
                 assert_eq!(

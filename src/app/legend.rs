@@ -19,7 +19,7 @@ impl Legend {
         let texture = match &self.texture {
             Some((c, t)) if *c == colormap => t.clone(),
             _ => {
-                let t = gradient_texture(ui, "legend", &colormap.lut());
+                let t = gradient_texture(ui, "legend", colormap.lut());
                 self.texture = Some((colormap, t.clone()));
                 t
             }
@@ -36,7 +36,7 @@ impl Legend {
                 gradient_texture(
                     ui,
                     "legend-diverging",
-                    &terminator_core::colormap::diverging_lut(),
+                    terminator_core::colormap::diverging_lut(),
                 )
             })
             .clone();
@@ -45,11 +45,14 @@ impl Legend {
     }
 }
 
-/// A 1×256 texture of a colour table, 1 in the top row and 0 in the bottom one.
+/// A 1×256 texture of a colour table (every sixteenth entry, ends included), 1 in the top
+/// row and 0 in the bottom one: far more steps than the bar's height in points, and within any
+/// GPU's texture size.
 fn gradient_texture(ui: &Ui, name: &str, lut: &terminator_core::Lut) -> TextureHandle {
-    let mut pixels = super::textures::lut32(lut).to_vec();
-    pixels.reverse();
-    let image = ColorImage::new([1, 256], pixels);
+    let colors = super::textures::lut_colors(lut);
+    let last = colors.len() - 1;
+    let pixels: Vec<_> = (0..256).rev().map(|k| colors[k * last / 255]).collect();
+    let image = ColorImage::new([1, pixels.len()], pixels);
     ui.ctx().load_texture(name, image, TextureOptions::LINEAR)
 }
 

@@ -546,12 +546,11 @@ impl ExplorerApp {
             .map(|m| format!("mesh {} · ", m.caption()))
             .unwrap_or_default();
         let mut tail = format!(
-            "{mesh}{view} · {}×{} cells · last refresh: {} panel(s), evaluate {:.2} ms, colour {:.2} ms, upload {:.2} ms",
+            "{mesh}{view} · {}×{} cells · last refresh: {} panel(s), evaluate and colour {:.2} ms, upload {:.2} ms",
             grid.width,
             grid.height,
             t.panels,
             ms(t.evaluate),
-            ms(t.colorize),
             ms(t.upload)
         );
         let busy = self.heatmaps.busy();

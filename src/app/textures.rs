@@ -98,42 +98,37 @@ impl Key {
 /// How long the last refresh took, summed over the panels it refreshed.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Timings {
-    /// Evaluating G on the grids.
+    /// Evaluating G on the grids and colouring it, row by row.
     pub evaluate: Duration,
-    /// Mapping values to colours.
-    pub colorize: Duration,
     /// Handing the images to egui.
     pub upload: Duration,
     /// Panels refreshed.
     pub panels: usize,
 }
 
-/// A colour table as egui colours.
-pub fn lut32(lut: &terminator_core::Lut) -> [Color32; 256] {
-    std::array::from_fn(|n| {
-        let [r, g, b] = lut.0[n];
-        Color32::from_rgb(r, g, b)
-    })
+/// A colour table's entries as egui colours, entry 0 (the value 0) first.
+pub fn lut_colors(lut: &terminator_core::Lut) -> Vec<Color32> {
+    lut.entries()
+        .iter()
+        .map(|&[r, g, b, _]| Color32::from_rgb(r, g, b))
+        .collect()
 }
 
-/// A finished render: the image, the time spent evaluating and colouring, and the cells a user
-/// expression needed clamped.
-pub type Rendered = (ColorImage, Duration, Duration, Clamped);
+/// A finished render: the image, the time spent evaluating and colouring it, and the cells a
+/// user expression needed clamped.
+pub type Rendered = (ColorImage, Duration, Clamped);
 
-/// Evaluates and colours a heatmap: the same values and colours the core's PNG export writes.
+/// Evaluates and colours a heatmap row by row, straight into egui's pixels: the same values
+/// and colours the core's PNG export writes.
 pub fn render(key: &Key, parallel: bool) -> Rendered {
     let size = key.size();
     let t0 = Instant::now();
-    let mut values = vec![0.0f32; size.cells()];
-    let clamped = key.field().evaluate_into(size, &mut values, parallel);
-    let t1 = Instant::now();
-    let lut = lut32(&key.colormap.lut());
-    let pixels: Vec<Color32> = values
-        .iter()
-        .map(|&v| lut[terminator_core::Lut::index(v).min(255)])
-        .collect();
+    let mut pixels = vec![Color32::TRANSPARENT; size.cells()];
+    let lut = key.colormap.lut();
+    let rgba: &mut [[u8; 4]] = bytemuck::cast_slice_mut(&mut pixels);
+    let clamped = terminator_core::pixels::rgba(&key.field(), size, lut, rgba, parallel);
     let image = ColorImage::new([size.width as usize, size.height as usize], pixels);
-    (image, t1 - t0, t1.elapsed(), clamped)
+    (image, t0.elapsed(), clamped)
 }
 
 /// One technique's texture.
@@ -188,9 +183,8 @@ impl Heatmaps {
                 continue;
             }
             if key.sync() {
-                let (image, eval, colour, clamped) = render(key, true);
+                let (image, eval, clamped) = render(key, true);
                 timings.evaluate += eval;
-                timings.colorize += colour;
                 timings.upload += self.upload(ctx, *id, key.clone(), image, clamped);
                 timings.panels += 1;
                 self.pending.remove(id);
@@ -224,12 +218,11 @@ impl Heatmaps {
             .iter()
             .filter_map(|(&t, p)| p.rx.try_recv().ok().map(|r| (t, p.key.clone(), r)))
             .collect();
-        for (t, key, (image, eval, colour, clamped)) in done {
+        for (t, key, (image, eval, clamped)) in done {
             self.pending.remove(&t);
             let upload = self.upload(ctx, t, key, image, clamped);
             self.last = Timings {
                 evaluate: eval,
-                colorize: colour,
                 upload,
                 panels: 1,
             };
@@ -286,11 +279,14 @@ impl Heatmaps {
         let ga = a.field().evaluate(a.size());
         let gb = b.field().evaluate(b.size());
         let (diff, range) = ga.difference(&gb);
-        let lut = lut32(&terminator_core::colormap::diverging_lut());
+        let lut = terminator_core::colormap::diverging_lut();
         let pixels = diff
             .values
             .iter()
-            .map(|&v| lut[terminator_core::Lut::index(0.5 + 0.5 * v / range).min(255)])
+            .map(|&v| {
+                let [r, g, b] = lut.color(0.5 + 0.5 * v / range);
+                Color32::from_rgb(r, g, b)
+            })
             .collect();
         let image = ColorImage::new(
             [diff.size.width as usize, diff.size.height as usize],
@@ -365,7 +361,7 @@ mod tests {
             Colormap::Magma,
             32,
         );
-        let (image, _, _, _) = render(&key, false);
+        let (image, _, _) = render(&key, false);
         let grid = key.field().evaluate(key.size());
         let lut = Colormap::Magma.lut();
         for (px, &v) in image.pixels.iter().zip(&grid.values) {

@@ -27,7 +27,8 @@ pub struct RenderArgs {
     /// A user technique: the image's technique, or with --row an image after the others.
     #[command(flatten)]
     pub user: UserArgs,
-    /// Output file: .png, or .exr for one technique (linear RGBA with the framework per pixel).
+    /// Output file: .png, .svg or .pdf, or .exr for one technique (linear RGBA with the
+    /// framework per pixel).
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
     /// Render the row (a) none to (e) dreamworks (and a user technique) instead of one.

@@ -319,3 +319,38 @@ fn a_mesh_beyond_the_ray_tracer_s_range_is_refused() {
     }
     assert!(!out.exists());
 }
+
+/// A file its owner made read-only is left as it is (one line, exit 1), though the folder
+/// would let the rename through: checked as an ordinary user, since a superuser may write any
+/// file (as root, the binary runs as `nobody` through util-linux's `setpriv`).
+#[test]
+fn a_read_only_file_is_refused_and_kept() {
+    use std::os::unix::fs::PermissionsExt;
+    let mode = |m| std::fs::Permissions::from_mode(m);
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::set_permissions(dir.path(), mode(0o777)).unwrap();
+    let id = std::process::Command::new("id").arg("-u").output().unwrap();
+    let root = String::from_utf8_lossy(&id.stdout).trim() == "0";
+    let exe = env!("CARGO_BIN_EXE_terminator-explorer");
+    for (name, args) in [
+        ("ro.png", vec!["export", "-t", "chiang", "--size", "8"]),
+        ("ro.pdf", vec!["figure", "--panel-size", "32"]),
+        ("ro.csv", vec!["export", "-t", "harsh", "--size", "8"]),
+    ] {
+        let path = dir.path().join(name);
+        std::fs::write(&path, b"keep").unwrap();
+        std::fs::set_permissions(&path, mode(0o444)).unwrap();
+        let mut cmd = if root {
+            let mut c = std::process::Command::new("setpriv");
+            c.args(["--reuid=65534", "--regid=65534", "--clear-groups", exe]);
+            c
+        } else {
+            std::process::Command::new(exe)
+        };
+        let o = cmd.args(&args).args(["--out", s(&path)]).output().unwrap();
+        assert_fails(&o, 1, &[name, "read-only"]);
+        assert_eq!(std::fs::read(&path).unwrap(), b"keep", "{name}");
+    }
+    let left = crate::common::names(dir.path());
+    assert_eq!(left, ["ro.csv", "ro.pdf", "ro.png"], "no temporaries");
+}

@@ -21,3 +21,4 @@ mod renderers;
 mod sphere;
 mod techniques;
 mod user;
+mod vector;

@@ -287,7 +287,7 @@ fn map_and_exr_misuse_gets_one_line_and_no_file() {
         ),
         (
             vec!["sphere", "--row", "-o", row_exr.to_str().unwrap()],
-            vec!["row.exr", "row is PNG only"],
+            vec!["row.exr", "a row has no .exr"],
         ),
     ];
     assert_usage_errors_leave_dir_empty(dir.path(), cases);

@@ -302,7 +302,7 @@ fn bad_options_get_one_line_and_no_file() {
             ),
             (
                 vec!["render", "--mesh", m, "--row", "-o", s(&exr)],
-                vec!["row.exr", "row is PNG only"],
+                vec!["row.exr", "a row has no .exr"],
             ),
             (
                 vec!["render", "--mesh", m, "-t", "nope", "-o", o],

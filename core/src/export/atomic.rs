@@ -43,6 +43,7 @@ where
             "it is not a regular file (a FIFO, device or socket), and only files are written",
         )));
     }
+    refuse_unwritable(&target).map_err(io_err)?;
     let dir = match target.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
@@ -56,6 +57,23 @@ where
     let fresh = tmp.fresh.clone();
     set_permissions(&target, tmp.file(), fresh).map_err(io_err)?;
     tmp.persist(&target).map_err(io_err)
+}
+
+/// Refuses to replace a file this process may not write: the rename would go through (it
+/// needs only the folder's permission), but a file someone made read-only is one they meant
+/// to keep, as `cp` and editors treat it. Opening it for writing, without truncating, asks the
+/// system the same question they do (so a superuser may still replace it).
+fn refuse_unwritable(target: &Path) -> io::Result<()> {
+    if !target.is_file() {
+        return Ok(());
+    }
+    match std::fs::OpenOptions::new().write(true).open(target) {
+        Err(e) if e.kind() == io::ErrorKind::PermissionDenied => Err(io::Error::new(
+            io::ErrorKind::PermissionDenied,
+            "the file is read-only (permission denied), so it was left as it is",
+        )),
+        _ => Ok(()),
+    }
 }
 
 /// Refuses a path that is, or links through, a stream rather than a file: `/dev/stdout` and

@@ -4,10 +4,11 @@
 
 use super::Format;
 use super::sphere::{RowLayout, push_shading, row_description, technique_metadata};
+use crate::canvas::Canvas;
 use crate::mesh::channels::render_channels;
 use crate::mesh::render::{MeshAsset, MeshView, render_streamed, render_streamed_into};
 use crate::params::Params;
-use crate::raster::text::{HAlign, VAlign, draw_text};
+use crate::raster::text::{HAlign, VAlign};
 use crate::shading::preview::{BACKGROUND, Progress};
 use crate::shading::{Scene, srgb};
 use crate::technique_ref::TechniqueRef;
@@ -41,32 +42,32 @@ pub fn export_mesh(
         super::exr::write_exr_planes(path, size, planes, &meta)?;
         return Ok(t.id().to_owned());
     }
-    let (image, what) = match techniques {
+    let (canvas, what) = match techniques {
         [t] => (
-            render_streamed(asset, t, params, scene, view, progress),
+            Canvas::of_image(render_streamed(asset, t, params, scene, view, progress)),
             t.id().to_owned(),
         ),
         row => (
-            render_row(asset, row, params, (scene, view), progress),
+            draw_row(asset, row, params, (scene, view), progress),
             row_description(row),
         ),
     };
-    super::png::write_png(path, &image, &meta)?;
+    super::figure::write_figure(path, format, canvas, &meta)?;
     Ok(what)
 }
 
-/// The mesh export's format: `.png`, or `.exr` for one technique.
+/// The mesh export's format: `.png`, `.svg` or `.pdf`, or `.exr` for one technique.
 pub fn mesh_format(path: &Path, images: usize) -> Result<Format> {
     match (Format::from_path(path), images) {
-        (Ok(Format::Png), _) => Ok(Format::Png),
+        (Ok(f @ (Format::Png | Format::Svg | Format::Pdf)), _) => Ok(f),
         (Ok(Format::Exr), 1) => Ok(Format::Exr),
         (Ok(Format::Exr), _) => Err(Error::UnsupportedExtension {
             path: path.to_path_buf(),
-            allowed: ".png (a row is PNG only; .exr writes one technique)",
+            allowed: ".png, .svg or .pdf (a row has no .exr; .exr writes one technique)",
         }),
         _ => Err(Error::UnsupportedExtension {
             path: path.to_path_buf(),
-            allowed: ".png, or .exr for one technique",
+            allowed: ".png, .svg or .pdf, or .exr for one technique",
         }),
     }
 }
@@ -80,6 +81,17 @@ pub fn render_row(
     (scene, view): (&Scene, &MeshView),
     progress: Progress,
 ) -> RgbImage {
+    draw_row(asset, techniques, params, (scene, view), progress).into_image()
+}
+
+/// [`render_row`] as marks: the images as one, the labels and caption over it.
+pub fn draw_row(
+    asset: &MeshAsset,
+    techniques: &[TechniqueRef],
+    params: &Params,
+    (scene, view): (&Scene, &MeshView),
+    progress: Progress,
+) -> Canvas {
     let layout = RowLayout::new(scene.size, techniques.len() as u32, false);
     let bg = srgb::encode_u8(BACKGROUND);
     let caption_h = layout.top;
@@ -95,23 +107,18 @@ pub fn render_row(
         view,
         progress,
     );
+    let mut canvas = Canvas::of_image(img);
     for (t, &x0) in techniques.iter().zip(&lefts) {
-        layout.label(&mut img, &t.panel_label(), x0, layout.gap);
+        layout.label(&mut canvas, &t.panel_label(), x0, layout.gap);
     }
     let centre = (
         layout.width as f32 / 2.0,
         (layout.height + caption_h / 2) as f32 - layout.gap as f32 / 2.0,
     );
     let px = (scene.size as f32 / 14.0).clamp(11.0, 28.0);
-    draw_text(
-        &mut img,
-        &caption(asset, scene, view),
-        centre,
-        px,
-        (HAlign::Center, VAlign::Middle),
-        [200; 3],
-    );
-    img
+    let align = (HAlign::Center, VAlign::Middle);
+    canvas.text(&caption(asset, scene, view), centre, px, align, [200; 3]);
+    canvas
 }
 
 /// What the row shows beneath it: the mesh, its map and how its shadow rays start.

@@ -5,6 +5,7 @@
 pub mod atomic;
 pub mod csv;
 pub mod exr;
+pub mod figure;
 pub mod mesh;
 pub mod metadata;
 pub mod montage;
@@ -33,14 +34,27 @@ pub enum Format {
     Csv,
     /// 32-bit float values.
     Exr,
+    /// An annotated figure with vector text and lines, its images embedded.
+    Svg,
+    /// An annotated figure as a one-page PDF, its text in embedded fonts.
+    Pdf,
 }
 
 impl Format {
+    /// Every format, images before values, as menus list them.
+    pub const ALL: [Format; 5] = [
+        Format::Png,
+        Format::Svg,
+        Format::Pdf,
+        Format::Csv,
+        Format::Exr,
+    ];
+
     /// The allowed extensions of [`export_grid`], for messages.
     pub const GRID_EXTENSIONS: &'static str = ".png, .csv or .exr";
     /// The allowed extensions of [`export_montage`], for messages.
     pub const FIGURE_EXTENSIONS: &'static str =
-        ".png (the annotated figure) or .csv (a column per panel)";
+        ".png, .svg or .pdf (the annotated figure) or .csv (a column per panel)";
 
     /// The format a path's extension names (case-insensitive), or an error naming the path.
     pub fn from_path(path: &Path) -> Result<Self> {
@@ -52,6 +66,8 @@ impl Format {
             Some("png") => Ok(Format::Png),
             Some("csv") => Ok(Format::Csv),
             Some("exr") => Ok(Format::Exr),
+            Some("svg") => Ok(Format::Svg),
+            Some("pdf") => Ok(Format::Pdf),
             _ => Err(Error::UnsupportedExtension {
                 path: path.to_path_buf(),
                 allowed: Self::GRID_EXTENSIONS,
@@ -67,6 +83,8 @@ impl std::fmt::Display for Format {
             Format::Png => "PNG",
             Format::Csv => "CSV",
             Format::Exr => "EXR",
+            Format::Svg => "SVG",
+            Format::Pdf => "PDF",
         })
     }
 }
@@ -75,11 +93,11 @@ impl std::fmt::Display for Format {
 /// both (see [`export_montage`]).
 pub fn figure_format(path: &Path) -> Result<Format> {
     match Format::from_path(path) {
-        Ok(f @ (Format::Png | Format::Csv)) => Ok(f),
-        _ => Err(Error::UnsupportedExtension {
+        Ok(Format::Exr) | Err(_) => Err(Error::UnsupportedExtension {
             path: path.to_path_buf(),
             allowed: Format::FIGURE_EXTENSIONS,
         }),
+        Ok(f) => Ok(f),
     }
 }
 
@@ -104,21 +122,47 @@ pub fn export_grid(
     colormap: Colormap,
 ) -> Result<(Format, Clamped)> {
     let format = Format::from_path(path)?;
+    if matches!(format, Format::Svg | Format::Pdf) {
+        return Err(Error::UnsupportedExtension {
+            path: path.to_path_buf(),
+            allowed: ".png, .csv or .exr (an annotated figure, `figure`, may also be .svg or .pdf)",
+        });
+    }
     field.params.validate()?;
+    if format == Format::Png {
+        let lut = colormap.lut();
+        let meta = Metadata::for_field(field, size, Some(colormap));
+        let clamped = match field.rows(size) {
+            // A built-in: each band of the PNG evaluates and colours its own rows, on its own
+            // thread, as it filters and compresses them; no image is held.
+            Some(rows) => {
+                let dims = (size.width, size.height);
+                png::write_png_rows(path, dims, &meta, |j, rgb| {
+                    let mut values = vec![0.0; size.width as usize];
+                    rows.fill(j, &mut values);
+                    lut.colorize_into(&values, rgb);
+                })?;
+                Clamped::default()
+            }
+            None => {
+                let (image, clamped) = crate::pixels::rgb_image(field, size, lut);
+                png::write_png(path, &image, &meta)?;
+                clamped
+            }
+        };
+        return Ok((format, clamped));
+    }
     let (grid, clamped) = field.evaluate_counted(size);
     match format {
-        Format::Png => {
-            let meta = Metadata::for_field(field, size, Some(colormap));
-            png::write_png(path, &colormap.lut().colorize(&grid), &meta)?
-        }
         Format::Csv => csv::write_csv(path, &grid, field.quantity)?,
-        Format::Exr => exr::write_exr(path, &grid, &Metadata::for_field(field, size, None))?,
+        _ => exr::write_exr(path, &grid, &Metadata::for_field(field, size, None))?,
     }
     Ok((format, clamped))
 }
 
-/// Writes a montage as the extension says: `.png`, the annotated figure with the parameters in
-/// text chunks; `.csv`, a column per panel (and A − B), see [`Montage::columns`]. Atomic.
+/// Writes a montage as the extension says: `.png`, `.svg` or `.pdf`, the annotated figure with
+/// the parameters as readable text (see [`figure::write_figure`]); `.csv`, a column per panel
+/// (and A − B), see [`Montage::columns`]. Atomic.
 /// Returns per panel the cells a user expression needed clamped (see [`Montage::grids`]).
 pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
     let format = figure_format(path)?;
@@ -152,7 +196,7 @@ pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
     if montage.techniques == figure_1 && montage.difference.is_none() {
         meta.push("Title", "Deshmukh & Green 2020, Figure 1");
     }
-    let (image, clamped) = montage.render_counted();
-    png::write_png(path, &image, &meta)?;
+    let (canvas, clamped) = montage.draw_counted();
+    figure::write_figure(path, format, canvas, &meta)?;
     Ok(clamped)
 }

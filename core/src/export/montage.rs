@@ -3,15 +3,13 @@
 //! figure (A, B and A − B in a diverging map with its own colour bar). All have axis ticks in
 //! multiples of π, axis titles, a caption naming the parameters and a colour bar.
 
+use crate::canvas::Canvas;
 use crate::colormap::Colormap;
 use crate::expr::Clamped;
 use crate::field::Field;
 use crate::grid::{Grid, GridSize};
 use crate::params::{Params, Quantity};
-use crate::raster::text::{
-    HAlign, VAlign, draw_text, draw_text_vertical, fit, line_height, text_width, wrap,
-};
-use crate::raster::{frame, hline, vline};
+use crate::raster::text::{HAlign, VAlign, fit, line_height, text_width, wrap};
 use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
 use crate::ticks::{Tick, axis_ticks};
@@ -305,6 +303,13 @@ impl Montage {
     /// Draws the montage, and says per panel how many cells a user expression needed clamped
     /// into [0, 1] (none for a built-in).
     pub fn render_counted(&self) -> (RgbImage, Vec<Clamped>) {
+        let (canvas, clamped) = self.draw_counted();
+        (canvas.into_image(), clamped)
+    }
+
+    /// Lays the montage out as marks on a canvas, the one layout its PNG, SVG and PDF all
+    /// draw (see [`crate::canvas`]), with per panel the cells a user expression needed clamped.
+    pub fn draw_counted(&self) -> (Canvas, Vec<Clamped>) {
         let MontageGrids {
             panels: grids,
             clamped,
@@ -316,13 +321,12 @@ impl Montage {
             (l.n, l.f, l.pad, l.tick, l.lh, l.top, l.gap, l.bar_w);
         let left = l.left;
         let panels = self.techniques.len() as f32;
-        let mut img =
-            RgbImage::from_pixel(l.width.ceil() as u32, l.height.ceil() as u32, Rgb(WHITE));
+        let mut img = Canvas::new(l.width.ceil() as u32, l.height.ceil() as u32, WHITE);
 
         // Caption, top left, a line at a time.
         for (k, line) in l.caption.iter().enumerate() {
             let at = (left, pad + k as f32 * l.lh);
-            draw_text(&mut img, line, at, f, (HAlign::Left, VAlign::Top), MUTED);
+            img.text(line, at, f, (HAlign::Left, VAlign::Top), MUTED);
         }
 
         let lut = self.colormap.lut();
@@ -336,24 +340,17 @@ impl Montage {
                 x_title: titles_fit,
                 y_labels: p == 0,
             };
-            panel.draw(&mut img, &l, &lut.colorize(grid), (x0, top_px));
+            panel.draw(&mut img, &l, lut.colorize(grid), (x0, top_px));
             if p == 0 {
                 let cx = pad + lh / 2.0;
-                draw_text_vertical(&mut img, "y = ∠(Ns, ωi)", (cx, top_px + nf / 2.0), f, MUTED);
+                img.text_vertical("y = ∠(Ns, ωi)", (cx, top_px + nf / 2.0), f, MUTED);
             }
         }
 
         if !titles_fit {
             let row = panels * nf + (panels - 1.0) * gap;
             let at = (left + row / 2.0, top_px + nf + tick + 3.0 + lh);
-            draw_text(
-                &mut img,
-                X_TITLE,
-                at,
-                f,
-                (HAlign::Center, VAlign::Top),
-                MUTED,
-            );
+            img.text(X_TITLE, at, f, (HAlign::Center, VAlign::Top), MUTED);
         }
 
         // Shared colour bar: 1 at the top, 0 at the bottom.
@@ -387,7 +384,7 @@ impl Montage {
                 x_title: false,
                 y_labels: false,
             };
-            panel.draw(&mut img, &l, &heat, (x0, top_px));
+            panel.draw(&mut img, &l, heat, (x0, top_px));
             let dbx = (x0 + nf + gap).round() as i64;
             let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(|v| bar_label(v, m));
             colorbar(
@@ -413,43 +410,36 @@ struct Panel<'a> {
 }
 
 impl Panel<'_> {
-    fn draw(&self, img: &mut RgbImage, l: &Layout, heat: &RgbImage, (x0, y0): (f32, f32)) {
+    fn draw(&self, img: &mut Canvas, l: &Layout, heat: RgbImage, (x0, y0): (f32, f32)) {
         let (n, nf, f, tick) = (l.n as u32, l.n, l.f, l.tick);
-        image::imageops::replace(img, heat, x0 as i64, y0 as i64);
-        frame(img, x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
+        img.image(x0 as i64, y0 as i64, heat);
+        img.frame(x0 as i64 - 1, y0 as i64 - 1, n + 2, n + 2, INK);
         let above = (x0 + nf / 2.0, y0 - l.pad * 0.3);
         // A label wider than its panel and the gap beside it shrinks to fit, so that labels
         // never run into each other.
         let px = fit(self.label, l.fl, nf + l.gap * 0.8, 6.0);
-        draw_text(
-            img,
-            self.label,
-            above,
-            px,
-            (HAlign::Center, VAlign::Bottom),
-            INK,
-        );
+        img.text(self.label, above, px, (HAlign::Center, VAlign::Bottom), INK);
         let w = l.window;
         for t in &l.x_ticks {
             let along = ((t.value - w.x0) / w.width()) as f32;
             let u = (x0 + along * (nf - 1.0)).round() as i64;
-            vline(img, u, y0 as i64 + n as i64 + 1, tick as i64, INK);
+            img.vline(u, y0 as i64 + n as i64 + 1, tick as i64, INK);
             let half = text_width(&t.label, f) / 2.0;
             let centre = x0 + label_centre(u as f32 - x0, half, nf, f);
             let at = (centre, y0 + nf + tick + 3.0);
-            draw_text(img, &t.label, at, f, (HAlign::Center, VAlign::Top), INK);
+            img.text(&t.label, at, f, (HAlign::Center, VAlign::Top), INK);
         }
         if self.x_title {
             let at = (x0 + nf / 2.0, y0 + nf + tick + 3.0 + l.lh);
-            draw_text(img, X_TITLE, at, f, (HAlign::Center, VAlign::Top), MUTED);
+            img.text(X_TITLE, at, f, (HAlign::Center, VAlign::Top), MUTED);
         }
         for t in &l.y_ticks {
             let down = ((w.y1 - t.value) / w.height()) as f32;
             let v = (y0 + down * (nf - 1.0)).round() as i64;
-            hline(img, x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
+            img.hline(x0 as i64 - 1 - tick as i64, v, tick as i64, INK);
             if self.y_labels {
                 let at = (x0 - tick - 4.0, v as f32);
-                draw_text(img, &t.label, at, f, (HAlign::Right, VAlign::Middle), INK);
+                img.text(&t.label, at, f, (HAlign::Right, VAlign::Middle), INK);
             }
         }
     }
@@ -458,7 +448,7 @@ impl Panel<'_> {
 /// A vertical colour bar at (x, y): `color(t)` for t from 1 (top) to 0, with five labels from
 /// the bottom up and a title above.
 fn colorbar(
-    img: &mut RgbImage,
+    img: &mut Canvas,
     l: &Layout,
     (bx, by): (i64, i64),
     color: impl Fn(f32) -> [u8; 3],
@@ -467,13 +457,11 @@ fn colorbar(
 ) {
     let n = l.n as u32;
     let bar_w = l.bar_w as i64;
-    for r in 0..n {
-        let c = color(1.0 - r as f32 / (l.n - 1.0));
-        for c_x in 0..bar_w {
-            img.put_pixel((bx + c_x) as u32, by as u32 + r, Rgb(c));
-        }
-    }
-    frame(img, bx - 1, by - 1, bar_w as u32 + 2, n + 2, INK);
+    let bar = RgbImage::from_fn(bar_w as u32, n, |_, r| {
+        Rgb(color(1.0 - r as f32 / (l.n - 1.0)))
+    });
+    img.image(bx, by, bar);
+    img.frame(bx - 1, by - 1, bar_w as u32 + 2, n + 2, INK);
     // As the axes: see `labelled`.
     for (k, label) in labels.iter().enumerate() {
         if !labelled(k, n) {
@@ -481,10 +469,9 @@ fn colorbar(
         }
         let v = k as f32 / 4.0;
         let row = by + ((1.0 - v) * (l.n - 1.0)).round() as i64;
-        hline(img, bx + bar_w + 1, row, l.tick as i64, INK);
+        img.hline(bx + bar_w + 1, row, l.tick as i64, INK);
         let tx = (bx + bar_w + 1 + l.tick as i64 + 3) as f32;
-        draw_text(
-            img,
+        img.text(
             label,
             (tx, row as f32),
             l.f,
@@ -493,8 +480,7 @@ fn colorbar(
         );
     }
     let centre = bx as f32 + l.bar_w / 2.0;
-    draw_text(
-        img,
+    img.text(
         title,
         (centre, l.top - l.pad * 0.3),
         l.fl,

@@ -3,9 +3,9 @@
 //! with the framework per pixel ([`crate::shading::channels`]).
 
 use super::Format;
+use crate::canvas::Canvas;
 use crate::params::Params;
-use crate::raster;
-use crate::raster::text::{HAlign, VAlign, draw_text, line_height};
+use crate::raster::text::{HAlign, VAlign, line_height};
 use crate::shading::channels::render_channels;
 use crate::shading::close_up;
 pub use crate::shading::preview::no_progress;
@@ -71,20 +71,20 @@ pub fn export_sphere_with(
         super::exr::write_exr_planes(path, size, planes, &meta)?;
         return Ok(t.id().to_owned());
     }
-    let (image, what) = match techniques {
+    let (canvas, what) = match techniques {
         [t] => (
-            render_streamed(t, params, scene, progress),
+            Canvas::of_image(render_streamed(t, params, scene, progress)),
             t.id().to_owned(),
         ),
         row => {
             check_row_size(row.len(), scene.size, options.close_ups)?;
             (
-                render_row(row, params, scene, options.close_ups, progress),
+                draw_row(row, params, scene, options.close_ups, progress),
                 row_description(row),
             )
         }
     };
-    super::png::write_png(path, &image, &meta)?;
+    super::figure::write_figure(path, format, canvas, &meta)?;
     Ok(what)
 }
 
@@ -115,18 +115,19 @@ pub fn check_row_size(count: usize, size: u32, close_ups: bool) -> Result<()> {
     })
 }
 
-/// The sphere export's format: `.png`, or `.exr` for one sphere.
+/// The sphere export's format: `.png`, `.svg` or `.pdf` (the labels as vector text), or
+/// `.exr` for one sphere.
 pub fn sphere_format(path: &Path, spheres: usize) -> Result<Format> {
     match (Format::from_path(path), spheres) {
-        (Ok(Format::Png), _) => Ok(Format::Png),
+        (Ok(f @ (Format::Png | Format::Svg | Format::Pdf)), _) => Ok(f),
         (Ok(Format::Exr), 1) => Ok(Format::Exr),
         (Ok(Format::Exr), _) => Err(Error::UnsupportedExtension {
             path: path.to_path_buf(),
-            allowed: ".png (a row is PNG only; .exr writes one sphere)",
+            allowed: ".png, .svg or .pdf (a row has no .exr; .exr writes one sphere)",
         }),
         _ => Err(Error::UnsupportedExtension {
             path: path.to_path_buf(),
-            allowed: ".png, or .exr for one sphere",
+            allowed: ".png, .svg or .pdf, or .exr for one sphere",
         }),
     }
 }
@@ -201,6 +202,18 @@ pub fn render_row(
     close_ups: bool,
     progress: Progress,
 ) -> RgbImage {
+    draw_row(techniques, params, scene, close_ups, progress).into_image()
+}
+
+/// [`render_row`] as marks: the spheres and close-ups as one image, the labels, squares and
+/// caption over it (the one layout the row's PNG, SVG and PDF draw).
+pub fn draw_row(
+    techniques: &[TechniqueRef],
+    params: &Params,
+    scene: &Scene,
+    close_ups: bool,
+    progress: Progress,
+) -> Canvas {
     let layout = RowLayout::new(scene.size, techniques.len() as u32, close_ups);
     let bg = srgb::encode_u8(BACKGROUND);
     let mut img = RgbImage::from_pixel(layout.width, layout.height, Rgb([bg; 3]));
@@ -209,9 +222,6 @@ pub fn render_row(
     let span = span_pixels(scene.size, scene.spp);
     let lefts = layout.lefts();
     stream.draw(&mut img, (layout.top, &lefts), techniques, params, span);
-    for (t, &x0) in techniques.iter().zip(&lefts) {
-        layout.label(&mut img, &t.panel_label(), x0, layout.gap);
-    }
     if close_ups {
         let top = layout.close_up_top();
         close_up::draw_close_ups(
@@ -222,10 +232,16 @@ pub fn render_row(
             params,
             scene,
         );
+    }
+    let mut canvas = Canvas::of_image(img);
+    for (t, &x0) in techniques.iter().zip(&lefts) {
+        layout.label(&mut canvas, &t.panel_label(), x0, layout.gap);
+    }
+    if close_ups {
         let (x, y, side) = close_up::pixel_square(close_up::window(scene), scene.size);
         for &x0 in &lefts {
             let (x, y) = (i64::from(x0 + x), i64::from(layout.top + y));
-            raster::frame(&mut img, x, y, side, side, SQUARE);
+            canvas.frame(x, y, side, side, SQUARE);
         }
         let caption = match scene.surface.kind {
             crate::shading::SurfaceKind::Plane => format!(
@@ -241,16 +257,10 @@ pub fn render_row(
             layout.width as f32 / 2.0,
             (layout.top + scene.size + layout.gap) as f32 + layout.label_h as f32 / 2.0,
         );
-        draw_text(
-            &mut img,
-            &caption,
-            centre,
-            layout.px,
-            (HAlign::Center, VAlign::Middle),
-            [200; 3],
-        );
+        let align = (HAlign::Center, VAlign::Middle);
+        canvas.text(&caption, centre, layout.px, align, [200; 3]);
     }
-    img
+    canvas
 }
 
 /// The colour of the close-up squares on the spheres.
@@ -298,19 +308,13 @@ impl RowLayout {
     }
 
     /// A sphere's label, centred over it in the line starting at `y`.
-    pub(crate) fn label(&self, img: &mut RgbImage, text: &str, x0: u32, y: u32) {
+    pub(crate) fn label(&self, canvas: &mut Canvas, text: &str, x0: u32, y: u32) {
         let centre = (
             x0 as f32 + self.size as f32 / 2.0,
             y as f32 + self.label_h as f32 / 2.0,
         );
-        draw_text(
-            img,
-            text,
-            centre,
-            self.px,
-            (HAlign::Center, VAlign::Middle),
-            [230; 3],
-        );
+        let align = (HAlign::Center, VAlign::Middle);
+        canvas.text(text, centre, self.px, align, [230; 3]);
     }
 }
 
@@ -341,7 +345,7 @@ mod tests {
                 gap as f32 + label_h as f32 / 2.0,
             );
             let align = (HAlign::Center, VAlign::Middle);
-            draw_text(&mut img, &t.panel_label(), centre, px, align, [230; 3]);
+            crate::raster::text::draw_text(&mut img, &t.panel_label(), centre, px, align, [230; 3]);
         }
         img
     }

@@ -61,6 +61,76 @@ pub fn line_height(px: f32) -> f32 {
     fonts()[0].as_scaled(PxScale::from(px)).height()
 }
 
+/// The em size, in pixels, of font `font` (index into [`FONT_FILES`]) drawn at `px`: the raster
+/// scales each font so that its ascent − descent is `px` (ab_glyph's `PxScale`), so its em is
+/// smaller by that height's share of the em (Ubuntu Light: 1.121 em). What vector outputs give
+/// as the font size.
+pub fn em_px(font: usize, px: f32) -> f32 {
+    let f = &fonts()[font];
+    let height = f.ascent_unscaled() - f.descent_unscaled();
+    px * f.units_per_em().unwrap_or(1000.0) / height
+}
+
+/// The distance from a line box's top to its baseline at `px` pixels.
+pub fn ascent(px: f32) -> f32 {
+    fonts()[0].as_scaled(PxScale::from(px)).ascent()
+}
+
+/// The embedded fonts' names and files, in the order text falls back through them: the
+/// figures' text in vector outputs embeds these.
+pub const FONT_FILES: [(&str, &[u8]); 2] = [
+    ("Ubuntu-Light", epaint_default_fonts::UBUNTU_LIGHT),
+    ("Hack-Regular", epaint_default_fonts::HACK_REGULAR),
+];
+
+/// One glyph of a laid-out line.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlacedGlyph {
+    /// The font (index into [`FONT_FILES`]).
+    pub font: usize,
+    /// The glyph's id in that font.
+    pub id: u16,
+    /// The character it draws.
+    pub c: char,
+    /// Its pen position from the line's start, in pixels (kerning included).
+    pub x: f32,
+    /// Its advance width, in pixels.
+    pub advance: f32,
+}
+
+/// A line laid out as the raster draws it: each glyph's font, id and pen position at `px`.
+pub fn placed_glyphs(text: &str, px: f32) -> Vec<PlacedGlyph> {
+    let scale = PxScale::from(px);
+    let (glyphs, _) = layout(text, px);
+    glyphs
+        .into_iter()
+        .zip(text.chars())
+        .map(|((font, g), c)| PlacedGlyph {
+            font,
+            id: g.id.0,
+            c,
+            x: g.position.x,
+            advance: fonts()[font].as_scaled(scale).h_advance(g.id),
+        })
+        .collect()
+}
+
+/// A font's metrics in its own units: units per em, ascent, descent (negative), bounding box
+/// (x0, y0, x1, y1), and each glyph's advance.
+pub fn font_metrics(font: usize) -> (f32, f32, f32, [f32; 4]) {
+    let f = &fonts()[font];
+    let em = f.units_per_em().unwrap_or(1000.0);
+    // ab_glyph gives no global box; the em square, ascent to descent, bounds every glyph the
+    // figures use closely enough for a font descriptor (readers lay text out from the widths).
+    let (ascent, descent) = (f.ascent_unscaled(), f.descent_unscaled());
+    (em, ascent, descent, [0.0, descent, em, ascent])
+}
+
+/// A glyph's advance in its font's units.
+pub fn advance_units(font: usize, id: u16) -> f32 {
+    fonts()[font].h_advance_unscaled(GlyphId(id))
+}
+
 /// Lays out a single line: glyphs positioned from a baseline at y = ascent, x = 0.
 fn layout(text: &str, px: f32) -> (Vec<(usize, Glyph)>, f32) {
     let scale = PxScale::from(px);

@@ -33,6 +33,10 @@ fn snapshot(name: &str, app: ExplorerApp) {
     }
     h.run();
     h.state_mut().previews.last_shade = Duration::from_micros(2900);
+    // Reading a mesh takes as long as the machine makes it; the caption and status bar say so.
+    if let Some(mesh) = h.state_mut().meshes.loaded_mut() {
+        mesh.took = Duration::from_millis(40);
+    }
     // Real timings change from run to run; show fixed ones so the picture is reproducible.
     let panels = h.state().heatmaps.last.panels;
     h.state_mut().heatmaps.last = Timings {

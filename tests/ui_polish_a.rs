@@ -15,7 +15,7 @@ use terminator_explorer::app::user::UserSource;
 #[allow(dead_code)] // the shared helpers; this test uses some
 mod app_harness;
 
-use app_harness::{double_click_at, harness, text_of, type_expression};
+use app_harness::{double_click_at, harness, settle, text_of, type_expression};
 
 /// Seconds of input time a `Harness::step` advances (kittest's default).
 const STEP_DT: f64 = 0.25;
@@ -227,6 +227,7 @@ fn double_clicking_the_alpha_slider_resets_it() {
     app.settings.params.alpha = 0.4;
     app.settings.params.delta = 0.3;
     let mut h = harness(app);
+    settle(&mut h);
     let rail = h.get_by_role_and_label(Role::Slider, "α").rect();
     // Off the rail's centre, so that the click's own jump is not the default by chance.
     double_click_at(
@@ -255,12 +256,24 @@ fn double_clicking_the_number_box_resets_and_stops_editing() {
     let mut app = ExplorerApp::default();
     app.settings.params.alpha = 0.4;
     let mut h = harness(app);
-    let rail = h.get_by_role_and_label(Role::Slider, "α").rect();
-    // The number box sits just right of the rail.
-    let boxed = egui::pos2(rail.right() + 30.0, rail.center().y);
+    // The preview and the analysis land from worker threads; let them, so that no frame of
+    // the gesture below depends on when they do.
+    settle(&mut h);
+    let boxed = h
+        .get_by_role_and_label(Role::SpinButton, "α")
+        .rect()
+        .center();
     double_click_at(&mut h, boxed);
     let d = Params::default();
-    assert_eq!(h.state().settings.params.alpha, d.alpha);
+    let shown = h
+        .get_by_role_and_label(Role::SpinButton, "α")
+        .accesskit_node()
+        .value();
+    assert_eq!(
+        h.state().settings.params.alpha,
+        d.alpha,
+        "double-clicked at {boxed:?}; the box shows {shown:?}"
+    );
     assert!(nothing_focused(&h), "the number box is still being edited");
     // Leaving the (stale) edit does not bring the old value back.
     h.hover_at(AWAY);

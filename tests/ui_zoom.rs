@@ -2,11 +2,14 @@
 //! pointer, a drag pans, Home and a double-click show the whole square, and the view never
 //! leaves the square or narrows past 1e-5 rad.
 
+use egui::accesskit::Role;
 use egui::{Event, Key, Modifiers, MouseWheelUnit, Pos2, TouchPhase, vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use terminator_core::Window;
 use terminator_explorer::app::ExplorerApp;
+use terminator_explorer::app::axis_labels::AXIS_TITLE;
+use terminator_explorer::app::state::View;
 
 #[path = "app_harness/mod.rs"]
 #[allow(dead_code)] // the shared helpers; this test uses some
@@ -148,5 +151,67 @@ fn the_figure_panels_share_one_view() {
     for t in terminator_core::Technique::FIGURE_1 {
         let heatmap = h.state().heatmaps.get(t).expect("a panel");
         assert_eq!(heatmap.key.size().window, w, "{t}");
+    }
+}
+
+/// The heatmaps' plot areas: the unlabelled widgets with their x axis (its title and at most
+/// two lines of labels), as wide as they are, just below them, above the bottom panel's tabs
+/// (whose cross-section is a plot too).
+fn plot_areas(h: &Harness<'_, ExplorerApp>) -> Vec<egui::Rect> {
+    let tabs = h
+        .query_all_by_label("Cross-section")
+        .map(|n| n.rect().top())
+        .fold(f32::INFINITY, f32::min);
+    let unknown: Vec<egui::Rect> = h
+        .query_all_by(|n| n.raw_bounds().is_some() && n.role() == Role::Unknown)
+        .map(|n| n.rect())
+        .collect();
+    let near = |a: f32, b: f32| (a - b).abs() < 0.5;
+    unknown
+        .iter()
+        .filter(|r| r.bottom() < tabs)
+        .filter(|r| {
+            unknown.iter().any(|a| {
+                near(a.top(), r.bottom())
+                    && near(a.left(), r.left())
+                    && near(a.right(), r.right())
+                    && (AXIS_TITLE..AXIS_TITLE + 40.0).contains(&a.height())
+            })
+        })
+        .copied()
+        .collect()
+}
+
+/// Square panels as the talk draws them, in every view, at the whole square and at deep
+/// zooms (where the y labels widen the axis), in a small window and a large one.
+#[test]
+fn the_panels_are_square_at_every_zoom() {
+    let views = [(View::Single, 1), (View::Figure1, 5), (View::Compare, 3)];
+    let cases = views
+        .iter()
+        .flat_map(|&v| [([1360.0, 860.0], v, 0.0), ([1360.0, 860.0], v, 5e-6)])
+        .chain([([1920.0, 1080.0], (View::Figure1, 5), 5e-6)]);
+    for (size, (view, panels), half) in cases {
+        let mut app = ExplorerApp::default();
+        app.settings.view = view;
+        if half > 0.0 {
+            let (x, y) = (0.5, 0.9);
+            app.window = Window::new(x - half, x + half, y - half, y + half)
+                .expect("a window inside the square");
+        }
+        let mut h = Harness::builder()
+            .with_size(size)
+            .with_max_steps(app_harness::MAX_STEPS)
+            .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
+        h.run();
+        let areas = plot_areas(&h);
+        assert_eq!(areas.len(), panels, "{view:?} at {size:?}: {areas:?}");
+        for a in areas {
+            let (w, ht) = (a.width(), a.height());
+            assert!(
+                (w - ht).abs() <= 1.0 && w > 40.0,
+                "{view:?} at {size:?}, window ±{half}: a plot area {w}×{ht}"
+            );
+        }
     }
 }

@@ -7,16 +7,15 @@
 //! frame sets the plot's bounds to it. A texture is placed at the window it was evaluated for,
 //! so while a new one is on its way the last one shows stretched where it belongs.
 
+use super::axis_labels::{AxesRoom, label_extent, marks, tick_label};
 use super::navigation::{drag_radians, input_factor, panned, point_at, zoomed};
 use super::state::Settings;
 use egui::{Color32, Id, PointerButton, Ui, Vec2};
 use egui_plot::{
-    AxisHints, GridInput, GridMark, HLine, Line, LineStyle, Plot, PlotImage, PlotPoint, PlotPoints,
-    Points, VLine,
+    AxisHints, HLine, Line, LineStyle, Plot, PlotImage, PlotPoint, PlotPoints, Points, VLine,
 };
 use std::f32::consts::FRAC_PI_2;
 use terminator_core::techniques::dreamworks;
-use terminator_core::ticks::{axis_ticks, label};
 use terminator_core::{Point, Technique, TechniqueRef, Window};
 
 /// What the user did on a plot this frame.
@@ -119,8 +118,8 @@ pub struct HeatmapPlot<'a> {
     pub dimmed: bool,
     /// The window of the square the plot shows.
     pub window: Window,
-    /// Whether it draws its y axis (a Figure 1 panel after the first shares the first's).
-    pub y_axis: bool,
+    /// The room its axes take, and whether it draws a y axis.
+    pub axes: AxesRoom,
 }
 
 /// A texture with the window of the square it was evaluated for.
@@ -188,9 +187,11 @@ fn show_plot(
         region,
         dimmed,
         window,
-        y_axis,
+        axes: room,
     } = spec;
-    let plot = axes(Plot::new(id), size, link).show_axes([true, y_axis]);
+    let extent = label_extent(ui);
+    let plot =
+        axes(Plot::new(id), size, link, room, extent).show_axes([true, room.y_labels.is_some()]);
     let pinned = settings.pinned_point();
     let response = plot.show(ui, |plot_ui| {
         let frame = *plot_ui.transform().frame();
@@ -243,79 +244,42 @@ fn show_plot(
     }
 }
 
-/// The most labelled ticks an axis `length` points long takes, at least three: x labels are
-/// wider than they are tall, and every label is two lines when decimal.
-fn most_ticks(length: f64, per_label: f64) -> usize {
-    ((length / per_label).floor() as usize).clamp(3, 9)
-}
-
-/// The labelled ticks of an axis over [lo, hi] that is `length` points long, at least three:
-/// the core's ticks for the range (see [`terminator_core::ticks::axis_ticks`]) with their
-/// labels as the plot writes them (the degrees under the radians).
-pub fn axis_marks(lo: f64, hi: f64, length: f64, x: bool) -> Vec<(GridMark, String)> {
-    let per_label = if x { 72.0 } else { 48.0 };
-    // A step's count can jump past a small limit (1 to 2.5 × 10ᵏ): allow one or two more then,
-    // so that an axis never has fewer than three.
-    let most = most_ticks(length, per_label);
-    let ticks = (most..=most + 3)
-        .map(|m| axis_ticks(lo, hi, m))
-        .find(|t| t.len() >= 3)
-        .unwrap_or_else(|| axis_ticks(lo, hi, most));
-    ticks
-        .into_iter()
-        .map(|t| {
-            let mark = GridMark {
-                value: t.value,
-                step_size: t.step,
-            };
-            (mark, tick_label(mark))
-        })
-        .collect()
-}
-
-/// The height of the x axis's tick labels, points: two lines (a value over its degrees).
-pub const X_LABELS_HEIGHT: f32 = 36.0;
-/// The width of the y axis's tick labels, points: the widest two-line label of a deep zoom.
-pub const Y_LABELS_WIDTH: f32 = 72.0;
-
-/// A tick's label: with π, or in decimal radians over the angle in degrees (two lines, so three
-/// labels fit a narrow panel).
-fn tick_label(mark: GridMark) -> String {
-    label(mark.value, mark.step_size).replacen(" (", "\n(", 1)
-}
-
-/// Grid marks for an axis (see [`axis_marks`]).
-fn marks(input: GridInput, x: bool) -> Vec<GridMark> {
-    let (lo, hi) = input.bounds;
-    // egui_plot's base step is the value spanned by its least grid spacing, 8 points.
-    let length = (hi - lo).abs() / input.base_step_size.max(1e-300) * 8.0;
-    axis_marks(lo, hi, length, x)
-        .into_iter()
-        .map(|(m, _)| m)
-        .collect()
-}
-
 /// The plot's axes: π-labelled ticks over the framework square, linked to `link`'s group.
-fn axes(plot: Plot<'_>, size: Vec2, link: Option<egui::Id>) -> Plot<'_> {
+fn axes<'a>(
+    plot: Plot<'a>,
+    size: Vec2,
+    link: Option<egui::Id>,
+    room: AxesRoom,
+    extent: impl Fn(&str) -> Vec2 + Clone + 'static,
+) -> Plot<'a> {
+    let x_extent = extent.clone();
+    // The axes' least thickness holds their labels and titles: exactly the room the view
+    // laid out, so that the plot area has the size it planned.
+    let room = room.size();
+    // egui_plot hides and fades labels closer than its label spacing; `axis_marks` has already
+    // kept only labels that are their own size apart.
+    let spacing = egui::Rangef::new(1.0, 2.0);
     let mut plot = plot
         .width(size.x)
         .height(size.y)
-        // Labels two lines tall on x and a fixed width on y, so the plot area keeps its size
-        // (and its square) from π/8 to 0.500123 (28.6550°).
+        // Labels two lines tall on x and the view's width on y, so the plot area keeps the
+        // size (and the square) the view laid out.
         .custom_x_axes(vec![
             AxisHints::new_x()
                 .label("x = ∠(Ns, Ng)")
                 .formatter(|m, _| tick_label(m))
-                .min_thickness(X_LABELS_HEIGHT)
-                // egui_plot hides labels closer than 60 points by default; these are short
-                // and a narrow Figure 1 panel has three 60 points apart.
-                .label_spacing(egui::Rangef::new(24.0, 40.0)),
+                .min_thickness(room.y)
+                .label_spacing(spacing),
         ])
-        .y_axis_label("y = ∠(Ns, ωi)")
-        .x_grid_spacer(|input| marks(input, true))
-        .y_grid_spacer(|input| marks(input, false))
-        .y_axis_formatter(|m, _| tick_label(m))
-        .y_axis_min_width(Y_LABELS_WIDTH)
+        .custom_y_axes(vec![
+            AxisHints::new_y()
+                .label("y = ∠(Ns, ωi)")
+                .formatter(|m, _| tick_label(m))
+                .min_thickness(room.x)
+                .label_spacing(spacing),
+        ])
+        .x_grid_spacer(move |input| marks(input, true, &x_extent))
+        .y_grid_spacer(move |input| marks(input, false, &extent))
         .default_x_bounds(0.0, FRAC_PI_2 as f64)
         .default_y_bounds(-FRAC_PI_2 as f64, FRAC_PI_2 as f64)
         .allow_zoom(false)
@@ -427,43 +391,6 @@ mod tests {
         PlotEvents {
             clicked: Some(Point::new(x, 0.0)),
             ..PlotEvents::default()
-        }
-    }
-
-    /// Ticks at every zoom, from the whole square to the narrowest window: at least three on
-    /// each axis, inside the range, in order, each label its own.
-    #[test]
-    fn every_zoom_has_three_labelled_ticks_an_axis() {
-        let mut w = Window::FULL;
-        let mut levels = Vec::new();
-        for k in 0..40 {
-            if k % 8 == 0 {
-                levels.push(w);
-            }
-            w = crate::app::navigation::zoomed(w, [0.61, 0.9], 0.5);
-        }
-        levels.push(w);
-        assert!(levels.len() >= 5 && (w.width() - Window::MIN_SPAN).abs() < 1e-12);
-        for w in levels {
-            for (lo, hi, x) in [(w.x0, w.x1, true), (w.y0, w.y1, false)] {
-                for length in [180.0, 400.0, 900.0] {
-                    let marks = axis_marks(lo, hi, length, x);
-                    assert!(marks.len() >= 3, "{lo}..{hi} over {length}: {marks:?}");
-                    let labels: Vec<&String> = marks.iter().map(|(_, l)| l).collect();
-                    for (i, (m, l)) in marks.iter().enumerate() {
-                        assert!((lo..=hi).contains(&m.value), "{l} outside {lo}..{hi}");
-                        assert!(!labels[i + 1..].contains(&l), "{l} twice in {labels:?}");
-                        assert!(m.step_size > 0.0);
-                    }
-                    // Coarse: multiples of π; deep: decimals with degrees.
-                    if w.is_full() {
-                        assert!(labels.iter().any(|l| l.contains('π')), "{labels:?}");
-                    }
-                    if w.width() < 1e-3 {
-                        assert!(labels.iter().all(|l| l.contains('°')), "{labels:?}");
-                    }
-                }
-            }
         }
     }
 

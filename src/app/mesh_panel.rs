@@ -102,6 +102,11 @@ impl MeshPanel {
         self.loaded.as_ref()
     }
 
+    /// The loaded mesh, to change (a snapshot test fixes its read time).
+    pub fn loaded_mut(&mut self) -> Option<&mut LoadedMesh> {
+        self.loaded.as_mut()
+    }
+
     /// The loaded mesh's asset, if any.
     pub fn asset(&self) -> Option<Arc<MeshAsset>> {
         self.loaded.as_ref().map(|l| l.asset.clone())

@@ -2,6 +2,7 @@
 //! cross-section below them, and a status bar with the cost of the last refresh.
 
 pub mod analysis;
+pub mod axis_labels;
 pub mod bottom_panel;
 pub mod changes_table;
 pub mod commands;

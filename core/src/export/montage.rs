@@ -220,8 +220,13 @@ impl Montage {
         let mut parts: Vec<String> = Vec::new();
         for t in self.shown() {
             let part = match t {
-                TechniqueRef::User(u) if !u.technique.params.is_empty() => {
-                    Some(format!("{}: {}", u.technique.name, u.values_summary()))
+                TechniqueRef::User(u) => {
+                    let expr = caption_expr(&u.technique.expr);
+                    let mut part = format!("{}: G = {expr}", u.technique.name);
+                    if !u.technique.params.is_empty() {
+                        part += &format!(" with {}", u.values_summary());
+                    }
+                    Some(part)
                 }
                 t if t.uses().offset => Some(format!("shading offset s = {}", trim(p.offset))),
                 _ => None,
@@ -490,6 +495,22 @@ fn colorbar(
 }
 
 /// A number without trailing zeros, at most 4 decimals.
+/// The longest expression a caption writes out whole, characters; a longer one is cut there
+/// with an ellipsis (the figure's metadata holds it whole).
+const CAPTION_EXPR_CHARS: usize = 80;
+
+/// A user technique's expression as a caption writes it: on one line, its runs of white space
+/// one space each, cut at [`CAPTION_EXPR_CHARS`].
+fn caption_expr(expr: &str) -> String {
+    let one_line = expr.split_whitespace().collect::<Vec<_>>().join(" ");
+    if one_line.chars().count() <= CAPTION_EXPR_CHARS {
+        one_line
+    } else {
+        let cut: String = one_line.chars().take(CAPTION_EXPR_CHARS - 1).collect();
+        format!("{}…", cut.trim_end())
+    }
+}
+
 /// A window corner for the caption: at most 8 significant digits (enough for any window a
 /// figure can show), a typographic minus sign.
 fn short(v: f64) -> String {
@@ -743,13 +764,51 @@ mod tests {
         )
         .unwrap();
         let c = m.caption();
-        assert_eq!(c.matches("mine: k=2").count(), 1, "{c}");
+        let part = "mine: G = ng_wi * k with k=2";
+        assert_eq!(c.matches(part).count(), 1, "{c}");
         assert_eq!(c.matches("shading offset s = 0.5").count(), 1, "{c}");
-        assert!(
-            c.find("mine: k=2") < c.find("shading offset"),
-            "panel order: {c}"
-        );
+        assert!(c.find(part) < c.find("shading offset"), "panel order: {c}");
         assert_eq!(m.users().len(), 1);
+    }
+
+    /// A user technique's caption writes its expression, on one line and cut when long, so
+    /// that the figure says what it plots.
+    #[test]
+    fn caption_writes_a_user_expression() {
+        let t = crate::UserTechnique::new("--expr", "max(ng_wi,\n   0) ^ 2", vec![], "").unwrap();
+        let m = Montage::single(
+            crate::UserRef::new(t),
+            Params::default(),
+            Quantity::G,
+            Colormap::Viridis,
+            64,
+        )
+        .unwrap();
+        assert!(
+            m.caption().contains("--expr: G = max(ng_wi, 0) ^ 2"),
+            "{}",
+            m.caption()
+        );
+        let long = format!("ng_wi{}", " + 0 * ng_wi".repeat(20));
+        let t = crate::UserTechnique::new("long", &long, vec![], "").unwrap();
+        let m = Montage::single(
+            crate::UserRef::new(t),
+            Params::default(),
+            Quantity::G,
+            Colormap::Viridis,
+            64,
+        )
+        .unwrap();
+        let c = m.caption();
+        let part = c
+            .split(CAPTION_SEPARATOR)
+            .find(|p| p.starts_with("long"))
+            .unwrap();
+        assert!(part.ends_with('…'), "{part}");
+        assert!(
+            part.chars().count() <= "long: G = ".len() + CAPTION_EXPR_CHARS,
+            "{part}"
+        );
     }
 
     #[test]

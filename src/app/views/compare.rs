@@ -15,7 +15,9 @@ impl CompareView {
         let avail = ui.available_size();
         let s = v.settings;
         let w = ((avail.x - 2.0 * ViewInputs::LEGEND_W) / 3.0 - 6.0).max(60.0);
-        let size = super::fit(vec2(w, (avail.y - 24.0).max(100.0)), s.true_angle, v.window);
+        let room = vec2(w, (avail.y - 24.0).max(100.0));
+        let axes = super::axes_room(ui, v.window, room);
+        let size = super::fit(room, s.true_angle, v.window, axes);
         let w = size.x;
         let link = Id::new("compare-link");
         let (a, b) = (s.technique, s.compare_with);
@@ -29,7 +31,7 @@ impl CompareView {
                     let label = format!("{} {}", ["A", "B"][k], t.panel_label());
                     let id = format!("compare-{k}");
                     let plot = (id.as_str(), t, v.texture(tid));
-                    events = events.merge(v.plot(ui, label, plot, size, Some(link), true));
+                    events = events.merge(v.plot(ui, label, plot, size, Some(link), axes));
                 });
             }
             v.legend.ui(ui, s.colormap, s.quantity, size.y);
@@ -43,7 +45,7 @@ impl CompareView {
                 let plot = ("compare-difference", ra.clone(), texture);
                 // The lit pixels belong to the techniques' panels, not the difference.
                 let lit = v.lit.take();
-                events = events.merge(v.plot(ui, label, plot, size, Some(link), true));
+                events = events.merge(v.plot(ui, label, plot, size, Some(link), axes));
                 v.lit = lit;
             });
             let m = v.heatmaps.difference().map_or(1.0, |d| d.range);

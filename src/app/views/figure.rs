@@ -1,7 +1,7 @@
 //! The Figure 1 view: the talk's panels (a)–(e) with linked axes, then (f)… and the user's
 //! techniques on a second row, and one colour legend.
 
-use super::{AXES, ViewInputs};
+use super::ViewInputs;
 use crate::app::heatmap::PlotEvents;
 use egui::{Id, Ui, vec2};
 use terminator_core::Technique;
@@ -25,11 +25,16 @@ impl FigureView {
         // One plot area for every panel, square (or at true angles): the first column also
         // holds the y axis, which the others share.
         let aspect = super::aspect(s.true_angle, v.window);
-        let room_w = (avail.x - ViewInputs::LEGEND_W - AXES.x) / per_row as f32 - GAP;
-        let room_h = (avail.y - 24.0 * rows as f32) / rows as f32 - 4.0 - AXES.y;
+        let room_h = (avail.y - 24.0 * rows as f32) / rows as f32 - 4.0;
+        let room_w = (avail.x - ViewInputs::LEGEND_W) / per_row as f32 - GAP;
+        // The labels' room for the largest a panel can be.
+        let room = super::axes_room(ui, v.window, vec2(room_w, room_h));
+        let axes = room.size();
+        let room_h = room_h - axes.y;
+        let room_w = (avail.x - ViewInputs::LEGEND_W - axes.x) / per_row as f32 - GAP;
         let side = room_w.min(room_h / aspect).max(40.0);
         let area = vec2(side, side * aspect);
-        let h_each = area.y + AXES.y;
+        let h_each = area.y + axes.y;
         let link = Id::new("figure-1-link");
         let mut events = PlotEvents::default();
         ui.horizontal_top(|ui| {
@@ -40,7 +45,7 @@ impl FigureView {
                             let t = s.resolve(tid);
                             let first = k == 0;
                             let size = if first {
-                                area + AXES
+                                area + axes
                             } else {
                                 // Room for the edge labels of both panels between them.
                                 ui.add_space(GAP);
@@ -51,7 +56,8 @@ impl FigureView {
                                 let id = format!("heatmap-{}", tid.key());
                                 let label = t.panel_label();
                                 let plot = (id.as_str(), t, v.texture(tid));
-                                let e = v.plot(ui, label, plot, size, Some(link), first);
+                                let axes = if first { room } else { room.without_y() };
+                                let e = v.plot(ui, label, plot, size, Some(link), axes);
                                 events = events.merge(e);
                             });
                         }

@@ -6,6 +6,7 @@ pub mod compare;
 pub mod figure;
 pub mod single;
 
+use super::axis_labels::{AxesRoom, label_extent};
 use super::heatmap::{HeatmapPlot, LitPixels, PlotEvents, Shown};
 use super::legend::Legend;
 use super::state::Settings;
@@ -38,12 +39,10 @@ pub struct ViewInputs<'a> {
     pub region: Option<&'a [[f32; 2]]>,
 }
 
-/// Room a heatmap's axes take around its plot area, points: the y axis's labels and title on
-/// the left, the x axis's two-line labels and title below.
-pub const AXES: Vec2 = Vec2::new(
-    super::heatmap::Y_LABELS_WIDTH + 26.0,
-    super::heatmap::X_LABELS_HEIGHT + 26.0,
-);
+/// The room the axes of a heatmap showing `window` take, on a plot area at most `area`.
+pub fn axes_room(ui: &Ui, window: Window, area: Vec2) -> AxesRoom {
+    AxesRoom::for_window(window, area, &label_extent(ui))
+}
 
 /// A plot area's height over its width: 1 for the talk's square panels, or with `true_angle`
 /// the window's own (x and y to one scale).
@@ -58,11 +57,12 @@ pub fn aspect(true_angle: bool, window: Window) -> f32 {
 /// The size of a heatmap widget that fits `room`: its plot area square, as the talk draws
 /// Figure 1, or with `true_angle` as tall for its width as the window it shows (x and y to one
 /// scale), as large as fits.
-pub fn fit(room: Vec2, true_angle: bool, window: Window) -> Vec2 {
+pub fn fit(room: Vec2, true_angle: bool, window: Window, axes: AxesRoom) -> Vec2 {
     let aspect = aspect(true_angle, window);
-    let area = (room - AXES).max(Vec2::splat(40.0));
+    let axes = axes.size();
+    let area = (room - axes).max(Vec2::splat(40.0));
     let w = area.x.min(area.y / aspect);
-    Vec2::new(w, w * aspect) + AXES
+    Vec2::new(w, w * aspect) + axes
 }
 
 impl ViewInputs<'_> {
@@ -78,7 +78,7 @@ impl ViewInputs<'_> {
         (id, technique, texture): (&str, TechniqueRef, Option<Shown>),
         size: Vec2,
         link: Option<Id>,
-        y_axis: bool,
+        axes: AxesRoom,
     ) -> PlotEvents {
         // Under a renderer, a built-in it does not ship keeps the paper's formula: greyed, and
         // its label says so.
@@ -107,7 +107,7 @@ impl ViewInputs<'_> {
             lit: self.lit,
             region: self.region,
             window: self.window,
-            y_axis,
+            axes,
         };
         plot.show(ui, texture, self.settings, self.cursor)
     }

@@ -19,13 +19,15 @@ impl SingleView {
             (avail.x - ViewInputs::LEGEND_W).max(100.0),
             (avail.y - 24.0).max(100.0),
         );
-        let size = super::fit(room, s.true_angle, v.window);
+        // The labels' room for the largest the plot can be.
+        let axes = super::axes_room(ui, v.window, room);
+        let size = super::fit(room, s.true_angle, v.window, axes);
         let mut events = PlotEvents::default();
         ui.horizontal_top(|ui| {
             ui.vertical(|ui| {
                 let label = format!("{} — {}", t.panel_label(), t.name());
                 let texture = v.texture(id);
-                events = v.plot(ui, label, ("heatmap-single", t, texture), size, None, true);
+                events = v.plot(ui, label, ("heatmap-single", t, texture), size, None, axes);
             });
             v.legend.ui(ui, s.colormap, s.quantity, size.y);
         });

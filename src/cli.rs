@@ -10,6 +10,7 @@ use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod claims;
 mod eval;
 mod map_args;
 mod output;
@@ -453,9 +454,13 @@ pub struct MetricsArgs {
     /// Grid cells per side, 1 to 8192.
     #[arg(long, value_name = "N", default_value_t = 512, value_parser = parse_grid_side)]
     pub size: u32,
-    /// Print a JSON array instead of a table.
+    /// Print a JSON array instead of a table (with --claims, a JSON object).
     #[arg(long)]
     pub json: bool,
+    /// Check the talk's claims instead (each a metric against a threshold, ✓ or ✗, with the
+    /// number): Chiang spares the Ng side, DreamWorks leaves light away from the horizon alone, …
+    #[arg(long, conflicts_with_all = ["technique", "expr", "technique_file"])]
+    pub claims: bool,
     /// α, δ, presets and the published options.
     #[command(flatten)]
     pub params: ParamArgs,
@@ -1021,6 +1026,11 @@ fn with_progress<T>(
 fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
     let user = a.user.user()?;
     let params = a.params.params()?;
+    if a.claims {
+        metrics::validate_guard(a.guard)?;
+        let size = GridSize::square(a.size)?;
+        return output::say(&claims::claims_report(&params, size, a.guard, a.json));
+    }
     let techniques: Vec<TechniqueRef> = if a.technique.trim().eq_ignore_ascii_case("all") {
         panels_for(&params, true, user.as_ref())
     } else {

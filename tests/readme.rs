@@ -1,5 +1,5 @@
-//! The README's samples are the program's: the `metrics` output it shows is what `metrics`
-//! prints, and every command of its example blocks runs (at a small size, so the test stays
+//! The README's samples are the program's: the `metrics` and `metrics --claims` output it
+//! shows is what they print, and every command of its example blocks runs (at a small size, so the test stays
 //! quick) and succeeds.
 
 // Test helpers unwrap: a panic here is the failure report.
@@ -38,6 +38,21 @@ fn the_metrics_sample_is_what_metrics_prints() {
     assert_eq!(
         shown, printed,
         "update the README's metrics sample to this output"
+    );
+}
+
+#[test]
+fn the_claims_sample_is_what_metrics_claims_prints() {
+    let shown = block_after(
+        &readme(),
+        "`terminator-explorer metrics --claims --alpha 0.45`",
+    );
+    let o = run(&["metrics", "--claims", "--alpha", "0.45"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let printed = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(
+        shown, printed,
+        "update the README's claims sample to this output"
     );
 }
 

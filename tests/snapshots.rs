@@ -102,6 +102,16 @@ fn compare_view_with_metrics() {
 }
 
 #[test]
+fn claims_tab_with_a_wide_band() {
+    let mut app = ExplorerApp::default();
+    app.settings.view = View::Figure1;
+    app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Claims;
+    // Past the 0.25 rad guard band: DreamWorks' band dims light away from the horizon.
+    app.settings.params.alpha = 0.45;
+    snapshot("app-claims", app);
+}
+
+#[test]
 fn framework_panel() {
     let mut app = ExplorerApp::default();
     app.settings.view = View::Figure1;

@@ -227,7 +227,6 @@ fn double_clicking_the_alpha_slider_resets_it() {
     app.settings.params.alpha = 0.4;
     app.settings.params.delta = 0.3;
     let mut h = harness(app);
-    settle(&mut h);
     let rail = h.get_by_role_and_label(Role::Slider, "α").rect();
     // Off the rail's centre, so that the click's own jump is not the default by chance.
     double_click_at(

@@ -64,6 +64,8 @@ pub mod pixels;
 // Metrics over grids, and meshes.
 pub mod mesh;
 pub mod metrics;
+// The talk's claims, checked with the metrics.
+pub mod claims;
 // Files: images, CSV, EXR, figures.
 pub mod export;
 

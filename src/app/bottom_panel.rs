@@ -1,5 +1,5 @@
 //! The panel under the heatmaps: a tab bar and the tab it selects. Each tab is its own panel
-//! (cross-section, sphere row, metrics, Figure 2, Expression); this struct picks one and says
+//! (cross-section, sphere row, metrics, claims, Figure 2, Expression); this struct picks one and says
 //! what it reported back to the frame (a sphere pixel under the pointer, a metric's region).
 //!
 //! The panel is one height whatever the tab shows: [`DEFAULT_HEIGHT`] until the user drags its
@@ -12,7 +12,7 @@ use super::state::Section;
 use super::state::{BottomTab, Settings};
 use super::textures::Heatmaps;
 use super::user_panel::Editor;
-use super::{cross_section, framework_panel};
+use super::{claims_panel, cross_section, framework_panel};
 use egui::{ScrollArea, Ui};
 use std::f32::consts::FRAC_PI_4;
 use terminator_core::Point;
@@ -149,6 +149,21 @@ impl Tab for MetricsTab {
     }
 }
 
+/// The talk's claims, checked (see [`claims_panel::claims_ui`]).
+pub struct ClaimsTab;
+
+impl Tab for ClaimsTab {
+    fn ui(
+        &mut self,
+        ui: &mut Ui,
+        settings: &mut Settings,
+        t: &mut TabInputs,
+        events: &mut TabEvents,
+    ) {
+        events.region = claims_panel::claims_ui(ui, settings, t.metrics);
+    }
+}
+
 /// The Figure 2 tab (see [`framework_panel::framework_ui`]).
 pub struct FrameworkTab;
 
@@ -174,6 +189,7 @@ pub struct BottomPanel {
     cross_section: CrossSectionTab,
     sphere_row: SphereRowTab,
     metrics: MetricsTab,
+    claims: ClaimsTab,
     framework: FrameworkTab,
     expression: ExpressionTab,
 }
@@ -184,6 +200,7 @@ impl Default for BottomPanel {
             cross_section: CrossSectionTab,
             sphere_row: SphereRowTab,
             metrics: MetricsTab,
+            claims: ClaimsTab,
             framework: FrameworkTab,
             expression: ExpressionTab,
         }
@@ -217,6 +234,7 @@ impl BottomPanel {
             BottomTab::CrossSection => &mut self.cross_section,
             BottomTab::SphereRow => &mut self.sphere_row,
             BottomTab::Metrics => &mut self.metrics,
+            BottomTab::Claims => &mut self.claims,
             BottomTab::Framework => &mut self.framework,
             BottomTab::Expression => &mut self.expression,
         }

@@ -63,6 +63,8 @@ pub enum BottomTab {
     SphereRow,
     /// The metrics table.
     Metrics,
+    /// The talk's claims, checked.
+    Claims,
     /// The talk's Figure 2 for the point under the cursor.
     Framework,
     /// The editor of user-defined techniques.
@@ -71,10 +73,11 @@ pub enum BottomTab {
 
 impl BottomTab {
     /// Every tab, in tab-bar order.
-    pub const ALL: [BottomTab; 5] = [
+    pub const ALL: [BottomTab; 6] = [
         BottomTab::CrossSection,
         BottomTab::SphereRow,
         BottomTab::Metrics,
+        BottomTab::Claims,
         BottomTab::Framework,
         BottomTab::Expression,
     ];
@@ -85,6 +88,7 @@ impl BottomTab {
             BottomTab::CrossSection => "Cross-section",
             BottomTab::SphereRow => "Spheres (a)–(e)",
             BottomTab::Metrics => "Metrics",
+            BottomTab::Claims => "Claims",
             BottomTab::Framework => "Framework (Figure 2)",
             BottomTab::Expression => "Expression",
         }

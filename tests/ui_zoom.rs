@@ -215,3 +215,25 @@ fn the_panels_are_square_at_every_zoom() {
         }
     }
 }
+
+/// A deep zoom across the horizon draws what a whole-square view draws, give or take: the
+/// dashed horizon and the dotted DreamWorks curve are cut to the window in view, not dashed
+/// along their whole length on screen (ten million dashes at 1e-5 rad).
+#[test]
+fn a_deep_zoom_draws_no_more_than_the_whole_square() {
+    let shapes = |window: Window| {
+        let mut app = ExplorerApp::default();
+        app.window = window;
+        let mut h = harness(app);
+        h.step();
+        h.output().shapes.len()
+    };
+    let (x, half) = (0.9, 5e-6);
+    let y = std::f64::consts::FRAC_PI_2 - x;
+    let deep = Window::new(x - half, x + half, y - half, y + half).expect("a window");
+    let (whole, zoomed) = (shapes(Window::FULL), shapes(deep));
+    assert!(
+        zoomed < 2 * whole + 500,
+        "{zoomed} shapes at 1e-5 rad, {whole} at the whole square"
+    );
+}

@@ -116,11 +116,14 @@ pub fn pi_label(value: f64, den: u64) -> String {
 
 /// A decimal tick: as many digits as the step needs, then the angle in degrees.
 fn decimal_label(value: f64, step: f64) -> String {
-    // The fewest digits that write every multiple of the step (2.5 × 10ᵏ needs one more).
+    // The fewest digits that write every multiple of the step (2.5 × 10ᵏ needs one more): the
+    // step in units of the last digit is a whole number of them, to a part in a million of
+    // itself (a step a rounding below 10⁻⁶ still needs its six digits).
     let digits = (0..=20)
         .find(|&d| {
             let scaled = step * 10f64.powi(d);
-            (scaled - scaled.round()).abs() < 1e-6 * scaled.max(1.0)
+            let whole = scaled.round();
+            whole >= 1.0 && (scaled - whole).abs() < 1e-6 * scaled
         })
         .unwrap_or(20) as usize;
     let degrees = value.to_degrees();
@@ -142,6 +145,24 @@ mod tests {
 
     fn labels(t: &[Tick]) -> Vec<&str> {
         t.iter().map(|t| t.label.as_str()).collect()
+    }
+
+    /// A step a rounding off a power of ten, as a window's width divided up gives, needs the
+    /// digits of that power: never none (the status bar once read "x 1 (52°) to 1 (52°)").
+    #[test]
+    fn a_step_a_rounding_below_a_power_of_ten_keeps_its_digits() {
+        for (step, digits) in [
+            (1e-6, 6),
+            (1e-6 * (1.0 - 1e-12), 6),
+            (1e-6 * (1.0 + 1e-12), 6),
+            (2.5e-7, 8),
+            (0.1 * (1.0 - 1e-13), 1),
+        ] {
+            let l = label(0.901_234_567_8, step);
+            let value = l.split(' ').next().unwrap_or_default();
+            let got = value.split('.').nth(1).map_or(0, str::len);
+            assert_eq!(got, digits, "{l} at step {step:e}");
+        }
     }
 
     #[test]

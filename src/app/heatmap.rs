@@ -8,6 +8,7 @@
 //! so while a new one is on its way the last one shows stretched where it belongs.
 
 use super::axis_labels::{AxesRoom, label_extent, marks, tick_label};
+use super::clip::clip_polyline;
 use super::navigation::{drag_radians, input_factor, panned, point_at, zoomed};
 use super::state::Settings;
 use egui::{Color32, Id, PointerButton, Ui, Vec2};
@@ -79,12 +80,15 @@ impl Pinning {
 }
 
 /// Where G reaches 1 for `dreamworks`: y = acos(d(x)) − x, sampled across x.
-pub fn full_curve(settings: &Settings) -> Vec<[f64; 2]> {
+pub fn full_curve(settings: &Settings, window: Window) -> Vec<[f64; 2]> {
+    // Sampled across the window in view, so that a deep zoom sees the curve, not a chord.
+    let (x0, x1) = super::clip::x_range(window, 0.0, f64::from(FRAC_PI_2));
     (0..=128)
         .map(|k| {
-            let x = k as f32 / 128.0 * FRAC_PI_2;
-            let d = dreamworks::threshold(x.cos(), &settings.params).clamp(0.0, 1.0);
-            [x as f64, (d.acos() - x) as f64]
+            let x = x0 + (x1 - x0) * f64::from(k) / 128.0;
+            let d =
+                f64::from(dreamworks::threshold(x.cos() as f32, &settings.params).clamp(0.0, 1.0));
+            [x, d.acos() - x]
         })
         .collect()
 }
@@ -216,6 +220,7 @@ fn show_plot(
             lit,
             marker,
             pinned,
+            window: next,
         };
         marks.draw(plot_ui);
         let pointer = plot_ui
@@ -307,6 +312,8 @@ struct Marks<'a> {
     lit: Option<LitPixels<'a>>,
     marker: Option<Point>,
     pinned: Option<Point>,
+    /// The window in view: the overlay lines are cut to it (see [`super::clip`]).
+    window: Window,
 }
 
 impl Marks<'_> {
@@ -324,24 +331,25 @@ impl Marks<'_> {
             ));
         }
         if overlays.horizon {
-            let pts = PlotPoints::from(vec![[0.0, FRAC_PI_2 as f64], [FRAC_PI_2 as f64, 0.0]]);
-            plot_ui.line(
-                Line::new("horizon x + y = π/2", pts)
-                    .color(Color32::WHITE)
-                    .style(LineStyle::dashed_loose())
-                    .width(1.5),
-            );
+            let ends = [[0.0, FRAC_PI_2 as f64], [FRAC_PI_2 as f64, 0.0]];
+            for piece in clip_polyline(&ends, self.window) {
+                plot_ui.line(
+                    Line::new("horizon x + y = π/2", PlotPoints::from(piece))
+                        .color(Color32::WHITE)
+                        .style(LineStyle::dashed_loose())
+                        .width(1.5),
+                );
+            }
         }
         if overlays.full_curve && technique.is(Technique::DreamWorks) {
-            plot_ui.line(
-                Line::new(
-                    "G = 1 from here down",
-                    PlotPoints::from(full_curve(settings)),
-                )
-                .color(Color32::from_rgb(255, 120, 80))
-                .style(LineStyle::dotted_dense())
-                .width(1.5),
-            );
+            for piece in clip_polyline(&full_curve(settings, self.window), self.window) {
+                plot_ui.line(
+                    Line::new("G = 1 from here down", PlotPoints::from(piece))
+                        .color(Color32::from_rgb(255, 120, 80))
+                        .style(LineStyle::dotted_dense())
+                        .width(1.5),
+                );
+            }
         }
         if overlays.cursor
             && let Some(p) = cursor

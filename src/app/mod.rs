@@ -6,6 +6,7 @@ pub mod axis_labels;
 pub mod bottom_panel;
 pub mod changes_table;
 pub mod claims_panel;
+pub mod clip;
 pub mod commands;
 pub mod controls;
 pub mod cross_section;

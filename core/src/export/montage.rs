@@ -184,12 +184,17 @@ impl Montage {
         let on = |b: bool| if b { "on" } else { "off" };
         let angles = format!("α = {} rad, δ = {} rad", trim(p.alpha), trim(p.delta));
         let mut caption = if p.renderer == crate::renderer::Renderer::Paper {
-            format!(
-                "{}{CAPTION_SEPARATOR}{angles}{CAPTION_SEPARATOR}Chiang smoothing {}{CAPTION_SEPARATOR}Estevez α² clamp {}",
-                self.quantity.label(),
-                on(p.smoothing),
-                on(p.clamp_alpha2)
-            )
+            // The published options only where a panel reads them (Chiang's smoothing also
+            // reaches the sine technique).
+            let reads = |f: fn(crate::techniques::Uses) -> bool| self.shown().any(|t| f(t.uses()));
+            let mut c = format!("{}{CAPTION_SEPARATOR}{angles}", self.quantity.label());
+            if reads(|u| u.smoothing) {
+                c += &format!("{CAPTION_SEPARATOR}Chiang smoothing {}", on(p.smoothing));
+            }
+            if reads(|u| u.clamp_alpha2) {
+                c += &format!("{CAPTION_SEPARATOR}Estevez α² clamp {}", on(p.clamp_alpha2));
+            }
+            c
         } else {
             // The renderer's code has its constants built in: α and δ only for user techniques.
             let mut c = format!(
@@ -809,6 +814,21 @@ mod tests {
             part.chars().count() <= "long: G = ".len() + CAPTION_EXPR_CHARS,
             "{part}"
         );
+    }
+
+    /// A figure names the published options its panels read, and only those.
+    #[test]
+    fn caption_names_only_the_options_its_panels_read() {
+        let one = |t: Technique| {
+            Montage::single(t, Params::default(), Quantity::G, Colormap::Viridis, 64)
+                .unwrap()
+                .caption()
+        };
+        let dw = one(Technique::DreamWorks);
+        assert!(!dw.contains("smoothing") && !dw.contains("clamp"), "{dw}");
+        assert!(one(Technique::Chiang).contains("Chiang smoothing on"));
+        assert!(!one(Technique::Chiang).contains("clamp"));
+        assert!(one(Technique::Estevez).contains("Estevez α² clamp on"));
     }
 
     #[test]

@@ -337,7 +337,8 @@ impl ExplorerApp {
                     }
                     ui.separator();
                     let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
-                    readout::readout_ui(ui, &self.settings, cursor, pinned);
+                    let span = self.window.width().min(self.window.height());
+                    readout::readout_ui(ui, &self.settings, cursor, pinned, span);
                 });
             });
         self.update_previews(&ctx);

@@ -3,13 +3,15 @@
 
 use super::palette::technique_color;
 use super::state::Settings;
-use super::ticks::rad_deg;
+use super::ticks::rad_deg_within;
 use egui::{Grid, RichText, Ui};
 use terminator_core::renderer::Renderer;
 use terminator_core::{Params, Point};
 
-/// Draws the readout for `at`, or a hint when there is no point.
-pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: bool) {
+/// Draws the readout for `at`, or a hint when there is no point; its angles carry the digits
+/// the window in view needs (`span`, radians, its narrower side).
+pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: bool, span: f64) {
+    let rad_deg = |v: f32| rad_deg_within(v, span);
     ui.label(
         RichText::new(if pinned {
             "Pinned point"

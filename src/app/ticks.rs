@@ -60,12 +60,35 @@ pub fn pi_marks(input: GridInput) -> Vec<GridMark> {
 
 /// An angle in radians and degrees, e.g. "0.785 rad (45.0°)".
 pub fn rad_deg(v: f32) -> String {
-    format!("{v:.3} rad ({:.1}°)", v.to_degrees())
+    rad_deg_within(v, std::f64::consts::FRAC_PI_2)
+}
+
+/// An angle in radians and degrees with the digits a window `span` radians wide needs to tell
+/// its points apart: three decimals over the whole square, up to seven (what an f32 angle
+/// holds) in a 1e-5 rad window, the degrees two fewer.
+pub fn rad_deg_within(v: f32, span: f64) -> String {
+    let digits = ((-span.max(1e-12).log10()).ceil() as i64 + 2).clamp(3, 7) as usize;
+    let deg = digits - 2;
+    format!("{v:.digits$} rad ({:.deg$}°)", v.to_degrees())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The readout's digits follow the zoom: three over the whole square, seven at 1e-5 rad,
+    /// so that neighbouring pixels of a deep zoom read differently.
+    #[test]
+    fn a_deep_zoom_reads_with_more_digits() {
+        let quarter = std::f32::consts::FRAC_PI_4;
+        assert_eq!(rad_deg(quarter), "0.785 rad (45.0°)");
+        assert_eq!(rad_deg_within(quarter, 0.1), "0.785 rad (45.0°)");
+        assert_eq!(rad_deg_within(quarter, 0.01), "0.7854 rad (45.00°)");
+        let deep = 1e-5;
+        let (a, b) = (0.901_2f32, 0.901_2f32 + 3e-7);
+        assert_ne!(rad_deg_within(a, deep), rad_deg_within(b, deep));
+        assert_eq!(rad_deg_within(a, deep), "0.9012000 rad (51.63496°)");
+    }
 
     #[test]
     fn labels_reduce_fractions() {

@@ -55,6 +55,61 @@ pub fn axis_ticks(lo: f64, hi: f64, max: usize) -> Vec<Tick> {
     }
 }
 
+/// Three ticks spread across [lo, hi], for an axis too short for three of [`axis_ticks`]'
+/// sets (whose steps jump up to 2.5× at a time, so a long deep-zoom label can fit three times
+/// across an axis that no set labels three times): multiples c − k s, c, c + k s of a fine
+/// step s, c the one nearest the middle and k as large as the range allows. s is the
+/// power of ten 10 to 100 times finer than the span, so the labels carry no more digits than
+/// the fine set's; k is never a multiple of ten, so every label is written with the digits of
+/// its spacing k s. Empty where the range holds no three (a span of zero).
+pub fn spread_ticks(lo: f64, hi: f64) -> Vec<Tick> {
+    spread_ticks_within(lo, hi, lo, hi, 0)
+}
+
+/// [`spread_ticks`] for [lo, hi] with the ticks inside [a, b], a part of it (the range less
+/// room for the end labels), and the fine step `finer` (at most 2) powers of ten finer: the
+/// step is the whole range's, so that the labels carry no more digits than there, or one more
+/// where the part is too tight for three at that step.
+pub fn spread_ticks_within(lo: f64, hi: f64, a: f64, b: f64, finer: u32) -> Vec<Tick> {
+    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    let span = hi - lo;
+    let (a, b) = (a.max(lo), b.min(hi));
+    if !(span > 0.0 && span.is_finite() && b > a) {
+        return Vec::new();
+    }
+    let (lo, hi) = (a, b);
+    // A span a rounding below a power of ten counts as that power.
+    let decade = (span.log10() + 1e-9).floor() as i32;
+    let s = 10f64.powi(decade - 1 - finer.min(2) as i32);
+    let room = |d: f64| (d / s + 1e-9).floor().max(0.0) as i64;
+    // The middle tick nearest the middle: the spacings that fit about a tick are those that
+    // fit about any tick nearer the middle, as the range is symmetric about it.
+    let c = (0.5 * (lo + hi) / s).round() * s;
+    let mut k = room(hi - c).min(room(c - lo));
+    while k > 0 && k % 10 == 0 {
+        k -= 1;
+    }
+    if k == 0 {
+        return Vec::new();
+    }
+    let step = k as f64 * s;
+    [c - step, c, c + step]
+        .into_iter()
+        .map(|v| {
+            let value = if v.abs() < 1e-12 {
+                0.0
+            } else {
+                v.clamp(lo, hi)
+            };
+            Tick {
+                value,
+                label: label(value, step),
+                step,
+            }
+        })
+        .collect()
+}
+
 /// The label of the tick at `value` in a set spaced `step` apart: with π where the step is
 /// π/2ᵏ (k ≤ 6), else the decimal radians with the angle in degrees.
 pub fn label(value: f64, step: f64) -> String {
@@ -209,6 +264,72 @@ mod tests {
             );
         }
         assert_eq!(axis_ticks(-0.2, -0.1, 5)[0].label, "−0.200 (−11.46°)");
+    }
+
+    /// Spread ticks: three, evenly spaced, inside the range and reaching at least 40 % of the
+    /// way to each end, labelled with the fine step's digits, at every scale and place.
+    #[test]
+    fn spread_ticks_are_three_evenly_spaced_across_the_range() {
+        let mut span = 3.0;
+        while span > 1e-6 {
+            for lo in [-1.5, -0.3, -0.5 * span, 0.0, PI / 4.0, PI / 2.0 - span] {
+                let hi = lo + span;
+                let t = spread_ticks(lo, hi);
+                assert_eq!(t.len(), 3, "{lo} + {span}: {t:?}");
+                let step = t[0].step;
+                assert!(
+                    (t[1].value - t[0].value - step).abs() < 1e-9 * span,
+                    "{t:?}"
+                );
+                assert!(
+                    (t[2].value - t[1].value - step).abs() < 1e-9 * span,
+                    "{t:?}"
+                );
+                assert!(t.iter().all(|t| (lo..=hi).contains(&t.value)), "{t:?}");
+                assert!(t[0].value - lo <= 0.6 * 0.5 * span, "{lo} + {span}: {t:?}");
+                assert!(hi - t[2].value <= 0.6 * 0.5 * span, "{lo} + {span}: {t:?}");
+                let fine = 10f64.powi((span.log10() + 1e-9).floor() as i32 - 1);
+                for t in &t {
+                    assert_eq!(t.label, label(t.value, fine), "{t:?}");
+                    assert_eq!(t.label, label(t.value, t.step));
+                }
+            }
+            span *= 0.77;
+        }
+        // A part 8.2 fine steps wide, its middle 0.2 steps off one: 3 steps apart, and one
+        // power of ten finer, 39 of its steps.
+        let (lo, hi) = (0.609_996_116_6, 0.610_006_116_6);
+        let (a, b) = (lo + 0.9e-6, hi - 0.9e-6);
+        let coarse = spread_ticks_within(lo, hi, a, b, 0);
+        assert!((coarse[0].step - 3e-6).abs() < 1e-15, "{coarse:?}");
+        assert_eq!(coarse[1].label, "0.610001 (34.95048°)");
+        let fine = spread_ticks_within(lo, hi, a, b, 1);
+        assert!((fine[0].step - 3.9e-6).abs() < 1e-15, "{fine:?}");
+        assert_eq!(fine[0].label, "0.6099972 (34.950265°)");
+        assert!(fine.iter().all(|t| (a..=b).contains(&t.value)), "{fine:?}");
+        assert!(spread_ticks(0.5, 0.5).is_empty());
+        assert!(spread_ticks(0.5, f64::NAN).is_empty());
+        // Within a part of the range: the whole range's digits, the part's room.
+        let t = spread_ticks_within(0.785_393, 0.785_403, 0.785_395, 0.785_401, 0);
+        let l: Vec<&str> = t.iter().map(|t| t.label.as_str()).collect();
+        assert_eq!(
+            l,
+            [
+                "0.785395 (44.99982°)",
+                "0.785398 (44.99999°)",
+                "0.785401 (45.00016°)"
+            ]
+        );
+        let t = spread_ticks(0.785_393, 0.785_403);
+        let l: Vec<&str> = t.iter().map(|t| t.label.as_str()).collect();
+        assert_eq!(
+            l,
+            [
+                "0.785393 (44.99970°)",
+                "0.785398 (44.99999°)",
+                "0.785403 (45.00028°)"
+            ]
+        );
     }
 
     /// Three to `max` ticks at every scale for `max` ≥ 5 (consecutive steps are at most 2×

@@ -7,11 +7,16 @@
 //! and keeps an end's label only where it reaches at most a small spill past the end of its
 //! axis, so that it never runs into the next panel, the panel's title or the other axis's labels.
 //! Where an end's tick cannot be labelled, the ticks are taken from the range less the labels'
-//! half-size, so that three still show wherever three fit.
+//! half-size; where no set gives three (the core's steps jump up to 2.5× at a time), three
+//! are spread across the range from a finer set ([`terminator_core::ticks::spread_ticks`]), so
+//! that three show wherever three labels fit side by side.
 
 use egui::{Color32, Ui, Vec2};
 use egui_plot::{GridInput, GridMark};
-use terminator_core::ticks::{Tick, axis_ticks, label};
+use terminator_core::ticks::{Tick, axis_ticks, label, spread_ticks_within};
+
+/// An axis's labelled ticks: each grid mark with its label.
+pub type Marks = Vec<(GridMark, String)>;
 
 /// The size of a label as drawn, points.
 pub type Extent<'a> = &'a dyn Fn(&str) -> Vec2;
@@ -67,8 +72,8 @@ pub fn label_extent(ui: &Ui) -> impl Fn(&str) -> Vec2 + Clone + 'static {
 /// the core's sets (3 to 9 ticks) whose labels, sized by `extent`, are their own size apart,
 /// less any end label that would reach past the axis's end by more than the spill. When that
 /// leaves fewer than three, the ticks of the range less the labels' half-size; then the same
-/// in radians alone; where none gives three (a panel narrower than three labels), the set that
-/// labels most.
+/// in radians alone; then three spread across the range from a finer set; where none gives
+/// three (a panel narrower than three labels), the set that labels most.
 pub fn axis_marks(
     lo: f64,
     hi: f64,
@@ -152,6 +157,13 @@ pub fn axis_marks(
             }
         }
     }
+    // No set labels three, as a deep zoom's long labels on a narrow panel: three spread across
+    // the range from a finer set.
+    if best.len() < FEWEST
+        && let Some(marks) = spread_marks((lo, hi, px), &along, &spills, &labelled)
+    {
+        return marks;
+    }
     // A panel too narrow for two: the tick nearest the middle, alone, marked as spaced the
     // whole window apart so that the plot has room to draw its label.
     if best.is_empty()
@@ -176,6 +188,36 @@ pub fn axis_marks(
         }
     }
     best
+}
+
+/// Three ticks spread across [lo, hi] from a finer set ([`spread_ticks_within`]), inset so
+/// that the end labels reach no further than the spill, in full and then in radians alone, at
+/// the range's own digits and then one more; None where none labels three.
+fn spread_marks(
+    (lo, hi, px): (f64, f64, f64),
+    along: &dyn Fn(&str) -> f64,
+    spills: &dyn Fn(&str) -> (f64, f64),
+    labelled: &dyn Fn(&[Tick], bool) -> Option<Marks>,
+) -> Option<Marks> {
+    // At the range's own digits, then one more where that leaves no room.
+    for (short, finer) in [(false, 0), (false, 1), (true, 0), (true, 1)] {
+        let widest = spread_ticks_within(lo, hi, lo, hi, finer)
+            .iter()
+            .map(|t| tick_label(mark_of(t, short)))
+            .max_by(|a, b| along(a).total_cmp(&along(b)));
+        let Some(widest) = widest else { break };
+        let (spill_lo, spill_hi) = spills(&widest);
+        let half = 0.5 * along(&widest);
+        let inset = |spill: f64| (half - spill).max(0.0) / px;
+        let (a, b) = (lo + inset(spill_lo), hi - inset(spill_hi));
+        let ticks = spread_ticks_within(lo, hi, a, b, finer);
+        if let Some(marks) = labelled(&ticks, short)
+            && marks.len() >= FEWEST
+        {
+            return Some(marks);
+        }
+    }
+    None
 }
 
 /// How far apart, in points, ticks `step` apart are drawn at `px` points a radian.
@@ -234,6 +276,35 @@ impl AxesRoom {
         }
     }
 
+    /// The room that holds the labels of the plot area it leaves: the room for `largest` (the
+    /// largest area a panel can have), widened while the area `area_of` lays out with it asks
+    /// for more. A smaller area usually takes coarser ticks with labels no larger, but three
+    /// ticks spread from a finer step can carry a digit more; a room wider than its labels
+    /// leaves the plot area as laid out (the axes take at least their room), a narrower one
+    /// would not.
+    pub fn settled(
+        window: terminator_core::Window,
+        largest: Vec2,
+        area_of: impl Fn(Self) -> Vec2,
+        extent: Extent<'_>,
+    ) -> Self {
+        let mut room = Self::for_window(window, largest, extent);
+        for _ in 0..4 {
+            let need = Self::for_window(window, area_of(room), extent);
+            if need.x_labels <= room.x_labels && need.y_labels <= room.y_labels {
+                break;
+            }
+            room = Self {
+                y_labels: match (room.y_labels, need.y_labels) {
+                    (Some(a), Some(b)) => Some(a.max(b)),
+                    (a, b) => a.or(b),
+                },
+                x_labels: room.x_labels.max(need.x_labels),
+            };
+        }
+        room
+    }
+
     /// The same room without the y axis.
     pub fn without_y(self) -> Self {
         Self {
@@ -289,7 +360,7 @@ mod tests {
     }
 
     /// Ticks at every zoom, from the whole square to the narrowest window: at least three on
-    /// each axis (two across a narrow panel at the deepest zooms), inside the range, in order,
+    /// each axis, even across a narrow panel at the deepest zooms, inside the range, in order,
     /// each label its own.
     #[test]
     fn every_zoom_has_three_labelled_ticks_an_axis() {
@@ -297,14 +368,7 @@ mod tests {
             for (lo, hi, x) in [(w.x0, w.x1, true), (w.y0, w.y1, false)] {
                 for length in [200.0, 400.0, 900.0] {
                     let marks = axis_marks(lo, hi, length, x, &extent);
-                    // The deepest zoom's x labels are nine digits: a panel 200 points wide
-                    // has room for two.
-                    let fewest = if x && length < 400.0 && w.width() < 1e-4 {
-                        2
-                    } else {
-                        3
-                    };
-                    assert!(marks.len() >= fewest, "{lo}..{hi} over {length}: {marks:?}");
+                    assert!(marks.len() >= 3, "{lo}..{hi} over {length}: {marks:?}");
                     let labels: Vec<&String> = marks.iter().map(|(_, l)| l).collect();
                     for (i, (m, l)) in marks.iter().enumerate() {
                         assert!((lo..=hi).contains(&m.value), "{l} outside {lo}..{hi}");

@@ -40,7 +40,10 @@ impl Legend {
                 )
             })
             .clone();
-        let labels = [-m, -m / 2.0, 0.0, m / 2.0, m].map(|v| format!("{v:.3}"));
+        // As the exported figures write them: 0.999 and 0.5 as they are, a tiny range in
+        // scientific notation (a deep zoom's 1e-6 never reads 0.000 over −0.000).
+        let labels = [-m, -m / 2.0, 0.0, m / 2.0, m]
+            .map(|v| terminator_core::export::montage::bar_label(v, m));
         draw_bar(ui, &texture, "A − B", &labels, height);
     }
 }

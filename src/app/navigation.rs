@@ -95,11 +95,22 @@ pub fn describe(w: Window) -> String {
         format!("{name} {} to {}", label(a, step), label(b, step))
     };
     format!(
-        "view: {} · {} · ×{:.0}",
+        "view: {} · {} · {}",
         axis("x", w.x0, w.x1),
         axis("y", w.y0, w.y1),
-        Window::FULL.width() / w.width()
+        zoom_label(Window::FULL.width() / w.width())
     )
+}
+
+/// How far in a window is, as the status bar gives it: "×1.45" for one wheel click, "×542"
+/// from ten on (two decimals below, less trailing zeros, so no zoom reads ×1).
+pub fn zoom_label(factor: f64) -> String {
+    if factor < 10.0 {
+        let s = format!("{factor:.2}");
+        format!("×{}", s.trim_end_matches('0').trim_end_matches('.'))
+    } else {
+        format!("×{factor:.0}")
+    }
 }
 
 /// The power of ten at or below `span`.
@@ -200,5 +211,11 @@ mod tests {
         assert!(d.contains("x 0.5012"), "{d}");
         assert!(d.contains('°'), "{d}");
         assert!(d.contains("×542"), "{d}");
+        // One wheel click in: not ×1.
+        let one = zoomed(Window::FULL, [0.5, 0.5], 1.0 / 1.45);
+        assert!(describe(one).ends_with("×1.45"), "{}", describe(one));
+        assert_eq!(zoom_label(2.0), "×2");
+        assert_eq!(zoom_label(9.996), "×10");
+        assert_eq!(zoom_label(137_271.4), "×137271");
     }
 }

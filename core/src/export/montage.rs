@@ -12,7 +12,7 @@ use crate::params::{Params, Quantity};
 use crate::raster::text::{HAlign, VAlign, fit, line_height, text_width, wrap};
 use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
-use crate::ticks::{Tick, axis_ticks};
+use crate::ticks::{Tick, axis_ticks, spread_ticks_within};
 use crate::window::Window;
 use crate::{Error, Result};
 use image::{Rgb, RgbImage};
@@ -58,6 +58,42 @@ fn axes_ticks(window: Window, n: u32, f: f32) -> (Vec<Tick>, Vec<Tick>) {
     while !fits(&x) && max > 2 {
         max -= 1;
         x = axis_ticks(window.x0, window.x1, max);
+    }
+    // No set fits three (a deep zoom's long labels): three spread across the window from a
+    // finer set, inset so that the end labels stay off the gap, with degrees and then in
+    // radians alone.
+    if most >= 3 && (!fits(&x) || x.len() < 3) {
+        let px = n as f64 / window.width();
+        let edge = f64::from(0.3 * (1.6 * f).round());
+        let radians = |t: Tick| Tick {
+            label: t.label.split(" (").next().unwrap_or_default().to_owned(),
+            ..t
+        };
+        'spread: for short in [false, true] {
+            for finer in [0, 1] {
+                let shorten = |t: Vec<Tick>| -> Vec<Tick> {
+                    if short {
+                        t.into_iter().map(radians).collect()
+                    } else {
+                        t
+                    }
+                };
+                let probe = shorten(spread_ticks_within(
+                    window.x0, window.x1, window.x0, window.x1, finer,
+                ));
+                let half = probe
+                    .iter()
+                    .map(|t| f64::from(text_width(&t.label, f)) / 2.0)
+                    .fold(0.0, f64::max);
+                let inset = (half - edge).max(0.0) / px;
+                let (a, b) = (window.x0 + inset, window.x1 - inset);
+                let spread = shorten(spread_ticks_within(window.x0, window.x1, a, b, finer));
+                if spread.len() == 3 && fits(&spread) {
+                    x = spread;
+                    break 'spread;
+                }
+            }
+        }
     }
     // Two long labels on a narrow panel: the outermost pair, then the first alone, then none
     // that would reach past the gap beside the panel.
@@ -532,7 +568,7 @@ fn short(v: f64) -> String {
 /// A label of the difference's colour bar, its range ±`m`: four decimals, or for a range
 /// below 0.001 the value in scientific notation (1.5e-5), so a tiny difference never reads 0.
 /// The signs are typographic minus signs; zero is "0".
-fn bar_label(v: f32, m: f32) -> String {
+pub fn bar_label(v: f32, m: f32) -> String {
     let text = if v == 0.0 {
         "0".to_owned()
     } else if m < 1e-3 {
@@ -738,6 +774,35 @@ mod tests {
         assert!(a / 2.0 + b / 2.0 < l.n);
         let img = m.render();
         assert_eq!(img.height(), l.height.ceil() as u32);
+    }
+
+    /// A deep zoom's long x labels still come three to a panel from 160 pixels, apart, inside
+    /// the window and off the gap beside the panel (the core's own sets gave one or two).
+    #[test]
+    fn deep_windows_label_three_x_ticks() {
+        let quarter = std::f64::consts::FRAC_PI_4;
+        for x0 in [0.0, 0.3, quarter, std::f64::consts::FRAC_PI_2 - 8e-5] {
+            for width in [2e-5, 1e-5, 3.3e-5, 7e-5] {
+                let window = Window::new(x0, x0 + width, 0.1, 0.1 + width).unwrap();
+                for n in [160, 256, 512] {
+                    let f = (n as f32 / 14.0).clamp(11.0, 28.0);
+                    let (x, _) = axes_ticks(window, n, f);
+                    assert!(x.len() >= 3, "{x0} + {width} at {n} px: {x:?}");
+                    let edge = 0.3 * (1.6 * f).round();
+                    let mut last = f32::NEG_INFINITY;
+                    for t in &x {
+                        assert!((window.x0..=window.x1).contains(&t.value), "{t:?}");
+                        let at = ((t.value - window.x0) / width) as f32 * n as f32;
+                        let half = text_width(&t.label, f) / 2.0;
+                        let c = label_centre(at, half, n as f32, f);
+                        assert!((c - at).abs() < 0.5, "{t:?} moved off its tick at {n} px");
+                        assert!(c - half >= -edge && c + half <= n as f32 + edge, "{t:?}");
+                        assert!(c - half >= last + f * 0.5, "{x:?} touch at {n} px");
+                        last = c + half;
+                    }
+                }
+            }
+        }
     }
 
     #[test]

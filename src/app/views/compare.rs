@@ -2,6 +2,7 @@
 //! colour map over a symmetric range with its own legend.
 
 use super::ViewInputs;
+use crate::app::axis_labels::AxesRoom;
 use crate::app::heatmap::PlotEvents;
 use egui::{Id, Ui, vec2};
 
@@ -16,7 +17,8 @@ impl CompareView {
         let s = v.settings;
         let w = ((avail.x - 2.0 * ViewInputs::LEGEND_W) / 3.0 - 6.0).max(60.0);
         let room = vec2(w, (avail.y - 24.0).max(100.0));
-        let axes = super::axes_room(ui, v.window, room);
+        let area_of = |axes: AxesRoom| super::fit(room, s.true_angle, v.window, axes) - axes.size();
+        let axes = super::axes_room(ui, v.window, room, area_of);
         let size = super::fit(room, s.true_angle, v.window, axes);
         let w = size.x;
         let link = Id::new("compare-link");

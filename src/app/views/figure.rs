@@ -2,6 +2,7 @@
 //! techniques on a second row, and one colour legend.
 
 use super::ViewInputs;
+use crate::app::axis_labels::AxesRoom;
 use crate::app::heatmap::PlotEvents;
 use egui::{Id, Ui, vec2};
 use terminator_core::Technique;
@@ -27,13 +28,17 @@ impl FigureView {
         let aspect = super::aspect(s.true_angle, v.window);
         let room_h = (avail.y - 24.0 * rows as f32) / rows as f32 - 4.0;
         let room_w = (avail.x - ViewInputs::LEGEND_W) / per_row as f32 - GAP;
-        // The labels' room for the largest a panel can be.
-        let room = super::axes_room(ui, v.window, vec2(room_w, room_h));
+        // The plot area a panel has beside the labels' room.
+        let area_of = |room: AxesRoom| {
+            let axes = room.size();
+            let room_w = (avail.x - ViewInputs::LEGEND_W - axes.x) / per_row as f32 - GAP;
+            let side = room_w.min((room_h - axes.y) / aspect).max(40.0);
+            vec2(side, side * aspect)
+        };
+        // The labels' room for the largest a panel can be, then for the panel it leaves.
+        let room = super::axes_room(ui, v.window, vec2(room_w, room_h), area_of);
         let axes = room.size();
-        let room_h = room_h - axes.y;
-        let room_w = (avail.x - ViewInputs::LEGEND_W - axes.x) / per_row as f32 - GAP;
-        let side = room_w.min(room_h / aspect).max(40.0);
-        let area = vec2(side, side * aspect);
+        let area = area_of(room);
         let h_each = area.y + axes.y;
         let link = Id::new("figure-1-link");
         let mut events = PlotEvents::default();

@@ -40,8 +40,13 @@ pub struct ViewInputs<'a> {
 }
 
 /// The room the axes of a heatmap showing `window` take, on a plot area at most `area`.
-pub fn axes_room(ui: &Ui, window: Window, area: Vec2) -> AxesRoom {
-    AxesRoom::for_window(window, area, &label_extent(ui))
+pub fn axes_room(
+    ui: &Ui,
+    window: Window,
+    area: Vec2,
+    area_of: impl Fn(AxesRoom) -> Vec2,
+) -> AxesRoom {
+    AxesRoom::settled(window, area, area_of, &label_extent(ui))
 }
 
 /// A plot area's height over its width: 1 for the talk's square panels, or with `true_angle`

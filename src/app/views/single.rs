@@ -1,6 +1,7 @@
 //! The Single view: one technique's heatmap, large, with its colour legend.
 
 use super::ViewInputs;
+use crate::app::axis_labels::AxesRoom;
 use crate::app::heatmap::PlotEvents;
 use egui::{Ui, vec2};
 
@@ -20,7 +21,8 @@ impl SingleView {
             (avail.y - 24.0).max(100.0),
         );
         // The labels' room for the largest the plot can be.
-        let axes = super::axes_room(ui, v.window, room);
+        let area_of = |axes: AxesRoom| super::fit(room, s.true_angle, v.window, axes) - axes.size();
+        let axes = super::axes_room(ui, v.window, room, area_of);
         let size = super::fit(room, s.true_angle, v.window, axes);
         let mut events = PlotEvents::default();
         ui.horizontal_top(|ui| {

@@ -2,7 +2,8 @@
 # System packages the tests need, from Debian's registry: a virtual X display and the tools to
 # drive and screenshot it (window smoke test), the X/GL libraries eframe opens at run time, and
 # Mesa's software Vulkan driver for egui_kittest's headless wgpu snapshots, and glslang to
-# validate the GLSL snippets, and poppler and librsvg to read back the PDF and SVG figures.
+# validate the GLSL snippets, poppler and librsvg to read back the PDF and SVG figures, and
+# Chromium for the browser checks (driven by Playwright from .ci/browser, no browser download).
 set -euo pipefail
 packages=(
   xvfb x11-utils xdotool imagemagick
@@ -11,6 +12,7 @@ packages=(
   mesa-vulkan-drivers libvulkan1
   glslang-tools
   poppler-utils librsvg2-bin
+  chromium
 )
 missing=()
 for p in "${packages[@]}"; do

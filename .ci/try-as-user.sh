@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Trying it as a user: drives the real window on a virtual X display through the README's main
 # interactions (the three views and their shortcuts, wheel zoom, drags on the heatmap and the
-# sphere, every bottom tab, the technique shortcut, help and the export dialog)
+# sphere, every bottom tab, the technique shortcut, help, the export dialog and the tour)
 # and saves a screenshot after each, for a person to look at. It fails if the window dies,
 # panics or does not close cleanly on Ctrl+Q; what the pictures show is for the eye.
 # Usage: .ci/try-as-user.sh BINARY OUT_DIR
@@ -54,6 +54,9 @@ x key --clearmodifiers F1 && shot help
 x key --clearmodifiers Escape
 x key --clearmodifiers ctrl+e && shot export-dialog
 x key --clearmodifiers Escape
+# The tour of the talk: start it, a step on, and Esc gives the settings back.
+x key --clearmodifiers F2 && shot tour-start
+x key --clearmodifiers Escape && shot tour-left
 x mousemove 640 300
 shot end
 x key --clearmodifiers ctrl+q

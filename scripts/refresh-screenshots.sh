@@ -25,3 +25,11 @@ cargo run --release -- render --mesh assets/icosphere-2.obj --row --out screensh
 cargo run --release -- render --mesh assets/rivets-sphere.glb --row --out screenshots/mesh-rivets.png --size 320
 cargo run --release -- render --mesh assets/box-on-plane.obj -t dreamworks --out screenshots/mesh-box.png --light=-40,35 --size 320 --spp 16
 cargo run --release -- figure --out screenshots/figure-user.png --technique-file techniques/cosine-power.toml --param k=3 --compare user,chiang
+# The handout, opened and screenshotted in headless Chromium: its first topics, and the claims.
+handout=$(mktemp -d)
+cargo run --release -- handout --out "$handout/lesson"
+npm ci --prefix .ci/browser --no-audit --no-fund >/dev/null
+node .ci/browser/check-page.mjs "$handout/lesson/index.html" "$handout/page.png" "$handout/page.pdf" 9
+convert "$handout/page.png" -crop 1200x1900+0+0 +repage screenshots/handout.png
+pdftocairo -png -r 60 -f 7 -l 7 -singlefile "$handout/page.pdf" screenshots/handout-claims-printed
+rm -rf "$handout"

@@ -12,11 +12,13 @@ use std::process::ExitCode;
 
 mod claims;
 mod eval;
+mod handout;
 mod map_args;
 mod output;
 mod render;
 
 pub use eval::EvalArgs;
+pub use handout::HandoutArgs;
 pub use map_args::MapArgs;
 pub use render::RenderArgs;
 use terminator_core::Uses;
@@ -66,6 +68,10 @@ pub enum Command {
     Snippet(SnippetArgs),
     /// List every technique with its ids, aliases, formula and citation.
     Techniques,
+    /// Write a lesson page for the classroom into a folder: index.html with the framework,
+    /// Figure 1, the equations, the spheres, a cross-section, a difference map and the talk's
+    /// claims checked at the given parameters; it opens offline and prints a topic a page.
+    Handout(HandoutArgs),
 }
 
 /// α, δ, presets and the two published options.
@@ -765,7 +771,7 @@ fn parse_segments(s: &str) -> Result<u32, String> {
 }
 
 /// A figure panel's side.
-fn parse_panel_side(s: &str) -> Result<u32, String> {
+pub(crate) fn parse_panel_side(s: &str) -> Result<u32, String> {
     whole32(s, "panel size", Montage::MIN_PANEL..=Montage::MAX_PANEL)
 }
 
@@ -847,6 +853,7 @@ fn execute(command: Command) -> Result<(), Error> {
         Command::Metrics(a) => metrics_command(a),
         Command::Snippet(a) => snippet_command(a),
         Command::Techniques => output::say(&techniques_listing()),
+        Command::Handout(a) => handout::handout(a),
     }
 }
 

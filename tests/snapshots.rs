@@ -111,6 +111,16 @@ fn claims_tab_with_a_wide_band() {
     snapshot("app-claims", app);
 }
 
+/// The tour's step on Chiang's cost: Chiang's sphere and close-up in the row, small tilts
+/// shaded on the heatmap, the live numbers in the bar.
+#[test]
+fn a_tour_step() {
+    let mut app = ExplorerApp::default();
+    app.tour.start(&mut app.settings, &mut app.window);
+    app.tour.go(4, &mut app.settings, &mut app.window);
+    snapshot("app-tour", app);
+}
+
 #[test]
 fn framework_panel() {
     let mut app = ExplorerApp::default();

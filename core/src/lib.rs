@@ -64,10 +64,13 @@ pub mod pixels;
 // Metrics over grids, and meshes.
 pub mod mesh;
 pub mod metrics;
-// The talk's claims, checked with the metrics.
+// The talk's claims, checked with the metrics, and the lesson's numbers.
 pub mod claims;
+pub mod lesson;
 // Files: images, CSV, EXR, figures.
 pub mod export;
+// The classroom handout: a lesson page and its figures.
+pub mod handout;
 
 pub use colormap::{Colormap, Lut};
 pub use error::{Error, Result};

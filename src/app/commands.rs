@@ -29,6 +29,8 @@ pub enum Command {
     Shortcuts,
     /// Show the About window.
     About,
+    /// Start the guided tour of the talk.
+    Tour,
     /// Close the open window (help, About, export; the export's file browser first). Each
     /// window answers it itself, so [`Command::pressed`] leaves the key to them.
     CloseWindow,
@@ -38,7 +40,7 @@ impl Command {
     /// Every command, in the order the shortcut handler tries them and the help window lists
     /// them. A shortcut with more modifiers comes before one it contains (Ctrl+Shift+T before
     /// Ctrl+T), since egui matches Ctrl+T on Ctrl+Shift+T too.
-    pub const ALL: [Command; 12] = [
+    pub const ALL: [Command; 13] = [
         Command::Export,
         Command::PreviousTechnique,
         Command::NextTechnique,
@@ -50,6 +52,7 @@ impl Command {
         Command::Quit,
         Command::Shortcuts,
         Command::About,
+        Command::Tour,
         Command::CloseWindow,
     ];
 
@@ -67,6 +70,7 @@ impl Command {
             Command::ResetView => "Whole square",
             Command::Shortcuts => "Keyboard shortcuts",
             Command::About => "About",
+            Command::Tour => "Tour the talk",
             Command::CloseWindow => "Close window",
         }
     }
@@ -90,7 +94,11 @@ impl Command {
             }
             Command::Shortcuts => "This list",
             Command::About => "The tool and the papers it draws",
-            Command::CloseWindow => "Close the help, About or export window",
+            Command::Tour => {
+                "A guided tour of the talk in eight steps, each setting the window up with its \
+                 claim and live number; Esc leaves it and gives your settings back"
+            }
+            Command::CloseWindow => "Close the help, About or export window, or leave the tour",
         }
     }
 
@@ -110,6 +118,7 @@ impl Command {
             Command::NextTechnique => ctrl(Key::T),
             Command::ResetView => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Home)),
             Command::Shortcuts => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F1)),
+            Command::Tour => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F2)),
             Command::CloseWindow => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Escape)),
             Command::ResetAll | Command::About => None,
         }

@@ -27,6 +27,7 @@ pub mod state;
 pub mod status;
 pub mod textures;
 pub mod ticks;
+pub mod tour;
 pub mod user;
 pub mod user_panel;
 pub mod views;
@@ -85,6 +86,8 @@ pub struct ExplorerApp {
     /// The size, in physical pixels, of the plot area of the view's heatmaps as last drawn:
     /// what their textures are evaluated at.
     pub panel_px: [u32; 2],
+    /// The guided tour of the talk: its step, and the user's own settings to give back.
+    pub tour: tour::Tour,
     legend: legend::Legend,
     views: Views,
     bottom: bottom_panel::BottomPanel,
@@ -123,6 +126,7 @@ impl ExplorerApp {
             status: Default::default(),
             window: Window::FULL,
             panel_px: [512, 512],
+            tour: Default::default(),
             legend: Default::default(),
             views: Views::default(),
             bottom: Default::default(),
@@ -280,6 +284,7 @@ impl ExplorerApp {
             Command::NextTechnique => self.cycle_technique(1),
             Command::Shortcuts => self.help.shortcuts = true,
             Command::About => self.help.about = true,
+            Command::Tour => self.tour.start(&mut self.settings, &mut self.window),
             // The open windows answer Escape themselves (the file browser first).
             Command::CloseWindow => {}
         }
@@ -312,6 +317,7 @@ impl ExplorerApp {
         self.maps.update(&ctx, &mut self.settings.preview);
         self.meshes.update(&ctx, &mut self.settings.preview);
         self.menu_bar(ui);
+        self.tour_bar(ui);
         self.status_bar(ui);
         let cursor = self.hovered.or(self.settings.pinned_point());
         Panel::left("controls")
@@ -392,12 +398,7 @@ impl ExplorerApp {
         self.refresh(&ctx);
         CentralPanel::default().show(ui, |ui| self.heatmaps_ui(ui, cursor));
         self.editor.take_dropped_files(&ctx, &mut self.settings);
-        // A deleted user technique's textures go with it.
-        let exists =
-            |id: TechniqueId| id.builtin().is_some() || self.settings.user_entry(id).is_some();
-        self.heatmaps.retain(exists);
-        self.previews.retain(exists);
-        self.analysis.retain(exists);
+        self.drop_deleted();
         self.export
             .ui(&ctx, &mut self.settings, self.meshes.asset());
         self.help.ui(&ctx);
@@ -405,6 +406,15 @@ impl ExplorerApp {
         if self.watch_messages(ctx.input(|i| i.time)) {
             ctx.request_repaint();
         }
+    }
+
+    /// A deleted user technique's textures, spheres and analysis go with it.
+    fn drop_deleted(&mut self) {
+        let exists =
+            |id: TechniqueId| id.builtin().is_some() || self.settings.user_entry(id).is_some();
+        self.heatmaps.retain(exists);
+        self.previews.retain(exists);
+        self.analysis.retain(exists);
     }
 
     /// Brings the preview's images and their analysis up to date (nothing while the *Mesh*
@@ -439,7 +449,11 @@ impl ExplorerApp {
                 .map(heatmap::LitPixels::Density),
             PixelOverlay::Off => None,
         };
-        let region: Option<Vec<[f32; 2]>> = self.metric_region.map(|r| r.polygon());
+        // A hovered metric or claim first, else the tour's step.
+        let region: Option<Vec<[f32; 2]>> = self
+            .metric_region
+            .or(self.tour.region())
+            .map(|r| r.polygon());
         let mut inputs = views::ViewInputs {
             settings: &self.settings,
             window: self.window,
@@ -474,6 +488,26 @@ impl ExplorerApp {
             .apply(&events, (now, delay), &mut self.settings.pinned);
     }
 
+    /// The tour's bar under the menu while the tour is on; Esc leaves it when no other window
+    /// is open to take the key.
+    fn tour_bar(&mut self, ui: &mut Ui) {
+        if self.tour.step().is_none() {
+            return;
+        }
+        let mut action = None;
+        Panel::top("tour").show(ui, |ui| {
+            action = self.tour.ui(ui, &self.settings, &mut self.metrics);
+        });
+        let other_window = self.help.shortcuts || self.help.about || self.export.open;
+        if !other_window && Command::CloseWindow.was_pressed(ui.ctx()) {
+            action = Some(tour::TourAction::Leave);
+        }
+        if let Some(a) = action {
+            self.tour.apply(a, &mut self.settings, &mut self.window);
+            ui.ctx().request_repaint();
+        }
+    }
+
     fn menu_bar(&mut self, ui: &mut Ui) {
         let view = self.settings.view;
         let mut clicked = Vec::new();
@@ -499,7 +533,8 @@ impl ExplorerApp {
                     menu_entries(ui, &[Command::ResetView], &mut clicked);
                 });
                 ui.menu_button("Help", |ui| {
-                    menu_entries(ui, &[Command::Shortcuts, Command::About], &mut clicked);
+                    let entries = [Command::Tour, Command::Shortcuts, Command::About];
+                    menu_entries(ui, &entries, &mut clicked);
                 });
             });
         });
@@ -591,7 +626,9 @@ impl eframe::App for ExplorerApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        storage.set_string(STORAGE_KEY, self.settings.to_json());
+        // Mid-tour, the user's own settings, not the step's.
+        let own = self.tour.saved_settings().unwrap_or(&self.settings);
+        storage.set_string(STORAGE_KEY, own.to_json());
     }
 }
 

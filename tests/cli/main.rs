@@ -11,6 +11,7 @@ mod eval;
 mod export;
 mod extras;
 mod figure;
+mod handout;
 mod hardening;
 mod help;
 mod hostile;

@@ -175,6 +175,15 @@ pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
         csv::write_csv_columns(path, &named)?;
         return Ok(grids.clamped);
     }
+    let meta = montage_metadata(montage);
+    let (canvas, clamped) = montage.draw_counted();
+    figure::write_figure(path, format, canvas, &meta)?;
+    Ok(clamped)
+}
+
+/// The settings a montage's file carries as readable text: software, techniques (and a user
+/// technique's expression), parameters, quantity, colour map, window and difference.
+pub fn montage_metadata(montage: &Montage) -> Metadata {
     let mut meta = Metadata::software();
     let ids: Vec<&str> = montage.techniques.iter().map(|t| t.id()).collect();
     meta.push("Technique", &ids.join(","));
@@ -196,7 +205,5 @@ pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
     if montage.techniques == figure_1 && montage.difference.is_none() {
         meta.push("Title", "Deshmukh & Green 2020, Figure 1");
     }
-    let (canvas, clamped) = montage.draw_counted();
-    figure::write_figure(path, format, canvas, &meta)?;
-    Ok(clamped)
+    meta
 }

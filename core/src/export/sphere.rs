@@ -133,6 +133,14 @@ pub fn sphere_format(path: &Path, spheres: usize) -> Result<Format> {
 }
 
 /// The settings a sphere file carries: software, techniques, parameters and scene.
+pub fn row_metadata(
+    techniques: &[TechniqueRef],
+    params: &Params,
+    scene: &Scene,
+) -> super::Metadata {
+    metadata(techniques, params, scene)
+}
+
 fn metadata(techniques: &[TechniqueRef], params: &Params, scene: &Scene) -> super::Metadata {
     let mut meta = technique_metadata(techniques, params);
     meta.push("Surface", &scene.surface.summary());

@@ -1,0 +1,172 @@
+use super::*;
+use crate::renderer::Renderer;
+
+/// A handout small and quick enough for a test: 64-pixel panels, 48-pixel spheres at one
+/// sample, claims on a 128² grid.
+fn small(params: Params) -> Handout {
+    Handout {
+        grid: GridSize::square(128).unwrap(),
+        panel_size: 64,
+        scene: Scene {
+            size: 48,
+            spp: 1,
+            ..Scene::default()
+        },
+        ..Handout::new(params)
+    }
+}
+
+/// Every file the page links is made, and every file made is linked.
+#[test]
+fn the_page_links_every_file_it_comes_with() {
+    let files = small(Params::default()).files().unwrap();
+    let names: Vec<&str> = files.iter().map(|(n, _)| *n).collect();
+    assert_eq!(names, FILES);
+    let html = String::from_utf8(files[0].1.clone()).unwrap();
+    let linked: Vec<&str> = html
+        .split("src=\"")
+        .skip(1)
+        .filter_map(|s| s.split('"').next())
+        .collect();
+    let mut figures: Vec<&str> = names[1..].to_vec();
+    figures.sort_unstable();
+    let mut sorted = linked.clone();
+    sorted.sort_unstable();
+    assert_eq!(sorted, figures, "{linked:?}");
+    // Offline: nothing is fetched from anywhere.
+    assert!(
+        !html.contains("http://") && !html.contains("https://"),
+        "a link off the page"
+    );
+    assert!(!html.contains("<script"), "a script");
+    assert!(html.contains("@media print") && html.contains("break-before: page"));
+    for (name, bytes) in &files[1..] {
+        if name.ends_with(".png") {
+            let img = image::load_from_memory(bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert!(img.width() > 64 && img.height() > 32, "{name}");
+        } else {
+            let svg = std::str::from_utf8(bytes).unwrap();
+            assert!(
+                svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+                "{name}"
+            );
+        }
+    }
+}
+
+/// The claims table says what `judge_all` says: each claim's mark and number.
+#[test]
+fn the_claims_table_is_the_claims_at_the_parameters() {
+    for alpha in [0.05, 0.45] {
+        let params = Params {
+            alpha,
+            ..Params::default()
+        };
+        let h = small(params);
+        let verdicts = h.verdicts();
+        let html = page::page(&h, &verdicts, true);
+        for v in &verdicts {
+            let row_start = html
+                .find(&format!("id=\"claim-{}\"", v.id))
+                .unwrap_or_else(|| panic!("no row for {}", v.id));
+            let row = &html[row_start..row_start + html[row_start..].find("</tr>").unwrap()];
+            let mark = if v.holds { "✓" } else { "✗" };
+            assert!(row.contains(mark), "{} at α = {alpha}: {row}", v.id);
+            assert!(row.contains(&escape(&v.check())), "{row}");
+        }
+        let hold = verdicts.iter().filter(|v| v.holds).count();
+        assert!(html.contains(&format!("{hold} of {} hold", verdicts.len())));
+    }
+    // α = 0.45 passes the guard band: DreamWorks no longer leaves the light away from the
+    // horizon alone, and the page says so.
+    let wide = small(Params {
+        alpha: 0.45,
+        ..Params::default()
+    });
+    assert!(wide.verdicts().iter().any(|v| !v.holds));
+}
+
+/// The page states its parameters, the tool and how to make each figure again.
+#[test]
+fn the_page_says_where_its_numbers_come_from() {
+    let h = small(Params {
+        alpha: 0.08,
+        delta: 0.2,
+        smoothing: false,
+        ..Params::default()
+    });
+    let html = page::page(&h, &h.verdicts(), true);
+    assert!(
+        html.contains("α = 0.08 rad") && html.contains("δ = 0.2 rad"),
+        "{html}"
+    );
+    assert!(html.contains("--alpha 0.08 --delta 0.2 --no-smoothing"));
+    assert!(html.contains(&h.software));
+    assert!(html.contains("metrics --claims --size 128"));
+}
+
+/// Under a renderer the panels are those it ships, the parameters say so, and the
+/// difference map falls back where DreamWorks is not shipped.
+#[test]
+fn a_renderer_shows_what_it_ships() {
+    let cycles = small(Params {
+        renderer: Renderer::Cycles,
+        ..Params::default()
+    });
+    let panels = cycles.panels();
+    assert!(
+        panels
+            .iter()
+            .all(|t| Renderer::Cycles.ships().contains(&t.builtin().unwrap()))
+    );
+    assert!(!panels.iter().any(|t| t.is(Technique::DreamWorks)));
+    let (a, b) = cycles.difference_pair().unwrap();
+    assert!(
+        b.is(Technique::Harsh) && !a.is(Technique::Harsh),
+        "{a} − {b}"
+    );
+    let html = page::page(&cycles, &cycles.verdicts(), true);
+    assert!(html.contains("--renderer cycles") && html.contains("Cycles"));
+    assert!(
+        !html.contains("snippet -t dreamworks"),
+        "Cycles ships no DreamWorks listing"
+    );
+    let moonray = small(Params {
+        renderer: Renderer::MoonRay,
+        ..Params::default()
+    });
+    let (a, b) = moonray.difference_pair().unwrap();
+    assert!(a.is(Technique::DreamWorks) && b.is(Technique::Chiang));
+}
+
+/// Writing makes the folder, puts every file in it, and replaces an earlier handout; a path
+/// that is a file is refused and kept, and bad parameters write nothing.
+#[test]
+fn writing_fills_the_folder_or_leaves_it_as_it_was() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("lesson");
+    let h = small(Params::default());
+    let written = h.write(&dir).unwrap();
+    assert_eq!(written.len(), FILES.len());
+    for name in FILES {
+        assert!(dir.join(name).is_file(), "{name}");
+    }
+    // Again, over the first.
+    assert_eq!(h.write(&dir).unwrap().len(), FILES.len());
+    let entries = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(entries, FILES.len(), "a temporary left behind");
+    // A file where the folder should be.
+    let file = tmp.path().join("a-file");
+    std::fs::write(&file, "keep me").unwrap();
+    let err = h.write(&file).unwrap_err().to_string();
+    assert!(err.contains("a-file") && err.contains("folder"), "{err}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
+    // Bad parameters: nothing made.
+    let bad = small(Params {
+        alpha: -1.0,
+        ..Params::default()
+    });
+    let nowhere = tmp.path().join("never");
+    assert!(bad.write(&nowhere).is_err());
+    assert!(!nowhere.exists());
+}

@@ -13,7 +13,8 @@
 
 use egui::{Color32, Ui, Vec2};
 use egui_plot::{GridInput, GridMark};
-use terminator_core::ticks::{Tick, axis_ticks, label, spread_ticks_within};
+use std::sync::{Arc, Mutex, PoisonError};
+use terminator_core::ticks::{Tick, axis_ticks, label, spread_ticks, spread_ticks_within};
 
 /// An axis's labelled ticks: each grid mark with its label.
 pub type Marks = Vec<(GridMark, String)>;
@@ -164,6 +165,13 @@ pub fn axis_marks(
     {
         return marks;
     }
+    // Still fewer than three: the middle tick in full and the two beside it as offsets from it
+    // ("+4e−6"), short enough for a narrow panel at any zoom.
+    if best.len() < FEWEST
+        && let Some(marks) = relative_marks((lo, hi, px), &along, &spills)
+    {
+        return marks;
+    }
     // A panel too narrow for two: the tick nearest the middle, alone, marked as spaced the
     // whole window apart so that the plot has room to draw its label.
     if best.is_empty()
@@ -179,11 +187,9 @@ pub fn axis_marks(
                     value: mark.value,
                     step_size: (hi - lo).copysign(mark.step_size),
                 };
-                // The label as the core writes it for its own set, not for the window's span.
-                if tick_label(lone) == text {
-                    best = vec![(lone, text)];
-                    break;
-                }
+                // Written as laid out (see `Labels`), with the digits of the core's own set.
+                best = vec![(lone, text)];
+                break;
             }
         }
     }
@@ -220,6 +226,88 @@ fn spread_marks(
     None
 }
 
+/// An offset from the middle tick as the outer labels of [`relative_marks`] write it: the
+/// sign, then the offset in scientific notation with the digits it needs ("+4e−6",
+/// "−2.5e−5").
+pub fn offset_label(d: f64) -> String {
+    let e = d.abs().log10().floor() as i32;
+    let m = d.abs() / 10f64.powi(e);
+    let m = format!("{m:.2}");
+    let m = m.trim_end_matches('0').trim_end_matches('.');
+    let sign = if d < 0.0 { "−" } else { "+" };
+    format!("{sign}{m}e{}", e.to_string().replacen('-', "−", 1))
+}
+
+/// Three ticks labelled the short way: the middle one, a multiple of a step 10 to 100 times
+/// finer than the range nearest its middle, in radians, and one each side at a round offset
+/// from it (one significant digit: 4e−6), labelled as that offset ([`offset_label`]); each
+/// offset the smallest that keeps the labels their own width plus the pad apart, within the
+/// spill of its end. The two offsets may differ, as each label says its own. None where even
+/// these do not fit.
+fn relative_marks(
+    (lo, hi, px): (f64, f64, f64),
+    along: &dyn Fn(&str) -> f64,
+    spills: &dyn Fn(&str) -> (f64, f64),
+) -> Option<Marks> {
+    let top = (hi - lo).log10().floor() as i32 + 1;
+    // The middle: the multiple of the range's own power of ten nearest its middle (a digit
+    // shorter), else the finer set's.
+    let decade = 10f64.powi(top - 1);
+    let coarse = ((0.5 * (lo + hi) / decade).round() * decade, decade);
+    let fine = spread_ticks(lo, hi).get(1).map(|t| (t.value, t.step));
+    [Some(coarse), fine]
+        .into_iter()
+        .flatten()
+        .filter(|&(c, _)| (lo..=hi).contains(&c))
+        .find_map(|(c, step)| around(c, step, (lo, hi, px), along, spills, top))
+}
+
+/// [`relative_marks`] about the middle tick at `c`, labelled for a set `step` apart.
+fn around(
+    c: f64,
+    step: f64,
+    (lo, hi, px): (f64, f64, f64),
+    along: &dyn Fn(&str) -> f64,
+    spills: &dyn Fn(&str) -> (f64, f64),
+    top: i32,
+) -> Option<Marks> {
+    let mid_mark = GridMark {
+        value: c,
+        step_size: -step,
+    };
+    let mid_label = tick_label(mid_mark);
+    // Offsets of one significant digit, then of two (1.2e−4: a longer label, but a finer
+    // choice), smallest first.
+    let round = |digits: u32| {
+        let (first, last) = (10u32.pow(digits - 1), 10u32.pow(digits) - 1);
+        (0..12).flat_map(move |k| {
+            (first..=last).map(move |m| f64::from(m) * 10f64.powi(top - 11 - digits as i32 + k))
+        })
+    };
+    // The offset on one side (-1 left, +1 right): the smallest round one that fits.
+    let side = |sign: f64| -> Option<(GridMark, String)> {
+        round(1).chain(round(2)).find_map(|d| {
+            let label = offset_label(sign * d);
+            let need = 0.5 * (along(&mid_label) + along(&label)) + PAD;
+            let value = c + sign * d;
+            let (spill_lo, spill_hi) = spills(&label);
+            let (to_end, spill) = if sign < 0.0 {
+                (value - lo, spill_lo)
+            } else {
+                (hi - value, spill_hi)
+            };
+            let fits = d * px >= need && to_end * px + spill >= 0.5 * along(&label);
+            let mark = GridMark {
+                value,
+                step_size: -d,
+            };
+            (fits && to_end >= 0.0).then_some((mark, label))
+        })
+    };
+    let (left, right) = (side(-1.0)?, side(1.0)?);
+    Some(vec![left, (mid_mark, mid_label), right])
+}
+
 /// How far apart, in points, ticks `step` apart are drawn at `px` points a radian.
 fn ticks_apart(step: f64, px: f64) -> f64 {
     step * px
@@ -234,15 +322,38 @@ fn mark_of(t: &Tick, short: bool) -> GridMark {
     }
 }
 
-/// The plot's grid marks for an axis (see [`axis_marks`]).
-pub fn marks(input: GridInput, x: bool, extent: Extent<'_>) -> Vec<GridMark> {
+/// The labels of an axis's marks as last laid out, shared by its grid spacer (which lays
+/// them out) and its formatter (which writes them), so that a label is the one the layout
+/// measured: most are [`tick_label`]'s, but an offset from the middle tick is known only to
+/// the layout.
+#[derive(Clone, Default)]
+pub struct Labels(Arc<Mutex<Vec<(f64, String)>>>);
+
+impl Labels {
+    /// The label of `mark`: the one laid out at its value, else [`tick_label`]'s.
+    pub fn label(&self, mark: GridMark) -> String {
+        let laid_out = self.0.lock().unwrap_or_else(PoisonError::into_inner);
+        laid_out
+            .iter()
+            .find(|(v, _)| *v == mark.value)
+            .map_or_else(|| tick_label(mark), |(_, l)| l.clone())
+    }
+
+    fn keep(&self, marks: &Marks) {
+        let mut laid_out = self.0.lock().unwrap_or_else(PoisonError::into_inner);
+        *laid_out = marks.iter().map(|(m, l)| (m.value, l.clone())).collect();
+    }
+}
+
+/// The plot's grid marks for an axis (see [`axis_marks`]), their labels kept in `labels` for
+/// the axis's formatter.
+pub fn marks(input: GridInput, x: bool, extent: Extent<'_>, labels: &Labels) -> Vec<GridMark> {
     let (lo, hi) = input.bounds;
     // egui_plot's base step is the value spanned by its least grid spacing, 8 points.
     let length = (hi - lo).abs() / input.base_step_size.max(1e-300) * 8.0;
-    axis_marks(lo, hi, length, x, extent)
-        .into_iter()
-        .map(|(m, _)| m)
-        .collect()
+    let marks = axis_marks(lo, hi, length, x, extent);
+    labels.keep(&marks);
+    marks.into_iter().map(|(m, _)| m).collect()
 }
 
 /// The room a heatmap's axes take beside its plot area, points: their tick labels and titles.
@@ -421,6 +532,66 @@ mod tests {
 
     /// An axis too short for two labels still labels one, near its middle, and spaces it so
     /// that the plot draws it (egui_plot skips a label wider than its mark's spacing).
+    /// Deep windows on a 150-point panel (Figure 1's in the default window): three labels,
+    /// the middle one a value in the window and the outer ones offsets from it that say where
+    /// their ticks are.
+    #[test]
+    fn narrow_panels_label_three_with_offsets_from_the_middle() {
+        let mut relative = 0;
+        for span in [1e-3, 1e-4, 5e-5, 2e-5, 1e-5] {
+            for lo in [0.0, 0.123_456_7, 0.702_625, 1.2, 1.570_786 - span] {
+                let hi = lo + span;
+                let marks = axis_marks(lo, hi, 150.0, true, &extent);
+                assert!(marks.len() >= 3, "{lo} + {span}: {marks:?}");
+                if !marks[0].1.starts_with('−') {
+                    continue;
+                }
+                relative += 1;
+                let (mid, mid_label) = (&marks[1].0, &marks[1].1);
+                let value: f64 = mid_label.parse().expect("the middle is a number");
+                assert!(
+                    (value - mid.value).abs() < 0.51 * mid.step_size.abs(),
+                    "{mid_label}"
+                );
+                assert!((lo..=hi).contains(&mid.value));
+                for (m, l) in [&marks[0], &marks[2]] {
+                    let offset: f64 = l.replace('−', "-").parse().expect("an offset");
+                    assert!(
+                        (mid.value + offset - m.value).abs() < 1e-12,
+                        "{l} at {}",
+                        m.value
+                    );
+                    assert!((lo..=hi).contains(&m.value), "{l}");
+                }
+            }
+        }
+        assert!(relative >= 5, "the offsets were never needed: {relative}");
+    }
+
+    /// The plot writes the labels the layout measured, offsets included.
+    #[test]
+    fn the_formatter_writes_the_labels_laid_out() {
+        let labels = Labels::default();
+        let (lo, hi) = (0.702_625, 0.702_635);
+        let laid_out = axis_marks(lo, hi, 150.0, true, &extent);
+        labels.keep(&laid_out);
+        for (m, l) in &laid_out {
+            assert_eq!(&labels.label(*m), l);
+        }
+        assert!(
+            laid_out.iter().any(|(_, l)| l.starts_with('+')),
+            "{laid_out:?}"
+        );
+        // A mark it did not lay out gets the core's label.
+        let other = GridMark {
+            value: 0.5,
+            step_size: 0.1,
+        };
+        assert_eq!(labels.label(other), tick_label(other));
+        assert_eq!(offset_label(4e-6), "+4e−6");
+        assert_eq!(offset_label(-1.2e-5), "−1.2e−5");
+    }
+
     #[test]
     fn a_narrow_panel_labels_its_middle() {
         let (lo, hi) = (0.497, 0.503);

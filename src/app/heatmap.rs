@@ -7,7 +7,7 @@
 //! frame sets the plot's bounds to it. A texture is placed at the window it was evaluated for,
 //! so while a new one is on its way the last one shows stretched where it belongs.
 
-use super::axis_labels::{AxesRoom, label_extent, marks, tick_label};
+use super::axis_labels::{AxesRoom, Labels, label_extent, marks};
 use super::clip::clip_polyline;
 use super::navigation::{drag_radians, input_factor, panned, point_at, zoomed};
 use super::state::Settings;
@@ -258,6 +258,9 @@ fn axes<'a>(
     extent: impl Fn(&str) -> Vec2 + Clone + 'static,
 ) -> Plot<'a> {
     let x_extent = extent.clone();
+    // The labels each axis's spacer lays out, for its formatter to write.
+    let (x_labels, y_labels) = (Labels::default(), Labels::default());
+    let (x_written, y_written) = (x_labels.clone(), y_labels.clone());
     // The axes' least thickness holds their labels and titles: exactly the room the view
     // laid out, so that the plot area has the size it planned.
     let room = room.size();
@@ -272,19 +275,19 @@ fn axes<'a>(
         .custom_x_axes(vec![
             AxisHints::new_x()
                 .label("x = ∠(Ns, Ng)")
-                .formatter(|m, _| tick_label(m))
+                .formatter(move |m, _| x_written.label(m))
                 .min_thickness(room.y)
                 .label_spacing(spacing),
         ])
         .custom_y_axes(vec![
             AxisHints::new_y()
                 .label("y = ∠(Ns, ωi)")
-                .formatter(|m, _| tick_label(m))
+                .formatter(move |m, _| y_written.label(m))
                 .min_thickness(room.x)
                 .label_spacing(spacing),
         ])
-        .x_grid_spacer(move |input| marks(input, true, &x_extent))
-        .y_grid_spacer(move |input| marks(input, false, &extent))
+        .x_grid_spacer(move |input| marks(input, true, &x_extent, &x_labels))
+        .y_grid_spacer(move |input| marks(input, false, &extent, &y_labels))
         .default_x_bounds(0.0, FRAC_PI_2 as f64)
         .default_y_bounds(-FRAC_PI_2 as f64, FRAC_PI_2 as f64)
         .allow_zoom(false)

@@ -10,6 +10,7 @@ use std::f32::consts::FRAC_PI_6;
 use terminator_core::metrics::Region;
 use terminator_core::{GridSize, Params, Preset, Quantity, Technique, Window};
 use terminator_explorer::app::ExplorerApp;
+use terminator_explorer::app::commands::Command;
 use terminator_explorer::app::state::{BottomTab, Settings, View};
 use terminator_explorer::app::tour::{BAND_WINDOW, FRAMEWORK_POINT, STEPS};
 
@@ -198,10 +199,54 @@ fn the_numbers_are_the_cores_and_the_task_turns_green() {
     h.run();
     let line = text_of(&h.get_by_label_contains("band at x = 30°"));
     assert!(
-        line.starts_with("✔ band") && line.contains("✖ most light"),
+        line.starts_with("✔ band") && line.contains("✖ light more than 15°"),
         "{line}"
     );
     assert!(!line.contains("Done"), "{line}");
+    // A step back and forth keeps the student's attempt.
+    h.get_by_label("◀ Back").click();
+    h.run();
+    let moonray = Params::default().with_preset(Preset::MoonRay);
+    assert_eq!(h.state().settings.params.alpha, moonray.alpha);
+    h.get_by_label("Next ▶").click();
+    h.run();
+    assert_eq!(h.state().settings.params.alpha, alpha);
+    assert_eq!(h.state().settings.params.delta, delta);
+}
+
+/// Esc while typing in a number box ends the edit, not the tour; Reset all ends the tour and
+/// resets everything.
+#[test]
+fn esc_in_a_number_box_keeps_the_tour_and_reset_all_ends_it() {
+    let mut h = harness(ExplorerApp::with_settings(own_settings(), None));
+    h.key_press(Key::F2);
+    h.run();
+    for _ in 0..7 {
+        h.get_by_label("Next ▶").click();
+        h.run();
+    }
+    let alpha_box = h
+        .get_all_by_role(egui::accesskit::Role::SpinButton)
+        .next()
+        .expect("the α box");
+    alpha_box.click();
+    h.run();
+    assert!(
+        h.ctx.egui_wants_keyboard_input(),
+        "the box takes the keyboard"
+    );
+    h.key_press(Key::Escape);
+    h.run();
+    assert_eq!(
+        h.state().tour.step(),
+        Some(7),
+        "Esc in the box ended the tour"
+    );
+    let ctx = h.ctx.clone();
+    h.state_mut().execute(&ctx, Command::ResetAll);
+    h.run();
+    assert_eq!(h.state().tour.step(), None);
+    assert_eq!(h.state().settings.to_json(), Settings::default().to_json());
 }
 
 /// A store for eframe's `save`.

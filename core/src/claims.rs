@@ -147,18 +147,24 @@ pub struct Verdict {
 }
 
 impl Verdict {
-    /// The check as one line of text: "loss_ng_side(chiang) = 0.000000 < 0.001".
+    /// The check as one line of text: "loss_ng_side(chiang) = 0.000000 < 0.001", or where it
+    /// fails, "loss_away_from_horizon(dreamworks) = 0.024231, not < 0.001" (never a false
+    /// inequality).
     pub fn check(&self) -> String {
         let against = match self.against {
             Some(t) => format!(" (that of {t})"),
             None => String::new(),
         };
+        let relation = if self.holds {
+            format!(" {}", self.relation)
+        } else {
+            format!(", not {}", self.relation)
+        };
         format!(
-            "{}({}) = {:.6} {} {}{against}",
+            "{}({}) = {:.6}{relation} {}{against}",
             self.metric,
             self.technique,
             self.value,
-            self.relation,
             trim(self.threshold)
         )
     }
@@ -304,7 +310,7 @@ mod tests {
         assert_eq!(small.against, Some("dreamworks"));
         assert_eq!(
             small.check(),
-            "loss_small_deviation(chiang) = 0.200000 > 0.3 (that of dreamworks)"
+            "loss_small_deviation(chiang) = 0.200000, not > 0.3 (that of dreamworks)"
         );
     }
 

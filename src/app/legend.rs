@@ -11,8 +11,9 @@ pub struct Legend {
 }
 
 impl Legend {
-    /// Width the legend takes.
-    pub const WIDTH: f32 = 64.0;
+    /// Width the legend takes: the bar and its labels, up to seven characters ("−5.0e−7",
+    /// "−0.9399") at 12 points.
+    pub const WIDTH: f32 = 80.0;
 
     /// Draws the legend in a column of the given height.
     pub fn ui(&mut self, ui: &mut Ui, colormap: Colormap, quantity: Quantity, height: f32) {

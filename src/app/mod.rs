@@ -88,6 +88,8 @@ pub struct ExplorerApp {
     pub panel_px: [u32; 2],
     /// The guided tour of the talk: its step, and the user's own settings to give back.
     pub tour: tour::Tour,
+    /// Whether a text field had the keyboard at the end of the last frame.
+    typing: bool,
     legend: legend::Legend,
     views: Views,
     bottom: bottom_panel::BottomPanel,
@@ -127,6 +129,7 @@ impl ExplorerApp {
             window: Window::FULL,
             panel_px: [512, 512],
             tour: Default::default(),
+            typing: false,
             legend: Default::default(),
             views: Views::default(),
             bottom: Default::default(),
@@ -274,7 +277,11 @@ impl ExplorerApp {
                 self.export.target = export_dialog::ExportTarget::View;
                 self.export.open = true;
             }
-            Command::ResetAll => self.reset_all(),
+            Command::ResetAll => {
+                // Everything back to the defaults, the tour's borrowed settings included.
+                self.tour.end();
+                self.reset_all();
+            }
             Command::Quit => ctx.send_viewport_cmd(egui::ViewportCommand::Close),
             Command::ViewSingle => self.settings.view = View::Single,
             Command::ViewFigure1 => self.settings.view = View::Figure1,
@@ -406,6 +413,7 @@ impl ExplorerApp {
         if self.watch_messages(ctx.input(|i| i.time)) {
             ctx.request_repaint();
         }
+        self.typing = ctx.egui_wants_keyboard_input();
     }
 
     /// A deleted user technique's textures, spheres and analysis go with it.
@@ -498,8 +506,10 @@ impl ExplorerApp {
         Panel::top("tour").show(ui, |ui| {
             action = self.tour.ui(ui, &self.settings, &mut self.metrics);
         });
+        // Esc in a text field (the α box) ends the edit, not the tour: egui drops the focus
+        // as the key arrives, so whether a field had the keyboard is last frame's.
         let other_window = self.help.shortcuts || self.help.about || self.export.open;
-        if !other_window && Command::CloseWindow.was_pressed(ui.ctx()) {
+        if !other_window && !self.typing && Command::CloseWindow.was_pressed(ui.ctx()) {
             action = Some(tour::TourAction::Leave);
         }
         if let Some(a) = action {

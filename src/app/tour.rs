@@ -157,15 +157,16 @@ pub const STEPS: [Step; 8] = [
                 "harsh: G falls from 1 to 0 within one cell, its steepest slope {harsh:.0} per \
                  radian on the 512² grid (DreamWorks' smoothstep: {dw:.1})"
             );
-            vec![(line, Some(harsh > 10.0 * dw))]
+            vec![(line, None)]
         },
     },
     Step {
         title: "Chiang and Conty Estevez, as equations",
-        text: "Both published fixes fit the framework. Chiang et al. 2019 (Eq. 1, Figure 1 d): \
-               G = min[1, cos(x + y) / (cos x · cos y)]. Conty Estevez et al. 2019 (Eq. 2, \
-               Figure 1 c): G = 2 / (1 + √(1 + ⅛ tan²x · tan²(x + y))). Side by side, with \
-               their difference: both soften the edge, each in its own way.",
+        text: "Both published fixes fit the framework. Chiang et al. 2019 as the talk writes it \
+               (Eq. 1): G = min[1, cos(x + y) / (cos x · cos y)], drawn here with the published \
+               smoothing −g³ + g² + g (Chiang smoothing, on the left). Conty Estevez et al. 2019 \
+               (Eq. 2): G = 2 / (1 + √(1 + ⅛ tan²x · tan²(x + y))). Side by side, with their \
+               difference: both soften the edge, each in its own way.",
         set: |s, _| {
             paper(s);
             s.view = View::Compare;
@@ -191,9 +192,9 @@ pub const STEPS: [Step; 8] = [
     Step {
         title: "Chiang spares the Ng side",
         text: "Where the light lies toward Ng from the shading normal (y ≤ 0, shaded), it is \
-               well inside the geometric hemisphere. The talk: Chiang \"performs better than \
-               [Conty Estevez] in the valid geometric hemisphere when y ≤ 0, by not dampening \
-               the highlights at all\".",
+               inside the geometric hemisphere (on its horizon only at x = π/2). The talk: \
+               Chiang \"performs better than [Conty Estevez] in the valid geometric hemisphere \
+               when y ≤ 0, by not dampening the highlights at all\".",
         set: |s, _| {
             paper(s);
             s.view = View::Figure1;
@@ -218,9 +219,10 @@ pub const STEPS: [Step; 8] = [
     Step {
         title: "What Chiang costs",
         text: "But Chiang dims the lit part of the shading hemisphere (y > 0, x + y ≤ π/2), far \
-               from any terminator, and small tilts (x near 0, shaded) most of all: \"small \
-               deviations from Ng are penalized heavily\", the loss of detail of the talk's \
-               Figure 3. Compare its sphere and close-up with DreamWorks' in the row below.",
+               from any terminator, and small tilts (x near 0, shaded) far more than DreamWorks \
+               does: \"small deviations from Ng are penalized heavily\", the loss of detail of \
+               the talk's Figure 3. Compare its sphere and close-up with DreamWorks' in the row \
+               below (scroll the row to see the close-ups).",
         set: |s, _| {
             paper(s);
             s.view = View::Single;
@@ -247,10 +249,12 @@ pub const STEPS: [Step; 8] = [
     Step {
         title: "The targeted fix",
         text: "The talk's own (Eq. 3 and its listing): t = clamp(cos(x + y) / d, 0, 1), \
-               G = t²(3 − 2t), a smoothstep over a band just above the horizon, \
+               G = t²(3 − 2t), a smoothstep over a band on the lit side of the horizon, \
                d = lerp(sin(α + δ), sin α, cos x). α sets the band's width at x = 0; δ widens \
                it as Ns leans, to α + δ at x = π/2. The dotted curve is where G reaches 1; \
-               nothing beyond it changes. Drag α and δ and watch it move.",
+               nothing further from the horizon changes (the speck at the bottom-left corner is \
+               the same band at the other horizon, x + y = −π/2). Drag α and δ and watch it \
+               move.",
         set: |s, _| {
             paper(s);
             s.view = View::Single;
@@ -282,9 +286,10 @@ pub const STEPS: [Step; 8] = [
     },
     Step {
         title: "What MoonRay ships",
-        text: "MoonRay ships the fix with tighter constants than the paper's: α = 0.02 and \
-               δ = 0.13 on its ISPC path (0.1298 on its C++ path). The view is zoomed onto the \
-               horizon at x ≈ 0.2, where the band is about a degree wide: a few cells of a \
+        text: "MoonRay ships the fix with a narrower α than the paper's, 0.02 against 0.05, and \
+               δ = 0.13 (0.1298 on its C++ path), so the band is narrower where Ns barely leans \
+               and as wide as the paper's, α + δ, where it leans most. The view is zoomed onto \
+               the horizon at x ≈ 0.2, where the band is about a degree wide: a few cells of a \
                512² grid. (Scroll to zoom, drag to pan, Home for the whole square.)",
         set: |s, window| {
             paper(s);
@@ -294,7 +299,7 @@ pub const STEPS: [Step; 8] = [
             s.quantity = Quantity::G;
             s.overlays.horizon = true;
             s.overlays.full_curve = true;
-            s.pinned = None;
+            s.pinned = Some((0.2, 1.35));
             s.bottom_tab = BottomTab::CrossSection;
             let (x0, x1, y0, y1) = BAND_WINDOW;
             *window = Window::new(x0, x1, y0, y1).unwrap_or(Window::FULL);
@@ -343,10 +348,10 @@ pub const STEPS: [Step; 8] = [
                 NOW_YOU.tolerance_deg
             );
             let far = format!(
-                "   {} most light dimmed further than {}° from the horizon: {:.4}",
+                "   {} light more than {}° from the horizon dimmed by at most {:.1} % (want 0)",
                 mark(c.far_ok),
                 NOW_YOU.far_deg,
-                c.far_loss
+                100.0 * c.far_loss
             );
             let mut parts = vec![(band, Some(c.band_ok)), (far, Some(c.far_ok))];
             if c.met() {
@@ -363,6 +368,8 @@ pub struct Tour {
     step: Option<usize>,
     saved: Option<(Settings, Window)>,
     task: Option<(Params, TaskCheck)>,
+    /// The parameters the user set on the last step, kept when they step back from it.
+    answer: Option<Params>,
 }
 
 /// What the tour's bar asked for this frame.
@@ -396,6 +403,7 @@ impl Tour {
     pub fn start(&mut self, settings: &mut Settings, window: &mut Window) {
         if self.saved.is_none() {
             self.saved = Some((settings.clone(), *window));
+            self.answer = None;
         }
         self.go(0, settings, window);
     }
@@ -406,9 +414,19 @@ impl Tour {
             return;
         };
         let k = k.min(STEPS.len() - 1);
+        let last = STEPS.len() - 1;
+        if self.step == Some(last) && k != last {
+            self.answer = Some(settings.params);
+        }
         *settings = own.clone();
         *window = Window::FULL;
         (STEPS[k].set)(settings, window);
+        // Back on the task, the user's own attempt.
+        if k == last
+            && let Some(answer) = self.answer
+        {
+            settings.params = answer;
+        }
         self.step = Some(k);
     }
 
@@ -418,7 +436,14 @@ impl Tour {
             *settings = own;
             *window = w;
         }
+        self.end();
+    }
+
+    /// Ends the tour keeping the settings showing (Reset all then resets them).
+    pub fn end(&mut self) {
         self.step = None;
+        self.saved = None;
+        self.answer = None;
     }
 
     /// Does what the bar asked.

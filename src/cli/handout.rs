@@ -30,6 +30,13 @@ pub struct HandoutArgs {
 
 /// Writes the handout at the parameters asked for.
 pub fn handout(a: HandoutArgs) -> Result<(), Error> {
+    // The handout shows the talk's panels, none of which reads the shading offset.
+    if a.params.offset.is_some() {
+        return Err(Error::OptionNotAllowed {
+            option: "--offset",
+            allowed: "not in a handout: it shows no shading-offset panel",
+        });
+    }
     let params = a.params.params()?;
     let base = Handout::new(params);
     let h = Handout {

@@ -167,6 +167,10 @@ fn bad_input_leaves_nothing_behind() {
         "{line}"
     );
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "mine");
+    // No panel reads the shading offset.
+    let o = run(&["handout", "--offset", "0.3", "--out", dir.to_str().unwrap()]);
+    assert!(one_line(&o, 2).contains("--offset"));
+    assert!(!dir.exists());
     // A renderer's built-in constants cannot be overridden.
     let o = run(&[
         "handout",

@@ -69,9 +69,7 @@ pub fn estevez() -> String {
     block(&body, 2)
 }
 
-/// Eq. 3, the targeted smoothstep: t = min[max[cos(x + y) / sin α, 0], 1], then
-/// G = t²(3 − 2t); the listing widens the band with x, d = lerp(sin(α + δ), sin α, cos x) in
-/// place of sin α.
+/// Eq. 3, the targeted ramp as the talk writes it: t = min[max[cos(x + y) / sin α, 0], 1].
 pub fn dreamworks() -> String {
     let t = format!(
         "<mi>t</mi><mo>=</mo>{}<mrow><mo>[</mo>{}<mrow><mo>[</mo><mfrac>{}{}</mfrac><mo>,</mo>\
@@ -81,8 +79,12 @@ pub fn dreamworks() -> String {
         cos_xy(),
         of("sin", "α"),
     );
-    let g = "<mi>G</mi><mo>=</mo><msup><mi>t</mi><mn>2</mn></msup><mo>&#x2062;</mo>\
-             <mrow><mo>(</mo><mn>3</mn><mo>−</mo><mn>2</mn><mi>t</mi><mo>)</mo></mrow>";
+    block(&t, 3)
+}
+
+/// The talk's listing: d = lerp(sin(α + δ), sin α, cos x) in place of sin α, so that
+/// t = clamp(cos(x + y) / d, 0, 1), and G = t²(3 − 2t).
+pub fn dreamworks_listing() -> String {
     let d = format!(
         "<mi>d</mi><mo>=</mo>{}<mo>&#x2061;</mo><mrow><mo stretchy=\"false\">(</mo>{}\
          <mo>&#x2061;</mo><mrow><mo stretchy=\"false\">(</mo><mi>α</mi><mo>+</mo><mi>δ</mi>\
@@ -93,11 +95,17 @@ pub fn dreamworks() -> String {
         of("sin", "α"),
         of("cos", "x"),
     );
-    format!(
-        "{}<div class=\"eq\"><math display=\"block\">{g}</math></div>\
-         <div class=\"eq\"><math display=\"block\">{d}</math></div>",
-        block(&t, 3)
-    )
+    let t = format!(
+        "<mi>t</mi><mo>=</mo>{}<mo>&#x2061;</mo><mrow><mo>(</mo><mfrac>{}<mi>d</mi></mfrac>\
+         <mo>,</mo><mn>0</mn><mo>,</mo><mn>1</mn><mo>)</mo></mrow>",
+        f("clamp"),
+        cos_xy(),
+    );
+    let g = "<mi>G</mi><mo>=</mo><msup><mi>t</mi><mn>2</mn></msup><mo>&#x2062;</mo>\
+             <mrow><mo>(</mo><mn>3</mn><mo>−</mo><mn>2</mn><mi>t</mi><mo>)</mo></mrow>";
+    [d, t, g.to_owned()]
+        .map(|body| format!("<div class=\"eq\"><math display=\"block\">{body}</math></div>"))
+        .concat()
 }
 
 #[cfg(test)]
@@ -117,6 +125,17 @@ mod tests {
             }
         }
         assert!(estevez().contains("<msqrt>") && chiang().contains("min"));
-        assert!(dreamworks().contains("lerp") && dreamworks().contains("δ"));
+        assert!(dreamworks().contains("sin") && dreamworks().contains("max"));
+        let listing = dreamworks_listing();
+        assert!(listing.contains("lerp") && listing.contains("δ") && listing.contains("clamp"));
+        for tag in ["math", "mrow", "mfrac", "msup"] {
+            let open = listing.matches(&format!("<{tag}>")).count()
+                + listing.matches(&format!("<{tag} ")).count();
+            assert_eq!(
+                open,
+                listing.matches(&format!("</{tag}>")).count(),
+                "<{tag}>"
+            );
+        }
     }
 }

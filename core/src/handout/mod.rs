@@ -159,15 +159,20 @@ impl Handout {
     }
 
     /// Makes the handout and writes it into `dir` (made if missing), returning the files
-    /// written. Everything is made before anything is written, so bad parameters leave the
-    /// folder as it was; each file is written atomically, and if one fails, the files this
-    /// call created are removed again (those it replaced stay replaced).
+    /// written. Everything is made, and every file's place checked, before anything is
+    /// written: bad parameters, a folder in a file's place, a read-only file or a folder
+    /// holding files of the same names that are not an earlier handout's leave the folder as
+    /// it was. Each file is written atomically; if one still fails, the files this call
+    /// created are removed again (those it replaced stay replaced).
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>> {
         let files = self.files()?;
         let io_err = |path: &Path, source: std::io::Error| Error::Io {
             path: path.to_path_buf(),
             source,
         };
+        if dir.is_dir() {
+            check_places(dir, &files)?;
+        }
         if dir.exists() && !dir.is_dir() {
             return Err(io_err(
                 dir,
@@ -201,6 +206,53 @@ impl Handout {
         Ok(written)
     }
 }
+
+/// Refuses to write into `dir` where a file's place holds something else: a folder or other
+/// non-file, a read-only file, or a file of the same name when the folder holds no earlier
+/// handout (an `index.html` this tool wrote), which would be someone's own.
+fn check_places(dir: &Path, files: &[(&'static str, Vec<u8>)]) -> Result<()> {
+    let refuse = |path: PathBuf, why: String| Error::Io {
+        path,
+        source: std::io::Error::new(std::io::ErrorKind::AlreadyExists, why),
+    };
+    let index = dir.join("index.html");
+    let earlier = std::fs::read(&index).is_ok_and(|b| {
+        let head = &b[..b.len().min(4096)];
+        String::from_utf8_lossy(head).contains(GENERATOR)
+    });
+    for (name, _) in files {
+        let path = dir.join(name);
+        let Ok(meta) = std::fs::symlink_metadata(&path) else {
+            continue;
+        };
+        if !meta.is_file() {
+            return Err(refuse(
+                path,
+                "it is in the way: a folder or other non-file where the handout writes a file \
+                 (nothing was written)"
+                    .into(),
+            ));
+        }
+        if meta.permissions().readonly() {
+            return Err(refuse(
+                path,
+                "the file is read-only, so it was left as it is (nothing was written)".into(),
+            ));
+        }
+        if !earlier {
+            return Err(refuse(
+                path,
+                "the folder already holds a file of this name and no earlier handout, so it was \
+                 left as it is (nothing was written): give a new or empty folder"
+                    .into(),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// What the page's generator line starts with: how an earlier handout is known.
+pub const GENERATOR: &str = "<meta name=\"generator\" content=\"terminator-explorer";
 
 /// A montage as PNG bytes, its settings in text chunks as `figure` writes them.
 fn montage_png(m: &Montage) -> Result<Vec<u8>> {

@@ -7,7 +7,7 @@ use super::{Handout, SECTION_X, escape, math};
 use crate::claims::Verdict;
 use crate::renderer::Renderer;
 use crate::snippet::{Lang, snippet};
-use crate::{Params, Technique};
+use crate::{Params, Preset, Technique, TechniqueRef};
 
 /// The page's style: a readable column on screen; in print, one topic a page, no links'
 /// colours, figures scaled to the page.
@@ -19,14 +19,14 @@ h1 { font-size: 1.9rem; margin: 0 0 .3rem; }
 h2 { font-size: 1.35rem; border-bottom: 1px solid #ccc; padding-bottom: .2rem; }
 section { margin: 2.5rem 0; }
 figure { margin: 1rem 0; }
-figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }
+figure img { max-width: 100%; height: auto; border: 1px solid #ddd; box-sizing: border-box; }
 figcaption { font-size: .9rem; color: #444; }
 .params { background: #f4f4f4; padding: .6rem 1rem; border-radius: 4px; }
 .eq { display: flex; align-items: center; gap: 1rem; margin: .6rem 0; font-size: 1.15rem; }
 .eq math { flex: 1; min-width: 0; }
 .eq-n { color: #555; }
 pre { background: #f6f6f6; padding: .6rem; overflow-x: auto; font-size: .8rem; }
-table { border-collapse: collapse; width: 100%; font-size: .92rem; table-layout: fixed; }
+table { border-collapse: collapse; width: 99.5%; font-size: .92rem; table-layout: fixed; }
 col.mark { width: 2.5rem; } col.claim { width: 48%; }
 th, td { border: 1px solid #ccc; padding: .35rem .5rem; text-align: left; vertical-align: top; }
 td.mark { font-size: 1.2rem; text-align: center; }
@@ -46,11 +46,29 @@ code { font-family: ui-monospace, monospace; font-size: .9em; }
 }
 ";
 
+/// The preset whose α and δ `p` has, other than the paper's (whose flags are the plain
+/// numbers).
+fn preset_of(p: &Params) -> Option<Preset> {
+    Preset::ALL
+        .into_iter()
+        .filter(|&pr| pr != Preset::Paper)
+        .find(|pr| pr.alpha() == p.alpha && pr.delta() == p.delta)
+}
+
+/// The flags that give α and δ (or the renderer): what DreamWorks' snippet reads.
+pub fn angle_flags(p: &Params) -> String {
+    match (p.renderer, preset_of(p)) {
+        (Renderer::Paper, Some(pr)) => format!("--preset {}", pr.id()),
+        (Renderer::Paper, None) => format!("--alpha {} --delta {}", p.alpha, p.delta),
+        (r, _) => format!("--renderer {}", r.id()),
+    }
+}
+
 /// The command-line flags that give `p`, for the page's "made with" lines.
 pub fn flags(p: &Params) -> String {
     match p.renderer {
         Renderer::Paper => {
-            let mut f = format!("--alpha {} --delta {}", p.alpha, p.delta);
+            let mut f = angle_flags(p);
             if !p.smoothing {
                 f += " --no-smoothing";
             }
@@ -65,17 +83,24 @@ pub fn flags(p: &Params) -> String {
 
 /// The parameters in words.
 fn parameters(p: &Params) -> String {
-    let on = |b: bool| if b { "on" } else { "off" };
+    let option = |on: bool, eq: &str| {
+        if on {
+            "on, as published".to_owned()
+        } else {
+            format!("off, the talk's {eq}")
+        }
+    };
+    let from = preset_of(p).map_or_else(String::new, |pr| format!("{}: ", pr.label()));
     match p.renderer {
         Renderer::Paper => format!(
-            "α = {} rad ({:.2}°), δ = {} rad ({:.2}°); Chiang's smoothing {}, Conty Estevez's α² \
-             clamp {} (both as published; off gives the talk's Eq. 1 and Eq. 2 exactly).",
+            "{from}α = {:.4} rad ({:.2}°), δ = {:.4} rad ({:.2}°); Chiang's smoothing {}; \
+             Conty Estevez's α² clamp {}.",
             p.alpha,
             p.alpha.to_degrees(),
             p.delta,
             p.delta.to_degrees(),
-            on(p.smoothing),
-            on(p.clamp_alpha2)
+            option(p.smoothing, "Eq. 1"),
+            option(p.clamp_alpha2, "Eq. 2")
         ),
         r => format!(
             "Every technique as {} ships it, with its own constants built in.",
@@ -112,6 +137,73 @@ fn listing(p: &Params) -> String {
 struct Ctx<'a> {
     h: &'a Handout,
     flags: String,
+    /// The claims at the handout's parameters.
+    verdicts: &'a [Verdict],
+    /// The panels the figures show.
+    panels: Vec<TechniqueRef>,
+}
+
+impl Ctx<'_> {
+    /// Whether the figures show `t`.
+    fn shows(&self, t: Technique) -> bool {
+        self.panels.iter().any(|p| p.is(t))
+    }
+
+    /// Whether the claim `id` holds at the handout's parameters.
+    fn holds(&self, id: &str) -> bool {
+        self.verdicts.iter().any(|v| v.id == id && v.holds)
+    }
+
+    /// DreamWorks leaves the light away from the horizon alone at these parameters.
+    fn targeted(&self) -> bool {
+        self.holds("dreamworks-leaves-light-away-from-the-horizon-alone")
+    }
+
+    /// Under a renderer, what the figures are: its own techniques.
+    fn under(&self) -> String {
+        match self.h.params.renderer {
+            Renderer::Paper => String::new(),
+            r => format!(
+                "Every panel is the technique as {} ships it; those it does not ship are left \
+                 out. ",
+                r.name()
+            ),
+        }
+    }
+
+    /// What each shown panel of Figure 1 is, in a sentence each.
+    fn panel_lines(&self) -> String {
+        let width = (self.h.params.alpha + self.h.params.delta).to_degrees();
+        self.panels
+            .iter()
+            .map(|t| {
+                let l = escape(&t.panel_label());
+                match t.builtin() {
+                    Some(Technique::None) => {
+                        format!("{l} is no fix at all: light leaks below the horizon.")
+                    }
+                    Some(Technique::Harsh) => format!(
+                        "{l} culls the light below the horizon with a hard line at <em>x</em> \
+                         + <em>y</em> = π/2: the black fringe on a bumpy surface."
+                    ),
+                    Some(Technique::Estevez) => {
+                        format!("{l} is Conty Estevez et al.'s softening.")
+                    }
+                    Some(Technique::Chiang) => format!("{l} is Chiang et al.'s softening."),
+                    Some(Technique::DreamWorks) if self.targeted() => format!(
+                        "{l} is the talk's targeted smoothstep: a band along the line and \
+                         nothing elsewhere."
+                    ),
+                    Some(Technique::DreamWorks) => format!(
+                        "{l} is the talk's targeted smoothstep, here with a band so wide (up to \
+                         α + δ = {width:.1}°) that it dims light away from the horizon too."
+                    ),
+                    _ => format!("{l} is {}.", escape(t.name())),
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
 }
 
 /// The head, the title block and the contents.
@@ -179,14 +271,12 @@ width="380"><figcaption>The talk's Figure 2, at x = 30° and y = 45°.</figcapti
 
 /// 2: Figure 1 as G and as G · cos y.
 fn figures(c: &Ctx<'_>) -> String {
+    let (under, lines) = (c.under(), c.panel_lines());
     format!(
         r##"<section id="figure-1"><h2>2. Every fix as a picture</h2>
 <p>Each fix is a factor G(N<sub>g</sub>, N<sub>s</sub>, ω<sub>i</sub>) on the light, drawn over
-the square of (<em>x</em>, <em>y</em>): yellow lets the light through, dark blue removes it. (a)
-is no fix at all, light leaking below the horizon; (b) culls it with a hard line at
-<em>x</em> + <em>y</em> = π/2, the black fringe on a bumpy surface; (c) and (d) are the published
-softenings; (e) is the talk's targeted smoothstep, a band along the line and nothing
-elsewhere.</p>
+the square of (<em>x</em>, <em>y</em>): yellow lets the light through, dark blue removes it.
+{under}{lines}</p>
 <figure><img src="figure-1.png" alt="Figure 1, G of the five techniques over the square">
 <figcaption>G. Made with <code>terminator-explorer figure --panel-size {n} {flags} --out
 figure-1.png</code>.</figcaption></figure>
@@ -205,7 +295,8 @@ figure-1.png</code>.</figcaption></figure>
 /// 3: the three equations, and the fix as code where the renderer ships it.
 fn equations(c: &Ctx<'_>) -> String {
     let p = &c.h.params;
-    let flags = escape(&c.flags);
+    // The snippet reads α and δ only (the published options are Chiang's and Estevez's).
+    let flags = escape(&angle_flags(p));
     let listing_part = if p.renderer.ships().contains(&Technique::DreamWorks) {
         format!(
             "<p>The fix as code at these parameters (C++; <code>terminator-explorer snippet -t \
@@ -214,18 +305,33 @@ fn equations(c: &Ctx<'_>) -> String {
             escape(&listing(p))
         )
     } else {
-        String::new()
+        format!(
+            "<p>{} ships no DreamWorks fix, so there is no code for it here.</p>",
+            p.renderer.name()
+        )
+    };
+    let smoothing = if p.smoothing {
+        "the panel adds the published smoothing −g³ + g² + g to the talk's form"
+    } else {
+        "the panel draws it exactly, the published smoothing off"
+    };
+    let clamp = if p.clamp_alpha2 {
+        "the panel clamps α² = ⅛ tan²x to [0, 1], as published"
+    } else {
+        "the panel draws it exactly, the clamp off"
     };
     format!(
         r##"<section id="equations"><h2>3. The fixes as equations</h2>
-<p>Chiang et al. 2019 (Figure 1 d), in the framework:</p>
+<p>Chiang et al. 2019 as the talk writes it (Figure 1 d; {smoothing}):</p>
 {chiang}
-<p>Conty Estevez et al. 2019 (Figure 1 c):</p>
+<p>Conty Estevez et al. 2019 (Figure 1 c; {clamp}):</p>
 {estevez}
-<p>The talk's own fix (Figure 1 e): a smoothstep of the cosine to the geometric normal over a
-band of width α at the horizon, widened by δ as N<sub>s</sub> leans (the lerp of the talk's
-listing):</p>
+<p>The talk's own fix (Figure 1 e): a ramp of the cosine to the geometric normal over a band
+of width α at the horizon,</p>
 {dreamworks}
+<p>which the talk's listing widens by δ as N<sub>s</sub> leans, putting d in place of
+sin α, and smooths with a cubic Hermite step:</p>
+{dreamworks_listing}
 {listing_part}
 </section>
 
@@ -233,17 +339,35 @@ listing):</p>
         chiang = math::chiang(),
         estevez = math::estevez(),
         dreamworks = math::dreamworks(),
+        dreamworks_listing = math::dreamworks_listing(),
     )
 }
 
 /// 4: the spheres and their close-ups.
 fn spheres(c: &Ctx<'_>) -> String {
     let scene = &c.h.scene;
+    let mut notes = Vec::new();
+    if c.shows(Technique::Harsh) {
+        notes.push("(b) harsh shows the black fringe.".to_owned());
+    }
+    if c.shows(Technique::Estevez) || c.shows(Technique::Chiang) {
+        notes.push("The published softenings soften it but also dim the bumps' lit sides.".into());
+    }
+    if c.shows(Technique::DreamWorks) {
+        notes.push(if c.targeted() {
+            "(e) dreamworks softens only the fringe.".into()
+        } else {
+            "(e) dreamworks softens the fringe and, with a band this wide, dims the bumps' lit \
+             sides too."
+                .into()
+        });
+    }
+    let notes = notes.join(" ");
     format!(
         r##"<section id="spheres"><h2>4. On a bumpy sphere</h2>
-<p>The same five factors on a bump-mapped sphere lit from the side, with a close-up of the
-terminator under each. (b) shows the black fringe; (c) and (d) soften it but also dim the
-bumps' lit sides; (e) softens only the fringe.</p>
+<p>The same factors on a bump-mapped sphere lit from the side, with a close-up of the
+terminator under each. {notes} (The talk's Figure 3 shows this comparison as (a) the artifact,
+(b) Conty Estevez, (c) Chiang and (d) its own fix.)</p>
 <figure><img src="spheres.png" alt="Five spheres, one per technique, with close-ups">
 <figcaption>{scene_summary}, {size} pixels, {spp} samples a pixel. Made with
 <code>terminator-explorer sphere --row --size {size} --spp {spp} {flags} --out spheres.png</code>.</figcaption></figure>
@@ -265,7 +389,9 @@ fn cross_section() -> String {
 <p>G against <em>y</em> at <em>x</em> = {x_deg:.0}°, a shading normal leaning 30°: the horizon
 is at <em>y</em> = {horizon:.0}°. Where a curve drops below 1 left of the dashed line, that fix
 dims light that needed no softening.</p>
-<figure><img src="cross-section.svg" alt="G against y at x = 30 degrees for each technique"></figure>
+<figure><img src="cross-section.svg" alt="G against y at x = 30 degrees for each technique">
+<figcaption>Each curve is the technique's G at 481 values of <em>y</em>; the red dashed line is
+the horizon.</figcaption></figure>
 </section>
 
 "##,
@@ -274,14 +400,15 @@ dims light that needed no softening.</p>
 }
 
 /// 6: the claims table.
-fn claims(c: &Ctx<'_>, verdicts: &[Verdict]) -> String {
+fn claims(c: &Ctx<'_>) -> String {
+    let verdicts = c.verdicts;
     let hold = verdicts.iter().filter(|v| v.holds).count();
     let rows: String = verdicts.iter().map(claim_row).collect();
     format!(
         r##"<section id="claims"><h2>6. The talk's claims, checked</h2>
 <p>{hold} of {total} hold at these parameters. Each claim is a number from the metrics
-(computed on a {grid} grid, light within β = {guard} rad of the horizon left out of the
-losses) held against a limit or against another fix's number.</p>
+(computed on a {grid} grid; the losses away from the horizon leave out the light within
+β = {guard} rad of it) held against a limit or against another fix's number.{renderer}</p>
 <table>
 <colgroup><col class="mark"><col class="claim"><col></colgroup>
 <thead><tr><th></th><th>Claim</th><th>The number behind it</th></tr></thead>
@@ -294,6 +421,14 @@ losses) held against a limit or against another fix's number.</p>
         total = verdicts.len(),
         grid = c.h.grid,
         guard = c.h.guard,
+        renderer = match c.h.params.renderer {
+            Renderer::Paper => String::new(),
+            r => format!(
+                " Under {}, a technique it does not ship is checked with the paper's formula at \
+                 the paper's α and δ.",
+                r.name()
+            ),
+        },
     )
 }
 
@@ -302,19 +437,25 @@ fn difference(c: &Ctx<'_>, made: bool) -> String {
     let Some((a, b)) = c.h.difference_pair().filter(|_| made) else {
         return String::new();
     };
+    // The talk's point, where these two show it.
+    let point = if a.is(Technique::DreamWorks) && b.is(Technique::Chiang) && c.targeted() {
+        " Away from the horizon the difference is what the talk's §2 says Chiang costs: light \
+         dimmed where nothing needed softening."
+    } else {
+        ""
+    };
     format!(
         "<section id=\"difference\"><h2>7. Where two fixes differ</h2>\
-         <p>{a} and {b} side by side, and A − B in a diverging map (red where {a} lets more \
-         light through, blue where {b} does). Away from the horizon the difference is what the \
-         talk's §2 says Chiang costs: light dimmed where nothing needed softening.</p>\
+         <p>{a} and {b} side by side, and A − B in a diverging map: red where {a} lets more \
+         light through, blue where {b} does, white where they agree.{point}</p>\
          <figure><img src=\"difference.png\" alt=\"{a}, {b} and their difference over the \
          square\"><figcaption>Made with <code>terminator-explorer figure --compare {a_id},{b_id} \
          --panel-size {n} {flags} --out difference.png</code>.</figcaption></figure>\
          </section>\n",
         n = c.h.panel_size,
         flags = escape(&c.flags),
-        a = escape(a.name()),
-        b = escape(b.name()),
+        a = escape(&a.panel_label()),
+        b = escape(&b.panel_label()),
         a_id = escape(a.id()),
         b_id = escape(b.id()),
     )
@@ -329,7 +470,9 @@ fn sources(c: &Ctx<'_>, number: usize) -> String {
 claims table is <code>terminator-explorer metrics --claims --size {grid_n} --guard {guard}
 {flags}</code>; this page is <code>terminator-explorer handout --panel-size {n} --size {size} --spp {spp}
 {flags} --out DIR</code>. The
-talk's text is quoted under each claim; the equations are the talk's Eq. 1–3.</p>
+talk's text is quoted under each claim; the equations are the talk's Eq. 1–3 and its listing.
+The framework drawing and the cross-section are drawn by the handout itself, from the same
+techniques.</p>
 <p>References: Deshmukh &amp; Green 2020, “Predictable and Targeted Softening of the Shadow
 Terminator”, SIGGRAPH 2020 Talks. Chiang, Li &amp; Burley 2019, “Taming the Shadow
 Terminator”, SIGGRAPH 2019 Talks. Conty Estevez, Lecocq &amp; Stein 2019, “A Microfacet-Based
@@ -352,6 +495,8 @@ pub fn page(h: &Handout, verdicts: &[Verdict], difference_made: bool) -> String 
     let c = Ctx {
         h,
         flags: flags(&h.params),
+        verdicts,
+        panels: h.panels(),
     };
     let diff = difference(&c, difference_made);
     let number = if diff.is_empty() { 7 } else { 8 };
@@ -362,7 +507,7 @@ pub fn page(h: &Handout, verdicts: &[Verdict], difference_made: bool) -> String 
         equations(&c),
         spheres(&c),
         cross_section(),
-        claims(&c, verdicts),
+        claims(&c),
         diff,
         sources(&c, number),
         "</body>\n</html>\n".to_owned(),

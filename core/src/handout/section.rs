@@ -19,6 +19,8 @@ const H: f32 = TOP + PH + 52.0;
 /// Samples along y.
 const SAMPLES: usize = 481;
 const INK: &str = "#222222";
+/// The geometric horizon's colour, apart from every curve's.
+const HORIZON: &str = "#c92a2a";
 
 /// A panel's line: colour and dashes.
 fn style(t: &TechniqueRef) -> (&'static str, &'static str) {
@@ -122,11 +124,6 @@ pub fn cross_section_svg(panels: &[TechniqueRef], p: &crate::Params, x: f32) -> 
             "middle",
         ))
         .add(text("G", (14.0, TOP + PH / 2.0), "middle").set("font-style", "italic"));
-    // The geometric horizon at y = π/2 − x.
-    let (hu, _) = to_page(FRAC_PI_2 - x, 0.0);
-    doc = doc
-        .add(line((hu, TOP), (hu, TOP + PH), "#999999").set("stroke-dasharray", "5 4"))
-        .add(text("x + y = π/2", (hu + 6.0, TOP + PH / 2.0), "start").set("fill", "#666666"));
     // The curves, and the legend beside the plot.
     for (k, (t, points)) in panels.iter().zip(samples(panels, p, x)).enumerate() {
         let (color, dash) = style(t);
@@ -156,7 +153,25 @@ pub fn cross_section_svg(panels: &[TechniqueRef], p: &crate::Params, x: f32) -> 
             .add(key)
             .add(text(&t.panel_label(), (lx + 30.0, ly + 4.0), "start"));
     }
-    doc.to_string()
+    // The geometric horizon at y = π/2 − x, over the curves (harsh's drop lies on it), with
+    // its own tick.
+    let horizon = FRAC_PI_2 - x;
+    let (hu, hv) = to_page(horizon, 0.0);
+    let twelfths = f64::from(horizon) / (std::f64::consts::PI / 12.0);
+    let name = if (twelfths - twelfths.round()).abs() < 1e-4 {
+        pi_label(f64::from(horizon), 12)
+    } else {
+        format!("{horizon:.3}")
+    };
+    doc.add(
+        line((hu, TOP), (hu, TOP + PH), HORIZON)
+            .set("stroke-dasharray", "5 4")
+            .set("stroke-width", 1.5),
+    )
+    .add(text("x + y = π/2", (hu + 6.0, TOP + PH / 2.0), "start").set("fill", HORIZON))
+    .add(line((hu, hv), (hu, hv + 5.0), HORIZON))
+    .add(text(&name, (hu, hv + 32.0), "middle").set("fill", HORIZON))
+    .to_string()
 }
 
 #[cfg(test)]
@@ -189,6 +204,11 @@ mod tests {
             assert!(svg.contains(&t.panel_label()), "{}", t.panel_label());
         }
         assert_eq!(svg.matches("<polyline").count(), panels.len());
+        // The horizon at y = π/2 − x, named with its own tick, is drawn after (over) the curves.
+        let at = |needle: &str| svg.rfind(needle).unwrap_or_else(|| panic!("{needle}"));
+        assert!(at(HORIZON) > at("<polyline"), "the horizon under a curve");
+        let svg_pi3 = cross_section_svg(&panels, &p, std::f32::consts::FRAC_PI_6);
+        assert!(svg_pi3.contains("π/3"), "no tick at the horizon");
         // The legend's labels sit right of the plot area, never over the curves.
         for t in &panels {
             let label = t.panel_label();

@@ -78,12 +78,23 @@ fn the_claims_table_is_the_claims_at_the_parameters() {
         assert!(html.contains(&format!("{hold} of {} hold", verdicts.len())));
     }
     // α = 0.45 passes the guard band: DreamWorks no longer leaves the light away from the
-    // horizon alone, and the page says so.
+    // horizon alone, and the page's text says so where it describes (e).
     let wide = small(Params {
         alpha: 0.45,
         ..Params::default()
     });
-    assert!(wide.verdicts().iter().any(|v| !v.holds));
+    let verdicts = wide.verdicts();
+    assert!(verdicts.iter().any(|v| !v.holds));
+    let html = page::page(&wide, &verdicts, true);
+    assert!(
+        html.contains("dims light away from the horizon too"),
+        "{html}"
+    );
+    assert!(!html.contains("nothing elsewhere") && !html.contains("softens only the fringe"));
+    assert!(!html.contains("what the talk's §2 says Chiang costs"));
+    let talk = small(Params::default());
+    let html = page::page(&talk, &talk.verdicts(), true);
+    assert!(html.contains("nothing elsewhere") && html.contains("softens only the fringe"));
 }
 
 /// The page states its parameters, the tool and how to make each figure again.
@@ -97,7 +108,16 @@ fn the_page_says_where_its_numbers_come_from() {
     });
     let html = page::page(&h, &h.verdicts(), true);
     assert!(
-        html.contains("α = 0.08 rad") && html.contains("δ = 0.2 rad"),
+        html.contains("α = 0.0800 rad") && html.contains("δ = 0.2000 rad"),
+        "{html}"
+    );
+    assert!(
+        html.contains(&escape("Chiang's smoothing off, the talk's Eq. 1")),
+        "{html}"
+    );
+    // The snippet's command takes only what the snippet reads.
+    assert!(
+        html.contains("--lang cpp --alpha 0.08 --delta 0.2</code>"),
         "{html}"
     );
     assert!(html.contains("--alpha 0.08 --delta 0.2 --no-smoothing"));
@@ -131,6 +151,14 @@ fn a_renderer_shows_what_it_ships() {
         !html.contains("snippet -t dreamworks"),
         "Cycles ships no DreamWorks listing"
     );
+    // The text speaks of the panels shown, and only of them.
+    assert!(html.contains("ships no DreamWorks fix"));
+    assert!(
+        !html.contains("(a) none") && !html.contains("(e) dreamworks"),
+        "{html}"
+    );
+    assert!(html.contains("(b) harsh culls the light below the horizon"));
+    assert!(html.contains("checked with the paper's formula"));
     let moonray = small(Params {
         renderer: Renderer::MoonRay,
         ..Params::default()
@@ -161,6 +189,34 @@ fn writing_fills_the_folder_or_leaves_it_as_it_was() {
     let err = h.write(&file).unwrap_err().to_string();
     assert!(err.contains("a-file") && err.contains("folder"), "{err}");
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
+    // A folder in a file's place, or someone's own file of the same name: refused before
+    // anything is written.
+    let other = tmp.path().join("other");
+    std::fs::create_dir(&other).unwrap();
+    std::fs::write(other.join("figure-1.png"), "my own figure").unwrap();
+    let err = h.write(&other).unwrap_err().to_string();
+    assert!(
+        err.contains("figure-1.png") && err.contains("no earlier handout"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_dir(&other).unwrap().count(), 1);
+    std::fs::remove_file(dir.join("spheres.png")).unwrap();
+    std::fs::create_dir(dir.join("spheres.png")).unwrap();
+    let before = std::fs::read(dir.join("index.html")).unwrap();
+    let redo = small(Params {
+        alpha: 0.3,
+        ..Params::default()
+    });
+    let err = redo.write(&dir).unwrap_err().to_string();
+    assert!(
+        err.contains("spheres.png") && err.contains("in the way"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read(dir.join("index.html")).unwrap(),
+        before,
+        "a file replaced"
+    );
     // Bad parameters: nothing made.
     let bad = small(Params {
         alpha: -1.0,

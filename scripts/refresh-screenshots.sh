@@ -33,3 +33,6 @@ node .ci/browser/check-page.mjs "$handout/lesson/index.html" "$handout/page.png"
 convert "$handout/page.png" -crop 1200x1900+0+0 +repage screenshots/handout.png
 pdftocairo -png -r 60 -f 7 -l 7 -singlefile "$handout/page.pdf" screenshots/handout-claims-printed
 rm -rf "$handout"
+# The web build in headless Chromium: a Figure 1 link, and the page after files were dropped.
+bash scripts/build-web.sh
+node .ci/browser/check-web.mjs dist/web screenshots/web.png

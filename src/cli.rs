@@ -984,7 +984,8 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
         close_ups: !a.no_close_up,
     };
     let what = with_progress("writing PNG", |report| {
-        export::sphere::export_sphere_with(&a.out, &techniques, &params, &scene, options, report)
+        let out = &mut export::Output::File(&a.out);
+        export::sphere::export_sphere_with(out, &techniques, &params, &scene, options, report)
     })?;
     output::say_line(&format!(
         "wrote {} (sphere, {what}; {})",

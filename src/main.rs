@@ -1,6 +1,8 @@
 //! The `terminator-explorer` binary: with no command it opens the explorer window; `export`,
-//! `figure` and `techniques` work headless.
+//! `figure` and `techniques` work headless. Built for the browser (`scripts/build-web.sh`), it
+//! starts the same window on the page's canvas.
 
+#[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
     // Ctrl-C or SIGTERM during a long export removes the unfinished temporary file and exits
     // with 130 or 143; a file past `ulimit -f` fails with one line instead of killing the
@@ -11,4 +13,9 @@ fn main() -> std::process::ExitCode {
         );
     }
     terminator_explorer::main_with_args(std::env::args_os())
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    terminator_explorer::web::start();
 }

@@ -393,3 +393,34 @@ fn browse_then_save_proposes_a_name_the_export_accepts() {
     assert!(matches!(status, Some(Ok(_))), "{status:?}");
     assert!(picked.exists());
 }
+
+#[test]
+fn the_opened_window_focuses_the_path_and_enter_exports() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("enter.png");
+    let settings = Settings {
+        resolution: 32,
+        export_path: path.display().to_string(),
+        ..Settings::default()
+    };
+    let mut h = export_harness(settings);
+    assert!(
+        h.get_by_role_and_label(Role::TextInput, "path")
+            .is_focused(),
+        "the path box has the keyboard when the window opens"
+    );
+    h.key_press(egui::Key::Enter);
+    h.run();
+    let status = h.state().dialog.status.clone();
+    assert!(matches!(status, Some(Ok(_))), "{status:?}");
+    let png = image::open(&path).unwrap();
+    assert_eq!((png.width(), png.height()), (32, 32));
+    // Enter with another widget holding the keyboard leaves it to that widget.
+    std::fs::remove_file(&path).unwrap();
+    h.get_by_role_and_label(Role::Button, ".csv").focus();
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert!(!path.exists(), "Enter on a focused button does not export");
+    assert!(!dir.path().join("enter.csv").exists());
+}

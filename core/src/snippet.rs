@@ -49,6 +49,17 @@ impl Lang {
         }
     }
 
+    /// The usual extension of a source file in the language (a C++ snippet is a header).
+    pub fn extension(self) -> &'static str {
+        match self {
+            Lang::Cpp => "h",
+            Lang::Glsl => "glsl",
+            Lang::Hlsl => "hlsl",
+            Lang::Osl => "osl",
+            Lang::Rust => "rs",
+        }
+    }
+
     /// A label for menus.
     pub fn label(self) -> &'static str {
         match self {

@@ -140,7 +140,7 @@ impl Analyses {
         };
         let (tx, rx) = channel();
         let (job_key, repaint) = (key.clone(), ctx.clone());
-        std::thread::spawn(move || {
+        super::jobs::spawn(move || {
             let out = analyse(&geometry, &job_key);
             // The window may have closed meanwhile; then nobody is waiting.
             let _ = tx.send(out);

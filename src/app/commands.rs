@@ -9,6 +9,8 @@ use egui::{Button, Context, Key, KeyboardShortcut, Modifiers, Ui};
 pub enum Command {
     /// Open the export window for the current view.
     Export,
+    /// Put a link to the current view on the clipboard (in the browser).
+    CopyLink,
     /// Restore every setting to its default, keeping the user's own techniques.
     ResetAll,
     /// Close the window (settings are saved).
@@ -40,8 +42,9 @@ impl Command {
     /// Every command, in the order the shortcut handler tries them and the help window lists
     /// them. A shortcut with more modifiers comes before one it contains (Ctrl+Shift+T before
     /// Ctrl+T), since egui matches Ctrl+T on Ctrl+Shift+T too.
-    pub const ALL: [Command; 13] = [
+    pub const ALL: [Command; 14] = [
         Command::Export,
+        Command::CopyLink,
         Command::PreviousTechnique,
         Command::NextTechnique,
         Command::ViewSingle,
@@ -60,6 +63,7 @@ impl Command {
     pub fn label(self) -> &'static str {
         match self {
             Command::Export => "Export…",
+            Command::CopyLink => "Copy link",
             Command::ResetAll => "Reset all",
             Command::Quit => "Quit",
             Command::ViewSingle => "Single",
@@ -78,7 +82,11 @@ impl Command {
     /// What it does, in a sentence: the hover text of its entry and its line in the help.
     pub fn tooltip(self) -> &'static str {
         match self {
-            Command::Export => "Export the current view: PNG, CSV or EXR",
+            Command::Export => "Export the current view: PNG, SVG, PDF, CSV or EXR",
+            Command::CopyLink => {
+                "Put a link to this view on the clipboard: it opens the same technique, α, δ, \
+                 options and zoom (the address bar keeps it too)"
+            }
             Command::ResetAll => {
                 "Restore every setting to its default; keeps your own techniques (delete those \
                  in the Expression tab)"
@@ -107,6 +115,10 @@ impl Command {
         let ctrl = |key| Some(KeyboardShortcut::new(Modifiers::COMMAND, key));
         match self {
             Command::Export => ctrl(Key::E),
+            Command::CopyLink => Some(KeyboardShortcut::new(
+                Modifiers::COMMAND | Modifiers::SHIFT,
+                Key::L,
+            )),
             Command::Quit => ctrl(Key::Q),
             Command::ViewSingle => ctrl(Key::Num1),
             Command::ViewFigure1 => ctrl(Key::Num2),
@@ -124,11 +136,44 @@ impl Command {
         }
     }
 
+    /// Whether the command exists where the window runs: links are the browser's, and a
+    /// browser tab is closed by the browser, not by Quit.
+    pub fn available(self) -> bool {
+        let web = cfg!(target_arch = "wasm32");
+        match self {
+            Command::CopyLink => web,
+            Command::Quit => !web,
+            _ => true,
+        }
+    }
+
+    /// Whether browsers keep its shortcut for themselves, so that a page never sees it:
+    /// Ctrl+T and Ctrl+Shift+T open and reopen tabs, Ctrl+1–3 switch to them.
+    pub fn browser_keeps(self) -> bool {
+        matches!(
+            self,
+            Command::NextTechnique
+                | Command::PreviousTechnique
+                | Command::ViewSingle
+                | Command::ViewFigure1
+                | Command::ViewCompare
+        )
+    }
+
     /// Its shortcut as the platform writes it (e.g. "Ctrl+E"), or "".
     pub fn shortcut_text(self, ctx: &Context) -> String {
         self.shortcut()
             .map(|s| ctx.format_shortcut(&s))
             .unwrap_or_default()
+    }
+
+    /// The shortcut its menu entry and tooltip show: none in the browser for one the browser
+    /// keeps (see [`Command::browser_keeps`]), which the page never gets.
+    fn offered_shortcut(self, ctx: &Context) -> Option<String> {
+        let kept = cfg!(target_arch = "wasm32") && self.browser_keeps();
+        self.shortcut()
+            .filter(|_| !kept)
+            .map(|s| ctx.format_shortcut(&s))
     }
 
     /// The commands whose shortcut was pressed this frame, consuming the key presses
@@ -139,7 +184,7 @@ impl Command {
         let typing = ctx.egui_wants_keyboard_input();
         Command::ALL
             .into_iter()
-            .filter(|&c| c != Command::CloseWindow)
+            .filter(|&c| c != Command::CloseWindow && c.available())
             .filter(|c| !(typing && c.shortcut().is_some_and(|s| s.logical_key == Key::Home)))
             .filter(|c| {
                 c.shortcut()
@@ -160,7 +205,7 @@ impl Command {
     /// A selectable menu entry for the command (a view that can be the current one), showing
     /// its shortcut and tooltip; whether it was clicked.
     pub fn selectable_entry(self, ui: &mut Ui, selected: bool) -> bool {
-        let shortcut = self.shortcut_text(ui.ctx());
+        let shortcut = self.offered_shortcut(ui.ctx()).unwrap_or_default();
         ui.add(Button::selectable(selected, self.label()).shortcut_text(shortcut))
             .on_hover_text(self.tooltip())
             .clicked()
@@ -169,7 +214,7 @@ impl Command {
     /// A menu entry for the command, showing its shortcut and tooltip; whether it was
     /// clicked.
     pub fn menu_entry(self, ui: &mut Ui) -> bool {
-        let shortcut = self.shortcut_text(ui.ctx());
+        let shortcut = self.offered_shortcut(ui.ctx()).unwrap_or_default();
         ui.add(Button::new(self.label()).shortcut_text(shortcut))
             .on_hover_text(self.tooltip())
             .clicked()
@@ -184,8 +229,8 @@ impl Command {
 
     /// The tooltip with the shortcut after it, e.g. "Select the next technique (Ctrl+T)".
     pub fn hover_text(self, ctx: &Context) -> String {
-        match self.shortcut() {
-            Some(_) => format!("{} ({})", self.tooltip(), self.shortcut_text(ctx)),
+        match self.offered_shortcut(ctx) {
+            Some(s) => format!("{} ({s})", self.tooltip()),
             None => self.tooltip().to_owned(),
         }
     }
@@ -194,6 +239,14 @@ impl Command {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_desktop_has_quit_and_no_link() {
+        // The browser build has it the other way round (links are its, tabs close themselves).
+        assert!(Command::Quit.available());
+        assert!(!Command::CopyLink.available());
+        assert!(Command::ALL.iter().filter(|c| !c.available()).count() == 1);
+    }
 
     #[test]
     fn shortcuts_are_distinct_and_contained_ones_come_later() {

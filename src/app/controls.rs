@@ -15,6 +15,8 @@ pub struct ControlActions {
     pub commands: Vec<Command>,
     /// Copy the selected technique's code, in this language, to the clipboard.
     pub copy_code: Option<terminator_core::snippet::Lang>,
+    /// The language whose snippet the user asked to download (in the browser).
+    pub download_code: Option<terminator_core::snippet::Lang>,
 }
 
 /// A combo box choosing one of every technique (built-ins, then user techniques).
@@ -267,6 +269,11 @@ fn overlays(ui: &mut Ui, settings: &mut Settings) {
     }
 }
 
+/// The name a downloaded snippet gets: `shadow_terminator.glsl`.
+pub fn snippet_file(lang: terminator_core::snippet::Lang) -> String {
+    format!("shadow_terminator.{}", lang.extension())
+}
+
 /// Export, reset and copy-code buttons.
 fn actions(ui: &mut Ui) -> ControlActions {
     let mut actions = ControlActions::default();
@@ -286,6 +293,18 @@ fn actions(ui: &mut Ui) -> ControlActions {
                 {
                     actions.copy_code = Some(lang);
                     ui.close();
+                }
+            }
+            // In the browser a snippet can also be a file: a download.
+            if cfg!(target_arch = "wasm32") {
+                ui.separator();
+                ui.label("Download as a file");
+                for lang in terminator_core::snippet::Lang::ALL {
+                    let name = snippet_file(lang);
+                    if ui.button(&name).clicked() {
+                        actions.download_code = Some(lang);
+                        ui.close();
+                    }
                 }
             }
         })

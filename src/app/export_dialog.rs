@@ -4,12 +4,20 @@
 
 use super::state::{Settings, View};
 use egui::{Context, RichText};
+#[cfg(not(target_arch = "wasm32"))]
 use egui_file_dialog::FileDialog;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use terminator_core::export::{self, Format, Montage};
+use terminator_core::export::{self, Format, Montage, Output};
 use terminator_core::mesh::render::MeshAsset;
 use terminator_core::{Error, Field, GridSize, TechniqueRef};
+
+/// The export button's word: in the browser the file is a download.
+const EXPORT_BUTTON: &str = if cfg!(target_arch = "wasm32") {
+    "Download"
+} else {
+    "Export"
+};
 
 /// What the export writes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -42,14 +50,15 @@ fn preview_export(settings: &Settings, row: bool) -> (terminator_core::Scene, Ve
 pub fn export_mesh(
     settings: &Settings,
     asset: &MeshAsset,
-    path: &Path,
+    out: &mut Output<'_>,
     row: bool,
 ) -> Result<String, Error> {
+    let path = out.path();
     let (scene, techniques) = preview_export(settings, row);
     let view = settings.preview.mesh.view();
     let progress = &export::sphere::no_progress;
     let what = export::mesh::export_mesh(
-        path,
+        out,
         asset,
         &techniques,
         &settings.params,
@@ -65,9 +74,18 @@ pub fn export_mesh(
 
 /// Writes the sphere preview (one sphere or the row) as PNG at the window's size, refined to
 /// 16 samples per pixel, with the loaded map if there is one.
-pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<String, Error> {
+pub fn export_sphere(
+    settings: &Settings,
+    out: &mut Output<'_>,
+    row: bool,
+) -> Result<String, Error> {
+    let path = out.path();
     let (scene, techniques) = preview_export(settings, row);
-    let what = terminator_core::export::export_sphere(path, &techniques, &settings.params, &scene)?;
+    let options = export::sphere::SphereOptions::default();
+    let progress = &export::sphere::no_progress;
+    let params = &settings.params;
+    let what =
+        export::sphere::export_sphere_with(out, &techniques, params, &scene, options, progress)?;
     Ok(format!("Exported the sphere {what} to {}", path.display()))
 }
 
@@ -76,7 +94,12 @@ pub fn export_sphere(settings: &Settings, path: &Path, row: bool) -> Result<Stri
 /// PDF, CSV or EXR. Figure 1: the annotated montage (PNG, SVG, PDF) or a CSV column per panel.
 /// Compare: the annotated A, B and A − B figure (PNG, SVG, PDF) or CSV columns A, B and A − B.
 /// Returns a one-line summary.
-pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Result<String, Error> {
+pub fn export_current(
+    settings: &Settings,
+    out: &mut Output<'_>,
+    annotated: bool,
+) -> Result<String, Error> {
+    let path = out.path();
     settings.params.validate()?;
     let size = GridSize::square(settings.resolution)?;
     let panel = settings
@@ -92,20 +115,20 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
             if matches!(format, Format::Svg | Format::Pdf)
                 || (format == Format::Png && annotated) =>
         {
-            export::export_montage(path, &Montage::single(&selected, p, q, c, panel)?)?;
+            export::export_montage_to(out, &Montage::single(&selected, p, q, c, panel)?)?;
             Ok(format!(
                 "Exported the annotated {selected} figure to {shown}"
             ))
         }
         View::Single => {
             let field = Field::new(&selected, p, q);
-            let (format, _) = export::export_grid(path, &field, size, c)?;
+            let (format, _) = export::export_grid_to(out, &field, size, c)?;
             Ok(format!("Exported {selected} {format} ({size}) to {shown}"))
         }
         View::Figure1 => {
             let mut m = Montage::figure_1(p, q, c, panel)?;
             m.techniques = settings.exported_figure_refs();
-            export::export_montage(path, &m)?;
+            export::export_montage_to(out, &m)?;
             Ok(if csv {
                 format!(
                     "Exported the {} panels as CSV columns to {shown}",
@@ -117,7 +140,7 @@ pub fn export_current(settings: &Settings, path: &Path, annotated: bool) -> Resu
         }
         View::Compare => {
             let (a, b) = (selected.clone(), settings.resolve(settings.compare_with));
-            export::export_montage(path, &Montage::compare(&a, &b, p, q, c, panel)?)?;
+            export::export_montage_to(out, &Montage::compare(&a, &b, p, q, c, panel)?)?;
             Ok(if csv {
                 format!("Exported {a}, {b} and their difference as CSV columns to {shown}")
             } else {
@@ -211,13 +234,17 @@ pub fn completed(path: PathBuf, ext: &str) -> PathBuf {
 pub struct ExportDialog {
     /// Whether the window is shown.
     pub open: bool,
+    /// Whether it was drawn last frame (so that a window just opened focuses its path).
+    shown: bool,
     /// The outcome of the last export, shown in the window and the status bar.
     pub status: Option<Result<String, String>>,
     /// What to export.
     pub target: ExportTarget,
     /// Single view PNG: the annotated figure instead of the raw cells.
     pub annotated: bool,
-    /// The file browser, and the extension a bare name picked in it gets.
+    /// The file browser, and the extension a bare name picked in it gets (desktop: the
+    /// browser build downloads instead).
+    #[cfg(not(target_arch = "wasm32"))]
     browser: Option<(FileDialog, &'static str)>,
 }
 
@@ -226,20 +253,26 @@ impl ExportDialog {
     /// of the sphere while the preview shows it.
     pub fn export(&mut self, settings: &Settings, mesh: Option<&MeshAsset>) {
         let path = PathBuf::from(settings.export_path.trim());
+        let mut out = super::files::output(&path);
+        let o = &mut out;
         let mesh = mesh.filter(|_| settings.preview.mesh.shown);
         let result = match (self.target, mesh) {
-            (ExportTarget::View, _) => export_current(settings, &path, self.annotated),
-            (ExportTarget::Sphere, Some(m)) => export_mesh(settings, m, &path, false),
-            (ExportTarget::SphereRow, Some(m)) => export_mesh(settings, m, &path, true),
-            (ExportTarget::Sphere, None) => export_sphere(settings, &path, false),
-            (ExportTarget::SphereRow, None) => export_sphere(settings, &path, true),
+            (ExportTarget::View, _) => export_current(settings, o, self.annotated),
+            (ExportTarget::Sphere, Some(m)) => export_mesh(settings, m, o, false),
+            (ExportTarget::SphereRow, Some(m)) => export_mesh(settings, m, o, true),
+            (ExportTarget::Sphere, None) => export_sphere(settings, o, false),
+            (ExportTarget::SphereRow, None) => export_sphere(settings, o, true),
         };
-        self.status = Some(result.map_err(|e| e.to_string()));
+        let result = result
+            .map_err(|e| e.to_string())
+            .and_then(|message| super::files::deliver(out).map(|()| message));
+        self.status = Some(result);
     }
 
     /// Opens the file browser to save what the window would export: it proposes the typed
     /// path's name with an extension the target writes (see [`proposed_name`]), in the typed
     /// path's folder when there is one, and offers each format the target writes.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn browse(&mut self, settings: &Settings) {
         let formats = formats(self.target, settings.view);
         let name = proposed_name(&settings.export_path, &formats);
@@ -266,6 +299,7 @@ impl ExportDialog {
     /// Draws the window (and the file browser when it is open); `mesh` as in
     /// [`ExportDialog::export`].
     pub fn ui(&mut self, ctx: &Context, settings: &mut Settings, mesh: Option<Arc<MeshAsset>>) {
+        #[cfg(not(target_arch = "wasm32"))]
         if let Some((browser, ext)) = &mut self.browser {
             browser.update(ctx);
             if let Some(path) = browser.take_picked() {
@@ -273,13 +307,17 @@ impl ExportDialog {
             }
         }
         if !self.open {
+            self.shown = false;
             return;
         }
         // Escape closes the window (the file browser, when open, takes it first).
+        #[cfg(not(target_arch = "wasm32"))]
         let browsing = self
             .browser
             .as_ref()
             .is_some_and(|(b, _)| *b.state() == egui_file_dialog::DialogState::Open);
+        #[cfg(target_arch = "wasm32")]
+        let browsing = false;
         if !browsing && super::commands::Command::CloseWindow.was_pressed(ctx) {
             self.open = false;
             return;
@@ -291,6 +329,7 @@ impl ExportDialog {
             .collapsible(false)
             .show(ctx, |ui| self.window_ui(ui, settings, mesh.as_deref()));
         self.open = open;
+        self.shown = open;
     }
 
     /// What the window shows, under its title bar.
@@ -315,13 +354,22 @@ impl ExportDialog {
                 "Annotated figure (axes, colour bar, caption) for .png",
             );
         }
-        ui.horizontal(|ui| {
-            let label = ui.label("path");
-            ui.add(egui::TextEdit::singleline(&mut settings.export_path).desired_width(320.0))
+        let typed = ui.horizontal(|ui| {
+            // In the browser the file is a download, named by the path's file name.
+            let web = cfg!(target_arch = "wasm32");
+            let label = ui.label(if web { "file name" } else { "path" });
+            let path = ui
+                .add(egui::TextEdit::singleline(&mut settings.export_path).desired_width(320.0))
                 .labelled_by(label.id);
+            // Opened, the window gives the path box the keyboard: type a name, press Enter.
+            if !self.shown {
+                path.request_focus();
+            }
+            #[cfg(not(target_arch = "wasm32"))]
             if ui.button("Browse…").clicked() {
                 self.browse(settings);
             }
+            path
         });
         ui.horizontal(|ui| {
             let typed = typed_format(&settings.export_path, &formats);
@@ -340,10 +388,14 @@ impl ExportDialog {
         let button = ui
             .add_enabled(
                 !waiting,
-                egui::Button::new(RichText::new("Export").strong()),
+                egui::Button::new(RichText::new(EXPORT_BUTTON).strong()),
             )
-            .on_disabled_hover_text("No mesh is loaded yet.");
-        if button.clicked() {
+            .on_disabled_hover_text("No mesh is loaded yet.")
+            .on_hover_text("Or press Enter");
+        // Enter exports: in the path box, or with no other field taking the key.
+        let enter = ui.input(|i| i.key_pressed(egui::Key::Enter));
+        let free = typed.inner.lost_focus() || ui.memory(|m| m.focused().is_none());
+        if button.clicked() || (enter && free && !waiting) {
             self.export(settings, mesh);
         }
         match &self.status {
@@ -486,7 +538,7 @@ mod tests {
             assert_eq!(offered[0], Format::Png);
             for f in Format::ALL {
                 let path = dir.path().join(format!("{view:?}.{}", extension(f)));
-                let result = export_current(&s, &path, false);
+                let result = export_current(&s, &mut Output::File(&path), false);
                 assert_eq!(
                     result.is_ok(),
                     offered.contains(&f),
@@ -505,7 +557,7 @@ mod tests {
             assert_eq!(offered[0], Format::Png);
             for f in Format::ALL {
                 let path = dir.path().join(format!("{target:?}.{}", extension(f)));
-                let result = export_sphere(&s, &path, row);
+                let result = export_sphere(&s, &mut Output::File(&path), row);
                 assert_eq!(
                     result.is_ok(),
                     offered.contains(&f),
@@ -529,7 +581,9 @@ mod tests {
             view: View::Figure1,
             ..Settings::default()
         };
-        let err = export_current(&s, &path, false).unwrap_err().to_string();
+        let err = export_current(&s, &mut Output::File(&path), false)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("f.exr") && err.contains(".png"), "{err}");
         assert!(!path.exists());
     }
@@ -543,10 +597,10 @@ mod tests {
             ..Settings::default()
         };
         let png = dir.path().join("cmp.png");
-        export_current(&s, &png, false).unwrap();
+        export_current(&s, &mut Output::File(&png), false).unwrap();
         assert!(image::open(&png).unwrap().width() > 3 * 128);
         let csv = dir.path().join("cmp.csv");
-        export_current(&s, &csv, false).unwrap();
+        export_current(&s, &mut Output::File(&csv), false).unwrap();
         let text = std::fs::read_to_string(&csv).unwrap();
         assert_eq!(
             text.lines().next().unwrap(),
@@ -559,8 +613,8 @@ mod tests {
         s.view = View::Single;
         let raw = dir.path().join("raw.png");
         let fig = dir.path().join("fig.png");
-        export_current(&s, &raw, false).unwrap();
-        export_current(&s, &fig, true).unwrap();
+        export_current(&s, &mut Output::File(&raw), false).unwrap();
+        export_current(&s, &mut Output::File(&fig), true).unwrap();
         assert_eq!(image::open(&raw).unwrap().width(), 128);
         assert!(image::open(&fig).unwrap().width() > 128 + 60);
     }
@@ -572,13 +626,13 @@ mod tests {
         let row = dir.path().join("row.png");
         let mut s = Settings::default();
         s.preview.scene.size = 32;
-        export_sphere(&s, &one, false).unwrap();
-        export_sphere(&s, &row, true).unwrap();
+        export_sphere(&s, &mut Output::File(&one), false).unwrap();
+        export_sphere(&s, &mut Output::File(&row), true).unwrap();
         let a = image::open(&one).unwrap();
         let b = image::open(&row).unwrap();
         assert_eq!((a.width(), a.height()), (32, 32));
         assert!(b.width() > 5 * 32);
-        let err = export_sphere(&s, &dir.path().join("s.csv"), false)
+        let err = export_sphere(&s, &mut Output::File(&dir.path().join("s.csv")), false)
             .unwrap_err()
             .to_string();
         assert!(err.contains(".png"), "{err}");
@@ -592,7 +646,7 @@ mod tests {
         let (plain, mapped) = (dir.path().join("plain.png"), dir.path().join("mapped.png"));
         let mut s = Settings::default();
         s.preview.scene.size = 32;
-        export_sphere(&s, &plain, false).unwrap();
+        export_sphere(&s, &mut Output::File(&plain), false).unwrap();
         let img = image::RgbImage::from_fn(8, 8, |x, _| image::Rgb([60 + 20 * x as u8, 128, 200]));
         let map = NormalMap::from_image(
             image::DynamicImage::ImageRgb8(img),
@@ -602,7 +656,7 @@ mod tests {
         let mut source = MapSource::new("m.png".into(), map.kind);
         source.texture = Some(std::sync::Arc::new(map));
         s.preview.map = Some(source);
-        export_sphere(&s, &mapped, false).unwrap();
+        export_sphere(&s, &mut Output::File(&mapped), false).unwrap();
         let (a, b) = (image::open(&plain).unwrap(), image::open(&mapped).unwrap());
         assert_eq!((a.width(), a.height()), (b.width(), b.height()));
         assert_ne!(a.as_bytes(), b.as_bytes());
@@ -617,7 +671,7 @@ mod tests {
             resolution: 128,
             ..Settings::default()
         };
-        export_current(&s, &path, false).unwrap();
+        export_current(&s, &mut Output::File(&path), false).unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         let mut lines = text.lines();
         assert_eq!(

@@ -24,9 +24,19 @@ impl Help {
             .resizable(false)
             .show(ctx, |ui| {
                 egui::Grid::new("shortcuts").num_columns(2).striped(true).show(ui, |ui| {
-                    for c in Command::ALL.into_iter().filter(|c| c.shortcut().is_some()) {
+                    for c in Command::ALL
+                        .into_iter()
+                        .filter(|c| c.available() && c.shortcut().is_some())
+                    {
                         ui.label(RichText::new(c.shortcut_text(ui.ctx())).monospace());
-                        ui.label(c.tooltip());
+                        if cfg!(target_arch = "wasm32") && c.browser_keeps() {
+                            ui.label(format!(
+                                "{} (the browser keeps this key for its tabs: use the View menu)",
+                                c.tooltip()
+                            ));
+                        } else {
+                            ui.label(c.tooltip());
+                        }
                         ui.end_row();
                     }
                 });

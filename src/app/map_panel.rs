@@ -4,12 +4,13 @@
 //! the surface as it was and says why in one line. The map's path is saved with the window's
 //! settings and the file is read again at the next start.
 
+use super::files::{Opened, Picker, has_extension};
 use super::state::{MapSource, PixelOverlay, PreviewSettings};
 use egui::{Color32, ColorImage, Context, RichText, Slider, TextureHandle, TextureOptions, Ui};
-use egui_file_dialog::{FileDialog, Filter};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
+use terminator_core::shading::normal_map::MAX_MAP_FILE;
 use terminator_core::{MapKind, NormalMap, SurfaceKind, SurfaceMap, Vec3, YConvention};
 
 /// The file name extensions of the images a map may be (compared without case).
@@ -20,9 +21,17 @@ pub const THUMBNAIL_SIDE: u32 = 96;
 
 /// Whether a file's name says it is an image a map may be loaded from.
 pub fn is_map_file(path: &Path) -> bool {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| MAP_EXTENSIONS.iter().any(|m| e.eq_ignore_ascii_case(m)))
+    has_extension(path, &MAP_EXTENSIONS)
+}
+
+/// Reads a map the user opened: a path through the core's bounded reader, or the browser's
+/// bytes.
+fn read_map(file: &Opened, kind: MapKind) -> Result<NormalMap, String> {
+    match file {
+        Opened::Path(path) => NormalMap::load(path, kind),
+        Opened::Bytes { name, bytes } => NormalMap::from_bytes(bytes, kind, name),
+    }
+    .map_err(|e| e.to_string())
 }
 
 /// A small picture of a map as the surfaces read it: each pixel the shading normal of its
@@ -63,7 +72,7 @@ struct Thumbnail {
 
 /// A map file being read on a worker thread.
 struct Pending {
-    path: PathBuf,
+    file: Opened,
     kind: MapKind,
     rx: Receiver<Result<NormalMap, String>>,
 }
@@ -74,7 +83,10 @@ struct Pending {
 pub struct MapPanel {
     /// Why the last load failed, one line, until a load succeeds or the map is cleared.
     pub note: Option<String>,
-    dialog: Option<FileDialog>,
+    picker: Option<Picker>,
+    /// The file of the map on the surface, read again when its green convention changes (a
+    /// file from the browser is only there as these bytes).
+    file: Option<Opened>,
     asked: Option<MapKind>,
     thumbnail: Option<Thumbnail>,
     pending: Option<Pending>,
@@ -135,20 +147,20 @@ impl MapPanel {
 
     /// The file being read, if a load is under way.
     pub fn loading(&self) -> Option<&Path> {
-        self.pending.as_ref().map(|p| p.path.as_path())
+        self.pending.as_ref().map(|p| p.file.path())
     }
 
     /// Starts reading a map on a worker thread, so that a large file never freezes the window;
     /// [`MapPanel::update`] puts it on the surface when it arrives. A newer load replaces one
     /// under way.
-    pub fn load_in_background(&mut self, ctx: &Context, path: PathBuf, kind: MapKind) {
+    pub fn load_in_background(&mut self, ctx: &Context, file: Opened, kind: MapKind) {
         let (tx, rx) = channel();
-        let (job, repaint) = (path.clone(), ctx.clone());
-        std::thread::spawn(move || {
-            let _ = tx.send(NormalMap::load(&job, kind).map_err(|e| e.to_string()));
+        let (job, repaint) = (file.clone(), ctx.clone());
+        super::jobs::spawn(move || {
+            let _ = tx.send(read_map(&job, kind));
             repaint.request_repaint();
         });
-        self.pending = Some(Pending { path, kind, rx });
+        self.pending = Some(Pending { file, kind, rx });
     }
 
     /// Reads the saved map's file again (at start). A file that is gone or unreadable drops
@@ -158,6 +170,19 @@ impl MapPanel {
             return;
         };
         if source.texture.is_some() {
+            return;
+        }
+        if cfg!(target_arch = "wasm32") {
+            // The browser handed over the bytes, not a file to read again.
+            self.note = Some(format!(
+                "a map opened in the browser is not kept between visits: open {} again",
+                source.path.display()
+            ));
+            preview.map = None;
+            // The density the map's load turned on goes with it.
+            if preview.overlay == PixelOverlay::Density {
+                preview.overlay = PixelOverlay::Off;
+            }
             return;
         }
         match NormalMap::load(&source.path, source.kind) {
@@ -178,65 +203,55 @@ impl MapPanel {
         if let Some(p) = &self.pending {
             match p.rx.try_recv() {
                 Ok(read) => {
-                    let (path, kind) = (p.path.clone(), p.kind);
+                    let (file, kind) = (p.file.clone(), p.kind);
                     self.pending = None;
                     // A failure is kept in the note, which the panel and the status bar show.
-                    let _ = self.apply(preview, &path, kind, read);
+                    if self.apply(preview, file.path(), kind, read).is_ok() {
+                        self.file = Some(file);
+                    }
                     ctx.request_repaint();
                 }
                 Err(TryRecvError::Disconnected) => self.pending = None,
                 Err(TryRecvError::Empty) => {}
             }
         }
-        let mut picked = None;
-        if let Some(dialog) = &mut self.dialog {
-            dialog.update(ctx);
-            if let Some(path) = dialog.take_picked() {
-                let kind = self
-                    .asked
-                    .take()
-                    .unwrap_or(MapKind::Normal(YConvention::Gl));
-                picked = Some((path, kind));
-            }
-        }
         let y = match preview.map.as_ref().map(|m| m.kind) {
             Some(MapKind::Normal(y)) => y,
             _ => YConvention::Gl,
         };
-        let dropped: Vec<PathBuf> = ctx.input(|i| {
-            i.raw
-                .dropped_files
-                .iter()
-                .map(|f| f.path())
-                .filter(|p| is_map_file(p))
-                .map(Path::to_path_buf)
-                .collect()
-        });
-        let dropped = dropped.into_iter().map(|p| (p, MapKind::Normal(y)));
-        // The last of several picked or dropped at once is the one that stays.
-        if let Some((path, kind)) = picked.into_iter().chain(dropped).last() {
-            self.load_in_background(ctx, path, kind);
+        // The last of several picked or dropped at once is the one that stays; a dropped map
+        // is a normal map in the green convention of the one loaded.
+        let Some(arrived) = self.picker().update(ctx, is_map_file).pop() else {
+            return;
+        };
+        let kind = if arrived.picked {
+            self.asked
+                .take()
+                .unwrap_or(MapKind::Normal(YConvention::Gl))
+        } else {
+            MapKind::Normal(y)
+        };
+        match arrived.file {
+            Ok(file) => self.load_in_background(ctx, file, kind),
+            Err(message) => self.note = Some(message),
         }
     }
 
-    fn open_dialog(&mut self, kind: MapKind, from: Option<&Path>) {
-        let dialog = self.dialog.get_or_insert_with(|| {
+    /// The picker of map images (desktop dialog or browser picker), which also takes drops.
+    fn picker(&mut self) -> &mut Picker {
+        self.picker.get_or_insert_with(|| {
             let images = "Images (PNG, JPEG, TIFF, OpenEXR)";
-            let mut d = FileDialog::new()
-                .add_file_filter(images, Filter::new(|p: &Path| is_map_file(p)))
-                .default_file_filter(images);
-            if let Some(dir) = from.and_then(Path::parent) {
-                d = d.initial_directory(dir.to_path_buf());
-            }
-            d
-        });
+            Picker::new(images, &MAP_EXTENSIONS, MAX_MAP_FILE)
+        })
+    }
+
+    fn open_dialog(&mut self, ctx: &Context, kind: MapKind, from: Option<&Path>) {
         let title = match kind {
             MapKind::Normal(_) => "Load a normal map",
             MapKind::Height => "Load a bump (height) map",
         };
-        dialog.config_mut().title = Some(title.to_owned());
         self.asked = Some(kind);
-        dialog.pick_file();
+        self.picker().open(ctx, title, from);
     }
 
     /// Draws the map controls (for the bumps and plane surfaces): the load buttons, the note,
@@ -253,13 +268,13 @@ impl MapPanel {
                 "Load a tangent-space normal map (PNG, JPEG, TIFF or OpenEXR) onto the surface.",
             );
             if normal.clicked() {
-                self.open_dialog(MapKind::Normal(y), from);
+                self.open_dialog(ui.ctx(), MapKind::Normal(y), from);
             }
             let bump = ui.button("Bump map…").on_hover_text(
                 "Load a height map (grey levels, white high): its slopes lean the normals.",
             );
             if bump.clicked() {
-                self.open_dialog(MapKind::Height, from);
+                self.open_dialog(ui.ctx(), MapKind::Height, from);
             }
             if ui
                 .add_enabled(preview.map.is_some(), egui::Button::new("Clear"))
@@ -330,8 +345,11 @@ impl MapPanel {
                 "Copies of the map across the visible half of the sphere, or across the plane.",
             );
         if let Some(kind) = reload {
-            let path = source.path.clone();
-            self.load_in_background(ui.ctx(), path, kind);
+            let file = match &self.file {
+                Some(f @ Opened::Bytes { name, .. }) if *name == source.path => f.clone(),
+                _ => Opened::Path(source.path.clone()),
+            };
+            self.load_in_background(ui.ctx(), file, kind);
         }
     }
 

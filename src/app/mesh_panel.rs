@@ -4,17 +4,17 @@
 //! cannot be read leaves the mesh that was loaded, with the one-line reason under the buttons
 //! and in the status bar. The path is saved with the settings and read again at the next start.
 
+use super::files::{Opened, Picker, has_extension};
 use super::state::{MeshSettings, PreviewSettings};
 use egui::{Context, RichText, Slider, Ui};
-use egui_file_dialog::{FileDialog, Filter};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
-use std::time::{Duration, Instant};
 use terminator_core::mesh::camera::MAX_ELEVATION;
 use terminator_core::mesh::offset;
 use terminator_core::mesh::render::MeshAsset;
-use terminator_core::mesh::{MAX_TRIANGLES, Orbit};
+use terminator_core::mesh::{MAX_MESH_FILE, MAX_TRIANGLES, Orbit};
+use web_time::{Duration, Instant};
 
 /// The file name extensions of the meshes the preview reads (compared without case).
 pub const MESH_EXTENSIONS: [&str; 3] = ["obj", "gltf", "glb"];
@@ -27,9 +27,7 @@ const POLL: Duration = Duration::from_millis(50);
 
 /// Whether a file's name says it is a mesh the preview reads.
 pub fn is_mesh_file(path: &Path) -> bool {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| MESH_EXTENSIONS.iter().any(|m| e.eq_ignore_ascii_case(m)))
+    has_extension(path, &MESH_EXTENSIONS)
 }
 
 /// A mesh that has been read, and what reading it cost.
@@ -46,8 +44,19 @@ pub struct LoadedMesh {
 impl LoadedMesh {
     /// Reads `path` and builds its hierarchy, timing both; `Err` is one line.
     pub fn read(path: &Path) -> Result<Self, String> {
+        Self::open(&Opened::Path(path.to_path_buf()))
+    }
+
+    /// Reads a file the user opened (a path, or the browser's bytes) and builds its
+    /// hierarchy, timing both; `Err` is one line.
+    pub fn open(file: &Opened) -> Result<Self, String> {
         let t0 = Instant::now();
-        let asset = MeshAsset::load(path).map_err(|e| e.to_string())?;
+        let asset = match file {
+            Opened::Path(path) => MeshAsset::load(path),
+            Opened::Bytes { name, bytes } => MeshAsset::from_bytes(bytes, name),
+        };
+        let asset = asset.map_err(|e| e.to_string())?;
+        let path = file.path();
         Ok(Self {
             asset: Arc::new(asset),
             path: std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf()),
@@ -93,7 +102,7 @@ pub struct MeshPanel {
     pub note: Option<String>,
     loaded: Option<LoadedMesh>,
     pending: Option<Pending>,
-    dialog: Option<FileDialog>,
+    picker: Option<Picker>,
 }
 
 impl MeshPanel {
@@ -128,12 +137,13 @@ impl MeshPanel {
     /// Starts reading a mesh on a worker thread, so that a large file never freezes the
     /// window; [`MeshPanel::update`] shows it when it arrives. A newer load replaces one under
     /// way.
-    pub fn load_in_background(&mut self, ctx: Option<&Context>, path: PathBuf, restoring: bool) {
+    pub fn load_in_background(&mut self, ctx: Option<&Context>, file: Opened, restoring: bool) {
         let (tx, rx) = channel();
-        let (job, repaint) = (path.clone(), ctx.cloned());
-        std::thread::spawn(move || {
+        let path = file.path().to_path_buf();
+        let repaint = ctx.cloned();
+        super::jobs::spawn(move || {
             // The window may have closed meanwhile; then nobody is waiting.
-            let _ = tx.send(LoadedMesh::read(&job));
+            let _ = tx.send(LoadedMesh::open(&file));
             if let Some(ctx) = repaint {
                 ctx.request_repaint();
             }
@@ -151,7 +161,15 @@ impl MeshPanel {
         if let Some(path) = &preview.mesh.path
             && self.loaded.is_none()
         {
-            self.load_in_background(None, path.clone(), true);
+            if cfg!(target_arch = "wasm32") {
+                // The browser handed over the bytes, not a file to read again.
+                self.note = Some(format!(
+                    "a mesh opened in the browser is not kept between visits: open {} again",
+                    path.display()
+                ));
+                return;
+            }
+            self.load_in_background(None, Opened::Path(path.clone()), true);
         }
     }
 
@@ -203,38 +221,27 @@ impl MeshPanel {
                 Err(TryRecvError::Empty) => ctx.request_repaint_after(POLL),
             }
         }
-        let mut picked = None;
-        if let Some(dialog) = &mut self.dialog {
-            dialog.update(ctx);
-            picked = dialog.take_picked();
-        }
-        let dropped: Vec<PathBuf> = ctx.input(|i| {
-            i.raw
-                .dropped_files
-                .iter()
-                .map(|f| f.path())
-                .filter(|p| is_mesh_file(p))
-                .map(Path::to_path_buf)
-                .collect()
-        });
-        if let Some(path) = picked.into_iter().chain(dropped).last() {
-            self.load_in_background(Some(ctx), path, false);
+        match self
+            .picker()
+            .update(ctx, is_mesh_file)
+            .pop()
+            .map(|a| a.file)
+        {
+            Some(Ok(file)) => self.load_in_background(Some(ctx), file, false),
+            Some(Err(message)) => self.note = Some(message),
+            None => {}
         }
     }
 
-    fn open_dialog(&mut self, from: Option<&Path>) {
-        let dialog = self.dialog.get_or_insert_with(|| {
-            let meshes = "Meshes (OBJ, glTF, GLB)";
-            let mut d = FileDialog::new()
-                .add_file_filter(meshes, Filter::new(|p: &Path| is_mesh_file(p)))
-                .default_file_filter(meshes);
-            if let Some(dir) = from.and_then(Path::parent) {
-                d = d.initial_directory(dir.to_path_buf());
-            }
-            d
-        });
-        dialog.config_mut().title = Some("Open a mesh".to_owned());
-        dialog.pick_file();
+    /// The picker of meshes (desktop dialog or browser picker), which also takes drops.
+    fn picker(&mut self) -> &mut Picker {
+        let meshes = "Meshes (OBJ, glTF, GLB)";
+        self.picker
+            .get_or_insert_with(|| Picker::new(meshes, &MESH_EXTENSIONS, MAX_MESH_FILE))
+    }
+
+    fn open_dialog(&mut self, ctx: &Context, from: Option<&Path>) {
+        self.picker().open(ctx, "Open a mesh", from);
     }
 
     /// Draws the mesh controls (for the *Mesh* surface): the open button, a load under way,
@@ -246,7 +253,7 @@ impl MeshPanel {
             MAX_TRIANGLES >> 20
         ));
         if open.clicked() {
-            self.open_dialog(from.as_deref());
+            self.open_dialog(ui.ctx(), from.as_deref());
         }
         if let Some(path) = self.loading() {
             let name = path.file_name().map_or_else(

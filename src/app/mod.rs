@@ -11,10 +11,13 @@ pub mod commands;
 pub mod controls;
 pub mod cross_section;
 pub mod export_dialog;
+pub mod files;
 pub mod framework_panel;
 pub mod heatmap;
 pub mod help;
+pub mod jobs;
 pub mod legend;
+pub mod link;
 pub mod map_panel;
 pub mod mesh_panel;
 pub mod metrics_table;
@@ -38,6 +41,10 @@ use state::{PixelOverlay, STORAGE_KEY, Settings, View};
 use terminator_core::{GridSize, Point, Window};
 use textures::Heatmaps;
 use user::TechniqueId;
+
+/// How long the queued jobs may run after each frame in the browser (see [`jobs`]): one
+/// heatmap panel or one refined preview pass, keeping about 30 frames a second while they run.
+const JOB_SLICE: web_time::Duration = web_time::Duration::from_millis(25);
 
 /// The three heatmap views.
 #[derive(Default)]
@@ -90,6 +97,8 @@ pub struct ExplorerApp {
     pub tour: tour::Tour,
     /// Whether a text field had the keyboard at the end of the last frame.
     typing: bool,
+    /// What the last Copy link did, for the status bar.
+    pub link_note: Option<(status::Level, String)>,
     legend: legend::Legend,
     views: Views,
     bottom: bottom_panel::BottomPanel,
@@ -130,6 +139,7 @@ impl ExplorerApp {
             panel_px: [512, 512],
             tour: Default::default(),
             typing: false,
+            link_note: None,
             legend: Default::default(),
             views: Views::default(),
             bottom: Default::default(),
@@ -282,6 +292,7 @@ impl ExplorerApp {
                 self.tour.end();
                 self.reset_all();
             }
+            Command::CopyLink => self.copy_link(ctx),
             Command::Quit => ctx.send_viewport_cmd(egui::ViewportCommand::Close),
             Command::ViewSingle => self.settings.view = View::Single,
             Command::ViewFigure1 => self.settings.view = View::Figure1,
@@ -295,6 +306,57 @@ impl ExplorerApp {
             // The open windows answer Escape themselves (the file browser first).
             Command::CloseWindow => {}
         }
+    }
+
+    /// Does what the controls asked beyond their settings: commands, and a snippet copied to
+    /// the clipboard or (in the browser) downloaded as a file.
+    fn take_actions(&mut self, ui: &Ui, actions: controls::ControlActions) {
+        for command in actions.commands {
+            self.execute(ui.ctx(), command);
+        }
+        let now = ui.input(|i| i.time);
+        let code = |lang| {
+            let s = &self.settings;
+            terminator_core::snippet::snippet(s.selected(), &s.params, lang)
+        };
+        if let Some(lang) = actions.copy_code {
+            let code = code(lang);
+            ui.ctx().copy_text(code.clone());
+            let text = copied_message(lang, &code);
+            self.status.push(now, status::Level::Info, text);
+            self.copied = Some((lang, code));
+        }
+        if let Some(lang) = actions.download_code {
+            let name = controls::snippet_file(lang);
+            match files::save(std::path::Path::new(&name), code(lang).as_bytes()) {
+                Ok(()) => {
+                    let text = format!("Downloaded the {} snippet as {name}", lang.label());
+                    self.status.push(now, status::Level::Info, text);
+                }
+                Err(e) => self.status.push(now, status::Level::Error, e),
+            }
+        }
+    }
+
+    /// Puts a link to this view on the clipboard: the page's address with the view's fragment
+    /// (see [`link`]), and says so in the status bar.
+    fn copy_link(&mut self, ctx: &Context) {
+        let fragment = link::fragment(&self.settings, &self.window);
+        #[cfg(target_arch = "wasm32")]
+        let url = format!("{}#{fragment}", crate::web::page::address());
+        #[cfg(not(target_arch = "wasm32"))]
+        let url = format!("#{fragment}");
+        ctx.copy_text(url.clone());
+        self.link_note = Some(match link::leaves_out(&self.settings) {
+            Some(why) => (
+                status::Level::Warning,
+                format!("Copied a link to this view: {why}"),
+            ),
+            None => (
+                status::Level::Info,
+                format!("Copied a link to this view: {url}"),
+            ),
+        });
     }
 
     /// Every setting back to its default, except the user's own techniques, which are theirs
@@ -316,6 +378,9 @@ impl ExplorerApp {
         let ctx = ui.ctx().clone();
         if !self.fonts_ready {
             install_fonts(&ctx);
+            // Dark on every system and in every browser: the technique colours (see
+            // `palette`) are chosen against a dark background, where harsh's off-white shows.
+            ctx.set_theme(egui::ThemePreference::Dark);
             self.fonts_ready = true;
         }
         for command in Command::pressed(&ctx) {
@@ -333,21 +398,7 @@ impl ExplorerApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     let actions = controls::controls_ui(ui, &mut self.settings);
-                    for command in actions.commands {
-                        self.execute(ui.ctx(), command);
-                    }
-                    if let Some(lang) = actions.copy_code {
-                        let code = terminator_core::snippet::snippet(
-                            self.settings.selected(),
-                            &self.settings.params,
-                            lang,
-                        );
-                        ui.ctx().copy_text(code.clone());
-                        let now = ui.input(|i| i.time);
-                        let text = copied_message(lang, &code);
-                        self.status.push(now, status::Level::Info, text);
-                        self.copied = Some((lang, code));
-                    }
+                    self.take_actions(ui, actions);
                     ui.separator();
                     let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
                     let span = self.window.width().min(self.window.height());
@@ -414,6 +465,11 @@ impl ExplorerApp {
             ctx.request_repaint();
         }
         self.typing = ctx.egui_wants_keyboard_input();
+        // In the browser, the work the frame queued runs now, a slice a frame.
+        let held = ctx.input(|i| i.pointer.any_down());
+        if jobs::run_queued(JOB_SLICE, held) {
+            ctx.request_repaint();
+        }
     }
 
     /// A deleted user technique's textures, spheres and analysis go with it.
@@ -526,7 +582,12 @@ impl ExplorerApp {
                 ui.menu_button("File", |ui| {
                     menu_entries(
                         ui,
-                        &[Command::Export, Command::ResetAll, Command::Quit],
+                        &[
+                            Command::Export,
+                            Command::CopyLink,
+                            Command::ResetAll,
+                            Command::Quit,
+                        ],
                         &mut clicked,
                     );
                 });
@@ -571,12 +632,14 @@ impl ExplorerApp {
             Ok(m) => (Level::Info, m.as_str()),
             Err(m) => (Level::Error, m.as_str()),
         });
+        let link = self.link_note.as_ref().map(|(l, m)| (*l, m.as_str()));
+        let f = log.watch(now, Source::Link, link);
         let a = log.watch(now, Source::Note, note);
         let b = log.watch(now, Source::MapNote, map);
         let c = log.watch(now, Source::Export, export);
         let d = log.watch(now, Source::MeshNote, mesh);
         let e = log.watch(now, Source::MeshLoaded, loaded);
-        a || b || c || d || e
+        a || b || c || d || e || f
     }
 
     /// The bar at the foot of the window: recent messages (they fade; clicking the text shows
@@ -644,7 +707,7 @@ impl eframe::App for ExplorerApp {
 
 /// One menu entry per command; the clicked ones are added to `clicked` and close the menu.
 fn menu_entries(ui: &mut Ui, commands: &[Command], clicked: &mut Vec<Command>) {
-    for &c in commands {
+    for &c in commands.iter().filter(|c| c.available()) {
         if c.menu_entry(ui) {
             clicked.push(c);
             ui.close();
@@ -674,6 +737,7 @@ pub fn display_available() -> bool {
 }
 
 /// Opens the window. Returns a one-line error when no window can be opened.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run_window() -> Result<(), String> {
     if !display_available() {
         return Err(

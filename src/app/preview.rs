@@ -24,11 +24,11 @@ use egui::{
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
-use std::time::{Duration, Instant};
 use terminator_core::shading::close_up;
 use terminator_core::{
     Frame, Geometry, Light, Params, Point, Scene, SurfaceKind, TechniqueRef, Vec3,
 };
+use web_time::{Duration, Instant};
 
 /// Samples per pixel of the refined images.
 pub const REFINED_SPP: u32 = 16;
@@ -54,6 +54,18 @@ impl PreviewKey {
             Some(_) => mesh_refined_spp(self.scene.size, REFINED_SPP),
             None => REFINED_SPP,
         }
+    }
+}
+
+/// The samples per pixel of the next refinement from `shown` toward `target`: the target at
+/// once `on_threads` (the desktop renders it on a worker thread); in the browser, where it
+/// runs between frames, four times as many as shown (1, 4, 16), so that no pass holds a frame
+/// long.
+pub fn next_spp(shown: u32, target: u32, on_threads: bool) -> u32 {
+    if on_threads {
+        target
+    } else {
+        shown.saturating_mul(4).clamp(1, target)
     }
 }
 
@@ -155,7 +167,8 @@ impl Previews {
 
     fn spawn(&mut self, ctx: &Context, key: PreviewKey) {
         let (tx, rx) = channel();
-        let spp = key.refined_spp();
+        let threads = cfg!(not(target_arch = "wasm32"));
+        let spp = next_spp(self.shown_spp, key.refined_spp(), threads);
         // A refined mesh whose hits cannot be reused is dropped now: two would not fit the
         // memory budget.
         let cached = self.refined.take().filter(|g| match (g, &key.mesh) {
@@ -165,7 +178,7 @@ impl Previews {
         });
         self.refined = cached.clone();
         let (job_key, repaint) = (key.clone(), ctx.clone());
-        std::thread::spawn(move || {
+        super::jobs::spawn(move || {
             let geometry = geometry_for(cached.as_ref(), &job_key, spp);
             drop(cached);
             let mut scene = job_key.scene;
@@ -759,6 +772,19 @@ pub fn marker(hover: &SphereHover) -> Option<Point> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn refinement_goes_to_the_target_at_once_on_threads_and_by_fours_between_frames() {
+        assert_eq!(next_spp(1, REFINED_SPP, true), REFINED_SPP);
+        let mut spp = vec![1];
+        while *spp.last().unwrap() < REFINED_SPP {
+            spp.push(next_spp(*spp.last().unwrap(), REFINED_SPP, false));
+        }
+        assert_eq!(spp, [1, 4, 16]);
+        // A mesh's smaller target is reached, never passed.
+        assert_eq!(next_spp(4, 6, false), 6);
+        assert_eq!(next_spp(0, 6, false), 1);
+    }
 
     #[test]
     fn azimuth_wraps() {

@@ -85,10 +85,12 @@ pub enum Source {
     MeshNote,
     /// The mesh loaded last: its triangles and what reading it took.
     MeshLoaded,
+    /// What Copy link put on the clipboard.
+    Link,
 }
 
 impl Source {
-    const COUNT: usize = 5;
+    const COUNT: usize = 6;
 
     fn index(self) -> usize {
         self as usize

@@ -14,9 +14,9 @@ use egui::{Color32, ColorImage, Context, TextureHandle, TextureOptions};
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
-use std::time::{Duration, Instant};
 use terminator_core::expr::Clamped;
 use terminator_core::{Colormap, Field, GridSize, Params, Quantity, TechniqueRef};
+use web_time::{Duration, Instant};
 
 /// A built-in's grids up to this many cells (2 megapixels, a full-screen panel) are evaluated
 /// on the UI thread: its kernels do that in a few milliseconds on two cores.
@@ -193,7 +193,7 @@ impl Heatmaps {
                 // its own window) before the next starts from wherever the view is then.
                 let (tx, rx) = channel();
                 let (job, repaint) = (key.clone(), ctx.clone());
-                std::thread::spawn(move || {
+                super::jobs::spawn(move || {
                     let _ = tx.send(render(&job, true));
                     repaint.request_repaint();
                 });

@@ -7,6 +7,7 @@
 //! δ in the controls. Technique files (TOML) load by typed path or by dropping them on the
 //! window, and save back the same way.
 
+use super::files::{Opened, Picker};
 use super::state::Settings;
 use super::textures::{Heatmaps, Key};
 use super::user::{TechniqueId, UserSource};
@@ -14,6 +15,7 @@ use egui::{Color32, Context, DragValue, RichText, Slider, TextEdit, Ui};
 use std::path::Path;
 use terminator_core::expr::program::{Program, VARIABLES};
 use terminator_core::expr::{Clamped, ParamDecl, UserTechnique};
+use terminator_core::read::MAX_TECHNIQUE_FILE;
 
 /// The functions of the expression language, for the reference line.
 const FUNCTIONS: &str = "sin cos tan asin acos atan sqrt exp ln abs min max pow clamp(v, lo, hi) \
@@ -27,6 +29,8 @@ pub struct Editor {
     pub status: Option<Result<String, String>>,
     /// The last count evaluated here, behind the key it was evaluated for.
     clamped: Option<(Key, Clamped)>,
+    /// The browser's file picker, once opened.
+    picker: Option<Picker>,
 }
 
 impl Default for Editor {
@@ -35,6 +39,7 @@ impl Default for Editor {
             path: "technique.toml".to_owned(),
             status: None,
             clamped: None,
+            picker: None,
         }
     }
 }
@@ -71,7 +76,24 @@ pub fn value_sliders(ui: &mut Ui, settings: &mut Settings, id: TechniqueId) {
 impl Editor {
     /// Loads a technique file as a new user technique and selects it.
     pub fn load(&mut self, settings: &mut Settings, path: &Path) {
-        let result = UserTechnique::load(path)
+        self.open(settings, &Opened::Path(path.to_path_buf()));
+    }
+
+    /// Loads a technique file the user opened (a path, or the browser's bytes) as a new user
+    /// technique and selects it.
+    pub fn open(&mut self, settings: &mut Settings, file: &Opened) {
+        let path = file.path();
+        let read = match file {
+            Opened::Path(path) => UserTechnique::load(path),
+            Opened::Bytes { name, bytes } => match std::str::from_utf8(bytes) {
+                Ok(text) => UserTechnique::from_toml(text, name),
+                Err(_) => Err(terminator_core::Error::TechniqueFile {
+                    path: name.clone(),
+                    message: "not UTF-8 text".to_owned(),
+                }),
+            },
+        };
+        let result = read
             .map_err(|e| e.to_string())
             .and_then(|t| settings.add_user(UserSource::of(&t)).map(|_| t.name))
             .map(|name| format!("Loaded {name} from {}", path.display()));
@@ -86,26 +108,34 @@ impl Editor {
                 None => Err(format!("{} has no version that compiles", entry.draft.name)),
                 Some(t) => {
                     let text = t.to_toml();
-                    terminator_core::export::write_atomic(path, |f| {
-                        std::io::Write::write_all(f, text.as_bytes())
-                    })
-                    .map_err(|e| e.to_string())
-                    .map(|()| format!("Saved {} to {}", t.name, path.display()))
+                    super::files::save(path, text.as_bytes())
+                        .map(|()| format!("Saved {} to {}", t.name, path.display()))
                 }
             },
         };
         self.status = Some(result);
     }
 
+    /// The picker of technique files (the browser's), which also takes drops.
+    fn picker(&mut self) -> &mut Picker {
+        self.picker
+            .get_or_insert_with(|| Picker::new("Technique files", &["toml"], MAX_TECHNIQUE_FILE))
+    }
+
     /// Loads any technique files dropped on the window (images are maps, which
     /// [`super::map_panel::MapPanel::update`] takes).
     pub fn take_dropped_files(&mut self, ctx: &Context, settings: &mut Settings) {
-        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
-        for file in dropped {
-            let path = file.path();
-            if !path.as_os_str().is_empty() && !super::map_panel::is_map_file(path) {
-                self.load(settings, path);
-                settings.bottom_tab = super::state::BottomTab::Expression;
+        let technique = |p: &Path| {
+            let other = super::map_panel::is_map_file(p) || super::mesh_panel::is_mesh_file(p);
+            !p.as_os_str().is_empty() && !other
+        };
+        for arrived in self.picker().update(ctx, technique) {
+            match arrived.file {
+                Ok(file) => {
+                    self.open(settings, &file);
+                    settings.bottom_tab = super::state::BottomTab::Expression;
+                }
+                Err(message) => self.status = Some(Err(message)),
             }
         }
     }
@@ -204,7 +234,12 @@ impl Editor {
             )
             .on_hover_text("A technique file: name, expr, description and [[param]] tables");
             let path = std::path::PathBuf::from(self.path.trim());
-            if ui.button("Load").clicked() {
+            if cfg!(target_arch = "wasm32") {
+                // The browser reads no typed path: its file picker opens the file.
+                if ui.button("Open…").clicked() {
+                    self.picker().open(ui.ctx(), "Open a technique file", None);
+                }
+            } else if ui.button("Load").clicked() {
                 self.load(settings, &path);
             }
             if ui

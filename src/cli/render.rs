@@ -160,7 +160,7 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
     }
     let what = with_progress("writing", |report| {
         export_mesh(
-            &a.out,
+            &mut terminator_core::export::Output::File(&a.out),
             &asset,
             &techniques,
             &params,

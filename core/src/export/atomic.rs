@@ -167,6 +167,8 @@ fn check_folder(dir: &Path) -> io::Result<()> {
 /// A temporary being written: where it is, and the path the user asked for, for the message.
 struct InFlight {
     temporary: PathBuf,
+    // Read by the signal handler, which only Unix has.
+    #[cfg_attr(not(unix), allow(dead_code))]
     target: PathBuf,
 }
 
@@ -223,6 +225,8 @@ impl Temporary {
     }
 
     /// Closes the file and renames it over `target`; on failure removes it.
+    // The browser's `File` closes nothing (it has no file system), so dropping it is a no-op there.
+    #[cfg_attr(target_arch = "wasm32", allow(clippy::drop_non_drop))]
     fn persist(mut self, target: &Path) -> io::Result<()> {
         let mut list = in_flight();
         drop(self.file.take());
@@ -237,6 +241,7 @@ impl Temporary {
 
 impl Drop for Temporary {
     /// Removes the temporary when the write did not get to [`Temporary::persist`].
+    #[cfg_attr(target_arch = "wasm32", allow(clippy::drop_non_drop))]
     fn drop(&mut self) {
         if let Some(file) = self.file.take() {
             let mut list = in_flight();
@@ -294,6 +299,7 @@ fn random_suffix() -> String {
 }
 
 /// The line printed when a signal stops the process: which unfinished files were removed.
+#[cfg_attr(not(unix), allow(dead_code))]
 fn interrupted_message(targets: &[&Path]) -> String {
     if targets.is_empty() {
         return "interrupted: no file was being written".to_owned();

@@ -2,17 +2,16 @@
 //! of their f32 over the whole square, of their f64 in a zoomed window (whose cells an f32
 //! could not tell apart).
 
-use super::atomic::write_atomic;
+use super::Output;
 use crate::Result;
 use crate::grid::Grid;
 use crate::params::Quantity;
 use std::io::{BufWriter, Write};
-use std::path::Path;
 
 /// Writes a grid as CSV in row-major order (top row first). Values are printed with the
 /// shortest decimal form that reads back to the same f32. Atomic.
-pub fn write_csv(path: &Path, grid: &Grid, quantity: Quantity) -> Result<()> {
-    write_atomic(path, |file| {
+pub fn write_csv(out: &mut Output<'_>, grid: &Grid, quantity: Quantity) -> Result<()> {
+    out.write(|file| {
         let mut out = BufWriter::new(file);
         writeln!(out, "x,y,{}", quantity.id())?;
         let size = grid.size;
@@ -51,13 +50,13 @@ fn quoted(name: &str) -> String {
 ///
 /// # Panics
 /// If the grids differ in size or `columns` is empty.
-pub fn write_csv_columns(path: &Path, columns: &[(&str, &Grid)]) -> Result<()> {
+pub fn write_csv_columns(out: &mut Output<'_>, columns: &[(&str, &Grid)]) -> Result<()> {
     let size = columns.first().expect("at least one column").1.size;
     assert!(
         columns.iter().all(|(_, g)| g.size == size),
         "grids differ in size"
     );
-    write_atomic(path, |file| {
+    out.write(|file| {
         let mut out = BufWriter::new(file);
         let names: Vec<String> = columns.iter().map(|(n, _)| quoted(n)).collect();
         writeln!(out, "x,y,{}", names.join(","))?;
@@ -88,7 +87,11 @@ mod tests {
         let path = dir.path().join("c.csv");
         let grid = crate::Field::new(crate::Technique::Harsh, Default::default(), Quantity::G)
             .evaluate(crate::GridSize::new(2, 2).unwrap());
-        write_csv_columns(&path, &[("a,b", &grid), ("harsh", &grid)]).unwrap();
+        write_csv_columns(
+            &mut Output::File(&path),
+            &[("a,b", &grid), ("harsh", &grid)],
+        )
+        .unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         assert_eq!(text.lines().next().unwrap(), "x,y,\"a,b\",harsh");
     }

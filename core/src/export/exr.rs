@@ -1,19 +1,18 @@
 //! OpenEXR: a grid as one 32-bit float channel `Y`, or any named float planes (the sphere's
 //! render with its framework channels), metadata in the header.
 
-use super::atomic::write_atomic;
+use super::Output;
 use super::metadata::Metadata;
 use crate::Result;
 use crate::grid::Grid;
 use exr::prelude::*;
 use std::io::{self, BufWriter, Write};
-use std::path::Path;
 
 /// Writes a grid as a single-channel f32 EXR (row 0 on top, as the grid). The metadata entries
 /// go into the layer's `comments` attribute, one `key: value` per line. Atomic.
-pub fn write_exr(path: &Path, grid: &Grid, metadata: &Metadata) -> Result<()> {
+pub fn write_exr(out: &mut Output<'_>, grid: &Grid, metadata: &Metadata) -> Result<()> {
     let size = (grid.size.width as usize, grid.size.height as usize);
-    write_exr_planes(path, size, vec![("Y", grid.values.clone())], metadata)
+    write_exr_planes(out, size, vec![("Y", grid.values.clone())], metadata)
 }
 
 /// Writes named f32 planes of `size` = (width, height) values each, row 0 on top, as one EXR
@@ -22,7 +21,7 @@ pub fn write_exr(path: &Path, grid: &Grid, metadata: &Metadata) -> Result<()> {
 /// # Panics
 /// If a plane does not hold width · height values.
 pub fn write_exr_planes(
-    path: &Path,
+    out: &mut Output<'_>,
     size: (usize, usize),
     planes: Vec<(&str, Vec<f32>)>,
     metadata: &Metadata,
@@ -55,7 +54,7 @@ pub fn write_exr_planes(
         AnyChannels::sort(SmallVec::from_vec(channels)),
     );
     let image = Image::from_layer(layer);
-    write_atomic(path, |file| {
+    out.write(|file| {
         let mut out = BufWriter::new(file);
         image
             .write()
@@ -87,7 +86,7 @@ mod tests {
             size: GridSize::new(2, 2).unwrap(),
             values: vec![0.0, 0.25, 0.5, 1.0],
         };
-        write_exr(&path, &grid, &meta).unwrap();
+        write_exr(&mut Output::File(&path), &grid, &meta).unwrap();
         let bytes = std::fs::read(&path).unwrap();
         let needle = "Technique: ω → fix, 20°".as_bytes();
         assert!(bytes.windows(needle.len()).any(|w| w == needle));

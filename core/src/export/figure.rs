@@ -3,30 +3,33 @@
 //! `<desc>`, PDF document information).
 
 use super::Format;
-use super::atomic::write_atomic;
+use super::Output;
 use super::metadata::Metadata;
 use crate::Result;
 use crate::canvas::{Canvas, pdf, svg};
-use std::io::Write;
-use std::path::Path;
 
 /// Writes `canvas` as `format` (PNG, SVG or PDF), atomically.
 ///
 /// # Panics
 /// If `format` is CSV or EXR, which hold values, not figures.
-pub fn write_figure(path: &Path, format: Format, canvas: Canvas, meta: &Metadata) -> Result<()> {
+pub fn write_figure(
+    out: &mut Output<'_>,
+    format: Format,
+    canvas: Canvas,
+    meta: &Metadata,
+) -> Result<()> {
     let title = title(meta);
     let bytes = match format {
-        Format::Png => return super::png::write_png(path, &canvas.into_image(), meta),
+        Format::Png => return super::png::write_png(out, &canvas.into_image(), meta),
         Format::Svg => svg::to_svg(&canvas, &title, &meta.entries).map(String::into_bytes),
         Format::Pdf => pdf::to_pdf(&canvas, &title, &meta.entries),
         Format::Csv | Format::Exr => panic!("{format} holds values, not a figure"),
     }
     .map_err(|source| crate::Error::Io {
-        path: path.to_path_buf(),
+        path: out.path().to_path_buf(),
         source,
     })?;
-    write_atomic(path, |file| file.write_all(&bytes))
+    out.write(|file| file.write_all(&bytes))
 }
 
 /// A figure's title: its own ("Deshmukh & Green 2020, Figure 1"), or what it shows.

@@ -2,8 +2,8 @@
 //! sphere's row, as PNG with the scene in text chunks; or one technique's image as OpenEXR
 //! with the framework per pixel ([`crate::mesh::channels`]), Ng the facet normal.
 
-use super::Format;
 use super::sphere::{RowLayout, push_shading, row_description, technique_metadata};
+use super::{Format, Output};
 use crate::canvas::Canvas;
 use crate::mesh::channels::render_channels;
 use crate::mesh::render::{MeshAsset, MeshView, render_streamed, render_streamed_into};
@@ -20,16 +20,16 @@ use std::path::Path;
 /// PNG with its settings in text chunks, or (one technique, `.exr`) as linear float channels
 /// with the framework per pixel and the settings in the header. Atomic. Returns what was
 /// drawn, e.g. "chiang" or "row (a)–(e)". Memory: the image plus a row of samples per worker
-/// thread, at any sample count.
+/// thread, at any sample count. The file goes to `out` (a file or memory).
 pub fn export_mesh(
-    path: &Path,
+    out: &mut Output<'_>,
     asset: &MeshAsset,
     techniques: &[TechniqueRef],
     params: &Params,
     (scene, view): (&Scene, &MeshView),
     progress: Progress,
 ) -> Result<String> {
-    let format = mesh_format(path, techniques.len())?;
+    let format = mesh_format(out.path(), techniques.len())?;
     params.validate()?;
     scene.validate()?;
     view.validate()?;
@@ -39,7 +39,7 @@ pub fn export_mesh(
         let size = (m.channels.size as usize, m.channels.size as usize);
         let mut planes = m.channels.into_exr_planes();
         planes.push(("visibility", m.visibility));
-        super::exr::write_exr_planes(path, size, planes, &meta)?;
+        super::exr::write_exr_planes(out, size, planes, &meta)?;
         return Ok(t.id().to_owned());
     }
     let (canvas, what) = match techniques {
@@ -52,7 +52,7 @@ pub fn export_mesh(
             row_description(row),
         ),
     };
-    super::figure::write_figure(path, format, canvas, &meta)?;
+    super::figure::write_figure(out, format, canvas, &meta)?;
     Ok(what)
 }
 

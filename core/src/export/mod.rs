@@ -9,6 +9,7 @@ pub mod figure;
 pub mod mesh;
 pub mod metadata;
 pub mod montage;
+pub mod output;
 pub mod png;
 pub mod sphere;
 
@@ -23,6 +24,7 @@ use std::path::Path;
 pub use atomic::write_atomic;
 pub use metadata::Metadata;
 pub use montage::Montage;
+pub use output::Output;
 pub use sphere::{export_sphere, render_row};
 
 /// A file format, chosen by extension.
@@ -121,6 +123,17 @@ pub fn export_grid(
     size: GridSize,
     colormap: Colormap,
 ) -> Result<(Format, Clamped)> {
+    export_grid_to(&mut Output::File(path), field, size, colormap)
+}
+
+/// [`export_grid`] to a file or to memory.
+pub fn export_grid_to(
+    out: &mut Output<'_>,
+    field: &Field,
+    size: GridSize,
+    colormap: Colormap,
+) -> Result<(Format, Clamped)> {
+    let path = out.path();
     let format = Format::from_path(path)?;
     if matches!(format, Format::Svg | Format::Pdf) {
         return Err(Error::UnsupportedExtension {
@@ -137,7 +150,7 @@ pub fn export_grid(
             // thread, as it filters and compresses them; no image is held.
             Some(rows) => {
                 let dims = (size.width, size.height);
-                png::write_png_rows(path, dims, &meta, |j, rgb| {
+                png::write_png_rows(out, dims, &meta, |j, rgb| {
                     let mut values = vec![0.0; size.width as usize];
                     rows.fill(j, &mut values);
                     lut.colorize_into(&values, rgb);
@@ -146,7 +159,7 @@ pub fn export_grid(
             }
             None => {
                 let (image, clamped) = crate::pixels::rgb_image(field, size, lut);
-                png::write_png(path, &image, &meta)?;
+                png::write_png(out, &image, &meta)?;
                 clamped
             }
         };
@@ -154,8 +167,8 @@ pub fn export_grid(
     }
     let (grid, clamped) = field.evaluate_counted(size);
     match format {
-        Format::Csv => csv::write_csv(path, &grid, field.quantity)?,
-        _ => exr::write_exr(path, &grid, &Metadata::for_field(field, size, None))?,
+        Format::Csv => csv::write_csv(out, &grid, field.quantity)?,
+        _ => exr::write_exr(out, &grid, &Metadata::for_field(field, size, None))?,
     }
     Ok((format, clamped))
 }
@@ -165,19 +178,24 @@ pub fn export_grid(
 /// (and A − B), see [`Montage::columns`]. Atomic.
 /// Returns per panel the cells a user expression needed clamped (see [`Montage::grids`]).
 pub fn export_montage(path: &Path, montage: &Montage) -> Result<Vec<Clamped>> {
-    let format = figure_format(path)?;
+    export_montage_to(&mut Output::File(path), montage)
+}
+
+/// [`export_montage`] to a file or to memory.
+pub fn export_montage_to(out: &mut Output<'_>, montage: &Montage) -> Result<Vec<Clamped>> {
+    let format = figure_format(out.path())?;
     montage.params.validate()?;
     if format == Format::Csv {
         let grids = montage.grids();
         let columns = montage.columns(&grids);
         let named: Vec<(&str, &crate::Grid)> =
             columns.iter().map(|(n, g)| (n.as_str(), *g)).collect();
-        csv::write_csv_columns(path, &named)?;
+        csv::write_csv_columns(out, &named)?;
         return Ok(grids.clamped);
     }
     let meta = montage_metadata(montage);
     let (canvas, clamped) = montage.draw_counted();
-    figure::write_figure(path, format, canvas, &meta)?;
+    figure::write_figure(out, format, canvas, &meta)?;
     Ok(clamped)
 }
 

@@ -12,14 +12,13 @@
 //! Against the `png` crate's own default (zlib level 6 on one thread), a 2048² heatmap is
 //! written about five times faster and at most about a quarter larger (README, Speed).
 
-use super::atomic::write_atomic;
+use super::Output;
 use super::metadata::Metadata;
 use crate::Result;
 use flate2::{Compress, Compression, FlushCompress, Status};
 use image::RgbImage;
 use rayon::prelude::*;
 use std::io::{self, BufWriter, Write};
-use std::path::Path;
 
 /// The deflate level: the lowest of zlib's lazy-matching levels. On 2048² heatmaps the files
 /// are 6–26 % larger than the `png` crate's default (level 6 on one thread) writes, in about a
@@ -33,8 +32,8 @@ const BAND_BYTES: usize = 1 << 20;
 
 /// Writes an RGB image as an sRGB PNG, with each metadata entry as a text chunk (iTXt, so any
 /// Unicode survives). Atomic.
-pub fn write_png(path: &Path, image: &RgbImage, metadata: &Metadata) -> Result<()> {
-    write_atomic(path, |file| {
+pub fn write_png(out: &mut Output<'_>, image: &RgbImage, metadata: &Metadata) -> Result<()> {
+    out.write(|file| {
         let mut out = BufWriter::new(file);
         encode_png(&mut out, image, metadata)?;
         out.flush()
@@ -45,12 +44,12 @@ pub fn write_png(path: &Path, image: &RgbImage, metadata: &Metadata) -> Result<(
 /// buffer)` fills, called from any thread, each row once or twice (a band's first row is also
 /// the row above the next band's). Atomic.
 pub fn write_png_rows(
-    path: &Path,
+    out: &mut Output<'_>,
     (width, height): (u32, u32),
     metadata: &Metadata,
     row: impl Fn(u32, &mut [u8]) + Sync,
 ) -> Result<()> {
-    write_atomic(path, |file| {
+    out.write(|file| {
         let mut out = BufWriter::new(file);
         encode_png_rows(&mut out, (width, height), metadata, row)?;
         out.flush()

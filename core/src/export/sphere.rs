@@ -2,7 +2,7 @@
 //! talk's Figure 3, as PNG with the scene in text chunks; or one technique's sphere as OpenEXR
 //! with the framework per pixel ([`crate::shading::channels`]).
 
-use super::Format;
+use super::{Format, Output};
 use crate::canvas::Canvas;
 use crate::params::Params;
 use crate::raster::text::{HAlign, VAlign, line_height};
@@ -33,7 +33,14 @@ pub fn export_sphere(
     scene: &Scene,
 ) -> Result<String> {
     let options = SphereOptions::default();
-    export_sphere_with(path, techniques, params, scene, options, &no_progress)
+    export_sphere_with(
+        &mut Output::File(path),
+        techniques,
+        params,
+        scene,
+        options,
+        &no_progress,
+    )
 }
 
 /// How a sphere file is drawn, beyond the scene.
@@ -51,16 +58,17 @@ impl Default for SphereOptions {
 }
 
 /// [`export_sphere`] with `options`, telling `progress` how far the render has got (see
-/// [`render_streamed_into`](crate::shading::preview::render_streamed_into) for its steps); the file is written after the last step.
+/// [`render_streamed_into`](crate::shading::preview::render_streamed_into) for its steps); the file is written after the last step,
+/// to `out` (a file or memory).
 pub fn export_sphere_with(
-    path: &Path,
+    out: &mut Output<'_>,
     techniques: &[TechniqueRef],
     params: &Params,
     scene: &Scene,
     options: SphereOptions,
     progress: Progress,
 ) -> Result<String> {
-    let format = sphere_format(path, techniques.len())?;
+    let format = sphere_format(out.path(), techniques.len())?;
     params.validate()?;
     scene.validate()?;
     let meta = metadata(techniques, params, scene);
@@ -68,7 +76,7 @@ pub fn export_sphere_with(
         let c = render_channels(t, params, scene, progress);
         let size = (c.size as usize, c.size as usize);
         let planes = c.into_exr_planes();
-        super::exr::write_exr_planes(path, size, planes, &meta)?;
+        super::exr::write_exr_planes(out, size, planes, &meta)?;
         return Ok(t.id().to_owned());
     }
     let (canvas, what) = match techniques {
@@ -84,7 +92,7 @@ pub fn export_sphere_with(
             )
         }
     };
-    super::figure::write_figure(path, format, canvas, &meta)?;
+    super::figure::write_figure(out, format, canvas, &meta)?;
     Ok(what)
 }
 

@@ -11,13 +11,36 @@
 use super::triangle_mesh::Mesh;
 use glam::{Vec2, Vec3, Vec3A};
 use obvhs::aabb::Aabb;
+use obvhs::bvh2::reinsertion::ReinsertionOptimizer;
 use obvhs::cwbvh::CwBvh;
-use obvhs::cwbvh::builder::build_cwbvh;
+use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
+use obvhs::ploc::PlocBuilder;
 use obvhs::ray::{Ray, RayHit};
 use obvhs::rt_triangle::RtTriangle;
 use obvhs::triangle::Triangle;
 use obvhs::{Boundable, BvhBuildParams};
-use std::time::Duration;
+
+/// A CWBVH over `primitives`, as `obvhs::cwbvh::builder::build_cwbvh` builds it (PLOC, then
+/// reinsertion, then the wide conversion), without its build timer: the crate's helper reads
+/// `std::time::Instant`, which panics in the browser's WebAssembly.
+fn build_cwbvh<T: Boundable>(primitives: &[T], config: BvhBuildParams) -> CwBvh {
+    let indices = (0..primitives.len() as u32).collect();
+    let mut bvh2 = PlocBuilder::with_capacity(primitives.len()).build(
+        config.ploc_search_distance,
+        primitives,
+        indices,
+        config.sort_precision,
+        config.search_depth_threshold,
+    );
+    ReinsertionOptimizer::default().run(&mut bvh2, config.reinsertion_batch_ratio, None);
+    let cwbvh = bvh2_to_cwbvh(&bvh2, config.max_prims_per_leaf.clamp(1, 3), true, false);
+    #[cfg(debug_assertions)]
+    {
+        bvh2.validate(primitives, false, config.pre_split);
+        cwbvh.validate(primitives, false);
+    }
+    cwbvh
+}
 
 /// A triangle with its box grown by `pad` on every side.
 struct Padded {
@@ -81,11 +104,7 @@ impl MeshBvh {
             .iter()
             .map(|&triangle| Padded { triangle, pad })
             .collect();
-        let bvh = build_cwbvh(
-            &padded,
-            BvhBuildParams::fast_build(),
-            &mut Duration::default(),
-        );
+        let bvh = build_cwbvh(&padded, BvhBuildParams::fast_build());
         let original = bvh.primitive_indices.clone();
         let triangles = original
             .iter()

@@ -75,6 +75,11 @@ impl MeshAsset {
     pub fn load(path: &std::path::Path) -> crate::Result<Self> {
         Mesh::load(path).map(Self::new)
     }
+
+    /// Reads a file's contents (see [`Mesh::from_bytes`]) and builds the hierarchy.
+    pub fn from_bytes(bytes: &[u8], name: &std::path::Path) -> crate::Result<Self> {
+        Mesh::from_bytes(bytes, name).map(Self::new)
+    }
 }
 
 impl std::fmt::Debug for MeshAsset {

@@ -618,6 +618,7 @@ impl SphereArgs {
     /// a surface that takes none.
     fn check_map_options(&self) -> Result<(), Error> {
         self.maps.check(self.strength.is_some())?;
+        self.maps.check_decode(false)?;
         let m = &self.maps;
         let mapped = m.normal_map.is_some() || m.bump_map.is_some();
         let kind = self.surface;

@@ -15,6 +15,7 @@ use std::hint::black_box;
 use terminator_core::Vec3;
 use terminator_core::mesh::Mesh;
 use terminator_core::mesh::bvh::MeshBvh;
+use terminator_core::renderer::Renderer;
 use terminator_core::mesh::render::{MeshAsset, MeshGeometry, MeshView};
 use terminator_core::mesh::shapes::icosphere;
 use terminator_core::mesh::smooth_normals::area_weighted;
@@ -71,7 +72,7 @@ fn relight_100k(c: &mut Criterion) {
     assert_eq!(asset.mesh.triangles.len(), 100_352);
     let scene = Scene::default();
     let view = MeshView::default();
-    let geometry = MeshGeometry::build(&asset, &view, &scene);
+    let geometry = MeshGeometry::build(&asset, &view, &scene, Renderer::Paper);
     let p = Params::default();
     let t: TechniqueRef = Technique::DreamWorks.into();
     let mut group = c.benchmark_group("mesh_100352");
@@ -107,9 +108,9 @@ fn mesh(c: &mut Criterion) {
         ..plain
     };
     group.bench_function("camera_rays_256", |b| {
-        b.iter(|| black_box(MeshGeometry::build(&asset, &plain, &scene)))
+        b.iter(|| black_box(MeshGeometry::build(&asset, &plain, &scene, Renderer::Paper)))
     });
-    let geometry = MeshGeometry::build(&asset, &plain, &scene);
+    let geometry = MeshGeometry::build(&asset, &plain, &scene, Renderer::Paper);
     group.bench_function("shadow_rays_256", |b| {
         b.iter(|| black_box(geometry.shadows(&asset, &scene, &plain)))
     });

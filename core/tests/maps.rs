@@ -7,6 +7,7 @@
 use image::{DynamicImage, ImageBuffer, Luma, Rgb, RgbImage};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use terminator_core::renderer::MapDecode;
 use terminator_core::{
     Error, Geometry, MapKind, NormalMap, Params, Scene, Surface, SurfaceKind, SurfaceMap,
     Technique, YConvention,
@@ -51,26 +52,30 @@ fn wavy(x: u32, y: u32) -> [f32; 3] {
     [a, b, z]
 }
 
+/// A baker's flat texel (128, 128, 255) read as glTF and the renderers read it (2c − 1) leans
+/// every Ns by the same 0.318° (atan(√2 / 255)), the lean Cycles shows; read symmetrically it
+/// leaves Ns equal to Ng.
 #[test]
-fn a_flat_map_leaves_ns_equal_to_ng() {
+fn a_flat_map_leans_ns_a_third_of_a_degree_unless_read_symmetrically() {
     let dir = tempfile::tempdir().unwrap();
     let flat = DynamicImage::ImageRgb8(RgbImage::from_pixel(8, 8, Rgb([128, 128, 255])));
-    let map = load(
+    let gltf = load(
         dir.path(),
         "flat.png",
         &flat,
         MapKind::Normal(YConvention::Gl),
     );
-    for kind in [SurfaceKind::Bumps, SurfaceKind::Plane] {
-        let s = scene_with(kind, map.clone(), 3);
-        let g = Geometry::build(&s.surface, SIZE, 2);
-        let hits: Vec<_> = g.samples.iter().filter(|s| s.hit()).collect();
-        assert!(hits.len() > 1000, "{kind}");
-        for h in hits {
-            assert!(
-                (h.ns - h.ng).length() < 1e-5 && h.sin_x < 1e-5,
-                "{kind}: {h:?}"
-            );
+    let symmetric = Arc::new((*gltf).clone().with_decode(MapDecode::Symmetric));
+    let lean = (2f32.sqrt() / 255.0).atan().sin();
+    for (map, sin_x) in [(gltf, lean), (symmetric, 0.0)] {
+        for kind in [SurfaceKind::Bumps, SurfaceKind::Plane] {
+            let s = scene_with(kind, map.clone(), 3);
+            let g = Geometry::build(&s.surface, SIZE, 2);
+            let hits: Vec<_> = g.samples.iter().filter(|s| s.hit()).collect();
+            assert!(hits.len() > 1000, "{kind}");
+            for h in hits {
+                assert!((h.sin_x - sin_x).abs() < 2e-5, "{kind}: {h:?}");
+            }
         }
     }
 }

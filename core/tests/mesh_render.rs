@@ -5,6 +5,7 @@
 
 use glam::{Vec2, Vec3, Vec4};
 use std::sync::Arc;
+use terminator_core::renderer::Renderer;
 use terminator_core::mesh::render::{
     MeshAsset, MeshGeometry, MeshView, render_streamed, render_streamed_into,
 };
@@ -25,9 +26,12 @@ fn scene(size: u32, light: Light) -> Scene {
 
 /// Whether the ray from `o` along `d` hits any triangle of `mesh`: every triangle tested in
 /// f64 (Möller–Trumbore), the BVH's independent check.
-fn occluded_brute_force(mesh: &Mesh, o: Vec3, d: Vec3) -> bool {
+fn occluded_brute_force(mesh: &Mesh, o: Vec3, d: Vec3, skip: usize) -> bool {
     let (o, d) = (o.as_dvec3(), d.as_dvec3());
-    mesh.triangles.iter().any(|tri| {
+    mesh.triangles.iter().enumerate().any(|(t, tri)| {
+        if t == skip {
+            return false;
+        }
         let [a, b, c] = tri.map(|i| mesh.positions[i as usize].as_dvec3());
         let (e1, e2) = (b - a, c - a);
         let pv = d.cross(e2);
@@ -79,7 +83,7 @@ fn a_low_poly_sphere_shows_the_faceted_terminator_and_the_offset_removes_most_of
         geometry_offset: Some(0.1),
         ..plain
     };
-    let geometry = MeshGeometry::build(&asset, &plain, &s);
+    let geometry = MeshGeometry::build(&asset, &plain, &s, Renderer::Paper);
     let (hard, soft) = (
         geometry.shadows(&asset, &s, &plain),
         geometry.shadows(&asset, &s, &offset),
@@ -96,10 +100,8 @@ fn a_low_poly_sphere_shows_the_faceted_terminator_and_the_offset_removes_most_of
         }
         let (ng_wi, ns_wi) = (sample.geom.ng.dot(wi), sample.geom.ns.dot(wi));
         if ns_wi > 0.0 && ng_wi < -0.02 {
-            // Lit by the smooth normal, the facet turned away: its shadow ray crosses the
-            // facet, or the mesh behind it. (Closer to the facet's horizon the ray crosses the
-            // facet's plane beyond the nudge's reach, 1e-4 / 0.02 = 0.005 here, a third of a
-            // pixel, and may pass over a neighbour that falls away faster.)
+            // Lit by the smooth normal, the facet turned away: its shadow ray enters the
+            // mesh and meets its far side.
             below += 1;
             below_lit_plain += (hard.visibility[k] > 0.0) as u32;
             below_lit_offset += (soft.visibility[k] > 0.0) as u32;
@@ -114,20 +116,20 @@ fn a_low_poly_sphere_shows_the_faceted_terminator_and_the_offset_removes_most_of
         below > 50,
         "a band of samples below their facets' horizon: {below}"
     );
-    // All but a few, which start within the nudge's reach of an edge.
+    // Every one: a ray into a closed mesh cannot leave it.
     assert!(
-        below_lit_plain * 10 < below,
+        below_lit_plain == 0,
         "plain shadow rays from below a facet are blocked: {below_lit_plain} of {below} lit"
     );
-    // Every plain verdict is the geometry's: the BVH against every triangle in f64.
-    let eps = terminator_core::mesh::render::ray_epsilon(&asset);
+    // Every plain verdict is the geometry's: the BVH against every other triangle in f64.
     let (mut cast, mut differ) = (0, 0);
     for (k, sample) in geometry.samples.iter().enumerate() {
         if sample.hit() && sample.geom.ns.dot(wi) > 0.0 {
             cast += 1;
-            let o = sample.p + sample.geom.ng * eps;
-            differ +=
-                ((hard.visibility[k] == 0.0) != occluded_brute_force(&asset.mesh, o, wi)) as u32;
+            let skip = sample.triangle as usize;
+            differ += ((hard.visibility[k] == 0.0)
+                != occluded_brute_force(&asset.mesh, sample.p, wi, skip))
+                as u32;
         }
     }
     assert!(
@@ -176,7 +178,7 @@ fn a_box_shadows_the_ground_where_geometry_says() {
             elevation: 40.0,
         },
     );
-    let geometry = MeshGeometry::build(&asset, &view, &s);
+    let geometry = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
     let shadows = geometry.shadows(&asset, &s, &view);
     let camera =
         terminator_core::mesh::camera::Camera::framing(view.orbit, asset.centre, asset.radius);
@@ -224,7 +226,7 @@ fn every_pixel_is_the_vector_form_times_the_shadow_ray() {
         spp: 1,
         ..scene(64, Light::default())
     };
-    let geometry = MeshGeometry::build(&asset, &view, &s);
+    let geometry = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
     let shadows = geometry.shadows(&asset, &s, &view);
     let camera =
         terminator_core::mesh::camera::Camera::framing(view.orbit, asset.centre, asset.radius);
@@ -287,7 +289,7 @@ fn the_streamed_row_is_the_cached_path_byte_for_byte() {
         &view,
         &no_progress,
     );
-    let geometry = MeshGeometry::build(&asset, &view, &s);
+    let geometry = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
     let shadows = geometry.shadows(&asset, &s, &view);
     for (t, left) in row.iter().zip([0u32, 55, 100]) {
         let cached = geometry.render(&asset, t, &p, &s, &shadows);
@@ -322,7 +324,7 @@ fn the_light_is_in_camera_space_as_on_the_sphere() {
             },
             geometry_offset: None,
         };
-        let geometry = MeshGeometry::build(&asset, &view, &s);
+        let geometry = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
         let shadows = geometry.shadows(&asset, &s, &view);
         let l = geometry.shade(&asset, &t, &Params::default(), &s, &shadows);
         let (best, _) = l
@@ -381,9 +383,11 @@ fn a_normal_map_tilts_ns_along_the_tangent_frame() {
         geometry_offset: None,
     };
     let s = scene(32, Light::default());
-    let geometry = MeshGeometry::build(&asset, &view, &s);
-    let n = |v: u8| (f32::from(v) - 128.0) / 127.0;
-    let expected = Vec3::new(n(200), n(180), n(220)).normalize();
+    let geometry = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
+    // glTF's decoding, 2c/255 − 1.
+    let n = |v: u8| f32::from(v) * 2.0 / 255.0 - 1.0;
+    let raw = Vec3::new(n(200), n(180), n(220));
+    let expected = raw.normalize();
     let sample = geometry
         .sample_at(16, 16)
         .expect("the quad fills the centre");
@@ -398,8 +402,135 @@ fn a_normal_map_tilts_ns_along_the_tangent_frame() {
     let mut half = (*asset.mesh).clone();
     half.normal_texture.as_mut().unwrap().scale = 0.5;
     let half = MeshAsset::new(half);
-    let g2 = MeshGeometry::build(&half, &view, &s);
+    let g2 = MeshGeometry::build(&half, &view, &s, Renderer::Paper);
     let ns = g2.sample_at(16, 16).unwrap().geom.ns;
     let e2 = Vec3::new(expected.x * 0.5, expected.y * 0.5, expected.z).normalize();
     assert!((ns - e2).length() < 1e-3, "{ns} vs {e2}");
+    // Cycles' Normal Map node at strength 0.5 mixes Z toward 1: (½X, ½Y, ½ + ½Z).
+    let g3 = MeshGeometry::build(&half, &view, &s, Renderer::Cycles);
+    let ns = g3.sample_at(16, 16).unwrap().geom.ns;
+    let e3 = Vec3::new(raw.x * 0.5, raw.y * 0.5, 0.5 + 0.5 * raw.z).normalize();
+    assert!((ns - e3).length() < 1e-5, "{ns} vs {e3}");
+    assert!((e3 - e2).length() > 0.01, "the two strengths differ here");
+}
+
+/// Under the Cycles profile a mesh's technique reads the smooth interpolated normal as Ng
+/// (Cycles' `sd->N`), and a normal map turns through the interpolated normal and tangent as
+/// they are (`svm_node_normal_map`); under the paper's, the facet normal and an orthonormal
+/// frame. Checked against both formulas worked out here in f64 from the mesh's own arrays.
+#[test]
+fn each_profile_reads_its_own_reference_normal_and_frame() {
+    let mut mesh = icosphere(1);
+    // Texture coordinates from the position, so MikkTSpace has something to work with, and a
+    // map that leans every texel.
+    mesh.uvs = mesh
+        .positions
+        .iter()
+        .map(|p| Vec2::new(p.x * 0.5 + 0.5, p.y * 0.5 + 0.5))
+        .collect();
+    assert!(terminator_core::mesh::tangents::generate(&mut mesh));
+    let img = image::RgbImage::from_pixel(4, 4, image::Rgb([190, 90, 210]));
+    let map = NormalMap::from_image(img.into(), MapKind::Normal(YConvention::Gl), "m".into());
+    mesh.normal_texture = Some(MeshTexture {
+        texture: Arc::new(map),
+        scale: 1.0,
+    });
+    let asset = MeshAsset::new(mesh);
+    let view = MeshView {
+        orbit: Orbit::default(),
+        geometry_offset: None,
+    };
+    let s = scene(48, Light::default());
+    let paper = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
+    let cycles = MeshGeometry::build(&asset, &view, &s, Renderer::Cycles);
+    let texel = {
+        let n = |v: u8| f64::from(v) * 2.0 / 255.0 - 1.0;
+        glam::DVec3::new(n(190), n(90), n(210))
+    };
+    let mesh = &*asset.mesh;
+    let (mut checked, mut apart) = (0, 0);
+    for (p, c) in paper.samples.iter().zip(&cycles.samples) {
+        if !p.hit() {
+            continue;
+        }
+        assert_eq!((p.triangle, p.weights), (c.triangle, c.weights));
+        assert_eq!(p.geom.ng, p.facet, "the paper reads the facet");
+        assert_eq!(c.geom.ng, c.smooth, "Cycles reads the smooth normal");
+        let tri = mesh.triangles[c.triangle as usize].map(|i| i as usize);
+        let w = c.weights.as_dvec3();
+        let mix3 = |a: [glam::DVec3; 3]| a[0] * w.x + a[1] * w.y + a[2] * w.z;
+        let n = mix3(tri.map(|i| mesh.normals[i].as_dvec3()));
+        let t4 = tri.map(|i| mesh.tangents[i].as_dvec4());
+        let t = mix3(t4.map(|v| v.truncate()));
+        let sign = t4[0].w * w.x + t4[1].w * w.y + t4[2].w * w.z;
+        // Cycles: B = sign · (n × t), N = normalize(X·t + Y·B + Z·n), nothing normalised first.
+        let expected = (t * texel.x + n.cross(t) * sign * texel.y + n * texel.z).normalize();
+        // Both normals were turned toward the camera together.
+        let turned = if c.smooth.as_dvec3().dot(n) < 0.0 { -1.0 } else { 1.0 };
+        let got = c.geom.ns.as_dvec3() * turned;
+        assert!((got - expected).length() < 1e-5, "{got} vs {expected}");
+        // The paper's frame: T made perpendicular to the unit normal.
+        let u = n.normalize();
+        let tp = (t - u * u.dot(t)).normalize();
+        let m = texel.normalize();
+        let ortho = (tp * m.x + u.cross(tp) * t4[0].w.signum() * m.y + u * m.z).normalize();
+        let got = p.geom.ns.as_dvec3() * turned;
+        assert!((got - ortho).length() < 1e-5, "{got} vs {ortho}");
+        checked += 1;
+        apart += ((expected - ortho).length() > 1e-3) as u32;
+    }
+    assert!(checked > 500, "{checked}");
+    // On a coarse mesh the two frames differ where the interpolated vectors are short.
+    assert!(apart * 4 > checked, "{apart} of {checked}");
+}
+
+/// Where light is cut. With smooth normals and no map, Cycles' `bump_shadowing_term` tests the
+/// smooth normal's hemisphere, never the facet's: a sample whose facet turns from the light
+/// while its smooth normal faces it is lit wherever its shadow ray (lifted by the geometry
+/// offset) reaches the light. The paper's harsh cut is at the facet's horizon, so there it is
+/// dark whatever the shadow ray says.
+#[test]
+fn cycles_cuts_light_at_the_smooth_horizon_and_the_paper_at_the_facets() {
+    let asset = MeshAsset::new(icosphere(2));
+    let s = Scene {
+        spp: 1,
+        ..scene(
+            160,
+            Light {
+                azimuth: 80.0,
+                elevation: 10.0,
+            },
+        )
+    };
+    let view = MeshView {
+        orbit: Orbit {
+            azimuth: 0.0,
+            elevation: 0.0,
+        },
+        geometry_offset: Some(0.1),
+    };
+    let wi = s.light.direction();
+    let harsh = TechniqueRef::from(Technique::Harsh);
+    let mut lit = Vec::new();
+    for renderer in [Renderer::Paper, Renderer::Cycles] {
+        let params = Params {
+            renderer,
+            ..Params::default()
+        };
+        let g = MeshGeometry::build(&asset, &view, &s, renderer);
+        let shadows = g.shadows(&asset, &s, &view);
+        let radiance = g.shade(&asset, &harsh, &params, &s, &shadows);
+        let (mut between, mut bright) = (0, 0);
+        for (k, sample) in g.samples.iter().enumerate() {
+            let (facet, smooth) = (sample.facet.dot(wi), sample.smooth.dot(wi));
+            if sample.hit() && facet < -0.01 && smooth > 0.01 && shadows.visibility[k] == 1.0 {
+                between += 1;
+                bright += (radiance[k] > 0.0) as u32;
+            }
+        }
+        assert!(between > 100, "{renderer}: {between} samples between the horizons");
+        lit.push((bright, between));
+    }
+    assert_eq!(lit[0].0, 0, "the paper: dark below the facet's horizon");
+    assert_eq!(lit[1].0, lit[1].1, "Cycles: lit above the smooth horizon");
 }

@@ -5,6 +5,7 @@
 
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
+use terminator_core::renderer::Renderer;
 use terminator_core::mesh::render::{MeshAsset, MeshGeometry, MeshView};
 use terminator_core::mesh::{gltf, obj};
 use terminator_core::{Params, Scene, Technique, TechniqueRef};
@@ -27,7 +28,7 @@ fuzz_target!(|data: &[u8]| {
                 ..Scene::default()
             };
             let view = MeshView::default();
-            let geometry = MeshGeometry::build(&asset, &view, &scene);
+            let geometry = MeshGeometry::build(&asset, &view, &scene, Renderer::Paper);
             let shadows = geometry.shadows(&asset, &scene, &view);
             let t = TechniqueRef::from(Technique::DreamWorks);
             let radiance = geometry.shade(&asset, &t, &Params::default(), &scene, &shadows);

@@ -251,7 +251,9 @@ impl ExplorerApp {
                 .shown
                 .then(|| self.meshes.asset())
                 .flatten()
-                .map(|asset| preview_geometry::MeshKey::new(asset, mesh)),
+                .map(|asset| {
+                    preview_geometry::MeshKey::new(asset, mesh, self.settings.params.renderer)
+                }),
         }
     }
 

@@ -4,7 +4,8 @@
 //! pixels' points and density, and the changed pixels all read.
 //!
 //! A mesh's camera hits depend on the mesh, the orbit, the image size, the sample count and the
-//! map; its shadow rays on those and the light and the geometry offset; the shading on the
+//! map and the renderer profile (whose pipeline builds the normals); its shadow rays on those
+//! and the light and the geometry offset; the shading on the
 //! rest. [`MeshShot::for_key`] re-traces, re-casts or reuses accordingly, so a light drag costs
 //! shadow rays and shading, a technique's α only shading.
 
@@ -12,6 +13,7 @@ use super::state::MeshSettings;
 use std::sync::Arc;
 use terminator_core::mesh::linked;
 use terminator_core::mesh::render::{MeshAsset, MeshGeometry, MeshView, Shadows};
+use terminator_core::renderer::Renderer;
 use terminator_core::shading::changes::{self, Changes};
 use terminator_core::{Frame, Geometry, Light, Params, Point, Scene, SurfaceMap, TechniqueRef};
 use terminator_core::{Technique, Vec3};
@@ -37,21 +39,26 @@ pub struct MeshKey {
     pub asset: Arc<MeshAsset>,
     /// Orbit and geometry offset.
     pub view: MeshView,
+    /// The profile whose pipeline builds the hits' normals.
+    pub renderer: Renderer,
 }
 
 impl MeshKey {
-    /// The key of `asset` seen as `settings` say.
-    pub fn new(asset: Arc<MeshAsset>, settings: &MeshSettings) -> Self {
+    /// The key of `asset` seen as `settings` say, under `renderer`'s pipeline.
+    pub fn new(asset: Arc<MeshAsset>, settings: &MeshSettings, renderer: Renderer) -> Self {
         Self {
             asset,
             view: settings.view(),
+            renderer,
         }
     }
 }
 
 impl PartialEq for MeshKey {
     fn eq(&self, other: &Self) -> bool {
-        Arc::ptr_eq(&self.asset, &other.asset) && self.view == other.view
+        Arc::ptr_eq(&self.asset, &other.asset)
+            && self.view == other.view
+            && self.renderer == other.renderer
     }
 }
 
@@ -60,6 +67,7 @@ impl std::fmt::Debug for MeshKey {
         f.debug_struct("MeshKey")
             .field("asset", &self.asset)
             .field("view", &self.view)
+            .field("renderer", &self.renderer)
             .finish()
     }
 }
@@ -88,6 +96,7 @@ impl MeshShot {
     pub fn hits_fit(&self, key: &MeshKey, scene: &Scene, spp: u32) -> bool {
         let g = &self.geometry;
         Arc::ptr_eq(&self.asset, &key.asset)
+            && g.renderer == key.renderer
             && g.view.orbit == key.view.orbit
             && g.size == scene.size
             && g.spp == spp
@@ -120,7 +129,7 @@ impl MeshShot {
                 inputs: c.inputs.clone(),
             }),
             _ => {
-                let geometry = MeshGeometry::build(&key.asset, &key.view, &scene);
+                let geometry = MeshGeometry::build(&key.asset, &key.view, &scene, key.renderer);
                 let shadows = geometry.shadows(&key.asset, &scene, &key.view);
                 Arc::new(Self {
                     asset: key.asset.clone(),

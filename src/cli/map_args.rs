@@ -4,6 +4,7 @@
 use clap::Args;
 use std::path::PathBuf;
 use std::sync::Arc;
+use terminator_core::renderer::MapDecode;
 use terminator_core::{Error, MapKind, NormalMap, SurfaceMap, YConvention};
 
 /// A normal or height map, and its settings.
@@ -28,6 +29,11 @@ pub struct MapArgs {
     /// across a mesh's uv square; 1 to 64 (default 1).
     #[arg(long, value_name = "N")]
     pub map_tiles: Option<u32>,
+    /// How a normal map's 8- or 16-bit channel c is read: gltf (2c − 1, as glTF 2.0 and every
+    /// renderer here read it; the default) or symmetric ((c − 128)/127, so 128 reads exactly
+    /// 0). For --normal-map, and for a mesh's own normal texture.
+    #[arg(long, value_name = "D", value_parser = parse_decode)]
+    pub map_decode: Option<MapDecode>,
 }
 
 impl MapArgs {
@@ -69,6 +75,23 @@ impl MapArgs {
         )
     }
 
+    /// Refuses --map-decode where no normal map is read: `own_texture` says whether the mesh
+    /// has a normal texture of its own (false for the sphere).
+    pub fn check_decode(&self, own_texture: bool) -> Result<(), Error> {
+        if self.map_decode.is_some() && self.normal_map.is_none() && !own_texture {
+            return Err(Error::OptionNotAllowed {
+                option: "--map-decode",
+                allowed: "only with a normal map: --normal-map, or a mesh with a normal texture",
+            });
+        }
+        Ok(())
+    }
+
+    /// The decoding asked for (the default: glTF's 2c − 1).
+    pub fn decode(&self) -> MapDecode {
+        self.map_decode.unwrap_or_default()
+    }
+
     /// The map asked for, loaded.
     pub fn load(&self) -> Result<Option<SurfaceMap>, Error> {
         let (path, kind) = match (&self.normal_map, &self.bump_map) {
@@ -79,10 +102,16 @@ impl MapArgs {
         let map = SurfaceMap {
             strength: self.map_strength.unwrap_or(1.0),
             tiles: self.map_tiles.unwrap_or(1),
-            ..SurfaceMap::new(Arc::new(NormalMap::load(path, kind)?))
+            ..SurfaceMap::new(Arc::new(
+                NormalMap::load(path, kind)?.with_decode(self.decode()),
+            ))
         };
         Ok(Some(map))
     }
+}
+
+fn parse_decode(s: &str) -> Result<MapDecode, String> {
+    s.parse().map_err(|e: Error| e.to_string())
 }
 
 fn parse_y(s: &str) -> Result<YConvention, String> {

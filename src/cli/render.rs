@@ -143,7 +143,10 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
         .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
     let (scene, view) = a.scene()?;
     let start = Instant::now();
-    let asset = MeshAsset::new(Mesh::load(&a.mesh)?);
+    let mut mesh = Mesh::load(&a.mesh)?;
+    a.maps.check_decode(mesh.normal_texture.is_some())?;
+    mesh.set_map_decode(a.maps.decode());
+    let asset = MeshAsset::new(mesh);
     let loaded = start.elapsed();
     if scene.surface.map.is_some() && !asset.mesh.takes_a_map() {
         return Err(Error::OptionNotAllowed {

@@ -148,6 +148,21 @@ impl MeshBvh {
             .ray_traverse_miss(ray, |r, id| triangles[id].intersect(r))
     }
 
+    /// Whether anything but triangle `skip` lies along the ray from `origin` in unit
+    /// direction `dir`: a shadow ray that leaves its own triangle as Cycles' does
+    /// (`ray->self.prim`), with no distance to tune.
+    pub fn occluded_except(&self, origin: Vec3, dir: Vec3, skip: Option<u32>) -> bool {
+        let ray = ray(origin, dir, 0.0);
+        let (triangles, original) = (&self.triangles, &self.original);
+        !self.bvh.ray_traverse_miss(ray, |r, id| {
+            if skip == Some(original[id]) {
+                f32::INFINITY
+            } else {
+                triangles[id].intersect(r)
+            }
+        })
+    }
+
     /// Bytes held by the hierarchy and its triangles.
     pub fn bytes(&self) -> usize {
         self.bvh.nodes.len() * std::mem::size_of_val(&self.bvh.nodes[0])

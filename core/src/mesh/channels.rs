@@ -1,6 +1,7 @@
 //! The mesh as a render a TD can measure: one technique's image as linear float channels with
 //! the framework of every pixel beside its colour, the same channels as the sphere's
-//! ([`crate::shading::channels`]), where Ng is the facet normal of the triangle hit and ωi the
+//! ([`crate::shading::channels`]), where Ng is the reference normal of the profile's pipeline
+//! (the facet normal of the triangle hit, or Cycles' smooth normal) and ωi the
 //! light in the world, and one more, `visibility`: the share of the pixel's samples on the mesh
 //! whose shadow ray reached the light (a shadow ray is not cast where Ns faces away from the
 //! light, which no technique lights: 0 there). Rows are traced, shadowed and shaded one at a
@@ -32,7 +33,7 @@ pub fn render_channels(
     view: &MeshView,
     progress: Progress,
 ) -> MeshChannels {
-    let tracer = Tracer::new(asset, view, scene);
+    let tracer = Tracer::new(asset, view, scene, params.renderer);
     let lighting = Lighting::new(asset, technique, params, scene, view);
     let wi = lighting.wi();
     let (size, spp) = (scene.size as usize, scene.spp.max(1) as usize);

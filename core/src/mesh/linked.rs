@@ -67,6 +67,7 @@ mod tests {
     use crate::Light;
     use crate::mesh::Orbit;
     use crate::mesh::render::MeshView;
+    use crate::renderer::Renderer;
 
     fn setup() -> (MeshAsset, MeshGeometry, Shadows, Scene) {
         let asset = MeshAsset::new(crate::mesh::shapes::icosphere(3));
@@ -85,7 +86,7 @@ mod tests {
             },
             geometry_offset: None,
         };
-        let geometry = MeshGeometry::build(&asset, &view, &scene);
+        let geometry = MeshGeometry::build(&asset, &view, &scene, Renderer::Paper);
         let shadows = geometry.shadows(&asset, &scene, &view);
         (asset, geometry, shadows, scene)
     }

@@ -1,16 +1,18 @@
 //! The user's mesh, rendered as the sphere is: a pinhole camera on an [`Orbit`], one
 //! directional light given in camera space, and per sample
 //!   L = E · exposure · (ρ/π + f_GGX) · max(Ns·ωi, 0) · G(Ng, Ns, ωi) · V
-//! where Ng is the facet normal of the triangle hit, Ns the interpolated vertex normal (tilted
-//! by a normal map through MikkTSpace's tangent frame where there is one), and V the shadow
-//! ray's verdict.
+//! where Ns is the interpolated vertex normal (tilted by a normal map through MikkTSpace's
+//! tangent frame where there is one), Ng the reference normal the renderer profile's
+//! [`Pipeline`] names (the facet normal of the triangle hit for the paper, the smooth
+//! interpolated normal for Cycles), and V the shadow ray's verdict.
 //!
-//! Shadow rays are cast as production renderers cast them: from the hit point nudged off the
-//! facet along Ng (on the side the camera sees, [`ray_epsilon`]) toward the light. A ray
-//! leaving a facet whose Ng faces away from the light crosses that facet (or the mesh behind
-//! it), so a low-poly mesh with smooth normals shows the faceted terminator without any
-//! explicit cut; the geometry offset ([`super::offset`]) lifts the origin toward the smooth
-//! surface to remove it. The techniques' G multiplies on top, as in a renderer.
+//! Shadow rays are cast as Cycles casts them (`shadow_ray_offset`, `shadow_ray_setup` in its
+//! `kernel/light/sample.h`): from the hit point itself toward the light, skipping the triangle
+//! they start on. A ray leaving a facet whose plane faces away from the light enters the mesh
+//! and meets its far side, so a low-poly mesh with smooth normals shows the faceted terminator
+//! without any explicit cut; the geometry offset ([`super::offset`]) lifts the origin toward the
+//! smooth surface to remove it, and skips the starting triangle only where the light is above
+//! the facet's plane. The techniques' G multiplies on top, as in a renderer.
 //!
 //! [`MeshGeometry`] caches the camera's hits (what does not depend on the light), so a change
 //! of light re-casts shadow rays and re-shades only: the window's path, `size² · spp` samples
@@ -24,6 +26,7 @@ use super::offset;
 use super::triangle_mesh::Mesh;
 use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
+use crate::renderer::{Pipeline, ReferenceNormal, Renderer, TangentFrame};
 use crate::shading::preview::{
     BACKGROUND, Progress, SampleGeom, Scene, Ticker, sample_offsets, sample_shading,
 };
@@ -117,23 +120,17 @@ impl MeshView {
     }
 }
 
-/// The distance a shadow ray's origin is nudged off the facet, as a share of the mesh's
-/// bounding radius: far above f32's rounding at the hit point, far below any facet.
-pub const RAY_EPSILON: f32 = 1e-4;
-
-/// The nudge for `asset`, in its units.
-pub fn ray_epsilon(asset: &MeshAsset) -> f32 {
-    RAY_EPSILON * (asset.radius + asset.centre.abs().max_element())
-}
-
 /// One camera sample: its normals (as the sphere's samples hold them) and what its shadow ray
 /// and the geometry offset need. A zero Ng marks a miss.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MeshSample {
-    /// Ng, Ns and their cosines, both normals on the side the camera sees.
+    /// The reference normal (see [`Pipeline::reference`]), Ns and their cosines, both normals
+    /// on the side the camera sees.
     pub geom: SampleGeom,
     /// The interpolated vertex normal before any map: the smooth normal.
     pub smooth: Vec3,
+    /// The facet's geometric normal, on the side the camera sees.
+    pub facet: Vec3,
     /// The hit point.
     pub p: Vec3,
     /// The unit direction toward the camera.
@@ -148,6 +145,7 @@ impl MeshSample {
     const MISS: MeshSample = MeshSample {
         geom: SampleGeom::MISS,
         smooth: Vec3::ZERO,
+        facet: Vec3::ZERO,
         p: Vec3::ZERO,
         wo: Vec3::Z,
         triangle: 0,
@@ -175,10 +173,16 @@ pub(crate) struct Tracer<'a> {
     size: u32,
     offsets: Vec<Vec2>,
     map: Option<MapUse<'a>>,
+    pipeline: Pipeline,
 }
 
 impl<'a> Tracer<'a> {
-    pub(crate) fn new(asset: &'a MeshAsset, view: &MeshView, scene: &'a Scene) -> Self {
+    pub(crate) fn new(
+        asset: &'a MeshAsset,
+        view: &MeshView,
+        scene: &'a Scene,
+        renderer: Renderer,
+    ) -> Self {
         let map = match (&scene.surface.map, &asset.mesh.normal_texture) {
             (Some(m), _) => Some(MapUse {
                 texture: &m.texture,
@@ -199,6 +203,7 @@ impl<'a> Tracer<'a> {
             size: scene.size,
             offsets: sample_offsets(scene.spp),
             map: map.filter(|_| has_frame),
+            pipeline: renderer.pipeline(),
         }
     }
 
@@ -215,7 +220,8 @@ impl<'a> Tracer<'a> {
         let p = blend3(&mesh.positions);
         let wo = -dir;
         let mut ng = mesh.facet_normal(hit.triangle as usize);
-        let Some(mut smooth) = blend3(&mesh.normals).try_normalize() else {
+        let n = blend3(&mesh.normals);
+        let Some(mut smooth) = n.try_normalize() else {
             return MeshSample::MISS;
         };
         if !ng.is_finite() || ng == Vec3::ZERO {
@@ -225,13 +231,18 @@ impl<'a> Tracer<'a> {
         if ng.dot(smooth) < 0.0 {
             ng = -ng;
         }
-        let mut ns = self.mapped(smooth, &tri, w).unwrap_or(smooth);
+        let mut ns = self.mapped(n, smooth, &tri, w).unwrap_or(smooth);
         if ng.dot(wo) < 0.0 {
             (ng, smooth, ns) = (-ng, -smooth, -ns);
         }
+        let reference = match self.pipeline.reference {
+            ReferenceNormal::Facet => ng,
+            ReferenceNormal::Smooth => smooth,
+        };
         MeshSample {
-            geom: SampleGeom::new(ng, ns),
+            geom: SampleGeom::new(reference, ns),
             smooth,
+            facet: ng,
             p,
             wo,
             triangle: hit.triangle,
@@ -239,23 +250,34 @@ impl<'a> Tracer<'a> {
         }
     }
 
-    /// Ns tilted by the map in MikkTSpace's frame (T, B = w·(N × T), N): `None` without a
-    /// map or where the frame degenerates.
-    fn mapped(&self, n: Vec3, tri: &[usize; 3], w: Vec3) -> Option<Vec3> {
+    /// Ns tilted by the map in MikkTSpace's frame, built as the pipeline builds it
+    /// ([`TangentFrame`]) from the interpolated normal `n` (unnormalised) and `unit` (it
+    /// normalised): `None` without a map or where the frame degenerates.
+    fn mapped(&self, n: Vec3, unit: Vec3, tri: &[usize; 3], w: Vec3) -> Option<Vec3> {
         let map = self.map?;
         let mesh = &*self.asset.mesh;
         let t4 =
             mesh.tangents[tri[0]] * w.x + mesh.tangents[tri[1]] * w.y + mesh.tangents[tri[2]] * w.z;
-        let t = (t4.truncate() - n * n.dot(t4.truncate())).try_normalize()?;
-        let sign = if mesh.tangents[tri[0]].w < 0.0 {
-            -1.0
-        } else {
-            1.0
-        };
-        let b = n.cross(t) * sign;
         let st =
             (mesh.uvs[tri[0]] * w.x + mesh.uvs[tri[1]] * w.y + mesh.uvs[tri[2]] * w.z) * map.tiles;
-        let m = map.texture.sample(st, map.lean);
+        let m = self.pipeline.texel(map.texture.texel(st), map.lean);
+        let (t, b, n) = match self.pipeline.frame {
+            TangentFrame::Orthonormal => {
+                let t = (t4.truncate() - unit * unit.dot(t4.truncate())).try_normalize()?;
+                let sign = if mesh.tangents[tri[0]].w < 0.0 {
+                    -1.0
+                } else {
+                    1.0
+                };
+                (t, unit.cross(t) * sign, unit)
+            }
+            // Cycles' svm_node_normal_map: the interpolated sign multiplies as it is.
+            TangentFrame::Interpolated => (t4.truncate(), n.cross(t4.truncate()) * t4.w, n),
+        };
+        let m = match self.pipeline.frame {
+            TangentFrame::Orthonormal => m.try_normalize()?,
+            TangentFrame::Interpolated => m,
+        };
         (t * m.x + b * m.y + n * m.z).try_normalize()
     }
 
@@ -281,7 +303,6 @@ pub(crate) struct Lighting<'a> {
     /// E · exposure.
     e: f32,
     cutoff: Option<f32>,
-    epsilon: f32,
 }
 
 impl<'a> Lighting<'a> {
@@ -301,7 +322,6 @@ impl<'a> Lighting<'a> {
             wi: camera.to_world(scene.light.direction()),
             e: PI * 2f32.powf(scene.exposure),
             cutoff: view.geometry_offset,
-            epsilon: ray_epsilon(asset),
         }
     }
 
@@ -311,27 +331,37 @@ impl<'a> Lighting<'a> {
     }
 
     /// The shadow ray's verdict for one sample: 1 if the light reaches it, 0 if not (and 0
-    /// where the shading normal faces away, which no technique lights).
+    /// where the shading normal faces away, which no technique lights). The ray starts at the
+    /// hit point (lifted by the geometry offset where that is on) and skips the triangle it
+    /// starts on, except where the offset lifted it and the light is below the facet's plane:
+    /// Cycles' `shadow_ray_offset` and `shadow_ray_setup`.
     pub(crate) fn visibility(&self, s: &MeshSample) -> f32 {
         if !s.hit() || s.geom.ns.dot(self.wi) <= 0.0 {
             return 0.0;
         }
-        let origin = s.p + s.geom.ng * self.epsilon + self.lift(s);
-        if self.asset.bvh.occluded(origin, self.wi, 0.0) {
+        let (lift, skip_self) = self.lift(s);
+        let skip = skip_self.then_some(s.triangle);
+        if self.asset.bvh.occluded_except(s.p + lift, self.wi, skip) {
             0.0
         } else {
             1.0
         }
     }
 
-    /// The geometry offset's lift for this sample's shadow ray (zero when off).
-    fn lift(&self, s: &MeshSample) -> Vec3 {
+    /// The geometry offset's lift for this sample's shadow ray (zero when off), and whether
+    /// the ray skips the triangle it starts on. As Cycles has it, the ramp reads the smooth
+    /// normal's |N·ωi| and the facet's Ng·ωi, Ng turned to the light's side of the smooth
+    /// surface.
+    fn lift(&self, s: &MeshSample) -> (Vec3, bool) {
         let Some(cutoff) = self.cutoff else {
-            return Vec3::ZERO;
+            return (Vec3::ZERO, true);
         };
-        let amount = offset::amount(s.geom.ns.dot(self.wi), s.geom.ng.dot(self.wi), cutoff);
+        let n_wi = s.smooth.dot(self.wi);
+        let ng = if n_wi < 0.0 { -s.facet } else { s.facet };
+        let ng_wi = ng.dot(self.wi);
+        let amount = offset::amount(n_wi.abs(), ng_wi, cutoff);
         if amount <= 0.0 {
-            return Vec3::ZERO;
+            return (Vec3::ZERO, true);
         }
         let mesh = &*self.asset.mesh;
         let tri = mesh.triangles[s.triangle as usize].map(|i| i as usize);
@@ -347,7 +377,7 @@ impl<'a> Lighting<'a> {
         };
         let v = tri.map(|i| mesh.positions[i]);
         let n = tri.map(|i| mesh.normals[i] * side);
-        offset::lift(v, n, s.weights, s.geom.ng) * amount
+        (offset::lift(v, n, s.weights, ng) * amount, ng_wi > 0.0)
     }
 
     /// Works through `samples` a block at a time, handing `visit` each block's samples, their
@@ -414,6 +444,8 @@ impl<'a> Lighting<'a> {
 pub struct MeshGeometry {
     /// The view they were traced for (its orbit; the offset is applied by [`Self::shadows`]).
     pub view: MeshView,
+    /// The profile whose pipeline built their normals.
+    pub renderer: Renderer,
     /// Image side in pixels.
     pub size: u32,
     /// Samples per pixel.
@@ -433,9 +465,10 @@ pub struct Shadows {
 }
 
 impl MeshGeometry {
-    /// Traces every sample at the scene's size, sample count and map (rows in parallel).
-    pub fn build(asset: &MeshAsset, view: &MeshView, scene: &Scene) -> Self {
-        let tracer = Tracer::new(asset, view, scene);
+    /// Traces every sample at the scene's size, sample count and map (rows in parallel), with
+    /// the normals `renderer`'s pipeline builds ([`Renderer::pipeline`]).
+    pub fn build(asset: &MeshAsset, view: &MeshView, scene: &Scene, renderer: Renderer) -> Self {
+        let tracer = Tracer::new(asset, view, scene, renderer);
         let n = scene.size as usize;
         let samples = (0..n)
             .into_par_iter()
@@ -447,6 +480,7 @@ impl MeshGeometry {
             .collect();
         Self {
             view: *view,
+            renderer,
             size: scene.size,
             spp: scene.spp,
             samples,
@@ -582,7 +616,7 @@ pub fn render_streamed_into(
             && lefts.iter().all(|&l| l as usize + size <= width),
         "the images fit in the canvas"
     );
-    let tracer = Tracer::new(asset, view, scene);
+    let tracer = Tracer::new(asset, view, scene, params.renderer);
     let lightings: Vec<(Lighting, usize)> = techniques
         .iter()
         .zip(lefts)

@@ -69,6 +69,16 @@ fn beyond_range(positions: &[Vec3]) -> Option<(usize, f32)> {
 }
 
 impl Mesh {
+    /// Reads the mesh's own normal texture with `decode` (see
+    /// [`crate::renderer::MapDecode`]; glTF's 2c − 1 when loaded).
+    pub fn set_map_decode(&mut self, decode: crate::renderer::MapDecode) {
+        if let Some(t) = &mut self.normal_texture
+            && t.texture.decode != decode
+        {
+            Arc::make_mut(&mut t.texture).decode = decode;
+        }
+    }
+
     /// Checks the arrays against each other and every value read from the file, and drops
     /// triangles without area (with a note). Errors name the file and the first bad value.
     pub fn check(&mut self, path: &Path) -> Result<()> {

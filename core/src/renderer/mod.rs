@@ -9,9 +9,11 @@
 
 pub mod cycles;
 pub mod moonray;
+pub mod pipeline;
 
 pub use crate::dots::Dots;
 pub use crate::profile::Renderer;
+pub use pipeline::{MapDecode, MapStrength, Pipeline, ReferenceNormal, TangentFrame};
 
 use crate::ir::Body;
 use crate::params::Params;

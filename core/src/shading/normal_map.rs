@@ -3,10 +3,11 @@
 //!
 //! A texel reads as (X, Y, Z) and a sample is Ns in tangent space n = normalize(a·X, a·Y, Z),
 //! bilinearly filtered and repeating:
-//! - **normal maps**: each integer channel c of b bits read as (c − 2^(b−1)) / (2^(b−1) − 1),
-//!   clamped to [−1, 1], so that the flat texel (128, 128, 255) a baker writes is exactly
-//!   (0, 0, 1); float channels as 2c − 1, or as stored where a float file holds negative values
-//!   (signed normals). Y is negated for DirectX-convention maps
+//! - **normal maps**: each integer channel c of b bits read as glTF 2.0 and every renderer here
+//!   read it, 2c/(2^b − 1) − 1, so the byte 128 is +1/255 and a baker's "flat" texel
+//!   (128, 128, 255) leans 0.3°; or, as an option ([`MapDecode::Symmetric`]), as
+//!   (c − 2^(b−1)) / (2^(b−1) − 1), which reads 128 as exactly 0; float channels as 2c − 1,
+//!   or as stored where a float file holds negative values (signed normals). Y is negated for DirectX-convention maps
 //!   (green down) so that +Y always leans toward the top of the image, as OpenGL's convention
 //!   has it. a is the map strength K: it scales the tangent-plane part.
 //! - **height maps**: the luminance h, its gradient by central differences (texel units, the
@@ -24,6 +25,7 @@
 //! `image`'s limits.
 
 use crate::read::read_bounded;
+use crate::renderer::MapDecode;
 use crate::{Error, Result};
 use glam::{Vec2, Vec3};
 use image::{DynamicImage, ImageReader};
@@ -97,6 +99,7 @@ pub enum MapKind {
 }
 
 /// A loaded map: its leans, its size and where it came from.
+#[derive(Clone)]
 pub struct NormalMap {
     /// Width in texels.
     pub width: u32,
@@ -109,9 +112,12 @@ pub struct NormalMap {
     texels: Texels,
     /// −1 for a DirectX map's Y, applied when read.
     y_sign: f32,
+    /// How an integer texel is read (float maps are converted at load and ignore it).
+    pub decode: MapDecode,
 }
 
 /// A map's texels as stored.
+#[derive(Clone)]
 enum Texels {
     /// 8-bit channels as decoded, `stride` (3 or 4) to a texel: a normal map.
     U8 { data: Vec<u8>, stride: usize },
@@ -124,17 +130,15 @@ enum Texels {
 impl Texels {
     /// Texel `i` as (X, Y, Z) in [−1, 1], before the Y convention.
     #[inline]
-    fn get(&self, i: usize) -> Vec3 {
+    fn get(&self, i: usize, decode: MapDecode) -> Vec3 {
         match self {
             Texels::U8 { data, stride } => {
                 let c = &data[i * stride..i * stride + 3];
-                let n = |v: u8| ((f32::from(v) - 128.0) / 127.0).max(-1.0);
-                Vec3::new(n(c[0]), n(c[1]), n(c[2]))
+                Vec3::new(decode.u8(c[0]), decode.u8(c[1]), decode.u8(c[2]))
             }
             Texels::U16 { data, stride } => {
                 let c = &data[i * stride..i * stride + 3];
-                let n = |v: u16| ((f32::from(v) - 32768.0) / 32767.0).max(-1.0);
-                Vec3::new(n(c[0]), n(c[1]), n(c[2]))
+                Vec3::new(decode.u16(c[0]), decode.u16(c[1]), decode.u16(c[2]))
             }
             Texels::I16(t) => {
                 let t = t[i];
@@ -237,13 +241,28 @@ impl NormalMap {
             name,
             texels,
             y_sign,
+            decode: MapDecode::default(),
         }
+    }
+
+    /// The map read with `decode` (see [`MapDecode`]).
+    pub fn with_decode(mut self, decode: MapDecode) -> Self {
+        self.decode = decode;
+        self
     }
 
     /// The tangent-space shading normal at texture point `st` (texels span [0, 1) and repeat;
     /// t runs down the image), with lean `a` (see the module): bilinear, then normalised.
     /// Z is kept at least 1/64 so that a map never turns Ns below the surface.
     pub fn sample(&self, st: Vec2, a: f32) -> Vec3 {
+        let v = self.texel(st);
+        Vec3::new(a * v.x, a * v.y, v.z.max(1.0 / 64.0)).normalize()
+    }
+
+    /// The texel (X, Y, Z) at texture point `st` (as [`Self::sample`]), bilinearly filtered
+    /// as decoded, the Y convention applied, neither scaled nor normalised: what a renderer's
+    /// normal-map node reads before its strength and tangent frame.
+    pub fn texel(&self, st: Vec2) -> Vec3 {
         let (w, h) = (self.width as usize, self.height as usize);
         let fx = st.x.rem_euclid(1.0) * w as f32 - 0.5;
         let fy = st.y.rem_euclid(1.0) * h as f32 - 0.5;
@@ -252,11 +271,10 @@ impl NormalMap {
         let wrap = |v: f32, n: usize| (v as isize).rem_euclid(n as isize) as usize;
         let (xa, xb) = (wrap(x0, w), wrap(x0 + 1.0, w));
         let (ya, yb) = (wrap(y0, h), wrap(y0 + 1.0, h));
-        let at = |x: usize, y: usize| self.texels.get(y * w + x);
+        let at = |x: usize, y: usize| self.texels.get(y * w + x, self.decode);
         let top = at(xa, ya).lerp(at(xb, ya), tx);
         let bottom = at(xa, yb).lerp(at(xb, yb), tx);
-        let v = top.lerp(bottom, ty) * Vec3::new(1.0, self.y_sign, 1.0);
-        Vec3::new(a * v.x, a * v.y, v.z.max(1.0 / 64.0)).normalize()
+        top.lerp(bottom, ty) * Vec3::new(1.0, self.y_sign, 1.0)
     }
 
     /// Bytes held by the texture.
@@ -397,7 +415,7 @@ mod tests {
     }
 
     #[test]
-    fn a_flat_map_is_the_geometric_normal() {
+    fn a_flat_map_is_within_a_third_of_a_degree_of_the_geometric_normal() {
         let m = NormalMap::from_image(
             uniform([128, 128, 255]),
             MapKind::Normal(YConvention::Gl),
@@ -409,6 +427,26 @@ mod tests {
         }
     }
 
+    /// glTF 2.0 §3.9.3 and Cycles' `svm_node_normal_map` read a byte as 2c/255 − 1: the
+    /// "flat" texel (128, 128, 255) is (1, 1, 255)/255, 0.318° from Z, leaning toward +X and
+    /// +Y; read symmetrically it is Z exactly. 16-bit: 32768 is 1/65535.
+    #[test]
+    fn texels_decode_as_gltf_unless_asked_to_be_symmetric() {
+        let flat = || uniform([128, 128, 255]);
+        let kind = MapKind::Normal(YConvention::Gl);
+        let gltf = NormalMap::from_image(flat(), kind, "flat".into());
+        let t = gltf.texel(Vec2::splat(0.5));
+        assert!((t - Vec3::new(1.0 / 255.0, 1.0 / 255.0, 1.0)).length() < 1e-6, "{t}");
+        let lean = gltf.sample(Vec2::splat(0.5), 1.0).z.acos().to_degrees();
+        assert!((lean - 0.3177).abs() < 1e-3, "{lean}°");
+        let symmetric = NormalMap::from_image(flat(), kind, "flat".into())
+            .with_decode(MapDecode::Symmetric);
+        assert_eq!(symmetric.sample(Vec2::splat(0.5), 1.0), Vec3::Z);
+        let wide = image::ImageBuffer::from_pixel(2, 2, image::Rgb([32768u16, 32768, 65535]));
+        let m = NormalMap::from_image(DynamicImage::ImageRgb16(wide), kind, "16".into());
+        assert!((m.texel(Vec2::ZERO).x - 1.0 / 65535.0).abs() < 1e-7);
+    }
+
     #[test]
     fn green_up_and_green_down_lean_the_same_way_once_read() {
         // Values 8 bits hold exactly, either sign: c = 128 + 127 v.
@@ -416,8 +454,14 @@ mod tests {
         let enc = |v: f32| (128.0 + 127.0 * v).round() as u8;
         let gl = uniform([enc(lean.x), enc(lean.y), enc(lean.z)]);
         let dx = uniform([enc(lean.x), enc(-lean.y), enc(lean.z)]);
-        let a = NormalMap::from_image(gl, MapKind::Normal(YConvention::Gl), "gl".into());
-        let b = NormalMap::from_image(dx, MapKind::Normal(YConvention::Dx), "dx".into());
+        // Read symmetrically, where 128 ± 64 are mirror images (under glTF's 2c − 1 they
+        // differ by 1/255).
+        let read = |image, y, name: &str| {
+            NormalMap::from_image(image, MapKind::Normal(y), name.into())
+                .with_decode(MapDecode::Symmetric)
+        };
+        let a = read(gl, YConvention::Gl, "gl");
+        let b = read(dx, YConvention::Dx, "dx");
         let (na, nb) = (
             a.sample(Vec2::splat(0.5), 1.0),
             b.sample(Vec2::splat(0.5), 1.0),

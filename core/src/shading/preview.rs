@@ -118,16 +118,41 @@ impl Scene {
     }
 }
 
-/// Sub-pixel sample offsets: the centre for one sample, the R2 sequence (Roberts 2018) beyond.
+/// Sub-pixel sample offsets: a rank-1 lattice of n points, ((k + ½)/n, (σ(k) + ½)/n) with
+/// σ(k) = k·p mod n, p the whole number coprime to n nearest n/φ² (φ the golden ratio; for n a
+/// Fibonacci number this is the Fibonacci lattice). Every row and every column of the n × n
+/// strata holds one point, so the points' mean is the pixel's centre exactly on both axes: the
+/// pixel's box integral without the sub-pixel shift a sequence's first n points carry (the R2
+/// sequence's first 16 averaged (0.41, 0.46), which moved every edge 0.09 px from where a
+/// renderer's unbiased samples put it). One sample is the centre.
 pub fn sample_offsets(spp: u32) -> Vec<Vec2> {
-    if spp <= 1 {
-        return vec![Vec2::splat(0.5)];
-    }
-    let g = 1.324_718; // the plastic number
-    let a = Vec2::new(1.0 / g, 1.0 / (g * g));
-    (0..spp)
-        .map(|k| (Vec2::splat(0.5) + a * k as f32).fract())
+    let n = spp.max(1);
+    let p = lattice_generator(n);
+    (0..n)
+        .map(|k| {
+            let y = (u64::from(k) * u64::from(p) % u64::from(n)) as f32;
+            Vec2::new((k as f32 + 0.5) / n as f32, (y + 0.5) / n as f32)
+        })
         .collect()
+}
+
+/// The lattice's generator for `n` points: the whole number coprime to n nearest n/φ².
+fn lattice_generator(n: u32) -> u32 {
+    let gcd = |mut a: u32, mut b: u32| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let target = f64::from(n) * (1.0 - 1.0 / 1.618_033_988_749_895);
+    (1..n.max(2))
+        .filter(|&p| gcd(p, n) == 1)
+        .min_by(|&a, &b| {
+            (f64::from(a) - target)
+                .abs()
+                .total_cmp(&(f64::from(b) - target).abs())
+        })
+        .unwrap_or(1)
 }
 
 /// Ng and Ns of one sample, with cos x and sin x; a zero Ng marks a sample off the sphere.
@@ -771,6 +796,31 @@ mod tests {
             assert!(o[i + 1..].iter().all(|b| (*a - *b).length() > 0.05));
         }
         assert_eq!(sample_offsets(1), vec![Vec2::splat(0.5)]);
+    }
+
+    /// Every count the tool renders with: one point per row and column stratum, so the mean
+    /// is the centre (to rounding), and the points spread (none closer than half a stratum's
+    /// diagonal would put them for n ≥ 4).
+    #[test]
+    fn offsets_stratify_rows_and_columns_and_average_to_the_centre() {
+        for n in 1..=256u32 {
+            let o = sample_offsets(n);
+            assert_eq!(o.len(), n as usize);
+            let mean = o.iter().copied().sum::<Vec2>() / n as f32;
+            assert!((mean - Vec2::splat(0.5)).abs().max_element() < 1e-5, "{n}: {mean}");
+            for axis in 0..2 {
+                let mut strata: Vec<u32> = o
+                    .iter()
+                    .map(|v| (v.to_array()[axis] * n as f32).floor() as u32)
+                    .collect();
+                strata.sort_unstable();
+                assert_eq!(strata, (0..n).collect::<Vec<_>>(), "{n}, axis {axis}");
+            }
+        }
+        // The 16- and 64-sample lattices, by hand: generators 7 (16/φ² ≈ 6.1, 6 is even) and
+        // 25 (64/φ² ≈ 24.4, 24 is even).
+        assert_eq!(lattice_generator(16), 7);
+        assert_eq!(lattice_generator(64), 25);
     }
 
     /// At one sample per pixel the cached sample is the pixel centre's, as computed afresh.

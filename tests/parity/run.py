@@ -1,0 +1,157 @@
+"""The parity suite: every scene of `scenes.py` rendered by the tool (`render --renderer cycles`)
+and by Blender's Cycles (`blender_cycles.py`), compared pixel by pixel.
+
+Usage: python3 tests/parity/run.py TOOL_BINARY [--size N] [--spp N] [--out DIR] [--only NAME]
+
+For each scene it prints one row: the share of surface pixels, and of terminator-band pixels,
+whose radiance differs by more than 2 % of a fully lit pixel, the least-squares scale that
+takes the tool's image to Cycles', and both renders' times. Then the same for Cycles against
+itself with another seed: the noise floor. It exits 1 if any scene breaks a bound:
+
+- at most 0.5 % of surface pixels and 2 % of band pixels differ by more than 2 %;
+- the fitted scale lies within 1 ± 0.005.
+
+A surface pixel is one whose every sample lies on the mesh in both renders; a band pixel is a
+surface pixel within 15° of the reference normal's horizon (|Ng·ωi| < sin 15°, Ng as the
+profile reads it, from the tool's `framework.ng_wi` channel).
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+import OpenEXR
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+import scenes  # noqa: E402
+
+TOLERANCE = 0.02
+MAX_SURFACE = 0.005
+MAX_BAND = 0.02
+MAX_SCALE_ERROR = 0.005
+BAND = math.sin(math.radians(15.0))
+ALBEDO = 0.8
+
+
+def read_exr(path):
+    """Every channel of every part of an EXR, by name (a part's name not prefixed), as float
+    arrays with row 0 on top."""
+    channels = {}
+    with OpenEXR.File(path, separate_channels=True) as f:
+        for part in f.parts:
+            for name, channel in part.channels.items():
+                channels[name.split(".", 1)[-1] if name.startswith("terminator.") else name] = (
+                    np.asarray(channel.pixels, dtype=np.float64))
+    return channels
+
+
+def tool_render(tool, glb, scene, out, size, spp):
+    args = [tool, "render", "--mesh", glb, "-t", scene.technique, "--renderer", "cycles",
+            "--camera", "%g,%g" % scene.camera, "--light", "%g,%g" % scene.light,
+            "--size", str(size), "--spp", str(spp), "--out", out]
+    if scene.geometry_offset > 0:
+        args += ["--geometry-offset", str(scene.geometry_offset)]
+    if scene.technique == "shading-offset":
+        args += ["--offset", str(scene.shading_offset)]
+    start = time.perf_counter()
+    done = subprocess.run(args, capture_output=True, text=True)
+    seconds = time.perf_counter() - start
+    if done.returncode != 0:
+        raise SystemExit("the tool failed on %s: %s" % (scene.name, done.stderr.strip()))
+    return seconds
+
+
+def compare(ours, theirs, band_source):
+    """The suite's numbers for image `ours` against `theirs` (linear radiance, alpha)."""
+    a, alpha_a = ours
+    b, alpha_b = theirs
+    surface = (alpha_a > 0.999) & (alpha_b > 0.999)
+    band = surface & (np.abs(band_source) < BAND)
+    lit = ALBEDO  # a fully lit pixel: albedo · 2^0 · cos 0
+    differs = np.abs(a - b) > TOLERANCE * lit
+    share = lambda mask: float(differs[mask].mean()) if mask.any() else 0.0  # noqa: E731
+    denom = float((a[surface] ** 2).sum())
+    scale = float((a[surface] * b[surface]).sum() / denom) if denom > 0 else 1.0
+    return {
+        "surface": share(surface),
+        "band": share(band),
+        "scale": scale,
+        "surface_pixels": int(surface.sum()),
+        "band_pixels": int(band.sum()),
+        "max_difference": float(np.abs(a - b)[surface].max()) if surface.any() else 0.0,
+    }
+
+
+def passes(row):
+    return (row["surface"] <= MAX_SURFACE and row["band"] <= MAX_BAND
+            and abs(row["scale"] - 1.0) <= MAX_SCALE_ERROR)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("tool")
+    parser.add_argument("--size", type=int, default=128)
+    parser.add_argument("--spp", type=int, default=64)
+    parser.add_argument("--out", default=None, help="keep the renders and a JSON report here")
+    parser.add_argument("--only", default=None, help="run only scenes whose name has this")
+    args = parser.parse_args()
+
+    import blender_cycles as cycles  # bpy is imported here, after the tool has started
+
+    out = args.out or tempfile.mkdtemp(prefix="parity-")
+    os.makedirs(out, exist_ok=True)
+    built = {}
+    rows, failed = [], []
+    header = ("| scene | surface > 2 % | band > 2 % | scale | Cycles noise (surface / band) "
+              "| tool s | Cycles s |")
+    print(header)
+    print("|" + "---|" * 7)
+    for k, scene in enumerate(scenes.SCENES):
+        if args.only and args.only not in scene.name:
+            continue
+        glb = f"{out}/{scene.mesh}.glb"
+        if scene.mesh not in built:
+            scenes.MESHES[scene.mesh](out)
+            built[scene.mesh] = glb
+        tool_exr = f"{out}/{k:02}-tool.exr"
+        cycles_exr = [f"{out}/{k:02}-cycles-{seed}.exr" for seed in (0, 1)]
+        tool_s = tool_render(args.tool, glb, scene, tool_exr, args.size, args.spp)
+        cycles_s, mapped = cycles.render(glb, scene, cycles_exr[0], args.size, args.spp, seed=0)
+        cycles.render(glb, scene, cycles_exr[1], args.size, args.spp, seed=1)
+        if scene.mesh != "icosphere" and not mapped:
+            raise SystemExit("Blender's importer wired no Normal Map node for %s" % scene.name)
+        t = read_exr(tool_exr)
+        c = [read_exr(p) for p in cycles_exr]
+        ours = (t["R"], t["A"])
+        row = compare(ours, (c[0]["R"], c[0]["A"]), t["framework.ng_wi"])
+        noise = compare((c[1]["R"], c[1]["A"]), (c[0]["R"], c[0]["A"]), t["framework.ng_wi"])
+        row.update(name=scene.name, noise_surface=noise["surface"], noise_band=noise["band"],
+                   tool_seconds=tool_s, cycles_seconds=cycles_s)
+        rows.append(row)
+        ok = passes(row)
+        if not ok:
+            failed.append(scene.name)
+        print("| %s | %.2f %% | %.2f %% | %.4f | %.2f %% / %.2f %% | %.2f | %.2f |%s" % (
+            scene.name, 100 * row["surface"], 100 * row["band"], row["scale"],
+            100 * row["noise_surface"], 100 * row["noise_band"], tool_s, cycles_s,
+            "" if ok else "  FAILS"))
+        sys.stdout.flush()
+    with open(f"{out}/report.json", "w") as f:
+        json.dump({"size": args.size, "spp": args.spp, "rows": rows}, f, indent=1)
+    print("%d scenes, %d passed, %d failed (size %d, %d spp; renders in %s)" % (
+        len(rows), len(rows) - len(failed), len(failed), args.size, args.spp, out))
+    if failed:
+        print("failing: " + "; ".join(failed))
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,262 @@
+"""The parity suite's scenes: meshes and normal maps of its own making, written as glTF 2.0
+binaries that both the tool and Blender's bundled glTF importer read, and the settings each
+scene renders with.
+
+Everything here is made by code, seeded where it is random, so a scene is the same bytes on
+every run. Coordinates are glTF's (and the tool's): y up, right-handed, unit sphere about the
+origin; the importer turns them to Blender's z up, which `blender_cycles.py` undoes for the camera and
+the sun.
+"""
+
+import json
+import math
+import struct
+import zlib
+from dataclasses import dataclass, field
+
+
+def _normalize(v):
+    n = math.sqrt(sum(c * c for c in v))
+    return tuple(c / n for c in v)
+
+
+def icosphere(subdivisions):
+    """Unit icosphere: positions, radial normals, no uvs, counter-clockwise triangles."""
+    t = (1.0 + math.sqrt(5.0)) / 2.0
+    verts = [_normalize(v) for v in [
+        (-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
+        (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]]
+    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
+             (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
+             (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    for _ in range(subdivisions):
+        cache, out = {}, []
+
+        def middle(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in cache:
+                m = _normalize(tuple((verts[a][k] + verts[b][k]) / 2 for k in range(3)))
+                cache[key] = len(verts)
+                verts.append(m)
+            return cache[key]
+
+        for a, b, c in faces:
+            ab, bc, ca = middle(a, b), middle(b, c), middle(c, a)
+            out += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = out
+    return verts, list(verts), None, faces
+
+
+def uv_sphere(segments, rings):
+    """Unit UV sphere with a seam: positions, radial normals, glTF uvs (t down the image) and
+    counter-clockwise triangles."""
+    pos, uvs = [], []
+    for j in range(rings + 1):
+        theta = math.pi * j / rings
+        for i in range(segments + 1):
+            phi = 2.0 * math.pi * i / segments
+            if j in (0, rings):
+                p = (0.0, math.cos(theta), 0.0)
+            else:
+                p = (math.sin(theta) * math.sin(phi), math.cos(theta),
+                     math.sin(theta) * math.cos(phi))
+            pos.append(p)
+            s = (i + 0.5) / segments if j in (0, rings) else i / segments
+            uvs.append((s, j / rings))
+    tris, row = [], segments + 1
+    for j in range(rings):
+        for i in range(segments):
+            a, b = j * row + i, (j + 1) * row + i
+            c, d = b + 1, a + 1
+            if j != rings - 1:
+                tris.append((a, b, c))
+            if j != 0:
+                tris.append((a, c, d) if j != rings - 1 else (a, b, d))
+    used = sorted({i for t in tris for i in t})
+    index = {old: new for new, old in enumerate(used)}
+    pos = [pos[i] for i in used]
+    uvs = [uvs[i] for i in used]
+    return pos, list(pos), uvs, [tuple(index[i] for i in t) for t in tris]
+
+
+def box_on_plane():
+    """A unit cube standing on a 4 × 4 ground plane (y = −1), flat normals, uvs 0–1 on each
+    cube face and 0–4 on the plane: the cube shadows the plane and itself."""
+    pos, nrm, uvs, tris = [], [], [], []
+
+    def quad(corners, normal, tiles):
+        base = len(pos)
+        for k, c in enumerate(corners):
+            pos.append(c)
+            nrm.append(normal)
+            uvs.append(((k in (1, 2)) * tiles, (k in (2, 3)) * tiles))
+        tris.extend([(base, base + 1, base + 2), (base, base + 2, base + 3)])
+
+    s, y0 = 0.5, -1.0
+    quad([(-2, y0, 2), (2, y0, 2), (2, y0, -2), (-2, y0, -2)], (0, 1, 0), 4.0)
+    lo, hi = y0, y0 + 2 * s
+    quad([(-s, lo, s), (s, lo, s), (s, hi, s), (-s, hi, s)], (0, 0, 1), 1.0)
+    quad([(s, lo, -s), (-s, lo, -s), (-s, hi, -s), (s, hi, -s)], (0, 0, -1), 1.0)
+    quad([(s, lo, s), (s, lo, -s), (s, hi, -s), (s, hi, s)], (1, 0, 0), 1.0)
+    quad([(-s, lo, -s), (-s, lo, s), (-s, hi, s), (-s, hi, -s)], (-1, 0, 0), 1.0)
+    quad([(-s, hi, s), (s, hi, s), (s, hi, -s), (-s, hi, -s)], (0, 1, 0), 1.0)
+    return pos, nrm, uvs, tris
+
+
+def bumps_normal_map(size, cells, lean_deg, seed):
+    """An 8-bit RGB tangent-space normal map (OpenGL convention, green up) of round bumps,
+    `cells` across, each leaning up to `lean_deg`, with a little seeded grain: PNG bytes."""
+    rng = _Rng(seed)
+    tan = math.tan(math.radians(lean_deg))
+    rows = []
+    for py in range(size):
+        row = bytearray()
+        for px in range(size):
+            u = (px + 0.5) / size * cells
+            v = (py + 0.5) / size * cells
+            # A bump per cell: height cos²(π r) inside r < 1/2, r from the cell's centre.
+            du, dv = u - math.floor(u) - 0.5, v - math.floor(v) - 0.5
+            r = math.hypot(du, dv)
+            gx = gy = 0.0
+            if 1e-9 < r < 0.5:
+                slope = math.pi * math.sin(2 * math.pi * r) * tan
+                gx, gy = slope * du / r, -slope * dv / r
+            gx += (rng.next() - 0.5) * 0.1 * tan
+            gy += (rng.next() - 0.5) * 0.1 * tan
+            n = _normalize((gx, gy, 1.0))
+            row += bytes(max(0, min(255, round((c * 0.5 + 0.5) * 255))) for c in n)
+        rows.append(bytes(row))
+    return _png_rgb8(size, size, rows)
+
+
+class _Rng:
+    """A small linear congruential generator: the same numbers on every machine."""
+
+    def __init__(self, seed):
+        self.state = seed & 0xFFFFFFFF
+
+    def next(self):
+        self.state = (1664525 * self.state + 1013904223) & 0xFFFFFFFF
+        return self.state / 2**32
+
+
+def _png_rgb8(width, height, rows):
+    def chunk(kind, data):
+        body = kind + data
+        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body))
+
+    raw = b"".join(b"\0" + r for r in rows)
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+            + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+
+
+def _pad(data, fill):
+    return data + fill * ((4 - len(data) % 4) % 4)
+
+
+def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8):
+    """Writes `mesh` (positions, normals, uvs or None, triangles) as a GLB whose one material
+    has `albedo` as its base colour and, if given, `normal_png` as its normal texture."""
+    pos, nrm, uvs, tris = mesh
+    blobs = [b"".join(struct.pack("<3f", *p) for p in pos),
+             b"".join(struct.pack("<3f", *n) for n in nrm)]
+    attributes = {"POSITION": 0, "NORMAL": 1}
+    if uvs is not None:
+        blobs.append(b"".join(struct.pack("<2f", *uv) for uv in uvs))
+        attributes["TEXCOORD_0"] = 2
+    index_view = len(blobs)
+    blobs.append(b"".join(struct.pack("<3I", *t) for t in tris))
+    if normal_png is not None:
+        blobs.append(normal_png)
+    bin_chunk, views = b"", []
+    for blob in blobs:
+        views.append({"buffer": 0, "byteOffset": len(bin_chunk), "byteLength": len(blob)})
+        bin_chunk = _pad(bin_chunk + blob, b"\0")
+    lo = [min(p[k] for p in pos) for k in range(3)]
+    hi = [max(p[k] for p in pos) for k in range(3)]
+    accessors = [
+        {"bufferView": 0, "componentType": 5126, "count": len(pos), "type": "VEC3",
+         "min": lo, "max": hi},
+        {"bufferView": 1, "componentType": 5126, "count": len(nrm), "type": "VEC3"},
+    ]
+    if uvs is not None:
+        accessors.append({"bufferView": 2, "componentType": 5126, "count": len(uvs),
+                          "type": "VEC2"})
+    accessors.append({"bufferView": index_view, "componentType": 5125,
+                      "count": 3 * len(tris), "type": "SCALAR"})
+    material = {"name": "surface", "pbrMetallicRoughness": {
+        "baseColorFactor": [albedo, albedo, albedo, 1.0],
+        "metallicFactor": 0.0, "roughnessFactor": 1.0}}
+    doc = {
+        "asset": {"version": "2.0", "generator": "terminator-explorer tests/parity"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0, "name": "surface"}],
+        "meshes": [{"primitives": [{"attributes": attributes,
+                                    "indices": len(accessors) - 1, "material": 0}]}],
+        "materials": [material],
+        "accessors": accessors,
+        "bufferViews": views,
+        "buffers": [{"byteLength": len(bin_chunk)}],
+    }
+    if normal_png is not None:
+        material["normalTexture"] = {"index": 0, "scale": normal_scale}
+        doc["textures"] = [{"source": 0, "sampler": 0}]
+        doc["samplers"] = [{"magFilter": 9729, "minFilter": 9729, "wrapS": 10497,
+                            "wrapT": 10497}]
+        doc["images"] = [{"bufferView": len(blobs) - 1, "mimeType": "image/png"}]
+    text = _pad(json.dumps(doc, separators=(",", ":")).encode("utf-8"), b" ")
+    total = 12 + 8 + len(text) + 8 + len(bin_chunk)
+    out = struct.pack("<4sII", b"glTF", 2, total)
+    out += struct.pack("<I4s", len(text), b"JSON") + text
+    out += struct.pack("<I4s", len(bin_chunk), b"BIN\0") + bin_chunk
+    with open(path, "wb") as f:
+        f.write(out)
+    return pos
+
+
+@dataclass
+class Scene:
+    """One comparison: a mesh, a technique under a renderer profile, and the Blender settings
+    that are the same render there."""
+
+    name: str
+    mesh: str
+    technique: str
+    bump_map_correction: bool
+    light: tuple = (80.0, 15.0)
+    camera: tuple = (20.0, 20.0)
+    geometry_offset: float = 0.0
+    shading_offset: float = 0.0
+    extra: list = field(default_factory=list)
+
+
+MESHES = {
+    "icosphere": lambda d: write_glb(f"{d}/icosphere.glb", icosphere(2)),
+    "bumpy-sphere": lambda d: write_glb(
+        f"{d}/bumpy-sphere.glb", uv_sphere(24, 12),
+        bumps_normal_map(256, 8, 35.0, seed=7), normal_scale=1.0),
+    "bumpy-sphere-half": lambda d: write_glb(
+        f"{d}/bumpy-sphere-half.glb", uv_sphere(24, 12),
+        bumps_normal_map(256, 8, 35.0, seed=7), normal_scale=0.5),
+    "box": lambda d: write_glb(
+        f"{d}/box.glb", box_on_plane(), bumps_normal_map(128, 1, 25.0, seed=3)),
+}
+
+SCENES = [
+    Scene("icosphere, geometry offset 0.1", "icosphere", "harsh", False, geometry_offset=0.1),
+    Scene("icosphere, plain shadow rays", "icosphere", "harsh", False),
+    Scene("icosphere, grazing light", "icosphere", "harsh", False, light=(88.0, 5.0)),
+    Scene("normal map, Bump Map Correction on", "bumpy-sphere", "estevez", True),
+    Scene("normal map, Bump Map Correction off", "bumpy-sphere", "harsh", False),
+    Scene("normal map, grazing, correction on", "bumpy-sphere", "estevez", True,
+          light=(86.0, -10.0)),
+    Scene("normal map, offset 0.1, correction on", "bumpy-sphere", "estevez", True,
+          geometry_offset=0.1),
+    Scene("normal map scale 0.5, correction on", "bumpy-sphere-half", "estevez", True),
+    Scene("normal map, shading offset 0.3", "bumpy-sphere", "shading-offset", False,
+          shading_offset=0.3),
+    Scene("box on plane, self-shadowing, correction on", "box", "estevez", True,
+          light=(60.0, 35.0), camera=(30.0, 25.0)),
+]

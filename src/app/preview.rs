@@ -24,6 +24,7 @@ use egui::{
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
+use terminator_core::renderer::Renderer;
 use terminator_core::shading::close_up;
 use terminator_core::{
     Frame, Geometry, Light, Params, Point, Scene, SurfaceKind, TechniqueRef, Vec3,
@@ -494,9 +495,12 @@ fn surface_controls(ui: &mut Ui, preview: &mut PreviewSettings, maps: &mut MapPa
 fn mesh_controls(
     ui: &mut Ui,
     preview: &mut PreviewSettings,
+    renderer: Renderer,
     (maps, meshes): (&mut MapPanel, &mut MeshPanel),
 ) {
     meshes.ui(ui, preview);
+    ui.label(RichText::new(pipeline_caption(renderer)).weak().small())
+        .on_hover_text(renderer.pipeline().describe());
     ui.label(
         RichText::new("A map here replaces the mesh's own normal texture.")
             .weak()
@@ -515,6 +519,19 @@ fn mesh_controls(
     )
     .on_hover_text("The largest angle between Ns and Ng the height map makes.")
     .on_disabled_hover_text("Only a height (bump) map leans by the bump strength.");
+}
+
+/// What the mesh preview is under `renderer`'s pipeline: "as Blender 4.5 LTS's Cycles renders
+/// it" only where the parity suite has shown it ([`Renderer::render_checked`]).
+pub fn pipeline_caption(renderer: Renderer) -> String {
+    match renderer.render_checked() {
+        Some(checked) => format!("The mesh {checked}: pixel for pixel, in the parity suite."),
+        None => format!(
+            "The mesh under {}: Ng the facet normal, as the framework has it; no renderer's \
+             render is checked against this.",
+            renderer.name()
+        ),
+    }
 }
 
 /// The label of the surface menu's mesh entry.
@@ -548,11 +565,12 @@ fn surface_menu(ui: &mut Ui, preview: &mut PreviewSettings) {
 pub fn preview_controls(
     ui: &mut Ui,
     preview: &mut PreviewSettings,
+    renderer: Renderer,
     (maps, meshes): (&mut MapPanel, &mut MeshPanel),
 ) {
     surface_menu(ui, preview);
     if preview.mesh.shown {
-        mesh_controls(ui, preview, (maps, meshes));
+        mesh_controls(ui, preview, renderer, (maps, meshes));
     } else {
         surface_controls(ui, preview, maps);
     }
@@ -694,7 +712,8 @@ pub fn preview_panel(
         super::changes_table::changes_ui(ui, settings, analysis);
         ui.separator();
     }
-    preview_controls(ui, &mut settings.preview, (maps, meshes));
+    let renderer = settings.params.renderer;
+    preview_controls(ui, &mut settings.preview, renderer, (maps, meshes));
     (hover, export)
 }
 

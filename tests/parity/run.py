@@ -2,6 +2,7 @@
 and by Blender's Cycles (`blender_cycles.py`), compared pixel by pixel.
 
 Usage: python3 tests/parity/run.py TOOL_BINARY [--size N] [--spp N] [--out DIR] [--only NAME]
+       [--pictures]
 
 For each scene it prints one row: the share of surface pixels, and of terminator-band pixels,
 whose radiance differs by more than 2 % of a fully lit pixel, the least-squares scale that
@@ -102,6 +103,8 @@ def main():
     parser.add_argument("--spp", type=int, default=64)
     parser.add_argument("--out", default=None, help="keep the renders and a JSON report here")
     parser.add_argument("--only", default=None, help="run only scenes whose name has this")
+    parser.add_argument("--pictures", action="store_true",
+                        help="write tool | Cycles | difference as NN-side-by-side.png")
     args = parser.parse_args()
 
     import blender_cycles as cycles  # bpy is imported here, after the tool has started
@@ -131,6 +134,11 @@ def main():
         t = read_exr(tool_exr)
         c = [read_exr(p) for p in cycles_exr]
         ours = (t["R"], t["A"])
+        if args.pictures:
+            import picture
+
+            picture.side_by_side(f"{out}/{k:02}-side-by-side.png", t["R"], c[0]["R"],
+                                 scale=max(1, 384 // args.size))
         row = compare(ours, (c[0]["R"], c[0]["A"]), t["framework.ng_wi"])
         noise = compare((c[1]["R"], c[1]["A"]), (c[0]["R"], c[0]["A"]), t["framework.ng_wi"])
         row.update(name=scene.name, noise_surface=noise["surface"], noise_band=noise["band"],

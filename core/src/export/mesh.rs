@@ -1,6 +1,7 @@
 //! The user's mesh as a file: one technique's image, or a row of them labelled like the
 //! sphere's row, as PNG with the scene in text chunks; or one technique's image as OpenEXR
-//! with the framework per pixel ([`crate::mesh::channels`]), Ng the facet normal.
+//! with the framework per pixel ([`crate::mesh::channels`]), Ng the reference normal of the
+//! renderer profile's pipeline ([`crate::renderer::Pipeline`]).
 
 use super::sphere::{RowLayout, push_shading, row_description, technique_metadata};
 use super::{Format, Output};
@@ -187,6 +188,16 @@ fn metadata(
         None => "plain".to_owned(),
     };
     meta.push("Shadow rays", &rays);
+    meta.push("Pipeline", &params.renderer.pipeline().describe());
+    let decode = scene
+        .surface
+        .map
+        .as_ref()
+        .map(|m| m.texture.decode)
+        .or(asset.mesh.normal_texture.as_ref().map(|t| t.texture.decode));
+    if let Some(d) = decode {
+        meta.push("Map decoding", d.describe());
+    }
     let light = format!(
         "azimuth={} elevation={} (camera space)",
         scene.light.azimuth, scene.light.elevation

@@ -174,6 +174,28 @@ impl Pipeline {
         z_floor: false,
     };
 
+    /// The conventions in words, one clause each, for tooltips, captions and metadata.
+    pub fn describe(&self) -> String {
+        let reference = match self.reference {
+            ReferenceNormal::Facet => "Ng is the facet's normal",
+            ReferenceNormal::Smooth => "Ng is the smooth interpolated normal",
+        };
+        let frame = match self.frame {
+            TangentFrame::Orthonormal => "maps turn through an orthonormal tangent frame",
+            TangentFrame::Interpolated => {
+                "maps turn through the interpolated normal and tangent, unnormalised"
+            }
+        };
+        let strength = match self.strength {
+            MapStrength::Gltf => "strength scales X and Y",
+            MapStrength::Cycles => "strength scales X and Y and mixes Z toward 1",
+        };
+        format!(
+            "{reference}; {frame}; {strength}; shadow rays leave the hit point skipping its own \
+             triangle"
+        )
+    }
+
     /// The smallest Z a texel keeps where [`Self::z_floor`] holds.
     pub const Z_FLOOR: f32 = 1.0 / 64.0;
 

@@ -14,7 +14,7 @@ mod claims;
 mod eval;
 mod handout;
 mod map_args;
-mod output;
+pub mod output;
 mod render;
 
 pub use eval::EvalArgs;
@@ -24,6 +24,7 @@ pub use render::RenderArgs;
 use terminator_core::Uses;
 use terminator_core::export::{self, Montage};
 use terminator_core::expr::{Clamped, UserTechnique};
+use terminator_core::memory::{self, per_cell};
 use terminator_core::metrics;
 use terminator_core::renderer::Renderer;
 use terminator_core::snippet::{self, Lang};
@@ -821,12 +822,24 @@ where
     match Cli::try_parse_from(args) {
         Ok(cli) => Parsed::Run(cli.command.map(Box::new)),
         Err(err) => match err.kind() {
+            // Help and version go to standard output, and a write that fails there (a full
+            // disk) is exit 1, as for any other output; a closed pipe is not a failure.
             ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
-                let _ = err.print();
-                Parsed::Exit(ExitCode::SUCCESS)
+                let text = if std::io::IsTerminal::is_terminal(&std::io::stdout()) {
+                    err.render().ansi().to_string()
+                } else {
+                    err.render().to_string()
+                };
+                match output::say(&text) {
+                    Ok(()) => Parsed::Exit(ExitCode::SUCCESS),
+                    Err(e) => {
+                        output::error(&e.to_string());
+                        Parsed::Exit(ExitCode::from(1))
+                    }
+                }
             }
             _ => {
-                eprintln!("{}", terminator_core::text::message_line(&one_line(&err)));
+                output::to_stderr(&terminator_core::text::message_line(&one_line(&err)));
                 Parsed::Exit(ExitCode::from(2))
             }
         },
@@ -845,6 +858,8 @@ pub fn run(command: Command) -> ExitCode {
 }
 
 fn execute(command: Command) -> Result<(), Error> {
+    // Where memory is short, the loops run on this thread alone instead of panicking.
+    memory::start_threads();
     match command {
         Command::Export(a) => export(a),
         Command::Figure(a) => figure(a),
@@ -868,18 +883,33 @@ fn export(a: ExportArgs) -> Result<(), Error> {
     let colormap = colours_for(&a.out, a.colormap)?;
     let field = Field::new(&technique, params, a.quantity);
     let size = a.size.with_window(a.window.unwrap_or_default());
-    let (format, clamped) = export::export_grid(&a.out, &field, size, colormap)?;
+    if let Ok(format) = export::Format::from_path(&a.out) {
+        let per = match format {
+            export::Format::Exr => per_cell::GRID_EXR,
+            export::Format::Csv => per_cell::GRID_CSV,
+            _ if technique.user().is_some() => per_cell::GRID_PNG,
+            _ => 0,
+        };
+        let cells = u64::from(size.width) * u64::from(size.height);
+        memory::ensure(cells * per, || format!("a {} {format}", a.size))?;
+    }
     let window = a
         .window
         .map_or_else(String::new, |w| format!(" over the window {w}"));
-    output::say_line(&format!(
-        "wrote {} ({}, {} cells{window}, {} {})",
-        a.out.display(),
-        format,
-        a.size,
-        technique,
-        a.quantity
-    ))?;
+    let (_, clamped) = output::write_then_say(
+        &a.out,
+        |out| export::export_grid_to(out, &field, size, colormap),
+        |(format, _)| {
+            format!(
+                "wrote {} ({}, {} cells{window}, {} {})",
+                a.out.display(),
+                format,
+                a.size,
+                technique,
+                a.quantity
+            )
+        },
+    )?;
     note_clamped(&technique, clamped, a.size);
     Ok(())
 }
@@ -935,7 +965,14 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
         window: a.window.unwrap_or_default(),
         ..montage
     };
-    let clamped = export::export_montage(&a.out, &montage)?;
+    let panels = montage.techniques.len() + usize::from(montage.difference.is_some());
+    let per = match format {
+        export::Format::Svg | export::Format::Pdf => per_cell::FIGURE_VECTOR,
+        _ => per_cell::FIGURE,
+    };
+    memory::ensure(u64::from(n).pow(2) * panels as u64 * per, || {
+        format!("a figure of {panels} {n}-pixel panels")
+    })?;
     let cells = if format == export::Format::Csv {
         "cell"
     } else {
@@ -944,10 +981,16 @@ fn figure(a: FigureArgs) -> Result<(), Error> {
     let window = a
         .window
         .map_or_else(String::new, |w| format!(", window {w}"));
-    output::say_line(&format!(
-        "wrote {} ({what}, {n} {cells} panels{window})",
-        a.out.display()
-    ))?;
+    let clamped = output::write_then_say(
+        &a.out,
+        |out| export::export_montage_to(out, &montage),
+        |_| {
+            format!(
+                "wrote {} ({what}, {n} {cells} panels{window})",
+                a.out.display()
+            )
+        },
+    )?;
     for (t, c) in montage.techniques.iter().zip(clamped) {
         note_clamped(t, c, GridSize::square(n)?.with_window(montage.window));
     }
@@ -984,15 +1027,32 @@ fn sphere(a: SphereArgs) -> Result<(), Error> {
     let options = export::sphere::SphereOptions {
         close_ups: !a.no_close_up,
     };
-    let what = with_progress("writing PNG", |report| {
-        let out = &mut export::Output::File(&a.out);
-        export::sphere::export_sphere_with(out, &techniques, &params, &scene, options, report)
-    })?;
-    output::say_line(&format!(
-        "wrote {} (sphere, {what}; {})",
-        a.out.display(),
-        scene.surface.summary()
-    ))?;
+    memory::ensure(
+        sphere_bytes(&a.out, a.size, techniques.len(), a.row),
+        || format!("a {}-pixel sphere", a.size),
+    )?;
+    output::write_then_say(
+        &a.out,
+        |out| {
+            with_progress("writing PNG", |report| {
+                export::sphere::export_sphere_with(
+                    out,
+                    &techniques,
+                    &params,
+                    &scene,
+                    options,
+                    report,
+                )
+            })
+        },
+        |what| {
+            format!(
+                "wrote {} (sphere, {what}; {})",
+                a.out.display(),
+                scene.surface.summary()
+            )
+        },
+    )?;
     // A sphere samples G anywhere on the square; the heatmap's cells say how often the user's
     // expression leaves [0, 1] there.
     let grid = GridSize::square(SPHERE_CLAMP_GRID)?;
@@ -1031,13 +1091,52 @@ fn with_progress<T>(
     out
 }
 
+/// Refuses an option `metrics --claims` would ignore: one that no technique the claims judge
+/// reads under the renderer (the shading offset, which none of them is; under a renderer, α
+/// and δ where its code has them built in; …), as every other command refuses what it does
+/// not read.
+fn check_claims_options(given: &ParamArgs, params: &Params) -> Result<(), Error> {
+    let r = params.renderer;
+    let read = |f: fn(Uses) -> bool| {
+        terminator_core::claims::TECHNIQUES
+            .iter()
+            .any(|&t| f(TechniqueRef::from(t).uses_under(r)))
+    };
+    let angles = read(|u| u.alpha_delta);
+    let options = [
+        ("--alpha", given.alpha.is_some(), angles),
+        ("--delta", given.delta.is_some(), angles),
+        ("--preset", given.preset.is_some(), angles),
+        ("--no-smoothing", given.no_smoothing, read(|u| u.smoothing)),
+        ("--no-clamp", given.no_clamp, read(|u| u.clamp_alpha2)),
+        ("--offset", given.offset.is_some(), read(|u| u.offset)),
+    ];
+    match options.into_iter().find(|&(_, given, read)| given && !read) {
+        Some((option, ..)) => Err(Error::OptionNotAllowed {
+            option,
+            allowed: "only where a technique the claims judge reads it, and none does under \
+                      this renderer (it would change nothing)",
+        }),
+        None => Ok(()),
+    }
+}
+
 /// `metrics`: the table or JSON.
 fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
     let user = a.user.user()?;
     let params = a.params.params()?;
+    let cells = u64::from(a.size).pow(2);
+    let grids = memory::threads() as u64 + 1;
+    let need = || {
+        memory::ensure(cells * per_cell::METRICS * grids, || {
+            format!("the metrics on a {0}x{0} grid", a.size)
+        })
+    };
     if a.claims {
+        check_claims_options(&a.params, &params)?;
         metrics::validate_guard(a.guard)?;
         let size = GridSize::square(a.size)?;
+        need()?;
         return output::say(&claims::claims_report(&params, size, a.guard, a.json));
     }
     let techniques: Vec<TechniqueRef> = if a.technique.trim().eq_ignore_ascii_case("all") {
@@ -1055,12 +1154,24 @@ fn metrics_command(a: MetricsArgs) -> Result<(), Error> {
         .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
     metrics::validate_guard(a.guard)?;
     let size = GridSize::square(a.size)?;
+    need()?;
     output::say(&metrics_report(&techniques, &params, size, a.guard, a.json))?;
     // The metrics sum over the same grid, so its clamped cells are the ones that counted.
     for t in techniques.iter().filter(|t| t.user().is_some()) {
         note_clamped(t, t.clamped_cells(size, &params), size);
     }
     Ok(())
+}
+
+/// What a sphere or mesh image's buffers take at most (see [`per_cell`]): `n` pictures of
+/// `size`², with as many close-ups in a row.
+pub(crate) fn sphere_bytes(out: &std::path::Path, size: u32, n: usize, row: bool) -> u64 {
+    let per = match export::Format::from_path(out) {
+        Ok(export::Format::Exr) => per_cell::SPHERE_EXR,
+        _ => per_cell::SPHERE_PNG,
+    };
+    let pictures = if row { 2 * n as u64 } else { n as u64 };
+    u64::from(size).pow(2) * pictures * per
 }
 
 /// `snippet`: the code, printed or written.
@@ -1074,13 +1185,18 @@ fn snippet_command(a: SnippetArgs) -> Result<(), Error> {
     let code = snippet::snippet(&technique, &params, a.lang);
     match &a.out {
         Some(path) => {
-            export::write_atomic(path, |f| std::io::Write::write_all(f, code.as_bytes()))?;
-            output::say_line(&format!(
-                "wrote {} ({} {})",
-                path.display(),
-                a.lang.label(),
-                technique
-            ))?;
+            output::write_then_say(
+                path,
+                |out| out.write(|f| f.write_all(code.as_bytes())),
+                |()| {
+                    format!(
+                        "wrote {} ({} {})",
+                        path.display(),
+                        a.lang.label(),
+                        technique
+                    )
+                },
+            )?;
         }
         None => output::say(&code)?,
     }

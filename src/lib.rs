@@ -24,7 +24,7 @@ where
         cli::Parsed::Run(None) => match app::run_window() {
             Ok(()) => ExitCode::SUCCESS,
             Err(msg) => {
-                eprintln!("error: {}", terminator_core::text::message_line(&msg));
+                cli::output::error(&msg);
                 ExitCode::from(1)
             }
         },

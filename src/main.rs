@@ -8,9 +8,9 @@ fn main() -> std::process::ExitCode {
     // with 130 or 143; a file past `ulimit -f` fails with one line instead of killing the
     // process. The window closes through eframe as before; a Ctrl-C to it just exits.
     if let Err(err) = terminator_core::export::atomic::install_cleanup_on_signals() {
-        eprintln!(
+        terminator_explorer::cli::output::to_stderr(&format!(
             "warning: cannot watch for Ctrl-C, an interrupted export may leave a temporary file: {err}"
-        );
+        ));
     }
     terminator_explorer::main_with_args(std::env::args_os())
 }

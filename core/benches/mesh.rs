@@ -15,10 +15,10 @@ use std::hint::black_box;
 use terminator_core::Vec3;
 use terminator_core::mesh::Mesh;
 use terminator_core::mesh::bvh::MeshBvh;
-use terminator_core::renderer::Renderer;
 use terminator_core::mesh::render::{MeshAsset, MeshGeometry, MeshView};
 use terminator_core::mesh::shapes::icosphere;
 use terminator_core::mesh::smooth_normals::area_weighted;
+use terminator_core::renderer::Renderer;
 use terminator_core::{Params, Scene, Technique, TechniqueRef};
 
 /// The mesh as an OBJ file's text: positions, normals and faces.

@@ -292,6 +292,16 @@ pub enum Error {
         /// The column's name: a technique id or a user technique's name.
         name: String,
     },
+    /// The system refused the memory a job's largest buffers need.
+    #[error(
+        "not enough memory: {what} needs {mb} MB, and the system would not give it (ask for less, or free memory)"
+    )]
+    OutOfMemory {
+        /// What needed it ("a 8192 × 8192 EXR").
+        what: String,
+        /// How much, in megabytes (10⁶ bytes), rounded up.
+        mb: u64,
+    },
 }
 
 impl Error {
@@ -309,6 +319,7 @@ impl Error {
                 | Error::FileTooLarge { .. }
                 | Error::ReadStdin(_)
                 | Error::WriteStdout(_)
+                | Error::OutOfMemory { .. }
         )
     }
 }

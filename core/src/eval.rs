@@ -145,8 +145,18 @@ pub fn eval_csv(
     params: &Params,
     format: EvalFormat,
 ) -> Result<u64, EvalError> {
-    check_header(&read_header(&mut input)?)?;
     let layout = Layout::new(techniques, format);
+    if let Err(e) = read_header(&mut input).and_then(|h| check_header(&h)) {
+        // JSON output is a document whatever the input was: empty, CR-only, binary or a bad
+        // header give the empty array, and the error goes to standard error.
+        if format == EvalFormat::Json {
+            output
+                .write_all(b"[]\n")
+                .and_then(|()| output.flush())
+                .map_err(EvalError::Write)?;
+        }
+        return Err(e);
+    }
     let mut sink = Sink::default();
     output.write_all(&layout.start).map_err(EvalError::Write)?;
     let mut reader = Reader {
@@ -163,16 +173,28 @@ pub fn eval_csv(
         }
         let more = !too_long && !reader.eof;
         let (pieces, next_read) = std::thread::scope(|s| {
-            let work = s.spawn(|| process(&chunk, techniques, params, &layout));
+            // The chunk is processed while the next one is read; where no thread can be
+            // started (little memory), one after the other.
+            let work = (!crate::memory::one_thread())
+                .then(|| {
+                    std::thread::Builder::new()
+                        .name("eval".to_owned())
+                        .spawn_scoped(s, || process(&chunk, techniques, params, &layout))
+                        .ok()
+                })
+                .flatten();
             let next_read = if more {
                 reader.fill(&mut next)
             } else {
                 next.clear();
                 Ok(false)
             };
-            let pieces = work
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            let pieces = match work {
+                Some(work) => work
+                    .join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+                None => process(&chunk, techniques, params, &layout),
+            };
             (pieces, next_read)
         });
         let written = sink.write(&mut output, pieces, format).and_then(|()| {

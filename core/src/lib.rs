@@ -62,6 +62,7 @@ pub mod snippet;
 // A field's pixels, evaluated and coloured row by row.
 pub mod pixels;
 // Metrics over grids, and meshes.
+pub mod memory;
 pub mod mesh;
 pub mod metrics;
 // The talk's claims, checked with the metrics, and the lesson's numbers.

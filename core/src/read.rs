@@ -33,7 +33,13 @@ pub fn read_bounded(path: &Path, max: u64, what: &'static str) -> Result<Vec<u8>
         return Err(too_big(meta.len()));
     }
     let file = std::fs::File::open(path).map_err(read_err)?;
-    let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
+    let mut bytes = Vec::new();
+    bytes
+        .try_reserve_exact(usize::try_from(meta.len()).unwrap_or(usize::MAX))
+        .map_err(|_| Error::OutOfMemory {
+            what: format!("reading '{}'", path.display()),
+            mb: meta.len().div_ceil(1_000_000),
+        })?;
     file.take(max + 1)
         .read_to_end(&mut bytes)
         .map_err(read_err)?;

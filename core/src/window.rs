@@ -82,7 +82,7 @@ impl Window {
                 self.x1,
                 full.x0,
                 full.x1,
-                "0 to π/2 (1.5707964)",
+                "0 to π/2 (1.5707963)",
             ),
             (
                 "y",
@@ -90,14 +90,18 @@ impl Window {
                 self.y1,
                 full.y0,
                 full.y1,
-                "−π/2 to π/2 (±1.5707964)",
+                "−π/2 to π/2 (±1.5707963)",
             ),
         ];
         for (axis, a, b, lo, hi, range) in sides {
             if !a.is_finite() || !b.is_finite() {
                 return Some(format!("{axis} must be finite numbers"));
             }
-            if a < lo || b > hi {
+            // Checked in f64, the precision the cells are placed in: the square's f32 corner,
+            // π/2 rounded up to 1.5707963705, is allowed as the whole square's own edge and
+            // nothing else past π/2 (a window ending at 1.570796345 would place cells there).
+            let past = |v: f64, edge: f64| v != edge && v.abs() > std::f64::consts::FRAC_PI_2;
+            if a < lo || b > hi || past(a, lo) || past(b, hi) {
                 return Some(format!("{axis} runs {range}"));
             }
             // A span written as 1e-5 may come out a rounding below it.
@@ -211,5 +215,25 @@ mod tests {
             Window::new(-0.0, 0.5, -1.0, -0.0).unwrap().to_string(),
             "0:0.5,-1:0"
         );
+    }
+
+    #[test]
+    fn a_corner_just_past_the_square_is_refused_in_f64() {
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        for bad in [
+            "0.5:1.570796345,0:1",
+            "0.5:1.5707963268,0:1.570796345",
+            "0.5:1,-1.570796345:0",
+            "0:1.5707964,0:1",
+        ] {
+            assert!(bad.parse::<Window>().is_err(), "{bad}");
+        }
+        // π/2 itself, and the whole square's f32 corners, are inside.
+        Window::new(0.5, half_pi, -half_pi, half_pi).unwrap();
+        let full = Window::FULL;
+        Window::new(full.x0, full.x1, full.y0, full.y1).unwrap();
+        Window::new(0.5, full.x1, full.y0, 0.0).unwrap();
+        let printed: Window = full.to_string().parse().unwrap();
+        assert!(printed.is_full());
     }
 }

@@ -984,3 +984,105 @@ proptest! {
         let _ = obj::from_bytes(lines.join("\n").as_bytes(), Path::new("p.obj"));
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// Budgets: every count the format can multiply is checked before anything is allocated for it
+
+/// 12 M empty nodes in a 36 MB file once needed 3.3 GB: the objects are counted first.
+#[test]
+fn a_file_of_millions_of_empty_objects_is_refused_before_it_is_parsed() {
+    let n = gltf_loader::MAX_JSON_OBJECTS + 1;
+    let nodes = vec!["{}"; n].join(",");
+    let json = format!(r#"{{"asset":{{"version":"2.0"}},"nodes":[{nodes}]}}"#);
+    let e = file_error(gltf_loader::from_bytes(
+        json.as_bytes(),
+        Path::new("n.gltf"),
+        None,
+    ));
+    assert!(
+        e.contains("objects") && e.contains(&gltf_loader::MAX_JSON_OBJECTS.to_string()),
+        "{e}"
+    );
+    // Braces and commas inside strings are not counted.
+    let names = format!(r#""{}""#, "{,".repeat(n));
+    let json = format!(r#"{{"asset":{{"version":"2.0","generator":{names}}}}}"#);
+    let e = gltf_loader::from_bytes(json.as_bytes(), Path::new("s.gltf"), None).unwrap_err();
+    assert!(!e.to_string().contains("objects"), "{e}");
+    // Nor are array values past the budget allowed.
+    let values = vec!["0"; gltf_loader::MAX_JSON_VALUES + 2].join(",");
+    let json = format!(r#"{{"asset":{{"version":"2.0"}},"scenes":[{{"nodes":[{values}]}}]}}"#);
+    let e = file_error(gltf_loader::from_bytes(
+        json.as_bytes(),
+        Path::new("v.gltf"),
+        None,
+    ));
+    assert!(e.contains("values"), "{e}");
+}
+
+/// A 510-byte file naming one large file as six buffers read it six times: the declared
+/// lengths are summed first, and each buffer reads only its own length.
+#[test]
+fn buffers_are_budgeted_by_their_declared_lengths_before_any_is_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let big = std::fs::File::create(dir.path().join("big.bin")).unwrap();
+    big.set_len(512 << 20).unwrap();
+    let buffer = format!(r#"{{"uri":"big.bin","byteLength":{}}}"#, 512u64 << 20);
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"buffers":[{}]}}"#,
+        vec![buffer; 6].join(",")
+    );
+    let path = write(dir.path(), "six.gltf", json.as_bytes());
+    let e = file_error(Mesh::load(&path));
+    assert!(
+        e.contains("6 buffers declare 3221225472 bytes") && e.contains("1073741824"),
+        "{e}"
+    );
+    // A buffer that declares 36 bytes of a 512 MiB file reads 36 of them.
+    let mut g = Gltf::default();
+    let pos = g.floats(&[0., 0., 0., 1., 0., 0., 0., 1., 0.], "VEC3");
+    let mut bin = g.bin.clone();
+    bin.resize(bin.len() + 4096, 0);
+    write(dir.path(), "long.bin", &bin);
+    let long = std::fs::OpenOptions::new()
+        .write(true)
+        .open(dir.path().join("long.bin"))
+        .unwrap();
+    long.set_len(512 << 20).unwrap();
+    let rest = format!(r#""meshes":[{{"primitives":[{{"attributes":{{"POSITION":{pos}}}}}]}}]"#);
+    let path = write(
+        dir.path(),
+        "one.gltf",
+        g.json(&rest, Some("long.bin")).as_bytes(),
+    );
+    assert_eq!(Mesh::load(&path).unwrap().triangles.len(), 1);
+}
+
+/// 20 000 nodes each placing a mesh of 1 000 empty primitives reached 1.9 GB: the placed
+/// primitives are counted over the node graph before any is read.
+#[test]
+fn primitives_placed_through_the_node_graph_are_budgeted() {
+    let mut g = Gltf::default();
+    let pos = g.floats(&[0., 0., 0., 1., 0., 0., 0., 1., 0.], "VEC3");
+    let prims = vec![format!(r#"{{"attributes":{{"POSITION":{pos}}}}}"#); 100].join(",");
+    let placements = gltf_loader::MAX_PRIMITIVES / 100 + 1;
+    let nodes = vec![r#"{"mesh":0}"#; placements].join(",");
+    let roots: Vec<String> = (0..placements).map(|i| i.to_string()).collect();
+    let rest = format!(
+        r#""meshes":[{{"primitives":[{prims}]}}],"nodes":[{nodes}],"scenes":[{{"nodes":[{}]}}]"#,
+        roots.join(",")
+    );
+    let e = file_error(gltf_loader::from_bytes(
+        &g.glb(&rest),
+        Path::new("p.glb"),
+        None,
+    ));
+    assert!(
+        e.contains(&format!("places {} primitives", placements * 100))
+            && e.contains(&gltf_loader::MAX_PRIMITIVES.to_string()),
+        "{e}"
+    );
+    // Within the budget, every placement is read.
+    let rest = r#""meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0},{"mesh":0,"translation":[2,0,0]}],"scenes":[{"nodes":[0,1]}]"#;
+    let mesh = gltf_loader::from_bytes(&g.glb(rest), Path::new("q.glb"), None).unwrap();
+    assert_eq!(mesh.triangles.len(), 2);
+}

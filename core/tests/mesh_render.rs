@@ -5,12 +5,12 @@
 
 use glam::{Vec2, Vec3, Vec4};
 use std::sync::Arc;
-use terminator_core::renderer::Renderer;
 use terminator_core::mesh::render::{
     MeshAsset, MeshGeometry, MeshView, render_streamed, render_streamed_into,
 };
 use terminator_core::mesh::shapes::{box_on_plane, icosphere};
 use terminator_core::mesh::{Mesh, MeshTexture, Orbit};
+use terminator_core::renderer::Renderer;
 use terminator_core::shading::preview::{BACKGROUND, no_progress};
 use terminator_core::{
     Light, MapKind, NormalMap, Params, Scene, Technique, TechniqueRef, YConvention,
@@ -466,7 +466,11 @@ fn each_profile_reads_its_own_reference_normal_and_frame() {
         // Cycles: B = sign · (n × t), N = normalize(X·t + Y·B + Z·n), nothing normalised first.
         let expected = (t * texel.x + n.cross(t) * sign * texel.y + n * texel.z).normalize();
         // Both normals were turned toward the camera together.
-        let turned = if c.smooth.as_dvec3().dot(n) < 0.0 { -1.0 } else { 1.0 };
+        let turned = if c.smooth.as_dvec3().dot(n) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
         let got = c.geom.ns.as_dvec3() * turned;
         assert!((got - expected).length() < 1e-5, "{got} vs {expected}");
         // The paper's frame: T made perpendicular to the unit normal.
@@ -528,7 +532,10 @@ fn cycles_cuts_light_at_the_smooth_horizon_and_the_paper_at_the_facets() {
                 bright += (radiance[k] > 0.0) as u32;
             }
         }
-        assert!(between > 100, "{renderer}: {between} samples between the horizons");
+        assert!(
+            between > 100,
+            "{renderer}: {between} samples between the horizons"
+        );
         lit.push((bright, between));
     }
     assert_eq!(lit[0].0, 0, "the paper: dark below the facet's horizon");

@@ -5,6 +5,7 @@ use super::{ParamArgs, output};
 use clap::Args;
 use std::path::PathBuf;
 use terminator_core::handout::Handout;
+use terminator_core::memory::{self, per_cell};
 use terminator_core::{Error, Scene, TechniqueRef};
 
 /// `handout`.
@@ -52,11 +53,23 @@ pub fn handout(a: HandoutArgs) -> Result<(), Error> {
     let panels: Vec<TechniqueRef> = h.panels();
     a.params
         .check_profile(&params, &panels.iter().collect::<Vec<_>>())?;
-    let written = h.write(&a.out)?;
+    // Figure 1 twice and the difference map, and a row of spheres with their close-ups.
+    let bytes = u64::from(a.panel_size).pow(2) * 12 * per_cell::FIGURE
+        + u64::from(a.size).pow(2) * 10 * per_cell::SPHERE_PNG;
+    memory::ensure(bytes, || {
+        format!(
+            "a handout of {}-pixel panels and {}-pixel spheres",
+            a.panel_size, a.size
+        )
+    })?;
+    // Said before the handout is swapped in, so that a line that cannot be written leaves
+    // the folder as it was.
+    let staged = h.stage(&a.out)?;
     output::say_line(&format!(
         "wrote {} ({} files: the lesson page and its figures; open index.html in a browser)",
         a.out.display(),
-        written.len()
+        staged.paths().len()
     ))?;
+    staged.commit()?;
     Ok(())
 }

@@ -8,7 +8,9 @@
 //! to write (a full disk behind `> file`) is an error, exit 1.
 
 use std::io::{ErrorKind, Write};
+use std::path::Path;
 use terminator_core::Error;
+use terminator_core::export::Output;
 use terminator_core::text::message_line;
 
 /// Writes `text` to standard output as it is (code, tables, listings).
@@ -25,12 +27,36 @@ pub fn say_line(line: &str) -> Result<(), Error> {
     say(&format!("{}\n", message_line(line)))
 }
 
+/// Writes the file at `path` with `write`, says `line` of what it returned, and only then swaps
+/// the file in: where the line cannot be written (standard output on a full disk), the error
+/// is exit 1 and the file the path held is left as it was, never replaced by one the user was
+/// not told of.
+pub fn write_then_say<T>(
+    path: &Path,
+    write: impl FnOnce(&mut Output) -> Result<T, Error>,
+    line: impl FnOnce(&T) -> String,
+) -> Result<T, Error> {
+    let mut out = Output::staged(path);
+    let made = write(&mut out)?;
+    say_line(&line(&made))?;
+    out.commit()?;
+    Ok(made)
+}
+
 /// Writes a note to standard error: "note: " and one line.
 pub fn note(line: &str) {
-    eprintln!("note: {}", message_line(line));
+    to_stderr(&format!("note: {}", message_line(line)));
 }
 
 /// Writes an error to standard error: "error: " and one line.
 pub fn error(message: &str) {
-    eprintln!("error: {}", message_line(message));
+    to_stderr(&format!("error: {}", message_line(message)));
+}
+
+/// Writes `line` and a newline to standard error. Where that fails (standard error on a full
+/// disk or closed) there is nowhere left to say so: the line is dropped and the exit code
+/// still tells (`eprintln!` would panic, and turn a 2 into a 101).
+pub fn to_stderr(line: &str) {
+    let mut err = std::io::stderr().lock();
+    let _ = writeln!(err, "{line}").and_then(|()| err.flush());
 }

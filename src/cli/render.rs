@@ -78,11 +78,22 @@ pub struct RenderArgs {
     pub params: ParamArgs,
 }
 
-/// A cutoff as a number; its range is checked with the view, in the same words.
+/// A cutoff, its range checked on the number as typed (in f64, so that `1e-300` is not
+/// reported as the 0 an f32 would round it to).
 fn parse_cutoff(s: &str) -> Result<f32, String> {
-    s.trim().parse().map_err(|_| {
-        format!("'{s}' is not a number: the cutoff is 0.001 to 1 (Cycles' default is 0.1)")
-    })
+    const RANGE: &str = "the cutoff is 0.001 to 1 (Cycles' default is 0.1)";
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number: {RANGE}"))?;
+    // The core's range, as typed: 0.001 to 1.
+    if !(v.is_finite() && (0.001..=1.0).contains(&v)) {
+        return Err(format!(
+            "{} is out of range: {RANGE}",
+            terminator_core::text::excerpt(s.trim(), 40)
+        ));
+    }
+    Ok(v as f32)
 }
 
 fn parse_orbit(s: &str) -> Result<Orbit, String> {
@@ -161,27 +172,31 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
     for note in &asset.mesh.notes {
         super::output::note(&format!("{}: {note}", asset.mesh.name));
     }
-    let what = with_progress("writing", |report| {
-        export_mesh(
-            &mut terminator_core::export::Output::File(&a.out),
-            &asset,
-            &techniques,
-            &params,
-            (&scene, &view),
-            report,
-        )
-    })?;
+    terminator_core::memory::ensure(
+        super::sphere_bytes(&a.out, a.size, techniques.len(), a.row),
+        || format!("a {}-pixel render", a.size),
+    )?;
     let rays = match view.geometry_offset {
         Some(c) if c == DEFAULT_CUTOFF => "geometry offset".to_owned(),
         Some(c) => format!("geometry offset, cutoff {c}"),
         None => "plain shadow rays".to_owned(),
     };
-    super::output::say_line(&format!(
-        "wrote {} (mesh, {what}; {}, {rays}; loaded in {} ms)",
-        a.out.display(),
-        terminator_core::export::mesh::summary(&asset, &scene),
-        loaded.as_millis()
-    ))?;
+    super::output::write_then_say(
+        &a.out,
+        |out| {
+            with_progress("writing", |report| {
+                export_mesh(out, &asset, &techniques, &params, (&scene, &view), report)
+            })
+        },
+        |what| {
+            format!(
+                "wrote {} (mesh, {what}; {}, {rays}; loaded in {} ms)",
+                a.out.display(),
+                terminator_core::export::mesh::summary(&asset, &scene),
+                loaded.as_millis()
+            )
+        },
+    )?;
     let grid = GridSize::square(SPHERE_CLAMP_GRID)?;
     for t in techniques.iter().filter(|t| t.user().is_some()) {
         note_clamped_in(t, t.clamped_cells(grid, &params), grid, "of its heatmap");

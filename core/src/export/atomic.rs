@@ -25,38 +25,101 @@ pub fn write_atomic<F>(path: &Path, write: F) -> Result<()>
 where
     F: FnOnce(&mut File) -> io::Result<()>,
 {
-    let io_err = |source: io::Error| Error::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    refuse_streams(path).map_err(io_err)?;
-    let target = resolve_link(path).map_err(io_err)?;
+    let mut staged = Staged::default();
+    staged.stage(path, write)?;
+    staged.commit()
+}
+
+/// Files written beside their targets, whole and synced, and not yet swapped in: the first
+/// half of [`write_atomic`], for a caller that must do something between the two halves (say
+/// what it wrote, and keep the old file if it cannot) or swap several files in at once (a
+/// handout). Dropped without [`Staged::commit`], every temporary is removed and no target is
+/// touched.
+#[derive(Default)]
+pub struct Staged {
+    /// Each temporary with the file it replaces.
+    files: Vec<(Temporary, PathBuf)>,
+}
+
+impl std::fmt::Debug for Staged {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.paths()).finish()
+    }
+}
+
+impl Staged {
+    /// Writes the file for `path` with `write` into a temporary beside it, with every check
+    /// of [`write_atomic`] made first; the target is not touched until [`Staged::commit`].
+    pub fn stage<F>(&mut self, path: &Path, write: F) -> Result<()>
+    where
+        F: FnOnce(&mut File) -> io::Result<()>,
+    {
+        let io_err = |source: io::Error| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let (target, dir) = check_target(path).map_err(io_err)?;
+        clean_stale(&dir);
+        let name = target.file_name().map(|n| n.to_string_lossy().into_owned());
+        let mut tmp =
+            Temporary::create(&dir, name.as_deref().unwrap_or("export"), path).map_err(io_err)?;
+        write(tmp.file()).map_err(io_err)?;
+        tmp.file().sync_all().map_err(io_err)?;
+        let fresh = tmp.fresh.clone();
+        set_permissions(&target, tmp.file(), fresh).map_err(io_err)?;
+        self.files.push((tmp, target));
+        Ok(())
+    }
+
+    /// Renames every temporary over its target, in the order staged. A rename needs no space,
+    /// so once the files are staged only a vanished folder or a changed permission can stop
+    /// it; then the files not yet renamed are removed and the error names the first target
+    /// left as it was.
+    pub fn commit(self) -> Result<()> {
+        let mut files = self.files.into_iter();
+        while let Some((tmp, target)) = files.next() {
+            let shown = tmp.shown.clone();
+            if let Err(source) = tmp.persist(&target) {
+                drop(files.collect::<Vec<_>>());
+                return Err(Error::Io {
+                    path: shown,
+                    source,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The paths staged, as the caller gave them.
+    pub fn paths(&self) -> impl Iterator<Item = &Path> {
+        self.files.iter().map(|(tmp, _)| tmp.shown.as_path())
+    }
+}
+
+/// Checks that `path` may be replaced by a file and returns the file to replace (through any
+/// symbolic link) and the folder it is in.
+fn check_target(path: &Path) -> io::Result<(PathBuf, PathBuf)> {
+    refuse_streams(path)?;
+    let target = resolve_link(path)?;
     if target.is_dir() {
-        return Err(io_err(io::Error::new(
+        return Err(io::Error::new(
             io::ErrorKind::IsADirectory,
             "it is a directory",
-        )));
+        ));
     }
     if std::fs::metadata(&target).is_ok_and(|m| !m.is_file()) {
-        return Err(io_err(io::Error::new(
+        return Err(io::Error::new(
             io::ErrorKind::InvalidInput,
             "it is not a regular file (a FIFO, device or socket), and only files are written",
-        )));
+        ));
     }
-    refuse_unwritable(&target).map_err(io_err)?;
+    refuse_unwritable(&target)?;
     let dir = match target.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
     };
-    check_folder(dir).map_err(io_err)?;
-    let name = target.file_name().map(|n| n.to_string_lossy().into_owned());
-    let mut tmp =
-        Temporary::create(dir, name.as_deref().unwrap_or("export"), path).map_err(io_err)?;
-    write(tmp.file()).map_err(io_err)?;
-    tmp.file().sync_all().map_err(io_err)?;
-    let fresh = tmp.fresh.clone();
-    set_permissions(&target, tmp.file(), fresh).map_err(io_err)?;
-    tmp.persist(&target).map_err(io_err)
+    check_folder(&dir)?;
+    Ok((target, dir))
 }
 
 /// Refuses to replace a file this process may not write: the rename would go through (it
@@ -180,14 +243,90 @@ fn in_flight() -> MutexGuard<'static, Vec<InFlight>> {
     IN_FLIGHT.lock().unwrap_or_else(PoisonError::into_inner)
 }
 
-/// A temporary file `.NAME.XXXXXX.tmp`, listed in [`IN_FLIGHT`] from its creation until it is
-/// renamed over the target or removed. Creation, renaming and removal happen with the list
-/// locked, so the signal handler never sees a temporary that is not listed.
+/// A temporary file `.NAME.te-XXXXXX.tmp` (NAME cut short where the whole would pass
+/// [`MAX_NAME`]), listed in [`IN_FLIGHT`] from its creation until it is renamed over the
+/// target or removed, and locked (an advisory lock, which the system drops when the process
+/// ends however it ends) so that a later write can tell a temporary still being written from
+/// one a killed process left behind ([`clean_stale`]). Creation, renaming and removal happen
+/// with the list locked, so the signal handler never sees a temporary that is not listed.
 struct Temporary {
     path: PathBuf,
     file: Option<File>,
     /// The permissions the user's umask gives a new file, read off the temporary as created.
     fresh: std::fs::Permissions,
+    /// The path the user asked for, which messages name.
+    shown: PathBuf,
+}
+
+/// The longest file name the temporary may have: 255 bytes, what Linux, macOS and Windows
+/// file systems allow.
+const MAX_NAME: usize = 255;
+
+/// What a temporary's name holds around the target's name: `.` before, `.te-XXXXXX.tmp` after.
+const TEMPORARY_TAG: &str = ".te-";
+
+/// The name of a temporary for the file `name` with the random `suffix`: the target's name
+/// cut at a character boundary where the whole would pass [`MAX_NAME`] bytes.
+fn temporary_name(name: &str, suffix: &str) -> String {
+    let room = MAX_NAME - (1 + TEMPORARY_TAG.len() + suffix.len() + ".tmp".len());
+    let mut end = name.len().min(room);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!(".{}{TEMPORARY_TAG}{suffix}.tmp", &name[..end])
+}
+
+/// Whether `name` is one of this tool's temporaries (as [`temporary_name`] makes them).
+fn is_temporary_name(name: &str) -> bool {
+    let Some(stem) = name.strip_suffix(".tmp") else {
+        return false;
+    };
+    let Some(at) = stem.rfind(TEMPORARY_TAG) else {
+        return false;
+    };
+    let suffix = &stem[at + TEMPORARY_TAG.len()..];
+    name.starts_with('.') && suffix.len() == 6 && suffix.bytes().all(|c| c.is_ascii_alphanumeric())
+}
+
+/// How old an unlocked temporary must be before it counts as left behind: a writer locks its
+/// temporary right after creating it, so only that instant is guarded.
+const STALE_AFTER: std::time::Duration = std::time::Duration::from_secs(10);
+
+/// The most entries of a folder [`clean_stale`] looks at, so that a huge folder costs a
+/// write no more than that.
+const STALE_SCAN: usize = 4096;
+
+/// Removes the temporaries that an earlier run killed mid-write (`kill -9`, a power cut, an
+/// allocation that aborted) left in `dir`: files of this tool's pattern that no process holds
+/// locked and that are older than [`STALE_AFTER`]. Nothing else is touched, and any error
+/// leaves the file where it is.
+fn clean_stale(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.take(STALE_SCAN).flatten() {
+        let name = entry.file_name();
+        if !name.to_str().is_some_and(is_temporary_name) {
+            continue;
+        }
+        let path = entry.path();
+        let old = std::fs::symlink_metadata(&path).is_ok_and(|m| {
+            m.is_file()
+                && m.modified()
+                    .ok()
+                    .and_then(|t| t.elapsed().ok())
+                    .is_some_and(|age| age > STALE_AFTER)
+        });
+        if !old {
+            continue;
+        }
+        let Ok(file) = File::open(&path) else {
+            continue;
+        };
+        if file.try_lock().is_ok() {
+            let _ = std::fs::remove_file(&path);
+        }
+    }
 }
 
 impl Temporary {
@@ -196,9 +335,12 @@ impl Temporary {
         let mut list = in_flight();
         let mut attempts = 0;
         loop {
-            let path = dir.join(format!(".{name}.{}.tmp", random_suffix()));
+            let path = dir.join(temporary_name(name, &random_suffix()));
             match open_new(&path) {
                 Ok((file, fresh)) => {
+                    // Where the system has no locks, a temporary is simply never taken for
+                    // a stale one.
+                    let _ = file.try_lock();
                     list.push(InFlight {
                         temporary: path.clone(),
                         target: shown.to_path_buf(),
@@ -207,6 +349,7 @@ impl Temporary {
                         path,
                         file: Some(file),
                         fresh,
+                        shown: shown.to_path_buf(),
                     });
                 }
                 Err(e) if e.kind() == io::ErrorKind::AlreadyExists && attempts < 64 => {
@@ -470,7 +613,7 @@ mod tests {
             assert_eq!(tmp.parent(), Some(dir.path()));
             let name = tmp.file_name().unwrap().to_string_lossy().into_owned();
             assert!(
-                name.starts_with(".listed.txt.") && name.ends_with(".tmp"),
+                name.starts_with(".listed.txt.te-") && name.ends_with(".tmp"),
                 "{name}"
             );
             f.write_all(b"x")
@@ -723,5 +866,118 @@ mod tests {
         assert!(result.is_err());
         assert!(names(dir.path()).is_empty());
         assert!(listed(&path).is_empty());
+    }
+
+    #[test]
+    fn a_name_of_any_legal_length_is_written() {
+        let dir = tempfile::tempdir().unwrap();
+        for len in [5, 200, 243, 244, 250, 255] {
+            let name = format!("{}.png", "n".repeat(len - 4));
+            let path = dir.path().join(&name);
+            write_atomic(&path, |f| f.write_all(b"x")).unwrap_or_else(|e| panic!("{len}: {e}"));
+            assert_eq!(std::fs::read(&path).unwrap(), b"x");
+        }
+        // Multi-byte characters are cut at a boundary, never inside one.
+        let name = "é".repeat(127);
+        write_atomic(&dir.path().join(&name), |f| f.write_all(b"y")).unwrap();
+        assert!(leftovers(dir.path()).is_empty());
+        for len in [1, 243, 255] {
+            let t = temporary_name(&"a".repeat(len), "abcdef");
+            assert!(t.len() <= MAX_NAME && is_temporary_name(&t), "{t}");
+        }
+    }
+
+    #[test]
+    fn temporaries_are_known_by_their_pattern_alone() {
+        for ours in [
+            ".a.png.te-abc123.tmp",
+            ".x.te-ZZZZZZ.tmp",
+            ". .te-000000.tmp",
+        ] {
+            assert!(is_temporary_name(ours), "{ours}");
+        }
+        for theirs in [
+            "a.png",
+            ".a.png.tmp",
+            ".a.png.abc123.tmp",
+            "a.png.te-abc123.tmp",
+            ".a.te-abc12.tmp",
+            ".a.te-abc12!.tmp",
+            ".a.te-abc123.tmp~",
+        ] {
+            assert!(!is_temporary_name(theirs), "{theirs}");
+        }
+    }
+
+    /// Ages `path` past [`STALE_AFTER`].
+    fn age(path: &Path) {
+        let old = std::time::SystemTime::now() - 2 * STALE_AFTER;
+        File::options()
+            .write(true)
+            .open(path)
+            .unwrap()
+            .set_modified(old)
+            .unwrap();
+    }
+
+    #[test]
+    fn a_killed_write_s_temporary_is_cleaned_up_by_the_next_write_there() {
+        let dir = tempfile::tempdir().unwrap();
+        let stale = dir.path().join(".k.csv.te-AbC123.tmp");
+        let fresh = dir.path().join(".k.csv.te-Fresh1.tmp");
+        let held = dir.path().join(".k.csv.te-Held12.tmp");
+        let someone_s = dir.path().join(".k.csv.abcdef.tmp");
+        for p in [&stale, &fresh, &held, &someone_s] {
+            std::fs::write(p, b"partial").unwrap();
+        }
+        for p in [&stale, &held, &someone_s] {
+            age(p);
+        }
+        // A writer still at work holds its temporary locked.
+        let writer = File::open(&held).unwrap();
+        writer.lock().unwrap();
+        write_atomic(&dir.path().join("other.txt"), |f| f.write_all(b"x")).unwrap();
+        assert!(
+            !stale.exists(),
+            "an unlocked old temporary of ours is removed"
+        );
+        assert!(
+            fresh.exists(),
+            "a new one may be a writer that has not locked it yet"
+        );
+        assert!(held.exists(), "a locked one is being written");
+        assert!(
+            someone_s.exists(),
+            "another program's file is not ours to remove"
+        );
+        drop(writer);
+    }
+
+    #[test]
+    fn staged_files_touch_nothing_until_committed() {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b) = (dir.path().join("a.txt"), dir.path().join("b.txt"));
+        std::fs::write(&a, b"old a").unwrap();
+        let mut staged = Staged::default();
+        staged.stage(&a, |f| f.write_all(b"new a")).unwrap();
+        staged.stage(&b, |f| f.write_all(b"new b")).unwrap();
+        assert_eq!(
+            staged.paths().collect::<Vec<_>>(),
+            [a.as_path(), b.as_path()]
+        );
+        assert_eq!(std::fs::read(&a).unwrap(), b"old a");
+        assert!(!b.exists());
+        assert_eq!(leftovers(dir.path()).len(), 2);
+        drop(staged);
+        assert_eq!(std::fs::read(&a).unwrap(), b"old a");
+        assert!(!b.exists() && leftovers(dir.path()).is_empty());
+
+        let mut staged = Staged::default();
+        staged.stage(&a, |f| f.write_all(b"new a")).unwrap();
+        staged.stage(&b, |f| f.write_all(b"new b")).unwrap();
+        staged.commit().unwrap();
+        assert_eq!(std::fs::read(&a).unwrap(), b"new a");
+        assert_eq!(std::fs::read(&b).unwrap(), b"new b");
+        assert!(leftovers(dir.path()).is_empty());
     }
 }

@@ -21,7 +21,7 @@ use crate::technique::Technique;
 use crate::{Error, Result};
 use std::path::Path;
 
-pub use atomic::write_atomic;
+pub use atomic::{Staged, write_atomic};
 pub use metadata::Metadata;
 pub use montage::Montage;
 pub use output::Output;

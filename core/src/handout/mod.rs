@@ -15,7 +15,7 @@ mod page;
 mod section;
 
 use crate::claims::{self, Verdict};
-use crate::export::atomic::write_atomic;
+use crate::export::atomic::Staged;
 use crate::export::montage::Montage;
 use crate::export::{montage_metadata, png::encode_png, sphere};
 use crate::metrics::DEFAULT_GUARD;
@@ -160,19 +160,26 @@ impl Handout {
 
     /// Makes the handout and writes it into `dir` (made if missing), returning the files
     /// written. Everything is made, and every file's place checked, before anything is
-    /// written: bad parameters, a folder in a file's place, a read-only file or a folder
-    /// holding files of the same names that are not an earlier handout's leave the folder as
-    /// it was. Each file is written atomically; if one still fails, the files this call
-    /// created are removed again (those it replaced stay replaced).
+    /// written: bad parameters, a folder, FIFO or other non-file in a file's place, a
+    /// read-only file or a folder holding files of the same names that are not an earlier
+    /// handout's leave the folder as it was. The handout is then replaced whole or not at all:
+    /// every file is written beside its place and synced ([`Staged`]), and only when all are
+    /// written (a full disk stops it here) are they renamed in, with an earlier handout's
+    /// figure this one no longer has removed. The folder is locked meanwhile, so a second
+    /// handout into it at the same time is refused rather than mixed with this one.
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>> {
+        self.stage(dir)?.commit()
+    }
+
+    /// The first half of [`Handout::write`]: every check made and every file written beside
+    /// its place, with the folder locked, and nothing replaced until
+    /// [`StagedHandout::commit`]; dropped uncommitted, the folder is as it was.
+    pub fn stage(&self, dir: &Path) -> Result<StagedHandout> {
         let files = self.files()?;
         let io_err = |path: &Path, source: std::io::Error| Error::Io {
             path: path.to_path_buf(),
             source,
         };
-        if dir.is_dir() {
-            check_places(dir, &files)?;
-        }
         if dir.exists() && !dir.is_dir() {
             return Err(io_err(
                 dir,
@@ -184,27 +191,115 @@ impl Handout {
         }
         let made_dir = !dir.exists();
         std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
-        let mut written = Vec::new();
-        let mut created = Vec::new();
+        let mut out = StagedHandout {
+            dir: dir.to_path_buf(),
+            made_dir,
+            lock: None,
+            staged: Staged::default(),
+            names: files.iter().map(|(n, _)| *n).collect(),
+        };
+        out.lock = lock_folder(dir)?;
+        check_places(dir, &files)?;
         for (name, bytes) in &files {
-            let path = dir.join(name);
-            let fresh = !path.exists();
-            if let Err(e) = write_atomic(&path, |f| f.write_all(bytes)) {
-                for p in &created {
-                    let _ = std::fs::remove_file(p);
-                }
-                if made_dir {
-                    let _ = std::fs::remove_dir(dir);
-                }
-                return Err(e);
-            }
-            if fresh {
-                created.push(path.clone());
-            }
-            written.push(path);
+            out.staged.stage(&dir.join(name), |f| f.write_all(bytes))?;
         }
+        Ok(out)
+    }
+}
+
+/// A handout written beside its folder's files and not yet swapped in (see
+/// [`Handout::stage`]).
+#[derive(Debug)]
+pub struct StagedHandout {
+    /// The handout's folder.
+    dir: PathBuf,
+    /// Whether staging made the folder (removed again if the handout is dropped).
+    made_dir: bool,
+    /// The folder's lock, held until the handout is swapped in or dropped.
+    lock: Option<std::fs::File>,
+    /// The files, written.
+    staged: Staged,
+    /// Their names.
+    names: Vec<&'static str>,
+}
+
+impl StagedHandout {
+    /// The files the handout will hold.
+    pub fn paths(&self) -> Vec<PathBuf> {
+        self.staged.paths().map(Path::to_path_buf).collect()
+    }
+
+    /// Renames every file in, removes an earlier handout's figure this one lacks, and
+    /// returns the files written.
+    pub fn commit(mut self) -> Result<Vec<PathBuf>> {
+        let written = self.paths();
+        std::mem::take(&mut self.staged).commit()?;
+        remove_dropped(&self.dir, &self.names);
+        self.made_dir = false;
         Ok(written)
     }
+}
+
+impl Drop for StagedHandout {
+    /// Removes the staged files, and the folder where staging made it.
+    fn drop(&mut self) {
+        drop(std::mem::take(&mut self.staged));
+        if self.made_dir {
+            let _ = std::fs::remove_dir(&self.dir);
+        }
+        drop(self.lock.take());
+    }
+}
+
+/// Locks `dir` against a second handout written into it at the same time (an advisory lock on
+/// the folder itself, so nothing is left in it; the system drops it however the process ends).
+/// Where the system has no such locks, the handout is written unlocked.
+fn lock_folder(dir: &Path) -> Result<Option<std::fs::File>> {
+    let Ok(folder) = std::fs::File::open(dir) else {
+        return Ok(None);
+    };
+    match folder.try_lock() {
+        Ok(()) => Ok(Some(folder)),
+        Err(std::fs::TryLockError::WouldBlock) => Err(Error::Io {
+            path: dir.to_path_buf(),
+            source: std::io::Error::new(
+                std::io::ErrorKind::WouldBlock,
+                "another handout is being written into this folder now, so nothing was written \
+                 (run it again when that one ends, or give another folder)",
+            ),
+        }),
+        Err(std::fs::TryLockError::Error(_)) => Ok(None),
+    }
+}
+
+/// Removes the files of [`FILES`] that an earlier handout in `dir` wrote and this one does not
+/// (the difference map, under a renderer with no pair to compare), so the folder holds one
+/// handout; [`check_places`] has made sure anything there is an earlier handout's file.
+fn remove_dropped(dir: &Path, names: &[&'static str]) {
+    for name in FILES {
+        let path = dir.join(name);
+        if !names.contains(&name) && std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
+            let _ = std::fs::remove_file(path);
+        }
+    }
+}
+
+/// How many bytes of an `index.html` are read to tell an earlier handout: its generator line
+/// is in the page's head, well within them.
+const HEAD_BYTES: u64 = 4096;
+
+/// Whether `index` is an earlier handout's page: a regular file (never a FIFO, which would
+/// block, nor a device such as `/dev/zero`) whose first [`HEAD_BYTES`] bytes name this tool
+/// as generator.
+fn is_earlier_handout(index: &Path) -> bool {
+    use std::io::Read;
+    if !std::fs::metadata(index).is_ok_and(|m| m.is_file()) {
+        return false;
+    }
+    let mut head = Vec::new();
+    std::fs::File::open(index)
+        .and_then(|f| f.take(HEAD_BYTES).read_to_end(&mut head))
+        .is_ok_and(|_| String::from_utf8_lossy(&head).contains(GENERATOR))
 }
 
 /// Refuses to write into `dir` where a file's place holds something else: a folder or other
@@ -215,12 +310,8 @@ fn check_places(dir: &Path, files: &[(&'static str, Vec<u8>)]) -> Result<()> {
         path,
         source: std::io::Error::new(std::io::ErrorKind::AlreadyExists, why),
     };
-    let index = dir.join("index.html");
-    let earlier = std::fs::read(&index).is_ok_and(|b| {
-        let head = &b[..b.len().min(4096)];
-        String::from_utf8_lossy(head).contains(GENERATOR)
-    });
-    for (name, _) in files {
+    let earlier = is_earlier_handout(&dir.join("index.html"));
+    for name in files.iter().map(|(n, _)| *n).chain(FILES) {
         let path = dir.join(name);
         let Ok(meta) = std::fs::symlink_metadata(&path) else {
             continue;

@@ -226,3 +226,99 @@ fn writing_fills_the_folder_or_leaves_it_as_it_was() {
     assert!(bad.write(&nowhere).is_err());
     assert!(!nowhere.exists());
 }
+
+/// A FIFO, a link to `/dev/zero` or a huge file where `index.html` goes is never read whole or
+/// waited on: the FIFO and the link are in the way, the huge file is someone's own page.
+#[cfg(unix)]
+#[test]
+fn odd_files_in_the_page_s_place_are_refused_without_reading_them() {
+    let tmp = tempfile::tempdir().unwrap();
+    let h = small(Params::default());
+    let fifo_dir = tmp.path().join("fifo");
+    std::fs::create_dir(&fifo_dir).unwrap();
+    let fifo = fifo_dir.join("index.html");
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    let zero_dir = tmp.path().join("zero");
+    std::fs::create_dir(&zero_dir).unwrap();
+    std::os::unix::fs::symlink("/dev/zero", zero_dir.join("index.html")).unwrap();
+    for dir in [&fifo_dir, &zero_dir] {
+        let err = h.write(dir).unwrap_err().to_string();
+        assert!(
+            err.contains("index.html") && err.contains("in the way"),
+            "{err}"
+        );
+        assert_eq!(std::fs::read_dir(dir).unwrap().count(), 1);
+    }
+    // A 3 GB sparse page: only its head is read (the test would take gigabytes otherwise).
+    let huge_dir = tmp.path().join("huge");
+    std::fs::create_dir(&huge_dir).unwrap();
+    let huge = std::fs::File::create(huge_dir.join("index.html")).unwrap();
+    huge.set_len(3 << 30).unwrap();
+    assert!(!is_earlier_handout(&huge_dir.join("index.html")));
+    let err = h.write(&huge_dir).unwrap_err().to_string();
+    assert!(err.contains("no earlier handout"), "{err}");
+    assert_eq!(
+        std::fs::metadata(huge_dir.join("index.html"))
+            .unwrap()
+            .len(),
+        3 << 30
+    );
+}
+
+/// While one handout is being written into a folder, a second one there is refused in one line
+/// and writes nothing; once the first ends, it goes through.
+#[test]
+fn a_second_handout_into_the_same_folder_at_once_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("lesson");
+    let h = small(Params::default());
+    h.write(&dir).unwrap();
+    let before: Vec<Vec<u8>> = FILES
+        .iter()
+        .map(|n| std::fs::read(dir.join(n)).unwrap())
+        .collect();
+    let first = std::fs::File::open(&dir).unwrap();
+    first.lock().unwrap();
+    let other = small(Params {
+        alpha: 0.2,
+        ..Params::default()
+    });
+    let err = other.write(&dir).unwrap_err().to_string();
+    assert!(err.contains("another handout is being written"), "{err}");
+    let after: Vec<Vec<u8>> = FILES
+        .iter()
+        .map(|n| std::fs::read(dir.join(n)).unwrap())
+        .collect();
+    assert!(before == after, "a file was replaced");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), FILES.len());
+    drop(first);
+    other.write(&dir).unwrap();
+    assert_ne!(std::fs::read(dir.join("index.html")).unwrap(), before[0]);
+}
+
+/// A figure an earlier handout had and this one does not is removed with the swap, so the
+/// folder holds one handout, not two mixed.
+#[test]
+fn a_figure_the_new_handout_lacks_goes_with_the_old_one() {
+    let tmp = tempfile::tempdir().unwrap();
+    let h = small(Params::default());
+    h.write(tmp.path()).unwrap();
+    std::fs::write(tmp.path().join("mine.txt"), "my notes").unwrap();
+    let names: Vec<&'static str> = FILES
+        .into_iter()
+        .filter(|n| *n != "difference.png")
+        .collect();
+    remove_dropped(tmp.path(), &names);
+    assert!(!tmp.path().join("difference.png").exists());
+    assert!(tmp.path().join("index.html").exists());
+    assert_eq!(
+        std::fs::read_to_string(tmp.path().join("mine.txt")).unwrap(),
+        "my notes"
+    );
+}

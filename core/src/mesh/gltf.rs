@@ -42,6 +42,19 @@ use std::sync::Arc;
 const MAX_VERTICES: usize = 3 * MAX_TRIANGLES;
 /// The most notes kept (a file with many instances could repeat one per node).
 const MAX_NOTES: usize = 24;
+/// The most JSON objects a file may hold (nodes, meshes, primitives, accessors, …, each
+/// `{…}` one): each takes up to ~300 bytes once read, so this bounds the document at ~80 MB
+/// whatever the file's size (12 M empty nodes in 36 MB would need 3.3 GB).
+pub const MAX_JSON_OBJECTS: usize = 1 << 18;
+/// The most values in the JSON's arrays, all together (indices of children and scene nodes,
+/// weights, …): ~8 bytes each once read.
+pub const MAX_JSON_VALUES: usize = 1 << 24;
+/// The most primitives the scene may place, counted over every instance of every mesh
+/// before any is read.
+pub const MAX_PRIMITIVES: usize = 1 << 16;
+/// The most bytes all buffers together may declare (`byteLength`), checked before any is
+/// read; each buffer reads only its declared bytes.
+pub const MAX_BUFFER_BYTES: u64 = MAX_MESH_FILE;
 
 /// A reader's result before the path is attached and a [`Fault`] becomes [`Error::MeshFile`].
 type Msg<T> = std::result::Result<T, Fault>;
@@ -62,6 +75,7 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
         message,
     };
     let (json, bin) = split_glb(bytes).map_err(|f| bad(f.to_string()))?;
+    check_json_budget(json).map_err(|f| bad(f.to_string()))?;
     let root: gltf::json::Root = gltf::json::deserialize::from_slice(json)
         .map_err(|e| bad(format!("it is neither glTF 2.0 JSON nor a GLB file ({e})")))?;
     let mut notes = Notes::default();
@@ -91,6 +105,43 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
     mesh.notes = all;
     mesh.name = file_name(path);
     Ok(mesh)
+}
+
+/// Counts the JSON's objects and array values (by its braces and commas outside strings,
+/// one pass, no allocation) against [`MAX_JSON_OBJECTS`] and [`MAX_JSON_VALUES`], before a
+/// parser would allocate for them.
+fn check_json_budget(json: &[u8]) -> Msg<()> {
+    let (mut objects, mut commas) = (0usize, 0usize);
+    let (mut in_string, mut escaped) = (false, false);
+    for &c in json {
+        if in_string {
+            match c {
+                _ if escaped => escaped = false,
+                b'\\' => escaped = true,
+                b'"' => in_string = false,
+                _ => {}
+            }
+            continue;
+        }
+        match c {
+            b'"' => in_string = true,
+            b'{' => objects += 1,
+            b',' => commas += 1,
+            _ => {}
+        }
+    }
+    if objects > MAX_JSON_OBJECTS {
+        return Err(Fault::TooLarge(format!(
+            "its JSON holds {objects} objects, and a file may hold at most {MAX_JSON_OBJECTS} \
+             (nodes, meshes, primitives, accessors and the rest together)"
+        )));
+    }
+    if commas > MAX_JSON_VALUES {
+        return Err(Fault::TooLarge(format!(
+            "its JSON holds {commas} values, and a file may hold at most {MAX_JSON_VALUES}"
+        )));
+    }
+    Ok(())
 }
 
 /// Notes, each once, at most [`MAX_NOTES`].
@@ -247,6 +298,14 @@ fn load_buffers<'b>(
         path: path.to_path_buf(),
         message,
     };
+    let declared: u64 = doc.buffers().map(|b| b.length() as u64).sum();
+    if declared > MAX_BUFFER_BYTES {
+        return Err(bad(format!(
+            "its {} buffers declare {declared} bytes together, and a file's buffers may hold \
+             at most {MAX_BUFFER_BYTES}",
+            doc.buffers().len()
+        )));
+    }
     let mut out = Vec::new();
     for buffer in doc.buffers() {
         let i = buffer.index();
@@ -268,7 +327,7 @@ fn load_buffers<'b>(
                     ))
                 })?;
                 let file = dir.join(relative);
-                let data = read_bounded(&file, MAX_MESH_FILE, "glTF buffer").map_err(|e| {
+                let data = read_prefix(&file, buffer.length()).map_err(|e| {
                     bad(format!(
                         "buffer {i} ('{uri}', read as '{}'): {e}",
                         file.display()
@@ -291,6 +350,34 @@ fn load_buffers<'b>(
         out.push(data);
     }
     Ok(out)
+}
+
+/// The first `want` bytes of the file at `path` (a buffer's `byteLength`; the file may be
+/// longer, and the rest is never read).
+fn read_prefix(path: &Path, want: usize) -> Result<Vec<u8>> {
+    use std::io::Read;
+    let read_err = |source: std::io::Error| Error::Read {
+        path: path.to_path_buf(),
+        source,
+    };
+    if !std::fs::metadata(path).map_err(read_err)?.is_file() {
+        return Err(Error::NotARegularFile {
+            path: path.to_path_buf(),
+            what: "glTF buffer",
+        });
+    }
+    let mut data = Vec::new();
+    data.try_reserve_exact(want)
+        .map_err(|_| Error::OutOfMemory {
+            what: format!("reading '{}'", path.display()),
+            mb: (want as u64).div_ceil(1_000_000),
+        })?;
+    std::fs::File::open(path)
+        .map_err(read_err)?
+        .take(want as u64)
+        .read_to_end(&mut data)
+        .map_err(read_err)?;
+    Ok(data)
 }
 
 /// Whether `uri` is a `data:` URI (the scheme is case-insensitive).
@@ -635,6 +722,14 @@ fn read_parts(
     uv_set: u32,
     notes: &mut Notes,
 ) -> Msg<Vec<Part>> {
+    let placed: usize = instances.iter().map(|i| i.mesh.primitives().len()).sum();
+    if placed > MAX_PRIMITIVES {
+        return Err(Fault::TooLarge(format!(
+            "its scene places {placed} primitives ({} placements of meshes), and a mesh may \
+             gather at most {MAX_PRIMITIVES}",
+            instances.len()
+        )));
+    }
     let mut budget = Budget::default();
     let mut parts = Vec::new();
     for inst in instances {

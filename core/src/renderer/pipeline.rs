@@ -245,7 +245,10 @@ mod tests {
         assert!((d.u16(32768) - 1.0 / 65535.0).abs() < 1e-7);
         assert_eq!((d.u16(0), d.u16(65535)), (-1.0, 1.0));
         let s = MapDecode::Symmetric;
-        assert_eq!((s.u8(128), s.u8(255), s.u8(0), s.u8(1)), (0.0, 1.0, -1.0, -1.0));
+        assert_eq!(
+            (s.u8(128), s.u8(255), s.u8(0), s.u8(1)),
+            (0.0, 1.0, -1.0, -1.0)
+        );
         assert_eq!((s.u16(32768), s.u16(65535), s.u16(0)), (0.0, 1.0, -1.0));
         for c in 0..=255u8 {
             for v in [d.u8(c), s.u8(c)] {
@@ -266,13 +269,25 @@ mod tests {
     fn strength_scales_the_tangent_part_and_cycles_mixes_z_toward_one() {
         let t = Vec3::new(0.3, -0.4, 0.5);
         assert_eq!(MapStrength::Gltf.apply(t, 0.5), Vec3::new(0.15, -0.2, 0.5));
-        assert_eq!(MapStrength::Cycles.apply(t, 0.5), Vec3::new(0.15, -0.2, 0.75));
+        assert_eq!(
+            MapStrength::Cycles.apply(t, 0.5),
+            Vec3::new(0.15, -0.2, 0.75)
+        );
         // At strength 1 the two agree; past 1 Cycles keeps Z.
-        assert_eq!(MapStrength::Gltf.apply(t, 1.0), MapStrength::Cycles.apply(t, 1.0));
+        assert_eq!(
+            MapStrength::Gltf.apply(t, 1.0),
+            MapStrength::Cycles.apply(t, 1.0)
+        );
         assert_eq!(MapStrength::Cycles.apply(t, 2.0), Vec3::new(0.6, -0.8, 0.5));
         assert_eq!(MapStrength::Cycles.apply(t, 0.0), Vec3::new(0.0, -0.0, 1.0));
-        assert_eq!(Pipeline::PAPER.texel(Vec3::new(0.0, 0.0, -1.0), 1.0).z, 1.0 / 64.0);
-        assert_eq!(Pipeline::CYCLES.texel(Vec3::new(0.0, 0.0, -1.0), 1.0).z, -1.0);
+        assert_eq!(
+            Pipeline::PAPER.texel(Vec3::new(0.0, 0.0, -1.0), 1.0).z,
+            1.0 / 64.0
+        );
+        assert_eq!(
+            Pipeline::CYCLES.texel(Vec3::new(0.0, 0.0, -1.0), 1.0).z,
+            -1.0
+        );
     }
 
     #[test]
@@ -281,12 +296,18 @@ mod tests {
             assert_eq!(d.id().parse::<MapDecode>().ok(), Some(d));
         }
         let e = "signed".parse::<MapDecode>().unwrap_err();
-        assert!(e.to_string().contains("signed") && e.to_string().contains("gltf"), "{e}");
+        assert!(
+            e.to_string().contains("signed") && e.to_string().contains("gltf"),
+            "{e}"
+        );
     }
 
     #[test]
     fn cycles_reads_the_smooth_normal_and_the_paper_the_facet() {
-        assert_eq!(Renderer::Cycles.pipeline().reference, ReferenceNormal::Smooth);
+        assert_eq!(
+            Renderer::Cycles.pipeline().reference,
+            ReferenceNormal::Smooth
+        );
         assert_eq!(Renderer::Paper.pipeline().reference, ReferenceNormal::Facet);
         assert!(Renderer::Cycles.render_checked().is_some());
         assert!(Renderer::MoonRay.render_checked().is_none());

@@ -436,11 +436,14 @@ mod tests {
         let kind = MapKind::Normal(YConvention::Gl);
         let gltf = NormalMap::from_image(flat(), kind, "flat".into());
         let t = gltf.texel(Vec2::splat(0.5));
-        assert!((t - Vec3::new(1.0 / 255.0, 1.0 / 255.0, 1.0)).length() < 1e-6, "{t}");
+        assert!(
+            (t - Vec3::new(1.0 / 255.0, 1.0 / 255.0, 1.0)).length() < 1e-6,
+            "{t}"
+        );
         let lean = gltf.sample(Vec2::splat(0.5), 1.0).z.acos().to_degrees();
         assert!((lean - 0.3177).abs() < 1e-3, "{lean}°");
-        let symmetric = NormalMap::from_image(flat(), kind, "flat".into())
-            .with_decode(MapDecode::Symmetric);
+        let symmetric =
+            NormalMap::from_image(flat(), kind, "flat".into()).with_decode(MapDecode::Symmetric);
         assert_eq!(symmetric.sample(Vec2::splat(0.5), 1.0), Vec3::Z);
         let wide = image::ImageBuffer::from_pixel(2, 2, image::Rgb([32768u16, 32768, 65535]));
         let m = NormalMap::from_image(DynamicImage::ImageRgb16(wide), kind, "16".into());

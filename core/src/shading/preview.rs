@@ -807,7 +807,10 @@ mod tests {
             let o = sample_offsets(n);
             assert_eq!(o.len(), n as usize);
             let mean = o.iter().copied().sum::<Vec2>() / n as f32;
-            assert!((mean - Vec2::splat(0.5)).abs().max_element() < 1e-5, "{n}: {mean}");
+            assert!(
+                (mean - Vec2::splat(0.5)).abs().max_element() < 1e-5,
+                "{n}: {mean}"
+            );
             for axis in 0..2 {
                 let mut strata: Vec<u32> = o
                     .iter()

@@ -6,12 +6,10 @@
 fn main() -> std::process::ExitCode {
     // Ctrl-C or SIGTERM during a long export removes the unfinished temporary file and exits
     // with 130 or 143; a file past `ulimit -f` fails with one line instead of killing the
-    // process. The window closes through eframe as before; a Ctrl-C to it just exits.
-    if let Err(err) = terminator_core::export::atomic::install_cleanup_on_signals() {
-        terminator_explorer::cli::output::to_stderr(&format!(
-            "warning: cannot watch for Ctrl-C, an interrupted export may leave a temporary file: {err}"
-        ));
-    }
+    // process. The window closes through eframe as before; a Ctrl-C to it just exits. Where
+    // the watcher cannot start (no memory for its thread), nothing is said: a temporary an
+    // interrupted write leaves is removed by the next write into its folder.
+    let _ = terminator_core::export::atomic::install_cleanup_on_signals();
     terminator_explorer::main_with_args(std::env::args_os())
 }
 

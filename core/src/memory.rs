@@ -72,7 +72,11 @@ pub fn one_thread() -> bool {
 /// first thing, from the thread that will do the work; a later call changes nothing.
 pub fn start_threads() -> usize {
     let n = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    // Room for every stack, and for each thread's first allocations beside it: a thread that
+    // starts but cannot allocate its first bytes aborts the process.
+    let room = n as u64 * (THREAD_STACK + THREAD_MARGIN);
     if n > 1
+        && ensure(room, String::new).is_ok()
         && can_start(n)
         && rayon::ThreadPoolBuilder::new()
             .num_threads(n)
@@ -91,6 +95,13 @@ pub fn start_threads() -> usize {
     }
     rayon::current_num_threads()
 }
+
+/// The stack a worker thread gets: Rust's default, which the pool keeps.
+const THREAD_STACK: u64 = 2 << 20;
+
+/// What a thread needs beside its stack to start and run: its first allocations, and an
+/// arena of the allocator's.
+const THREAD_MARGIN: u64 = 4 << 20;
 
 /// Whether `n` threads with the stacks the pool would give them can run at once: each is
 /// started and held until all are, then all end. The pool can be built only once, so it is

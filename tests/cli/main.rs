@@ -20,6 +20,7 @@ mod mesh;
 mod metrics;
 mod renderers;
 mod sphere;
+mod streams;
 mod techniques;
 mod user;
 mod vector;

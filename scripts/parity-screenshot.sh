@@ -9,5 +9,13 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 python3 tests/parity/run.py target/debug/terminator-explorer --size 192 --spp 128 \
   --only "normal map, grazing, correction on" --pictures --out "$out"
-cp "$out"/*-side-by-side.png screenshots/parity-cycles.png
+# A caption strip over each panel (ImageMagick from .ci/install-deps.sh, DejaVu Sans).
+pic=$(ls "$out"/*-side-by-side.png)
+third=$(( ($(identify -format %w "$pic") + 8) / 3 ))
+convert "$pic" -background 'rgb(40,40,40)' -gravity north -splice 0x28 \
+  -font DejaVu-Sans -fill white -pointsize 15 -gravity northwest \
+  -annotate +8+6 'terminator-explorer, --renderer cycles' \
+  -annotate +$((third + 8))+6 "Blender 4.5 LTS's Cycles" \
+  -annotate +$((2 * third + 8))+6 'difference: red tool, blue Cycles (full at 5 %%)' \
+  screenshots/parity-cycles.png
 echo "wrote screenshots/parity-cycles.png"

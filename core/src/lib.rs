@@ -31,7 +31,8 @@ pub mod canvas;
 // The error type, and the dot products profiles read.
 pub mod dots;
 pub mod error;
-// Bounded reads, renderer ids, windows of the square.
+// Bounded reads, memory and threads asked for first, renderer ids, windows of the square.
+pub mod memory;
 pub mod profile;
 pub mod read;
 pub mod window;
@@ -62,7 +63,6 @@ pub mod snippet;
 // A field's pixels, evaluated and coloured row by row.
 pub mod pixels;
 // Metrics over grids, and meshes.
-pub mod memory;
 pub mod mesh;
 pub mod metrics;
 // The talk's claims, checked with the metrics, and the lesson's numbers.

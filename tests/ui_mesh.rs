@@ -491,3 +491,26 @@ fn the_export_dialog_writes_the_mesh_the_preview_shows() {
     let exr = String::from_utf8_lossy(&std::fs::read(&one).unwrap()).into_owned();
     assert!(exr.contains("visibility") && exr.contains("Technique: dreamworks"));
 }
+
+/// The mesh panel says "as Blender 4.5 LTS's Cycles renders it" only under the profile the
+/// parity suite checks, and under the others that no render is checked.
+#[test]
+fn the_mesh_panel_claims_a_renderer_s_render_only_where_it_is_checked() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = with_mesh(48, &icosphere_2(dir.path()));
+    let claim = "as Blender 4.5 LTS's Cycles renders it";
+    assert_eq!(h.query_all_by_label_contains(claim).count(), 0);
+    assert_eq!(
+        h.query_all_by_label_contains("no renderer's render is checked")
+            .count(),
+        1
+    );
+    h.state_mut().settings.params.renderer = terminator_core::renderer::Renderer::Cycles;
+    h.run();
+    assert_eq!(h.query_all_by_label_contains(claim).count(), 1);
+    assert_eq!(
+        h.query_all_by_label_contains("no renderer's render is checked")
+            .count(),
+        0
+    );
+}

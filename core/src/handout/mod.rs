@@ -247,7 +247,7 @@ impl Drop for StagedHandout {
         if self.made_dir {
             let _ = std::fs::remove_dir(&self.dir);
         }
-        drop(self.lock.take());
+        self.lock = None;
     }
 }
 

@@ -42,6 +42,12 @@ pub mod per_cell {
     pub const GRID_PNG: u64 = 10;
     /// `metrics`, per cell and per thread: each technique's grid of G, one a thread at once.
     pub const METRICS: u64 = 6;
+    /// A mesh, per triangle placed: its vertex arrays, smooth normals, tangents and BVH, and
+    /// what reading the file takes meanwhile (measured: 393 MB for 980 000 triangles of OBJ).
+    pub const MESH_TRIANGLE: u64 = 450;
+    /// An OBJ file, per byte, while it is parsed (its text, the parser's arrays, the mesh):
+    /// a 27.6 MB file of 980 000 triangles peaked at 393 MB.
+    pub const OBJ_BYTE: u64 = 16;
     /// `figure`, per panel pixel: each panel's grid, the canvas and its encoding.
     pub const FIGURE: u64 = 12;
     /// `figure` to SVG or PDF, per panel pixel: the same, with each image embedded as PNG.

@@ -1086,3 +1086,39 @@ fn primitives_placed_through_the_node_graph_are_budgeted() {
     let mesh = gltf_loader::from_bytes(&g.glb(rest), Path::new("q.glb"), None).unwrap();
     assert_eq!(mesh.triangles.len(), 2);
 }
+
+/// Buffers embedded as base64 past the strings' budget are refused before they are parsed or
+/// decoded (700 URIs of 1 MiB each, under the file and buffer caps, took 2.6 GB).
+#[test]
+fn embedded_buffers_past_the_strings_budget_are_refused() {
+    let chunk = "A".repeat(1 << 20);
+    let n = gltf_loader::MAX_JSON_STRING_BYTES / (1 << 20) + 1;
+    let buffer =
+        format!(r#"{{"uri":"data:application/octet-stream;base64,{chunk}","byteLength":16}}"#);
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"buffers":[{}]}}"#,
+        vec![buffer; n].join(",")
+    );
+    let e = file_error(gltf_loader::from_bytes(
+        json.as_bytes(),
+        Path::new("b.gltf"),
+        None,
+    ));
+    assert!(e.contains("strings hold") && e.contains(".glb"), "{e}");
+}
+
+/// `extras` may be any JSON value (glTF 2.0 §5.27): arrays, strings and numbers there are read
+/// past, not taken for a file that is not glTF.
+#[test]
+fn extras_of_any_kind_are_read_past() {
+    let mut g = Gltf::default();
+    let pos = g.floats(&[0., 0., 0., 1., 0., 0., 0., 1., 0.], "VEC3");
+    for extras in ["[1]", r#""hi""#, "3", r#"{"a":1}"#] {
+        let rest = format!(
+            r#""meshes":[{{"primitives":[{{"attributes":{{"POSITION":{pos}}}}}],"extras":{extras}}}],"extras":{extras}"#
+        );
+        let mesh = gltf_loader::from_bytes(&g.glb(&rest), Path::new("x.glb"), None)
+            .unwrap_or_else(|e| panic!("{extras}: {e}"));
+        assert_eq!(mesh.triangles.len(), 1);
+    }
+}

@@ -23,7 +23,25 @@ pub fn claims_report(params: &Params, size: GridSize, guard: f32, json: bool) ->
     let at = if params.renderer == Renderer::Paper {
         format!("alpha = {} rad, delta = {} rad", params.alpha, params.delta)
     } else {
-        format!("the techniques as {} ships them", params.renderer.name())
+        // A technique the renderer does not ship is judged by the paper's formula, which
+        // reads α and δ: then they are stated too.
+        let angles = claims::TECHNIQUES.iter().any(|&t| {
+            terminator_core::TechniqueRef::from(t)
+                .uses_under(params.renderer)
+                .alpha_delta
+        });
+        let with = if angles {
+            format!(
+                " (alpha = {} rad, delta = {} rad where the paper's formula stands in)",
+                params.alpha, params.delta
+            )
+        } else {
+            String::new()
+        };
+        format!(
+            "the techniques as {} ships them{with}",
+            params.renderer.name()
+        )
     };
     let mut out = format!("The talk's claims at {at}, guard = {guard} rad, grid {size}\n\n");
     for v in &verdicts {

@@ -72,30 +72,50 @@ fn techniques(
 /// `eval`: checks everything it can before reading, then streams the rows to stdout. A closed
 /// stdout (a broken pipe, e.g. `| head`) ends it quietly, as it does other Unix tools.
 pub(super) fn eval(a: EvalArgs) -> Result<(), Error> {
-    let params = a.params.params()?;
-    let user = a.user.user()?;
-    let techniques = techniques(a.technique.as_deref(), user.as_ref(), &params)?;
-    check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
-    a.params
-        .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
-    check_columns(&techniques)?;
+    let checked = (|| {
+        let params = a.params.params()?;
+        let user = a.user.user()?;
+        let techniques = techniques(a.technique.as_deref(), user.as_ref(), &params)?;
+        check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
+        a.params
+            .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
+        check_columns(&techniques)?;
+        let input = if a.input == Path::new("-") {
+            None
+        } else {
+            let file = std::fs::File::open(&a.input).map_err(|source| Error::Read {
+                path: a.input.clone(),
+                source,
+            })?;
+            Some(file)
+        };
+        Ok((params, techniques, input))
+    })();
+    // JSON output is a document whatever went wrong: the empty array, the error on stderr.
+    let (params, techniques, file) = match checked {
+        Ok(checked) => checked,
+        Err(e) if a.json => {
+            super::output::say("[]\n")?;
+            return Err(e);
+        }
+        Err(e) => return Err(e),
+    };
     let format = if a.json {
         EvalFormat::Json
     } else {
         EvalFormat::Csv
     };
     let stdout = std::io::stdout().lock();
-    let stdin = a.input == Path::new("-");
-    let result = if stdin {
-        let input = BufReader::with_capacity(READ_BUFFER, std::io::stdin().lock());
-        eval_csv(input, stdout, &techniques, &params, format)
-    } else {
-        let file = std::fs::File::open(&a.input).map_err(|source| Error::Read {
-            path: a.input.clone(),
-            source,
-        })?;
-        let input = BufReader::with_capacity(READ_BUFFER, file);
-        eval_csv(input, stdout, &techniques, &params, format)
+    let stdin = file.is_none();
+    let result = match file {
+        None => {
+            let input = BufReader::with_capacity(READ_BUFFER, std::io::stdin().lock());
+            eval_csv(input, stdout, &techniques, &params, format)
+        }
+        Some(file) => {
+            let input = BufReader::with_capacity(READ_BUFFER, file);
+            eval_csv(input, stdout, &techniques, &params, format)
+        }
     };
     match result {
         Ok(_) => Ok(()),

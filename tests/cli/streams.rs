@@ -194,6 +194,30 @@ fn a_handout_that_cannot_be_written_whole_leaves_the_earlier_one() {
     assert_eq!(names(&lesson).len(), sizes.len(), "{:?}", names(&lesson));
 }
 
+/// A handout that fails into folders it made takes them all away again, not only the last.
+#[test]
+fn a_failed_handout_leaves_no_folder_it_made() {
+    let dir = folder("streams-");
+    let deep = dir.path().join("g/a/b/c");
+    let o = limited(
+        "-f 16",
+        &[
+            "handout",
+            "-o",
+            s(&deep),
+            "--size",
+            "64",
+            "--spp",
+            "1",
+            "--panel-size",
+            "128",
+        ],
+    );
+    let line = one_line(&o, 1);
+    assert!(line.contains("File too large"), "{line}");
+    assert!(names(dir.path()).is_empty(), "{:?}", names(dir.path()));
+}
+
 /// A FIFO where the page goes is in the way (it would block forever if read).
 #[test]
 fn a_fifo_in_the_handout_s_place_is_refused_at_once() {
@@ -259,6 +283,20 @@ fn eval_json_always_parses() {
         let v: serde_json::Value = serde_json::from_slice(&o.stdout)
             .unwrap_or_else(|e| panic!("{input:?}: {e}: {:?}", o.stdout));
         assert_eq!(v, serde_json::json!([]), "{input:?}");
+    }
+    // Refused before any row is read: an unknown technique, a bad option, a missing file.
+    for (args, code) in [
+        (vec!["-t", "nope"], 2),
+        (vec!["-t", "chiang", "--offset", "2"], 2),
+        (vec!["-t", "dreamworks", "--renderer", "cycles"], 2),
+        (vec!["-t", "chiang", "--in", "/nonexistent.csv"], 1),
+    ] {
+        let mut all = vec!["eval", "--json"];
+        all.extend(args);
+        let o = run(&all);
+        one_line(&o, code);
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+        assert_eq!(v, serde_json::json!([]), "{all:?}");
     }
 }
 

@@ -72,28 +72,63 @@ impl Staged {
     }
 
     /// Renames every temporary over its target, in the order staged. A rename needs no space,
-    /// so once the files are staged only a vanished folder or a changed permission can stop
-    /// it; then the files not yet renamed are removed and the error names the first target
-    /// left as it was.
+    /// so once the files are staged only the file system itself (an I/O error, a folder
+    /// made in a file's place meanwhile) can stop one. Then the files already renamed are put
+    /// back as they were: with more than one file, each target is first kept under a second
+    /// name (a hard link, no copy) until all are in. The error names the first target that
+    /// could not be written.
     pub fn commit(self) -> Result<()> {
+        let several = self.files.len() > 1;
+        // Each target renamed in: whether a file was there before, and where it is kept.
+        let mut done: Vec<(PathBuf, bool, Option<PathBuf>)> = Vec::new();
+        let mut failed = None;
         let mut files = self.files.into_iter();
-        while let Some((tmp, target)) = files.next() {
+        for (tmp, target) in files.by_ref() {
+            let existed = target.is_file();
+            let kept = (several && existed).then(|| keep(&target)).flatten();
             let shown = tmp.shown.clone();
-            if let Err(source) = tmp.persist(&target) {
-                drop(files.collect::<Vec<_>>());
-                return Err(Error::Io {
-                    path: shown,
-                    source,
-                });
+            match tmp.persist(&target) {
+                Ok(()) => done.push((target, existed, kept)),
+                Err(source) => {
+                    if let Some(old) = kept {
+                        let _ = std::fs::remove_file(old);
+                    }
+                    failed = Some(Error::Io {
+                        path: shown,
+                        source,
+                    });
+                    break;
+                }
             }
         }
-        Ok(())
+        // The temporaries not renamed are removed as they drop.
+        drop(files.collect::<Vec<_>>());
+        for (target, existed, kept) in done.iter().rev() {
+            let _ = match (&failed, kept) {
+                (None, Some(old)) => std::fs::remove_file(old),
+                (Some(_), Some(old)) => std::fs::rename(old, target),
+                (Some(_), None) if !existed => std::fs::remove_file(target),
+                _ => Ok(()),
+            };
+        }
+        failed.map_or(Ok(()), Err)
     }
 
     /// The paths staged, as the caller gave them.
     pub fn paths(&self) -> impl Iterator<Item = &Path> {
         self.files.iter().map(|(tmp, _)| tmp.shown.as_path())
     }
+}
+
+/// Keeps the file at `target` under a second name beside it (a hard link, named as a
+/// temporary so that a crash leaves nothing [`clean_stale`] would not remove), or None where
+/// the file system cannot link.
+fn keep(target: &Path) -> Option<PathBuf> {
+    let dir = target.parent().filter(|p| !p.as_os_str().is_empty())?;
+    let name = target.file_name()?.to_string_lossy().into_owned();
+    let kept = dir.join(temporary_name(&name, &random_suffix()));
+    std::fs::hard_link(target, &kept).ok()?;
+    Some(kept)
 }
 
 /// Checks that `path` may be replaced by a file and returns the file to replace (through any
@@ -312,6 +347,8 @@ fn clean_stale(dir: &Path) {
         let path = entry.path();
         let old = std::fs::symlink_metadata(&path).is_ok_and(|m| {
             m.is_file()
+                && !m.permissions().readonly()
+                && single_link(&m)
                 && m.modified()
                     .ok()
                     .and_then(|t| t.elapsed().ok())
@@ -327,6 +364,18 @@ fn clean_stale(dir: &Path) {
             let _ = std::fs::remove_file(&path);
         }
     }
+}
+
+/// Whether the file has no other name: a temporary being written has one; a kept old file
+/// ([`keep`]) has two while its commit runs, and is left alone.
+#[cfg(unix)]
+fn single_link(m: &std::fs::Metadata) -> bool {
+    std::os::unix::fs::MetadataExt::nlink(m) == 1
+}
+
+#[cfg(not(unix))]
+fn single_link(_: &std::fs::Metadata) -> bool {
+    true
 }
 
 impl Temporary {
@@ -979,5 +1028,50 @@ mod tests {
         assert_eq!(std::fs::read(&a).unwrap(), b"new a");
         assert_eq!(std::fs::read(&b).unwrap(), b"new b");
         assert!(leftovers(dir.path()).is_empty());
+    }
+
+    #[test]
+    fn a_commit_that_fails_part_way_puts_back_what_it_had_renamed() {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b, c) = (
+            dir.path().join("a.txt"),
+            dir.path().join("b.txt"),
+            dir.path().join("c.txt"),
+        );
+        std::fs::write(&a, b"old a").unwrap();
+        let mut staged = Staged::default();
+        for (p, bytes) in [(&a, b"new a"), (&c, b"new c"), (&b, b"new b")] {
+            staged.stage(p, |f| f.write_all(bytes)).unwrap();
+        }
+        // A folder (not empty) where b goes: its rename fails after a and c are in.
+        std::fs::create_dir(&b).unwrap();
+        std::fs::write(b.join("inside"), b"x").unwrap();
+        let err = staged.commit().unwrap_err().to_string();
+        assert!(err.contains("b.txt"), "{err}");
+        assert_eq!(std::fs::read(&a).unwrap(), b"old a");
+        assert!(!c.exists(), "a new file is taken away again");
+        assert!(
+            leftovers(dir.path()).is_empty(),
+            "{:?}",
+            leftovers(dir.path())
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn files_of_the_pattern_that_are_not_ours_to_remove_are_kept() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let read_only = dir.path().join(".r.csv.te-AAAAAA.tmp");
+        let linked = dir.path().join(".l.csv.te-BBBBBB.tmp");
+        std::fs::write(&read_only, b"x").unwrap();
+        std::fs::write(&linked, b"x").unwrap();
+        std::fs::hard_link(&linked, dir.path().join("other-name")).unwrap();
+        for p in [&read_only, &linked] {
+            age(p);
+        }
+        std::fs::set_permissions(&read_only, std::fs::Permissions::from_mode(0o444)).unwrap();
+        write_atomic(&dir.path().join("k.csv"), |f| f.write_all(b"x")).unwrap();
+        assert!(read_only.exists() && linked.exists());
     }
 }

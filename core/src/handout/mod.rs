@@ -189,16 +189,34 @@ impl Handout {
                 ),
             ));
         }
-        let made_dir = !dir.exists();
-        std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
+        let dangling = std::fs::symlink_metadata(dir).is_ok_and(|m| m.is_symlink());
+        if dangling && !dir.exists() {
+            let to = std::fs::read_link(dir)
+                .map(|t| format!(" ('{}')", t.display()))
+                .unwrap_or_default();
+            return Err(io_err(
+                dir,
+                std::io::Error::new(
+                    std::io::ErrorKind::NotFound,
+                    format!(
+                        "it is a symbolic link to a missing folder{to}: give a folder, or a \
+                         link to one"
+                    ),
+                ),
+            ));
+        }
+        let made = make_folders(dir).map_err(|e| io_err(dir, e))?;
         let mut out = StagedHandout {
             dir: dir.to_path_buf(),
-            made_dir,
+            made: Vec::new(),
             lock: None,
             staged: Staged::default(),
             names: files.iter().map(|(n, _)| *n).collect(),
         };
+        // Only the writer that holds the lock may take the folders away again: a second
+        // handout refused here leaves the first one's folder, even one it made itself.
         out.lock = lock_folder(dir)?;
+        out.made = made;
         check_places(dir, &files)?;
         for (name, bytes) in &files {
             out.staged.stage(&dir.join(name), |f| f.write_all(bytes))?;
@@ -213,8 +231,8 @@ impl Handout {
 pub struct StagedHandout {
     /// The handout's folder.
     dir: PathBuf,
-    /// Whether staging made the folder (removed again if the handout is dropped).
-    made_dir: bool,
+    /// The folders staging made, outermost first (removed again if the handout is dropped).
+    made: Vec<PathBuf>,
     /// The folder's lock, held until the handout is swapped in or dropped.
     lock: Option<std::fs::File>,
     /// The files, written.
@@ -235,7 +253,7 @@ impl StagedHandout {
         let written = self.paths();
         std::mem::take(&mut self.staged).commit()?;
         remove_dropped(&self.dir, &self.names);
-        self.made_dir = false;
+        self.made.clear();
         Ok(written)
     }
 }
@@ -244,11 +262,36 @@ impl Drop for StagedHandout {
     /// Removes the staged files, and the folder where staging made it.
     fn drop(&mut self) {
         drop(std::mem::take(&mut self.staged));
-        if self.made_dir {
-            let _ = std::fs::remove_dir(&self.dir);
+        for folder in self.made.iter().rev() {
+            let _ = std::fs::remove_dir(folder);
         }
         self.lock = None;
     }
+}
+
+/// Makes `dir` and the folders above it that are missing, one at a time, and returns those
+/// this call made, outermost first: a folder another process made meanwhile is taken as it
+/// is, and is never this call's to remove.
+fn make_folders(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let missing: Vec<&Path> = dir
+        .ancestors()
+        .filter(|a| !a.as_os_str().is_empty())
+        .take_while(|a| std::fs::symlink_metadata(a).is_err())
+        .collect();
+    let mut made = Vec::new();
+    for folder in missing.into_iter().rev() {
+        match std::fs::create_dir(folder) {
+            Ok(()) => made.push(folder.to_path_buf()),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && folder.is_dir() => {}
+            Err(e) => {
+                for m in made.iter().rev() {
+                    let _ = std::fs::remove_dir(m);
+                }
+                return Err(e);
+            }
+        }
+    }
+    Ok(made)
 }
 
 /// Locks `dir` against a second handout written into it at the same time (an advisory lock on

@@ -322,3 +322,36 @@ fn a_figure_the_new_handout_lacks_goes_with_the_old_one() {
         "my notes"
     );
 }
+
+/// Folders are made one at a time and only those this call made are its own: a folder that
+/// exists (another writer's, made a moment before) is never listed, so never removed.
+#[test]
+fn only_the_folders_a_handout_made_are_taken_away_again() {
+    let tmp = tempfile::tempdir().unwrap();
+    let deep = tmp.path().join("g/a/b");
+    let made = make_folders(&deep).unwrap();
+    assert_eq!(
+        made,
+        [tmp.path().join("g"), tmp.path().join("g/a"), deep.clone()]
+    );
+    assert!(make_folders(&deep).unwrap().is_empty());
+    // A refused second writer leaves the first one's new folder.
+    let dir = tmp.path().join("new");
+    let h = small(Params::default());
+    let first = h.stage(&dir).unwrap();
+    assert!(h.stage(&dir).is_err());
+    assert!(dir.is_dir());
+    first.commit().unwrap();
+    assert!(dir.join("index.html").is_file());
+    // A dangling link in the folder's place says so.
+    #[cfg(unix)]
+    {
+        let link = tmp.path().join("link");
+        std::os::unix::fs::symlink("gone", &link).unwrap();
+        let err = h.write(&link).unwrap_err().to_string();
+        assert!(
+            err.contains("symbolic link to a missing folder ('gone')"),
+            "{err}"
+        );
+    }
+}

@@ -49,6 +49,10 @@ pub const MAX_JSON_OBJECTS: usize = 1 << 18;
 /// The most values in the JSON's arrays, all together (indices of children and scene nodes,
 /// weights, …): ~8 bytes each once read.
 pub const MAX_JSON_VALUES: usize = 1 << 24;
+/// The most bytes the JSON's strings may hold together, `data:` URIs included: a `.gltf`
+/// whose buffers are embedded as base64 holds each twice while it is read (the text and the
+/// parsed string) and once more decoded; more than this belongs in a `.glb` or a `.bin`.
+pub const MAX_JSON_STRING_BYTES: usize = 256 << 20;
 /// The most primitives the scene may place, counted over every instance of every mesh
 /// before any is read.
 pub const MAX_PRIMITIVES: usize = 1 << 16;
@@ -76,6 +80,10 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
     };
     let (json, bin) = split_glb(bytes).map_err(|f| bad(f.to_string()))?;
     check_json_budget(json).map_err(|f| bad(f.to_string()))?;
+    // The document once parsed holds its strings again, and the buffers decoded.
+    crate::memory::ensure(json.len() as u64 * 2, || {
+        format!("reading the glTF '{}'", file_name(path))
+    })?;
     let root: gltf::json::Root = gltf::json::deserialize::from_slice(json)
         .map_err(|e| bad(format!("it is neither glTF 2.0 JSON nor a GLB file ({e})")))?;
     let mut notes = Notes::default();
@@ -83,6 +91,20 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
     let doc = gltf::Document::from_json_without_validation(root);
     let buffers = load_buffers(&doc, bin, path, base_dir)?;
     let instances = instances(&doc).map_err(|f| bad(f.to_string()))?;
+    let triangles: u64 = instances
+        .iter()
+        .flat_map(|i| i.mesh.primitives())
+        .filter_map(|p| {
+            let n = p.get(&Semantic::Positions)?.count();
+            Some(p.indices().map_or(n, |a| a.count()) as u64 / 3)
+        })
+        .sum();
+    // The triangle cap is checked as the parts are read; the memory for what passes it, here.
+    if triangles <= MAX_TRIANGLES as u64 {
+        crate::memory::ensure(triangles * crate::memory::per_cell::MESH_TRIANGLE, || {
+            format!("the mesh '{}' of {triangles} triangles", file_name(path))
+        })?;
+    }
     let choice = choose_texture(&doc, &instances, &mut notes);
     let uv_set = choice.as_ref().map_or(0, |c| c.tex_coord);
     let parts =
@@ -111,10 +133,11 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
 /// one pass, no allocation) against [`MAX_JSON_OBJECTS`] and [`MAX_JSON_VALUES`], before a
 /// parser would allocate for them.
 fn check_json_budget(json: &[u8]) -> Msg<()> {
-    let (mut objects, mut commas) = (0usize, 0usize);
+    let (mut objects, mut commas, mut text) = (0usize, 0usize, 0usize);
     let (mut in_string, mut escaped) = (false, false);
     for &c in json {
         if in_string {
+            text += 1;
             match c {
                 _ if escaped => escaped = false,
                 b'\\' => escaped = true,
@@ -134,6 +157,13 @@ fn check_json_budget(json: &[u8]) -> Msg<()> {
         return Err(Fault::TooLarge(format!(
             "its JSON holds {objects} objects, and a file may hold at most {MAX_JSON_OBJECTS} \
              (nodes, meshes, primitives, accessors and the rest together)"
+        )));
+    }
+    if text > MAX_JSON_STRING_BYTES {
+        return Err(Fault::TooLarge(format!(
+            "its JSON's strings hold {text} bytes (embedded data: URIs among them), and a file \
+             may hold at most {MAX_JSON_STRING_BYTES}: put the buffers in a .glb or a .bin \
+             file beside it"
         )));
     }
     if commas > MAX_JSON_VALUES {

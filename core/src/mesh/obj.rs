@@ -33,6 +33,10 @@ pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Mesh> {
         path: path.to_path_buf(),
         message,
     };
+    crate::memory::ensure(
+        bytes.len() as u64 * crate::memory::per_cell::OBJ_BYTE,
+        || format!("reading the mesh '{}'", path.display()),
+    )?;
     let text = std::str::from_utf8(bytes).map_err(|e| {
         bad(format!(
             "it is not UTF-8 text (byte {} is not), and an OBJ file must be",

@@ -73,41 +73,63 @@ impl Staged {
 
     /// Renames every temporary over its target, in the order staged. A rename needs no space,
     /// so once the files are staged only the file system itself (an I/O error, a folder
-    /// made in a file's place meanwhile) can stop one. Then the files already renamed are put
-    /// back as they were: with more than one file, each target is first kept under a second
-    /// name (a hard link, no copy) until all are in. The error names the first target that
+    /// made in a file's place meanwhile) can stop one; then the files already renamed are put
+    /// back as they were. For that, with more than one file, each existing target is first
+    /// kept under a second name (a hard link, or a copy where the file system has no links);
+    /// where one cannot be kept, nothing is replaced. The error names the first target that
     /// could not be written.
     pub fn commit(self) -> Result<()> {
         let several = self.files.len() > 1;
-        // Each target renamed in: whether a file was there before, and where it is kept.
-        let mut done: Vec<(PathBuf, bool, Option<PathBuf>)> = Vec::new();
-        let mut failed = None;
-        let mut files = self.files.into_iter();
-        for (tmp, target) in files.by_ref() {
+        // Each target: whether a file was there before, and where it is kept meanwhile.
+        let mut kept: Vec<(bool, Option<PathBuf>)> = Vec::with_capacity(self.files.len());
+        for (tmp, target) in &self.files {
             let existed = target.is_file();
-            let kept = (several && existed).then(|| keep(&target)).flatten();
-            let shown = tmp.shown.clone();
-            match tmp.persist(&target) {
-                Ok(()) => done.push((target, existed, kept)),
+            if !(several && existed) {
+                kept.push((existed, None));
+                continue;
+            }
+            match keep(target) {
+                Ok(old) => kept.push((existed, Some(old))),
                 Err(source) => {
-                    if let Some(old) = kept {
+                    for old in kept.iter().filter_map(|(_, k)| k.as_ref()) {
                         let _ = std::fs::remove_file(old);
                     }
-                    failed = Some(Error::Io {
-                        path: shown,
-                        source,
+                    return Err(Error::Io {
+                        path: tmp.shown.clone(),
+                        source: io::Error::new(
+                            source.kind(),
+                            format!(
+                                "the earlier file could not be kept beside it while the others \
+                                 are swapped in ({source}), so nothing was replaced"
+                            ),
+                        ),
                     });
-                    break;
                 }
             }
         }
+        let mut renamed = 0;
+        let mut failed = None;
+        let mut files = self.files.into_iter();
+        let mut targets = Vec::new();
+        for (tmp, target) in files.by_ref() {
+            let shown = tmp.shown.clone();
+            if let Err(source) = tmp.persist(&target) {
+                failed = Some(Error::Io {
+                    path: shown,
+                    source,
+                });
+                break;
+            }
+            targets.push(target);
+            renamed += 1;
+        }
         // The temporaries not renamed are removed as they drop.
         drop(files.collect::<Vec<_>>());
-        for (target, existed, kept) in done.iter().rev() {
-            let _ = match (&failed, kept) {
-                (None, Some(old)) => std::fs::remove_file(old),
-                (Some(_), Some(old)) => std::fs::rename(old, target),
-                (Some(_), None) if !existed => std::fs::remove_file(target),
+        for (k, (existed, old)) in kept.iter().enumerate().rev() {
+            let _ = match (&failed, old) {
+                (Some(_), Some(old)) if k < renamed => std::fs::rename(old, &targets[k]),
+                (Some(_), None) if k < renamed && !existed => std::fs::remove_file(&targets[k]),
+                (_, Some(old)) => std::fs::remove_file(old),
                 _ => Ok(()),
             };
         }
@@ -120,15 +142,28 @@ impl Staged {
     }
 }
 
-/// Keeps the file at `target` under a second name beside it (a hard link, named as a
-/// temporary so that a crash leaves nothing [`clean_stale`] would not remove), or None where
-/// the file system cannot link.
-fn keep(target: &Path) -> Option<PathBuf> {
-    let dir = target.parent().filter(|p| !p.as_os_str().is_empty())?;
-    let name = target.file_name()?.to_string_lossy().into_owned();
+/// Keeps the file at `target` under a second name beside it, named as a temporary so that a
+/// crash leaves nothing [`clean_stale`] would not remove: a hard link (no copy), or a copy
+/// where the file system cannot link.
+fn keep(target: &Path) -> io::Result<PathBuf> {
+    let dir = match target.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let name = target
+        .file_name()
+        .map_or_else(|| "export".into(), |n| n.to_string_lossy().into_owned());
     let kept = dir.join(temporary_name(&name, &random_suffix()));
-    std::fs::hard_link(target, &kept).ok()?;
-    Some(kept)
+    if std::fs::hard_link(target, &kept).is_ok() {
+        return Ok(kept);
+    }
+    match std::fs::copy(target, &kept) {
+        Ok(_) => Ok(kept),
+        Err(e) => {
+            let _ = std::fs::remove_file(&kept);
+            Err(e)
+        }
+    }
 }
 
 /// Checks that `path` may be replaced by a file and returns the file to replace (through any

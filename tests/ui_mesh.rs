@@ -492,8 +492,8 @@ fn the_export_dialog_writes_the_mesh_the_preview_shows() {
     assert!(exr.contains("visibility") && exr.contains("Technique: dreamworks"));
 }
 
-/// The mesh panel says "as Blender 4.5 LTS's Cycles renders it" only under the profile the
-/// parity suite checks, and under the others that no render is checked.
+/// The mesh panel says "as Blender 4.5 LTS's Cycles renders it" (or Mitsuba's) only under the
+/// profiles the parity suite checks, and under the others that no render is checked.
 #[test]
 fn the_mesh_panel_claims_a_renderer_s_render_only_where_it_is_checked() {
     let dir = tempfile::tempdir().unwrap();
@@ -512,5 +512,18 @@ fn the_mesh_panel_claims_a_renderer_s_render_only_where_it_is_checked() {
         h.query_all_by_label_contains("no renderer's render is checked")
             .count(),
         0
+    );
+    // Mitsuba's render is checked without the geometry offset, which Mitsuba has not.
+    let mitsuba = "as Mitsuba 3.9 renders it";
+    h.state_mut().settings.params.renderer = terminator_core::renderer::Renderer::Mitsuba;
+    h.run();
+    assert_eq!(h.query_all_by_label_contains(mitsuba).count(), 1);
+    h.state_mut().settings.preview.mesh.offset = true;
+    h.run();
+    assert_eq!(h.query_all_by_label_contains(mitsuba).count(), 0);
+    assert_eq!(
+        h.query_all_by_label_contains("geometry offset, which Mitsuba has not")
+            .count(),
+        1
     );
 }

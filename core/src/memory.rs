@@ -77,6 +77,7 @@ pub fn one_thread() -> bool {
 /// on the calling thread alone, which must then be the thread that runs them. Call it once,
 /// first thing, from the thread that will do the work; a later call changes nothing.
 pub fn start_threads() -> usize {
+    one_arena();
     let n = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
     // Room for every stack, and for each thread's first allocations beside it: a thread that
     // starts but cannot allocate its first bytes aborts the process.
@@ -102,11 +103,29 @@ pub fn start_threads() -> usize {
     rayon::current_num_threads()
 }
 
+/// One allocator arena for every thread. glibc's malloc otherwise gives each thread that
+/// allocates an arena of its own, reserving 64 MiB of address space for it at that moment
+/// (`HEAP_MAX_SIZE`, glibc's `malloc/arena.c`): a reservation [`ensure`] cannot foresee,
+/// made whenever a worker first allocates, so under `ulimit -v` a job that had been promised
+/// its memory could still abort, at one limit and not the next, as the threads' timing fell.
+/// With one arena the address space a job needs is what it asks for.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn one_arena() {
+    // SAFETY: mallopt only sets a parameter of the allocator; M_ARENA_MAX takes any positive
+    // count, and it is set before the worker threads exist.
+    unsafe {
+        libc::mallopt(libc::M_ARENA_MAX, 1);
+    }
+}
+
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn one_arena() {}
+
 /// The stack a worker thread gets: Rust's default, which the pool keeps.
 const THREAD_STACK: u64 = 2 << 20;
 
-/// What a thread needs beside its stack to start and run: its first allocations, and an
-/// arena of the allocator's.
+/// What a thread needs beside its stack to start and run: its first allocations (in the one
+/// arena every thread shares, see [`one_arena`]).
 const THREAD_MARGIN: u64 = 4 << 20;
 
 /// Whether `n` threads with the stacks the pool would give them can run at once: each is

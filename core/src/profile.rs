@@ -24,15 +24,18 @@ pub enum Renderer {
     MoonRayScalar,
     /// Blender Cycles.
     Cycles,
+    /// Mitsuba 3's `normalmap` and `bumpmap` BSDFs.
+    Mitsuba,
 }
 
 impl Renderer {
     /// Every profile, the default first.
-    pub const ALL: [Renderer; 4] = [
+    pub const ALL: [Renderer; 5] = [
         Renderer::Paper,
         Renderer::MoonRay,
         Renderer::MoonRayScalar,
         Renderer::Cycles,
+        Renderer::Mitsuba,
     ];
 
     /// The id on the command line and in saved settings.
@@ -42,6 +45,7 @@ impl Renderer {
             Renderer::MoonRay => "moonray",
             Renderer::MoonRayScalar => "moonray-scalar",
             Renderer::Cycles => "cycles",
+            Renderer::Mitsuba => "mitsuba",
         }
     }
 
@@ -52,6 +56,7 @@ impl Renderer {
             Renderer::MoonRay => "MoonRay (ISPC)",
             Renderer::MoonRayScalar => "MoonRay (C++)",
             Renderer::Cycles => "Blender Cycles",
+            Renderer::Mitsuba => "Mitsuba 3",
         }
     }
 
@@ -62,6 +67,7 @@ impl Renderer {
             Renderer::MoonRay => "moonray lib/rendering/shading/ispc/bsdf/BsdfSlice.ispc",
             Renderer::MoonRayScalar => "moonray lib/rendering/shading/bsdf/BsdfSlice.cc",
             Renderer::Cycles => "cycles src/kernel/closure/bsdf.h (Blender: intern/cycles/)",
+            Renderer::Mitsuba => "mitsuba3 src/bsdfs/normalmap.cpp and normalmap_helpers.h",
         }
     }
 }
@@ -83,7 +89,8 @@ impl FromStr for Renderer {
             .ok_or_else(|| Error::UnknownChoice {
                 name: "renderer",
                 value: s.to_owned(),
-                allowed: "paper, moonray (the ISPC path), moonray-scalar (the C++ path) or cycles",
+                allowed: "paper, moonray (the ISPC path), moonray-scalar (the C++ path), cycles or \
+                          mitsuba",
             })
     }
 }

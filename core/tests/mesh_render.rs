@@ -541,3 +541,154 @@ fn cycles_cuts_light_at_the_smooth_horizon_and_the_paper_at_the_facets() {
     assert_eq!(lit[0].0, 0, "the paper: dark below the facet's horizon");
     assert_eq!(lit[1].0, lit[1].1, "Cycles: lit above the smooth horizon");
 }
+
+/// An icosphere with uvs from its position and a 4 × 4 map of one leaning texel.
+fn mapped_icosphere(texel: [u8; 3]) -> MeshAsset {
+    let mut mesh = icosphere(1);
+    mesh.uvs = mesh
+        .positions
+        .iter()
+        .map(|p| Vec2::new(p.x * 0.5 + 0.5, p.y * 0.5 + 0.5))
+        .collect();
+    assert!(terminator_core::mesh::tangents::generate(&mut mesh));
+    let img = image::RgbImage::from_pixel(4, 4, image::Rgb(texel));
+    let map = NormalMap::from_image(img.into(), MapKind::Normal(YConvention::Gl), "m".into());
+    mesh.normal_texture = Some(MeshTexture {
+        texture: Arc::new(map),
+        scale: 1.0,
+    });
+    MeshAsset::new(mesh)
+}
+
+/// Mitsuba's frame (`initialize_sh_frame`, `normalmap::frame`): T the facet's ∂p/∂u made
+/// perpendicular to the unit smooth normal, B = N × T whatever the uvs' handedness, the texel
+/// mirrored where it faces away from the camera (`flip_invalid_normals`). Worked out here in
+/// f64 from the mesh's own arrays, for a texel that leans far enough that some pixels flip.
+#[test]
+fn mitsuba_turns_a_texel_through_the_facet_s_dp_du_and_mirrors_what_faces_away() {
+    let raw = [230u8, 60, 150];
+    let asset = mapped_icosphere(raw);
+    let view = MeshView {
+        orbit: Orbit::default(),
+        geometry_offset: None,
+    };
+    let s = scene(64, Light::default());
+    let g = MeshGeometry::build(&asset, &view, &s, Renderer::Mitsuba);
+    let texel = glam::DVec3::from_array(raw.map(|v| f64::from(v) * 2.0 / 255.0 - 1.0));
+    let mesh = &*asset.mesh;
+    let (mut checked, mut flipped) = (0, 0);
+    for sample in g.samples.iter().filter(|s| s.hit()) {
+        let tri = mesh.triangles[sample.triangle as usize].map(|i| i as usize);
+        let w = sample.weights.as_dvec3();
+        let n = (tri.map(|i| mesh.normals[i].as_dvec3()))
+            .iter()
+            .zip([w.x, w.y, w.z])
+            .map(|(v, k)| *v * k)
+            .sum::<glam::DVec3>()
+            .normalize();
+        assert_eq!(
+            sample.geom.ng, sample.smooth,
+            "Mitsuba reads the smooth normal"
+        );
+        let [p0, p1, p2] = tri.map(|i| mesh.positions[i].as_dvec3());
+        let [u0, u1, u2] = tri.map(|i| mesh.uvs[i].as_dvec2());
+        let (d0, d1) = (u1 - u0, u2 - u0);
+        let det = d0.x * d1.y - d0.y * d1.x;
+        if det.abs() < 1e-6 {
+            // Uvs of no area (a triangle seen edge-on by the projection that made them):
+            // Mitsuba falls back to an arbitrary frame there.
+            continue;
+        }
+        let dp_du = ((p1 - p0) * d1.y - (p2 - p0) * d0.y) / det;
+        let t = (dp_du - n * n.dot(dp_du)).normalize();
+        let b = n.cross(t);
+        let wo = sample.wo.as_dvec3();
+        let mut m = texel;
+        if wo.dot(n) * wo.dot(t * m.x + b * m.y + n * m.z) <= 0.0 {
+            m = glam::DVec3::new(-m.x, -m.y, m.z);
+            flipped += 1;
+        }
+        let m = m.normalize();
+        let expected = (t * m.x + b * m.y + n * m.z).normalize();
+        let turned = if sample.smooth.as_dvec3().dot(n) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        let got = sample.geom.ns.as_dvec3() * turned;
+        assert!((got - expected).length() < 1e-5, "{got} vs {expected}");
+        checked += 1;
+    }
+    assert!(checked > 500, "{checked}");
+    assert!(
+        flipped > 20 && flipped * 10 < checked * 9,
+        "{flipped} of {checked} mirrored"
+    );
+}
+
+/// Mitsuba's shadow rays start (1 + max |p|) · 1500 · 2⁻²⁴ off the facet on the light's side
+/// and skip nothing (`offset_p`): every verdict is the brute-force one from that point, light
+/// below the facet's plane is shadowed by the mesh itself, and a surface seen from below its
+/// smooth normal is black (Mitsuba's BSDFs are one-sided), where Cycles shades it.
+#[test]
+fn mitsuba_shadow_rays_leave_on_the_light_s_side_and_its_surfaces_have_one_side() {
+    let asset = MeshAsset::new(icosphere(1));
+    let view = MeshView {
+        orbit: Orbit::default(),
+        geometry_offset: None,
+    };
+    let s = Scene {
+        spp: 1,
+        ..scene(
+            160,
+            Light {
+                azimuth: 80.0,
+                elevation: 10.0,
+            },
+        )
+    };
+    let camera =
+        terminator_core::mesh::camera::Camera::framing(view.orbit, asset.centre, asset.radius);
+    let wi = camera.to_world(s.light.direction());
+    let mitsuba = MeshGeometry::build(&asset, &view, &s, Renderer::Mitsuba);
+    let cycles = MeshGeometry::build(&asset, &view, &s, Renderer::Cycles);
+    let (vm, vc) = (
+        mitsuba.shadows(&asset, &s, &view).visibility,
+        cycles.shadows(&asset, &s, &view).visibility,
+    );
+    let mesh = &*asset.mesh;
+    let (mut below_facet, mut back, mut back_lit_in_cycles) = (0, 0, 0);
+    for (k, sample) in mitsuba.samples.iter().enumerate() {
+        if !sample.hit() || sample.geom.ns.dot(wi) <= 0.0 {
+            continue;
+        }
+        let tri = mesh.triangles[sample.triangle as usize].map(|i| i as usize);
+        let w = sample.weights;
+        let n_file =
+            mesh.normals[tri[0]] * w.x + mesh.normals[tri[1]] * w.y + mesh.normals[tri[2]] * w.z;
+        if n_file.dot(sample.wo) <= 0.0 {
+            assert_eq!(vm[k], 0.0, "sample {k} seen from below its smooth normal");
+            back += 1;
+            back_lit_in_cycles += (vc[k] == 1.0) as u32;
+            continue;
+        }
+        let mag = (1.0 + sample.p.abs().max_element()) * 1500.0 / 16_777_216.0;
+        let side = if sample.facet.dot(wi) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        let origin = sample.p + sample.facet * (mag * side);
+        let want = !occluded_brute_force(mesh, origin, wi, usize::MAX);
+        assert_eq!(vm[k] == 1.0, want, "sample {k}");
+        if sample.facet.dot(wi) < -1e-3 {
+            assert_eq!(vm[k], 0.0, "sample {k}: light below the facet's plane");
+            below_facet += 1;
+        }
+    }
+    assert!(below_facet > 50, "{below_facet} below the facet's plane");
+    assert!(
+        back > 10 && back_lit_in_cycles > 0,
+        "{back} seen from behind, {back_lit_in_cycles} lit in Cycles"
+    );
+}

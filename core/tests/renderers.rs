@@ -82,6 +82,24 @@ fn cycles_f64(t: Technique, ng: DVec3, n: DVec3, wi: DVec3, s: f64) -> f64 {
     }
 }
 
+/// Mitsuba's terms in f64 from the vectors, after `normalmap.cpp` and `normalmap_helpers.h`:
+/// `ng` the unperturbed shading normal (the smooth one), `n` the perturbed one, tan² of a
+/// direction's angle to `ng` from the cross product.
+fn mitsuba_f64(t: Technique, ng: DVec3, n: DVec3, wi: DVec3) -> f64 {
+    if ng.dot(wi) * n.dot(wi) <= 0.0 {
+        return 0.0;
+    }
+    let tan2 = |v: DVec3| ng.cross(v).length_squared() / ng.dot(v).powi(2);
+    match t {
+        Technique::Harsh => 1.0,
+        Technique::Estevez => {
+            let alpha2 = (tan2(n) / 8.0).min(1.0);
+            2.0 / (1.0 + (1.0 + alpha2 * tan2(wi)).sqrt())
+        }
+        _ => unreachable!("not shipped"),
+    }
+}
+
 fn unit(v: [f32; 3]) -> Option<Vec3> {
     Vec3::from_array(v).try_normalize()
 }
@@ -118,6 +136,7 @@ fn check(
             Renderer::MoonRay => moonray_f64(t, a, b, c, 0.14944, 1e-6),
             Renderer::MoonRayScalar => moonray_f64(t, a, b, c, 0.14922, f64::from(f32::EPSILON)),
             Renderer::Cycles => cycles_f64(t, a, b, c, f64::from(p.offset)),
+            Renderer::Mitsuba => mitsuba_f64(t, a, b, c),
             Renderer::Paper => unreachable!(),
         };
         // Cycles' fast_acosf is within 4.5e-5 of acos, which the f64 form uses: an error the
@@ -149,7 +168,7 @@ proptest! {
     ) {
         let (Some(ng), Some(ns), Some(wi)) = (unit(ng), unit(ns), unit(wi)) else { return Ok(()) };
         let p = Params { offset, ..Params::default() };
-        for r in [Renderer::MoonRay, Renderer::MoonRayScalar, Renderer::Cycles] {
+        for r in [Renderer::MoonRay, Renderer::MoonRayScalar, Renderer::Cycles, Renderer::Mitsuba] {
             // Non-unit input gives the same G: the vectors are normalised first.
             check(r, ng * scale, ns, wi * (1.0 / scale), &p)?;
             let d1 = Dots::of(ng * scale, ns, wi).unwrap();
@@ -176,7 +195,7 @@ proptest! {
         let v = Dots::of(ng, ns, wi).unwrap();
         prop_assert!((d.ng_ns - v.ng_ns).abs() < 1e-5 && (d.ng_wi - v.ng_wi).abs() < 1e-5);
         prop_assert!((d.ns_wi - v.ns_wi).abs() < 1e-5 && (d.sin_x - v.sin_x).abs() < 1e-5);
-        for r in [Renderer::MoonRay, Renderer::MoonRayScalar, Renderer::Cycles] {
+        for r in [Renderer::MoonRay, Renderer::MoonRayScalar, Renderer::Cycles, Renderer::Mitsuba] {
             check(r, ng, ns, wi, &Params::default())?;
         }
     }
@@ -232,7 +251,12 @@ fn degenerate_configurations_stay_in_range() {
     ];
     for (ng, ns, wi) in cases {
         let d = Dots::of(ng, ns, wi).unwrap();
-        for r in [Renderer::MoonRay, Renderer::MoonRayScalar, Renderer::Cycles] {
+        for r in [
+            Renderer::MoonRay,
+            Renderer::MoonRayScalar,
+            Renderer::Cycles,
+            Renderer::Mitsuba,
+        ] {
             for &t in r.ships() {
                 let g = r.g(t, d, &p).unwrap();
                 assert!((0.0..=1.0).contains(&g), "{r} {t:?} at {d:?}: {g}");

@@ -499,8 +499,13 @@ fn mesh_controls(
     (maps, meshes): (&mut MapPanel, &mut MeshPanel),
 ) {
     meshes.ui(ui, preview);
-    ui.label(RichText::new(pipeline_caption(renderer)).weak().small())
-        .on_hover_text(renderer.pipeline().describe());
+    let offset = preview.mesh.view().geometry_offset.is_some();
+    ui.label(
+        RichText::new(pipeline_caption(renderer, offset))
+            .weak()
+            .small(),
+    )
+    .on_hover_text(renderer.pipeline().describe());
     ui.label(
         RichText::new("A map here replaces the mesh's own normal texture.")
             .weak()
@@ -521,11 +526,16 @@ fn mesh_controls(
     .on_disabled_hover_text("Only a height (bump) map leans by the bump strength.");
 }
 
-/// What the mesh preview is under `renderer`'s pipeline: "as Blender 4.5 LTS's Cycles renders
-/// it" only where the parity suite has shown it ([`Renderer::render_checked`]).
-pub fn pipeline_caption(renderer: Renderer) -> String {
-    match renderer.render_checked() {
+/// What the mesh preview is under `renderer`'s pipeline, with the geometry offset on or off:
+/// "as Blender 4.5 LTS's Cycles renders it" only where the parity suite has shown it
+/// ([`Renderer::render_checked`]).
+pub fn pipeline_caption(renderer: Renderer, geometry_offset: bool) -> String {
+    match renderer.render_checked(geometry_offset) {
         Some(checked) => format!("The mesh {checked}: pixel for pixel, in the parity suite."),
+        None if renderer == Renderer::Mitsuba => "The mesh under Mitsuba 3 with the tool's \
+             geometry offset, which Mitsuba has not: no renderer's render is checked against \
+             this."
+            .to_owned(),
         None => format!(
             "The mesh under {}: Ng the facet normal, as the framework has it; no renderer's \
              render is checked against this.",

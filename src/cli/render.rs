@@ -12,6 +12,7 @@ use terminator_core::export::mesh::{export_mesh, mesh_format};
 use terminator_core::mesh::offset::DEFAULT_CUTOFF;
 use terminator_core::mesh::render::{MeshAsset, MeshView};
 use terminator_core::mesh::{Mesh, Orbit};
+use terminator_core::renderer::Renderer;
 use terminator_core::{Error, GridSize, Light, Scene, Surface, TechniqueRef};
 
 /// `render`.
@@ -152,6 +153,13 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
     check_used(&user, &techniques.iter().collect::<Vec<_>>())?;
     a.params
         .check_profile(&params, &techniques.iter().collect::<Vec<_>>())?;
+    if params.renderer == Renderer::Mitsuba && a.geometry_offset.is_some() {
+        return Err(Error::OptionNotAllowed {
+            option: "--geometry-offset",
+            allowed: "not with --renderer mitsuba: Mitsuba 3 has no geometry offset (its \
+                      shadow rays start just off the facet, on the light's side)",
+        });
+    }
     let (scene, view) = a.scene()?;
     let start = Instant::now();
     let mut mesh = Mesh::load(&a.mesh)?;

@@ -13,6 +13,8 @@ fn an_export_under_a_renderer_is_that_renderers_term_at_every_cell() {
         ("moonray-scalar", Technique::DreamWorks),
         ("cycles", Technique::Estevez),
         ("moonray", Technique::Chiang),
+        ("mitsuba", Technique::Estevez),
+        ("mitsuba", Technique::Harsh),
     ] {
         let out = dir.path().join(format!("{r}-{}.csv", t.id()));
         run_ok(&[
@@ -324,5 +326,71 @@ fn a_refusal_names_the_renderers_own_modes() {
             "does not ship estevez-smooth",
             "Cycles' own term is estevez here",
         ],
+    );
+}
+
+#[test]
+fn mitsuba_ships_its_two_modes_and_no_geometry_offset() {
+    let o = run(&[
+        "export",
+        "-t",
+        "chiang",
+        "--renderer",
+        "mitsuba",
+        "-o",
+        "x.csv",
+    ]);
+    assert_fails(
+        &o,
+        2,
+        &[
+            "Mitsuba 3 does not ship chiang",
+            "harsh (normalmap or bumpmap, use_shadowing_function = false)",
+            "estevez (normalmap or bumpmap, use_shadowing_function = true",
+        ],
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m.exr");
+    let o = run(&[
+        "render",
+        "--mesh",
+        "assets/icosphere-2.obj",
+        "--renderer",
+        "mitsuba",
+        "-t",
+        "estevez",
+        "--geometry-offset",
+        "--size",
+        "16",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_fails(
+        &o,
+        2,
+        &["--geometry-offset", "Mitsuba 3 has no geometry offset"],
+    );
+    assert!(!out.exists());
+    // Without it the render is written, its pipeline named in the metadata.
+    run_ok(&[
+        "render",
+        "--mesh",
+        "assets/icosphere-2.obj",
+        "--renderer",
+        "mitsuba",
+        "-t",
+        "estevez",
+        "--size",
+        "16",
+        "--spp",
+        "1",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let bytes = std::fs::read(&out).unwrap();
+    let text = String::from_utf8_lossy(&bytes);
+    assert!(
+        text.contains("shadow rays start just off the facet, on the light's side"),
+        "the EXR names Mitsuba's pipeline"
     );
 }

@@ -1,13 +1,15 @@
-"""The parity suite: every scene of `scenes.py` rendered by the tool (`render --renderer cycles`)
-and by Blender's Cycles (`blender_cycles.py`), compared pixel by pixel.
+"""The parity suite: every scene of `scenes.py` rendered by the tool (`render --renderer R`) and
+by the renderer R itself — Blender's Cycles (`blender_cycles.py`) or Mitsuba 3
+(`mitsuba3.py`) — compared pixel by pixel.
 
 Usage: python3 tests/parity/run.py TOOL_BINARY [--size N] [--spp N] [--out DIR] [--only NAME]
-       [--pictures]
+       [--renderer cycles|mitsuba] [--pictures]
 
 For each scene it prints one row: the share of surface pixels, and of terminator-band pixels,
 whose radiance differs by more than 2 % of a fully lit pixel, the least-squares scale that
-takes the tool's image to Cycles', and both renders' times. Then the same for Cycles against
-itself with another seed: the noise floor. It exits 1 if any scene breaks a bound:
+takes the tool's image to the renderer's, and both renders' times. Beside them, the same for
+the renderer against itself with another seed: its noise floor. It exits 1 if any scene
+breaks a bound:
 
 - at most 0.5 % of surface pixels and 2 % of band pixels differ by more than 2 %;
 - the fitted scale lies within 1 ± 0.005.
@@ -40,6 +42,13 @@ MAX_BAND = 0.02
 MAX_SCALE_ERROR = 0.005
 BAND = math.sin(math.radians(15.0))
 ALBEDO = 0.8
+SAMPLES = {"cycles": (1, 1), "mitsuba": (4, 4)}
+"""Each renderer's samples per pixel, the tool's and its own, as multiples of `--spp`. Cycles'
+stratified samples at 64 leave under 1.3 % of pixels 2 % apart between two seeds, and both
+render at the suite's count. Mitsuba's samplers at 64 leave 1.8 to 2.9 % of them apart (the box's
+grazing far edge; its `independent` sampler more), above every bound: its render is taken
+near convergence, at 8 times the count, and the tool's at 4 times, where its own sampling
+error on that edge (0.85 % of pixels at 64) is gone."""
 
 
 def read_exr(path):
@@ -55,7 +64,7 @@ def read_exr(path):
 
 
 def tool_render(tool, glb, scene, out, size, spp):
-    args = [tool, "render", "--mesh", glb, "-t", scene.technique, "--renderer", "cycles",
+    args = [tool, "render", "--mesh", glb, "-t", scene.technique, "--renderer", scene.renderer,
             "--camera", "%g,%g" % scene.camera, "--light", "%g,%g" % scene.light,
             "--size", str(size), "--spp", str(spp), "--out", out]
     if scene.geometry_offset > 0:
@@ -96,6 +105,20 @@ def passes(row):
             and abs(row["scale"] - 1.0) <= MAX_SCALE_ERROR)
 
 
+def _cycles(blender_cycles):
+    """Cycles' render as the suite calls a renderer: (asset, scene, EXR path, size, spp, seed)
+    to (seconds, (radiance R, alpha)), refusing a scene whose map the importer did not wire."""
+
+    def render(asset, scene, out_exr, size, spp, seed=0):
+        seconds, mapped = blender_cycles.render(asset.glb, scene, out_exr, size, spp, seed=seed)
+        if asset.normal_png is not None and not mapped:
+            raise SystemExit("Blender's importer wired no Normal Map node for %s" % scene.name)
+        c = read_exr(out_exr)
+        return seconds, (c["R"], c["A"])
+
+    return render
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("tool")
@@ -103,53 +126,64 @@ def main():
     parser.add_argument("--spp", type=int, default=64)
     parser.add_argument("--out", default=None, help="keep the renders and a JSON report here")
     parser.add_argument("--only", default=None, help="run only scenes whose name has this")
+    parser.add_argument("--renderer", choices=["cycles", "mitsuba"], default=None,
+                        help="run only this renderer's scenes")
     parser.add_argument("--pictures", action="store_true",
-                        help="write tool | Cycles | difference as NN-side-by-side.png")
+                        help="write tool | renderer | difference as NN-side-by-side.png")
     args = parser.parse_args()
-
-    import blender_cycles as cycles  # bpy is imported here, after the tool has started
 
     out = args.out or tempfile.mkdtemp(prefix="parity-")
     os.makedirs(out, exist_ok=True)
-    built = {}
+    chosen = [(k, scene) for k, scene in enumerate(scenes.SCENES)
+              if (not args.only or args.only in scene.name)
+              and (not args.renderer or scene.renderer == args.renderer)]
+    # Each renderer is imported only where a scene needs it, after the tool has started.
+    renderers = {}
+    for name in sorted({scene.renderer for _, scene in chosen}):
+        if name == "cycles":
+            import blender_cycles
+
+            renderers[name] = ("Cycles", _cycles(blender_cycles))
+        else:
+            import mitsuba3
+
+            renderers[name] = ("Mitsuba", mitsuba3.render)
+    assets = {}
     rows, failed = [], []
-    header = ("| scene | surface > 2 % | band > 2 % | scale | Cycles noise (surface / band) "
-              "| tool s | Cycles s |")
+    header = ("| renderer | scene | samples (tool / renderer) | surface > 2 % | band > 2 % | scale "
+              "| renderer's noise (surface / band) | tool s | renderer s |")
     print(header)
-    print("|" + "---|" * 7)
-    for k, scene in enumerate(scenes.SCENES):
-        if args.only and args.only not in scene.name:
-            continue
-        glb = f"{out}/{scene.mesh}.glb"
-        if scene.mesh not in built:
-            scenes.MESHES[scene.mesh](out)
-            built[scene.mesh] = glb
+    print("|" + "---|" * 9)
+    for k, scene in chosen:
+        if scene.mesh not in assets:
+            assets[scene.mesh] = scenes.build(scene.mesh, out)
+        asset = assets[scene.mesh]
+        label, render = renderers[scene.renderer]
         tool_exr = f"{out}/{k:02}-tool.exr"
-        cycles_exr = [f"{out}/{k:02}-cycles-{seed}.exr" for seed in (0, 1)]
-        tool_s = tool_render(args.tool, glb, scene, tool_exr, args.size, args.spp)
-        cycles_s, mapped = cycles.render(glb, scene, cycles_exr[0], args.size, args.spp, seed=0)
-        cycles.render(glb, scene, cycles_exr[1], args.size, args.spp, seed=1)
-        if scene.mesh != "icosphere" and not mapped:
-            raise SystemExit("Blender's importer wired no Normal Map node for %s" % scene.name)
+        theirs_exr = [f"{out}/{k:02}-{scene.renderer}-{seed}.exr" for seed in (0, 1)]
+        tool_spp, their_spp = (args.spp * k for k in SAMPLES[scene.renderer])
+        tool_s = tool_render(args.tool, asset.glb, scene, tool_exr, args.size, tool_spp)
+        their_s, theirs = render(asset, scene, theirs_exr[0], args.size, their_spp, seed=0)
+        _, again = render(asset, scene, theirs_exr[1], args.size, their_spp, seed=1)
         t = read_exr(tool_exr)
-        c = [read_exr(p) for p in cycles_exr]
         ours = (t["R"], t["A"])
         if args.pictures:
             import picture
 
-            picture.side_by_side(f"{out}/{k:02}-side-by-side.png", t["R"], c[0]["R"],
+            picture.side_by_side(f"{out}/{k:02}-side-by-side.png", t["R"], theirs[0],
                                  scale=max(1, 384 // args.size))
-        row = compare(ours, (c[0]["R"], c[0]["A"]), t["framework.ng_wi"])
-        noise = compare((c[1]["R"], c[1]["A"]), (c[0]["R"], c[0]["A"]), t["framework.ng_wi"])
-        row.update(name=scene.name, noise_surface=noise["surface"], noise_band=noise["band"],
-                   tool_seconds=tool_s, cycles_seconds=cycles_s)
+        row = compare(ours, theirs, t["framework.ng_wi"])
+        noise = compare(again, theirs, t["framework.ng_wi"])
+        row.update(name=scene.name, renderer=scene.renderer, tool_spp=tool_spp,
+                   renderer_spp=their_spp, noise_surface=noise["surface"],
+                   noise_band=noise["band"], tool_seconds=tool_s, renderer_seconds=their_s)
         rows.append(row)
         ok = passes(row)
         if not ok:
-            failed.append(scene.name)
-        print("| %s | %.2f %% | %.2f %% | %.4f | %.2f %% / %.2f %% | %.2f | %.2f |%s" % (
-            scene.name, 100 * row["surface"], 100 * row["band"], row["scale"],
-            100 * row["noise_surface"], 100 * row["noise_band"], tool_s, cycles_s,
+            failed.append("%s: %s" % (label, scene.name))
+        print("| %s | %s | %d / %d | %.2f %% | %.2f %% | %.4f | %.2f %% / %.2f %% | %.2f | %.2f |%s" % (
+            label, scene.name, tool_spp, their_spp, 100 * row["surface"], 100 * row["band"], row["scale"],
+            100 * row["noise_surface"], 100 * row["noise_band"], tool_s, their_s,
             "" if ok else "  FAILS"))
         sys.stdout.flush()
     with open(f"{out}/report.json", "w") as f:

@@ -218,8 +218,9 @@ def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8):
 
 @dataclass
 class Scene:
-    """One comparison: a mesh, a technique under a renderer profile, and the Blender settings
-    that are the same render there."""
+    """One comparison: a mesh, a technique under a renderer profile (`renderer`: "cycles" or
+    "mitsuba"), and the settings that are the same render there (`bump_map_correction` is
+    Cycles' Bump Map Correction, or Mitsuba's `use_shadowing_function`)."""
 
     name: str
     mesh: str
@@ -230,19 +231,43 @@ class Scene:
     geometry_offset: float = 0.0
     shading_offset: float = 0.0
     extra: list = field(default_factory=list)
+    renderer: str = "cycles"
+
+
+@dataclass
+class Asset:
+    """A scene's mesh as both renderers take it: the GLB the tool and Blender read, and the
+    same arrays and normal map for Mitsuba, which reads no glTF."""
+
+    glb: str
+    mesh: tuple
+    normal_png: str = None
+    normal_scale: float = 1.0
 
 
 MESHES = {
-    "icosphere": lambda d: write_glb(f"{d}/icosphere.glb", icosphere(2)),
-    "bumpy-sphere": lambda d: write_glb(
-        f"{d}/bumpy-sphere.glb", uv_sphere(24, 12),
-        bumps_normal_map(256, 8, 35.0, seed=7), normal_scale=1.0),
-    "bumpy-sphere-half": lambda d: write_glb(
-        f"{d}/bumpy-sphere-half.glb", uv_sphere(24, 12),
-        bumps_normal_map(256, 8, 35.0, seed=7), normal_scale=0.5),
-    "box": lambda d: write_glb(
-        f"{d}/box.glb", box_on_plane(), bumps_normal_map(128, 1, 25.0, seed=3)),
+    "icosphere": lambda: (icosphere(2), None, 1.0),
+    "bumpy-sphere": lambda: (uv_sphere(24, 12), bumps_normal_map(256, 8, 35.0, seed=7), 1.0),
+    "bumpy-sphere-half": lambda: (
+        uv_sphere(24, 12), bumps_normal_map(256, 8, 35.0, seed=7), 0.5),
+    "box": lambda: (box_on_plane(), bumps_normal_map(128, 1, 25.0, seed=3), 1.0),
 }
+"""Each mesh of the suite, made when asked: (mesh, normal map PNG bytes or None, its scale)."""
+
+
+def build(name, folder):
+    """Writes mesh `name` into `folder` as a GLB (and its normal map as a PNG beside it, for
+    Mitsuba) and returns its `Asset`."""
+    mesh, normal, scale = MESHES[name]()
+    png = None
+    if normal is not None:
+        png = f"{folder}/{name}-normal.png"
+        with open(png, "wb") as f:
+            f.write(normal)
+    glb = f"{folder}/{name}.glb"
+    write_glb(glb, mesh, normal, normal_scale=scale)
+    return Asset(glb, mesh, png, scale)
+
 
 SCENES = [
     Scene("icosphere, geometry offset 0.1", "icosphere", "harsh", False, geometry_offset=0.1),
@@ -259,4 +284,17 @@ SCENES = [
           shading_offset=0.3),
     Scene("box on plane, self-shadowing, correction on", "box", "estevez", True,
           light=(60.0, 35.0), camera=(30.0, 25.0)),
+    # Mitsuba 3: `normalmap` around a `diffuse`, `use_shadowing_function` on for estevez and
+    # off for harsh. Mitsuba has no geometry or shading offset and no map strength.
+    Scene("icosphere", "icosphere", "harsh", False, renderer="mitsuba"),
+    Scene("icosphere, grazing light", "icosphere", "harsh", False, light=(88.0, 5.0),
+          renderer="mitsuba"),
+    Scene("normal map, shadowing function on", "bumpy-sphere", "estevez", True,
+          renderer="mitsuba"),
+    Scene("normal map, shadowing function off", "bumpy-sphere", "harsh", False,
+          renderer="mitsuba"),
+    Scene("normal map, grazing, shadowing on", "bumpy-sphere", "estevez", True,
+          light=(86.0, -10.0), renderer="mitsuba"),
+    Scene("box on plane, self-shadowing, shadowing on", "box", "estevez", True,
+          light=(60.0, 35.0), camera=(30.0, 25.0), renderer="mitsuba"),
 ]

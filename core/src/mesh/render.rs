@@ -231,7 +231,7 @@ impl<'a> Tracer<'a> {
         if ng.dot(smooth) < 0.0 {
             ng = -ng;
         }
-        let mut ns = self.mapped(n, smooth, &tri, w).unwrap_or(smooth);
+        let mut ns = self.mapped(n, smooth, &tri, w, wo).unwrap_or(smooth);
         if ng.dot(wo) < 0.0 {
             (ng, smooth, ns) = (-ng, -smooth, -ns);
         }
@@ -252,15 +252,16 @@ impl<'a> Tracer<'a> {
 
     /// Ns tilted by the map in MikkTSpace's frame, built as the pipeline builds it
     /// ([`TangentFrame`]) from the interpolated normal `n` (unnormalised) and `unit` (it
-    /// normalised): `None` without a map or where the frame degenerates.
-    fn mapped(&self, n: Vec3, unit: Vec3, tri: &[usize; 3], w: Vec3) -> Option<Vec3> {
+    /// normalised), `wo` toward the camera: `None` without a map or where the frame
+    /// degenerates.
+    fn mapped(&self, n: Vec3, unit: Vec3, tri: &[usize; 3], w: Vec3, wo: Vec3) -> Option<Vec3> {
         let map = self.map?;
         let mesh = &*self.asset.mesh;
         let t4 =
             mesh.tangents[tri[0]] * w.x + mesh.tangents[tri[1]] * w.y + mesh.tangents[tri[2]] * w.z;
         let st =
             (mesh.uvs[tri[0]] * w.x + mesh.uvs[tri[1]] * w.y + mesh.uvs[tri[2]] * w.z) * map.tiles;
-        let m = self.pipeline.texel(map.texture.texel(st), map.lean);
+        let mut m = self.pipeline.texel(map.texture.texel(st), map.lean);
         let (t, b, n) = match self.pipeline.frame {
             TangentFrame::Orthonormal => {
                 let t = (t4.truncate() - unit * unit.dot(t4.truncate())).try_normalize()?;
@@ -273,9 +274,19 @@ impl<'a> Tracer<'a> {
             }
             // Cycles' svm_node_normal_map: the interpolated sign multiplies as it is.
             TangentFrame::Interpolated => (t4.truncate(), n.cross(t4.truncate()) * t4.w, n),
+            TangentFrame::FacetUv => {
+                let dp_du = facet_dp_du(mesh, tri);
+                let t = (dp_du - unit * unit.dot(dp_du)).try_normalize()?;
+                (t, unit.cross(t), unit)
+            }
         };
+        // Mitsuba's flip_invalid_normals: a texel facing away from the camera, measured in the
+        // orthonormal frame, is mirrored about the normal.
+        if self.pipeline.flip_invalid && wo.dot(n) * wo.dot(t * m.x + b * m.y + n * m.z) <= 0.0 {
+            m = Vec3::new(-m.x, -m.y, m.z);
+        }
         let m = match self.pipeline.frame {
-            TangentFrame::Orthonormal => m.try_normalize()?,
+            TangentFrame::Orthonormal | TangentFrame::FacetUv => m.try_normalize()?,
             TangentFrame::Interpolated => m,
         };
         (t * m.x + b * m.y + n * m.z).try_normalize()
@@ -292,6 +303,25 @@ impl<'a> Tracer<'a> {
     }
 }
 
+/// The facet's ∂p/∂u from its uvs, as Mitsuba's `compute_surface_interaction` has it; where
+/// the uvs are degenerate (a zero determinant), the first vector of Mitsuba's
+/// `coordinate_system` (Duff et al. 2017) of the facet's normal.
+fn facet_dp_du(mesh: &Mesh, tri: &[usize; 3]) -> Vec3 {
+    let [p0, p1, p2] = tri.map(|i| mesh.positions[i]);
+    let [uv0, uv1, uv2] = tri.map(|i| mesh.uvs[i]);
+    let (dp0, dp1) = (p1 - p0, p2 - p0);
+    let (duv0, duv1) = (uv1 - uv0, uv2 - uv0);
+    let det = duv0.x * duv1.y - duv0.y * duv1.x;
+    if det != 0.0 {
+        return (dp0 * duv1.y - dp1 * duv0.y) / det;
+    }
+    let n = dp0.cross(dp1).normalize_or_zero();
+    let sign = 1f32.copysign(n.z);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    Vec3::new(sign * n.x * n.x * a + 1.0, sign * b, -sign * n.x)
+}
+
 /// What shading needs beside the samples, worked out once per light and technique.
 pub(crate) struct Lighting<'a> {
     asset: &'a MeshAsset,
@@ -303,6 +333,7 @@ pub(crate) struct Lighting<'a> {
     /// E · exposure.
     e: f32,
     cutoff: Option<f32>,
+    pipeline: Pipeline,
 }
 
 impl<'a> Lighting<'a> {
@@ -322,6 +353,7 @@ impl<'a> Lighting<'a> {
             wi: camera.to_world(scene.light.direction()),
             e: PI * 2f32.powf(scene.exposure),
             cutoff: view.geometry_offset,
+            pipeline: params.renderer.pipeline(),
         }
     }
 
@@ -331,37 +363,56 @@ impl<'a> Lighting<'a> {
     }
 
     /// The shadow ray's verdict for one sample: 1 if the light reaches it, 0 if not (and 0
-    /// where the shading normal faces away, which no technique lights). The ray starts at the
-    /// hit point (lifted by the geometry offset where that is on) and skips the triangle it
-    /// starts on, except where the offset lifted it and the light is below the facet's plane:
-    /// Cycles' `shadow_ray_offset` and `shadow_ray_setup`.
+    /// where the shading normal faces away, which no technique lights, and under a one-sided
+    /// pipeline where the camera sees the surface from below its smooth normal). The ray
+    /// leaves the surface as the pipeline's [`Pipeline::shadow`] says; where the geometry offset
+    /// is on, it starts from the lifted point and skips the triangle it starts on except where
+    /// the light is below the facet's plane: Cycles' `shadow_ray_offset` and
+    /// `shadow_ray_setup`.
     pub(crate) fn visibility(&self, s: &MeshSample) -> f32 {
         if !s.hit() || s.geom.ns.dot(self.wi) <= 0.0 {
             return 0.0;
         }
-        let (lift, skip_self) = self.lift(s);
-        let skip = skip_self.then_some(s.triangle);
-        if self.asset.bvh.occluded_except(s.p + lift, self.wi, skip) {
+        if self.pipeline.one_sided && !self.seen_from_front(s) {
+            return 0.0;
+        }
+        let (origin, skip) = match self.lift(s) {
+            Some((lift, skip_self)) => (s.p + lift, skip_self.then_some(s.triangle)),
+            None => self
+                .pipeline
+                .shadow
+                .start(s.p, s.facet, self.wi, s.triangle),
+        };
+        if self.asset.bvh.occluded_except(origin, self.wi, skip) {
             0.0
         } else {
             1.0
         }
     }
 
-    /// The geometry offset's lift for this sample's shadow ray (zero when off), and whether
-    /// the ray skips the triangle it starts on. As Cycles has it, the ramp reads the smooth
-    /// normal's |N·ωi| and the facet's Ng·ωi, Ng turned to the light's side of the smooth
-    /// surface.
-    fn lift(&self, s: &MeshSample) -> (Vec3, bool) {
-        let Some(cutoff) = self.cutoff else {
-            return (Vec3::ZERO, true);
-        };
+    /// Whether the camera sees the sample from above its interpolated vertex normal as the
+    /// file orients it (the samples hold the normals turned to the camera).
+    fn seen_from_front(&self, s: &MeshSample) -> bool {
+        let mesh = &*self.asset.mesh;
+        let tri = mesh.triangles[s.triangle as usize].map(|i| i as usize);
+        let n = mesh.normals[tri[0]] * s.weights.x
+            + mesh.normals[tri[1]] * s.weights.y
+            + mesh.normals[tri[2]] * s.weights.z;
+        n.dot(s.wo) > 0.0
+    }
+
+    /// The geometry offset's lift for this sample's shadow ray, and whether the ray skips the
+    /// triangle it starts on; `None` where the offset is off or lifts nothing. As Cycles has
+    /// it, the ramp reads the smooth normal's |N·ωi| and the facet's Ng·ωi, Ng turned to the
+    /// light's side of the smooth surface.
+    fn lift(&self, s: &MeshSample) -> Option<(Vec3, bool)> {
+        let cutoff = self.cutoff?;
         let n_wi = s.smooth.dot(self.wi);
         let ng = if n_wi < 0.0 { -s.facet } else { s.facet };
         let ng_wi = ng.dot(self.wi);
         let amount = offset::amount(n_wi.abs(), ng_wi, cutoff);
         if amount <= 0.0 {
-            return (Vec3::ZERO, true);
+            return None;
         }
         let mesh = &*self.asset.mesh;
         let tri = mesh.triangles[s.triangle as usize].map(|i| i as usize);
@@ -377,7 +428,7 @@ impl<'a> Lighting<'a> {
         };
         let v = tri.map(|i| mesh.positions[i]);
         let n = tri.map(|i| mesh.normals[i] * side);
-        (offset::lift(v, n, s.weights, ng) * amount, ng_wi > 0.0)
+        Some((offset::lift(v, n, s.weights, ng) * amount, ng_wi > 0.0))
     }
 
     /// Works through `samples` a block at a time, handing `visit` each block's samples, their
@@ -487,10 +538,14 @@ impl MeshGeometry {
         }
     }
 
-    /// Casts every sample's shadow ray toward the scene's light with `view`'s offset.
+    /// Casts every sample's shadow ray toward the scene's light with `view`'s offset, leaving
+    /// the surface as the geometry's profile does ([`Pipeline::shadow`]).
     pub fn shadows(&self, asset: &MeshAsset, scene: &Scene, view: &MeshView) -> Shadows {
         let t = TechniqueRef::from(crate::Technique::None);
-        let params = Params::default();
+        let params = Params {
+            renderer: self.renderer,
+            ..Params::default()
+        };
         let lighting = Lighting::new(asset, &t, &params, scene, view);
         let visibility = self
             .samples

@@ -8,12 +8,13 @@
 //! renderer dumped).
 
 pub mod cycles;
+pub mod mitsuba;
 pub mod moonray;
 pub mod pipeline;
 
 pub use crate::dots::Dots;
 pub use crate::profile::Renderer;
-pub use pipeline::{MapDecode, MapStrength, Pipeline, ReferenceNormal, TangentFrame};
+pub use pipeline::{MapDecode, MapStrength, Pipeline, ReferenceNormal, ShadowStart, TangentFrame};
 
 use crate::ir::Body;
 use crate::params::Params;
@@ -39,6 +40,7 @@ impl Renderer {
                 Technique::Chiang,
                 Technique::ShadingOffset,
             ],
+            Renderer::Mitsuba => &[Technique::Harsh, Technique::Estevez],
         }
     }
 
@@ -97,6 +99,10 @@ impl Renderer {
             (Renderer::Cycles, T::ShadingOffset) => {
                 "Shadow Terminator Shading Offset, Bump Map Correction off"
             }
+            (Renderer::Mitsuba, T::Harsh) => "normalmap or bumpmap, use_shadowing_function = false",
+            (Renderer::Mitsuba, T::Estevez) => {
+                "normalmap or bumpmap, use_shadowing_function = true (the default)"
+            }
             _ => return None,
         })
     }
@@ -117,8 +123,15 @@ impl Renderer {
             })
             .collect();
         let mut ships = ids.join(", ");
-        if self == Renderer::Cycles && t == Technique::EstevezSmooth {
-            ships += "; Cycles' own term is estevez here, its Ng being the smooth normal";
+        let own = match self {
+            Renderer::Cycles => Some("Cycles'"),
+            Renderer::Mitsuba => Some("Mitsuba's"),
+            _ => None,
+        };
+        if let Some(own) = own
+            && t == Technique::EstevezSmooth
+        {
+            ships += &format!("; {own} own term is estevez here, its Ng being the smooth normal");
         }
         Err(Error::NotShipped {
             technique: t.id(),
@@ -144,6 +157,13 @@ impl Renderer {
                     _ => None,
                 };
             }
+            Renderer::Mitsuba => {
+                return match t {
+                    T::Harsh => Some(mitsuba::uncorrected(d)),
+                    T::Estevez => Some(mitsuba::shadow_terminator(d)),
+                    _ => None,
+                };
+            }
         };
         match t {
             T::None => Some(1.0),
@@ -165,6 +185,7 @@ impl Renderer {
             Renderer::MoonRay => moonray::body(t, moonray::ISPC),
             Renderer::MoonRayScalar => moonray::body(t, moonray::SCALAR),
             Renderer::Cycles => cycles::body(t, p.offset),
+            Renderer::Mitsuba => mitsuba::body(t),
         }
     }
 
@@ -249,6 +270,20 @@ impl Renderer {
                             .to_owned(),
                     );
                 }
+            }
+            Renderer::Mitsuba => {
+                notes.push(format!("Mirrors {} (v3.9.1): {calls}.", self.source()));
+                notes.push(
+                    "Mitsuba's names: ng = the unperturbed shading frame's n (the smooth \
+                     interpolated normal), ns = the perturbed frame's n, wi = wo (the light)."
+                        .to_owned(),
+                );
+                notes.push(
+                    "The mask cos_theta(wo) * cos_theta(perturbed_wo) > 0 applies to every \
+                     nested BSDF; eval_shadow_terminator multiplies it only with \
+                     use_shadowing_function."
+                        .to_owned(),
+                );
             }
         }
         notes

@@ -7,10 +7,16 @@
 //!   cut tests: the facet's geometric normal (the framework's definition) or the smooth
 //!   interpolated normal before any map (Cycles' `sd->N`);
 //! - **how a shadow ray leaves its surface**: from the hit point, skipping the triangle it
-//!   starts on (Cycles' `ray->self.prim`);
+//!   starts on (Cycles' `ray->self.prim`), or lifted off the facet's plane to the light's side
+//!   and skipping nothing (Mitsuba's `offset_p`);
 //! - **the tangent frame** a normal map's texel is turned into the world with: orthonormal
-//!   (T made perpendicular to the unit normal, B = N × T), or the interpolated vectors as they
-//!   are (Cycles: unnormalised normal and tangent, B = sign · (n × t));
+//!   (T made perpendicular to the unit normal, B = N × T), the interpolated vectors as they
+//!   are (Cycles: unnormalised normal and tangent, B = sign · (n × t)), or the facet's ∂p/∂u
+//!   made perpendicular to the unit normal with B = N × T whatever the uvs' handedness
+//!   (Mitsuba's `initialize_sh_frame`);
+//! - **which side a surface is seen from**: both (the tool and Cycles turn the normals to the
+//!   camera) or the smooth normal's alone (Mitsuba's one-sided BSDFs), and whether a texel
+//!   facing away from the camera is mirrored to face it (Mitsuba's `flip_invalid_normals`);
 //! - **the map's strength**: glTF's (s·X, s·Y, Z), or Cycles' (s·X, s·Y, mix(1, Z, s));
 //! - **the map's decoding**: glTF 2.0's 2c − 1 (every renderer here), or the symmetric
 //!   (c − 128)/127 as an option ([`MapDecode`]).
@@ -19,7 +25,12 @@
 //! backfacing flip), `kernel/closure/bsdf.h` (`bump_shadowing_term` on `sd->N`),
 //! `kernel/svm/tex_coord.h` (`svm_node_normal_map`), `kernel/light/sample.h`
 //! (`shadow_ray_offset`, `shadow_ray_setup`), checked against Blender 4.5 LTS's Cycles by the
-//! parity suite (`tests/parity/`). MoonRay's G is transcribed from its source, but its
+//! parity suite (`tests/parity/`). Mitsuba 3 at v3.9.1 — `src/bsdfs/normalmap.cpp` (`frame`,
+//! the mask, `flip_invalid_normals`), `src/render/mesh.cpp` (`compute_surface_interaction`:
+//! `dp_du`, the interpolated `sh_frame.n`), `include/mitsuba/render/interaction.h`
+//! (`initialize_sh_frame`, `offset_p`), `include/mitsuba/core/math.h` (`RayEpsilon`),
+//! `src/bsdfs/diffuse.cpp` (one-sided), checked against Mitsuba 3.9.1 by the same suite.
+//! MoonRay's G is transcribed from its source, but its
 //! pipeline around G is not modelled: under its profiles a mesh follows the paper's
 //! conventions, and no render of MoonRay's checks them.
 
@@ -46,6 +57,46 @@ pub enum TangentFrame {
     /// Cycles' `svm_node_normal_map`: the interpolated normal n and tangent t unnormalised, the
     /// interpolated sign w, B = w · (n × t), N = normalize(X·t + Y·B + Z·n).
     Interpolated,
+    /// Mitsuba's `initialize_sh_frame`: T the facet's ∂p/∂u (from its uvs; where they are
+    /// degenerate, the first vector of `coordinate_system` of the facet normal) made
+    /// perpendicular to the unit interpolated normal N and normalised, B = N × T (no sign),
+    /// and the texel normalised before it is turned.
+    FacetUv,
+}
+
+/// How a shadow ray leaves the surface it starts on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ShadowStart {
+    /// From the hit point, skipping the triangle it starts on (Cycles' `ray->self.prim`).
+    SkipOwnTriangle,
+    /// Lifted off the facet's plane to the light's side by (1 + max |p|) · `RayEpsilon`
+    /// ([`ShadowStart::RAY_EPSILON`]), skipping nothing: Mitsuba's `Interaction::offset_p`.
+    /// Light below the facet's plane starts the ray inside the mesh, which shadows it.
+    LightSide,
+}
+
+impl ShadowStart {
+    /// Mitsuba's `math::RayEpsilon<float>`: 1500 · 2⁻²⁴.
+    pub const RAY_EPSILON: f32 = 1500.0 / 16_777_216.0;
+
+    /// Where a shadow ray toward unit `wi` starts from hit point `p` on a facet of normal `ng`
+    /// (either orientation), and the triangle it skips (`own`, or none).
+    pub fn start(
+        self,
+        p: glam::Vec3,
+        ng: glam::Vec3,
+        wi: glam::Vec3,
+        own: u32,
+    ) -> (glam::Vec3, Option<u32>) {
+        match self {
+            ShadowStart::SkipOwnTriangle => (p, Some(own)),
+            ShadowStart::LightSide => {
+                let mag = (1.0 + p.abs().max_element()) * Self::RAY_EPSILON;
+                let mag = if ng.dot(wi) < 0.0 { -mag } else { mag };
+                (p + ng * mag, None)
+            }
+        }
+    }
 }
 
 /// How a map's strength s (glTF's `normalTexture.scale`) scales its texel (X, Y, Z).
@@ -152,8 +203,16 @@ pub struct Pipeline {
     /// How a map's strength scales its texel.
     pub strength: MapStrength,
     /// Whether Z is held at 1/64 or more, so that a map never turns Ns below the surface
-    /// (the tool's own guard; Cycles has none).
+    /// (the tool's own guard; Cycles and Mitsuba have none).
     pub z_floor: bool,
+    /// How a shadow ray leaves its surface.
+    pub shadow: ShadowStart,
+    /// Whether a surface seen from below its smooth normal is black (a one-sided BSDF) rather
+    /// than shaded with every normal turned to the camera.
+    pub one_sided: bool,
+    /// Whether a texel facing away from the camera is mirrored, (X, Y, Z) → (−X, −Y, Z), as
+    /// Mitsuba's `flip_invalid_normals` (on by default) does.
+    pub flip_invalid: bool,
 }
 
 impl Pipeline {
@@ -164,6 +223,9 @@ impl Pipeline {
         frame: TangentFrame::Orthonormal,
         strength: MapStrength::Gltf,
         z_floor: true,
+        shadow: ShadowStart::SkipOwnTriangle,
+        one_sided: false,
+        flip_invalid: false,
     };
 
     /// Blender Cycles' (see the module's sources).
@@ -172,6 +234,21 @@ impl Pipeline {
         frame: TangentFrame::Interpolated,
         strength: MapStrength::Cycles,
         z_floor: false,
+        shadow: ShadowStart::SkipOwnTriangle,
+        one_sided: false,
+        flip_invalid: false,
+    };
+
+    /// Mitsuba 3's `normalmap` over a triangle mesh (see the module's sources). Mitsuba's
+    /// `normalmap` has no strength; a glTF scale other than 1 is applied as glTF has it.
+    pub const MITSUBA: Pipeline = Pipeline {
+        reference: ReferenceNormal::Smooth,
+        frame: TangentFrame::FacetUv,
+        strength: MapStrength::Gltf,
+        z_floor: false,
+        shadow: ShadowStart::LightSide,
+        one_sided: true,
+        flip_invalid: true,
     };
 
     /// The conventions in words, one clause each, for tooltips, captions and metadata.
@@ -185,15 +262,28 @@ impl Pipeline {
             TangentFrame::Interpolated => {
                 "maps turn through the interpolated normal and tangent, unnormalised"
             }
+            TangentFrame::FacetUv => {
+                "maps turn through the facet's dp/du made perpendicular to the normal, B = N × T"
+            }
         };
         let strength = match self.strength {
             MapStrength::Gltf => "strength scales X and Y",
             MapStrength::Cycles => "strength scales X and Y and mixes Z toward 1",
         };
-        format!(
-            "{reference}; {frame}; {strength}; shadow rays leave the hit point skipping its own \
-             triangle"
-        )
+        let shadow = match self.shadow {
+            ShadowStart::SkipOwnTriangle => {
+                "shadow rays leave the hit point skipping its own triangle"
+            }
+            ShadowStart::LightSide => "shadow rays start just off the facet, on the light's side",
+        };
+        let mut text = format!("{reference}; {frame}; {strength}; {shadow}");
+        if self.one_sided {
+            text += "; seen from below the smooth normal, a surface is black";
+        }
+        if self.flip_invalid {
+            text += "; a texel facing away from the camera is mirrored to face it";
+        }
+        text
     }
 
     /// The smallest Z a texel keeps where [`Self::z_floor`] holds.
@@ -217,16 +307,21 @@ impl Renderer {
         match self {
             Renderer::Paper | Renderer::MoonRay | Renderer::MoonRayScalar => Pipeline::PAPER,
             Renderer::Cycles => Pipeline::CYCLES,
+            Renderer::Mitsuba => Pipeline::MITSUBA,
         }
     }
 
     /// Whether the parity suite (`tests/parity/`) has shown that a mesh rendered under this
-    /// profile is what the renderer itself renders: the window's caption says "as Cycles 4.5
-    /// renders it" only then.
-    pub fn render_checked(self) -> Option<&'static str> {
+    /// profile, with the geometry offset on or off, is what the renderer itself renders: the
+    /// window's caption says "as Cycles 4.5 renders it" only then. Mitsuba has no geometry
+    /// offset, so a render with it on is not Mitsuba's.
+    pub fn render_checked(self, geometry_offset: bool) -> Option<&'static str> {
         match self {
             Renderer::Cycles => Some("as Blender 4.5 LTS's Cycles renders it"),
-            Renderer::Paper | Renderer::MoonRay | Renderer::MoonRayScalar => None,
+            Renderer::Mitsuba if !geometry_offset => Some("as Mitsuba 3.9 renders it"),
+            Renderer::Mitsuba | Renderer::Paper | Renderer::MoonRay | Renderer::MoonRayScalar => {
+                None
+            }
         }
     }
 }
@@ -309,7 +404,32 @@ mod tests {
             ReferenceNormal::Smooth
         );
         assert_eq!(Renderer::Paper.pipeline().reference, ReferenceNormal::Facet);
-        assert!(Renderer::Cycles.render_checked().is_some());
-        assert!(Renderer::MoonRay.render_checked().is_none());
+        assert!(Renderer::Cycles.render_checked(true).is_some());
+        assert!(Renderer::MoonRay.render_checked(false).is_none());
+        assert!(Renderer::Mitsuba.render_checked(false).is_some());
+        assert!(Renderer::Mitsuba.render_checked(true).is_none());
+        assert_eq!(
+            Renderer::Mitsuba.pipeline().reference,
+            ReferenceNormal::Smooth
+        );
+    }
+
+    #[test]
+    fn mitsuba_s_shadow_ray_starts_on_the_light_s_side_of_the_facet() {
+        // RayEpsilon = 1500 · 2⁻²⁴ = 8.9407e-5; at p with max |p| = 1 the lift is twice it.
+        assert!((ShadowStart::RAY_EPSILON - 8.940_697e-5).abs() < 1e-10);
+        let (p, ng) = (Vec3::new(0.0, 1.0, 0.0), Vec3::Y);
+        let (above, skip) = ShadowStart::LightSide.start(p, ng, Vec3::new(0.6, 0.8, 0.0), 7);
+        assert_eq!(skip, None);
+        assert!((above.y - (1.0 + 2.0 * ShadowStart::RAY_EPSILON)).abs() < 1e-7);
+        // Light below the facet's plane: the ray starts below it, whichever way Ng points.
+        for n in [ng, -ng] {
+            let (below, _) = ShadowStart::LightSide.start(p, n, Vec3::new(0.8, -0.6, 0.0), 7);
+            assert!(below.y < 1.0, "{below}");
+        }
+        assert_eq!(
+            ShadowStart::SkipOwnTriangle.start(p, ng, Vec3::X, 7),
+            (p, Some(7))
+        );
     }
 }

@@ -1,18 +1,21 @@
 //! The user's mesh, rendered as the sphere is: a pinhole camera on an [`Orbit`], one
 //! directional light given in camera space, and per sample
 //!   L = E · exposure · (ρ/π + f_GGX) · max(Ns·ωi, 0) · G(Ng, Ns, ωi) · V
-//! where Ns is the interpolated vertex normal (tilted by a normal map through MikkTSpace's
-//! tangent frame where there is one), Ng the reference normal the renderer profile's
-//! [`Pipeline`] names (the facet normal of the triangle hit for the paper, the smooth
-//! interpolated normal for Cycles), and V the shadow ray's verdict.
+//! where Ns is the interpolated vertex normal (tilted by a normal map through the tangent
+//! frame the profile builds: MikkTSpace's, or Mitsuba's from the facet's ∂p/∂u), Ng the
+//! reference normal the renderer profile's [`Pipeline`] names (the facet normal of the
+//! triangle hit for the paper, the smooth interpolated normal for Cycles and Mitsuba), and V
+//! the shadow ray's verdict.
 //!
-//! Shadow rays are cast as Cycles casts them (`shadow_ray_offset`, `shadow_ray_setup` in its
-//! `kernel/light/sample.h`): from the hit point itself toward the light, skipping the triangle
-//! they start on. A ray leaving a facet whose plane faces away from the light enters the mesh
-//! and meets its far side, so a low-poly mesh with smooth normals shows the faceted terminator
-//! without any explicit cut; the geometry offset ([`super::offset`]) lifts the origin toward the
-//! smooth surface to remove it, and skips the starting triangle only where the light is above
-//! the facet's plane. The techniques' G multiplies on top, as in a renderer.
+//! Shadow rays leave the surface as the profile's renderer casts them: as Cycles does
+//! (`shadow_ray_offset`, `shadow_ray_setup` in its `kernel/light/sample.h`), from the hit
+//! point itself toward the light, skipping the triangle they start on; or as Mitsuba does
+//! (`offset_p`), from just off the facet on the light's side. A ray leaving a facet whose plane
+//! faces away from the light enters the mesh and meets its far side, so a low-poly mesh with
+//! smooth normals shows the faceted terminator without any explicit cut; the geometry offset
+//! ([`super::offset`]) lifts the origin toward the smooth surface to remove it, and skips the
+//! starting triangle only where the light is above the facet's plane. The techniques' G
+//! multiplies on top, as in a renderer.
 //!
 //! [`MeshGeometry`] caches the camera's hits (what does not depend on the light), so a change
 //! of light re-casts shadow rays and re-shades only: the window's path, `size² · spp` samples

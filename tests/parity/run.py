@@ -44,11 +44,11 @@ BAND = math.sin(math.radians(15.0))
 ALBEDO = 0.8
 SAMPLES = {"cycles": (1, 1), "mitsuba": (4, 4)}
 """Each renderer's samples per pixel, the tool's and its own, as multiples of `--spp`. Cycles'
-stratified samples at 64 leave under 1.3 % of pixels 2 % apart between two seeds, and both
-render at the suite's count. Mitsuba's samplers at 64 leave 1.8 to 2.9 % of them apart (the box's
-grazing far edge; its `independent` sampler more), above every bound: its render is taken
-near convergence, at 8 times the count, and the tool's at 4 times, where its own sampling
-error on that edge (0.85 % of pixels at 64) is gone."""
+stratified samples at 64 leave under 1.3 % of band pixels 2 % apart between two seeds, and both
+render at the suite's count. At 64, two seeds of Mitsuba leave 1.8 to 3.4 % of the box's pixels
+apart with its stratified samplers (14.5 % with `independent`), above the bound, and the tool's
+own sampling error on the box's grazing far edge is 0.85 % of pixels against a converged render:
+both render at 4 times the count, where neither is left."""
 
 
 def read_exr(path):

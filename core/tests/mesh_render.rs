@@ -420,22 +420,7 @@ fn a_normal_map_tilts_ns_along_the_tangent_frame() {
 /// frame. Checked against both formulas worked out here in f64 from the mesh's own arrays.
 #[test]
 fn each_profile_reads_its_own_reference_normal_and_frame() {
-    let mut mesh = icosphere(1);
-    // Texture coordinates from the position, so MikkTSpace has something to work with, and a
-    // map that leans every texel.
-    mesh.uvs = mesh
-        .positions
-        .iter()
-        .map(|p| Vec2::new(p.x * 0.5 + 0.5, p.y * 0.5 + 0.5))
-        .collect();
-    assert!(terminator_core::mesh::tangents::generate(&mut mesh));
-    let img = image::RgbImage::from_pixel(4, 4, image::Rgb([190, 90, 210]));
-    let map = NormalMap::from_image(img.into(), MapKind::Normal(YConvention::Gl), "m".into());
-    mesh.normal_texture = Some(MeshTexture {
-        texture: Arc::new(map),
-        scale: 1.0,
-    });
-    let asset = MeshAsset::new(mesh);
+    let asset = mapped_icosphere([190, 90, 210]);
     let view = MeshView {
         orbit: Orbit::default(),
         geometry_offset: None,
@@ -542,7 +527,8 @@ fn cycles_cuts_light_at_the_smooth_horizon_and_the_paper_at_the_facets() {
     assert_eq!(lit[1].0, lit[1].1, "Cycles: lit above the smooth horizon");
 }
 
-/// An icosphere with uvs from its position and a 4 × 4 map of one leaning texel.
+/// An icosphere with uvs from its position, so MikkTSpace has something to work with, and a
+/// 4 × 4 map of one texel that leans every Ns.
 fn mapped_icosphere(texel: [u8; 3]) -> MeshAsset {
     let mut mesh = icosphere(1);
     mesh.uvs = mesh

@@ -351,42 +351,32 @@ fn mitsuba_ships_its_two_modes_and_no_geometry_offset() {
     );
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("m.exr");
-    let o = run(&[
-        "render",
-        "--mesh",
-        "assets/icosphere-2.obj",
-        "--renderer",
-        "mitsuba",
-        "-t",
-        "estevez",
-        "--geometry-offset",
-        "--size",
-        "16",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
+    let render = |extra: &[&str]| {
+        let mut args = vec![
+            "render",
+            "--mesh",
+            "assets/icosphere-2.obj",
+            "--renderer",
+            "mitsuba",
+            "-t",
+            "estevez",
+            "--size",
+            "16",
+            "-o",
+            out.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        run(&args)
+    };
     assert_fails(
-        &o,
+        &render(&["--geometry-offset"]),
         2,
         &["--geometry-offset", "Mitsuba 3 has no geometry offset"],
     );
     assert!(!out.exists());
     // Without it the render is written, its pipeline named in the metadata.
-    run_ok(&[
-        "render",
-        "--mesh",
-        "assets/icosphere-2.obj",
-        "--renderer",
-        "mitsuba",
-        "-t",
-        "estevez",
-        "--size",
-        "16",
-        "--spp",
-        "1",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
+    let o = render(&["--spp", "1"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let bytes = std::fs::read(&out).unwrap();
     let text = String::from_utf8_lossy(&bytes);
     assert!(

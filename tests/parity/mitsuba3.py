@@ -1,17 +1,17 @@
 """Renders a parity scene with Mitsuba 3 (the `mitsuba` package, its `scalar_rgb` variant on
 the CPU), as a user of it would set it up: the mesh as a PLY of the same vertices, normals,
-uvs and triangles as the GLB, a `diffuse` of the same albedo wrapped in a `normalmap` of the
-same PNG (`raw`, bilinear, repeating) with `use_shadowing_function` on or off, a
-`directional` emitter, a `perspective` camera, a box pixel filter, direct light only.
+uvs and triangles as the GLB (`scenes.write_ply`), a `diffuse` of the same albedo wrapped in
+a `normalmap` of the same PNG (`raw`, bilinear, repeating) with `use_shadowing_function` on
+or off, a `directional` emitter, a `perspective` camera, a box pixel filter, direct light
+only.
 
-Mitsuba reads no glTF, so the scene is built from `scenes.Asset`'s arrays; glTF's uvs (t down
-the image) are what Mitsuba's bitmap reads (v = 0 is the image's first row). The camera and
-the light are placed as the tool places them (`placement.py`), in glTF's y-up frame, which is
-also Mitsuba's.
+Mitsuba reads no glTF, so the scene is built from `scenes.Asset`'s PLY and PNG; glTF's uvs
+(t down the image) are what Mitsuba's bitmap reads (v = 0 is the image's first row). The
+camera and the light are placed as the tool places them (`placement.py`), in glTF's y-up
+frame, which is also Mitsuba's.
 """
 
 import math
-import struct
 import time
 
 import numpy as np
@@ -30,25 +30,7 @@ def _mitsuba():
     return mi
 
 
-def write_ply(path, mesh):
-    """The mesh (positions, normals, uvs or None, triangles) as a binary PLY that Mitsuba's
-    `ply` plugin reads as it is (no flip of the uvs, the normals kept)."""
-    pos, nrm, uvs, tris = mesh
-    props = ["x", "y", "z", "nx", "ny", "nz"] + (["u", "v"] if uvs is not None else [])
-    header = ["ply", "format binary_little_endian 1.0", f"element vertex {len(pos)}"]
-    header += [f"property float {p}" for p in props]
-    header += [f"element face {len(tris)}", "property list uchar int vertex_indices",
-               "end_header"]
-    with open(path, "wb") as f:
-        f.write(("\n".join(header) + "\n").encode("ascii"))
-        for k in range(len(pos)):
-            values = list(pos[k]) + list(nrm[k]) + (list(uvs[k]) if uvs is not None else [])
-            f.write(struct.pack("<%df" % len(values), *values))
-        for t in tris:
-            f.write(struct.pack("<B3i", 3, *t))
-
-
-def scene_dict(asset, scene, ply, size, spp, albedo=0.8, exposure=0.0):
+def scene_dict(asset, scene, size, spp, albedo=0.8, exposure=0.0):
     """The Mitsuba scene of `scene` (a `scenes.Scene`) over `asset` (a `scenes.Asset`)."""
     mi = _mitsuba()
     T = mi.ScalarTransform4f
@@ -83,7 +65,7 @@ def scene_dict(asset, scene, ply, size, spp, albedo=0.8, exposure=0.0):
         # The tool's irradiance E = π · 2^exposure, so radiance = albedo · 2^exposure · cos.
         "sun": {"type": "directional", "direction": list(-wi),
                 "irradiance": {"type": "rgb", "value": [math.pi * 2.0**exposure] * 3}},
-        "surface": {"type": "ply", "filename": ply, "face_normals": False, "bsdf": bsdf},
+        "surface": {"type": "ply", "filename": asset.ply, "face_normals": False, "bsdf": bsdf},
     }
 
 
@@ -91,9 +73,7 @@ def render(asset, scene, out_exr, size, spp, seed=0):
     """Renders `scene` over `asset` into `out_exr`; returns the seconds the render took (the
     scene's loading excluded) and the image as (radiance R, alpha) arrays, row 0 on top."""
     mi = _mitsuba()
-    ply = asset.glb[: -len(".glb")] + ".ply"
-    write_ply(ply, asset.mesh)
-    loaded = mi.load_dict(scene_dict(asset, scene, ply, size, spp))
+    loaded = mi.load_dict(scene_dict(asset, scene, size, spp))
     start = time.perf_counter()
     image = mi.render(loaded, spp=spp, seed=seed)
     seconds = time.perf_counter() - start

@@ -234,12 +234,31 @@ class Scene:
     renderer: str = "cycles"
 
 
+def write_ply(path, mesh):
+    """The mesh (positions, normals, uvs or None, triangles) as a binary PLY that Mitsuba's
+    `ply` plugin reads as it is (no flip of the uvs, the normals kept)."""
+    pos, nrm, uvs, tris = mesh
+    props = ["x", "y", "z", "nx", "ny", "nz"] + (["u", "v"] if uvs is not None else [])
+    header = ["ply", "format binary_little_endian 1.0", f"element vertex {len(pos)}"]
+    header += [f"property float {p}" for p in props]
+    header += [f"element face {len(tris)}", "property list uchar int vertex_indices",
+               "end_header"]
+    with open(path, "wb") as f:
+        f.write(("\n".join(header) + "\n").encode("ascii"))
+        for k in range(len(pos)):
+            values = list(pos[k]) + list(nrm[k]) + (list(uvs[k]) if uvs is not None else [])
+            f.write(struct.pack("<%df" % len(values), *values))
+        for t in tris:
+            f.write(struct.pack("<B3i", 3, *t))
+
+
 @dataclass
 class Asset:
-    """A scene's mesh as both renderers take it: the GLB the tool and Blender read, and the
-    same arrays and normal map for Mitsuba, which reads no glTF."""
+    """A scene's mesh as every renderer takes it: the GLB the tool and Blender read, and for
+    Mitsuba, which reads no glTF, the same arrays as a PLY and the normal map as a PNG."""
 
     glb: str
+    ply: str
     mesh: tuple
     normal_png: str = None
     normal_scale: float = 1.0
@@ -256,8 +275,8 @@ MESHES = {
 
 
 def build(name, folder):
-    """Writes mesh `name` into `folder` as a GLB (and its normal map as a PNG beside it, for
-    Mitsuba) and returns its `Asset`."""
+    """Writes mesh `name` into `folder` as a GLB, and for Mitsuba as a PLY with its normal map
+    as a PNG beside it, and returns its `Asset`."""
     mesh, normal, scale = MESHES[name]()
     png = None
     if normal is not None:
@@ -266,7 +285,9 @@ def build(name, folder):
             f.write(normal)
     glb = f"{folder}/{name}.glb"
     write_glb(glb, mesh, normal, normal_scale=scale)
-    return Asset(glb, mesh, png, scale)
+    ply = f"{folder}/{name}.ply"
+    write_ply(ply, mesh)
+    return Asset(glb, ply, mesh, png, scale)
 
 
 SCENES = [

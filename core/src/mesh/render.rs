@@ -219,11 +219,10 @@ impl<'a> Tracer<'a> {
         let mesh = &*self.asset.mesh;
         let tri = mesh.triangles[hit.triangle as usize].map(|i| i as usize);
         let w = hit.weights;
-        let blend3 = |a: &[Vec3]| a[tri[0]] * w.x + a[tri[1]] * w.y + a[tri[2]] * w.z;
-        let p = blend3(&mesh.positions);
+        let p = blend(&mesh.positions, &tri, w);
         let wo = -dir;
         let mut ng = mesh.facet_normal(hit.triangle as usize);
-        let n = blend3(&mesh.normals);
+        let n = blend(&mesh.normals, &tri, w);
         let Some(mut smooth) = n.try_normalize() else {
             return MeshSample::MISS;
         };
@@ -260,10 +259,8 @@ impl<'a> Tracer<'a> {
     fn mapped(&self, n: Vec3, unit: Vec3, tri: &[usize; 3], w: Vec3, wo: Vec3) -> Option<Vec3> {
         let map = self.map?;
         let mesh = &*self.asset.mesh;
-        let t4 =
-            mesh.tangents[tri[0]] * w.x + mesh.tangents[tri[1]] * w.y + mesh.tangents[tri[2]] * w.z;
-        let st =
-            (mesh.uvs[tri[0]] * w.x + mesh.uvs[tri[1]] * w.y + mesh.uvs[tri[2]] * w.z) * map.tiles;
+        let t4 = blend(&mesh.tangents, tri, w);
+        let st = blend(&mesh.uvs, tri, w) * map.tiles;
         let mut m = self.pipeline.texel(map.texture.texel(st), map.lean);
         let (t, b, n) = match self.pipeline.frame {
             TangentFrame::Orthonormal => {
@@ -304,6 +301,14 @@ impl<'a> Tracer<'a> {
             }
         }
     }
+}
+
+/// A per-vertex attribute of triangle `tri` at barycentric weights `w`.
+fn blend<T>(a: &[T], tri: &[usize; 3], w: Vec3) -> T
+where
+    T: Copy + std::ops::Mul<f32, Output = T> + std::ops::Add<Output = T>,
+{
+    a[tri[0]] * w.x + a[tri[1]] * w.y + a[tri[2]] * w.z
 }
 
 /// The facet's ∂p/∂u from its uvs, as Mitsuba's `compute_surface_interaction` has it; where
@@ -398,10 +403,7 @@ impl<'a> Lighting<'a> {
     fn seen_from_front(&self, s: &MeshSample) -> bool {
         let mesh = &*self.asset.mesh;
         let tri = mesh.triangles[s.triangle as usize].map(|i| i as usize);
-        let n = mesh.normals[tri[0]] * s.weights.x
-            + mesh.normals[tri[1]] * s.weights.y
-            + mesh.normals[tri[2]] * s.weights.z;
-        n.dot(s.wo) > 0.0
+        blend(&mesh.normals, &tri, s.weights).dot(s.wo) > 0.0
     }
 
     /// The geometry offset's lift for this sample's shadow ray, and whether the ray skips the

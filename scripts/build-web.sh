@@ -30,7 +30,9 @@ have=$(wasm-bindgen --version 2>/dev/null | awk '{ print $2 }' || true)
 if [ "$have" != "$want" ]; then
     echo "build-web: installing wasm-bindgen-cli $want (found: ${have:-none})" >&2
     # Not --locked: the CLI's own lock file names crate versions a registry mirror may lack.
-    cargo install wasm-bindgen-cli --version "$want"
+    # Built as a tool, never linted: a clippy-driver wrapper set for this build (CI sets one)
+    # is not handed to it.
+    env -u RUSTC_WORKSPACE_WRAPPER -u CLIPPY_ARGS cargo install wasm-bindgen-cli --version "$want"
 fi
 
 cargo build --profile web --locked --target "$target" --bin "$name"
@@ -40,19 +42,20 @@ wasm="${CARGO_TARGET_DIR:-target}/$target/web/$name.wasm"
 stage=$(mktemp -d dist/.web.XXXXXX 2>/dev/null || { mkdir -p dist && mktemp -d dist/.web.XXXXXX; })
 trap 'rm -rf "$stage"' EXIT
 wasm-bindgen --target web --no-typescript --out-dir "$stage" --out-name "$name" "$wasm"
-# wasm-opt (binaryen, pinned in web/package.json) shrinks the wasm by about an eighth, in a
-# couple of minutes. It comes from the npm registry: without npm, or with WASM_OPT=0 (a
-# quicker build while working on the site), the site is the same, only larger.
+# wasm-opt (binaryen, pinned in web/package.json) shrinks the wasm by a tenth in a minute and a
+# quarter: -O1, whose output gzips smaller than -Os's, in a third of its time (README). It
+# comes from the npm registry: without npm, or with WASM_OPT=0 (a quicker build while working
+# on the site), the site is the same, only larger.
 if [ "${WASM_OPT:-1}" = 0 ]; then
     echo "build-web: WASM_OPT=0, so no wasm-opt" >&2
 elif command -v npm >/dev/null; then
     [ -x web/node_modules/.bin/wasm-opt ] || npm ci --prefix web --no-audit --no-fund >/dev/null
     # The features Rust's wasm32 target enables by default.
-    web/node_modules/.bin/wasm-opt -Os --enable-bulk-memory --enable-nontrapping-float-to-int \
+    web/node_modules/.bin/wasm-opt -O1 --enable-bulk-memory --enable-nontrapping-float-to-int \
         --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
         "$stage/${name}_bg.wasm" -o "$stage/${name}_bg.wasm"
 else
-    echo "build-web: npm not found, so no wasm-opt: the wasm is about an eighth larger" >&2
+    echo "build-web: npm not found, so no wasm-opt: the wasm is about a tenth larger" >&2
 fi
 cp web/index.html web/favicon.png "$stage/"
 rm -rf "$out"

@@ -5,7 +5,7 @@
 # scripts/make-example-meshes.py.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-UPDATE_SNAPSHOTS=force cargo test --test snapshots
+UPDATE_SNAPSHOTS=force cargo test --test ui snapshots
 cargo run --release -- figure --out screenshots/figure-1.png
 cargo run --release -- figure --out screenshots/figure-1-shaded.png --quantity shaded --colormap magma
 cargo run --release -- figure --out screenshots/compare-dreamworks-chiang.png --compare dreamworks,chiang

@@ -1,8 +1,9 @@
 //! Runs the real binary: every command, every kind of bad input, and the files it writes,
 //! decoded and checked against the core. One module per command, plus the failures shared by
-//! all of them and the user-defined techniques every command takes.
+//! all of them, the user-defined techniques every command takes, the README's samples, signals,
+//! output paths, and the snippets compiled by g++ and rustc. One test binary, one link: run one
+//! part with its module's name, e.g. `cargo test --test cli readme`.
 
-#[path = "../common/mod.rs"]
 #[allow(dead_code)] // the shared helpers; not every one is used here
 mod common;
 
@@ -18,7 +19,11 @@ mod hostile;
 mod maps;
 mod mesh;
 mod metrics;
+mod output_paths;
+mod readme;
 mod renderers;
+mod signals;
+mod snippets;
 mod sphere;
 mod streams;
 mod techniques;

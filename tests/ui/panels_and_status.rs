@@ -11,11 +11,7 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::{BottomTab, Section};
 use terminator_explorer::app::user::UserSource;
 
-#[path = "app_harness/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod app_harness;
-
-use app_harness::{double_click_at, harness, settle, text_of, type_expression};
+use crate::harness::{double_click_at, harness, settle, text_of, type_expression};
 
 /// Seconds of input time a `Harness::step` advances (kittest's default).
 const STEP_DT: f64 = 0.25;

@@ -11,11 +11,7 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::axis_labels::AXIS_TITLE;
 use terminator_explorer::app::state::View;
 
-#[path = "app_harness/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod app_harness;
-
-use app_harness::{double_click_at, harness};
+use crate::harness::{double_click_at, harness};
 
 /// A point inside the Single view's heatmap, below its label.
 fn inside_the_heatmap(h: &Harness<'_, ExplorerApp>) -> Pos2 {
@@ -201,7 +197,7 @@ fn the_panels_are_square_at_every_zoom() {
         }
         let mut h = Harness::builder()
             .with_size(size)
-            .with_max_steps(app_harness::MAX_STEPS)
+            .with_max_steps(crate::harness::MAX_STEPS)
             .build_ui_state(|ui, app: &mut ExplorerApp| app.ui(ui), app);
         h.run();
         let areas = plot_areas(&h);

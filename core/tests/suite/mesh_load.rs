@@ -742,7 +742,7 @@ fn an_unknown_extension_names_the_file_and_the_types_read() {
 
 /// The reference file: the mesh and MikkTSpace's tangent at each corner.
 fn reference() -> (Mesh, Vec<(usize, usize, Vec4)>) {
-    let text = include_str!("data/mikktspace-reference.txt");
+    let text = include_str!("../data/mikktspace-reference.txt");
     let mut mesh = Mesh::default();
     let mut corners = Vec::new();
     for line in text

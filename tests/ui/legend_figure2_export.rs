@@ -15,11 +15,7 @@ use terminator_explorer::app::framework_panel;
 use terminator_explorer::app::state::{BottomTab, Settings, View};
 use terminator_explorer::app::user::UserSource;
 
-#[path = "app_harness/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod app_harness;
-
-use app_harness::{MAX_STEPS, harness};
+use crate::harness::{MAX_STEPS, harness};
 
 /// Settings with the three example user techniques added (three distinct names).
 fn with_users() -> Settings {

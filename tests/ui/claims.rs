@@ -9,11 +9,7 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::claims_panel::claim_line;
 use terminator_explorer::app::state::BottomTab;
 
-#[path = "app_harness/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod app_harness;
-
-use app_harness::harness;
+use crate::harness::harness;
 
 #[test]
 fn a_claim_flips_when_alpha_crosses_its_threshold() {

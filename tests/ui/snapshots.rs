@@ -1,6 +1,6 @@
 //! Snapshot tests of the main views, rendered headless with wgpu (Mesa's software Vulkan here).
 //! The snapshots live in `screenshots/` and are the pictures the README shows; refresh them with
-//! `UPDATE_SNAPSHOTS=1 cargo test --test snapshots` and look at them.
+//! `UPDATE_SNAPSHOTS=1 cargo test --test ui snapshots` and look at them.
 
 use egui_kittest::SnapshotOptions;
 use std::time::Duration;
@@ -9,11 +9,7 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::View;
 use terminator_explorer::app::textures::Timings;
 
-#[path = "app_harness/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod app_harness;
-
-use app_harness::harness;
+use crate::harness::harness;
 
 fn snapshot(name: &str, app: ExplorerApp) {
     let mut h = harness(app);

@@ -8,11 +8,7 @@ use terminator_core::{Colormap, Field, GridSize, Preset, Quantity, Technique};
 use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::{PixelOverlay, View};
 
-#[path = "app_harness/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod app_harness;
-
-use app_harness::{harness, settle, text_of, type_expression};
+use crate::harness::{harness, settle, text_of, type_expression};
 
 fn generation(h: &Harness<'_, ExplorerApp>, t: Technique) -> u64 {
     h.state()

@@ -16,11 +16,7 @@ use terminator_core::{Light, Technique, TechniqueRef};
 use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::Settings;
 
-#[path = "app_harness/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod app_harness;
-
-use app_harness::{harness, settle};
+use crate::harness::{harness, settle};
 
 /// Writes an icosphere as OBJ with smooth (radial) vertex normals.
 fn write_icosphere(path: &Path, level: u32) {

@@ -5,11 +5,7 @@
 // Test helpers unwrap: a panic here is the failure report.
 #![allow(clippy::unwrap_used)]
 
-#[path = "common/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses a few
-mod common;
-
-use common::{run, stderr};
+use crate::common::{run, stderr};
 use std::path::Path;
 use terminator_core::eval::HEADER;
 
@@ -164,7 +160,7 @@ fn every_example_command_runs() {
     ] {
         for args in commands(&block_after(&readme, marker)) {
             let (args, stdin, stdout) = redirections(quick(args));
-            let mut cmd = common::bin();
+            let mut cmd = crate::common::bin();
             cmd.args(&args).current_dir(dir.path());
             if let Some(f) = stdin {
                 cmd.stdin(std::fs::File::open(dir.path().join(f)).unwrap());

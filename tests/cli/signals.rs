@@ -4,18 +4,14 @@
 //! 1 and one line naming the target. In every case the folder is left as it was: empty.
 #![cfg(unix)]
 
-#[path = "common/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod common;
-
-use common::{folder, names, one_line};
+use crate::common::{folder, names, one_line};
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 /// The binary, with no display so that it never opens a window.
 fn bin() -> Command {
-    let mut c = common::bin();
+    let mut c = crate::common::bin();
     c.stdout(Stdio::piped()).stderr(Stdio::piped());
     c
 }

@@ -4,11 +4,7 @@
 //! the temporary file.
 #![cfg(unix)]
 
-#[path = "common/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod common;
-
-use common::{folder, names, one_line, run};
+use crate::common::{folder, names, one_line, run};
 use std::path::Path;
 
 fn is_link(path: &Path) -> bool {

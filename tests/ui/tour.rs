@@ -14,11 +14,7 @@ use terminator_explorer::app::commands::Command;
 use terminator_explorer::app::state::{BottomTab, Settings, View};
 use terminator_explorer::app::tour::{BAND_WINDOW, FRAMEWORK_POINT, STEPS};
 
-#[path = "app_harness/mod.rs"]
-#[allow(dead_code)] // the shared helpers; this test uses some
-mod app_harness;
-
-use app_harness::{harness, text_of};
+use crate::harness::{harness, text_of};
 
 /// Settings no step would set: the tour must give these back.
 fn own_settings() -> Settings {

@@ -35,8 +35,15 @@ if [ "$have" != "$want" ]; then
     env -u RUSTC_WORKSPACE_WRAPPER -u CLIPPY_ARGS cargo install wasm-bindgen-cli --version "$want"
 fi
 
-cargo build --profile web --locked --target "$target" --bin "$name"
-wasm="${CARGO_TARGET_DIR:-target}/$target/web/$name.wasm"
+# WEB_PROFILE=web-check builds the same site without link-time optimisation, in about half the
+# time and about a quarter larger: CI's check of how the site behaves (Cargo.toml).
+profile=${WEB_PROFILE:-web}
+case "$profile" in
+    web | web-check) ;;
+    *) echo "build-web: WEB_PROFILE is $profile; it may be web (the default) or web-check" >&2; exit 2 ;;
+esac
+cargo build --profile "$profile" --locked --target "$target" --bin "$name"
+wasm="${CARGO_TARGET_DIR:-target}/$target/$profile/$name.wasm"
 
 # Written beside the site and swapped in whole, so a failed build never leaves half a site.
 stage=$(mktemp -d dist/.web.XXXXXX 2>/dev/null || { mkdir -p dist && mktemp -d dist/.web.XXXXXX; })

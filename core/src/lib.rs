@@ -1,23 +1,7 @@
-//! # terminator-core
-//!
-//! The UI-free heart of terminator-explorer: shadow-terminator techniques in the planar framework
-//! of Deshmukh & Green 2020 and in vector form, fast cell-centre grids, colour maps, atomic
-//! PNG/CSV/EXR export including the Figure 1 montage, and a CPU-shaded sphere preview.
-//!
-//! ```
-//! use terminator_core::{Field, GridSize, Params, Point, Quantity, Technique};
-//!
-//! let p = Params::default(); // the talk's snippet: α = 0.05, δ = 0.1
-//! // Planar form: x = ∠(Ns, Ng), y = signed ∠(Ns, ωi).
-//! let g = Technique::DreamWorks.g_planar(Point::new(1.0, 0.5), &p);
-//! assert!((0.0..=1.0).contains(&g));
-//! // A whole heatmap, 512 × 512 cell centres.
-//! let grid = Field::new(Technique::Chiang, p, Quantity::G).evaluate(GridSize::square(512).unwrap());
-//! assert_eq!(grid.values.len(), 512 * 512);
-//! ```
+#![doc = include_str!("../README.md")]
 
 // The layers, lowest first. A module imports only from the groups above its own, never from
-// its group or below, so no two modules depend on each other (`tests/layers.rs` checks it).
+// its group or below, so no two modules depend on each other (`tests/suite/layers.rs` checks it).
 // Foundations: nothing from the crate.
 pub mod expr_error;
 pub mod framework;

@@ -1,6 +1,7 @@
-//! The README's samples are the program's: the `metrics` and `metrics --claims` output it
-//! shows is what they print, and every command of its example blocks runs (at a small size, so the test stays
-//! quick) and succeeds.
+//! The samples of the README and the guide (`docs/`) are the program's: the `metrics` and
+//! `metrics --claims` output they show is what those print, the README's commands print the
+//! lines it shows under them, and every command of their example blocks runs (at a small size,
+//! so the test stays quick) and succeeds.
 
 // Test helpers unwrap: a panic here is the failure report.
 #![allow(clippy::unwrap_used)]
@@ -9,20 +10,85 @@ use crate::common::{run, stderr};
 use std::path::Path;
 use terminator_core::eval::HEADER;
 
+/// The README and every page of the guide, one after another (a marker names one place).
 fn readme() -> String {
-    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap()
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut pages: Vec<_> = std::fs::read_dir(root.join("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "md"))
+        .collect();
+    pages.sort();
+    let mut text = std::fs::read_to_string(root.join("README.md")).unwrap();
+    for page in pages {
+        text += &std::fs::read_to_string(page).unwrap();
+    }
+    text
 }
 
-/// The fenced block right after the first line of the README containing `marker`.
+/// The fenced block right after the first line of the README or the guide containing `marker`.
 fn block_after(readme: &str, marker: &str) -> String {
     let start = readme
         .find(marker)
-        .unwrap_or_else(|| panic!("no {marker:?} in the README"));
+        .unwrap_or_else(|| panic!("no {marker:?} in the README or the guide"));
     let rest = &readme[start..];
     let open = rest.find("```").unwrap();
     let body = &rest[open..];
     let body = &body[body.find('\n').unwrap() + 1..];
     body[..body.find("```").unwrap()].to_owned()
+}
+
+/// Whether a printed line is the one shown: the same, or, where the shown line has a `…`, the
+/// same text before and after it (a time that varies from run to run).
+fn shows(shown: &str, printed: &str) -> bool {
+    match shown.split_once('…') {
+        Some((before, after)) => {
+            printed.len() >= before.len() + after.len()
+                && printed.starts_with(before)
+                && printed.ends_with(after)
+        }
+        None => shown == printed,
+    }
+}
+
+#[test]
+fn the_readme_s_commands_print_what_it_shows() {
+    let block = block_after(&readme(), "What each prints, run from a checkout");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(
+        root.join("assets/rivets-sphere.glb"),
+        dir.path().join("my-asset.glb"),
+    )
+    .unwrap();
+    let mut ran = 0;
+    for session in block.split("$ terminator-explorer ").skip(1) {
+        let (command, shown) = session.split_once('\n').unwrap();
+        let args: Vec<&str> = command.split(' ').collect();
+        let o = crate::common::bin()
+            .args(&args)
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{command}: {}", stderr(&o));
+        let printed = String::from_utf8(o.stderr).unwrap() + &String::from_utf8(o.stdout).unwrap();
+        let (shown, printed): (Vec<_>, Vec<_>) =
+            (shown.lines().collect(), printed.lines().collect());
+        assert_eq!(
+            shown.len(),
+            printed.len(),
+            "{command} printed:\n{}",
+            printed.join("\n")
+        );
+        for (s, p) in shown.iter().zip(&printed) {
+            assert!(
+                shows(s, p),
+                "{command}: the README shows {s:?}, it printed {p:?}"
+            );
+        }
+        ran += 1;
+    }
+    assert_eq!(ran, 5, "the README shows five commands");
 }
 
 #[test]

@@ -10,7 +10,7 @@
 //! image is never held twice: memory is the compressed output and a band per thread.
 //!
 //! Against the `png` crate's own default (zlib level 6 on one thread), a 2048² heatmap is
-//! written about five times faster and at most about a quarter larger (README, Speed).
+//! written about five times faster and at most about a quarter larger (CONTRIBUTING.md, Speed).
 
 use super::Output;
 use super::metadata::Metadata;
@@ -22,7 +22,7 @@ use std::io::{self, BufWriter, Write};
 
 /// The deflate level: the lowest of zlib's lazy-matching levels. On 2048² heatmaps the files
 /// are 6–26 % larger than the `png` crate's default (level 6 on one thread) writes, in about a
-/// fifth of its time on two cores (README, Speed).
+/// fifth of its time on two cores (CONTRIBUTING.md, Speed).
 const LEVEL: u32 = 4;
 
 /// Filtered bytes a band aims for: enough that joining bands costs nothing measurable in size

@@ -86,7 +86,7 @@ pub struct MeshBvh {
 
 impl MeshBvh {
     /// Builds the hierarchy over every triangle of `mesh` (a few tens of milliseconds per
-    /// 100 000 triangles; see the README's figures).
+    /// 100 000 triangles; see CONTRIBUTING.md's Speed).
     pub fn build(mesh: &Mesh) -> Self {
         let a = |v: Vec3| Vec3A::from(v);
         let tris: Vec<Triangle> = mesh

@@ -5,8 +5,8 @@
 //! Figure 2 panel says about a point. [`crate::Technique`] is the registry that lists them.
 //!
 //! Adding a technique: a new file here with a unit struct that implements [`Spec`], its module
-//! line below, and one line in the registry (`crate::technique`); see the README's "Adding a
-//! technique".
+//! line below, and one line in the registry (`crate::technique`); see ARCHITECTURE.md's "Adding
+//! a technique".
 
 pub mod chiang;
 pub mod dreamworks;

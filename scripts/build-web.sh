@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the explorer for the browser: a static site in dist/web/ (index.html, the .wasm, its
-# JavaScript glue and a favicon) that any static host serves as it is.
+# JavaScript glue, a favicon and the guide as a web book in guide/) that any static host serves
+# as it is.
 #
 #   scripts/build-web.sh
 #   python3 -m http.server -d dist/web 8000    # then open http://127.0.0.1:8000
@@ -31,12 +32,16 @@ if [ "$have" != "$want" ]; then
     echo "build-web: installing wasm-bindgen-cli $want (found: ${have:-none})" >&2
     # Not --locked: the CLI's own lock file names crate versions a registry mirror may lack.
     # Built as a tool, never linted: a clippy-driver wrapper set for this build (CI sets one)
-    # is not handed to it.
-    env -u RUSTC_WORKSPACE_WRAPPER -u CLIPPY_ARGS cargo install wasm-bindgen-cli --version "$want"
+    # is not handed to it. Optimised at level 1 without link-time optimisation: the same output
+    # in the same second, and a cold build of 2½ minutes instead of 3 on two cores.
+    env -u RUSTC_WORKSPACE_WRAPPER -u CLIPPY_ARGS \
+        CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_LTO=false \
+        CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=false \
+        cargo install wasm-bindgen-cli --version "$want"
 fi
 
-# WEB_PROFILE=web-check builds the same site without link-time optimisation, in about half the
-# time and about a quarter larger: CI's check of how the site behaves (Cargo.toml).
+# WEB_PROFILE=web-check builds the same site without link-time optimisation, in a third of the
+# time and a fifth larger gzipped: CI's check of how the site behaves (Cargo.toml).
 profile=${WEB_PROFILE:-web}
 case "$profile" in
     web | web-check) ;;
@@ -65,6 +70,8 @@ else
     echo "build-web: npm not found, so no wasm-opt: the wasm is about a tenth larger" >&2
 fi
 cp web/index.html web/favicon.png "$stage/"
+# The guide goes where the site goes: Help → Guide for this view opens guide/ beside the page.
+bash scripts/build-guide.sh "$stage/guide" >&2
 rm -rf "$out"
 chmod 755 "$stage"
 mv "$stage" "$out"

@@ -99,8 +99,9 @@ pub struct ParamArgs {
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub offset: Option<f32>,
     /// Evaluate each technique as a renderer ships it: paper (the framework's own formulas,
-    /// the default), moonray (MoonRay's ISPC path), moonray-scalar (its C++ path) or cycles
-    /// (Blender Cycles). A technique the renderer does not ship is refused.
+    /// the default), moonray (MoonRay's ISPC path), moonray-scalar (its C++ path), cycles
+    /// (Blender Cycles) or mitsuba (Mitsuba 3). A technique the renderer does not ship is
+    /// refused.
     #[arg(long, value_name = "R", value_parser = parse_renderer)]
     pub renderer: Option<Renderer>,
 }

@@ -3,7 +3,7 @@
 //! Deshmukh & Green 2020 (§2 and §3) make qualitative claims about Figure 1: the two earlier
 //! fixes dim light away from the terminator, Chiang spares the Ng side where Conty Estevez
 //! does not, Chiang penalises small deviations from Ng, and the targeted smoothstep touches
-//! only the harsh edge. Each claim here is one of the [`metrics`](crate::metrics) of one
+//! only the harsh edge. Each claim here is one of the [`crate::metrics`] of one
 //! technique held against a fixed limit or against another technique's value, so that a
 //! student who drags α far enough sees a claim fail, with the number behind it.
 

@@ -33,6 +33,8 @@ pub enum Command {
     About,
     /// Start the guided tour of the talk.
     Tour,
+    /// Open the guide's page for the view in use.
+    Guide,
     /// Close the open window (help, About, export; the export's file browser first). Each
     /// window answers it itself, so [`Command::pressed`] leaves the key to them.
     CloseWindow,
@@ -42,7 +44,7 @@ impl Command {
     /// Every command, in the order the shortcut handler tries them and the help window lists
     /// them. A shortcut with more modifiers comes before one it contains (Ctrl+Shift+T before
     /// Ctrl+T), since egui matches Ctrl+T on Ctrl+Shift+T too.
-    pub const ALL: [Command; 14] = [
+    pub const ALL: [Command; 15] = [
         Command::Export,
         Command::CopyLink,
         Command::PreviousTechnique,
@@ -56,6 +58,7 @@ impl Command {
         Command::Shortcuts,
         Command::About,
         Command::Tour,
+        Command::Guide,
         Command::CloseWindow,
     ];
 
@@ -75,6 +78,7 @@ impl Command {
             Command::Shortcuts => "Keyboard shortcuts",
             Command::About => "About",
             Command::Tour => "Tour the talk",
+            Command::Guide => "Guide for this view",
             Command::CloseWindow => "Close window",
         }
     }
@@ -106,6 +110,10 @@ impl Command {
                 "A guided tour of the talk in eight steps, each setting the window up with its \
                  claim and live number; Esc leaves it and gives your settings back"
             }
+            Command::Guide => {
+                "Open the guide's page for the view in use in your browser: tuning α on your \
+                 asset (Single), the framework (Figure 1), figures for a paper (Compare)"
+            }
             Command::CloseWindow => "Close the help, About or export window, or leave the tour",
         }
     }
@@ -132,7 +140,7 @@ impl Command {
             Command::Shortcuts => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F1)),
             Command::Tour => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F2)),
             Command::CloseWindow => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Escape)),
-            Command::ResetAll | Command::About => None,
+            Command::ResetAll | Command::About | Command::Guide => None,
         }
     }
 

@@ -13,6 +13,7 @@ pub mod cross_section;
 pub mod export_dialog;
 pub mod files;
 pub mod framework_panel;
+pub mod guide;
 pub mod heatmap;
 pub mod help;
 pub mod jobs;
@@ -305,6 +306,22 @@ impl ExplorerApp {
             Command::Shortcuts => self.help.shortcuts = true,
             Command::About => self.help.about = true,
             Command::Tour => self.tour.start(&mut self.settings, &mut self.window),
+            Command::Guide => {
+                let now = ctx.input(|i| i.time);
+                match guide::url(self.settings.view) {
+                    Some(url) => {
+                        // Said as well as opened: where no browser answers, the user can
+                        // open the page from the status bar's words.
+                        let text = format!("Opening the guide's page for this view: {url}");
+                        self.status.push(now, status::Level::Info, text);
+                        ctx.open_url(egui::OpenUrl::new_tab(url));
+                    }
+                    None => {
+                        let text = guide::MISSING.to_owned();
+                        self.status.push(now, status::Level::Warning, text);
+                    }
+                }
+            }
             // The open windows answer Escape themselves (the file browser first).
             Command::CloseWindow => {}
         }
@@ -606,7 +623,12 @@ impl ExplorerApp {
                     menu_entries(ui, &[Command::ResetView], &mut clicked);
                 });
                 ui.menu_button("Help", |ui| {
-                    let entries = [Command::Tour, Command::Shortcuts, Command::About];
+                    let entries = [
+                        Command::Guide,
+                        Command::Tour,
+                        Command::Shortcuts,
+                        Command::About,
+                    ];
                     menu_entries(ui, &entries, &mut clicked);
                 });
             });

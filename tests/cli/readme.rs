@@ -1,7 +1,7 @@
 //! The samples of the README and the guide (`docs/`) are the program's: the `metrics` and
 //! `metrics --claims` output they show is what those print, the README's commands print the
-//! lines it shows under them, and every command of their example blocks runs (at a small size,
-//! so the test stays quick) and succeeds.
+//! lines it shows under them, and every command of their `sh` blocks runs (at a small size, so
+//! the test stays quick) and succeeds.
 
 // Test helpers unwrap: a panic here is the failure report.
 #![allow(clippy::unwrap_used)]
@@ -36,6 +36,15 @@ fn block_after(readme: &str, marker: &str) -> String {
     let body = &rest[open..];
     let body = &body[body.find('\n').unwrap() + 1..];
     body[..body.find("```").unwrap()].to_owned()
+}
+
+/// Every fenced `sh` block of the README and the guide: the examples a reader copies.
+fn sh_blocks(readme: &str) -> Vec<&str> {
+    readme
+        .split("```sh\n")
+        .skip(1)
+        .map(|rest| &rest[..rest.find("```").unwrap()])
+        .collect()
 }
 
 /// Whether a printed line is the one shown: the same, or, where the shown line has a `…`, the
@@ -218,13 +227,8 @@ fn every_example_command_runs() {
     )
     .unwrap();
     let mut ran = 0;
-    for marker in [
-        "from a checkout.) Examples:",
-        "`--bump-map FILE` reads a grayscale",
-        "`render --mesh FILE` ray traces your OBJ or",
-        "A TD dumps (Ng, Ns, ωi) from their renderer",
-    ] {
-        for args in commands(&block_after(&readme, marker)) {
+    for block in sh_blocks(&readme) {
+        for args in commands(block) {
             let (args, stdin, stdout) = redirections(quick(args));
             let mut cmd = crate::common::bin();
             cmd.args(&args).current_dir(dir.path());
@@ -240,5 +244,5 @@ fn every_example_command_runs() {
             ran += 1;
         }
     }
-    assert!(ran >= 21, "only {ran} example commands found");
+    assert!(ran >= 43, "only {ran} example commands found");
 }

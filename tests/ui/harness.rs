@@ -59,6 +59,29 @@ pub fn type_expression(h: &mut Harness<'_, ExplorerApp>, text: &str) {
     h.run();
 }
 
+/// A primary press and release at `pos`, queued for the next frame.
+fn press_and_release(h: &mut Harness<'_, ExplorerApp>, pos: Pos2) {
+    for pressed in [true, false] {
+        h.input_mut().events.push(Event::PointerButton {
+            pos,
+            button: PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+    }
+}
+
+/// One primary click at `pos`: hovered a frame first, then its press and release in one frame,
+/// so no worker's repaint can step input time past egui's click duration between them (a
+/// press, `run`, release can: each repaint is a frame of 0.25 s).
+pub fn click_at(h: &mut Harness<'_, ExplorerApp>, pos: Pos2) {
+    h.hover_at(pos);
+    h.step();
+    press_and_release(h, pos);
+    h.step();
+    h.run();
+}
+
 /// Two primary clicks at `pos`, a frame (0.25 s of input time) apart: a double-click to egui.
 /// Each click's press and release go in one frame, so the second release comes within egui's
 /// double-click delay of the first.
@@ -66,14 +89,7 @@ pub fn double_click_at(h: &mut Harness<'_, ExplorerApp>, pos: Pos2) {
     h.hover_at(pos);
     h.step();
     for _ in 0..2 {
-        for pressed in [true, false] {
-            h.input_mut().events.push(Event::PointerButton {
-                pos,
-                button: PointerButton::Primary,
-                pressed,
-                modifiers: Modifiers::NONE,
-            });
-        }
+        press_and_release(h, pos);
         h.step();
     }
     h.run();

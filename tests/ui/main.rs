@@ -6,6 +6,7 @@
 mod harness;
 
 mod claims;
+mod guide;
 mod legend_figure2_export;
 mod mesh;
 mod panels_and_status;

@@ -11,7 +11,7 @@ use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::{BottomTab, Section};
 use terminator_explorer::app::user::UserSource;
 
-use crate::harness::{double_click_at, harness, settle, text_of, type_expression};
+use crate::harness::{click_at, double_click_at, harness, settle, text_of, type_expression};
 
 /// Seconds of input time a `Harness::step` advances (kittest's default).
 const STEP_DT: f64 = 0.25;
@@ -103,10 +103,7 @@ fn a_double_click_resets_the_view_without_moving_the_pin() {
     let a = in_heatmap(&h, 0.0, 0.0);
     h.hover_at(a);
     h.run();
-    h.drag_at(a);
-    h.run();
-    h.drop_at(a);
-    h.run();
+    click_at(&mut h, a);
     let pinned = h.state().settings.pinned.expect("a click pins the point");
     // A double-click elsewhere on the heatmap (it resets the plot's view) leaves the pin.
     let b = in_heatmap(&h, 80.0, -60.0);
@@ -122,10 +119,7 @@ fn a_double_click_resets_the_view_without_moving_the_pin() {
     let b = in_heatmap(&h, 50.0, 50.0);
     h.hover_at(b);
     h.run();
-    h.drag_at(b);
-    h.run();
-    h.drop_at(b);
-    h.run();
+    click_at(&mut h, b);
     let moved = h.state().settings.pinned.expect("a click pins");
     assert_ne!(moved, pinned);
 }
@@ -161,10 +155,7 @@ fn the_cross_section_caption_says_what_it_shows() {
         caption(&h)
     );
     // Pinned, but the cursor is still on the heatmap: the section follows the cursor.
-    h.drag_at(a);
-    h.run();
-    h.drop_at(a);
-    h.run();
+    click_at(&mut h, a);
     assert!(h.state().settings.pinned.is_some());
     h.hover_at(in_heatmap(&h, 60.0, 0.0));
     h.run();
@@ -201,10 +192,7 @@ fn the_framework_panel_says_what_point_it_shows() {
         "{}",
         heading(&h)
     );
-    h.drag_at(a);
-    h.run();
-    h.drop_at(a);
-    h.run();
+    click_at(&mut h, a);
     h.hover_at(AWAY);
     h.run();
     assert!(heading(&h).ends_with("(pinned)"), "{}", heading(&h));
@@ -288,10 +276,7 @@ fn double_clicking_the_number_box_resets_and_stops_editing() {
     // A single click still opens the box for typing.
     h.hover_at(boxed);
     h.run();
-    h.drag_at(boxed);
-    h.run();
-    h.drop_at(boxed);
-    h.run();
+    click_at(&mut h, boxed);
     assert!(!nothing_focused(&h), "a click edits the number");
 }
 

@@ -8,7 +8,7 @@ use terminator_core::{Colormap, Field, GridSize, Preset, Quantity, Technique};
 use terminator_explorer::app::ExplorerApp;
 use terminator_explorer::app::state::{PixelOverlay, View};
 
-use crate::harness::{harness, settle, text_of, type_expression};
+use crate::harness::{click_at, harness, settle, text_of, type_expression};
 
 fn generation(h: &Harness<'_, ExplorerApp>, t: Technique) -> u64 {
     h.state()
@@ -445,10 +445,7 @@ fn hovering_the_heatmap_reads_out_every_technique_and_clicking_pins() {
         );
     }
     assert!(h.state().settings.pinned.is_none());
-    h.drag_at(inside);
-    h.run();
-    h.drop_at(inside);
-    h.run();
+    click_at(&mut h, inside);
     let (x, y) = h.state().settings.pinned.expect("a click pins the point");
     assert!(
         (0.0..=std::f32::consts::FRAC_PI_2).contains(&x) && y.abs() <= std::f32::consts::FRAC_PI_2

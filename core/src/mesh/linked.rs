@@ -23,7 +23,7 @@ pub fn light_in_world(geometry: &MeshGeometry, asset: &MeshAsset, scene: &Scene)
     camera.to_world(scene.light.direction())
 }
 
-/// The radiance of `harsh` on `geometry` under `shadows`, the baseline [`changes`] compares
+/// The radiance of `harsh` on `geometry` under `shadows`, the baseline [`changes()`] compares
 /// with.
 pub fn baseline(
     geometry: &MeshGeometry,

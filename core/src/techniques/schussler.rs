@@ -12,7 +12,7 @@
 //! ωt = (−cos x, 0, sin x) (⊥ Ns, facing up). Then ⟨ωi, ωp⟩ = cos y, ⟨ωp, ωg⟩ = cos x,
 //! sqrt(1 − cos²x) = sin x and ωi·ωt = sin x cos(x+y) − cos x sin(x+y) = sin(−y) = −sin y, so
 //! ap = cos y / cos x and at = max(−sin y, 0) · sin x / cos x, and multiplying through by cos x:
-//!   G1p = [cos y > 0] · min(1, cos x · max(cos(x+y), 0) / (cos y + max(−sin y, 0) · sin x)).
+//!   G1p = 1{cos y > 0} · min(1, cos x · max(cos(x+y), 0) / (cos y + max(−sin y, 0) · sin x)).
 //! For y ≥ 0 that is min(1, cos x cos(x+y) / cos y): Chiang's ratio with cos x moved to the
 //! numerator, so it dims much more. In the shared cosines ωi·ωt = sin x cos(x+y) − cos x (ωi·t̂),
 //! which holds for any vectors, coplanar or not. A zero denominator (cos y = 0 with y > 0) is

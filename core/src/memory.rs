@@ -29,6 +29,17 @@ pub fn ensure(bytes: u64, what: impl FnOnce() -> String) -> Result<()> {
     })
 }
 
+/// `n` zeros, or `None` where the system will not give them with [`HEADROOM`] beside: for a
+/// cache the caller can do without (the mesh renderer's ray bins, which fall back to the
+/// hierarchy).
+pub fn try_zeros(n: usize) -> Option<Vec<u32>> {
+    ensure((n as u64).saturating_mul(4), String::new).ok()?;
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).ok()?;
+    v.resize(n, 0);
+    Some(v)
+}
+
 /// The bytes an output's largest buffers take per cell, pixel or panel pixel, at most: the
 /// peak resident memory of each command less an idle process's, measured at 2048² (`time -v`,
 /// see the README's Limits), with half again for what a measurement may miss.

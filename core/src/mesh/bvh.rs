@@ -129,12 +129,51 @@ impl MeshBvh {
         {
             return None;
         }
-        let leaf = hit.primitive_id as usize;
-        let uv: Vec2 = triangles[leaf].compute_barycentric(&ray);
-        Some(Hit {
+        Some(self.hit(&ray, hit.primitive_id as usize, hit.t))
+    }
+
+    /// The closest of the triangles `candidates` names (positions in leaf order, see
+    /// [`MeshBvh::leaf_vertices`]) along the ray from `origin` in unit direction `dir`, beyond
+    /// `t_min`: the same ray, the same intersection test and the same rule for a nearer hit as
+    /// [`MeshBvh::closest`], over a subset known to hold every triangle the ray can meet, so
+    /// the two agree wherever the ray's closest hit is one triangle.
+    pub(crate) fn closest_among(
+        &self,
+        origin: Vec3,
+        dir: Vec3,
+        t_min: f32,
+        candidates: &[u32],
+    ) -> Option<Hit> {
+        let mut ray = ray(origin, dir, t_min);
+        let start = ray;
+        let mut nearest = None;
+        for &leaf in candidates {
+            let t = self.triangles[leaf as usize].intersect(&ray);
+            if t < ray.tmax {
+                nearest = Some(leaf as usize);
+                ray.tmax = t;
+            }
+        }
+        nearest.map(|leaf| self.hit(&start, leaf, ray.tmax))
+    }
+
+    /// A hit of `ray` on the triangle at `leaf` in leaf order, `t` along it.
+    fn hit(&self, ray: &Ray, leaf: usize, t: f32) -> Hit {
+        let uv: Vec2 = self.triangles[leaf].compute_barycentric(ray);
+        Hit {
             triangle: self.original[leaf],
-            t: hit.t,
+            t,
             weights: Vec3::new(1.0 - uv.x - uv.y, uv.x, uv.y),
+        }
+    }
+
+    /// Each triangle's three vertices, in leaf order (the order [`MeshBvh::closest_among`]
+    /// numbers them by).
+    pub(crate) fn leaf_vertices(&self) -> impl ExactSizeIterator<Item = [Vec3; 3]> + '_ {
+        self.triangles.iter().map(|t| {
+            let (v0, e1, e2) = (Vec3::from(t.v0), Vec3::from(t.e1), Vec3::from(t.e2));
+            // RtTriangle's layout: e1 = v0 − v1, e2 = v2 − v0.
+            [v0, v0 - e1, v0 + e2]
         })
     }
 
@@ -161,6 +200,35 @@ impl MeshBvh {
                 triangles[id].intersect(r)
             }
         })
+    }
+
+    /// Whether any of the triangles `candidates` names (positions in leaf order) but `skip`
+    /// (a triangle's index in the mesh) lies along the ray from `origin` in unit direction
+    /// `dir`: [`MeshBvh::occluded_except`]'s test over a subset known to hold every triangle
+    /// the ray can meet, so the two agree.
+    pub(crate) fn occluded_among(
+        &self,
+        origin: Vec3,
+        dir: Vec3,
+        skip: Option<u32>,
+        candidates: &[u32],
+    ) -> bool {
+        let ray = ray(origin, dir, 0.0);
+        candidates.iter().any(|&leaf| {
+            skip != Some(self.original[leaf as usize])
+                && self.triangles[leaf as usize].intersect(&ray) < ray.tmax
+        })
+    }
+
+    /// The nearest distance along the ray at which any triangle but `skip` lies, by testing
+    /// every one: what the hierarchies' answers are held against.
+    #[cfg(test)]
+    pub(crate) fn nearest_for_test(&self, origin: Vec3, dir: Vec3, skip: Option<u32>) -> f32 {
+        let ray = ray(origin, dir, 0.0);
+        (0..self.triangles.len())
+            .filter(|&leaf| skip != Some(self.original[leaf]))
+            .map(|leaf| self.triangles[leaf].intersect(&ray))
+            .fold(f32::INFINITY, f32::min)
     }
 
     /// Bytes held by the hierarchy and its triangles.

@@ -25,7 +25,9 @@
 
 use super::bvh::MeshBvh;
 use super::camera::{Camera, Orbit};
+use super::light_bins::LightBins;
 use super::offset;
+use super::screen_bins::ScreenBins;
 use super::triangle_mesh::Mesh;
 use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
@@ -177,6 +179,9 @@ pub(crate) struct Tracer<'a> {
     offsets: Vec<Vec2>,
     map: Option<MapUse<'a>>,
     pipeline: Pipeline,
+    /// The triangles each tile of the image can show, where that is quicker than the
+    /// hierarchy ([`ScreenBins`]): the same hits either way.
+    bins: Option<ScreenBins>,
 }
 
 impl<'a> Tracer<'a> {
@@ -200,9 +205,11 @@ impl<'a> Tracer<'a> {
             (None, None) => None,
         };
         let has_frame = !asset.mesh.tangents.is_empty() && !asset.mesh.uvs.is_empty();
+        let camera = Camera::framing(view.orbit, asset.centre, asset.radius);
         Self {
             asset,
-            camera: Camera::framing(view.orbit, asset.centre, asset.radius),
+            camera,
+            bins: ScreenBins::build(&asset.bvh, &camera, scene.size),
             size: scene.size,
             offsets: sample_offsets(scene.spp),
             map: map.filter(|_| has_frame),
@@ -213,7 +220,12 @@ impl<'a> Tracer<'a> {
     /// The sample through image point (x, y), pixels with y down.
     fn trace(&self, x: f32, y: f32) -> MeshSample {
         let dir = self.camera.ray_direction(x, y, self.size);
-        let Some(hit) = self.asset.bvh.closest(self.camera.eye, dir, 0.0) else {
+        let (bvh, camera) = (&self.asset.bvh, &self.camera);
+        let hit = match &self.bins {
+            Some(bins) => bins.closest(bvh, camera, x, y, dir),
+            None => bvh.closest(camera.eye, dir, 0.0),
+        };
+        let Some(hit) = hit else {
             return MeshSample::MISS;
         };
         let mesh = &*self.asset.mesh;
@@ -342,6 +354,9 @@ pub(crate) struct Lighting<'a> {
     e: f32,
     cutoff: Option<f32>,
     pipeline: Pipeline,
+    /// The triangles along ωi by cell of the light's plane ([`LightBins`]), built at the first
+    /// shadow ray (a re-shade casts none); `None` inside where the hierarchy is quicker.
+    bins: std::sync::OnceLock<Option<LightBins>>,
 }
 
 impl<'a> Lighting<'a> {
@@ -362,6 +377,7 @@ impl<'a> Lighting<'a> {
             e: PI * 2f32.powf(scene.exposure),
             cutoff: view.geometry_offset,
             pipeline: params.renderer.pipeline(),
+            bins: std::sync::OnceLock::new(),
         }
     }
 
@@ -391,11 +407,13 @@ impl<'a> Lighting<'a> {
                 .shadow
                 .start(s.p, s.facet, self.wi, s.triangle),
         };
-        if self.asset.bvh.occluded_except(origin, self.wi, skip) {
-            0.0
-        } else {
-            1.0
-        }
+        let bvh = &self.asset.bvh;
+        let bins = self.bins.get_or_init(|| LightBins::build(bvh, self.wi));
+        let occluded = match bins {
+            Some(bins) => bins.occluded(bvh, origin, self.wi, skip),
+            None => bvh.occluded_except(origin, self.wi, skip),
+        };
+        if occluded { 0.0 } else { 1.0 }
     }
 
     /// Whether the camera sees the sample from above its interpolated vertex normal as the

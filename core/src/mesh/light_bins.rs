@@ -6,7 +6,7 @@
 //! same verdicts as walking the hierarchy, found sooner on the small and mid-sized meshes an
 //! artist tunes on, except that a ray starting within a hair of a surface and running into
 //! it (a hit closer than a thousandth of the mesh's size) is found, where the hierarchy's
-//! quantised boxes can drop it.
+//! traversal can drop it (the tests measure under 2 % of such rays).
 //!
 //! Why the list is complete: the projection along ωi is linear, so a hit point, a convex
 //! combination of the vertices, projects inside the projected triangle and its bounding box.
@@ -190,9 +190,8 @@ mod tests {
             let walked = asset.bvh.occluded_except(origin, wi, skip);
             let binned = bins.occluded(&asset.bvh, origin, wi, skip);
             if binned != walked {
-                // Never a hit the hierarchy finds and the grid misses: only one it drops, a
-                // ray starting within a hair of a surface and running into it, whose boxes
-                // too thin for the hierarchy's quantised ones to hold.
+                // Never a hit the hierarchy finds and the grid misses: only one its traversal
+                // drops, from a ray starting within a hair of a surface and running into it.
                 assert!(
                     !walked,
                     "from {origin} along {wi} skipping {skip:?}: the grid missed"

@@ -2,7 +2,7 @@
 //! the one direction ωi, so a triangle a ray from o meets projects, along ωi onto the plane
 //! across it, to a region holding o's projection. Each triangle is listed in the cells of a
 //! grid on that plane that its projection's bounding box touches, and a shadow ray tests only
-//! its cell's triangles, with the hierarchy's own test ([`MeshBvh::occluded_among`]): the
+//! its cell's triangles, with the hierarchy's own test (`MeshBvh::occluded_among`): the
 //! same verdicts as walking the hierarchy, found sooner on the small and mid-sized meshes an
 //! artist tunes on, except that a ray starting within a hair of a surface and running into
 //! it (a hit closer than a thousandth of the mesh's size) is found, where the hierarchy's
@@ -19,12 +19,12 @@ use super::bvh::MeshBvh;
 use glam::{Vec2, Vec3};
 
 /// The most entries the grid may hold per triangle before the hierarchy is the better way.
-const MAX_ENTRIES_PER_TRIANGLE: usize = 32;
+pub const MAX_ENTRIES_PER_TRIANGLE: usize = 32;
 /// The most triangles binned: past a few thousand, building the grid at each change of light
 /// costs more than it saves on the window's 256² shadow rays (an 81 920-triangle icosphere's
 /// light change took 13.3 ms with it, 10.7 ms walking the hierarchy; a 100 352-triangle
 /// terrain's 7.7 ms against 3.9 ms; `cargo bench --bench mesh`).
-const MAX_TRIANGLES: usize = 4096;
+pub const MAX_TRIANGLES: usize = 4096;
 /// The most cells a side: √4096, a cell per triangle.
 const MAX_SIDE: u32 = 64;
 

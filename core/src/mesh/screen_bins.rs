@@ -2,7 +2,7 @@
 //! a triangle a ray through image point q meets projects to a region of the image holding q.
 //! Each triangle is listed in the tiles its projection's bounding box touches, and a ray
 //! tests only its tile's triangles, with the hierarchy's own intersection test and nearer-hit
-//! rule ([`MeshBvh::closest_among`]), instead of walking the hierarchy.
+//! rule (`MeshBvh::closest_among`), instead of walking the hierarchy.
 //!
 //! Why the list is complete: a hit point is a convex combination of the triangle's vertices,
 //! and where all three lie in front of the eye the perspective projection keeps it inside the
@@ -19,7 +19,7 @@ use glam::Vec3;
 /// A tile's side, in pixels.
 const TILE: u32 = 8;
 /// The most triangles a tile may hold on average before the hierarchy is the quicker way.
-const MAX_MEAN_PER_TILE: usize = 24;
+pub const MAX_MEAN_PER_TILE: usize = 24;
 
 /// The triangles each tile of the image can show (see the module).
 pub struct ScreenBins {

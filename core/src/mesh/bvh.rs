@@ -145,7 +145,6 @@ impl MeshBvh {
         candidates: &[u32],
     ) -> Option<Hit> {
         let mut ray = ray(origin, dir, t_min);
-        let start = ray;
         let mut nearest = None;
         for &leaf in candidates {
             let t = self.triangles[leaf as usize].intersect(&ray);
@@ -154,7 +153,8 @@ impl MeshBvh {
                 ray.tmax = t;
             }
         }
-        nearest.map(|leaf| self.hit(&start, leaf, ray.tmax))
+        // The barycentrics read the ray's origin and direction alone, not its bounds.
+        nearest.map(|leaf| self.hit(&ray, leaf, ray.tmax))
     }
 
     /// A hit of `ray` on the triangle at `leaf` in leaf order, `t` along it.
@@ -192,14 +192,19 @@ impl MeshBvh {
     /// (`ray->self.prim`), with no distance to tune.
     pub fn occluded_except(&self, origin: Vec3, dir: Vec3, skip: Option<u32>) -> bool {
         let ray = ray(origin, dir, 0.0);
-        let (triangles, original) = (&self.triangles, &self.original);
-        !self.bvh.ray_traverse_miss(ray, |r, id| {
-            if skip == Some(original[id]) {
-                f32::INFINITY
-            } else {
-                triangles[id].intersect(r)
-            }
-        })
+        !self
+            .bvh
+            .ray_traverse_miss(ray, |r, leaf| self.t_except(r, leaf, skip))
+    }
+
+    /// Where `ray` meets the triangle at `leaf` in leaf order, infinity for a miss or where
+    /// the triangle is `skip` (an index in the mesh): the test every shadow ray makes.
+    fn t_except(&self, ray: &Ray, leaf: usize, skip: Option<u32>) -> f32 {
+        if skip == Some(self.original[leaf]) {
+            f32::INFINITY
+        } else {
+            self.triangles[leaf].intersect(ray)
+        }
     }
 
     /// Whether any of the triangles `candidates` names (positions in leaf order) but `skip`
@@ -214,10 +219,9 @@ impl MeshBvh {
         candidates: &[u32],
     ) -> bool {
         let ray = ray(origin, dir, 0.0);
-        candidates.iter().any(|&leaf| {
-            skip != Some(self.original[leaf as usize])
-                && self.triangles[leaf as usize].intersect(&ray) < ray.tmax
-        })
+        candidates
+            .iter()
+            .any(|&leaf| self.t_except(&ray, leaf as usize, skip) < ray.tmax)
     }
 
     /// The nearest distance along the ray at which any triangle but `skip` lies, by testing
@@ -226,8 +230,7 @@ impl MeshBvh {
     pub(crate) fn nearest_for_test(&self, origin: Vec3, dir: Vec3, skip: Option<u32>) -> f32 {
         let ray = ray(origin, dir, 0.0);
         (0..self.triangles.len())
-            .filter(|&leaf| skip != Some(self.original[leaf]))
-            .map(|leaf| self.triangles[leaf].intersect(&ray))
+            .map(|leaf| self.t_except(&ray, leaf, skip))
             .fold(f32::INFINITY, f32::min)
     }
 

@@ -16,6 +16,7 @@
 //! the hierarchy answers.
 
 use super::bvh::MeshBvh;
+use super::grid_lists::{GridLists, cells_in};
 use glam::{Vec2, Vec3};
 
 /// The most entries the grid may hold per triangle before the hierarchy is the better way.
@@ -38,10 +39,8 @@ pub struct LightBins {
     cell: f32,
     /// Cells a side.
     side: u32,
-    /// Where each cell's list starts in `items` (one more than there are cells).
-    start: Vec<u32>,
-    /// The cells' lists one after another: triangles by their position in leaf order.
-    items: Vec<u32>,
+    /// Each cell's triangles by their position in leaf order.
+    lists: GridLists,
 }
 
 impl LightBins {
@@ -92,50 +91,24 @@ impl LightBins {
             let (a, b) = (a - pad, b + pad);
             (at(a.x, lo.x), at(a.y, lo.y), at(b.x, lo.x), at(b.y, lo.y))
         };
-        let cells = (side * side) as usize;
-        let mut count = crate::memory::try_zeros(cells)?;
+        let mut rects = Vec::with_capacity(n);
         let mut total = 0usize;
-        for t in &projected {
-            let (x0, y0, x1, y1) = rect(t);
-            total += ((x1 - x0 + 1) * (y1 - y0 + 1)) as usize;
+        for (leaf, t) in projected.iter().enumerate() {
+            let r = rect(t);
+            total += cells_in(r);
             if total > n.saturating_mul(MAX_ENTRIES_PER_TRIANGLE) {
                 return None;
             }
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    count[(y * side + x) as usize] += 1;
-                }
-            }
+            rects.push((leaf as u32, r));
         }
-        let mut start = crate::memory::try_zeros(cells + 1)?;
-        let mut sum = 0u32;
-        for (k, c) in count.iter().enumerate() {
-            start[k] = sum;
-            sum += c;
-        }
-        start[cells] = sum;
-        let mut items = crate::memory::try_zeros(sum as usize)?;
-        // The counts are spent: their room holds where each list fills next.
-        let mut fill = count;
-        fill.copy_from_slice(&start[..cells]);
-        for (leaf, t) in projected.iter().enumerate() {
-            let (x0, y0, x1, y1) = rect(t);
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    let k = (y * side + x) as usize;
-                    items[fill[k] as usize] = leaf as u32;
-                    fill[k] += 1;
-                }
-            }
-        }
+        let lists = GridLists::build(side, side, &rects)?;
         Some(Self {
             u,
             v,
             lo,
             cell,
             side,
-            start,
-            items,
+            lists,
         })
     }
 
@@ -148,9 +121,7 @@ impl LightBins {
         if !(q.x >= 0.0 && q.y >= 0.0 && q.x < side && q.y < side) {
             return false;
         }
-        let k = (q.y as u32 * self.side + q.x as u32) as usize;
-        let list = &self.items[self.start[k] as usize..self.start[k + 1] as usize];
-        bvh.occluded_among(origin, wi, skip, list)
+        bvh.occluded_among(origin, wi, skip, self.lists.at(q.x as u32, q.y as u32))
     }
 }
 

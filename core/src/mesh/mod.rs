@@ -8,6 +8,7 @@ pub mod camera;
 pub mod channels;
 pub mod fault;
 pub mod gltf;
+pub(crate) mod grid_lists;
 pub mod light_bins;
 pub mod linked;
 pub mod obj;

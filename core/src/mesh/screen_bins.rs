@@ -14,6 +14,7 @@
 
 use super::bvh::{Hit, MeshBvh};
 use super::camera::Camera;
+use super::grid_lists::{GridLists, Rect, cells_in};
 use glam::Vec3;
 
 /// A tile's side, in pixels.
@@ -27,11 +28,9 @@ pub struct ScreenBins {
     tiles_x: u32,
     /// Tiles down.
     tiles_y: u32,
-    /// Where each tile's list starts in `items` (one more than there are tiles).
-    start: Vec<u32>,
-    /// The tiles' lists one after another: triangles by their position in leaf order, each
-    /// list ascending, with the triangles every ray must test merged in.
-    items: Vec<u32>,
+    /// Each tile's triangles by their position in leaf order, ascending, with the triangles
+    /// every ray must test among them.
+    lists: GridLists,
 }
 
 impl ScreenBins {
@@ -40,75 +39,27 @@ impl ScreenBins {
     pub fn build(bvh: &MeshBvh, camera: &Camera, size: u32) -> Option<Self> {
         let tiles_x = size.div_ceil(TILE).max(1);
         let tiles_y = tiles_x;
-        let tiles = (tiles_x * tiles_y) as usize;
-        let budget = tiles.saturating_mul(MAX_MEAN_PER_TILE);
-        // Each triangle's tile rectangle, or None for every tile.
+        let budget = ((tiles_x * tiles_y) as usize).saturating_mul(MAX_MEAN_PER_TILE);
+        // Each triangle's tiles in leaf order, so each list is ascending: those with no
+        // bounded projection in every tile.
         let mut rects = Vec::new();
-        let mut count = crate::memory::try_zeros(tiles)?;
-        let mut everywhere = Vec::new();
         let mut total = 0usize;
         for (leaf, v) in bvh.leaf_vertices().enumerate() {
-            let Some(rect) = tile_rect(camera, size, v, tiles_x, tiles_y) else {
-                everywhere.push(leaf as u32);
-                total = total.saturating_add(tiles);
-                if total > budget {
-                    return None;
-                }
-                continue;
+            let rect = match tile_rect(camera, size, v, tiles_x, tiles_y) {
+                None => (0, 0, tiles_x - 1, tiles_y - 1),
+                Some(Some(rect)) => rect,
+                Some(None) => continue, // Off the image: no camera ray meets it.
             };
-            let Some((x0, y0, x1, y1)) = rect else {
-                continue; // Off the image: no camera ray meets it.
-            };
-            total += ((x1 - x0 + 1) * (y1 - y0 + 1)) as usize;
+            total += cells_in(rect);
             if total > budget {
                 return None;
             }
-            for ty in y0..=y1 {
-                for tx in x0..=x1 {
-                    count[(ty * tiles_x + tx) as usize] += 1;
-                }
-            }
-            rects.push((leaf as u32, (x0, y0, x1, y1)));
-        }
-        let mut start = crate::memory::try_zeros(tiles + 1)?;
-        let mut at = 0u32;
-        for (k, c) in count.iter().enumerate() {
-            start[k] = at;
-            at += c + everywhere.len() as u32;
-        }
-        start[tiles] = at;
-        let mut items = crate::memory::try_zeros(at as usize)?;
-        // The counts are spent: their room holds where each list fills next.
-        let mut fill = count;
-        fill.copy_from_slice(&start[..tiles]);
-        // Triangles go in by ascending leaf position, the everywhere ones among them, so each
-        // list is ascending as the module says.
-        let mut rest = everywhere.iter().peekable();
-        let mut put = |leaf: u32, rect: Option<(u32, u32, u32, u32)>, fill: &mut Vec<u32>| {
-            let (x0, y0, x1, y1) = rect.unwrap_or((0, 0, tiles_x - 1, tiles_y - 1));
-            for ty in y0..=y1 {
-                for tx in x0..=x1 {
-                    let k = (ty * tiles_x + tx) as usize;
-                    items[fill[k] as usize] = leaf;
-                    fill[k] += 1;
-                }
-            }
-        };
-        for &(leaf, rect) in &rects {
-            while let Some(&&e) = rest.peek().filter(|&&&e| e < leaf) {
-                put(e, None, &mut fill);
-                rest.next();
-            }
-            put(leaf, Some(rect), &mut fill);
-        }
-        for &e in rest {
-            put(e, None, &mut fill);
+            rects.push((leaf as u32, rect));
         }
         Some(Self {
             tiles_x,
             tiles_y,
-            start,
-            items,
+            lists: GridLists::build(tiles_x, tiles_y, &rects)?,
         })
     }
 
@@ -124,23 +75,20 @@ impl ScreenBins {
     ) -> Option<Hit> {
         let tx = ((x / TILE as f32) as u32).min(self.tiles_x - 1);
         let ty = ((y / TILE as f32) as u32).min(self.tiles_y - 1);
-        let k = (ty * self.tiles_x + tx) as usize;
-        let list = &self.items[self.start[k] as usize..self.start[k + 1] as usize];
-        bvh.closest_among(camera.eye, dir, 0.0, list)
+        bvh.closest_among(camera.eye, dir, 0.0, self.lists.at(tx, ty))
     }
 }
 
-/// The tiles (x0, y0, x1, y1, inclusive) the projection of triangle `v` touches, padded by a
-/// pixel: `Some(None)` where it lies off the image, `None` where a vertex is not in front of
-/// the eye (or projects to no finite point).
-#[allow(clippy::type_complexity)]
+/// The tiles the projection of triangle `v` touches, padded by a pixel: `Some(None)` where it
+/// lies off the image, `None` where a vertex is not in front of the eye (or projects to no
+/// finite point).
 fn tile_rect(
     camera: &Camera,
     size: u32,
     v: [Vec3; 3],
     tiles_x: u32,
     tiles_y: u32,
-) -> Option<Option<(u32, u32, u32, u32)>> {
+) -> Option<Option<Rect>> {
     let mut lo = glam::Vec2::splat(f32::INFINITY);
     let mut hi = glam::Vec2::splat(f32::NEG_INFINITY);
     for p in v {
@@ -228,9 +176,11 @@ mod tests {
         // Inside the sphere: triangles on every side, some behind the eye's plane.
         camera.eye = asset.centre + camera.back * (0.3 * asset.radius);
         let bins = ScreenBins::build(&asset.bvh, &camera, 64).expect("20 triangles");
-        let tiles = (bins.tiles_x * bins.tiles_y) as usize;
-        let list = |k: usize| &bins.items[bins.start[k] as usize..bins.start[k + 1] as usize];
-        let everywhere = (0..20).filter(|leaf| (0..tiles).all(|k| list(k).contains(leaf)));
+        let tiles = |leaf| {
+            (0..bins.tiles_y)
+                .all(|y| (0..bins.tiles_x).all(|x| bins.lists.at(x, y).contains(&leaf)))
+        };
+        let everywhere = (0..20).filter(|&leaf| tiles(leaf));
         assert!(
             everywhere.count() >= 5,
             "triangles behind the eye go in every tile"

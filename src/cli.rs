@@ -23,7 +23,8 @@ pub use map_args::MapArgs;
 pub use render::RenderArgs;
 use terminator_core::Uses;
 use terminator_core::export::{self, Montage};
-use terminator_core::expr::{Clamped, UserTechnique};
+use terminator_core::expr::Clamped;
+use terminator_core::given::{self, GivenParams};
 use terminator_core::memory::{self, per_cell};
 use terminator_core::metrics;
 use terminator_core::renderer::Renderer;
@@ -107,29 +108,22 @@ pub struct ParamArgs {
 }
 
 impl ParamArgs {
+    /// The parameters as given, for the core's checks.
+    fn given(&self) -> GivenParams {
+        GivenParams {
+            alpha: self.alpha,
+            delta: self.delta,
+            preset: self.preset,
+            smoothing: self.no_smoothing.then_some(false),
+            clamp_alpha2: self.no_clamp.then_some(false),
+            offset: self.offset,
+            renderer: self.renderer,
+        }
+    }
+
     /// The parameters asked for, validated (α + δ < π/2).
     pub fn params(&self) -> Result<Params, Error> {
-        let mut p = Params::default();
-        if let Some(preset) = self.preset {
-            p = p.with_preset(preset);
-        }
-        // α + δ < π/2 on the values as typed: f32 rounding could carry a sum just above π/2
-        // below it.
-        let alpha = self.alpha.unwrap_or(f64::from(p.alpha));
-        let delta = self.delta.unwrap_or(f64::from(p.delta));
-        if alpha + delta >= std::f64::consts::FRAC_PI_2 {
-            return Err(Error::AngleSumTooLarge {
-                sum: (alpha + delta).to_string(),
-            });
-        }
-        p.alpha = alpha as f32;
-        p.delta = delta as f32;
-        p.smoothing = !self.no_smoothing;
-        p.clamp_alpha2 = !self.no_clamp;
-        p.offset = self.offset.unwrap_or(p.offset);
-        p.renderer = self.renderer.unwrap_or_default();
-        p.validate()?;
-        Ok(p)
+        self.given().params()
     }
 }
 
@@ -162,61 +156,15 @@ pub struct UserArgs {
 impl UserArgs {
     /// The user technique asked for, compiled, with its parameter values checked.
     pub fn user(&self) -> Result<Option<UserRef>, Error> {
-        let t = match (&self.expr, &self.technique_file) {
-            (Some(src), _) => UserTechnique::new("expr", src, vec![], "").map_err(|error| {
-                Error::InvalidExpression {
-                    source_text: src.clone(),
-                    error,
-                }
-            })?,
-            (None, Some(path)) => {
-                let t = UserTechnique::load(path)?;
-                if let Some(builtin) = builtin_named(&t.name) {
-                    return Err(Error::TechniqueFile {
-                        path: path.clone(),
-                        message: format!(
-                            "its name '{}' is the built-in {builtin}'s: give your technique a name of its own",
-                            t.name
-                        ),
-                    });
-                }
-                t
-            }
-            (None, None) if self.values.is_empty() => return Ok(None),
-            (None, None) => {
-                return Err(Error::OptionNotAllowed {
-                    option: "--param",
-                    allowed: "only with --technique-file",
-                });
-            }
-        };
-        let mut values = t.defaults();
-        for (k, (name, _)) in self.values.iter().enumerate() {
-            if self.values[..k].iter().any(|(n, _)| n == name) {
-                return Err(Error::RepeatedParameter { name: name.clone() });
-            }
+        match (&self.expr, &self.technique_file) {
+            (Some(src), _) => given::user_from_expr(src).map(Some),
+            (None, Some(path)) => given::user_from_file(path, &self.values).map(Some),
+            (None, None) if self.values.is_empty() => Ok(None),
+            (None, None) => Err(Error::OptionNotAllowed {
+                option: "--param",
+                allowed: "only with --technique-file",
+            }),
         }
-        for (name, v) in &self.values {
-            let Some(k) = t.params.iter().position(|p| &p.name == name) else {
-                let names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
-                return Err(Error::UnknownParameter {
-                    name: name.clone(),
-                    allowed: if names.is_empty() {
-                        "none: this technique declares no parameters".to_owned()
-                    } else {
-                        format!("one of those the technique declares: {}", names.join(", "))
-                    },
-                });
-            };
-            let d = &t.params[k];
-            if !(d.min..=d.max).contains(v) {
-                return Err(Error::ParameterOutOfRange {
-                    assignment: format!("{name}={v}"),
-                });
-            }
-            values[k] = *v;
-        }
-        Ok(Some(UserRef::new(t).with_values(values)))
     }
 }
 
@@ -254,80 +202,26 @@ fn check_used(user: &Option<UserRef>, picked: &[&TechniqueRef]) -> Result<(), Er
 }
 
 impl ParamArgs {
-    /// Under a renderer profile: refuses a built-in technique the renderer does not ship (the
-    /// error lists what it does ship; a user technique is the user's own under any renderer),
-    /// and an option given that none of `picked` reads there. The renderers' code has its
-    /// constants built in: only a user technique reads α and δ, and only Cycles'
-    /// shading-offset reads --offset.
+    /// Under a renderer profile: refuses a built-in technique the renderer does not ship, and
+    /// an option given that none of `picked` reads there (see
+    /// [`GivenParams::unread_under_profile`]).
     pub fn check_profile(&self, params: &Params, picked: &[&TechniqueRef]) -> Result<(), Error> {
-        let r = params.renderer;
-        if r == Renderer::Paper {
-            return Ok(());
-        }
-        for t in picked.iter().filter_map(|t| t.builtin()) {
-            r.check(t)?;
-        }
-        let reads = |f: fn(Uses) -> bool| picked.iter().any(|t| f(t.uses_under(r)));
-        let angles = reads(|u| u.alpha_delta);
-        let offset = reads(|u| u.offset);
-        const CONSTANTS: &str =
-            "the renderer's code has its constants built in (only a user technique reads α and δ)";
-        const OPTIONS: &str = "the renderer's code has no such option";
-        const OFFSET: &str = "only Cycles' shading-offset reads it";
-        let given = [
-            ("--alpha", self.alpha.is_some(), angles, CONSTANTS),
-            ("--delta", self.delta.is_some(), angles, CONSTANTS),
-            ("--preset", self.preset.is_some(), angles, CONSTANTS),
-            (
-                "--no-smoothing",
-                self.no_smoothing,
-                reads(|u| u.smoothing),
-                OPTIONS,
-            ),
-            (
-                "--no-clamp",
-                self.no_clamp,
-                reads(|u| u.clamp_alpha2),
-                OPTIONS,
-            ),
-            ("--offset", self.offset.is_some(), offset, OFFSET),
-        ];
-        match given
-            .into_iter()
-            .find(|(_, given, read, _)| *given && !read)
-        {
-            Some((option, _, _, why)) => Err(Error::IgnoredUnderRenderer {
-                option,
-                renderer: r.id(),
+        match self.given().unread_under_profile(params, picked)? {
+            Some((option, why)) => Err(Error::IgnoredUnderRenderer {
+                option: option.flag(),
+                renderer: params.renderer.id(),
                 why,
             }),
             None => Ok(()),
         }
     }
-}
 
-/// The built-in technique `name` would be taken for (its id or an alias, in any case), if any:
-/// a user technique of that name would stand beside it under the same label.
-pub(crate) fn builtin_named(name: &str) -> Option<Technique> {
-    name.parse().ok()
-}
-
-impl ParamArgs {
     /// Refuses an option given that `technique` does not read (under `params`' renderer): the
     /// snippet bakes the values it reads into the code, so an ignored one would mislead.
     pub fn check_read(&self, params: &Params, technique: &TechniqueRef) -> Result<(), Error> {
-        let uses = technique.uses_under(params.renderer);
-        let given = [
-            ("--alpha", self.alpha.is_some(), uses.alpha_delta),
-            ("--delta", self.delta.is_some(), uses.alpha_delta),
-            ("--preset", self.preset.is_some(), uses.alpha_delta),
-            ("--no-smoothing", self.no_smoothing, uses.smoothing),
-            ("--no-clamp", self.no_clamp, uses.clamp_alpha2),
-            ("--offset", self.offset.is_some(), uses.offset),
-        ];
-        match given.into_iter().find(|(_, given, read)| *given && !read) {
-            Some((option, _, _)) => Err(Error::NotReadBy {
-                option,
+        match self.given().unread_by(params, technique) {
+            Some(option) => Err(Error::NotReadBy {
+                option: option.flag(),
                 technique: technique.id().to_owned(),
             }),
             None => Ok(()),
@@ -1097,24 +991,16 @@ fn with_progress<T>(
 /// and δ where its code has them built in; …), as every other command refuses what it does
 /// not read.
 fn check_claims_options(given: &ParamArgs, params: &Params) -> Result<(), Error> {
-    let r = params.renderer;
-    let read = |f: fn(Uses) -> bool| {
-        terminator_core::claims::TECHNIQUES
-            .iter()
-            .any(|&t| f(TechniqueRef::from(t).uses_under(r)))
-    };
-    let angles = read(|u| u.alpha_delta);
-    let options = [
-        ("--alpha", given.alpha.is_some(), angles),
-        ("--delta", given.delta.is_some(), angles),
-        ("--preset", given.preset.is_some(), angles),
-        ("--no-smoothing", given.no_smoothing, read(|u| u.smoothing)),
-        ("--no-clamp", given.no_clamp, read(|u| u.clamp_alpha2)),
-        ("--offset", given.offset.is_some(), read(|u| u.offset)),
-    ];
-    match options.into_iter().find(|&(_, given, read)| given && !read) {
-        Some((option, ..)) => Err(Error::OptionNotAllowed {
-            option,
+    let judged: Vec<TechniqueRef> = terminator_core::claims::TECHNIQUES
+        .iter()
+        .map(|&t| t.into())
+        .collect();
+    match given
+        .given()
+        .unread_by_any(params, &judged.iter().collect::<Vec<_>>())
+    {
+        Some(option) => Err(Error::OptionNotAllowed {
+            option: option.flag(),
             allowed: "only where a technique the claims judge reads it, and none does under \
                       this renderer (it would change nothing)",
         }),

@@ -106,8 +106,8 @@ pub enum Error {
         /// What the technique declares.
         allowed: String,
     },
-    /// A declared parameter set twice on the command line.
-    #[error("invalid option --param {name}=…: {name} is set twice; give each parameter once")]
+    /// A declared parameter of a user technique set twice.
+    #[error("invalid parameter {name}: it is set twice; give each parameter once")]
     RepeatedParameter {
         /// The parameter.
         name: String,

@@ -645,40 +645,61 @@ fn parse_value(field: &[u8]) -> Result<f32, ValueFault> {
 }
 
 /// `v` at unit length, scaled first so that neither a huge nor a tiny finite vector overflows
-/// or underflows; `None` for the zero vector.
-fn normalise(v: Vec3) -> Option<Vec3> {
+/// or underflows; `None` for the zero vector. How `eval` (and the Python package's `g`) read
+/// a vector that need not be unit length.
+pub fn normalise(v: Vec3) -> Option<Vec3> {
+    // Where |v|² is far from f32's limits (the vectors renderers dump), one square root and
+    // one division; otherwise scaled by the largest component first.
     let m = v.abs().max_element();
     (m > 0.0).then(|| (v / m).normalize())
 }
 
-/// G of each technique for each row: technique-major, `rows.len()` values each. A built-in
-/// whose renderer profile has its own code runs [`TechniqueRef::g_vector`] row by row;
-/// everything else runs over the rows' cosines at once ([`TechniqueRef::g_many`]), the same
-/// values as `g_vector`.
+/// G of each technique for each row: technique-major, `rows.len()` values each.
 fn evaluate(rows: &[Row], techniques: &[TechniqueRef], params: &Params) -> Vec<Vec<f32>> {
-    let cosines: Vec<Cosines> = rows
-        .iter()
-        .map(|r| {
-            let [ng, ns, wi] = r.unit;
-            Cosines::from_vectors(ng, ns, wi).expect("parse_row gives unit vectors")
-        })
-        .collect();
+    let unit: Vec<[Vec3; 3]> = rows.iter().map(|r| r.unit).collect();
+    let cosines = cosines_of(&unit);
     techniques
         .iter()
         .map(|t| {
             let mut g = vec![0.0; rows.len()];
-            match t.builtin() {
-                Some(b) if params.renderer.ships_own(b) => {
-                    for (g, r) in g.iter_mut().zip(rows) {
-                        let [ng, ns, wi] = r.unit;
-                        *g = t.g_vector(ng, ns, wi, params);
-                    }
-                }
-                _ => t.g_many(&cosines, params, &mut g),
-            }
+            g_of_unit_rows(t, params, &unit, &cosines, &mut g);
             g
         })
         .collect()
+}
+
+/// The framework's cosines of each row of unit vectors (Ng, Ns, ωi), as [`normalise`] gives
+/// them.
+pub fn cosines_of(unit: &[[Vec3; 3]]) -> Vec<Cosines> {
+    unit.iter()
+        .map(|&[ng, ns, wi]| Cosines::from_unit(ng, ns, wi))
+        .collect()
+}
+
+/// G of `technique` under `params` for each row of unit vectors (Ng, Ns, ωi) into `out`,
+/// `cosines` being [`cosines_of`] the rows: a built-in whose renderer profile has its own
+/// code runs [`TechniqueRef::g_vector`] row by row; everything else runs over the rows'
+/// cosines at once ([`TechniqueRef::g_many`]), the same values as `g_vector`. What `eval`
+/// writes in a technique's column.
+///
+/// # Panics
+/// If the three slices differ in length.
+pub fn g_of_unit_rows(
+    technique: &TechniqueRef,
+    params: &Params,
+    unit: &[[Vec3; 3]],
+    cosines: &[Cosines],
+    out: &mut [f32],
+) {
+    assert!(unit.len() == cosines.len() && unit.len() == out.len());
+    match technique.builtin() {
+        Some(b) if params.renderer.ships_own(b) => {
+            for (g, &[ng, ns, wi]) in out.iter_mut().zip(unit) {
+                *g = technique.g_vector(ng, ns, wi, params);
+            }
+        }
+        _ => technique.g_many(cosines, params, out),
+    }
 }
 
 /// The rows' text: each input value as the input wrote it (in JSON, rewritten by zmij where

@@ -39,6 +39,8 @@ pub mod renderer;
 // The panel list, and a built-in or user technique under a profile.
 pub mod panels;
 pub mod technique_ref;
+// What a front end was given, checked: parameters and a user technique.
+pub mod given;
 // Whole grids, the preview's shading, snippets and `eval`.
 pub mod eval;
 pub mod field;

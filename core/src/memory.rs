@@ -29,14 +29,16 @@ pub fn ensure(bytes: u64, what: impl FnOnce() -> String) -> Result<()> {
     })
 }
 
-/// `n` zeros, or `None` where the system will not give them with [`HEADROOM`] beside: for a
-/// cache the caller can do without (the mesh renderer's ray bins, which fall back to the
-/// hierarchy).
-pub fn try_zeros(n: usize) -> Option<Vec<u32>> {
-    ensure((n as u64).saturating_mul(4), String::new).ok()?;
+/// `n` zeros (`T::default()`), or `None` where the system will not give them with
+/// [`HEADROOM`] beside: for a cache the caller can do without (the mesh renderer's ray bins,
+/// which fall back to the hierarchy), or an output a caller reports as too large (the Python
+/// package's `g`).
+pub fn try_zeros<T: Clone + Default>(n: usize) -> Option<Vec<T>> {
+    let bytes = (n as u64).saturating_mul(std::mem::size_of::<T>() as u64);
+    ensure(bytes, String::new).ok()?;
     let mut v = Vec::new();
     v.try_reserve_exact(n).ok()?;
-    v.resize(n, 0);
+    v.resize(n, T::default());
     Some(v)
 }
 

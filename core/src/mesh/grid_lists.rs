@@ -28,20 +28,20 @@ impl GridLists {
         let cell_ids = move |r: Rect| {
             (r.1..=r.3).flat_map(move |y| (r.0..=r.2).map(move |x| (y * width + x) as usize))
         };
-        let mut count = crate::memory::try_zeros(cells)?;
+        let mut count = crate::memory::try_zeros::<u32>(cells)?;
         for &(_, r) in rects {
             for k in cell_ids(r) {
                 count[k] += 1;
             }
         }
-        let mut start = crate::memory::try_zeros(cells + 1)?;
+        let mut start = crate::memory::try_zeros::<u32>(cells + 1)?;
         let mut sum = 0u32;
         for (k, c) in count.iter().enumerate() {
             start[k] = sum;
             sum += c;
         }
         start[cells] = sum;
-        let mut items = crate::memory::try_zeros(sum as usize)?;
+        let mut items = crate::memory::try_zeros::<u32>(sum as usize)?;
         // The counts are spent: their room holds where each list fills next.
         let mut fill = count;
         fill.copy_from_slice(&start[..cells]);

@@ -1,0 +1,235 @@
+//! `render`: the user's mesh with real shadow rays, one technique, as the channels
+//! `terminator-explorer render … --out FILE.exr` writes ([`terminator_core::mesh::channels`]).
+
+use crate::errors::{OrRaise, value_error};
+use crate::options;
+use numpy::IntoPyArray;
+use numpy::ndarray::Array2;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use std::sync::Arc;
+use terminator_core::mesh::channels::render_channels;
+use terminator_core::mesh::offset::DEFAULT_CUTOFF;
+use terminator_core::mesh::render::{MeshAsset, MeshView};
+use terminator_core::mesh::{Mesh, Orbit};
+use terminator_core::renderer::{MapDecode, Renderer};
+use terminator_core::shading::preview::no_progress;
+use terminator_core::{
+    Light, MapKind, Material, NormalMap, Scene, Surface, SurfaceMap, YConvention,
+};
+
+/// A map given in place of the mesh's own normal texture, and its settings.
+struct Maps {
+    normal_map: Option<PathBuf>,
+    bump_map: Option<PathBuf>,
+    normal_y: Option<String>,
+    map_strength: Option<f32>,
+    map_tiles: Option<u32>,
+    map_decode: Option<String>,
+    strength: Option<f32>,
+}
+
+impl Maps {
+    /// Refuses a setting that would be ignored, as the command line does.
+    fn check(&self) -> PyResult<()> {
+        let normal = self.normal_map.is_some();
+        let refuse =
+            |what: &str, allowed: &str| Err(value_error(format!("{what} is allowed {allowed}")));
+        if normal && self.bump_map.is_some() {
+            return refuse("normal_map= with bump_map=", "never: give one map");
+        }
+        if self.normal_y.is_some() && !normal {
+            return refuse(
+                "normal_y=",
+                "only with normal_map= (a bump map has no green channel)",
+            );
+        }
+        if self.map_strength.is_some() && !normal {
+            return refuse(
+                "map_strength=",
+                "only with normal_map= (a bump map's lean is strength=)",
+            );
+        }
+        if self.strength.is_some() && self.bump_map.is_none() {
+            return refuse(
+                "strength=",
+                "only with bump_map= (a mesh's own bumps are its normals and map)",
+            );
+        }
+        if self.map_tiles.is_some() && !normal && self.bump_map.is_none() {
+            return refuse("map_tiles=", "only with normal_map= or bump_map=");
+        }
+        SurfaceMap::check(
+            self.map_strength.unwrap_or(1.0),
+            self.map_tiles.unwrap_or(1),
+        )
+        .or_raise()
+    }
+
+    /// The decoding asked for, refused where no normal map is read (`own` says whether the
+    /// mesh has a normal texture of its own).
+    fn decode(&self, own: bool) -> PyResult<MapDecode> {
+        match &self.map_decode {
+            None => Ok(MapDecode::default()),
+            Some(_) if self.normal_map.is_none() && !own => Err(value_error(
+                "map_decode= is allowed only with a normal map: normal_map=, or a mesh with a \
+                 normal texture",
+            )),
+            Some(d) => d.parse().or_raise(),
+        }
+    }
+
+    /// The map asked for, loaded.
+    fn load(&self, decode: MapDecode) -> PyResult<Option<SurfaceMap>> {
+        let (path, kind) = match (&self.normal_map, &self.bump_map) {
+            (Some(p), _) => {
+                let y: YConvention = match &self.normal_y {
+                    Some(y) => y.parse().or_raise()?,
+                    None => YConvention::default(),
+                };
+                (p, MapKind::Normal(y))
+            }
+            (None, Some(p)) => (p, MapKind::Height),
+            (None, None) => return Ok(None),
+        };
+        let map = NormalMap::load(path, kind).or_raise()?.with_decode(decode);
+        Ok(Some(SurfaceMap {
+            strength: self.map_strength.unwrap_or(1.0),
+            tiles: self.map_tiles.unwrap_or(1),
+            ..SurfaceMap::new(Arc::new(map))
+        }))
+    }
+}
+
+/// The geometry offset's cutoff: `None`/`False` for plain shadow rays, `True` for Cycles'
+/// default (0.1), or a number from 0.001 to 1.
+fn cutoff(value: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f32>> {
+    let Some(value) = value else { return Ok(None) };
+    if let Ok(b) = value.cast::<pyo3::types::PyBool>() {
+        return Ok(b.is_true().then_some(DEFAULT_CUTOFF));
+    }
+    let v: f64 = value.extract().map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err(format!(
+            "geometry_offset must be True, False, None or a cutoff from 0.001 to 1, not {}",
+            options::type_name(value)
+        ))
+    })?;
+    Ok(Some(v as f32))
+}
+
+/// Renders one technique on a mesh with real shadow rays, and returns its channels as the EXR
+/// of ``terminator-explorer render`` holds them.
+///
+/// ``mesh`` is a Wavefront OBJ (.obj) or glTF 2.0 (.gltf with its buffers, or .glb) file.
+/// ``camera`` is (azimuth, elevation) in degrees around the mesh, ``light`` (azimuth,
+/// elevation) relative to the camera; ``geometry_offset`` True (Cycles' cutoff 0.1) or a cutoff
+/// starts shadow rays from the smooth surface; ``normal_map`` or ``bump_map`` replaces the
+/// mesh's own normal texture. Returns a dict of float32 arrays of shape (size, size), row 0 on
+/// top: ``R``, ``G``, ``B`` (linear, premultiplied), ``A`` (coverage), ``framework.x``,
+/// ``framework.y``, ``framework.ng_wi``, ``framework.ns_wi``, ``framework.g`` (each pixel's
+/// framework, averaged over its samples) and ``visibility`` (the share of its samples whose
+/// shadow ray reached the light). Options as for ``g``.
+#[pyfunction]
+#[pyo3(signature = (
+    mesh, technique, *, size=256, spp=4, camera=(20.0, 20.0), light=(80.0, 15.0),
+    geometry_offset=None, normal_map=None, bump_map=None, normal_y=None, map_strength=None,
+    map_tiles=None, map_decode=None, strength=None, specular=None, exposure=0.0, **options
+))]
+#[allow(clippy::too_many_arguments)]
+pub fn render<'py>(
+    py: Python<'py>,
+    mesh: PathBuf,
+    technique: &Bound<'py, PyAny>,
+    size: u32,
+    spp: u32,
+    camera: (f32, f32),
+    light: (f32, f32),
+    geometry_offset: Option<&Bound<'py, PyAny>>,
+    normal_map: Option<PathBuf>,
+    bump_map: Option<PathBuf>,
+    normal_y: Option<String>,
+    map_strength: Option<f32>,
+    map_tiles: Option<u32>,
+    map_decode: Option<String>,
+    strength: Option<f32>,
+    specular: Option<f32>,
+    exposure: f32,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let technique = options::technique(technique)?;
+    let options = options::read(options, "render")?;
+    options.check_read(&technique)?;
+    let params = options.params;
+    let view = MeshView {
+        orbit: Orbit {
+            azimuth: camera.0,
+            elevation: camera.1,
+        },
+        geometry_offset: cutoff(geometry_offset)?,
+    };
+    view.validate().or_raise()?;
+    if params.renderer == Renderer::Mitsuba && view.geometry_offset.is_some() {
+        return Err(value_error(
+            "geometry_offset= is not allowed with renderer='mitsuba': Mitsuba 3 has no geometry \
+             offset (its shadow rays start just off the facet, on the light's side)",
+        ));
+    }
+    let mut scene = Scene {
+        surface: Surface {
+            strength: strength.unwrap_or(Surface::DEFAULT_STRENGTH),
+            ..Surface::default()
+        },
+        material: Material {
+            specular: specular.is_some(),
+            roughness: specular.unwrap_or(Material::default().roughness),
+            ..Material::default()
+        },
+        light: Light {
+            azimuth: light.0,
+            elevation: light.1,
+        },
+        exposure,
+        size,
+        spp,
+    };
+    scene.validate().or_raise()?;
+    let maps = Maps {
+        normal_map,
+        bump_map,
+        normal_y,
+        map_strength,
+        map_tiles,
+        map_decode,
+        strength,
+    };
+    maps.check()?;
+    let mut loaded = Mesh::load(&mesh).or_raise()?;
+    let decode = maps.decode(loaded.normal_texture.is_some())?;
+    scene.surface.map = maps.load(decode)?;
+    loaded.set_map_decode(decode);
+    if scene.surface.map.is_some() && !loaded.takes_a_map() {
+        return Err(value_error(
+            "a map is allowed only on a mesh with texture coordinates, and this one has none",
+        ));
+    }
+    terminator_core::memory::ensure(
+        u64::from(size).pow(2) * terminator_core::memory::per_cell::SPHERE_EXR,
+        || format!("a {size}-pixel render"),
+    )
+    .or_raise()?;
+    let channels = py.detach(|| {
+        let asset = MeshAsset::new(loaded);
+        render_channels(&asset, &technique, &params, &scene, &view, &no_progress)
+    });
+    let side = size as usize;
+    let out = PyDict::new(py);
+    let mut planes = channels.channels.into_exr_planes();
+    planes.push(("visibility", channels.visibility));
+    for (name, plane) in planes {
+        let image =
+            Array2::from_shape_vec((side, side), plane).map_err(|e| value_error(e.to_string()))?;
+        out.set_item(name, image.into_pyarray(py))?;
+    }
+    Ok(out)
+}

@@ -46,7 +46,7 @@ sed -i -e 's#](docs/#](#g' -e 's#](\(ARCHITECTURE\|CONTRIBUTING\)\.md[^)]*)#](\1
 # The guide's front page, README.md, is the book's index.
 sed -i -e 's#](README\.md#](index.md#g' "$stage"/src/*.md
 # The developer documents stay on the code host: in the book their links name the file.
-sed -i -e 's#\[\([^]]*\)\](\(ARCHITECTURE\|CONTRIBUTING\)\.md)#\1 (`\2.md` in the checkout)#g' \
+sed -i -e 's#\[\([^]]*\)\](\(ARCHITECTURE\|CONTRIBUTING\|python/README\)\.md)#\1 (`\2.md` in the checkout)#g' \
     "$stage/src/project.md"
 
 cat > "$stage/book.toml" <<'TOML'

@@ -157,7 +157,7 @@ impl UserArgs {
     /// The user technique asked for, compiled, with its parameter values checked.
     pub fn user(&self) -> Result<Option<UserRef>, Error> {
         match (&self.expr, &self.technique_file) {
-            (Some(src), _) => given::user_from_expr(src).map(Some),
+            (Some(src), _) => given::user_from_expr(src, &self.values).map(Some),
             (None, Some(path)) => given::user_from_file(path, &self.values).map(Some),
             (None, None) if self.values.is_empty() => Ok(None),
             (None, None) => Err(Error::OptionNotAllowed {

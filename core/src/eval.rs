@@ -648,8 +648,6 @@ fn parse_value(field: &[u8]) -> Result<f32, ValueFault> {
 /// or underflows; `None` for the zero vector. How `eval` (and the Python package's `g`) read
 /// a vector that need not be unit length.
 pub fn normalise(v: Vec3) -> Option<Vec3> {
-    // Where |v|² is far from f32's limits (the vectors renderers dump), one square root and
-    // one division; otherwise scaled by the largest component first.
     let m = v.abs().max_element();
     (m > 0.0).then(|| (v / m).normalize())
 }
@@ -669,10 +667,14 @@ fn evaluate(rows: &[Row], techniques: &[TechniqueRef], params: &Params) -> Vec<V
 }
 
 /// The framework's cosines of each row of unit vectors (Ng, Ns, ωi), as [`normalise`] gives
-/// them.
+/// them. ([`Cosines::from_vectors`] normalises them once more; skipping that would move G by
+/// up to 2.6e-5 on a quarter of random rows, so `eval`'s numbers keep it.)
+///
+/// # Panics
+/// If a vector is zero or not finite ([`normalise`] gives none such).
 pub fn cosines_of(unit: &[[Vec3; 3]]) -> Vec<Cosines> {
     unit.iter()
-        .map(|&[ng, ns, wi]| Cosines::from_unit(ng, ns, wi))
+        .map(|&[ng, ns, wi]| Cosines::from_vectors(ng, ns, wi).expect("unit vectors"))
         .collect()
 }
 

@@ -177,13 +177,6 @@ impl Cosines {
         let ng = unit(ng)?;
         let wi = unit(wi)?;
         let ns = unit(ns).unwrap_or(ng);
-        Some(Self::from_unit(ng, ns, wi))
-    }
-
-    /// The cosines of vectors already at unit length (as [`crate::eval::normalise`] leaves
-    /// them): [`Cosines::from_vectors`] without normalising again, for callers that evaluate
-    /// millions of rows (`eval`, the Python package's `g`).
-    pub fn from_unit(ng: Vec3, ns: Vec3, wi: Vec3) -> Self {
         let dot_x = ng.dot(ns);
         let (cos_x, sin_x) = if dot_x >= 0.0 {
             (dot_x.min(1.0), ng.cross(ns).length().min(1.0))
@@ -191,14 +184,14 @@ impl Cosines {
             (0.0, 1.0)
         };
         let t_hat = (ns - dot_x * ng).try_normalize();
-        Self {
+        Some(Self {
             cos_x,
             sin_x,
             cos_y: ns.dot(wi).clamp(0.0, 1.0),
             cos_xy: ng.dot(wi).clamp(-1.0, 1.0),
             sin_xy: ng.cross(wi).length().min(1.0),
             wi_t: t_hat.map_or(0.0, |t| wi.dot(t).clamp(-1.0, 1.0)),
-        }
+        })
     }
 
     /// x = atan2(sin x, cos x).

@@ -34,6 +34,16 @@ pub enum Given {
 }
 
 impl Given {
+    /// Every setting, in the order the checks name the first one given.
+    pub const ALL: [Given; 6] = [
+        Given::Alpha,
+        Given::Delta,
+        Given::Preset,
+        Given::Smoothing,
+        Given::Clamp,
+        Given::Offset,
+    ];
+
     /// The command line's option for it, e.g. `--alpha`.
     pub fn flag(self) -> &'static str {
         match self {
@@ -47,7 +57,7 @@ impl Given {
     }
 
     /// Whether a technique that reads `uses` reads this setting.
-    fn read_by(self, uses: Uses) -> bool {
+    pub fn read_by(self, uses: Uses) -> bool {
         match self {
             Given::Alpha | Given::Delta | Given::Preset => uses.alpha_delta,
             Given::Smoothing => uses.smoothing,
@@ -113,16 +123,16 @@ impl GivenParams {
         Ok(p)
     }
 
-    /// Each setting and whether it was given.
-    fn given(&self) -> [(Given, bool); 6] {
-        [
-            (Given::Alpha, self.alpha.is_some()),
-            (Given::Delta, self.delta.is_some()),
-            (Given::Preset, self.preset.is_some()),
-            (Given::Smoothing, self.smoothing.is_some()),
-            (Given::Clamp, self.clamp_alpha2.is_some()),
-            (Given::Offset, self.offset.is_some()),
-        ]
+    /// Whether setting `g` was given.
+    fn has(&self, g: Given) -> bool {
+        match g {
+            Given::Alpha => self.alpha.is_some(),
+            Given::Delta => self.delta.is_some(),
+            Given::Preset => self.preset.is_some(),
+            Given::Smoothing => self.smoothing.is_some(),
+            Given::Clamp => self.clamp_alpha2.is_some(),
+            Given::Offset => self.offset.is_some(),
+        }
     }
 
     /// Under a renderer profile (`params.renderer`): refuses a built-in of `picked` that the
@@ -152,10 +162,9 @@ impl GivenParams {
     /// talk's claims, judged over several techniques, take a setting one of them reads.
     pub fn unread_by_any(&self, params: &Params, picked: &[&TechniqueRef]) -> Option<Given> {
         let r = params.renderer;
-        self.given()
+        Given::ALL
             .into_iter()
-            .find(|&(g, given)| given && !picked.iter().any(|t| g.read_by(t.uses_under(r))))
-            .map(|(g, _)| g)
+            .find(|&g| self.has(g) && !picked.iter().any(|t| g.read_by(t.uses_under(r))))
     }
 
     /// The first setting given that `technique` does not read under `params`' renderer: where
@@ -163,10 +172,9 @@ impl GivenParams {
     /// the Python package returns its numbers), an ignored setting would mislead.
     pub fn unread_by(&self, params: &Params, technique: &TechniqueRef) -> Option<Given> {
         let uses = technique.uses_under(params.renderer);
-        self.given()
+        Given::ALL
             .into_iter()
-            .find(|&(g, given)| given && !g.read_by(uses))
-            .map(|(g, _)| g)
+            .find(|&g| self.has(g) && !g.read_by(uses))
     }
 }
 
@@ -176,14 +184,16 @@ pub fn builtin_named(name: &str) -> Option<Technique> {
     name.parse().ok()
 }
 
-/// A user technique from an expression over the framework's variables, named `expr`.
-pub fn user_from_expr(source: &str) -> Result<UserRef> {
-    UserTechnique::new("expr", source, vec![], "")
-        .map(UserRef::new)
-        .map_err(|error| Error::InvalidExpression {
+/// A user technique from an expression over the framework's variables, named `expr`. It
+/// declares no parameters, so any of `values` is refused (see [`user_from_file`]).
+pub fn user_from_expr(source: &str, values: &[(String, f32)]) -> Result<UserRef> {
+    let t = UserTechnique::new("expr", source, vec![], "").map_err(|error| {
+        Error::InvalidExpression {
             source_text: source.to_owned(),
             error,
-        })
+        }
+    })?;
+    with_values(t, values)
 }
 
 /// A user technique from a TOML file (name, expr, description, `[[param]]`), with `values`
@@ -203,13 +213,16 @@ pub fn user_from_file(path: &Path, values: &[(String, f32)]) -> Result<UserRef> 
     with_values(t, values)
 }
 
-/// `t` with `values` set: see [`user_from_file`].
+/// `t` with `values` set: see [`user_from_file`]. A name given twice is refused before any
+/// name is looked up.
 fn with_values(t: UserTechnique, values: &[(String, f32)]) -> Result<UserRef> {
-    let mut set = t.defaults();
-    for (k, (name, v)) in values.iter().enumerate() {
+    for (k, (name, _)) in values.iter().enumerate() {
         if values[..k].iter().any(|(n, _)| n == name) {
             return Err(Error::RepeatedParameter { name: name.clone() });
         }
+    }
+    let mut set = t.defaults();
+    for (name, v) in values {
         let Some(at) = t.params.iter().position(|p| &p.name == name) else {
             let names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
             return Err(Error::UnknownParameter {
@@ -322,7 +335,14 @@ mod tests {
             let e = with_values(cosine_power(), values).expect_err("refused");
             assert!(e.to_string().contains(says), "{e}");
         }
-        let e = user_from_expr("ng_wi +").expect_err("does not compile");
+        // A name given twice is named as such even where it is not declared.
+        let twice = [("q".into(), 1.0), ("q".into(), 2.0)];
+        let e = with_values(cosine_power(), &twice).expect_err("refused");
+        assert!(matches!(e, Error::RepeatedParameter { .. }), "{e}");
+        let e = user_from_expr("ng_wi +", &[]).expect_err("does not compile");
         assert!(matches!(e, Error::InvalidExpression { .. }), "{e}");
+        // An expression declares no parameters: a value for one is refused, not ignored.
+        let e = user_from_expr("ng_wi", &[("k".into(), 2.0)]).expect_err("refused");
+        assert!(e.to_string().contains("declares no parameters"), "{e}");
     }
 }

@@ -6,6 +6,7 @@ use crate::options;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use terminator_core::claims as talk;
+use terminator_core::given::Given;
 use terminator_core::metrics::{self as measure, Metric};
 use terminator_core::renderer::Renderer;
 use terminator_core::snippet::{self as code, Lang};
@@ -13,20 +14,11 @@ use terminator_core::{GridSize, Technique, TechniqueRef, Uses, panels_under};
 
 /// The keywords a technique reads, as Python spells them.
 fn reads(uses: Uses) -> Vec<&'static str> {
-    let mut out = Vec::new();
-    if uses.alpha_delta {
-        out.extend(["alpha", "delta", "preset"]);
-    }
-    if uses.smoothing {
-        out.push("smoothing");
-    }
-    if uses.clamp_alpha2 {
-        out.push("clamp");
-    }
-    if uses.offset {
-        out.push("offset");
-    }
-    out
+    Given::ALL
+        .into_iter()
+        .filter(|g| g.read_by(uses))
+        .map(options::keyword)
+        .collect()
 }
 
 /// Every built-in technique, in the order of the figures, as a dict: ``id``, ``name``,
@@ -93,9 +85,7 @@ pub fn snippet(
     lang: &str,
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<String> {
-    let technique = options::technique(technique)?;
-    let options = options::read(options, "snippet")?;
-    options.check_read(&technique)?;
+    let (technique, options) = options::one(technique, options, "snippet")?;
     let lang: Lang = lang.parse().or_raise()?;
     Ok(code::snippet(&technique, &options.params, lang))
 }
@@ -143,9 +133,12 @@ pub fn metrics<'py>(
             options.check_read(&t)?;
             vec![t]
         }
-        None => panels_under(options.params.renderer, true, None::<TechniqueRef>),
+        None => {
+            let all = panels_under(options.params.renderer, true, None::<TechniqueRef>);
+            options.check_profile(&all.iter().collect::<Vec<_>>())?;
+            all
+        }
     };
-    options.check_profile(&picked.iter().collect::<Vec<_>>())?;
     measure::validate_guard(guard).or_raise()?;
     let size = side(size)?;
     ensure_memory(size.width)?;

@@ -148,6 +148,19 @@ pub fn type_name(value: &Bound<'_, PyAny>) -> String {
         .unwrap_or_else(|_| "an object".to_owned())
 }
 
+/// What a function of one technique reads first: the technique and the shared options, with
+/// every option given read by it (see [`Options::check_read`]).
+pub fn one(
+    technique: &Bound<'_, PyAny>,
+    options: Option<&Bound<'_, PyDict>>,
+    function: &str,
+) -> PyResult<(TechniqueRef, Options)> {
+    let technique = self::technique(technique)?;
+    let options = read(options, function)?;
+    options.check_read(&technique)?;
+    Ok((technique, options))
+}
+
 /// The technique argument: a built-in's id or alias (any case), or a user technique.
 pub fn technique(value: &Bound<'_, PyAny>) -> PyResult<TechniqueRef> {
     if let Ok(user) = value.cast::<UserTechnique>() {

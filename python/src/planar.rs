@@ -11,11 +11,13 @@ use pyo3::exceptions::{PyMemoryError, PyRuntimeWarning, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use terminator_core::framework::{X_MAX, Y_MAX, Y_MIN};
-use terminator_core::{Field, GridSize, Point, Quantity, TechniqueRef, Window};
+use terminator_core::{Field, GridSize, Point, Quantity, Window};
 
-/// An argument of angles as float64, broadcast to `shape`.
+/// An argument of angles as a float64 array (float64 arrays as they are, without a copy).
 fn angles<'py>(value: &Bound<'py, PyAny>, name: &str) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let a = as_array(value, name)?.call_method1("astype", ("float64",))?;
+    let no_copy = PyDict::new(value.py());
+    no_copy.set_item("copy", false)?;
+    let a = as_array(value, name)?.call_method("astype", ("float64",), Some(&no_copy))?;
     Ok(a.cast_into::<PyArrayDyn<f64>>()?)
 }
 
@@ -33,9 +35,7 @@ pub fn planar<'py>(
     y: &Bound<'py, PyAny>,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
-    let technique = options::technique(technique)?;
-    let options = options::read(options, "planar")?;
-    options.check_read(&technique)?;
+    let (technique, options) = options::one(technique, options, "planar")?;
     let (xs, ys) = (angles(x, "x")?, angles(y, "y")?);
     let (xs, ys) = (xs.readonly(), ys.readonly());
     let (xv, yv) = (xs.as_array(), ys.as_array());
@@ -157,9 +157,7 @@ pub fn field<'py>(
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
 )> {
-    let technique: TechniqueRef = options::technique(technique)?;
-    let options = options::read(options, "field")?;
-    options.check_read(&technique)?;
+    let (technique, options) = options::one(technique, options, "field")?;
     let quantity: Quantity = quantity.parse().or_raise()?;
     let size = match size {
         Some(s) => grid_size(s)?,

@@ -157,9 +157,7 @@ pub fn render<'py>(
     exposure: f32,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let technique = options::technique(technique)?;
-    let options = options::read(options, "render")?;
-    options.check_read(&technique)?;
+    let (technique, options) = options::one(technique, options, "render")?;
     let params = options.params;
     let view = MeshView {
         orbit: Orbit {

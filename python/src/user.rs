@@ -78,7 +78,7 @@ pub fn expr(source: &Bound<'_, PyAny>) -> PyResult<UserTechnique> {
         PyTypeError::new_err(format!("expr() takes a str, not {}", type_name(source)))
     })?;
     Ok(UserTechnique {
-        user: given::user_from_expr(&source).or_raise()?,
+        user: given::user_from_expr(&source, &[]).or_raise()?,
     })
 }
 

@@ -89,9 +89,8 @@ impl Rows<'_> {
         }
     }
 
-    /// Row `k` (row 0 for a single vector) at unit length, or why it cannot be.
+    /// Row `k` at unit length, or why it cannot be.
     fn unit(&self, k: usize) -> Result<Vec3, &'static str> {
-        let k = if self.len() == 1 { 0 } else { k };
         match self {
             Rows::F32(a) => {
                 let v = Vec3::from_array(a.get(k));
@@ -196,12 +195,16 @@ impl Held<'_> {
     }
 }
 
+/// The rows an argument of leading shape `lead` holds.
+fn rows_in(lead: &[usize]) -> usize {
+    lead.iter().product()
+}
+
 /// The leading shape the three arguments share: each is the common shape, or a single vector.
 fn common_shape(shapes: [(&str, &[usize]); 3]) -> PyResult<Vec<usize>> {
-    let count = |s: &[usize]| s.iter().product::<usize>();
     let mut common: Option<(&str, &[usize])> = None;
     for (name, s) in shapes {
-        if count(s) == 1 {
+        if rows_in(s) == 1 {
             continue;
         }
         match common {
@@ -230,15 +233,19 @@ fn common_shape(shapes: [(&str, &[usize]); 3]) -> PyResult<Vec<usize>> {
     ))
 }
 
+/// A bad row: the row, the argument (0 for ng, 1 ns, 2 wi), and why.
+type BadRow = (usize, usize, &'static str);
+
 /// G of `technique` under `params` for each row of (ng, ns, wi) into `out`, chunk by chunk
-/// on the core's threads. The first bad row, if any, is returned (row index, argument, why).
+/// on the core's threads; an argument of one row (a single vector) serves every row. The first
+/// bad row, if any, is returned.
 fn evaluate(
     technique: &TechniqueRef,
     params: &Params,
     vectors: [&Rows<'_>; 3],
     out: &mut [f32],
-) -> Option<(usize, &'static str, &'static str)> {
-    const NAMES: [&str; 3] = ["ng", "ns", "wi"];
+) -> Option<BadRow> {
+    let single = vectors.map(|v| v.len() == 1);
     out.par_chunks_mut(CHUNK)
         .enumerate()
         .map_init(Vec::new, |unit, (c, out)| {
@@ -246,10 +253,10 @@ fn evaluate(
             unit.clear();
             for k in first..first + out.len() {
                 let mut row = [Vec3::ZERO; 3];
-                for (a, (v, name)) in vectors.iter().zip(NAMES).enumerate() {
-                    match v.unit(k) {
+                for (a, v) in vectors.iter().enumerate() {
+                    match v.unit(if single[a] { 0 } else { k }) {
                         Ok(u) => row[a] = u,
-                        Err(why) => return Some((k, name, why)),
+                        Err(why) => return Some((k, a, why)),
                     }
                 }
                 unit.push(row);
@@ -279,9 +286,7 @@ pub fn g<'py>(
     wi: &Bound<'py, PyAny>,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
-    let technique = options::technique(technique)?;
-    let options = options::read(options, "g")?;
-    options.check_read(&technique)?;
+    let (technique, options) = options::one(technique, options, "g")?;
     let arrays = [
         as_array(ng, "ng")?,
         as_array(ns, "ns")?,
@@ -293,22 +298,27 @@ pub fn g<'py>(
         rows(&arrays[2], "wi")?,
     ];
     let shape = common_shape([("ng", &s0), ("ns", &s1), ("wi", &s2)])?;
-    let n: usize = shape.iter().product();
-    let count = |s: &[usize]| s.iter().product::<usize>();
+    let n = rows_in(&shape);
     let mut copies: [Copies; 3] = Default::default();
     let [c0, c1, c2] = &mut copies;
     let (v0, v1, v2) = (
-        h0.rows(count(&s0), c0)?,
-        h1.rows(count(&s1), c1)?,
-        h2.rows(count(&s2), c2)?,
+        h0.rows(rows_in(&s0), c0)?,
+        h1.rows(rows_in(&s1), c1)?,
+        h2.rows(rows_in(&s2), c2)?,
     );
     let mut out = terminator_core::memory::try_zeros(n).ok_or_else(|| {
         pyo3::exceptions::PyMemoryError::new_err(format!("not enough memory for {n} values of G"))
     })?;
     let params = options.params;
     let bad = py.detach(|| evaluate(&technique, &params, [&v0, &v1, &v2], &mut out));
-    if let Some((k, name, why)) = bad {
-        let at = row_name(k, &shape);
+    if let Some((k, a, why)) = bad {
+        // A vector shared by every row is named alone; rows of their own by their index.
+        let (name, lead) = [("ng", &s0), ("ns", &s1), ("wi", &s2)][a];
+        let at = if *lead == shape {
+            row_name(k, &shape)
+        } else {
+            String::new()
+        };
         return Err(value_error(format!("{name}{at} {why}")));
     }
     let out = numpy::ndarray::ArrayD::from_shape_vec(IxDyn(&shape), out)

@@ -40,6 +40,7 @@ G_CASES = [
     (ValueError, "ng[1] has a component that is NaN", ("harsh", [[0, 0, 1], [0, math.nan, 1]], V, V), {}),
     (ValueError, "wi[0] has a component that is NaN or infinite", ("harsh", V, V, [[math.inf, 0, 1]]), {}),
     (ValueError, "ns is the zero vector", ("harsh", V, [0, 0, 0], V), {}),
+    (ValueError, "ns is the zero vector", ("harsh", np.ones((4, 3)), [0, 0, 0], V), {}),
     (ValueError, "ns[2, 0] is the zero vector", ("harsh", V, np.concatenate([np.ones((2, 3, 3)), np.zeros((1, 3, 3))]), V), {}),
     (ValueError, "alpha= is not read by harsh", ("harsh", V, V, V), {"alpha": 0.1}),
     (ValueError, "offset= is not read by chiang", ("chiang", V, V, V), {"offset": 0.1}),

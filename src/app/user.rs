@@ -91,7 +91,7 @@ impl UserSource {
             return Err("name: give the technique a name".to_owned());
         }
         terminator_core::text::check_name(name).map_err(|e| e.to_string())?;
-        if let Ok(builtin) = name.parse::<terminator_core::Technique>() {
+        if let Some(builtin) = terminator_core::given::builtin_named(name) {
             return Err(format!(
                 "name: '{name}' is the built-in {builtin}'s; give your technique a name of its own"
             ));

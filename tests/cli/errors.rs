@@ -182,6 +182,11 @@ fn conflicting_options_and_values_as_typed() {
             vec!["k", "twice"],
         ),
         (
+            // An expression declares no parameters: a value for one is refused, not ignored.
+            vec!["export", "--expr", "ng_wi", "--param", "k=2", "-o", out],
+            vec!["'k'", "declares no parameters"],
+        ),
+        (
             // 1 + 0.57079634 = 1.57079634 > π/2, though its f32 rounding is not.
             vec![
                 "export",

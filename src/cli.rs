@@ -560,7 +560,7 @@ impl SphereArgs {
                 seed: self.seed.unwrap_or(Surface::default().seed),
                 map: None,
             },
-            material: material(self.specular),
+            material: Material::with_specular(self.specular),
             light: self.light,
             exposure: self.exposure,
             size: self.size,
@@ -572,15 +572,6 @@ impl SphereArgs {
         self.maps.check_values()?;
         scene.surface.map = self.maps.load()?;
         Ok(scene)
-    }
-}
-
-/// The material asked for: diffuse, with GGX specular at `specular`'s roughness if given.
-fn material(specular: Option<f32>) -> Material {
-    Material {
-        specular: specular.is_some(),
-        roughness: specular.unwrap_or(Material::default().roughness),
-        ..Material::default()
     }
 }
 
@@ -1100,20 +1091,8 @@ fn note_clamped(technique: &TechniqueRef, clamped: Clamped, size: GridSize) {
 
 /// [`note_clamped`], saying which grid (`of`, e.g. "of its heatmap"; empty for the output's).
 fn note_clamped_in(technique: &TechniqueRef, clamped: Clamped, size: GridSize, of: &str) {
-    if clamped.total() > 0 {
-        let of = if of.is_empty() {
-            String::new()
-        } else {
-            format!(" {of}")
-        };
-        output::note(&format!(
-            "{}: {} of {} cells{of} were clamped into [0, 1] ({} not finite, {} out of range)",
-            terminator_core::text::excerpt(technique.id(), 40),
-            clamped.total(),
-            size.cells(),
-            clamped.non_finite,
-            clamped.out_of_range
-        ));
+    if let Some(note) = clamped.note(technique.id(), size.cells(), of) {
+        output::note(&note);
     }
 }
 

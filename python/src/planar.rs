@@ -6,7 +6,7 @@ use crate::errors::{OrRaise, value_error};
 use crate::options;
 use crate::vectors::{as_array, shape_text};
 use numpy::ndarray::{ArrayD, Zip};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods};
 use pyo3::exceptions::{PyMemoryError, PyRuntimeWarning, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -134,14 +134,13 @@ fn window(window: Option<(f64, f64, f64, f64)>) -> PyResult<Window> {
 /// One technique's heatmap over the framework's square (or a window of it) on a grid: the
 /// picture of Figure 1's panels.
 ///
-/// ``size`` is the cells per side (1 to 8192) or (width, height); ``window`` the corners
+/// ``size`` is the cells per side (1 to 8192; 256 by default) or (width, height); ``window`` the corners
 /// (x0, x1, y0, y1) in radians, the whole square by default; ``quantity`` ``"g"`` (G) or
 /// ``"shaded"`` (G · cos y, the light the surface reflects). Returns ``(values, x, y)``:
 /// ``values`` float32 of shape (height, width), row 0 on top (the largest y, as an image is
 /// drawn), and the cells' centres ``x`` (width,) and ``y`` (height,), float64. Options as for
 /// ``g``. A user technique's values outside [0, 1] or NaN are clamped into it, with a
 /// RuntimeWarning that counts them.
-/// ``size`` defaults to 256.
 #[pyfunction]
 #[pyo3(signature = (technique, size=None, window=None, quantity="g", **options))]
 #[allow(clippy::type_complexity)]
@@ -168,19 +167,11 @@ pub fn field<'py>(
         .ok_or_else(|| PyMemoryError::new_err(format!("not enough memory for a {size} grid")))?;
     let f = Field::new(technique.clone(), options.params, quantity);
     let clamped = py.detach(|| f.evaluate_into(size, &mut values, true));
-    if clamped.total() > 0 {
-        let message = format!(
-            "{}: {} of {} cells were clamped into [0, 1] ({} not finite, {} out of range)",
-            terminator_core::text::excerpt(technique.id(), 40),
-            clamped.total(),
-            size.cells(),
-            clamped.non_finite,
-            clamped.out_of_range
-        );
+    if let Some(note) = clamped.note(technique.id(), size.cells(), "") {
         PyErr::warn(
             py,
             &py.get_type::<PyRuntimeWarning>(),
-            &std::ffi::CString::new(message).unwrap_or_default(),
+            &std::ffi::CString::new(note).unwrap_or_default(),
             1,
         )?;
     }
@@ -189,7 +180,9 @@ pub fn field<'py>(
         .map_err(|e| value_error(e.to_string()))?;
     let xs: Vec<f64> = (0..size.width).map(|i| size.x64(i)).collect();
     let ys: Vec<f64> = (0..size.height).map(|j| size.y64(j)).collect();
-    let values = values.into_pyarray(py);
-    debug_assert_eq!(values.shape(), [h, w]);
-    Ok((values, xs.into_pyarray(py), ys.into_pyarray(py)))
+    Ok((
+        values.into_pyarray(py),
+        xs.into_pyarray(py),
+        ys.into_pyarray(py),
+    ))
 }

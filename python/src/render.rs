@@ -178,11 +178,7 @@ pub fn render<'py>(
             strength: strength.unwrap_or(Surface::DEFAULT_STRENGTH),
             ..Surface::default()
         },
-        material: Material {
-            specular: specular.is_some(),
-            roughness: specular.unwrap_or(Material::default().roughness),
-            ..Material::default()
-        },
+        material: Material::with_specular(specular),
         light: Light {
             azimuth: light.0,
             elevation: light.1,

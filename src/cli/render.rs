@@ -2,8 +2,8 @@
 //! PNG, or one technique as EXR with the framework per pixel.
 
 use super::{
-    MapArgs, ParamArgs, Pick, SPHERE_CLAMP_GRID, UserArgs, check_used, material, note_clamped_in,
-    panels_for, parse_light, parse_pick, with_progress,
+    MapArgs, ParamArgs, Pick, SPHERE_CLAMP_GRID, UserArgs, check_used, note_clamped_in, panels_for,
+    parse_light, parse_pick, with_progress,
 };
 use clap::Args;
 use std::path::PathBuf;
@@ -13,7 +13,7 @@ use terminator_core::mesh::offset::DEFAULT_CUTOFF;
 use terminator_core::mesh::render::{MeshAsset, MeshView};
 use terminator_core::mesh::{Mesh, Orbit};
 use terminator_core::renderer::Renderer;
-use terminator_core::{Error, GridSize, Light, Scene, Surface, TechniqueRef};
+use terminator_core::{Error, GridSize, Light, Material, Scene, Surface, TechniqueRef};
 
 /// `render`.
 #[derive(Debug, Args)]
@@ -109,7 +109,7 @@ impl RenderArgs {
                 strength: self.strength.unwrap_or(Surface::DEFAULT_STRENGTH),
                 ..Surface::default()
             },
-            material: material(self.specular),
+            material: Material::with_specular(self.specular),
             light: self.light,
             exposure: self.exposure,
             size: self.size,

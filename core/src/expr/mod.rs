@@ -126,6 +126,28 @@ impl Clamped {
     pub fn total(&self) -> usize {
         self.non_finite + self.out_of_range
     }
+
+    /// What was clamped, in one line, where anything was: "expr: 12 of 4096 cells were
+    /// clamped into [0, 1] (0 not finite, 12 out of range)", `of` saying which grid (e.g. "of
+    /// its heatmap"; empty for the output's). The command line notes it on stderr, the Python
+    /// package warns with it.
+    pub fn note(&self, technique: &str, cells: usize, of: &str) -> Option<String> {
+        if self.total() == 0 {
+            return None;
+        }
+        let of = if of.is_empty() {
+            String::new()
+        } else {
+            format!(" {of}")
+        };
+        Some(format!(
+            "{}: {} of {cells} cells{of} were clamped into [0, 1] ({} not finite, {} out of range)",
+            crate::text::excerpt(technique, 40),
+            self.total(),
+            self.non_finite,
+            self.out_of_range
+        ))
+    }
 }
 
 /// A value forced into [0, 1], NaN to 0, with the reason counted.

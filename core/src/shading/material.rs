@@ -29,6 +29,16 @@ impl Default for Material {
 }
 
 impl Material {
+    /// The default diffuse material, with GGX specular of `roughness` added where one is
+    /// given (the command line's and the Python package's `specular`).
+    pub fn with_specular(roughness: Option<f32>) -> Self {
+        Self {
+            specular: roughness.is_some(),
+            roughness: roughness.unwrap_or(Self::default().roughness),
+            ..Self::default()
+        }
+    }
+
     /// The material in words, as the files' metadata give it, e.g. "diffuse, albedo 0.8" or
     /// "diffuse + GGX roughness 0.35, albedo 0.8".
     pub fn summary(&self) -> String {

@@ -217,8 +217,23 @@ try {
   await page.evaluate(() => window.addEventListener("keydown", (e) => {
     if (e.ctrlKey && e.key.toLowerCase() === "e") window.ctrlEKept = e.defaultPrevented;
   }, true));
+  await settle(300);
+  await picture("before export", await page.screenshot());
   await page.keyboard.press("Control+E");
-  await settle(500);
+  // Enter only once the export window is on screen: a slow frame (a busy machine, a throttled
+  // headless tab) must not let the key arrive before the window that takes it.
+  const asked = Date.now();
+  for (;;) {
+    await settle(100);
+    await picture("export window", await page.screenshot());
+    if ((await changed("before export", "export window", [0, 1, 0, 1])) > 0.005) break;
+    if (Date.now() - asked > 15000) {
+      fail("Ctrl+E showed no export window within 15 s");
+      break;
+    }
+  }
+  // The path box takes the keyboard on the frame after the window opens.
+  await settle(300);
   if ((await page.evaluate(() => window.ctrlEKept)) !== true) fail("Ctrl+E reached the browser's own action");
   await page.keyboard.press("Enter");
   const download = await wanted.catch(() => null);

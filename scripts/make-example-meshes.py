@@ -14,6 +14,10 @@ every run):
   normals and texture coordinates but no tangents (the loader makes MikkTSpace ones), and a
   material whose normalTexture (scale 1.0) is assets/rivets-normal.png, embedded in the BIN
   chunk.
+- rivets-scene.glb: the same sphere staged as an artist's file is: a perspective camera
+  (yfov 30°) on a node up and to the left, a KHR_lights_punctual sun from the upper right
+  (683 π lux, π W/m² as Blender's importer reads it, slightly warm), and a
+  terracotta base colour, so that `render --scene` draws a terminator across the view.
 
 Run from anywhere: python3 scripts/make-example-meshes.py
 """
@@ -193,7 +197,26 @@ def pad(data, fill):
     return data + fill * ((4 - len(data) % 4) % 4)
 
 
-def write_rivets_sphere(path, png_path):
+def look_matrix(eye, target):
+    """A glTF node matrix (column-major) at `eye` whose local -z points at `target`, +y up."""
+    back = normalize(sub(eye, target))
+    right = normalize(cross((0.0, 1.0, 0.0), back))
+    up = cross(back, right)
+    return [*right, 0.0, *up, 0.0, *back, 0.0, *eye, 1.0]
+
+
+STAGE = {
+    "cameras": [{"name": "Camera", "type": "perspective",
+                 "perspective": {"yfov": math.radians(30.0), "znear": 0.1, "aspectRatio": 1.0}}],
+    "extensionsUsed": ["KHR_lights_punctual"],
+    "extensions": {"KHR_lights_punctual": {"lights": [
+        {"name": "Sun", "type": "directional", "color": [1.0, 0.95, 0.85],
+         "intensity": round(683.0 * math.pi, 3)}]}},
+}
+"""What rivets-scene.glb adds to the sphere: a camera, a sun and a base colour."""
+
+
+def write_rivets_sphere(path, png_path, stage=False):
     pos, nrm, uvs, tris = uv_sphere(32, 16)
     with open(png_path, "rb") as f:
         png = f.read()
@@ -241,6 +264,15 @@ def write_rivets_sphere(path, png_path):
         "bufferViews": views,
         "buffers": [{"byteLength": len(bin_chunk)}],
     }
+    if stage:
+        doc.update(STAGE)
+        doc["nodes"] += [
+            {"name": "Camera", "camera": 0, "matrix": look_matrix((-1.6, 1.2, 3.6), (0, 0, 0))},
+            {"name": "Sun", "matrix": look_matrix((1.0, 0.4, 0.6), (0, 0, 0)),
+             "extensions": {"KHR_lights_punctual": {"light": 0}}},
+        ]
+        doc["scenes"][0]["nodes"] += [1, 2]
+        doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = [0.75, 0.42, 0.3, 1.0]
     json_chunk = pad(json.dumps(doc, separators=(",", ":")).encode("utf-8"), b" ")
     total = 12 + 8 + len(json_chunk) + 8 + len(bin_chunk)
     out = struct.pack("<4sII", b"glTF", 2, total)
@@ -260,7 +292,9 @@ def main():
     write_box_on_plane(os.path.join(ASSETS, "box-on-plane.obj"))
     write_rivets_sphere(os.path.join(ASSETS, "rivets-sphere.glb"),
                         os.path.join(ASSETS, "rivets-normal.png"))
-    for name in ("icosphere-2.obj", "box-on-plane.obj", "rivets-sphere.glb"):
+    write_rivets_sphere(os.path.join(ASSETS, "rivets-scene.glb"),
+                        os.path.join(ASSETS, "rivets-normal.png"), stage=True)
+    for name in ("icosphere-2.obj", "box-on-plane.obj", "rivets-sphere.glb", "rivets-scene.glb"):
         print("%s: %d bytes" % (name, os.path.getsize(os.path.join(ASSETS, name))))
 
 

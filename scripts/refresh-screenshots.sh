@@ -23,6 +23,7 @@ cargo run --release -- sphere --row --out screenshots/spheres-tilt.png --surface
 cargo run --release -- render --mesh assets/icosphere-2.obj --row --out screenshots/mesh-icosphere-plain.png --camera 0,0 --light 80,10 --size 320
 cargo run --release -- render --mesh assets/icosphere-2.obj --row --out screenshots/mesh-icosphere-offset.png --camera 0,0 --light 80,10 --size 320 --geometry-offset
 cargo run --release -- render --mesh assets/rivets-sphere.glb --row --out screenshots/mesh-rivets.png --size 320
+cargo run --release -- render --scene assets/rivets-scene.glb --row --out screenshots/mesh-scene.png --size 320
 cargo run --release -- render --mesh assets/box-on-plane.obj -t dreamworks --out screenshots/mesh-box.png --light=-40,35 --size 320 --spp 16
 cargo run --release -- figure --out screenshots/figure-user.png --technique-file techniques/cosine-power.toml --param k=3 --compare user,chiang
 # The handout, opened and screenshotted in headless Chromium: its first topics, and the claims.

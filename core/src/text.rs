@@ -212,6 +212,21 @@ pub fn g_text(g: f32) -> String {
     format!("{g64:.1e}")
 }
 
+/// A number for a sentence: at most three decimals, trailing zeros dropped ("3.142", "0.9",
+/// "2146"); not finite values as Rust writes them ("NaN", "inf").
+pub fn short_number(v: f32) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let text = format!("{v:.3}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".to_owned()
+    } else {
+        text.to_owned()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -329,5 +344,21 @@ mod tests {
         assert!(check_description("line one\nline two").is_ok());
         assert!(check_description("bell\u{7}").is_err());
         assert!(check_description(&"d".repeat(1025)).is_err());
+    }
+
+    #[test]
+    fn short_numbers_drop_trailing_zeros() {
+        for (v, want) in [
+            (1.23456, "1.235"),
+            (0.9, "0.9"),
+            (2145.75, "2145.75"),
+            (1.0, "1"),
+            (-1.0, "-1"),
+            (-0.0001, "0"),
+            (f32::NAN, "NaN"),
+            (f32::INFINITY, "inf"),
+        ] {
+            assert_eq!(short_number(v), want);
+        }
     }
 }

@@ -120,8 +120,9 @@ def render(
     *,
     size: int = 256,
     spp: int = 4,
-    camera: tuple[float, float] = ...,  # (20.0, 20.0)
-    light: tuple[float, float] = ...,  # (80.0, 15.0)
+    camera: tuple[float, float] | None = None,
+    light: tuple[float, float] | None = None,
+    scene: bool = False,
     geometry_offset: bool | float | None = None,
     normal_map: _StrPath | None = None,
     bump_map: _StrPath | None = None,

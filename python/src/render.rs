@@ -5,6 +5,7 @@ use crate::errors::{OrRaise, value_error};
 use crate::options;
 use numpy::IntoPyArray;
 use numpy::ndarray::Array2;
+use pyo3::exceptions::PyUserWarning;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
@@ -12,6 +13,7 @@ use std::sync::Arc;
 use terminator_core::mesh::channels::render_channels;
 use terminator_core::mesh::offset::DEFAULT_CUTOFF;
 use terminator_core::mesh::render::{MeshAsset, MeshView};
+use terminator_core::mesh::staging::{Keep, stage_scene};
 use terminator_core::mesh::{Mesh, Orbit};
 use terminator_core::renderer::{MapDecode, Renderer};
 use terminator_core::shading::preview::no_progress;
@@ -118,12 +120,51 @@ fn cutoff(value: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f32>> {
     Ok(Some(v as f32))
 }
 
+/// Refuses what a scene render cannot take: a file other than glTF, and specular.
+fn check_scene(path: &std::path::Path, specular: Option<f32>) -> PyResult<()> {
+    if specular.is_some() {
+        return Err(value_error(
+            "specular= is not allowed with scene=True: a scene is drawn in its base colour, \
+             diffuse",
+        ));
+    }
+    let gltf = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"));
+    if !gltf {
+        return Err(value_error(format!(
+            "scene=True reads a .gltf or .glb file, not '{}': an OBJ has no camera or light",
+            path.display()
+        )));
+    }
+    Ok(())
+}
+
+/// The loader's and the stage's notes as one `UserWarning` each, as the command line prints
+/// them as `note:` lines.
+fn warn_notes(py: Python<'_>, name: &str, notes: &[String]) -> PyResult<()> {
+    for note in notes {
+        let text = format!("{name}: {note}");
+        PyErr::warn(
+            py,
+            &py.get_type::<PyUserWarning>(),
+            &std::ffi::CString::new(text).unwrap_or_default(),
+            1,
+        )?;
+    }
+    Ok(())
+}
+
 /// Renders one technique on a mesh with real shadow rays, and returns its channels as the EXR
 /// of ``terminator-explorer render`` holds them.
 ///
 /// ``mesh`` is a Wavefront OBJ (.obj) or glTF 2.0 (.gltf with its buffers, or .glb) file.
-/// ``camera`` is (azimuth, elevation) in degrees around the mesh, ``light`` (azimuth,
-/// elevation) relative to the camera; ``geometry_offset`` True (Cycles' cutoff 0.1) or a cutoff
+/// ``camera`` is (azimuth, elevation) in degrees around the mesh (default (20, 20)),
+/// ``light`` (azimuth, elevation) relative to the camera (default (80, 15)); ``scene=True``
+/// reads a glTF file's own first camera, first (directional) light and base colour instead,
+/// as ``render --scene`` and Blender's glTF importer do (``camera`` or ``light`` given replace
+/// the file's), and R, G and B carry the colour; ``geometry_offset`` True (Cycles' cutoff 0.1) or a cutoff
 /// starts shadow rays from the smooth surface; ``normal_map`` or ``bump_map`` replaces the
 /// mesh's own normal texture. Returns a dict of float32 arrays of shape (size, size), row 0 on
 /// top: ``R``, ``G``, ``B`` (linear, premultiplied), ``A`` (coverage), ``framework.x``,
@@ -132,7 +173,7 @@ fn cutoff(value: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f32>> {
 /// shadow ray reached the light). Options as for ``g``.
 #[pyfunction]
 #[pyo3(signature = (
-    mesh, technique, *, size=256, spp=4, camera=(20.0, 20.0), light=(80.0, 15.0),
+    mesh, technique, *, size=256, spp=4, camera=None, light=None, scene=false,
     geometry_offset=None, normal_map=None, bump_map=None, normal_y=None, map_strength=None,
     map_tiles=None, map_decode=None, strength=None, specular=None, exposure=0.0, **options
 ))]
@@ -143,8 +184,9 @@ pub fn render<'py>(
     technique: &Bound<'py, PyAny>,
     size: u32,
     spp: u32,
-    camera: (f32, f32),
-    light: (f32, f32),
+    camera: Option<(f32, f32)>,
+    light: Option<(f32, f32)>,
+    scene: bool,
     geometry_offset: Option<&Bound<'py, PyAny>>,
     normal_map: Option<PathBuf>,
     bump_map: Option<PathBuf>,
@@ -159,12 +201,15 @@ pub fn render<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let (technique, options) = options::one(technique, options, "render")?;
     let params = options.params;
-    let view = MeshView {
-        orbit: Orbit {
-            azimuth: camera.0,
-            elevation: camera.1,
-        },
+    let staged = scene;
+    let orbit = camera.map_or_else(Orbit::default, |(azimuth, elevation)| Orbit {
+        azimuth,
+        elevation,
+    });
+    let mut view = MeshView {
+        orbit,
         geometry_offset: cutoff(geometry_offset)?,
+        ..MeshView::default()
     };
     view.validate().or_raise()?;
     if params.renderer == Renderer::Mitsuba && view.geometry_offset.is_some() {
@@ -179,15 +224,18 @@ pub fn render<'py>(
             ..Surface::default()
         },
         material: Material::with_specular(specular),
-        light: Light {
-            azimuth: light.0,
-            elevation: light.1,
-        },
+        light: light.map_or_else(Light::default, |(azimuth, elevation)| Light {
+            azimuth,
+            elevation,
+        }),
         exposure,
         size,
         spp,
     };
     scene.validate().or_raise()?;
+    if staged {
+        check_scene(&mesh, specular)?;
+    }
     let maps = Maps {
         normal_map,
         bump_map,
@@ -212,13 +260,22 @@ pub fn render<'py>(
         || format!("a {size}-pixel render"),
     )
     .or_raise()?;
-    let channels = py.detach(|| {
-        let asset = MeshAsset::new(loaded);
-        render_channels(&asset, &technique, &params, &scene, &view, &no_progress)
-    });
+    let asset = py.detach(|| MeshAsset::new(loaded));
+    let mut notes = asset.mesh.notes.clone();
+    if staged {
+        let keep = Keep {
+            camera: camera.is_some(),
+            light: light.is_some(),
+        };
+        let s = stage_scene(&asset, &mesh, &mut scene, &mut view, keep).or_raise()?;
+        notes.extend(s.notes);
+    }
+    warn_notes(py, &asset.mesh.name, &notes)?;
+    let channels =
+        py.detach(|| render_channels(&asset, &technique, &params, &scene, &view, &no_progress));
     let side = size as usize;
     let out = PyDict::new(py);
-    let mut planes = channels.channels.into_exr_planes();
+    let mut planes = channels.channels.into_tinted_exr_planes(view.tint);
     planes.push(("visibility", channels.visibility));
     for (name, plane) in planes {
         let image =

@@ -105,3 +105,37 @@ def test_a_render_is_the_command_line_s(cli, root, tmp_path):
     covered = r["A"] == 1
     assert covered.sum() > 400
     assert np.max(np.abs(shown[covered] - srgb[covered])) <= 1.0
+
+
+def test_a_scene_render_is_the_command_line_s_in_colour(cli, root, tmp_path):
+    from PIL import Image
+
+    scene = root / "assets" / "rivets-scene.glb"
+    png = tmp_path / "scene.png"
+    args = ["--scene", str(scene), "-t", "dreamworks", "--size", "40", "--spp", "2"]
+    subprocess.run([cli, "render", *args, "--out", str(png)], check=True, capture_output=True)
+    with pytest.warns(UserWarning, match="MikkTSpace tangents generated"):
+        r = st.render(scene, "dreamworks", size=40, spp=2, scene=True)
+    shown = np.asarray(Image.open(png).convert("RGB"), np.float64)
+    covered = r["A"] == 1
+    assert covered.sum() > 400
+    for k, channel in enumerate("RGB"):
+        lin = np.clip(r[channel].astype(np.float64), 0, 1)
+        srgb = np.where(lin <= 0.0031308, 12.92 * lin, 1.055 * lin ** (1 / 2.4) - 0.055) * 255
+        assert np.max(np.abs(shown[..., k][covered] - srgb[covered])) <= 1.0, channel
+    # The file's terracotta under its warm sun: R over G over B where lit.
+    lit = r["R"] > 0.3
+    assert lit.sum() > 100
+    assert (r["R"][lit] > r["G"][lit]).all() and (r["G"][lit] > r["B"][lit]).all()
+    # The orbit camera given replaces the file's: another picture.
+    with pytest.warns(UserWarning):
+        orbit = st.render(scene, "dreamworks", size=40, spp=2, scene=True, camera=(20.0, 20.0))
+    assert np.abs(orbit["A"] - r["A"]).max() > 0.5
+
+
+def test_a_scene_render_refuses_what_it_cannot_draw(root):
+    with pytest.raises(ValueError, match="scene=True reads a .gltf or .glb"):
+        st.render(root / "assets" / "icosphere-2.obj", "harsh", size=16, spp=1, scene=True)
+    with pytest.raises(ValueError, match="specular= is not allowed with scene=True"):
+        st.render(root / "assets" / "rivets-scene.glb", "harsh", size=16, spp=1, scene=True,
+                  specular=0.3)

@@ -336,6 +336,7 @@ impl MeshSettings {
         MeshView {
             orbit: self.orbit,
             geometry_offset: self.offset.then_some(self.cutoff),
+            ..MeshView::default()
         }
     }
 

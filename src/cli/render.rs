@@ -1,5 +1,6 @@
 //! `render`: the user's own mesh with real shadow rays, one technique or the (a)–(e) row, as
-//! PNG, or one technique as EXR with the framework per pixel.
+//! PNG, or one technique as EXR with the framework per pixel; with `--scene`, through the
+//! file's own camera, under its light and in its base colour.
 
 use super::{
     MapArgs, ParamArgs, Pick, SPHERE_CLAMP_GRID, UserArgs, check_used, note_clamped_in, panels_for,
@@ -11,6 +12,7 @@ use std::time::Instant;
 use terminator_core::export::mesh::{export_mesh, mesh_format};
 use terminator_core::mesh::offset::DEFAULT_CUTOFF;
 use terminator_core::mesh::render::{MeshAsset, MeshView};
+use terminator_core::mesh::staging::{Keep, Staged, stage_scene};
 use terminator_core::mesh::{Mesh, Orbit};
 use terminator_core::renderer::Renderer;
 use terminator_core::{Error, GridSize, Light, Material, Scene, Surface, TechniqueRef};
@@ -19,8 +21,18 @@ use terminator_core::{Error, GridSize, Light, Material, Scene, Surface, Techniqu
 #[derive(Debug, Args)]
 pub struct RenderArgs {
     /// The mesh: Wavefront OBJ (.obj) or glTF 2.0 (.gltf with its buffers, or .glb).
+    #[arg(
+        long,
+        value_name = "FILE",
+        required_unless_present = "scene",
+        conflicts_with = "scene"
+    )]
+    pub mesh: Option<PathBuf>,
+    /// A glTF 2.0 scene (.gltf or .glb): the mesh seen through the file's first camera, lit
+    /// by its first light (directional, KHR_lights_punctual) and drawn in its base colour,
+    /// as Blender's glTF importer sets the file up. --camera or --light replace the file's.
     #[arg(long, value_name = "FILE")]
-    pub mesh: PathBuf,
+    pub scene: Option<PathBuf>,
     /// Technique id or alias, or `user` (not needed with --row, or with --expr or
     /// --technique-file, which it then defaults to).
     #[arg(long, short, value_name = "T", value_parser = parse_pick, required_unless_present_any = ["row", "expr", "technique_file"])]
@@ -40,12 +52,14 @@ pub struct RenderArgs {
     pub extras: bool,
     /// Camera AZ,EL in degrees around the mesh: azimuth 0 on +z, +90 on +x; elevation above
     /// the horizontal plane, -89 to 89. The camera looks at the mesh's centre and frames it.
-    #[arg(long, value_name = "AZ,EL", default_value = "20,20", value_parser = parse_orbit, allow_hyphen_values = true)]
-    pub camera: Orbit,
+    /// [default: 20,20]
+    #[arg(long, value_name = "AZ,EL", value_parser = parse_orbit, allow_hyphen_values = true)]
+    pub camera: Option<Orbit>,
     /// Light direction AZ,EL in degrees, relative to the camera as on the sphere: azimuth 0
-    /// from the camera, +90 from the right; elevation 0 level, +90 from above.
-    #[arg(long, value_name = "AZ,EL", default_value = "80,15", value_parser = parse_light, allow_hyphen_values = true)]
-    pub light: Light,
+    /// from the camera, +90 from the right; elevation 0 level, +90 from above. [default:
+    /// 80,15]
+    #[arg(long, value_name = "AZ,EL", value_parser = parse_light, allow_hyphen_values = true)]
+    pub light: Option<Light>,
     /// Start shadow rays from the smooth surface the vertex normals describe (Hanika 2021, as
     /// Blender Cycles' Shadow Terminator Geometry Offset), applied below CUTOFF (0.001 to 1;
     /// 0.1, Cycles' default, without a value).
@@ -97,6 +111,13 @@ fn parse_cutoff(s: &str) -> Result<f32, String> {
     Ok(v as f32)
 }
 
+/// Whether `path` names a glTF file by its extension.
+fn is_gltf(path: &std::path::Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"))
+}
+
 fn parse_orbit(s: &str) -> Result<Orbit, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
@@ -110,15 +131,16 @@ impl RenderArgs {
                 ..Surface::default()
             },
             material: Material::with_specular(self.specular),
-            light: self.light,
+            light: self.light.unwrap_or_default(),
             exposure: self.exposure,
             size: self.size,
             spp: self.spp,
         };
         scene.validate()?;
         let view = MeshView {
-            orbit: self.camera,
+            orbit: self.camera.unwrap_or_default(),
             geometry_offset: self.geometry_offset,
+            ..MeshView::default()
         };
         view.validate()?;
         self.maps.check(self.strength.is_some())?;
@@ -131,6 +153,59 @@ impl RenderArgs {
         self.maps.check_values()?;
         scene.surface.map = self.maps.load()?;
         Ok((scene, view))
+    }
+
+    /// Reads the mesh, or the scene and its stage into `scene` and `view`; how long it took.
+    fn load(
+        &self,
+        scene: &mut Scene,
+        view: &mut MeshView,
+    ) -> Result<(MeshAsset, Option<Staged>, std::time::Duration), Error> {
+        let a = self;
+        if a.scene.is_some() && a.specular.is_some() {
+            return Err(Error::OptionNotAllowed {
+                option: "--specular",
+                allowed: "not with --scene (a scene is drawn in its base colour, diffuse)",
+            });
+        }
+        let path = a
+            .mesh
+            .as_ref()
+            .or(a.scene.as_ref())
+            .expect("clap requires one");
+        if a.scene.is_some() && !is_gltf(path) {
+            return Err(Error::OptionNotAllowed {
+                option: "--scene",
+                allowed: "a .gltf or .glb file (an OBJ has no camera or light: give it with --mesh)",
+            });
+        }
+        let start = Instant::now();
+        let mut mesh = Mesh::load(path)?;
+        a.maps.check_decode(mesh.normal_texture.is_some())?;
+        mesh.set_map_decode(a.maps.decode());
+        let asset = MeshAsset::new(mesh);
+        let loaded = start.elapsed();
+        if scene.surface.map.is_some() && !asset.mesh.takes_a_map() {
+            return Err(Error::OptionNotAllowed {
+                option: if a.maps.normal_map.is_some() {
+                    "--normal-map"
+                } else {
+                    "--bump-map"
+                },
+                allowed: "only on a mesh with texture coordinates, and this one has none",
+            });
+        }
+        let staged = match a.scene {
+            Some(_) => {
+                let keep = Keep {
+                    camera: a.camera.is_some(),
+                    light: a.light.is_some(),
+                };
+                Some(stage_scene(&asset, path, scene, view, keep)?)
+            }
+            None => None,
+        };
+        Ok((asset, staged, loaded))
     }
 }
 
@@ -160,25 +235,15 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
                       shadow rays start just off the facet, on the light's side)",
         });
     }
-    let (scene, view) = a.scene()?;
-    let start = Instant::now();
-    let mut mesh = Mesh::load(&a.mesh)?;
-    a.maps.check_decode(mesh.normal_texture.is_some())?;
-    mesh.set_map_decode(a.maps.decode());
-    let asset = MeshAsset::new(mesh);
-    let loaded = start.elapsed();
-    if scene.surface.map.is_some() && !asset.mesh.takes_a_map() {
-        return Err(Error::OptionNotAllowed {
-            option: if a.maps.normal_map.is_some() {
-                "--normal-map"
-            } else {
-                "--bump-map"
-            },
-            allowed: "only on a mesh with texture coordinates, and this one has none",
-        });
-    }
+    let (mut scene, mut view) = a.scene()?;
+    let (asset, staged, loaded) = a.load(&mut scene, &mut view)?;
     for note in &asset.mesh.notes {
         super::output::note(&format!("{}: {note}", asset.mesh.name));
+    }
+    if let Some(staged) = &staged {
+        for note in &staged.notes {
+            super::output::note(&format!("{}: {note}", asset.mesh.name));
+        }
     }
     terminator_core::memory::ensure(
         super::sphere_bytes(&a.out, a.size, techniques.len(), a.row),
@@ -197,8 +262,11 @@ pub(super) fn render(a: RenderArgs) -> Result<(), Error> {
             })
         },
         |what| {
+            let staged = staged
+                .as_ref()
+                .map_or_else(String::new, |s| format!("; {}", s.summary()));
             format!(
-                "wrote {} (mesh, {what}; {}, {rays}; loaded in {} ms)",
+                "wrote {} (mesh, {what}; {}, {rays}{staged}; loaded in {} ms)",
                 a.out.display(),
                 terminator_core::export::mesh::summary(&asset, &scene),
                 loaded.as_millis()

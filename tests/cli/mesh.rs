@@ -362,3 +362,184 @@ fn bad_mesh_files_fail_with_one_line_exit_1_and_no_file() {
         assert!(dir_is_empty(&out_dir), "{} left a file", mesh.display());
     }
 }
+
+/// `glb` with `from` replaced by `to` in its JSON chunk, the chunk re-padded and the
+/// lengths rewritten (glTF 2.0 §4).
+fn edit_glb_json(glb: &[u8], from: &str, to: &str) -> Vec<u8> {
+    let json_len = u32::from_le_bytes(glb[12..16].try_into().expect("a GLB header")) as usize;
+    let json = std::str::from_utf8(&glb[20..20 + json_len]).expect("UTF-8 JSON");
+    assert!(json.contains(from), "{from} is in the file");
+    let mut json = json.replacen(from, to, 1).into_bytes();
+    while !json.len().is_multiple_of(4) {
+        json.push(b' ');
+    }
+    let rest = &glb[20 + json_len..];
+    let mut out = b"glTF".to_vec();
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&((12 + 8 + json.len() + rest.len()) as u32).to_le_bytes());
+    out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&json);
+    out.extend_from_slice(rest);
+    out
+}
+
+#[test]
+fn a_scene_renders_through_its_own_camera_and_light_in_its_colour() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = asset("rivets-scene.glb");
+    let out = dir.path().join("scene.png");
+    let args = |extra: &[&'static str]| -> Vec<String> {
+        let mut v: Vec<String> = ["render", "--scene", s(&scene), "-t", "dreamworks"]
+            .iter()
+            .map(|a| a.to_string())
+            .chain(["-o".into(), s(&out).into(), "--size".into(), "64".into()])
+            .collect();
+        v.extend(extra.iter().map(|a| a.to_string()));
+        v
+    };
+    let run_args = |extra: &[&'static str]| {
+        let a = args(extra);
+        run_ok(&a.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let o = run_args(&[]);
+    let said = stdout(&o);
+    assert!(
+        said.contains("camera 'Camera' (perspective, yfov 30°)")
+            && said.contains("directional light 'Sun'")
+            && said.contains("3.142 W/m²"),
+        "{said}"
+    );
+    let (info, px) = decode_png(&out);
+    assert_eq!((info.width, info.height), (64, 64));
+    // Terracotta in a warm light: red over green over blue wherever the sphere is lit.
+    let lit: Vec<&[u8]> = px.chunks(3).filter(|p| p[0] > 120).collect();
+    assert!(lit.len() > 200, "{}", lit.len());
+    assert!(lit.iter().all(|p| p[0] > p[1] && p[1] > p[2]), "warm");
+    let scene_png = std::fs::read(&out).unwrap();
+    // --camera and --light replace the file's: the orbit's picture, not the file's.
+    let o = run_args(&["--camera", "20,20", "--light", "80,15"]);
+    let said = stdout(&o);
+    assert!(
+        said.contains("the orbit camera; the tool's light"),
+        "{said}"
+    );
+    assert_ne!(std::fs::read(&out).unwrap(), scene_png);
+    // An EXR's channels carry the colour too.
+    let exr = dir.path().join("scene.exr");
+    run_ok(&[
+        "render",
+        "--scene",
+        s(&scene),
+        "-t",
+        "harsh",
+        "-o",
+        s(&exr),
+        "--size",
+        "32",
+    ]);
+}
+
+#[test]
+fn bad_scenes_get_one_line_and_no_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    std::fs::create_dir(&out_dir).unwrap();
+    let out = out_dir.join("m.png");
+    let (o, scene) = (s(&out), asset("rivets-scene.glb"));
+    let obj = asset("icosphere-2.obj");
+    let sc = s(&scene);
+    assert_usage_errors_leave_dir_empty(
+        &out_dir,
+        vec![
+            (
+                vec!["render", "--scene", s(&obj), "-t", "none", "-o", o],
+                vec!["--scene", ".gltf or .glb", "--mesh"],
+            ),
+            (
+                vec![
+                    "render",
+                    "--scene",
+                    sc,
+                    "-t",
+                    "none",
+                    "-o",
+                    o,
+                    "--specular",
+                    "0.3",
+                ],
+                vec!["--specular", "--scene"],
+            ),
+            (
+                vec!["render", "--scene", sc, "--mesh", sc, "-t", "none", "-o", o],
+                vec!["--scene", "--mesh"],
+            ),
+            (vec!["render", "-t", "none", "-o", o], vec!["--mesh"]),
+        ],
+    );
+    let glb = std::fs::read(&scene).unwrap();
+    let write = |name: &str, bytes: Vec<u8>| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p
+    };
+    let cases = [
+        (
+            write(
+                "point.glb",
+                edit_glb_json(&glb, r#""type":"directional""#, r#""type":"point""#),
+            ),
+            vec!["point.glb", "'Sun' is a point light"],
+        ),
+        (
+            write(
+                "dark.glb",
+                edit_glb_json(&glb, r#""intensity":2145.708"#, r#""intensity":0"#),
+            ),
+            vec!["dark.glb", "intensity 0"],
+        ),
+        (
+            write(
+                "inside.glb",
+                edit_glb_json(&glb, r#"-1.6,1.2,3.6,1.0"#, r#"0.1,0.2,0.1,1.0"#),
+            ),
+            vec!["inside.glb", "inside the mesh"],
+        ),
+        (
+            write(
+                "fov.glb",
+                edit_glb_json(&glb, r#""yfov":0.5235987755982988"#, r#""yfov":-1"#),
+            ),
+            vec!["fov.glb", "yfov -1"],
+        ),
+    ];
+    for (file, needles) in cases {
+        let r = run(&[
+            "render",
+            "--scene",
+            s(&file),
+            "-t",
+            "none",
+            "-o",
+            o,
+            "--size",
+            "32",
+        ]);
+        assert_fails(&r, 1, &needles);
+        assert!(dir_is_empty(&out_dir), "{} left a file", file.display());
+        // The same file as a mesh renders: only a scene render reads its stage.
+        let r = run_ok(&[
+            "render",
+            "--mesh",
+            s(&file),
+            "-t",
+            "none",
+            "-o",
+            o,
+            "--size",
+            "16",
+        ]);
+        assert!(stdout(&r).contains("wrote"));
+        std::fs::remove_file(&out).unwrap();
+    }
+}

@@ -2,7 +2,8 @@
 set it up: the GLB through Blender's bundled glTF importer, a Diffuse BSDF of the file's base
 colour fed by its Normal Map node, a sun, a camera, linear EXR out, no denoising.
 
-The camera and the sun are placed as the tool places them (`placement.py`). The importer
+A scene with a stage uses the camera and the sun the importer made from the file; otherwise
+the camera and the sun are placed as the tool places them (`placement.py`). The importer
 turns glTF's y up into Blender's z up, (x, y, z) → (x, −z, y); the camera and the sun are
 turned the same way.
 """
@@ -10,6 +11,7 @@ turned the same way.
 import math
 import os
 import sys
+import time
 
 import bpy
 import numpy as np
@@ -33,12 +35,16 @@ def _matrix(x, y, z, origin):
 
 def _diffuse_material(material, albedo, bump_map_correction):
     """Replaces the importer's Principled BSDF with a Diffuse BSDF (roughness 0: Lambert) of
-    the same base colour and the same Normal Map node."""
+    base colour `albedo` (grey), or the file's own where `albedo` is None, and the same Normal
+    Map node."""
     tree = material.node_tree
     principled = next(n for n in tree.nodes if n.type == "BSDF_PRINCIPLED")
     output = next(n for n in tree.nodes if n.type == "OUTPUT_MATERIAL")
     diffuse = tree.nodes.new("ShaderNodeBsdfDiffuse")
-    diffuse.inputs["Color"].default_value = (albedo, albedo, albedo, 1.0)
+    if albedo is None:
+        diffuse.inputs["Color"].default_value = tuple(principled.inputs["Base Color"].default_value)
+    else:
+        diffuse.inputs["Color"].default_value = (albedo, albedo, albedo, 1.0)
     diffuse.inputs["Roughness"].default_value = 0.0
     normal_links = [l for l in tree.links if l.to_socket == principled.inputs["Normal"]]
     for link in normal_links:
@@ -83,26 +89,51 @@ def render(glb, scene, out_exr, size, spp, seed=0, albedo=0.8, exposure=0.0):
 
 
 def _render(glb, scene, out_exr, size, spp, seed, albedo, exposure):
-    import time
 
     bpy.ops.wm.read_factory_settings(use_empty=True)
     bpy.ops.import_scene.gltf(filepath=glb, merge_vertices=False)
     objects = [o for o in bpy.context.scene.objects if o.type == "MESH"]
     positions = []
     mapped = False
+    staged = scene.stage is not None
     for o in objects:
         o.shadow_terminator_geometry_offset = scene.geometry_offset
         o.shadow_terminator_shading_offset = scene.shading_offset
         for slot in o.material_slots:
-            mapped |= _diffuse_material(slot.material, albedo, scene.bump_map_correction)
+            mapped |= _diffuse_material(slot.material, None if staged else albedo,
+                                        scene.bump_map_correction)
         world = o.matrix_world
         for v in o.data.vertices:
             p = world @ v.co
             positions.append((p.x, p.z, -p.y))  # back to glTF's y up
+    s = bpy.context.scene
+    if staged:
+        _file_stage(s)
+    else:
+        _orbit_stage(s, scene, positions, exposure)
+    _settings(s, size, spp, seed, out_exr)
+    start = time.perf_counter()
+    bpy.ops.render.render(write_still=True)
+    return time.perf_counter() - start, mapped
+
+
+def _file_stage(s):
+    """The camera and the sun the importer made from the file: the camera made the scene's
+    (the importer leaves none active), the sun's angular diameter set to 0 (glTF's directional
+    light is a direction; the importer leaves Blender's default 0.526°)."""
+    cameras = [o for o in s.objects if o.type == "CAMERA"]
+    suns = [o for o in s.objects if o.type == "LIGHT" and o.data.type == "SUN"]
+    if len(cameras) != 1 or len(suns) != 1:
+        raise SystemExit("the importer made %d cameras and %d suns from the file, not one each"
+                         % (len(cameras), len(suns)))
+    s.camera = cameras[0]
+    suns[0].data.angle = 0.0
+
+
+def _orbit_stage(s, scene, positions, exposure):
+    """The tool's orbit camera and camera-space light, placed as the tool places them."""
     centre, radius = bounding_sphere(positions)
     eye, right, up, back = orbit_camera(scene.camera, centre, radius)
-
-    s = bpy.context.scene
     cam = bpy.data.cameras.new("camera")
     cam.sensor_fit = "VERTICAL"
     cam.angle_y = math.radians(FOV_Y_DEG)
@@ -129,6 +160,9 @@ def _render(glb, scene, out_exr, size, spp, seed, albedo, exposure):
     s.collection.objects.link(sun_obj)
     sun_obj.matrix_world = _matrix(x, y, z, (0.0, 0.0, 0.0))
 
+
+def _settings(s, size, spp, seed, out_exr):
+    """A black world, direct light only, no denoising, a box filter, linear float EXR."""
     world = bpy.data.worlds.new("black")
     world.use_nodes = True
     world.node_tree.nodes["Background"].inputs["Strength"].default_value = 0.0
@@ -153,6 +187,3 @@ def _render(glb, scene, out_exr, size, spp, seed, albedo, exposure):
     s.render.image_settings.color_depth = "32"
     s.render.image_settings.exr_codec = "ZIP"
     s.render.filepath = out_exr
-    start = time.perf_counter()
-    bpy.ops.render.render(write_still=True)
-    return time.perf_counter() - start, mapped

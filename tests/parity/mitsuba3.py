@@ -71,7 +71,9 @@ def scene_dict(asset, scene, size, spp, albedo=0.8, exposure=0.0):
 
 def render(asset, scene, out_exr, size, spp, seed=0):
     """Renders `scene` over `asset` into `out_exr`; returns the seconds the render took (the
-    scene's loading excluded) and the image as (radiance R, alpha) arrays, row 0 on top."""
+    scene's loading excluded) and the image's R, G, B and A as arrays by name, row 0 on top."""
+    if scene.stage is not None:
+        raise SystemExit("%s: Mitsuba reads no glTF, so no file's stage" % scene.name)
     mi = _mitsuba()
     loaded = mi.load_dict(scene_dict(asset, scene, size, spp))
     start = time.perf_counter()
@@ -79,4 +81,4 @@ def render(asset, scene, out_exr, size, spp, seed=0):
     seconds = time.perf_counter() - start
     mi.util.write_bitmap(out_exr, image)
     pixels = np.asarray(image, dtype=np.float64)
-    return seconds, (pixels[:, :, 0], pixels[:, :, 3])
+    return seconds, {c: pixels[:, :, k] for k, c in enumerate("RGBA")}

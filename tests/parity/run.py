@@ -64,8 +64,12 @@ def read_exr(path):
 
 
 def tool_render(tool, glb, scene, out, size, spp):
-    args = [tool, "render", "--mesh", glb, "-t", scene.technique, "--renderer", scene.renderer,
-            "--camera", "%g,%g" % scene.camera, "--light", "%g,%g" % scene.light,
+    if scene.stage is None:
+        place = ["--mesh", glb, "--camera", "%g,%g" % scene.camera,
+                 "--light", "%g,%g" % scene.light]
+    else:
+        place = ["--scene", glb]
+    args = [tool, "render", *place, "-t", scene.technique, "--renderer", scene.renderer,
             "--size", str(size), "--spp", str(spp), "--out", out]
     if scene.geometry_offset > 0:
         args += ["--geometry-offset", str(scene.geometry_offset)]
@@ -79,13 +83,13 @@ def tool_render(tool, glb, scene, out, size, spp):
     return seconds
 
 
-def compare(ours, theirs, band_source):
-    """The suite's numbers for image `ours` against `theirs` (linear radiance, alpha)."""
+def compare(ours, theirs, band_source, lit=ALBEDO):
+    """The suite's numbers for image `ours` against `theirs` (linear radiance, alpha), where
+    `lit` is a fully lit pixel's radiance (albedo · 2^0 · cos 0 under the tool's light)."""
     a, alpha_a = ours
     b, alpha_b = theirs
     surface = (alpha_a > 0.999) & (alpha_b > 0.999)
     band = surface & (np.abs(band_source) < BAND)
-    lit = ALBEDO  # a fully lit pixel: albedo · 2^0 · cos 0
     differs = np.abs(a - b) > TOLERANCE * lit
     share = lambda mask: float(differs[mask].mean()) if mask.any() else 0.0  # noqa: E731
     denom = float((a[surface] ** 2).sum())
@@ -113,10 +117,26 @@ def _cycles(blender_cycles):
         seconds, mapped = blender_cycles.render(asset.glb, scene, out_exr, size, spp, seed=seed)
         if asset.normal_png is not None and not mapped:
             raise SystemExit("Blender's importer wired no Normal Map node for %s" % scene.name)
-        c = read_exr(out_exr)
-        return seconds, (c["R"], c["A"])
+        return seconds, read_exr(out_exr)
 
     return render
+
+
+def compare_channels(ours, theirs, scene):
+    """`compare` on R alone, or on a scene with a stage on each of R, G and B (each against its
+    own fully lit radiance, the stage's tint), keeping the worst share and the scale farthest
+    from 1 of the three."""
+    if scene.stage is None:
+        return compare((ours["R"], ours["A"]), (theirs["R"], theirs["A"]),
+                       ours["framework.ng_wi"])
+    rows = [compare((ours[c], ours["A"]), (theirs[c], theirs["A"]), ours["framework.ng_wi"],
+                    lit=t)
+            for c, t in zip("RGB", scene.stage.tint())]
+    worst = dict(rows[0])
+    for key in ("surface", "band", "max_difference"):
+        worst[key] = max(r[key] for r in rows)
+    worst["scale"] = max((r["scale"] for r in rows), key=lambda v: abs(v - 1.0))
+    return worst
 
 
 def main():
@@ -155,9 +175,12 @@ def main():
     print(header)
     print("|" + "---|" * 9)
     for k, scene in chosen:
-        if scene.mesh not in assets:
-            assets[scene.mesh] = scenes.build(scene.mesh, out)
-        asset = assets[scene.mesh]
+        if scene.stage is not None:
+            asset = scenes.build(scene.mesh, out, stage=scene.stage, tag=f"-{k:02}")
+        else:
+            if scene.mesh not in assets:
+                assets[scene.mesh] = scenes.build(scene.mesh, out)
+            asset = assets[scene.mesh]
         label, render = renderers[scene.renderer]
         tool_exr = f"{out}/{k:02}-tool.exr"
         theirs_exr = [f"{out}/{k:02}-{scene.renderer}-{seed}.exr" for seed in (0, 1)]
@@ -166,14 +189,14 @@ def main():
         their_s, theirs = render(asset, scene, theirs_exr[0], args.size, their_spp, seed=0)
         _, again = render(asset, scene, theirs_exr[1], args.size, their_spp, seed=1)
         t = read_exr(tool_exr)
-        ours = (t["R"], t["A"])
         if args.pictures:
             import picture
 
-            picture.side_by_side(f"{out}/{k:02}-side-by-side.png", t["R"], theirs[0],
+            picture.side_by_side(f"{out}/{k:02}-side-by-side.png", t["R"], theirs["R"],
                                  scale=max(1, 384 // args.size))
-        row = compare(ours, theirs, t["framework.ng_wi"])
-        noise = compare(again, theirs, t["framework.ng_wi"])
+        row = compare_channels(t, theirs, scene)
+        noise = compare_channels(dict(again, **{"framework.ng_wi": t["framework.ng_wi"]}),
+                                 theirs, scene)
         row.update(name=scene.name, renderer=scene.renderer, tool_spp=tool_spp,
                    renderer_spp=their_spp, noise_surface=noise["surface"],
                    noise_band=noise["band"], tool_seconds=tool_s, renderer_seconds=their_s)

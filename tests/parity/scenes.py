@@ -155,9 +155,72 @@ def _pad(data, fill):
     return data + fill * ((4 - len(data) % 4) % 4)
 
 
-def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8):
+@dataclass
+class Stage:
+    """A camera and a light written into the GLB itself (a glTF camera and a
+    KHR_lights_punctual directional light, each on its own node) and the material's base
+    colour, as an artist's file carries them: `render --scene` and Blender's importer both read
+    them from the file."""
+
+    eye: tuple
+    target: tuple = (0.0, 0.0, 0.0)
+    yfov_deg: float = 40.0
+    orthographic: float = None
+    """xmag = ymag of an orthographic camera; a perspective camera of `yfov_deg` without."""
+    wi: tuple = (1.0, 0.3, 0.2)
+    """Toward the light, in the world."""
+    colour: tuple = (1.0, 0.9, 0.75)
+    lux: float = 683.0 * math.pi
+    base_colour: tuple = (0.8, 0.55, 0.3)
+
+    def tint(self):
+        """What the tool multiplies each channel's grey radiance by: base colour · colour ·
+        (lux / 683) / π."""
+        return tuple(b * c * self.lux / 683.0 / math.pi
+                     for b, c in zip(self.base_colour, self.colour))
+
+
+def _look_matrix(eye, forward_to):
+    """A glTF node matrix (column-major, 16 numbers) at `eye` whose local −z points from `eye`
+    toward `forward_to`, +y as near the world's up as it can be."""
+    back = _normalize(tuple(e - t for e, t in zip(eye, forward_to)))
+    up_hint = (0.0, 1.0, 0.0) if abs(back[1]) < 0.99 else (1.0, 0.0, 0.0)
+    right = _normalize((up_hint[1] * back[2] - up_hint[2] * back[1],
+                        up_hint[2] * back[0] - up_hint[0] * back[2],
+                        up_hint[0] * back[1] - up_hint[1] * back[0]))
+    up = (back[1] * right[2] - back[2] * right[1], back[2] * right[0] - back[0] * right[2],
+          back[0] * right[1] - back[1] * right[0])
+    return list(right) + [0.0] + list(up) + [0.0] + list(back) + [0.0] + list(eye) + [1.0]
+
+
+def _add_stage(doc, stage):
+    """Adds `stage`'s camera and light nodes to the scene of `doc`, and its base colour."""
+    if stage.orthographic is None:
+        camera = {"type": "perspective", "name": "Camera",
+                  "perspective": {"yfov": math.radians(stage.yfov_deg), "znear": 0.01,
+                                  "aspectRatio": 1.0}}
+    else:
+        camera = {"type": "orthographic", "name": "Camera",
+                  "orthographic": {"xmag": stage.orthographic, "ymag": stage.orthographic,
+                                   "znear": 0.01, "zfar": 100.0}}
+    doc["cameras"] = [camera]
+    doc["nodes"].append({"name": "Camera", "camera": 0,
+                         "matrix": _look_matrix(stage.eye, stage.target)})
+    doc["nodes"].append({"name": "Sun", "matrix": _look_matrix(stage.wi, (0.0, 0.0, 0.0)),
+                         "extensions": {"KHR_lights_punctual": {"light": 0}}})
+    doc["scenes"][0]["nodes"] += [len(doc["nodes"]) - 2, len(doc["nodes"]) - 1]
+    doc["extensionsUsed"] = ["KHR_lights_punctual"]
+    doc["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"type": "directional", "name": "Sun", "color": list(stage.colour),
+         "intensity": stage.lux}]}}
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = (
+        list(stage.base_colour) + [1.0])
+
+
+def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8, stage=None):
     """Writes `mesh` (positions, normals, uvs or None, triangles) as a GLB whose one material
-    has `albedo` as its base colour and, if given, `normal_png` as its normal texture."""
+    has `albedo` as its base colour and, if given, `normal_png` as its normal texture; with a
+    `stage`, its camera, light and base colour too."""
     pos, nrm, uvs, tris = mesh
     blobs = [b"".join(struct.pack("<3f", *p) for p in pos),
              b"".join(struct.pack("<3f", *n) for n in nrm)]
@@ -206,6 +269,8 @@ def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8):
         doc["samplers"] = [{"magFilter": 9729, "minFilter": 9729, "wrapS": 10497,
                             "wrapT": 10497}]
         doc["images"] = [{"bufferView": len(blobs) - 1, "mimeType": "image/png"}]
+    if stage is not None:
+        _add_stage(doc, stage)
     text = _pad(json.dumps(doc, separators=(",", ":")).encode("utf-8"), b" ")
     total = 12 + 8 + len(text) + 8 + len(bin_chunk)
     out = struct.pack("<4sII", b"glTF", 2, total)
@@ -232,6 +297,9 @@ class Scene:
     shading_offset: float = 0.0
     extra: list = field(default_factory=list)
     renderer: str = "cycles"
+    stage: Stage = None
+    """The file's own camera, light and base colour (`render --scene`), else the orbit camera
+    and the tool's light from `camera` and `light`."""
 
 
 def write_ply(path, mesh):
@@ -274,17 +342,18 @@ MESHES = {
 """Each mesh of the suite, made when asked: (mesh, normal map PNG bytes or None, its scale)."""
 
 
-def build(name, folder):
-    """Writes mesh `name` into `folder` as a GLB, and for Mitsuba as a PLY with its normal map
-    as a PNG beside it, and returns its `Asset`."""
+def build(name, folder, stage=None, tag=""):
+    """Writes mesh `name` into `folder` as a GLB (with `stage` in it, if given, named with
+    `tag`), and for Mitsuba as a PLY with its normal map as a PNG beside it, and returns its
+    `Asset`."""
     mesh, normal, scale = MESHES[name]()
     png = None
     if normal is not None:
         png = f"{folder}/{name}-normal.png"
         with open(png, "wb") as f:
             f.write(normal)
-    glb = f"{folder}/{name}.glb"
-    write_glb(glb, mesh, normal, normal_scale=scale)
+    glb = f"{folder}/{name}{tag}.glb"
+    write_glb(glb, mesh, normal, normal_scale=scale, stage=stage)
     ply = f"{folder}/{name}.ply"
     write_ply(ply, mesh)
     return Asset(glb, ply, mesh, png, scale)
@@ -305,6 +374,18 @@ SCENES = [
           shading_offset=0.3),
     Scene("box on plane, self-shadowing, correction on", "box", "estevez", True,
           light=(60.0, 35.0), camera=(30.0, 25.0)),
+    # The file's own camera, sun and base colour (`render --scene`; Blender's importer sets
+    # the same up), the sun placed so that the terminator crosses the view.
+    Scene("file scene: camera, sun, base colour", "icosphere", "harsh", False,
+          stage=Stage(eye=(2.2, 1.4, 3.6), wi=(1.0, 0.35, -0.25))),
+    Scene("file scene: orthographic camera", "icosphere", "harsh", False,
+          stage=Stage(eye=(-3.0, 0.8, 2.5), orthographic=1.25, wi=(0.6, 0.5, -0.9))),
+    Scene("file scene: normal map, correction on", "bumpy-sphere", "estevez", True,
+          stage=Stage(eye=(0.5, 2.0, 4.0), yfov_deg=32.0, wi=(1.0, -0.1, -0.3),
+                      colour=(0.9, 1.0, 1.0), lux=683.0 * 2.5)),
+    Scene("file scene: box on plane, offset 0.1", "box", "estevez", True, geometry_offset=0.1,
+          stage=Stage(eye=(3.5, 3.0, 4.5), target=(0.0, 0.3, 0.0), yfov_deg=45.0,
+                      wi=(0.9, 0.6, 0.4))),
     # Mitsuba 3: `normalmap` around a `diffuse`, `use_shadowing_function` on for estevez and
     # off for harsh. Mitsuba has no geometry or shading offset and no map strength.
     Scene("icosphere", "icosphere", "harsh", False, renderer="mitsuba"),

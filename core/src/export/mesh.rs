@@ -38,7 +38,7 @@ pub fn export_mesh(
     if let (Format::Exr, [t]) = (format, techniques) {
         let m = render_channels(asset, t, params, scene, view, progress);
         let size = (m.channels.size as usize, m.channels.size as usize);
-        let mut planes = m.channels.into_exr_planes();
+        let mut planes = m.channels.into_tinted_exr_planes(view.tint);
         planes.push(("visibility", m.visibility));
         super::exr::write_exr_planes(out, size, planes, &meta)?;
         return Ok(t.id().to_owned());
@@ -178,11 +178,21 @@ fn metadata(
         );
         meta.push("Map", &map);
     }
-    let camera = format!(
-        "azimuth={} elevation={}",
-        view.orbit.azimuth, view.orbit.elevation
-    );
+    let camera = match view.staged_camera(asset) {
+        Some(c) => format!("the file's camera '{}'", c.name),
+        None => format!(
+            "azimuth={} elevation={}",
+            view.orbit.azimuth, view.orbit.elevation
+        ),
+    };
     meta.push("Camera", &camera);
+    if view.tint != [1.0; 3] {
+        let [r, g, b] = view.tint;
+        meta.push(
+            "Tint",
+            &format!("R={r} G={g} B={b} (the file's base colour and light)"),
+        );
+    }
     let rays = match view.geometry_offset {
         Some(c) => format!("geometry offset, cutoff={c}"),
         None => "plain".to_owned(),

@@ -8,7 +8,6 @@
 //! reach read as on the sphere: cos(x + y) = Ng·ωi against the technique's d(x) at
 //! cos x = Ng·Ns.
 
-use super::camera::Camera;
 use super::render::{MeshAsset, MeshGeometry, Shadows};
 use crate::params::Params;
 use crate::shading::changes::{self, Changes};
@@ -17,10 +16,12 @@ use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
 use glam::Vec3;
 
-/// ωi in the world: the scene's camera-space light seen from `geometry`'s orbit.
+/// ωi in the world: the scene's camera-space light seen from `geometry`'s camera.
 pub fn light_in_world(geometry: &MeshGeometry, asset: &MeshAsset, scene: &Scene) -> Vec3 {
-    let camera = Camera::framing(geometry.view.orbit, asset.centre, asset.radius);
-    camera.to_world(scene.light.direction())
+    geometry
+        .view
+        .camera(asset)
+        .to_world(scene.light.direction())
 }
 
 /// The radiance of `harsh` on `geometry` under `shadows`, the baseline [`changes()`] compares
@@ -85,6 +86,7 @@ mod tests {
                 elevation: 0.0,
             },
             geometry_offset: None,
+            ..MeshView::default()
         };
         let geometry = MeshGeometry::build(&asset, &view, &scene, Renderer::Paper);
         let shadows = geometry.shadows(&asset, &scene, &view);

@@ -17,6 +17,8 @@ pub mod render;
 pub mod screen_bins;
 pub mod shapes;
 pub mod smooth_normals;
+pub mod stage;
+pub mod staging;
 pub mod tangents;
 pub mod triangle_mesh;
 

@@ -28,6 +28,7 @@ use super::camera::{Camera, Orbit};
 use super::light_bins::LightBins;
 use super::offset;
 use super::screen_bins::ScreenBins;
+use super::stage::StagedCamera;
 use super::triangle_mesh::Mesh;
 use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
@@ -99,19 +100,59 @@ impl std::fmt::Debug for MeshAsset {
 /// How the mesh is seen and shadowed, beside the sphere's [`Scene`], whose material, light,
 /// exposure, size and sample count it shares, and whose surface's map (a normal or height map
 /// from the user, with its strength) replaces the mesh's own normal texture.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct MeshView {
     /// Where the camera is.
     pub orbit: Orbit,
     /// The geometry offset's cutoff, or `None` for plain shadow rays.
     pub geometry_offset: Option<f32>,
+    /// Whether to look through the file's own first camera ([`super::stage::Stage`]) where
+    /// it has one, instead of the orbit.
+    pub file_camera: bool,
+    /// What R, G and B multiply the grey radiance by: a scene's base colour and light
+    /// ([`super::stage::Stage::tint`]); white otherwise. The background is not tinted.
+    pub tint: [f32; 3],
+}
+
+impl Default for MeshView {
+    fn default() -> Self {
+        Self {
+            orbit: Orbit::default(),
+            geometry_offset: None,
+            file_camera: false,
+            tint: [1.0; 3],
+        }
+    }
 }
 
 impl MeshView {
-    /// Checks the orbit and the cutoff.
+    /// The camera this view looks through on `asset`: the file's first camera where
+    /// [`Self::file_camera`] asks for it and the file has one, else the orbit's.
+    pub fn camera(&self, asset: &MeshAsset) -> Camera {
+        match self.staged_camera(asset) {
+            Some(c) => c.camera,
+            None => Camera::framing(self.orbit, asset.centre, asset.radius),
+        }
+    }
+
+    /// The file's camera this view looks through, if it does.
+    pub fn staged_camera<'a>(&self, asset: &'a MeshAsset) -> Option<&'a StagedCamera> {
+        self.file_camera
+            .then(|| asset.mesh.stage.camera())
+            .flatten()
+    }
+
+    /// Checks the orbit, the cutoff and the tint.
     pub fn validate(&self) -> crate::Result<()> {
         self.orbit.validate()?;
+        if !self.tint.iter().all(|t| t.is_finite() && *t >= 0.0) {
+            return Err(crate::Error::OutOfRange {
+                name: "tint",
+                value: format!("{:?}", self.tint),
+                allowed: "three finite factors, 0 or more",
+            });
+        }
         if let Some(c) = self.geometry_offset
             && !(c.is_finite() && offset::CUTOFF.contains(&c))
         {
@@ -175,6 +216,8 @@ struct MapUse<'a> {
 pub(crate) struct Tracer<'a> {
     asset: &'a MeshAsset,
     camera: Camera,
+    /// The camera's near clipping distance: hits nearer along its axis are not seen.
+    znear: f32,
     size: u32,
     offsets: Vec<Vec2>,
     map: Option<MapUse<'a>>,
@@ -205,10 +248,11 @@ impl<'a> Tracer<'a> {
             (None, None) => None,
         };
         let has_frame = !asset.mesh.tangents.is_empty() && !asset.mesh.uvs.is_empty();
-        let camera = Camera::framing(view.orbit, asset.centre, asset.radius);
+        let camera = view.camera(asset);
         Self {
             asset,
             camera,
+            znear: view.staged_camera(asset).map_or(0.0, |c| c.znear),
             bins: ScreenBins::build(&asset.bvh, &camera, scene.size),
             size: scene.size,
             offsets: sample_offsets(scene.spp),
@@ -219,11 +263,18 @@ impl<'a> Tracer<'a> {
 
     /// The sample through image point (x, y), pixels with y down.
     fn trace(&self, x: f32, y: f32) -> MeshSample {
-        let dir = self.camera.ray_direction(x, y, self.size);
+        let (origin, dir) = self.camera.ray(x, y, self.size);
         let (bvh, camera) = (&self.asset.bvh, &self.camera);
+        // The near plane cuts the ray at znear along the camera's axis, as Cycles' camera
+        // rays start (`camera_sample_perspective`: nearclip / cos).
+        let t_min = if self.znear > 0.0 {
+            self.znear / dir.dot(-camera.back).max(f32::MIN_POSITIVE)
+        } else {
+            0.0
+        };
         let hit = match &self.bins {
-            Some(bins) => bins.closest(bvh, camera, x, y, dir),
-            None => bvh.closest(camera.eye, dir, 0.0),
+            Some(bins) => bins.closest(bvh, camera, (x, y), dir, t_min),
+            None => bvh.closest(origin, dir, t_min),
         };
         let Some(hit) = hit else {
             return MeshSample::MISS;
@@ -354,6 +405,8 @@ pub(crate) struct Lighting<'a> {
     e: f32,
     cutoff: Option<f32>,
     pipeline: Pipeline,
+    /// R, G and B's factors on the surface's radiance.
+    tint: [f32; 3],
     /// The triangles along ωi by cell of the light's plane ([`LightBins`]), built at the first
     /// shadow ray (a re-shade casts none); `None` inside where the hierarchy is quicker.
     bins: std::sync::OnceLock<Option<LightBins>>,
@@ -367,7 +420,7 @@ impl<'a> Lighting<'a> {
         scene: &'a Scene,
         view: &MeshView,
     ) -> Self {
-        let camera = Camera::framing(view.orbit, asset.centre, asset.radius);
+        let camera = view.camera(asset);
         Self {
             asset,
             technique,
@@ -377,6 +430,7 @@ impl<'a> Lighting<'a> {
             e: PI * 2f32.powf(scene.exposure),
             cutoff: view.geometry_offset,
             pipeline: params.renderer.pipeline(),
+            tint: view.tint,
             bins: std::sync::OnceLock::new(),
         }
     }
@@ -496,7 +550,8 @@ impl<'a> Lighting<'a> {
         }
     }
 
-    /// Appends the linear radiance of the whole pixels in `samples` (`spp` each) to `out`.
+    /// Appends the linear radiance of the whole pixels in `samples` (`spp` each) to `out`:
+    /// grey, untinted (what the analyses compare).
     pub(crate) fn shade(&self, samples: &[MeshSample], visibility: &[f32], out: &mut Vec<f32>) {
         let spp = self.scene.spp.max(1) as usize;
         let mut pixel = (0.0f32, 0usize);
@@ -507,6 +562,32 @@ impl<'a> Lighting<'a> {
                 if pixel.1 == spp {
                     out.push(pixel.0 / spp as f32);
                     pixel = (0.0, 0);
+                }
+            }
+        });
+    }
+
+    /// Appends the sRGB bytes of the whole pixels in `samples` to `out`: each channel the
+    /// surface's radiance times the view's tint, the background untinted. With a white tint
+    /// each channel is [`Self::shade`]'s value to the bit (the same sums in the same order).
+    pub(crate) fn shade_srgb(
+        &self,
+        samples: &[MeshSample],
+        visibility: &[f32],
+        out: &mut Vec<[u8; 3]>,
+    ) {
+        let spp = self.scene.spp.max(1) as usize;
+        let tint = self.tint;
+        let (mut sum, mut n) = ([0.0f32; 3], 0usize);
+        self.blocks(samples, visibility, |_, lobe, g| {
+            for (&l, &g) in lobe.iter().zip(g) {
+                for (c, t) in sum.iter_mut().zip(tint) {
+                    *c += if l.is_nan() { BACKGROUND } else { l * g * t };
+                }
+                n += 1;
+                if n == spp {
+                    out.push(sum.map(|c| srgb::encode_u8(c / spp as f32)));
+                    (sum, n) = ([0.0; 3], 0);
                 }
             }
         });
@@ -619,10 +700,17 @@ impl MeshGeometry {
         scene: &Scene,
         shadows: &Shadows,
     ) -> RgbImage {
+        let lighting = Lighting::new(asset, technique, params, scene, &self.view);
+        let chunk = BLOCK * self.spp.max(1) as usize;
         let bytes = self
-            .shade(asset, technique, params, scene, shadows)
-            .iter()
-            .flat_map(|&l| [srgb::encode_u8(l); 3])
+            .samples
+            .par_chunks(chunk)
+            .zip(shadows.visibility.par_chunks(chunk))
+            .flat_map_iter(|(s, v)| {
+                let mut out = Vec::with_capacity(s.len());
+                lighting.shade_srgb(s, v, &mut out);
+                out.into_iter().flatten()
+            })
             .collect();
         RgbImage::from_raw(self.size, self.size, bytes).expect("size² pixels")
     }
@@ -645,7 +733,7 @@ impl MeshGeometry {
         light: &crate::Light,
     ) -> Option<Frame> {
         let s = self.sample_at(px, py)?;
-        let camera = Camera::framing(self.view.orbit, asset.centre, asset.radius);
+        let camera = self.view.camera(asset);
         Some(Frame {
             ng: s.geom.ng,
             ns: s.geom.ns,
@@ -708,17 +796,17 @@ pub fn render_streamed_into(
         .enumerate()
         .for_each_init(
             || (Vec::new(), Vec::new(), Vec::new()),
-            |(samples, visibility, radiance), (py, line)| {
+            |(samples, visibility, pixels), (py, line)| {
                 tracer.samples(py, 0..size, samples);
                 let first = &lightings[0].0;
                 visibility.clear();
                 visibility.extend(samples.iter().map(|s| first.visibility(s)));
                 for (lighting, left) in &lightings {
-                    radiance.clear();
-                    lighting.shade(samples, visibility, radiance);
+                    pixels.clear();
+                    lighting.shade_srgb(samples, visibility, pixels);
                     let out = &mut line[left * 3..(left + size) * 3];
-                    for (px, &l) in out.chunks_exact_mut(3).zip(radiance.iter()) {
-                        px.fill(srgb::encode_u8(l));
+                    for (px, rgb) in out.chunks_exact_mut(3).zip(pixels.iter()) {
+                        px.copy_from_slice(rgb);
                     }
                 }
                 ticker.tick();

@@ -35,8 +35,12 @@ pub struct ScreenBins {
 
 impl ScreenBins {
     /// The bins for `camera` over a `size`-pixel square image, or `None` where a tile would
-    /// hold more than [`MAX_MEAN_PER_TILE`] triangles on average.
+    /// hold more than [`MAX_MEAN_PER_TILE`] triangles on average or the camera is not a
+    /// pinhole (an orthographic camera's rays share no eye).
     pub fn build(bvh: &MeshBvh, camera: &Camera, size: u32) -> Option<Self> {
+        if !camera.is_pinhole() {
+            return None;
+        }
         let tiles_x = size.div_ceil(TILE).max(1);
         let tiles_y = tiles_x;
         let budget = ((tiles_x * tiles_y) as usize).saturating_mul(MAX_MEAN_PER_TILE);
@@ -63,19 +67,19 @@ impl ScreenBins {
         })
     }
 
-    /// The closest hit of the camera ray through image point (x, y) (pixels, y down), in unit
-    /// direction `dir` from `camera`'s eye.
+    /// The closest hit beyond `t_min` of the camera ray through image point (x, y) (pixels,
+    /// y down), in unit direction `dir` from `camera`'s eye.
     pub fn closest(
         &self,
         bvh: &MeshBvh,
         camera: &Camera,
-        x: f32,
-        y: f32,
+        (x, y): (f32, f32),
         dir: Vec3,
+        t_min: f32,
     ) -> Option<Hit> {
         let tx = ((x / TILE as f32) as u32).min(self.tiles_x - 1);
         let ty = ((y / TILE as f32) as u32).min(self.tiles_y - 1);
-        bvh.closest_among(camera.eye, dir, 0.0, self.lists.at(tx, ty))
+        bvh.closest_among(camera.eye, dir, t_min, self.lists.at(tx, ty))
     }
 }
 
@@ -130,9 +134,9 @@ mod tests {
         let mut ties = 0;
         for _ in 0..n {
             let (x, y) = ((rng() + 1.0) / 2.0 * s, (rng() + 1.0) / 2.0 * s);
-            let dir = camera.ray_direction(x, y, size);
+            let (_, dir) = camera.ray(x, y, size);
             let walked = asset.bvh.closest(camera.eye, dir, 0.0);
-            let binned = bins.closest(&asset.bvh, camera, x, y, dir);
+            let binned = bins.closest(&asset.bvh, camera, (x, y), dir, 0.0);
             match (walked, binned) {
                 (None, None) => {}
                 (Some(a), Some(b)) if a.triangle == b.triangle => {
@@ -187,8 +191,11 @@ mod tests {
         );
         agree(&asset, &camera, 64, &bins, 20_000);
         // Every ray from inside a closed sphere hits it.
-        let dir = camera.ray_direction(1.0, 63.0, 64);
-        assert!(bins.closest(&asset.bvh, &camera, 1.0, 63.0, dir).is_some());
+        let (_, dir) = camera.ray(1.0, 63.0, 64);
+        assert!(
+            bins.closest(&asset.bvh, &camera, (1.0, 63.0), dir, 0.0)
+                .is_some()
+        );
     }
 
     #[test]

@@ -57,6 +57,8 @@ pub struct Mesh {
     /// What loading found and did, one sentence each, e.g. "no normals: smooth
     /// (area-weighted) normals made".
     pub notes: Vec<String>,
+    /// The cameras, lights and base colour its file stages (empty for an OBJ).
+    pub stage: super::stage::Stage,
 }
 
 /// The first vertex with a coordinate beyond [`MAX_COORDINATE`], and that coordinate (signed).

@@ -67,10 +67,25 @@ impl Channels {
     /// The EXR's planes, named as [`CHANNEL_NAMES`] says with R copied to G and B (the
     /// material is grey): what the sphere's and the mesh's EXR write.
     pub fn into_exr_planes(self) -> Vec<(&'static str, Vec<f32>)> {
+        self.into_tinted_exr_planes([1.0; 3])
+    }
+
+    /// [`Self::into_exr_planes`] with R, G and B the radiance times `tint`'s three factors
+    /// (a scene's base colour and light; the premultiplied background is 0, so nothing else
+    /// is tinted).
+    pub fn into_tinted_exr_planes(self, tint: [f32; 3]) -> Vec<(&'static str, Vec<f32>)> {
+        let channel = |t: f32| -> Vec<f32> {
+            if t == 1.0 {
+                self.radiance.clone()
+            } else {
+                self.radiance.iter().map(|r| r * t).collect()
+            }
+        };
+        let (r, g, b) = (channel(tint[0]), channel(tint[1]), channel(tint[2]));
         vec![
-            ("R", self.radiance.clone()),
-            ("G", self.radiance.clone()),
-            ("B", self.radiance),
+            ("R", r),
+            ("G", g),
+            ("B", b),
             ("A", self.alpha),
             ("framework.x", self.x),
             ("framework.y", self.y),

@@ -13,5 +13,6 @@ mod mesh_render;
 mod preview;
 mod properties;
 mod renderers;
+mod scene_file;
 mod web_paths;
 mod zoom;

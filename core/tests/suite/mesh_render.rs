@@ -78,6 +78,7 @@ fn a_low_poly_sphere_shows_the_faceted_terminator_and_the_offset_removes_most_of
             elevation: 0.0,
         },
         geometry_offset: None,
+        ..MeshView::default()
     };
     let offset = MeshView {
         geometry_offset: Some(0.1),
@@ -169,6 +170,7 @@ fn a_box_shadows_the_ground_where_geometry_says() {
             elevation: 35.0,
         },
         geometry_offset: None,
+        ..MeshView::default()
     };
     // A light from the upper left of the view.
     let s = scene(
@@ -269,6 +271,7 @@ fn the_streamed_row_is_the_cached_path_byte_for_byte() {
             elevation: 25.0,
         },
         geometry_offset: Some(0.1),
+        ..MeshView::default()
     };
     let s = Scene {
         spp: 3,
@@ -323,6 +326,7 @@ fn the_light_is_in_camera_space_as_on_the_sphere() {
                 elevation: el,
             },
             geometry_offset: None,
+            ..MeshView::default()
         };
         let geometry = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
         let shadows = geometry.shadows(&asset, &s, &view);
@@ -373,6 +377,7 @@ fn a_normal_map_tilts_ns_along_the_tangent_frame() {
             scale: 1.0,
         }),
         notes: Vec::new(),
+        ..Mesh::default()
     };
     let asset = MeshAsset::new(mesh);
     let view = MeshView {
@@ -381,6 +386,7 @@ fn a_normal_map_tilts_ns_along_the_tangent_frame() {
             elevation: 0.0,
         },
         geometry_offset: None,
+        ..MeshView::default()
     };
     let s = scene(32, Light::default());
     let geometry = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
@@ -424,6 +430,7 @@ fn each_profile_reads_its_own_reference_normal_and_frame() {
     let view = MeshView {
         orbit: Orbit::default(),
         geometry_offset: None,
+        ..MeshView::default()
     };
     let s = scene(48, Light::default());
     let paper = MeshGeometry::build(&asset, &view, &s, Renderer::Paper);
@@ -497,6 +504,7 @@ fn cycles_cuts_light_at_the_smooth_horizon_and_the_paper_at_the_facets() {
             elevation: 0.0,
         },
         geometry_offset: Some(0.1),
+        ..MeshView::default()
     };
     let wi = s.light.direction();
     let harsh = TechniqueRef::from(Technique::Harsh);
@@ -557,6 +565,7 @@ fn mitsuba_turns_a_texel_through_the_facet_s_dp_du_and_mirrors_what_faces_away()
     let view = MeshView {
         orbit: Orbit::default(),
         geometry_offset: None,
+        ..MeshView::default()
     };
     let s = scene(64, Light::default());
     let g = MeshGeometry::build(&asset, &view, &s, Renderer::Mitsuba);
@@ -622,6 +631,7 @@ fn mitsuba_shadow_rays_leave_on_the_light_s_side_and_its_surfaces_have_one_side(
     let view = MeshView {
         orbit: Orbit::default(),
         geometry_offset: None,
+        ..MeshView::default()
     };
     let s = Scene {
         spp: 1,

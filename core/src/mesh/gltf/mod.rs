@@ -38,6 +38,8 @@ use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+mod stage;
+
 /// The most vertices a mesh may gather: three a triangle.
 const MAX_VERTICES: usize = 3 * MAX_TRIANGLES;
 /// The most notes kept (a file with many instances could repeat one per node).
@@ -90,7 +92,8 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
     validate(&root, &mut notes).map_err(|f| bad(f.to_string()))?;
     let doc = gltf::Document::from_json_without_validation(root);
     let buffers = load_buffers(&doc, bin, path, base_dir)?;
-    let instances = instances(&doc).map_err(|f| bad(f.to_string()))?;
+    let (instances, placed) = instances(&doc).map_err(|f| bad(f.to_string()))?;
+    let stage = stage::read(&doc, &placed, &instances);
     let triangles: u64 = instances
         .iter()
         .flat_map(|i| i.mesh.primitives())
@@ -126,6 +129,7 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
     all.append(&mut mesh.notes);
     mesh.notes = all;
     mesh.name = file_name(path);
+    mesh.stage = stage;
     Ok(mesh)
 }
 
@@ -520,22 +524,30 @@ struct Instance<'a> {
     world: Mat4,
 }
 
-/// The meshes the scene places (§3.5): the default scene, else the first, else every mesh
-/// untransformed; nodes walked depth-first without recursion, each at most once.
-fn instances(doc: &gltf::Document) -> Msg<Vec<Instance<'_>>> {
+/// A node that carries a camera or a light, with its world matrix.
+pub(super) struct Placed<'a> {
+    pub node: gltf::Node<'a>,
+    pub world: Mat4,
+}
+
+/// The meshes the scene places (§3.5) and the nodes with a camera or a light: the default
+/// scene, else the first, else every mesh untransformed (and no camera or light); nodes walked
+/// depth-first without recursion, each at most once.
+fn instances(doc: &gltf::Document) -> Msg<(Vec<Instance<'_>>, Vec<Placed<'_>>)> {
     let Some(scene) = doc.default_scene().or_else(|| doc.scenes().next()) else {
-        return Ok(doc
+        let meshes = doc
             .meshes()
             .map(|mesh| Instance {
                 mesh,
                 world: Mat4::IDENTITY,
             })
-            .collect());
+            .collect();
+        return Ok((meshes, Vec::new()));
     };
     let mut seen = vec![false; doc.nodes().len()];
     let mut stack: Vec<(gltf::Node, Mat4)> = scene.nodes().map(|n| (n, Mat4::IDENTITY)).collect();
     stack.reverse();
-    let mut out = Vec::new();
+    let (mut out, mut placed) = (Vec::new(), Vec::new());
     while let Some((node, parent)) = stack.pop() {
         let i = node.index();
         match seen.get_mut(i) {
@@ -552,10 +564,16 @@ fn instances(doc: &gltf::Document) -> Msg<Vec<Instance<'_>>> {
         if let Some(mesh) = node.mesh() {
             out.push(Instance { mesh, world });
         }
+        if node.camera().is_some() || node.light().is_some() {
+            placed.push(Placed {
+                node: node.clone(),
+                world,
+            });
+        }
         let children: Vec<gltf::Node> = node.children().collect();
         stack.extend(children.into_iter().rev().map(|c| (c, world)));
     }
-    Ok(out)
+    Ok((out, placed))
 }
 
 /// A node's local matrix (§3.5.3): its `matrix`, or T · R · S.

@@ -1,0 +1,541 @@
+//! A glTF file's stage — its cameras, lights and base colour — read, checked and drawn: the
+//! file's camera placed where the orbit camera would be renders the orbit's picture, an
+//! orthographic camera frames what its magnification says, and bad stages are refused with
+//! one line.
+
+use glam::{Quat, Vec3};
+use std::f32::consts::{FRAC_PI_2, PI};
+use std::path::Path;
+use terminator_core::mesh::camera::{Camera, Projection};
+use terminator_core::mesh::channels::render_channels;
+use terminator_core::mesh::gltf as gltf_loader;
+use terminator_core::mesh::render::{MeshAsset, MeshGeometry, MeshView};
+use terminator_core::mesh::shapes::icosphere;
+use terminator_core::mesh::stage::{LUMENS_PER_WATT, LightKind, MAX_LIGHTS};
+use terminator_core::mesh::staging::{Keep, inside, stage_scene};
+use terminator_core::mesh::{Mesh, Orbit};
+use terminator_core::shading::preview::{BACKGROUND, no_progress};
+use terminator_core::shading::srgb;
+use terminator_core::{Light, Params, Scene, Technique, TechniqueRef};
+
+/// A GLB of `mesh` (positions, normals, u32 indices) with `stage_json` spliced into the
+/// document: extra nodes (from index 1; node 0 is the mesh), "cameras", "extensions", … and
+/// `material` as the primitive's material JSON.
+fn glb(mesh: &Mesh, extra_nodes: &[String], rest: &str, material: &str) -> Vec<u8> {
+    let mut bin: Vec<u8> = Vec::new();
+    let mut view = |bytes: Vec<u8>| {
+        let offset = bin.len();
+        bin.extend_from_slice(&bytes);
+        format!(
+            r#"{{"buffer":0,"byteOffset":{offset},"byteLength":{}}}"#,
+            bytes.len()
+        )
+    };
+    fn floats(v: &[Vec3]) -> Vec<u8> {
+        v.iter()
+            .flat_map(|p| p.to_array())
+            .flat_map(f32::to_le_bytes)
+            .collect()
+    }
+    let (lo, hi) = mesh.bounds();
+    let views = [
+        view(floats(&mesh.positions)),
+        view(floats(&mesh.normals)),
+        view(
+            mesh.triangles
+                .iter()
+                .flatten()
+                .flat_map(|i| i.to_le_bytes())
+                .collect(),
+        ),
+    ];
+    let n = mesh.positions.len();
+    let nodes: Vec<String> = std::iter::once(r#"{"mesh":0}"#.to_owned())
+        .chain(extra_nodes.iter().cloned())
+        .collect();
+    let scene_nodes: Vec<String> = (0..nodes.len()).map(|i| i.to_string()).collect();
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[{}]}}],"nodes":[{}],
+        "meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"NORMAL":1}},"indices":2,"material":0}}]}}],
+        "materials":[{material}],
+        "accessors":[{{"bufferView":0,"componentType":5126,"count":{n},"type":"VEC3","min":[{},{},{}],"max":[{},{},{}]}},
+          {{"bufferView":1,"componentType":5126,"count":{n},"type":"VEC3"}},
+          {{"bufferView":2,"componentType":5125,"count":{},"type":"SCALAR"}}],
+        "bufferViews":[{}],"buffers":[{{"byteLength":{}}}]{rest}}}"#,
+        scene_nodes.join(","),
+        nodes.join(","),
+        lo.x,
+        lo.y,
+        lo.z,
+        hi.x,
+        hi.y,
+        hi.z,
+        mesh.triangles.len() * 3,
+        views.join(","),
+        bin.len()
+    );
+    let mut json = json.into_bytes();
+    while !json.len().is_multiple_of(4) {
+        json.push(b' ');
+    }
+    let total = 12 + 8 + json.len() + 8 + bin.len();
+    let mut out = Vec::new();
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&json);
+    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"BIN\0");
+    out.extend_from_slice(&bin);
+    out
+}
+
+/// A node JSON at `camera`'s eye with its basis: glTF's column-major matrix.
+fn node_at(camera: &Camera, what: &str) -> String {
+    let c = |v: Vec3| format!("{},{},{}", v.x, v.y, v.z);
+    format!(
+        r#"{{{what},"matrix":[{},0,{},0,{},0,{},1]}}"#,
+        c(camera.right),
+        c(camera.up),
+        c(camera.back),
+        c(camera.eye)
+    )
+}
+
+/// A directional light's JSON list.
+fn lights(list: &[&str]) -> String {
+    format!(
+        r#","extensionsUsed":["KHR_lights_punctual"],"extensions":{{"KHR_lights_punctual":{{"lights":[{}]}}}}"#,
+        list.join(",")
+    )
+}
+
+/// A node whose +z is `wi`, carrying light `k`.
+fn light_node(wi: Vec3, k: usize) -> String {
+    let q = Quat::from_rotation_arc(Vec3::Z, wi.normalize());
+    format!(
+        r#"{{"rotation":[{},{},{},{}],"extensions":{{"KHR_lights_punctual":{{"light":{k}}}}}}}"#,
+        q.x, q.y, q.z, q.w
+    )
+}
+
+const GREY: &str = r#"{"pbrMetallicRoughness":{"baseColorFactor":[0.8,0.8,0.8,1]}}"#;
+
+fn load(bytes: &[u8], name: &str) -> terminator_core::Result<MeshAsset> {
+    gltf_loader::from_bytes(bytes, Path::new(name), None).map(MeshAsset::new)
+}
+
+#[test]
+fn cameras_lights_and_the_base_colour_are_read_from_their_nodes() {
+    let sphere = icosphere(1);
+    let rest = format!(
+        r#","cameras":[{{"name":"Main","type":"perspective","perspective":{{"yfov":0.5,"znear":0.1}}}},
+        {{"type":"orthographic","orthographic":{{"xmag":1.5,"ymag":2.5,"znear":0,"zfar":10}}}}]{}"#,
+        lights(&[
+            r#"{"type":"directional","name":"Key","color":[1,0.5,0.25],"intensity":683}"#,
+            r#"{"type":"point","intensity":3}"#,
+        ])
+    );
+    // The camera node turned 90° about +y at (5, 0, 0) looks down −x at the sphere.
+    let q = Quat::from_rotation_y(FRAC_PI_2);
+    let nodes = [
+        format!(
+            r#"{{"camera":0,"translation":[5,0,0],"rotation":[{},{},{},{}]}}"#,
+            q.x, q.y, q.z, q.w
+        ),
+        r#"{"camera":1,"translation":[0,0,4]}"#.to_owned(),
+        light_node(Vec3::new(1.0, 1.0, 0.0), 0),
+        light_node(Vec3::Y, 1),
+    ];
+    let material = r#"{"pbrMetallicRoughness":{"baseColorFactor":[0.2,0.4,0.6,1]}}"#;
+    let asset = load(&glb(&sphere, &nodes, &rest, material), "staged.glb").unwrap();
+    let stage = &asset.mesh.stage;
+    assert_eq!(stage.cameras.len(), 2);
+    let main = stage.camera().unwrap();
+    assert_eq!((main.name.as_str(), main.znear), ("Main", 0.1));
+    assert!((main.camera.eye - Vec3::new(5.0, 0.0, 0.0)).length() < 1e-6);
+    assert!(
+        (main.camera.back - Vec3::X).length() < 1e-6,
+        "{}",
+        main.camera.back
+    );
+    let Projection::Perspective { tan_half } = main.camera.projection else {
+        panic!("perspective")
+    };
+    assert!((tan_half - 0.25f32.tan()).abs() < 1e-7);
+    let ortho = &stage.cameras[1];
+    assert_eq!(ortho.name, "camera 1");
+    // Blender's importer: 2 · max(xmag, ymag) across.
+    assert_eq!(
+        ortho.camera.projection,
+        Projection::Orthographic { half: 2.5 }
+    );
+    assert_eq!(stage.lights.len(), 2);
+    let key = &stage.lights[0];
+    assert_eq!(
+        (key.name.as_str(), key.kind),
+        ("Key", LightKind::Directional)
+    );
+    assert!((key.wi - Vec3::new(1.0, 1.0, 0.0).normalize()).length() < 1e-6);
+    assert_eq!(key.colour, Vec3::new(1.0, 0.5, 0.25));
+    assert!((key.irradiance() - 683.0 / LUMENS_PER_WATT).abs() < 1e-6);
+    assert_eq!(stage.lights[1].kind, LightKind::Point);
+    assert_eq!(stage.base_colour, Vec3::new(0.2, 0.4, 0.6));
+    assert!(stage.notes.is_empty(), "{:?}", stage.notes);
+    // An OBJ, and a glTF without any of it, stage nothing.
+    let plain = load(&glb(&sphere, &[], "", "{}"), "plain.glb").unwrap();
+    assert!(plain.mesh.stage.cameras.is_empty() && plain.mesh.stage.lights.is_empty());
+    assert_eq!(plain.mesh.stage.base_colour, Vec3::ONE);
+}
+
+#[test]
+fn the_files_camera_where_the_orbit_would_be_renders_the_orbits_picture() {
+    let sphere = icosphere(2);
+    let orbit_view = MeshView::default();
+    let asset = MeshAsset::new(sphere.clone());
+    let orbit_camera = orbit_view.camera(&asset);
+    let light = Light::default();
+    let wi = orbit_camera.to_world(light.direction());
+    // The same camera (30° of yfov) and light, and a sun of 683 π lux: π W/m², the tool's own.
+    let rest = format!(
+        r#","cameras":[{{"type":"perspective","perspective":{{"yfov":{},"znear":0.001}}}}]{}"#,
+        30f32.to_radians(),
+        lights(&[&format!(
+            r#"{{"type":"directional","intensity":{}}}"#,
+            LUMENS_PER_WATT * PI
+        )])
+    );
+    let nodes = [node_at(&orbit_camera, r#""camera":0"#), light_node(wi, 0)];
+    let material = r#"{"pbrMetallicRoughness":{"baseColorFactor":[0.8,0.8,0.8,1]}}"#;
+    let staged_asset = load(&glb(&sphere, &nodes, &rest, material), "same.glb").unwrap();
+    let mut scene = Scene {
+        size: 64,
+        spp: 4,
+        light: Light {
+            azimuth: -30.0,
+            elevation: 50.0,
+        },
+        ..Scene::default()
+    };
+    let mut view = MeshView::default();
+    let staged = stage_scene(
+        &staged_asset,
+        Path::new("same.glb"),
+        &mut scene,
+        &mut view,
+        Keep::default(),
+    )
+    .unwrap();
+    assert!(view.file_camera);
+    assert!(
+        staged.camera.as_deref().unwrap().contains("yfov 30°"),
+        "{staged:?}"
+    );
+    assert!(
+        staged.light.as_deref().unwrap().contains("3.142 W/m²"),
+        "{staged:?}"
+    );
+    assert!(
+        (scene.light.direction() - light.direction()).length() < 1e-5,
+        "the file's light in the file camera's space: {:?}",
+        scene.light
+    );
+    for (a, b) in view.tint.iter().zip([0.8f32; 3]) {
+        assert!((a - b).abs() < 1e-5, "{:?}", view.tint);
+    }
+    let t = TechniqueRef::from(Technique::Harsh);
+    let params = Params::default();
+    let want = render_channels(
+        &asset,
+        &t,
+        &params,
+        &Scene {
+            size: 64,
+            spp: 4,
+            ..Scene::default()
+        },
+        &orbit_view,
+        &no_progress,
+    );
+    let got = render_channels(&staged_asset, &t, &params, &scene, &view, &no_progress);
+    let (want, got) = (
+        want.channels.into_exr_planes(),
+        got.channels.into_tinted_exr_planes(view.tint),
+    );
+    let mut lit = 0;
+    for ((name, w), (_, g)) in want.iter().zip(&got).take(4) {
+        for (a, b) in w.iter().zip(g) {
+            assert!((a - b).abs() < 2e-3, "{name}: {a} vs {b}");
+            lit += usize::from(*a > 0.1);
+        }
+    }
+    assert!(lit > 1000, "the sphere is lit in view: {lit}");
+}
+
+#[test]
+fn an_orthographic_camera_frames_its_magnification_and_rays_are_parallel() {
+    let sphere = icosphere(3);
+    // xmag 2 across a unit sphere: its silhouette spans half the image's width.
+    let rest = r#","cameras":[{"type":"orthographic","orthographic":{"xmag":2,"ymag":1,"znear":0,"zfar":100}}]"#;
+    let nodes = [r#"{"camera":0,"translation":[0,0,10]}"#.to_owned()];
+    let asset = load(&glb(&sphere, &nodes, rest, GREY), "ortho.glb").unwrap();
+    let mut scene = Scene {
+        size: 128,
+        spp: 1,
+        light: Light {
+            azimuth: 0.0,
+            elevation: 0.0,
+        },
+        ..Scene::default()
+    };
+    let mut view = MeshView::default();
+    stage_scene(
+        &asset,
+        Path::new("ortho.glb"),
+        &mut scene,
+        &mut view,
+        Keep::default(),
+    )
+    .unwrap();
+    let geometry = MeshGeometry::build(&asset, &view, &scene, Params::default().renderer);
+    let row = 64u32;
+    let covered: Vec<u32> = (0..128)
+        .filter(|&px| geometry.sample_at(px, row).is_some())
+        .collect();
+    let width = covered.len() as f32;
+    assert!((width - 64.0).abs() <= 2.0, "silhouette {width} px of 128");
+    // Parallel rays along −z: every hit's view direction is +z.
+    for &px in &covered {
+        let s = geometry.sample_at(px, row).unwrap();
+        assert!((s.wo - Vec3::Z).length() < 1e-6, "{}", s.wo);
+    }
+}
+
+#[test]
+fn the_near_plane_hides_what_lies_nearer() {
+    let sphere = icosphere(2);
+    // The camera on +z at 4 looks at the unit sphere; a near plane at 4.5 lies past it all.
+    let asset_with = |znear: f32| {
+        let rest = format!(
+            r#","cameras":[{{"type":"perspective","perspective":{{"yfov":0.8,"znear":{znear}}}}}]"#
+        );
+        let nodes = [r#"{"camera":0,"translation":[0,0,4]}"#.to_owned()];
+        load(&glb(&sphere, &nodes, &rest, GREY), "near.glb").unwrap()
+    };
+    let hits = |znear: f32| {
+        let asset = asset_with(znear);
+        let mut scene = Scene {
+            size: 32,
+            ..Scene::default()
+        };
+        let mut view = MeshView::default();
+        let keep = Keep {
+            light: true,
+            ..Keep::default()
+        };
+        stage_scene(&asset, Path::new("near.glb"), &mut scene, &mut view, keep).unwrap();
+        let g = MeshGeometry::build(&asset, &view, &scene, Params::default().renderer);
+        let seen: Vec<_> = g.samples.iter().filter(|s| s.hit()).map(|s| s.p).collect();
+        seen
+    };
+    let all = hits(0.01);
+    assert!(
+        all.len() > 200 && all.iter().all(|p| p.z > 0.0),
+        "the near side"
+    );
+    // At 4: the near side cut off, the far (inner) side seen through it.
+    let cut = hits(4.0);
+    assert!(
+        !cut.is_empty() && cut.iter().all(|p| p.z < 0.05),
+        "the far side only"
+    );
+    assert!(hits(5.5).is_empty(), "everything nearer than the plane");
+}
+
+#[test]
+fn a_white_tint_draws_the_grey_radiance_to_the_byte_and_a_colour_tints_the_surface_only() {
+    let asset = MeshAsset::new(icosphere(2));
+    let scene = Scene {
+        size: 48,
+        spp: 4,
+        ..Scene::default()
+    };
+    let t = TechniqueRef::from(Technique::Chiang);
+    let params = Params::default();
+    let view = MeshView::default();
+    let g = MeshGeometry::build(&asset, &view, &scene, params.renderer);
+    let shadows = g.shadows(&asset, &scene, &view);
+    let grey: Vec<u8> = g
+        .shade(&asset, &t, &params, &scene, &shadows)
+        .iter()
+        .flat_map(|&l| [srgb::encode_u8(l); 3])
+        .collect();
+    assert_eq!(
+        g.render(&asset, &t, &params, &scene, &shadows).into_raw(),
+        grey
+    );
+    let tinted = MeshGeometry {
+        view: MeshView {
+            tint: [1.0, 0.5, 0.0],
+            ..view
+        },
+        ..g
+    };
+    let image = tinted.render(&asset, &t, &params, &scene, &shadows);
+    let bg = srgb::encode_u8(BACKGROUND);
+    let (mut surface, mut background) = (0, 0);
+    for (px, grey) in image.pixels().zip(grey.chunks(3)) {
+        if grey[0] == bg && px.0 == [bg; 3] {
+            background += 1;
+        } else if grey[0] > 60 {
+            surface += 1;
+            assert_eq!(px.0[0], grey[0]);
+            assert!(
+                px.0[1] < px.0[0] && px.0[2] <= bg.max(px.0[1]),
+                "{:?}",
+                px.0
+            );
+        }
+    }
+    assert!(surface > 100 && background > 100, "{surface} {background}");
+}
+
+#[test]
+fn bad_stages_are_refused_in_one_line_naming_the_value() {
+    let sphere = icosphere(1);
+    let error = |nodes: &[String], rest: &str| -> String {
+        let bytes = glb(&sphere, nodes, rest, GREY);
+        let e = match load(&bytes, "bad.glb") {
+            Err(e) => e,
+            Ok(asset) => {
+                let (mut scene, mut view) = (Scene::default(), MeshView::default());
+                stage_scene(
+                    &asset,
+                    Path::new("bad.glb"),
+                    &mut scene,
+                    &mut view,
+                    Keep::default(),
+                )
+                .expect_err("a bad stage")
+            }
+        };
+        let text = e.to_string();
+        assert!(text.contains("bad.glb") && !text.contains('\n'), "{text}");
+        assert!(!e.is_usage(), "a bad file is an I/O error: {text}");
+        text
+    };
+    let at = |z: f32| vec![format!(r#"{{"camera":0,"translation":[0,0,{z}]}}"#)];
+    let camera = |projection: &str| format!(r#","cameras":[{projection}]"#);
+    for (projection, says) in [
+        (
+            r#"{"type":"perspective","perspective":{"yfov":0,"znear":0.1}}"#,
+            "yfov 0",
+        ),
+        (
+            r#"{"type":"perspective","perspective":{"yfov":3.5,"znear":0.1}}"#,
+            "yfov 3.5",
+        ),
+        (
+            r#"{"type":"perspective","perspective":{"yfov":1,"znear":-1}}"#,
+            "znear -1",
+        ),
+        (
+            r#"{"type":"orthographic","orthographic":{"xmag":0,"ymag":-2,"znear":0,"zfar":1}}"#,
+            "xmag 0 and ymag -2",
+        ),
+    ] {
+        let text = error(&at(5.0), &camera(projection));
+        assert!(text.contains(says), "{text}");
+    }
+    // A camera inside the closed sphere.
+    let inside_camera = camera(r#"{"type":"perspective","perspective":{"yfov":1,"znear":0.01}}"#);
+    let text = error(&at(0.2), &inside_camera);
+    assert!(text.contains("inside the mesh"), "{text}");
+    // Lights: zero intensity, a point light, 10 000 lights.
+    let one = |light: &str| lights(&[light]);
+    let node = [light_node(Vec3::Y, 0)];
+    let text = error(&node, &one(r#"{"type":"directional","intensity":0}"#));
+    assert!(text.contains("intensity 0"), "{text}");
+    let text = error(&node, &one(r#"{"type":"point","name":"bulb"}"#));
+    assert!(text.contains("'bulb' is a point light"), "{text}");
+    let many: Vec<&str> = vec![r#"{"type":"directional"}"#; 10_000];
+    let text = error(&node, &lights(&many));
+    assert!(
+        text.contains("10000 lights") && text.contains(&MAX_LIGHTS.to_string()),
+        "{text}"
+    );
+    let text = error(&node, &one(r#"{"type":"area"}"#));
+    assert!(text.contains("type"), "{text}");
+}
+
+#[test]
+fn inside_tells_the_inside_of_a_closed_mesh_from_outside() {
+    let asset = MeshAsset::new(icosphere(2));
+    assert!(inside(&asset, Vec3::ZERO));
+    assert!(inside(&asset, Vec3::new(0.5, -0.3, 0.2)));
+    for p in [
+        Vec3::new(0.0, 0.0, 3.0),
+        Vec3::new(-2.0, 1.0, 0.0),
+        Vec3::splat(10.0),
+    ] {
+        assert!(!inside(&asset, p), "{p}");
+    }
+    // The user's orbit: its eye is outside.
+    let eye = MeshView {
+        orbit: Orbit::default(),
+        ..MeshView::default()
+    }
+    .camera(&asset)
+    .eye;
+    assert!(!inside(&asset, eye));
+}
+
+#[test]
+fn more_lights_than_one_leave_a_note_and_the_first_is_drawn() {
+    let sphere = icosphere(1);
+    let rest = lights(&[
+        r#"{"type":"directional","name":"key","intensity":2000}"#,
+        r#"{"type":"directional","name":"fill","intensity":500}"#,
+    ]);
+    let nodes = [light_node(Vec3::X, 0), light_node(Vec3::Y, 1)];
+    let asset = load(&glb(&sphere, &nodes, &rest, GREY), "two.glb").unwrap();
+    let (mut scene, mut view) = (Scene::default(), MeshView::default());
+    let staged = stage_scene(
+        &asset,
+        Path::new("two.glb"),
+        &mut scene,
+        &mut view,
+        Keep::default(),
+    )
+    .unwrap();
+    assert!(!view.file_camera, "no camera in the file: the orbit");
+    assert!(staged.light.as_deref().unwrap().contains("'key'"));
+    assert!(
+        staged.notes.iter().any(|n| n.contains("'fill'")),
+        "{:?}",
+        staged.notes
+    );
+    // The light's direction is the file's, in the orbit camera's space.
+    let camera = view.camera(&asset);
+    let wi = camera.to_world(scene.light.direction());
+    assert!((wi - Vec3::X).length() < 1e-5, "{wi}");
+    // Kept: the caller's own light, and no tint but the base colour.
+    let (mut kept_scene, mut kept_view) = (Scene::default(), MeshView::default());
+    let keep = Keep {
+        light: true,
+        camera: true,
+    };
+    let staged = stage_scene(
+        &asset,
+        Path::new("two.glb"),
+        &mut kept_scene,
+        &mut kept_view,
+        keep,
+    )
+    .unwrap();
+    assert_eq!(staged.light, None);
+    assert_eq!(kept_scene.light, Scene::default().light);
+    assert_eq!(kept_view.tint, [0.8; 3]);
+}

@@ -54,8 +54,9 @@ pub fn export_mesh(
     row: bool,
 ) -> Result<String, Error> {
     let path = out.path();
-    let (scene, techniques) = preview_export(settings, row);
-    let view = settings.preview.mesh.view();
+    let (_, techniques) = preview_export(settings, row);
+    let (mut scene, view, _) = settings.preview.mesh_scene(asset);
+    scene.spp = super::preview::REFINED_SPP;
     let progress = &export::sphere::no_progress;
     let what = export::mesh::export_mesh(
         out,

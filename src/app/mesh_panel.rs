@@ -13,6 +13,7 @@ use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use terminator_core::mesh::camera::MAX_ELEVATION;
 use terminator_core::mesh::offset;
 use terminator_core::mesh::render::MeshAsset;
+use terminator_core::mesh::staging::Staged;
 use terminator_core::mesh::{MAX_MESH_FILE, MAX_TRIANGLES, Orbit};
 use web_time::{Duration, Instant};
 
@@ -100,6 +101,9 @@ struct Pending {
 pub struct MeshPanel {
     /// Why the last load failed, one line, until a load succeeds.
     pub note: Option<String>,
+    /// What the file's stage gives the preview, in words, or why it cannot (see
+    /// [`PreviewSettings::mesh_scene`]); `None` for a file that stages nothing.
+    staged: Option<Result<Staged, String>>,
     loaded: Option<LoadedMesh>,
     pending: Option<Pending>,
     picker: Option<Picker>,
@@ -114,6 +118,15 @@ impl MeshPanel {
     /// The loaded mesh, to change (a snapshot test fixes its read time).
     pub fn loaded_mut(&mut self) -> Option<&mut LoadedMesh> {
         self.loaded.as_mut()
+    }
+
+    /// Whether the loaded file stages itself (a camera or a light of its own), so that the
+    /// preview draws it in its base colour.
+    pub fn stages(&self) -> bool {
+        self.loaded.as_ref().is_some_and(|m| {
+            let stage = &m.asset.mesh.stage;
+            !(stage.cameras.is_empty() && stage.lights.is_empty())
+        })
     }
 
     /// The loaded mesh's asset, if any.
@@ -185,6 +198,10 @@ impl MeshPanel {
                 preview.mesh.path = Some(mesh.path.clone());
                 if !restoring {
                     preview.mesh.shown = true;
+                    // A file that stages itself opens as it does in the renderer.
+                    let stage = &mesh.asset.mesh.stage;
+                    preview.mesh.file_camera = stage.camera().is_some();
+                    preview.mesh.file_light = !stage.lights.is_empty();
                 }
                 self.loaded = Some(mesh);
                 self.note = None;
@@ -221,6 +238,7 @@ impl MeshPanel {
                 Err(TryRecvError::Empty) => ctx.request_repaint_after(POLL),
             }
         }
+        self.follow_the_stage(preview);
         match self
             .picker()
             .update(ctx, is_mesh_file)
@@ -231,6 +249,21 @@ impl MeshPanel {
             Some(Err(message)) => self.note = Some(message),
             None => {}
         }
+    }
+
+    /// Works out what the file's stage gives the preview, and while its light is used, keeps
+    /// the preview's own light on it (in the camera's space), so that the light's controls
+    /// show it and a drag moves on from it.
+    fn follow_the_stage(&mut self, preview: &mut PreviewSettings) {
+        self.staged = None;
+        let Some(mesh) = self.loaded.as_ref().filter(|_| preview.mesh.shown) else {
+            return;
+        };
+        let (scene, _, staged) = preview.mesh_scene(&mesh.asset);
+        if matches!(&staged, Some(Ok(s)) if s.light.is_some()) {
+            preview.scene.light = scene.light;
+        }
+        self.staged = staged;
     }
 
     /// The picker of meshes (desktop dialog or browser picker), which also takes drops.
@@ -290,8 +323,57 @@ impl MeshPanel {
                 );
             }
         }
+        if let Some(mesh) = &self.loaded {
+            stage_controls(ui, &mesh.asset, &mut preview.mesh, self.staged.as_ref());
+        }
         offset_controls(ui, &mut preview.mesh);
-        orbit_controls(ui, &mut preview.mesh.orbit);
+        if orbit_controls(ui, &mut preview.mesh.orbit) {
+            preview.mesh.file_camera = false;
+        }
+    }
+}
+
+/// The file's own camera and light, where it has them: a toggle for each, what they are, and
+/// why the stage cannot be drawn where it cannot.
+fn stage_controls(
+    ui: &mut Ui,
+    asset: &MeshAsset,
+    mesh: &mut MeshSettings,
+    staged: Option<&Result<Staged, String>>,
+) {
+    let stage = &asset.mesh.stage;
+    if let Some(camera) = stage.camera() {
+        ui.checkbox(
+            &mut mesh.file_camera,
+            format!("Through the file's camera '{}'", camera.name),
+        )
+        .on_hover_text(
+            "Look through the glTF's own first camera, as Blender's importer sets it up              (render --scene). Orbiting the preview goes back to the orbit camera.",
+        );
+    }
+    if let Some(light) = stage.lights.first() {
+        ui.checkbox(
+            &mut mesh.file_light,
+            format!("Lit by the file's light '{}'", light.name),
+        )
+        .on_hover_text(
+            "Light the mesh with the glTF's own first light, in its colour and intensity, and              draw it in its base colour (render --scene). Moving the light goes back to your              own.",
+        );
+    }
+    match staged {
+        Some(Ok(s)) => {
+            ui.label(RichText::new(s.summary()).small());
+            for note in &s.notes {
+                ui.label(RichText::new(note).weak().small());
+            }
+        }
+        Some(Err(why)) => {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                format!("Not the file's scene: {why}"),
+            );
+        }
+        None => {}
     }
 }
 
@@ -317,22 +399,25 @@ fn offset_controls(ui: &mut Ui, mesh: &mut MeshSettings) {
     ));
 }
 
-/// The camera's orbit: azimuth and elevation, and a reset.
-fn orbit_controls(ui: &mut Ui, orbit: &mut Orbit) {
-    ui.add(
-        Slider::new(&mut orbit.azimuth, -180.0..=180.0)
-            .text("camera azimuth")
-            .suffix("°"),
-    )
-    .on_hover_text("Or drag the preview. The light turns with the camera.");
-    ui.add(
+/// The camera's orbit: azimuth and elevation, and a reset; whether the user moved it.
+fn orbit_controls(ui: &mut Ui, orbit: &mut Orbit) -> bool {
+    let az = ui
+        .add(
+            Slider::new(&mut orbit.azimuth, -180.0..=180.0)
+                .text("camera azimuth")
+                .suffix("°"),
+        )
+        .on_hover_text("Or drag the preview. The light turns with the camera.");
+    let el = ui.add(
         Slider::new(&mut orbit.elevation, -MAX_ELEVATION..=MAX_ELEVATION)
             .text("camera elevation")
             .suffix("°"),
     );
-    if ui.small_button("Reset camera").clicked() {
+    let reset = ui.small_button("Reset camera").clicked();
+    if reset {
         *orbit = Orbit::default();
     }
+    az.changed() || el.changed() || reset
 }
 
 #[cfg(test)]

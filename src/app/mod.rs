@@ -243,18 +243,23 @@ impl ExplorerApp {
         if !techniques.contains(&self.settings.technique) {
             techniques.push(self.settings.technique);
         }
-        let mesh = &self.settings.preview.mesh;
+        let preview = &self.settings.preview;
+        let renderer = self.settings.params.renderer;
+        let (scene, mesh) = match preview.mesh.shown.then(|| self.meshes.asset()).flatten() {
+            Some(asset) => {
+                let (scene, view, _) = preview.mesh_scene(&asset);
+                (
+                    scene,
+                    Some(preview_geometry::MeshKey::new(asset, view, renderer)),
+                )
+            }
+            None => (preview.scene(), None),
+        };
         preview::PreviewKey {
-            scene: self.settings.preview.scene(),
+            scene,
             params: self.settings.params,
             techniques: self.settings.resolved(techniques),
-            mesh: mesh
-                .shown
-                .then(|| self.meshes.asset())
-                .flatten()
-                .map(|asset| {
-                    preview_geometry::MeshKey::new(asset, mesh, self.settings.params.renderer)
-                }),
+            mesh,
         }
     }
 

@@ -352,7 +352,9 @@ pub fn sphere_image(
             // The core's vector types come through its `Vec3`: the turn is its x and y.
             let turn = Vec3::new(-d.x * k, d.y * k, 0.0).truncate();
             preview.mesh.orbit = preview.mesh.orbit.dragged(turn);
+            preview.mesh.file_camera = false;
         } else {
+            preview.mesh.file_light = false;
             let light = &mut preview.scene.light;
             light.azimuth = wrap_degrees(light.azimuth + d.x * 0.5);
             light.elevation = (light.elevation - d.y * 0.5).clamp(-90.0, 90.0);
@@ -584,22 +586,33 @@ pub fn preview_controls(
     } else {
         surface_controls(ui, preview, maps);
     }
+    let staged = preview.mesh.shown && meshes.stages();
     let scene = &mut preview.scene;
-    ui.add(
-        Slider::new(&mut scene.light.azimuth, -180.0..=180.0)
-            .text("light azimuth")
-            .suffix("°"),
-    )
-    .on_hover_text("0 from the camera, +90 from the right, −90 from the left.");
-    ui.add(
+    let az = ui
+        .add(
+            Slider::new(&mut scene.light.azimuth, -180.0..=180.0)
+                .text("light azimuth")
+                .suffix("°"),
+        )
+        .on_hover_text("0 from the camera, +90 from the right, −90 from the left.");
+    let el = ui.add(
         Slider::new(&mut scene.light.elevation, -90.0..=90.0)
             .text("light elevation")
             .suffix("°"),
     );
-    if ui.small_button("Grazing light").clicked() {
+    let grazing = ui.small_button("Grazing light").clicked();
+    if grazing {
         scene.light = Light::default();
     }
-    ui.checkbox(&mut scene.material.specular, "GGX specular");
+    if az.changed() || el.changed() || grazing {
+        preview.mesh.file_light = false;
+    }
+    let scene = &mut preview.scene;
+    ui.add_enabled(
+        !staged,
+        egui::Checkbox::new(&mut scene.material.specular, "GGX specular"),
+    )
+    .on_disabled_hover_text("A file's scene is drawn in its base colour, diffuse.");
     ui.add_enabled(
         scene.material.specular,
         Slider::new(&mut scene.material.roughness, 0.01..=1.0).text("roughness"),

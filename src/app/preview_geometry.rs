@@ -9,7 +9,6 @@
 //! rest. [`MeshShot::for_key`] re-traces, re-casts or reuses accordingly, so a light drag costs
 //! shadow rays and shading, a technique's α only shading.
 
-use super::state::MeshSettings;
 use std::sync::Arc;
 use terminator_core::mesh::linked;
 use terminator_core::mesh::render::{MeshAsset, MeshGeometry, MeshView, Shadows};
@@ -44,11 +43,11 @@ pub struct MeshKey {
 }
 
 impl MeshKey {
-    /// The key of `asset` seen as `settings` say, under `renderer`'s pipeline.
-    pub fn new(asset: Arc<MeshAsset>, settings: &MeshSettings, renderer: Renderer) -> Self {
+    /// The key of `asset` seen with `view`, under `renderer`'s pipeline.
+    pub fn new(asset: Arc<MeshAsset>, view: MeshView, renderer: Renderer) -> Self {
         Self {
             asset,
-            view: settings.view(),
+            view,
             renderer,
         }
     }
@@ -92,12 +91,16 @@ pub struct MeshShot {
 }
 
 impl MeshShot {
-    /// Whether the camera hits are those of `key` at `scene`'s size, `spp` and map.
+    /// Whether the camera hits are those of `key` at `scene`'s size, `spp` and map: the same
+    /// camera (the orbit, or the file's) and the same tint, which the hits' view carries into
+    /// their shading.
     pub fn hits_fit(&self, key: &MeshKey, scene: &Scene, spp: u32) -> bool {
         let g = &self.geometry;
         Arc::ptr_eq(&self.asset, &key.asset)
             && g.renderer == key.renderer
             && g.view.orbit == key.view.orbit
+            && g.view.file_camera == key.view.file_camera
+            && g.view.tint == key.view.tint
             && g.size == scene.size
             && g.spp == spp
             && self.inputs == hit_inputs(scene)

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use terminator_core::mesh::Orbit;
 use terminator_core::mesh::offset;
-use terminator_core::mesh::render::MeshView;
+use terminator_core::mesh::render::{MeshAsset, MeshView};
+use terminator_core::mesh::staging::{Keep, Staged, stage_scene};
 use terminator_core::{
     Colormap, MapKind, NormalMap, Params, Point, Quantity, Scene, SurfaceMap, Technique,
     TechniqueRef,
@@ -295,6 +296,41 @@ impl PreviewSettings {
         scene
     }
 
+    /// The scene and view the mesh `asset` is drawn with: the preview's own for a file that
+    /// stages nothing; for one with a camera or a light, the file's stage applied
+    /// ([`stage_scene`]: its base colour always, its camera and its light (in that camera's
+    /// space) where the settings ask for them), with what it uses in words. A stage that
+    /// cannot be drawn (a point light, a camera inside the mesh) leaves the preview's own,
+    /// with the one-line reason.
+    pub fn mesh_scene(
+        &self,
+        asset: &MeshAsset,
+    ) -> (Scene, MeshView, Option<Result<Staged, String>>) {
+        let (mut scene, mut view) = (self.scene(), self.mesh.view());
+        let stage = &asset.mesh.stage;
+        if stage.cameras.is_empty() && stage.lights.is_empty() {
+            return (scene, view, None);
+        }
+        let keep = Keep {
+            camera: !self.mesh.file_camera,
+            light: !self.mesh.file_light,
+        };
+        let path = self
+            .mesh
+            .path
+            .clone()
+            .unwrap_or_else(|| asset.mesh.name.clone().into());
+        let (mut s, mut v) = (scene.clone(), view);
+        s.material.specular = false;
+        match stage_scene(asset, &path, &mut s, &mut v, keep) {
+            Ok(staged) => {
+                (scene, view) = (s, v);
+                (scene, view, Some(Ok(staged)))
+            }
+            Err(e) => (scene, view, Some(Err(e.to_string()))),
+        }
+    }
+
     /// The loaded map's texture, if there is one.
     pub fn texture(&self) -> Option<&Arc<NormalMap>> {
         self.map.as_ref().and_then(|m| m.texture.as_ref())
@@ -316,6 +352,11 @@ pub struct MeshSettings {
     pub offset: bool,
     /// The offset's cutoff, kept while the offset is off.
     pub cutoff: f32,
+    /// Whether the preview looks through the file's own camera, where it has one (a glTF
+    /// scene; see [`terminator_core::mesh::staging`]).
+    pub file_camera: bool,
+    /// Whether the preview is lit by the file's own light, where it has one.
+    pub file_light: bool,
 }
 
 impl Default for MeshSettings {
@@ -326,6 +367,8 @@ impl Default for MeshSettings {
             orbit: Orbit::default(),
             offset: false,
             cutoff: offset::DEFAULT_CUTOFF,
+            file_camera: false,
+            file_light: false,
         }
     }
 }

@@ -523,3 +523,83 @@ fn the_mesh_panel_claims_a_renderer_s_render_only_where_it_is_checked() {
         1
     );
 }
+
+#[test]
+fn a_scene_file_opens_through_its_own_camera_and_light_and_a_drag_goes_back_to_the_users() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/rivets-scene.glb");
+    let mut h = with_mesh(64, &scene);
+    {
+        let m = &h.state().settings.preview.mesh;
+        assert!(m.file_camera && m.file_light, "a staged file opens staged");
+    }
+    for label in [
+        "Through the file's camera 'Camera'",
+        "Lit by the file's light 'Sun'",
+        "camera 'Camera' (perspective, yfov 30°); directional light 'Sun'",
+    ] {
+        assert!(
+            h.query_all_by_label_contains(label).count() >= 1,
+            "the panel says {label}"
+        );
+    }
+    // What the core's scene render draws: the file's light in its camera's space, kept in the
+    // preview's own light so that its controls show it.
+    let app = h.state();
+    let asset = app.meshes.asset().expect("loaded");
+    let mut want = app.settings.preview.scene();
+    let mut view = terminator_core::mesh::render::MeshView::default();
+    terminator_core::mesh::staging::stage_scene(
+        &asset,
+        &scene,
+        &mut want,
+        &mut view,
+        terminator_core::mesh::staging::Keep::default(),
+    )
+    .expect("the example stages");
+    assert_eq!(app.settings.preview.scene.light, want.light);
+    let key = app.preview_key();
+    assert_eq!(key.mesh.as_ref().expect("mesh").view.tint, view.tint);
+    // Terracotta under a warm sun: red over green over blue where lit.
+    let staged = mesh_pixels(&h);
+    let lit: Vec<&[u8]> = staged.chunks(3).filter(|p| p[0] > 120).collect();
+    assert!(lit.len() > 100, "{} lit pixels", lit.len());
+    assert!(lit.iter().all(|p| p[0] > p[1] && p[1] > p[2]), "warm");
+    // Orbiting goes back to the orbit camera; moving the light, to the user's own light,
+    // from where the file's was.
+    let c = preview_centre(&h);
+    drag(&mut h, c, egui::vec2(30.0, 0.0));
+    let m = &h.state().settings.preview.mesh;
+    assert!(!m.file_camera && m.file_light, "{m:?}");
+    let apart = mean_difference(&mesh_pixels(&h), &staged);
+    assert!(apart > 5.0, "another view: {apart}");
+    let light = h.state().settings.preview.scene.light;
+    h.event(egui::Event::ModifiersChanged(egui::Modifiers::SHIFT));
+    drag(&mut h, c, egui::vec2(-20.0, 0.0));
+    h.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
+    let p = &h.state().settings.preview;
+    assert!(!p.mesh.file_light);
+    let moved = p.scene.light.azimuth - light.azimuth;
+    assert!(
+        (moved + 10.0).abs() < 3.0,
+        "the light moved on from the file's: {light:?} -> {:?}",
+        p.scene.light
+    );
+    // Ticking the camera back brings the file's view back (the cached hits of the orbit at
+    // the same angles are not the file camera's).
+    h.state_mut().settings.preview.mesh.file_camera = true;
+    h.state_mut().settings.preview.mesh.file_light = true;
+    h.run();
+    let back = mean_difference(&mesh_pixels(&h), &staged);
+    assert!(back < 1.0, "the file's view again: {back}");
+}
+
+/// The mean absolute difference of two images' bytes.
+fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
+    assert_eq!(a.len(), b.len(), "the same size");
+    let sum: u64 = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| u64::from(x.abs_diff(*y)))
+        .sum();
+    sum as f64 / a.len() as f64
+}

@@ -9,6 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use terminator_core::given_maps::MapsOn;
 
 mod claims;
 mod eval;
@@ -513,8 +514,7 @@ impl SphereArgs {
     /// Refuses the map options that would be ignored (see [`MapArgs::check`]), and a map on
     /// a surface that takes none.
     fn check_map_options(&self) -> Result<(), Error> {
-        self.maps.check(self.strength.is_some())?;
-        self.maps.check_decode(false)?;
+        self.maps.check(self.strength.is_some(), MapsOn::Sphere)?;
         let m = &self.maps;
         let mapped = m.normal_map.is_some() || m.bump_map.is_some();
         let kind = self.surface;

@@ -92,6 +92,15 @@ pub enum Error {
         /// Where it is allowed, e.g. "only with --technique-file".
         allowed: &'static str,
     },
+    /// An option given where it cannot apply, where the phrase is made for it (it names other
+    /// options, e.g. from [`crate::given_maps::MapsGiven::refusal`]).
+    #[error("invalid option {option}: expected {allowed}")]
+    OptionRefused {
+        /// The option, e.g. "--normal-y".
+        option: &'static str,
+        /// Where it is allowed, e.g. "only with --normal-map (…)".
+        allowed: String,
+    },
     /// The technique `user` picked while no user technique is given.
     #[error(
         "invalid technique '{0}': expected {allowed}",

@@ -673,19 +673,34 @@ fn evaluate(rows: &[Row], techniques: &[TechniqueRef], params: &Params) -> Vec<V
 /// # Panics
 /// If a vector is zero or not finite ([`normalise`] gives none such).
 pub fn cosines_of(unit: &[[Vec3; 3]]) -> Vec<Cosines> {
-    unit.iter()
-        .map(|&[ng, ns, wi]| Cosines::from_vectors(ng, ns, wi).expect("unit vectors"))
-        .collect()
+    // Many rows at once, [`Cosines::from_vectors`]' numbers to the bit.
+    let columns = [0, 1, 2].map(|i| {
+        let mut s = crate::batch::Soa::default();
+        unit.iter().for_each(|r| s.push(r[i]));
+        s
+    });
+    let mut out = Vec::new();
+    let [ng, ns, wi] = &columns;
+    crate::batch::cosines_soa(ng, ns, wi, &mut Default::default(), &mut out);
+    out
+}
+
+/// Whether [`g_of_unit_rows`] reads the rows' unit vectors for `technique` under `params` (a
+/// built-in whose renderer profile has its own code), or their cosines alone.
+pub fn reads_unit_rows(technique: &TechniqueRef, params: &Params) -> bool {
+    technique
+        .builtin()
+        .is_some_and(|b| params.renderer.ships_own(b))
 }
 
 /// G of `technique` under `params` for each row of unit vectors (Ng, Ns, ωi) into `out`,
 /// `cosines` being [`cosines_of`] the rows: a built-in whose renderer profile has its own
 /// code runs [`TechniqueRef::g_vector`] row by row; everything else runs over the rows'
 /// cosines at once ([`TechniqueRef::g_many`]), the same values as `g_vector`. What `eval`
-/// writes in a technique's column.
+/// writes in a technique's column. `unit` may be empty where [`reads_unit_rows`] is false.
 ///
 /// # Panics
-/// If the three slices differ in length.
+/// If `cosines` and `out` differ in length, or `unit` does where it is read.
 pub fn g_of_unit_rows(
     technique: &TechniqueRef,
     params: &Params,
@@ -693,9 +708,10 @@ pub fn g_of_unit_rows(
     cosines: &[Cosines],
     out: &mut [f32],
 ) {
-    assert!(unit.len() == cosines.len() && unit.len() == out.len());
+    assert_eq!(cosines.len(), out.len(), "one G per row");
     match technique.builtin() {
         Some(b) if params.renderer.ships_own(b) => {
+            assert_eq!(unit.len(), out.len(), "one G per row");
             for (g, &[ng, ns, wi]) in out.iter_mut().zip(unit) {
                 *g = technique.g_vector(ng, ns, wi, params);
             }

@@ -10,6 +10,8 @@ pub mod raster;
 mod test_rng;
 pub mod text;
 pub mod ticks;
+// The framework's cosines of many rows at once.
+pub mod batch;
 // Figures as marks, drawn as pixels, SVG or PDF.
 pub mod canvas;
 // The error type, and the dot products profiles read.
@@ -41,6 +43,7 @@ pub mod panels;
 pub mod technique_ref;
 // What a front end was given, checked: parameters and a user technique.
 pub mod given;
+pub mod given_maps;
 // Whole grids, the preview's shading, snippets and `eval`.
 pub mod eval;
 pub mod field;

@@ -10,6 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
 use std::sync::Arc;
+use terminator_core::given_maps::{MapSetting, MapsGiven, MapsOn};
 use terminator_core::mesh::channels::render_channels;
 use terminator_core::mesh::offset::DEFAULT_CUTOFF;
 use terminator_core::mesh::render::{MeshAsset, MeshView};
@@ -33,34 +34,24 @@ struct Maps {
 }
 
 impl Maps {
-    /// Refuses a setting that would be ignored, as the command line does.
-    fn check(&self) -> PyResult<()> {
-        let normal = self.normal_map.is_some();
-        let refuse =
-            |what: &str, allowed: &str| Err(value_error(format!("{what} is allowed {allowed}")));
-        if normal && self.bump_map.is_some() {
-            return refuse("normal_map= with bump_map=", "never: give one map");
-        }
-        if self.normal_y.is_some() && !normal {
-            return refuse(
-                "normal_y=",
-                "only with normal_map= (a bump map has no green channel)",
-            );
-        }
-        if self.map_strength.is_some() && !normal {
-            return refuse(
-                "map_strength=",
-                "only with normal_map= (a bump map's lean is strength=)",
-            );
-        }
-        if self.strength.is_some() && self.bump_map.is_none() {
-            return refuse(
-                "strength=",
-                "only with bump_map= (a mesh's own bumps are its normals and map)",
-            );
-        }
-        if self.map_tiles.is_some() && !normal && self.bump_map.is_none() {
-            return refuse("map_tiles=", "only with normal_map= or bump_map=");
+    /// Refuses a setting that would be ignored, by the rules the command line refuses by
+    /// ([`MapsGiven::refusal`]); `own_texture` says whether the mesh has a normal texture of
+    /// its own, `None` before it is read.
+    fn check(&self, own_texture: Option<bool>) -> PyResult<()> {
+        let given = MapsGiven {
+            normal_map: self.normal_map.is_some(),
+            bump_map: self.bump_map.is_some(),
+            normal_y: self.normal_y.is_some(),
+            map_strength: self.map_strength.is_some(),
+            map_tiles: self.map_tiles.is_some(),
+            map_decode: self.map_decode.is_some(),
+            strength: self.strength.is_some(),
+        };
+        if let Some((setting, allowed)) = given.refusal(MapsOn::Mesh { own_texture }, keyword) {
+            return Err(value_error(format!(
+                "{} is allowed {allowed}",
+                keyword(setting)
+            )));
         }
         SurfaceMap::check(
             self.map_strength.unwrap_or(1.0),
@@ -69,15 +60,10 @@ impl Maps {
         .or_raise()
     }
 
-    /// The decoding asked for, refused where no normal map is read (`own` says whether the
-    /// mesh has a normal texture of its own).
-    fn decode(&self, own: bool) -> PyResult<MapDecode> {
+    /// The decoding asked for (checked with the mesh's own texture by [`Self::check`]).
+    fn decode(&self) -> PyResult<MapDecode> {
         match &self.map_decode {
             None => Ok(MapDecode::default()),
-            Some(_) if self.normal_map.is_none() && !own => Err(value_error(
-                "map_decode= is allowed only with a normal map: normal_map=, or a mesh with a \
-                 normal texture",
-            )),
             Some(d) => d.parse().or_raise(),
         }
     }
@@ -118,6 +104,19 @@ fn cutoff(value: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f32>> {
         ))
     })?;
     Ok(Some(v as f32))
+}
+
+/// Python's keyword for a map setting.
+fn keyword(s: MapSetting) -> &'static str {
+    match s {
+        MapSetting::NormalMap => "normal_map=",
+        MapSetting::BumpMap => "bump_map=",
+        MapSetting::NormalY => "normal_y=",
+        MapSetting::MapStrength => "map_strength=",
+        MapSetting::MapTiles => "map_tiles=",
+        MapSetting::MapDecode => "map_decode=",
+        MapSetting::Strength => "strength=",
+    }
 }
 
 /// Refuses what a scene render cannot take: a file other than glTF, and specular.
@@ -245,9 +244,10 @@ pub fn render<'py>(
         map_decode,
         strength,
     };
-    maps.check()?;
+    maps.check(None)?;
     let mut loaded = Mesh::load(&mesh).or_raise()?;
-    let decode = maps.decode(loaded.normal_texture.is_some())?;
+    maps.check(Some(loaded.normal_texture.is_some()))?;
+    let decode = maps.decode()?;
     scene.surface.map = maps.load(decode)?;
     loaded.set_map_decode(decode);
     if scene.surface.map.is_some() && !loaded.takes_a_map() {

@@ -14,7 +14,8 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
-use terminator_core::eval::{cosines_of, g_of_unit_rows, normalise};
+use terminator_core::batch::{CosinesWork, Soa, cosines_soa, normalise_packed};
+use terminator_core::eval::{g_of_unit_rows, normalise, reads_unit_rows};
 use terminator_core::{Params, TechniqueRef, Vec3};
 
 /// Rows evaluated together: a chunk's vectors, cosines and output stay in the caches.
@@ -236,37 +237,85 @@ fn common_shape(shapes: [(&str, &[usize]); 3]) -> PyResult<Vec<usize>> {
 /// A bad row: the row, the argument (0 for ng, 1 ns, 2 wi), and why.
 type BadRow = (usize, usize, &'static str);
 
+/// A chunk's working rows, kept by each worker between chunks.
+#[derive(Default)]
+struct Scratch {
+    /// Each argument's unit vectors, one slice per component.
+    unit: [Soa; 3],
+    /// The rows of unit vectors (Ng, Ns, ωi), where the technique reads them.
+    rows: Vec<[Vec3; 3]>,
+    /// The rows' cosines.
+    cosines: Vec<terminator_core::framework::Cosines>,
+    /// The cosines' working slices.
+    work: CosinesWork,
+}
+
+impl Scratch {
+    /// Argument `a`'s rows `first..first + n` at unit length into `self.unit[a]`, or its first
+    /// bad row: a single vector is normalised once and shared; packed float32 rows go through
+    /// the core's normalisation of many rows at once ([`normalise_soa`], `normalise`'s numbers
+    /// to the bit); others row by row.
+    fn unit_rows(&mut self, rows: &Rows<'_>, a: usize, first: usize, n: usize) -> Option<BadRow> {
+        let unit = &mut self.unit[a];
+        if rows.len() == 1 {
+            unit.clear();
+            match rows.unit(0) {
+                Ok(u) => unit.fill(u, n),
+                Err(why) => return Some((first, a, why)),
+            }
+            return None;
+        }
+        if let Rows::F32(RowsOf::Packed(s)) = rows {
+            return normalise_packed(&s[3 * first..3 * (first + n)], unit)
+                .err()
+                .map(|k| {
+                    let why = rows.unit(first + k).err().unwrap_or("is the zero vector");
+                    (first + k, a, why)
+                });
+        }
+        unit.clear();
+        for k in first..first + n {
+            match rows.unit(k) {
+                Ok(u) => unit.push(u),
+                Err(why) => return Some((k, a, why)),
+            }
+        }
+        None
+    }
+}
+
 /// G of `technique` under `params` for each row of (ng, ns, wi) into `out`, chunk by chunk
 /// on the core's threads; an argument of one row (a single vector) serves every row. The first
-/// bad row, if any, is returned.
+/// bad row, if any, is returned (the lowest row, and in it the first argument).
 fn evaluate(
     technique: &TechniqueRef,
     params: &Params,
     vectors: [&Rows<'_>; 3],
     out: &mut [f32],
 ) -> Option<BadRow> {
-    let single = vectors.map(|v| v.len() == 1);
+    let reads_rows = reads_unit_rows(technique, params);
     out.par_chunks_mut(CHUNK)
         .enumerate()
-        .map_init(Vec::new, |unit, (c, out)| {
-            let first = c * CHUNK;
-            unit.clear();
-            for k in first..first + out.len() {
-                let mut row = [Vec3::ZERO; 3];
-                for (a, v) in vectors.iter().enumerate() {
-                    match v.unit(if single[a] { 0 } else { k }) {
-                        Ok(u) => row[a] = u,
-                        Err(why) => return Some((k, a, why)),
-                    }
-                }
-                unit.push(row);
+        .map_init(Scratch::default, |s, (c, out)| {
+            let (first, n) = (c * CHUNK, out.len());
+            let bad = (0..3)
+                .filter_map(|a| s.unit_rows(vectors[a], a, first, n))
+                .min_by_key(|&(k, a, _)| (k, a));
+            if bad.is_some() {
+                return bad;
             }
-            let cosines = cosines_of(unit);
-            g_of_unit_rows(technique, params, unit, &cosines, out);
+            let [ng, ns, wi] = &s.unit;
+            cosines_soa(ng, ns, wi, &mut s.work, &mut s.cosines);
+            s.rows.clear();
+            if reads_rows {
+                s.rows
+                    .extend((0..n).map(|k| [ng.at(k), ns.at(k), wi.at(k)]));
+            }
+            g_of_unit_rows(technique, params, &s.rows, &s.cosines, out);
             None
         })
         .flatten()
-        .min_by_key(|(k, _, _)| *k)
+        .min_by_key(|&(k, a, _)| (k, a))
 }
 
 /// G(Ng, Ns, ωi) of one technique for rows of vectors.

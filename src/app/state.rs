@@ -900,6 +900,8 @@ mod tests {
             },
             offset: true,
             cutoff: 0.25,
+            file_camera: true,
+            file_light: false,
         };
         let back = Settings::from_json(&s.to_json()).unwrap();
         assert_eq!(back.preview.mesh, s.preview.mesh);

@@ -4,6 +4,7 @@
 use clap::Args;
 use std::path::PathBuf;
 use std::sync::Arc;
+use terminator_core::given_maps::{MapSetting, MapsGiven, MapsOn};
 use terminator_core::renderer::MapDecode;
 use terminator_core::{Error, MapKind, NormalMap, SurfaceMap, YConvention};
 
@@ -37,34 +38,31 @@ pub struct MapArgs {
 }
 
 impl MapArgs {
-    /// Refuses the options that would be ignored: the normal map's own options without one,
-    /// tiles without a map, and --strength (`strength_given`) with a normal map (its lean is
-    /// --map-strength).
-    pub fn check(&self, strength_given: bool) -> Result<(), Error> {
-        let refuse = |option, allowed| Err(Error::OptionNotAllowed { option, allowed });
-        let normal = self.normal_map.is_some();
-        if self.normal_y.is_some() && !normal {
-            return refuse(
-                "--normal-y",
-                "only with --normal-map (a bump map has no green channel)",
-            );
+    /// Which map settings were given (`strength_given`: the command's --strength).
+    fn given(&self, strength_given: bool) -> MapsGiven {
+        MapsGiven {
+            normal_map: self.normal_map.is_some(),
+            bump_map: self.bump_map.is_some(),
+            normal_y: self.normal_y.is_some(),
+            map_strength: self.map_strength.is_some(),
+            map_tiles: self.map_tiles.is_some(),
+            map_decode: self.map_decode.is_some(),
+            strength: strength_given,
         }
-        if self.map_strength.is_some() && !normal {
-            return refuse(
-                "--map-strength",
-                "only with --normal-map (a bump map's lean is --strength)",
-            );
+    }
+
+    /// Refuses the options that would be ignored, by the rules both front ends share
+    /// ([`MapsGiven::refusal`]): the normal map's own options without one, tiles without a
+    /// map, --strength (`strength_given`) with a normal map, and on a mesh without a bump map,
+    /// --map-decode where no normal map is read (`on` says what the maps go on).
+    pub fn check(&self, strength_given: bool, on: MapsOn) -> Result<(), Error> {
+        match self.given(strength_given).refusal(on, flag) {
+            Some((setting, allowed)) => Err(Error::OptionRefused {
+                option: flag(setting),
+                allowed,
+            }),
+            None => Ok(()),
         }
-        if self.map_tiles.is_some() && !normal && self.bump_map.is_none() {
-            return refuse("--map-tiles", "only with --normal-map or --bump-map");
-        }
-        if strength_given && normal {
-            return refuse(
-                "--strength",
-                "not with --normal-map: scale a normal map with --map-strength",
-            );
-        }
-        Ok(())
     }
 
     /// Checks strength and tiles before any map is read.
@@ -73,18 +71,6 @@ impl MapArgs {
             self.map_strength.unwrap_or(1.0),
             self.map_tiles.unwrap_or(1),
         )
-    }
-
-    /// Refuses --map-decode where no normal map is read: `own_texture` says whether the mesh
-    /// has a normal texture of its own (false for the sphere).
-    pub fn check_decode(&self, own_texture: bool) -> Result<(), Error> {
-        if self.map_decode.is_some() && self.normal_map.is_none() && !own_texture {
-            return Err(Error::OptionNotAllowed {
-                option: "--map-decode",
-                allowed: "only with a normal map: --normal-map, or a mesh with a normal texture",
-            });
-        }
-        Ok(())
     }
 
     /// The decoding asked for (the default: glTF's 2c − 1).
@@ -107,6 +93,19 @@ impl MapArgs {
             ))
         };
         Ok(Some(map))
+    }
+}
+
+/// The command line's option for a map setting.
+fn flag(s: MapSetting) -> &'static str {
+    match s {
+        MapSetting::NormalMap => "--normal-map",
+        MapSetting::BumpMap => "--bump-map",
+        MapSetting::NormalY => "--normal-y",
+        MapSetting::MapStrength => "--map-strength",
+        MapSetting::MapTiles => "--map-tiles",
+        MapSetting::MapDecode => "--map-decode",
+        MapSetting::Strength => "--strength",
     }
 }
 

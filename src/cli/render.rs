@@ -10,6 +10,7 @@ use clap::Args;
 use std::path::PathBuf;
 use std::time::Instant;
 use terminator_core::export::mesh::{export_mesh, mesh_format};
+use terminator_core::given_maps::MapsOn;
 use terminator_core::mesh::offset::DEFAULT_CUTOFF;
 use terminator_core::mesh::render::{MeshAsset, MeshView};
 use terminator_core::mesh::staging::{Keep, Staged, stage_scene};
@@ -143,13 +144,8 @@ impl RenderArgs {
             ..MeshView::default()
         };
         view.validate()?;
-        self.maps.check(self.strength.is_some())?;
-        if self.strength.is_some() && self.maps.bump_map.is_none() {
-            return Err(Error::OptionNotAllowed {
-                option: "--strength",
-                allowed: "only with --bump-map (a mesh's own bumps are its normals and map)",
-            });
-        }
+        let mesh = MapsOn::Mesh { own_texture: None };
+        self.maps.check(self.strength.is_some(), mesh)?;
         self.maps.check_values()?;
         scene.surface.map = self.maps.load()?;
         Ok((scene, view))
@@ -181,7 +177,9 @@ impl RenderArgs {
         }
         let start = Instant::now();
         let mut mesh = Mesh::load(path)?;
-        a.maps.check_decode(mesh.normal_texture.is_some())?;
+        let own_texture = Some(mesh.normal_texture.is_some());
+        a.maps
+            .check(a.strength.is_some(), MapsOn::Mesh { own_texture })?;
         mesh.set_map_decode(a.maps.decode());
         let asset = MeshAsset::new(mesh);
         let loaded = start.elapsed();

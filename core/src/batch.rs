@@ -10,7 +10,7 @@
 //! same in a vector register as in a scalar one, so the results are the row functions' to the
 //! bit; a test holds them to that over random and edge rows.
 
-use crate::framework::Cosines;
+use crate::framework::{Cosines, Frame, Point, Y_MAX};
 use glam::Vec3;
 
 /// Vectors as three slices of components.
@@ -145,14 +145,100 @@ pub fn normalise_soa(v: &mut Soa) -> Result<(), usize> {
 /// [`crate::eval::normalise`] gave has).
 pub fn cosines_soa(ng: &Soa, ns: &Soa, wi: &Soa, work: &mut CosinesWork, out: &mut Vec<Cosines>) {
     let n = ng.len();
-    assert!(ns.len() == n && wi.len() == n, "rows of three vectors");
     out.clear();
     out.reserve(n);
+    let unit_rows = lanes(ng, ns, wi, work);
+    assert!(unit_rows, "unit vectors");
+    let w = &work.out;
+    let (cos_x, sin_x, cos_y, cos_xy, sin_xy, wi_t) = (
+        &w.dot_x[..n],
+        &w.sin_x[..n],
+        &w.cos_y[..n],
+        &w.cos_xy[..n],
+        &w.sin_xy[..n],
+        &w.wi_t[..n],
+    );
+    out.extend((0..n).map(|k| Cosines {
+        cos_x: cos_x[k],
+        sin_x: sin_x[k],
+        cos_y: cos_y[k],
+        cos_xy: cos_xy[k],
+        sin_xy: sin_xy[k],
+        wi_t: wi_t[k],
+    }));
+}
+
+/// [`Frame::point`] of every row (Ng, Ns, ωi), any lengths, into `out` (cleared first): the
+/// cosines' lanes as [`cosines_soa`] works them out, the normalised vectors, cross and dot
+/// products lane by lane, then the two arc tangents row by row. Where a vector has no unit
+/// length, every row goes through `Frame::point` itself.
+pub fn points_soa(
+    ng: &Soa,
+    ns: &Soa,
+    wi: &Soa,
+    work: &mut CosinesWork,
+    out: &mut Vec<Option<Point>>,
+) {
+    let n = ng.len();
+    out.clear();
+    out.reserve(n);
+    if !lanes(ng, ns, wi, work) {
+        out.extend((0..n).map(|k| {
+            let (ng, ns, wi) = (ng.at(k), ns.at(k), wi.at(k));
+            Frame { ng, ns, wi }.point()
+        }));
+        return;
+    }
+    let w = &mut work.out;
+    let [len_g, len_s, len_i] = &work.len;
+    let (gx, gy, gz) = (&ng.x[..n], &ng.y[..n], &ng.z[..n]);
+    let (sx, sy, sz) = (&ns.x[..n], &ns.y[..n], &ns.z[..n]);
+    let (ix, iy, iz) = (&wi.x[..n], &wi.y[..n], &wi.z[..n]);
+    let (len_g, len_s, len_i) = (&len_g[..n], &len_s[..n], &len_i[..n]);
+    // |Ns × ωi| into cos_y's slot and Ns·ωi into cos_xy's, the sign of (Ns × ωi)·(Ng × Ns)
+    // into wi_t's: `point`'s own `normalize` (v · (1 / |v|)), `try_normalize` and products.
+    let (turn_len, turn_dot, side) = (&mut w.cos_y[..n], &mut w.cos_xy[..n], &mut w.wi_t[..n]);
+    for k in 0..n {
+        let rg = 1.0 / len_g[k];
+        let (gx, gy, gz) = (gx[k] * rg, gy[k] * rg, gz[k] * rg);
+        let rs = 1.0 / len_s[k];
+        let (sx, sy, sz) = if rs.is_finite() & (rs > 0.0) {
+            (sx[k] * rs, sy[k] * rs, sz[k] * rs)
+        } else {
+            (gx, gy, gz)
+        };
+        let ri = 1.0 / len_i[k];
+        let (ix, iy, iz) = (ix[k] * ri, iy[k] * ri, iz[k] * ri);
+        let (ax, ay, az) = (gy * sz - sy * gz, gz * sx - sz * gx, gx * sy - sx * gy);
+        let (tx, ty, tz) = (sy * iz - iy * sz, sz * ix - iz * sx, sx * iy - ix * sy);
+        turn_len[k] = ((tx * tx) + (ty * ty) + (tz * tz)).sqrt();
+        turn_dot[k] = (sx * ix) + (sy * iy) + (sz * iz);
+        side[k] = (tx * ax) + (ty * ay) + (tz * az);
+    }
+    let (cos_x, sin_x) = (&w.dot_x[..n], &w.sin_x[..n]);
+    out.extend((0..n).map(|k| {
+        let x = sin_x[k].atan2(cos_x[k]);
+        let abs_y = turn_len[k].atan2(turn_dot[k]).min(Y_MAX);
+        let y = if side[k] < 0.0 { -abs_y } else { abs_y };
+        Some(Point::new(x, y))
+    }));
+}
+
+/// The cosines' lanes of rows (Ng, Ns, ωi) into `work.out`, clamped as
+/// [`Cosines::from_vectors`] clamps them (cos x in `dot_x`), and each vector's length into
+/// `work.len`; `false` (and nothing promised) where a vector has no unit length, which the row
+/// function would refuse (Ng, ωi) or replace (Ns).
+fn lanes(ng: &Soa, ns: &Soa, wi: &Soa, work: &mut CosinesWork) -> bool {
+    let n = ng.len();
+    assert!(ns.len() == n && wi.len() == n, "rows of three vectors");
     work.resize(n);
-    let (ng, ok_g) = unit(ng, &mut work.ng);
-    let (ns, ok_s) = unit(ns, &mut work.ns);
-    let (wi, ok_i) = unit(wi, &mut work.wi);
-    assert!(ok_g & ok_s & ok_i, "unit vectors");
+    let [len_g, len_s, len_i] = &mut work.len;
+    let (ng, ok_g) = unit(ng, &mut work.ng, len_g);
+    let (ns, ok_s) = unit(ns, &mut work.ns, len_s);
+    let (wi, ok_i) = unit(wi, &mut work.wi, len_i);
+    if !(ok_g & ok_s & ok_i) {
+        return false;
+    }
     let w = &mut work.out;
     // Ng·Ns, |Ng × Ns|, Ns·ωi, Ng·ωi, |Ng × ωi|.
     dot(ng, ns, &mut w.dot_x);
@@ -201,22 +287,7 @@ pub fn cosines_soa(ng: &Soa, ns: &Soa, wi: &Soa, work: &mut CosinesWork, out: &m
     for s in &mut w.sin_xy[..n] {
         *s = if *s < 1.0 { *s } else { 1.0 };
     }
-    let (cos_x, sin_x, cos_y, cos_xy, sin_xy, wi_t) = (
-        &w.dot_x[..n],
-        &w.sin_x[..n],
-        &w.cos_y[..n],
-        &w.cos_xy[..n],
-        &w.sin_xy[..n],
-        &w.wi_t[..n],
-    );
-    out.extend((0..n).map(|k| Cosines {
-        cos_x: cos_x[k],
-        sin_x: sin_x[k],
-        cos_y: cos_y[k],
-        cos_xy: cos_xy[k],
-        sin_xy: sin_xy[k],
-        wi_t: wi_t[k],
-    }));
+    true
 }
 
 /// The working slices of [`cosines_soa`], kept between calls so that a chunk allocates
@@ -226,6 +297,8 @@ pub struct CosinesWork {
     ng: Soa,
     ns: Soa,
     wi: Soa,
+    /// Each input vector's length: Ng's, Ns's, ωi's.
+    len: [Vec<f32>; 3],
     out: Outs,
 }
 
@@ -249,6 +322,9 @@ impl CosinesWork {
                 c.resize(n, 0.0);
             }
         }
+        for l in &mut self.len {
+            l.resize(n, 0.0);
+        }
         for v in [
             &mut o.dot_x,
             &mut o.sin_x,
@@ -262,16 +338,18 @@ impl CosinesWork {
     }
 }
 
-/// `v / |v|` of each vector into `out` (the framework's `unit`), and whether every length was
-/// finite and above the smallest normal.
-fn unit<'a>(v: &Soa, out: &'a mut Soa) -> (&'a Soa, bool) {
+/// `v / |v|` of each vector into `out` (the framework's `unit`) and |v| into `lengths`, and
+/// whether every length was finite and above the smallest normal.
+fn unit<'a>(v: &Soa, out: &'a mut Soa, lengths: &mut [f32]) -> (&'a Soa, bool) {
     let n = v.len();
     let mut ok = true;
     let (x, y, z) = (&v.x[..n], &v.y[..n], &v.z[..n]);
     let (ox, oy, oz) = (&mut out.x[..n], &mut out.y[..n], &mut out.z[..n]);
+    let lengths = &mut lengths[..n];
     for k in 0..n {
         let len = ((x[k] * x[k]) + (y[k] * y[k]) + (z[k] * z[k])).sqrt();
         ok &= len.is_finite() & (len > f32::MIN_POSITIVE);
+        lengths[k] = len;
         (ox[k], oy[k], oz[k]) = (x[k] / len, y[k] / len, z[k] / len);
     }
     (out, ok)
@@ -420,5 +498,53 @@ mod tests {
         for (k, (g, w)) in got.iter().zip(&want).enumerate() {
             assert_eq!(bits(g), bits(w), "row {k}: {:?}", unit[k]);
         }
+    }
+
+    #[test]
+    fn points_soa_are_frame_point_to_the_bit() {
+        let n = 20_003;
+        let [a, b, c] = [4, 5, 6].map(|s| vectors(n, s));
+        let mut rows: Vec<[Vec3; 3]> = (0..n).map(|k| [a[k], b[k], c[k]]).collect();
+        // Rows of unit vectors, as a renderer's samples are, and the edge rows.
+        for r in rows.iter_mut().step_by(2) {
+            *r = r.map(|v| normalise(v).unwrap());
+        }
+        rows[5] = [Vec3::Z, Vec3::Z, Vec3::X];
+        rows[6] = [Vec3::Z, -Vec3::Z, Vec3::Z];
+        rows[7] = [Vec3::Z, Vec3::X, -Vec3::Z];
+        rows[9] = [
+            Vec3::Z * 3.0,
+            Vec3::new(0.2, 0.0, 5.0),
+            Vec3::new(-1.0, 2.0, 0.5),
+        ];
+        let want: Vec<Option<Point>> = rows
+            .iter()
+            .map(|&[ng, ns, wi]| Frame { ng, ns, wi }.point())
+            .collect();
+        let [ng, ns, wi] = [0, 1, 2].map(|i| soa(&rows.iter().map(|r| r[i]).collect::<Vec<_>>()));
+        let (mut work, mut got) = (CosinesWork::default(), Vec::new());
+        points_soa(&ng, &ns, &wi, &mut work, &mut got);
+        let bits = |p: &Option<Point>| p.map(|p| [p.x.to_bits(), p.y.to_bits()]);
+        for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+            assert_eq!(bits(g), bits(w), "row {k}: {:?}", rows[k]);
+        }
+        // A zero Ns (the row function falls back to Ng) and a zero ωi (no point): every row
+        // then goes through `Frame::point`, with the same numbers.
+        let mut bad = rows.clone();
+        bad[3][1] = Vec3::ZERO;
+        bad[4][2] = Vec3::ZERO;
+        let [ng, ns, wi] = [0, 1, 2].map(|i| soa(&bad.iter().map(|r| r[i]).collect::<Vec<_>>()));
+        points_soa(&ng, &ns, &wi, &mut work, &mut got);
+        assert_eq!(got[4], None);
+        assert_eq!(
+            got[3],
+            Frame {
+                ng: bad[3][0],
+                ns: bad[3][1],
+                wi: bad[3][2]
+            }
+            .point()
+        );
+        assert_eq!(bits(&got[10]), bits(&want[10]));
     }
 }

@@ -177,12 +177,7 @@ impl Cosines {
         let ng = unit(ng)?;
         let wi = unit(wi)?;
         let ns = unit(ns).unwrap_or(ng);
-        let dot_x = ng.dot(ns);
-        let (cos_x, sin_x) = if dot_x >= 0.0 {
-            (dot_x.min(1.0), ng.cross(ns).length().min(1.0))
-        } else {
-            (0.0, 1.0)
-        };
+        let (cos_x, sin_x, dot_x) = x_of_units(ng, ns);
         let t_hat = (ns - dot_x * ng).try_normalize();
         Some(Self {
             cos_x,
@@ -212,6 +207,26 @@ impl Cosines {
     pub fn visible(&self) -> bool {
         self.cos_xy > 0.0
     }
+}
+
+/// cos x and sin x of Ng and Ns alone, as [`Cosines::from_vectors`] has them (any lengths;
+/// `None` where Ng has none): what a renderer's sample keeps before the light is known.
+pub fn cos_sin_x(ng: Vec3, ns: Vec3) -> Option<(f32, f32)> {
+    let ng = unit(ng)?;
+    let ns = unit(ns).unwrap_or(ng);
+    let (cos_x, sin_x, _) = x_of_units(ng, ns);
+    Some((cos_x, sin_x))
+}
+
+/// cos x and sin x of unit Ng and Ns, clamped (Ns past the horizon at x = π/2), and Ng·Ns.
+fn x_of_units(ng: Vec3, ns: Vec3) -> (f32, f32, f32) {
+    let dot_x = ng.dot(ns);
+    let (cos_x, sin_x) = if dot_x >= 0.0 {
+        (dot_x.min(1.0), ng.cross(ns).length().min(1.0))
+    } else {
+        (0.0, 1.0)
+    };
+    (cos_x, sin_x, dot_x)
 }
 
 /// `v / |v|`, or `None` when |v| is zero, subnormal or not finite.

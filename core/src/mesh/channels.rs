@@ -9,12 +9,38 @@
 //! thread.
 
 use super::render::{Lighting, MeshAsset, MeshView, Tracer};
-use crate::framework::Frame;
+use crate::batch::{CosinesWork, Soa, points_soa};
+use crate::framework::{Frame, Point};
 use crate::params::Params;
 use crate::shading::channels::{Channels, Sums};
 use crate::shading::preview::{Progress, Scene, Ticker};
 use crate::technique_ref::TechniqueRef;
 use rayon::prelude::*;
+
+/// The framework points of a block's hits, worked out together ([`points_soa`]).
+#[derive(Default)]
+struct Points {
+    ng: Soa,
+    ns: Soa,
+    wi: Soa,
+    work: CosinesWork,
+    out: Vec<Option<Point>>,
+}
+
+impl Points {
+    /// The points of `block`'s hits under ωi = `wi`, in order, into `self.out`.
+    fn of(&mut self, block: &[super::render::MeshSample], wi: glam::Vec3) {
+        for s in [&mut self.ng, &mut self.ns, &mut self.wi] {
+            s.clear();
+        }
+        for s in block.iter().filter(|s| s.hit()) {
+            self.ng.push(s.geom.ng);
+            self.ns.push(s.geom.ns);
+            self.wi.push(wi);
+        }
+        points_soa(&self.ng, &self.ns, &self.wi, &mut self.work, &mut self.out);
+    }
+}
 
 /// The mesh's channels: the sphere's, and each pixel's shadow-ray visibility.
 pub struct MeshChannels {
@@ -44,8 +70,8 @@ pub fn render_channels(
         .zip(visibility.par_chunks_mut(size))
         .enumerate()
         .for_each_init(
-            || (Vec::new(), Vec::new(), Vec::new()),
-            |(samples, visible, sums), (py, (mut rows, v))| {
+            || (Vec::new(), Vec::new(), Vec::new(), Points::default()),
+            |(samples, visible, sums, points), (py, (mut rows, v))| {
                 tracer.samples(py, 0..size, samples);
                 visible.clear();
                 visible.extend(samples.iter().map(|s| lighting.visibility(s)));
@@ -53,10 +79,16 @@ pub fn render_channels(
                 sums.resize_with(size, || (Sums::default(), 0.0f32));
                 let mut k = 0;
                 lighting.blocks(samples, visible, |block, lobe, gs| {
+                    points.of(block, wi);
+                    let mut on = points.out.iter();
                     for ((s, &l), &gv) in block.iter().zip(lobe).zip(gs) {
                         let (p, seen): &mut (Sums, f32) = &mut sums[k / spp];
                         let ray = visible[k];
                         k += 1;
+                        if !s.hit() {
+                            continue;
+                        }
+                        let point = *on.next().expect("a point per hit");
                         if l.is_nan() {
                             continue;
                         }
@@ -65,7 +97,7 @@ pub fn render_channels(
                             ns: s.geom.ns,
                             wi,
                         };
-                        p.add(l * gv, frame, gv);
+                        p.add_at(l * gv, frame, point, gv);
                         *seen += ray;
                     }
                 });

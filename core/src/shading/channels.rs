@@ -14,7 +14,7 @@
 //! Memory: the channels (7 × 4 bytes a pixel) plus the streamed render's spans.
 
 use super::preview::{Progress, Scene, Scratch, Shading, Stream, span_pixels};
-use crate::framework::Frame;
+use crate::framework::{Frame, Point};
 use crate::params::Params;
 use crate::technique_ref::TechniqueRef;
 use rayon::prelude::*;
@@ -146,9 +146,15 @@ impl Sums {
     /// Adds a sample on the surface: its radiance, and its frame's point and G where it has
     /// a point.
     pub(crate) fn add(&mut self, radiance: f32, frame: Frame, g: f32) {
+        self.add_at(radiance, frame, frame.point(), g);
+    }
+
+    /// [`Self::add`] with the frame's point already worked out (`point` is `frame.point()`,
+    /// e.g. from [`crate::batch::points_soa`]).
+    pub(crate) fn add_at(&mut self, radiance: f32, frame: Frame, point: Option<Point>, g: f32) {
         self.radiance += radiance;
         self.hits += 1;
-        let Some(point) = frame.point() else { return };
+        let Some(point) = point else { return };
         self.framed += 1;
         self.x += point.x;
         self.y += point.y;

@@ -180,13 +180,13 @@ impl SampleGeom {
     };
 
     pub(crate) fn new(ng: Vec3, ns: Vec3) -> Self {
-        let c = Cosines::from_vectors(ng, ns, ng).expect("unit normals");
+        let (cos_x, sin_x) = crate::framework::cos_sin_x(ng, ns).expect("unit normals");
         let t_hat = (ns - ng.dot(ns) * ng).try_normalize().unwrap_or(Vec3::ZERO);
         Self {
             ng,
             ns,
-            cos_x: c.cos_x,
-            sin_x: c.sin_x,
+            cos_x,
+            sin_x,
             t_hat,
         }
     }

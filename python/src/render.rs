@@ -161,11 +161,11 @@ fn warn_notes(py: Python<'_>, name: &str, notes: &[String]) -> PyResult<()> {
 /// ``mesh`` is a Wavefront OBJ (.obj) or glTF 2.0 (.gltf with its buffers, or .glb) file.
 /// ``camera`` is (azimuth, elevation) in degrees around the mesh (default (20, 20)),
 /// ``light`` (azimuth, elevation) relative to the camera (default (80, 15)); ``scene=True``
-/// reads a glTF file's own first camera, first (directional) light and base colour instead,
-/// as ``render --scene`` and Blender's glTF importer do (``camera`` or ``light`` given replace
-/// the file's), and R, G and B carry the colour; ``geometry_offset`` True (Cycles' cutoff 0.1) or a cutoff
-/// starts shadow rays from the smooth surface; ``normal_map`` or ``bump_map`` replaces the
-/// mesh's own normal texture. Returns a dict of float32 arrays of shape (size, size), row 0 on
+/// reads a glTF file's own first camera, first light (directional, point or spot) and base
+/// colour instead, as ``render --scene`` and Blender's glTF importer do (``camera`` or
+/// ``light`` given replace the file's), and R, G and B carry the colour; ``geometry_offset``
+/// True (Cycles' cutoff 0.1) or a cutoff starts shadow rays from the smooth surface;
+/// ``normal_map`` or ``bump_map`` replaces the mesh's own normal texture. Returns a dict of float32 arrays of shape (size, size), row 0 on
 /// top: ``R``, ``G``, ``B`` (linear, premultiplied), ``A`` (coverage), ``framework.x``,
 /// ``framework.y``, ``framework.ng_wi``, ``framework.ns_wi``, ``framework.g`` (each pixel's
 /// framework, averaged over its samples) and ``visibility`` (the share of its samples whose

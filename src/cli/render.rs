@@ -30,8 +30,9 @@ pub struct RenderArgs {
     )]
     pub mesh: Option<PathBuf>,
     /// A glTF 2.0 scene (.gltf or .glb): the mesh seen through the file's first camera, lit
-    /// by its first light (directional, KHR_lights_punctual) and drawn in its base colour,
-    /// as Blender's glTF importer sets the file up. --camera or --light replace the file's.
+    /// by its first KHR_lights_punctual light (directional, point or spot) and drawn in its
+    /// base colour, as Blender's glTF importer sets the file up. --camera or --light replace
+    /// the file's.
     #[arg(long, value_name = "FILE")]
     pub scene: Option<PathBuf>,
     /// Technique id or alias, or `user` (not needed with --row, or with --expr or

@@ -425,6 +425,30 @@ fn a_scene_renders_through_its_own_camera_and_light_in_its_colour() {
         "{said}"
     );
     assert_ne!(std::fs::read(&out).unwrap(), scene_png);
+    // The same file with a point light in place of its sun: lit from the node's position.
+    let point = dir.path().join("point.glb");
+    let glb = std::fs::read(&scene).unwrap();
+    std::fs::write(
+        &point,
+        edit_glb_json(&glb, r#""type":"directional""#, r#""type":"point""#),
+    )
+    .unwrap();
+    let o = run_ok(&[
+        "render",
+        "--scene",
+        s(&point),
+        "-t",
+        "harsh",
+        "-o",
+        s(&out),
+        "--size",
+        "32",
+    ]);
+    assert!(
+        stdout(&o).contains("point light 'Sun', 2145.708 cd"),
+        "{}",
+        stdout(&o)
+    );
     // An EXR's channels carry the colour too.
     let exr = dir.path().join("scene.exr");
     run_ok(&[
@@ -486,10 +510,14 @@ fn bad_scenes_get_one_line_and_no_file() {
     let cases = [
         (
             write(
-                "point.glb",
-                edit_glb_json(&glb, r#""type":"directional""#, r#""type":"point""#),
+                "cone.glb",
+                edit_glb_json(
+                    &glb,
+                    r#""type":"directional""#,
+                    r#""type":"spot","spot":{"outerConeAngle":0.2,"innerConeAngle":0.3}"#,
+                ),
             ),
-            vec!["point.glb", "'Sun' is a point light"],
+            vec!["cone.glb", "'Sun' has cone angles"],
         ),
         (
             write(

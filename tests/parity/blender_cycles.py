@@ -118,16 +118,22 @@ def _render(glb, scene, out_exr, size, spp, seed, albedo, exposure):
 
 
 def _file_stage(s):
-    """The camera and the sun the importer made from the file: the camera made the scene's
-    (the importer leaves none active), the sun's angular diameter set to 0 (glTF's directional
-    light is a direction; the importer leaves Blender's default 0.526°)."""
+    """The camera and the light the importer made from the file: the camera made the scene's
+    (the importer leaves none active), a sun's angular diameter set to 0 (glTF's directional
+    light is a direction; the importer leaves Blender's default 0.526°), a point or spot
+    light's radius to 0."""
     cameras = [o for o in s.objects if o.type == "CAMERA"]
-    suns = [o for o in s.objects if o.type == "LIGHT" and o.data.type == "SUN"]
-    if len(cameras) != 1 or len(suns) != 1:
-        raise SystemExit("the importer made %d cameras and %d suns from the file, not one each"
-                         % (len(cameras), len(suns)))
+    lights = [o for o in s.objects if o.type == "LIGHT"]
+    if len(cameras) != 1 or len(lights) != 1:
+        raise SystemExit("the importer made %d cameras and %d lights from the file, not one each"
+                         % (len(cameras), len(lights)))
     s.camera = cameras[0]
-    suns[0].data.angle = 0.0
+    light = lights[0].data
+    if light.type == "SUN":
+        light.angle = 0.0
+    else:
+        # glTF's point and spot lights are points.
+        light.shadow_soft_size = 0.0
 
 
 def _orbit_stage(s, scene, positions, exposure):

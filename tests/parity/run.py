@@ -129,9 +129,14 @@ def compare_channels(ours, theirs, scene):
     if scene.stage is None:
         return compare((ours["R"], ours["A"]), (theirs["R"], theirs["A"]),
                        ours["framework.ng_wi"])
+    lit = scene.stage.lit()
+    if lit is None:
+        # A point or spot light: a fully lit pixel is as bright as the renderer's brightest.
+        surface = (ours["A"] > 0.999) & (theirs["A"] > 0.999)
+        lit = [float(np.percentile(theirs[c][surface], 99.5)) for c in "RGB"]
     rows = [compare((ours[c], ours["A"]), (theirs[c], theirs["A"]), ours["framework.ng_wi"],
                     lit=t)
-            for c, t in zip("RGB", scene.stage.tint())]
+            for c, t in zip("RGB", lit)]
     worst = dict(rows[0])
     for key in ("surface", "band", "max_difference"):
         worst[key] = max(r[key] for r in rows)

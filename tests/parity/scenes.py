@@ -171,13 +171,25 @@ class Stage:
     """Toward the light, in the world."""
     colour: tuple = (1.0, 0.9, 0.75)
     lux: float = 683.0 * math.pi
+    """A directional light's lux, or a point or spot light's candela."""
     base_colour: tuple = (0.8, 0.55, 0.3)
+    light: str = "directional"
+    """"directional", "point" or "spot"."""
+    position: tuple = None
+    """A point or spot light's position (a spot shines toward `target`)."""
+    cone: tuple = None
+    """A spot's (outer, inner) cone angles, degrees."""
 
     def tint(self):
         """What the tool multiplies each channel's grey radiance by: base colour · colour ·
         (lux / 683) / π."""
         return tuple(b * c * self.lux / 683.0 / math.pi
                      for b, c in zip(self.base_colour, self.colour))
+
+    def lit(self):
+        """A fully lit pixel's radiance per channel, for a sun; None for a point or spot light,
+        whose falls off with distance (the suite then takes the renderer's brightest)."""
+        return self.tint() if self.light == "directional" else None
 
 
 def _look_matrix(eye, forward_to):
@@ -206,13 +218,20 @@ def _add_stage(doc, stage):
     doc["cameras"] = [camera]
     doc["nodes"].append({"name": "Camera", "camera": 0,
                          "matrix": _look_matrix(stage.eye, stage.target)})
-    doc["nodes"].append({"name": "Sun", "matrix": _look_matrix(stage.wi, (0.0, 0.0, 0.0)),
+    if stage.light == "directional":
+        light_matrix = _look_matrix(stage.wi, (0.0, 0.0, 0.0))
+    else:
+        light_matrix = _look_matrix(stage.position, stage.target)
+    doc["nodes"].append({"name": "Sun", "matrix": light_matrix,
                          "extensions": {"KHR_lights_punctual": {"light": 0}}})
     doc["scenes"][0]["nodes"] += [len(doc["nodes"]) - 2, len(doc["nodes"]) - 1]
     doc["extensionsUsed"] = ["KHR_lights_punctual"]
-    doc["extensions"] = {"KHR_lights_punctual": {"lights": [
-        {"type": "directional", "name": "Sun", "color": list(stage.colour),
-         "intensity": stage.lux}]}}
+    light = {"type": stage.light, "name": "Sun", "color": list(stage.colour),
+             "intensity": stage.lux}
+    if stage.light == "spot":
+        light["spot"] = {"outerConeAngle": math.radians(stage.cone[0]),
+                         "innerConeAngle": math.radians(stage.cone[1])}
+    doc["extensions"] = {"KHR_lights_punctual": {"lights": [light]}}
     doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = (
         list(stage.base_colour) + [1.0])
 
@@ -386,6 +405,15 @@ SCENES = [
     Scene("file scene: box on plane, offset 0.1", "box", "estevez", True, geometry_offset=0.1,
           stage=Stage(eye=(3.5, 3.0, 4.5), target=(0.0, 0.3, 0.0), yfov_deg=45.0,
                       wi=(0.9, 0.6, 0.4))),
+    Scene("file scene: point light", "icosphere", "harsh", False,
+          stage=Stage(eye=(2.5, 1.5, 3.5), light="point", position=(2.2, 1.0, -1.0),
+                      lux=683.0 * math.pi * 6.0)),
+    Scene("file scene: spot light, normal map", "bumpy-sphere", "estevez", True,
+          stage=Stage(eye=(0.5, 2.0, 4.0), yfov_deg=32.0, light="spot",
+                      position=(1.5, 2.5, 0.5), cone=(14.0, 6.0), lux=683.0 * math.pi * 5.0)),
+    Scene("file scene: point light, box on plane", "box", "estevez", True,
+          stage=Stage(eye=(3.5, 3.0, 4.5), target=(0.0, 0.3, 0.0), yfov_deg=45.0,
+                      light="point", position=(1.5, 2.2, 1.2), lux=683.0 * math.pi * 4.0)),
     # Mitsuba 3: `normalmap` around a `diffuse`, `use_shadowing_function` on for estevez and
     # off for harsh. Mitsuba has no geometry or shading offset and no map strength.
     Scene("icosphere", "icosphere", "harsh", False, renderer="mitsuba"),

@@ -197,6 +197,22 @@ impl MeshBvh {
             .ray_traverse_miss(ray, |r, leaf| self.t_except(r, leaf, skip))
     }
 
+    /// [`Self::occluded_except`] for a ray that stops `reach` along it: a shadow ray toward
+    /// a point light, which what lies beyond the light cannot shadow.
+    pub fn occluded_except_within(
+        &self,
+        origin: Vec3,
+        dir: Vec3,
+        skip: Option<u32>,
+        reach: f32,
+    ) -> bool {
+        let dir_a = Vec3A::from(dir) + Vec3A::ZERO;
+        let ray = Ray::new(origin.into(), dir_a, 0.0, reach.max(0.0));
+        !self
+            .bvh
+            .ray_traverse_miss(ray, |r, leaf| self.t_except(r, leaf, skip))
+    }
+
     /// Where `ray` meets the triangle at `leaf` in leaf order, infinity for a miss or where
     /// the triangle is `skip` (an index in the mesh): the test every shadow ray makes.
     fn t_except(&self, ray: &Ray, leaf: usize, skip: Option<u32>) -> f32 {

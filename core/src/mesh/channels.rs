@@ -28,12 +28,13 @@ struct Points {
 }
 
 impl Points {
-    /// The points of `block`'s hits under ωi = `wi`, in order, into `self.out`.
-    fn of(&mut self, block: &[super::render::MeshSample], wi: glam::Vec3) {
+    /// The points of `block`'s hits, sample k's light from `wis[k]`, in order, into
+    /// `self.out`.
+    fn of(&mut self, block: &[super::render::MeshSample], wis: &[glam::Vec3]) {
         for s in [&mut self.ng, &mut self.ns, &mut self.wi] {
             s.clear();
         }
-        for s in block.iter().filter(|s| s.hit()) {
+        for (s, &wi) in block.iter().zip(wis).filter(|(s, _)| s.hit()) {
             self.ng.push(s.geom.ng);
             self.ns.push(s.geom.ns);
             self.wi.push(wi);
@@ -61,7 +62,6 @@ pub fn render_channels(
 ) -> MeshChannels {
     let tracer = Tracer::new(asset, view, scene, params.renderer);
     let lighting = Lighting::new(asset, technique, params, scene, view);
-    let wi = lighting.wi();
     let (size, spp) = (scene.size as usize, scene.spp.max(1) as usize);
     let mut c = Channels::zeros(scene.size);
     let mut visibility = vec![0.0f32; size * size];
@@ -78,10 +78,10 @@ pub fn render_channels(
                 sums.clear();
                 sums.resize_with(size, || (Sums::default(), 0.0f32));
                 let mut k = 0;
-                lighting.blocks(samples, visible, |block, lobe, gs| {
-                    points.of(block, wi);
+                lighting.blocks(samples, visible, |block, lobe, gs, wis| {
+                    points.of(block, wis);
                     let mut on = points.out.iter();
-                    for ((s, &l), &gv) in block.iter().zip(lobe).zip(gs) {
+                    for (((s, &l), &gv), &wi) in block.iter().zip(lobe).zip(gs).zip(wis) {
                         let (p, seen): &mut (Sums, f32) = &mut sums[k / spp];
                         let ray = visible[k];
                         k += 1;

@@ -16,7 +16,8 @@ use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
 use glam::Vec3;
 
-/// ωi in the world: the scene's camera-space light seen from `geometry`'s camera.
+/// ωi in the world: the scene's camera-space light seen from `geometry`'s camera (a point
+/// light's ωi is each pixel's own, from its position).
 pub fn light_in_world(geometry: &MeshGeometry, asset: &MeshAsset, scene: &Scene) -> Vec3 {
     geometry
         .view
@@ -56,8 +57,14 @@ pub fn changes(
         "one value a pixel"
     );
     let wi = light_in_world(geometry, asset, scene);
+    let lamp = geometry.view.lamp;
     changes::tally(technique, params, (radiance, harsh), |k| {
         let s = geometry.sample_at((k % n) as u32, (k / n) as u32)?;
+        // Under a point or spot light, each pixel's own ωi.
+        let wi = match &lamp {
+            Some(l) => l.toward(s.p)?.wi,
+            None => wi,
+        };
         Some((s.geom.ng.dot(wi), s.geom.cos_x))
     })
 }

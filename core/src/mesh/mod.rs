@@ -9,6 +9,7 @@ pub mod channels;
 pub mod fault;
 pub mod gltf;
 pub(crate) mod grid_lists;
+pub mod lamp;
 pub mod light_bins;
 pub mod linked;
 pub mod obj;

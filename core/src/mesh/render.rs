@@ -25,6 +25,7 @@
 
 use super::bvh::MeshBvh;
 use super::camera::{Camera, Orbit};
+use super::lamp::{Lamp, Toward};
 use super::light_bins::LightBins;
 use super::offset;
 use super::screen_bins::ScreenBins;
@@ -113,6 +114,10 @@ pub struct MeshView {
     /// What R, G and B multiply the grey radiance by: a scene's base colour and light
     /// ([`super::stage::Stage::tint`]); white otherwise. The background is not tinted.
     pub tint: [f32; 3],
+    /// A point or spot light from the file in place of the scene's directional light: each
+    /// shaded point's ωi toward it, its falloff and its cone ([`Lamp`]).
+    #[serde(skip)]
+    pub lamp: Option<Lamp>,
 }
 
 impl Default for MeshView {
@@ -122,6 +127,7 @@ impl Default for MeshView {
             geometry_offset: None,
             file_camera: false,
             tint: [1.0; 3],
+            lamp: None,
         }
     }
 }
@@ -407,6 +413,8 @@ pub(crate) struct Lighting<'a> {
     pipeline: Pipeline,
     /// R, G and B's factors on the surface's radiance.
     tint: [f32; 3],
+    /// A point or spot light in place of the directional ωi.
+    lamp: Option<Lamp>,
     /// The triangles along ωi by cell of the light's plane ([`LightBins`]), built at the first
     /// shadow ray (a re-shade casts none); `None` inside where the hierarchy is quicker.
     bins: std::sync::OnceLock<Option<LightBins>>,
@@ -431,13 +439,22 @@ impl<'a> Lighting<'a> {
             cutoff: view.geometry_offset,
             pipeline: params.renderer.pipeline(),
             tint: view.tint,
+            lamp: view.lamp,
             bins: std::sync::OnceLock::new(),
         }
     }
 
-    /// ωi in the world.
-    pub(crate) fn wi(&self) -> glam::Vec3 {
-        self.wi
+    /// The light from point `p`: the directional light's ωi, infinitely far, falloff 1; or a
+    /// point or spot light's ([`Lamp::toward`]); `None` at the light itself.
+    pub(crate) fn light_at(&self, p: Vec3) -> Option<Toward> {
+        match &self.lamp {
+            Some(lamp) => lamp.toward(p),
+            None => Some(Toward {
+                wi: self.wi,
+                distance: f32::INFINITY,
+                falloff: 1.0,
+            }),
+        }
     }
 
     /// The shadow ray's verdict for one sample: 1 if the light reaches it, 0 if not (and 0
@@ -448,24 +465,34 @@ impl<'a> Lighting<'a> {
     /// the light is below the facet's plane: Cycles' `shadow_ray_offset` and
     /// `shadow_ray_setup`.
     pub(crate) fn visibility(&self, s: &MeshSample) -> f32 {
-        if !s.hit() || s.geom.ns.dot(self.wi) <= 0.0 {
+        if !s.hit() {
+            return 0.0;
+        }
+        let Some(light) = self.light_at(s.p) else {
+            return 0.0;
+        };
+        let wi = light.wi;
+        if s.geom.ns.dot(wi) <= 0.0 || light.falloff <= 0.0 {
             return 0.0;
         }
         if self.pipeline.one_sided && !self.seen_from_front(s) {
             return 0.0;
         }
-        let (origin, skip) = match self.lift(s) {
+        let (origin, skip) = match self.lift(s, wi) {
             Some((lift, skip_self)) => (s.p + lift, skip_self.then_some(s.triangle)),
-            None => self
-                .pipeline
-                .shadow
-                .start(s.p, s.facet, self.wi, s.triangle),
+            None => self.pipeline.shadow.start(s.p, s.facet, wi, s.triangle),
         };
         let bvh = &self.asset.bvh;
-        let bins = self.bins.get_or_init(|| LightBins::build(bvh, self.wi));
-        let occluded = match bins {
-            Some(bins) => bins.occluded(bvh, origin, self.wi, skip),
-            None => bvh.occluded_except(origin, self.wi, skip),
+        let occluded = if self.lamp.is_some() {
+            // A ray toward a point stops at it: no light-plane bins.
+            let reach = light.distance - (origin - s.p).length();
+            bvh.occluded_except_within(origin, wi, skip, reach)
+        } else {
+            let bins = self.bins.get_or_init(|| LightBins::build(bvh, self.wi));
+            match bins {
+                Some(bins) => bins.occluded(bvh, origin, wi, skip),
+                None => bvh.occluded_except(origin, wi, skip),
+            }
         };
         if occluded { 0.0 } else { 1.0 }
     }
@@ -482,11 +509,11 @@ impl<'a> Lighting<'a> {
     /// triangle it starts on; `None` where the offset is off or lifts nothing. As Cycles has
     /// it, the ramp reads the smooth normal's |N·ωi| and the facet's Ng·ωi, Ng turned to the
     /// light's side of the smooth surface.
-    fn lift(&self, s: &MeshSample) -> Option<(Vec3, bool)> {
+    fn lift(&self, s: &MeshSample, wi: Vec3) -> Option<(Vec3, bool)> {
         let cutoff = self.cutoff?;
-        let n_wi = s.smooth.dot(self.wi);
+        let n_wi = s.smooth.dot(wi);
         let ng = if n_wi < 0.0 { -s.facet } else { s.facet };
-        let ng_wi = ng.dot(self.wi);
+        let ng_wi = ng.dot(wi);
         let amount = offset::amount(n_wi.abs(), ng_wi, cutoff);
         if amount <= 0.0 {
             return None;
@@ -514,31 +541,42 @@ impl<'a> Lighting<'a> {
         &self,
         samples: &[MeshSample],
         visibility: &[f32],
-        mut visit: impl FnMut(&[MeshSample], &[f32], &[f32]),
+        mut visit: impl FnMut(&[MeshSample], &[f32], &[f32], &[Vec3]),
     ) {
         let miss = Cosines::planar(Point::new(0.0, 0.0));
-        let (mut lobe, mut cosines, mut g) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut lobe, mut cosines, mut g, mut wis) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let smooth = self.technique.reads_smooth_normal();
         let material = self.scene.material;
         for (block, vis) in samples.chunks(BLOCK).zip(visibility.chunks(BLOCK)) {
             lobe.clear();
             cosines.clear();
+            wis.clear();
             for (s, &v) in block.iter().zip(vis) {
-                if s.hit() {
-                    let (ns, n_l, c) = sample_shading(&s.geom, self.wi, None);
-                    lobe.push(self.e * material.brdf_cos_with(ns, self.wi, s.wo, n_l) * v);
-                    cosines.push(c);
-                } else {
+                if !s.hit() {
                     lobe.push(f32::NAN);
                     cosines.push(miss);
+                    wis.push(self.wi);
+                    continue;
                 }
+                // At a point light itself: no direction, no light.
+                let light = self.light_at(s.p).unwrap_or(Toward {
+                    wi: self.wi,
+                    distance: 0.0,
+                    falloff: 0.0,
+                });
+                let (ns, n_l, c) = sample_shading(&s.geom, light.wi, None);
+                let f = material.brdf_cos_with(ns, light.wi, s.wo, n_l);
+                lobe.push(self.e * f * v * light.falloff);
+                cosines.push(c);
+                wis.push(light.wi);
             }
             g.resize(block.len(), 0.0);
             if smooth {
-                for (g, s) in g.iter_mut().zip(block) {
+                for ((g, s), &wi) in g.iter_mut().zip(block).zip(&wis) {
                     *g = if s.hit() {
                         let t = self.technique;
-                        t.g_vector_smooth(s.geom.ng, s.smooth, s.geom.ns, self.wi, self.params)
+                        t.g_vector_smooth(s.geom.ng, s.smooth, s.geom.ns, wi, self.params)
                     } else {
                         0.0
                     };
@@ -546,7 +584,7 @@ impl<'a> Lighting<'a> {
             } else {
                 self.technique.g_many(&cosines, self.params, &mut g);
             }
-            visit(block, &lobe, &g);
+            visit(block, &lobe, &g, &wis);
         }
     }
 
@@ -555,7 +593,7 @@ impl<'a> Lighting<'a> {
     pub(crate) fn shade(&self, samples: &[MeshSample], visibility: &[f32], out: &mut Vec<f32>) {
         let spp = self.scene.spp.max(1) as usize;
         let mut pixel = (0.0f32, 0usize);
-        self.blocks(samples, visibility, |_, lobe, g| {
+        self.blocks(samples, visibility, |_, lobe, g, _| {
             for (&l, &g) in lobe.iter().zip(g) {
                 pixel.0 += if l.is_nan() { BACKGROUND } else { l * g };
                 pixel.1 += 1;
@@ -579,7 +617,7 @@ impl<'a> Lighting<'a> {
         let spp = self.scene.spp.max(1) as usize;
         let tint = self.tint;
         let (mut sum, mut n) = ([0.0f32; 3], 0usize);
-        self.blocks(samples, visibility, |_, lobe, g| {
+        self.blocks(samples, visibility, |_, lobe, g, _| {
             for (&l, &g) in lobe.iter().zip(g) {
                 for (c, t) in sum.iter_mut().zip(tint) {
                     *c += if l.is_nan() { BACKGROUND } else { l * g * t };
@@ -724,7 +762,8 @@ impl MeshGeometry {
         self.samples.get(i).filter(|s| s.hit())
     }
 
-    /// Ng, Ns and ωi (in the world) of pixel (px, py)'s first sample, if it hit the mesh.
+    /// Ng, Ns and ωi (in the world) of pixel (px, py)'s first sample, if it hit the mesh: ωi
+    /// toward the view's point light where it has one, else `light`'s direction.
     pub fn frame_at(
         &self,
         asset: &MeshAsset,
@@ -733,11 +772,14 @@ impl MeshGeometry {
         light: &crate::Light,
     ) -> Option<Frame> {
         let s = self.sample_at(px, py)?;
-        let camera = self.view.camera(asset);
+        let wi = match &self.view.lamp {
+            Some(lamp) => lamp.toward(s.p)?.wi,
+            None => self.view.camera(asset).to_world(light.direction()),
+        };
         Some(Frame {
             ng: s.geom.ng,
             ns: s.geom.ns,
-            wi: camera.to_world(light.direction()),
+            wi,
         })
     }
 

@@ -15,8 +15,10 @@
 //! - the base colour factor colours a Principled BSDF; the tool draws it as the diffuse
 //!   albedo (see [`Stage::tint`]).
 //!
-//! Point and spot lights are read so that they can be named, and refused where a render would
-//! need them: this tool's shading takes one light direction for the whole image.
+//! - a point or spot light's `intensity` in candela becomes a light of `cd · 4π / 683` W
+//!   (`calc_energy_pointlike`), whose radiant intensity in Cycles is that over 4π: `cd / 683`
+//!   W/sr, falling off as 1/d² (`scene/light.cpp`, `eval_fac = 1 / (4π)` for radius 0); a
+//!   spot's cone is [`super::lamp::Cone::from_gltf`]'s.
 
 use super::camera::Camera;
 use crate::{Error, Result};
@@ -72,8 +74,13 @@ pub struct StagedLight {
     pub name: String,
     /// Its kind.
     pub kind: LightKind,
-    /// ωi in the world: toward the light (the node's +z), unit length.
+    /// ωi in the world: toward the light (the node's +z), unit length; a spot shines along
+    /// −ωi.
     pub wi: Vec3,
+    /// Where the node puts it, in the world (what a point or spot light shines from).
+    pub position: Vec3,
+    /// A spot's outer and inner cone angles, radians (glTF's defaults π/4 and 0).
+    pub cone: Option<(f32, f32)>,
     /// Linear RGB colour.
     pub colour: Vec3,
     /// `intensity`: lux for a directional light, candela for point and spot.
@@ -81,22 +88,50 @@ pub struct StagedLight {
 }
 
 impl StagedLight {
-    /// A directional light's irradiance in W/m², as Blender's importer converts its lux.
+    /// In watts as Cycles reads the importer's light: a directional light's irradiance in
+    /// W/m² (lux / 683), a point or spot light's radiant intensity in W/sr (cd / 683).
     pub fn irradiance(&self) -> f32 {
         self.intensity / LUMENS_PER_WATT
     }
 
     /// The light in words, e.g. "directional light 'key', 2145.752 lux (3.142 W/m²), colour
-    /// 1, 0.9, 0.8".
+    /// 1, 0.9, 0.8" or "spot light 'lamp', 800 cd (1.171 W/sr), cone 40°/20°, colour 1, 1, 1".
     pub fn describe(&self) -> String {
+        let s = crate::text::short_number;
+        let (unit, watts) = match self.kind {
+            LightKind::Directional => ("lux", "W/m²"),
+            LightKind::Point | LightKind::Spot => ("cd", "W/sr"),
+        };
+        let cone = self.cone.map_or_else(String::new, |(outer, inner)| {
+            format!(
+                ", cone {}°/{}°",
+                s(outer.to_degrees()),
+                s(inner.to_degrees())
+            )
+        });
         format!(
-            "{} light '{}', {} lux ({} W/m²), colour {}",
+            "{} light '{}', {} {unit} ({} {watts}){cone}, colour {}",
             self.kind.name(),
             self.name,
-            crate::text::short_number(self.intensity),
-            crate::text::short_number(self.irradiance()),
+            s(self.intensity),
+            s(self.irradiance()),
             colour_words(self.colour),
         )
+    }
+
+    /// The point or spot light as the shading reads it; `None` for a directional light.
+    pub fn lamp(&self) -> Option<super::lamp::Lamp> {
+        let spot = match (self.kind, self.cone) {
+            (LightKind::Directional, _) => return None,
+            (LightKind::Spot, Some((outer, inner))) => {
+                Some(super::lamp::Cone::from_gltf(-self.wi, outer, inner))
+            }
+            _ => None,
+        };
+        Some(super::lamp::Lamp {
+            position: self.position,
+            spot,
+        })
     }
 }
 
@@ -147,14 +182,19 @@ impl Stage {
             path: path.to_path_buf(),
             message,
         };
-        if light.kind != LightKind::Directional {
-            return Err(bad(format!(
-                "its light '{}' is a {} light, and a scene render draws directional lights \
-                 only (one direction for the whole image); render the mesh with --mesh and \
-                 --light instead",
-                light.name,
-                light.kind.name()
-            )));
+        if let Some((outer, inner)) = light.cone {
+            let ok = outer.is_finite() && inner.is_finite();
+            if !(ok
+                && outer > 0.0
+                && outer <= std::f32::consts::FRAC_PI_2
+                && (0.0..outer).contains(&inner))
+            {
+                return Err(bad(format!(
+                    "its light '{}' has cone angles outer {outer} and inner {inner}: \
+                     KHR_lights_punctual has 0 ≤ inner < outer ≤ π/2",
+                    light.name
+                )));
+            }
         }
         if !(light.intensity.is_finite() && light.intensity > 0.0) {
             return Err(bad(format!(
@@ -201,8 +241,9 @@ impl Stage {
     /// The factor R, G and B of a scene render's radiance carry over the grey radiance the
     /// shading computes with albedo 1 and irradiance π: the base colour times the light's
     /// colour and its irradiance over π (so that radiance = base colour / π · E · cos θ, a
-    /// Lambertian surface under a sun of E W/m², as Cycles renders the same file), or the base
-    /// colour alone under the command line's own light.
+    /// Lambertian surface under a sun of E W/m², as Cycles renders the same file; for a point
+    /// or spot light the shading adds its 1/d² and cone), or the base colour alone under the
+    /// command line's own light.
     pub fn tint(&self, light: Option<&StagedLight>) -> Vec3 {
         match light {
             Some(l) => self.base_colour * l.colour * (l.irradiance() / std::f32::consts::PI),
@@ -226,6 +267,8 @@ mod tests {
             name: "key".into(),
             kind: LightKind::Directional,
             wi: Vec3::Y,
+            position: Vec3::ZERO,
+            cone: None,
             colour,
             intensity,
         }
@@ -268,17 +311,28 @@ mod tests {
             assert!(text.contains(says) && text.contains("scene.glb"), "{text}");
             assert!(!text.contains('\n'), "{text}");
         }
-        for kind in [LightKind::Point, LightKind::Spot] {
+        for (outer, inner, says) in [
+            (0.0, 0.0, "outer 0"),
+            (2.0, 0.1, "outer 2"),
+            (0.5, 0.5, "inner 0.5"),
+            (0.5, f32::NAN, "inner NaN"),
+        ] {
             stage.lights = vec![StagedLight {
-                kind,
+                kind: LightKind::Spot,
+                cone: Some((outer, inner)),
                 ..sun(1.0, Vec3::ONE)
             }];
             let text = stage.light(path).unwrap_err().to_string();
-            assert!(
-                text.contains(&format!("is a {} light", kind.name())),
-                "{text}"
-            );
+            assert!(text.contains(says) && text.contains("cone"), "{text}");
         }
+        stage.lights = vec![StagedLight {
+            kind: LightKind::Point,
+            position: Vec3::new(1.0, 2.0, 3.0),
+            ..sun(800.0, Vec3::ONE)
+        }];
+        let point = stage.light(path).unwrap().unwrap();
+        assert!(point.describe().contains("800 cd"), "{}", point.describe());
+        assert_eq!(point.lamp().unwrap().position, Vec3::new(1.0, 2.0, 3.0));
         stage.lights = vec![sun(5.0, Vec3::ONE)];
         assert_eq!(stage.light(path).unwrap().unwrap().intensity, 5.0);
         assert_eq!(stage.unused_lights(), None);

@@ -83,10 +83,19 @@ pub fn stage_scene(
         staged.camera = Some(camera_words(&c.name, c.camera.projection));
     }
     let light = if keep.light { None } else { stage.light(path)? };
+    view.lamp = None;
     if let Some(l) = light {
         let camera = view.camera(asset);
-        let wi = camera.to_camera(l.wi);
-        scene.light = Light::from_direction(wi);
+        // A point light's direction as the scene's own light says it: from the mesh's centre
+        // (what the window's light controls then show); the shading takes each point's own.
+        view.lamp = l.lamp();
+        let wi = match &view.lamp {
+            Some(lamp) => (lamp.position - asset.centre)
+                .try_normalize()
+                .unwrap_or(camera.back),
+            None => l.wi,
+        };
+        scene.light = Light::from_direction(camera.to_camera(wi));
         staged.light = Some(l.describe());
         staged.notes.extend(stage.unused_lights());
     }

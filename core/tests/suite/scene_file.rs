@@ -458,8 +458,11 @@ fn bad_stages_are_refused_in_one_line_naming_the_value() {
     let node = [light_node(Vec3::Y, 0)];
     let text = error(&node, &one(r#"{"type":"directional","intensity":0}"#));
     assert!(text.contains("intensity 0"), "{text}");
-    let text = error(&node, &one(r#"{"type":"point","name":"bulb"}"#));
-    assert!(text.contains("'bulb' is a point light"), "{text}");
+    let text = error(
+        &node,
+        &one(r#"{"type":"spot","name":"lamp","spot":{"innerConeAngle":0.6,"outerConeAngle":0.5}}"#),
+    );
+    assert!(text.contains("'lamp' has cone angles"), "{text}");
     let many: Vec<&str> = vec![r#"{"type":"directional"}"#; 10_000];
     let text = error(&node, &lights(&many));
     assert!(
@@ -538,4 +541,73 @@ fn more_lights_than_one_leave_a_note_and_the_first_is_drawn() {
     assert_eq!(staged.light, None);
     assert_eq!(kept_scene.light, Scene::default().light);
     assert_eq!(kept_view.tint, [0.8; 3]);
+}
+
+#[test]
+fn a_point_light_far_away_renders_the_sun_it_tends_to() {
+    // A point light 1000 radii off along ωi, its candela scaled by d² so that it gives the
+    // sun's irradiance: every channel as the sun's within the change of ωi across the sphere
+    // (1e-3 rad) and of the distance (±0.1 %).
+    let sphere = icosphere(2);
+    let wi = Vec3::new(0.8, 0.3, 0.52).normalize();
+    let d = 1000.0f32;
+    let sun_lux = LUMENS_PER_WATT * PI;
+    let sun = lights(&[&format!(
+        r#"{{"type":"directional","intensity":{sun_lux}}}"#
+    )]);
+    let point = lights(&[&format!(
+        r#"{{"type":"point","intensity":{}}}"#,
+        sun_lux * d * d
+    )]);
+    let point_node = format!(
+        r#"{{"translation":[{},{},{}],"extensions":{{"KHR_lights_punctual":{{"light":0}}}}}}"#,
+        wi.x * d,
+        wi.y * d,
+        wi.z * d
+    );
+    let render = |rest: &str, node: String| {
+        let asset = load(&glb(&sphere, &[node], rest, GREY), "lamp.glb").unwrap();
+        let mut scene = Scene {
+            size: 48,
+            spp: 4,
+            ..Scene::default()
+        };
+        let mut view = MeshView {
+            geometry_offset: Some(0.1),
+            ..MeshView::default()
+        };
+        let staged = stage_scene(
+            &asset,
+            Path::new("lamp.glb"),
+            &mut scene,
+            &mut view,
+            Keep::default(),
+        )
+        .unwrap();
+        let t = TechniqueRef::from(Technique::DreamWorks);
+        let c = render_channels(&asset, &t, &Params::default(), &scene, &view, &no_progress);
+        (
+            staged,
+            c.channels.into_tinted_exr_planes(view.tint),
+            c.visibility,
+        )
+    };
+    let (s_sun, sun_planes, sun_vis) = render(&sun, light_node(wi, 0));
+    let (s_point, point_planes, point_vis) = render(&point, point_node);
+    assert!(s_sun.light.unwrap().starts_with("directional"));
+    assert!(s_point.light.unwrap().starts_with("point light"));
+    let mut lit = 0;
+    for ((name, a), (_, b)) in sun_planes.iter().zip(&point_planes).take(4) {
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() < 4e-3, "{name}: {x} vs {y}");
+            lit += usize::from(*x > 0.2);
+        }
+    }
+    assert!(lit > 500, "{lit}");
+    let shadowed = sun_vis
+        .iter()
+        .zip(&point_vis)
+        .filter(|(a, b)| a != b)
+        .count();
+    assert!(shadowed <= 2, "{shadowed} pixels' shadow rays differ");
 }

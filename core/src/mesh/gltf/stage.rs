@@ -9,7 +9,8 @@ use crate::mesh::stage::{
     LightKind, MAX_CAMERAS, MAX_LIGHTS, Stage, StagedCamera, StagedLight, colour_words,
 };
 use glam::{Vec3, Vec4Swizzles};
-use gltf::khr_lights_punctual::Kind;
+use gltf::json::extensions::scene::khr_lights_punctual::Type;
+use gltf::json::validation::Checked;
 use gltf::mesh::Mode;
 
 /// Reads the stage of the nodes `placed` and the meshes `instances` place. What is wrong
@@ -36,7 +37,7 @@ pub(super) fn read(doc: &gltf::Document, placed: &[Placed], instances: &[Instanc
                 }
             }
             if let Some(light) = p.node.light() {
-                match read_light(&light, p) {
+                match read_light(doc, &light, p) {
                     Ok(l) => stage.lights.push(l),
                     Err(f) => stage.faults.push(f.to_string()),
                 }
@@ -94,7 +95,11 @@ fn read_camera(camera: &gltf::Camera, p: &Placed) -> Msg<StagedCamera> {
 }
 
 /// A light at its node: ωi is the node's +z (lights shine down their local −z).
-fn read_light(light: &gltf::khr_lights_punctual::Light, p: &Placed) -> Msg<StagedLight> {
+fn read_light(
+    doc: &gltf::Document,
+    light: &gltf::khr_lights_punctual::Light,
+    p: &Placed,
+) -> Msg<StagedLight> {
     let name = light
         .name()
         .map_or_else(|| format!("light {}", light.index()), str::to_owned);
@@ -103,15 +108,39 @@ fn read_light(light: &gltf::khr_lights_punctual::Light, p: &Placed) -> Msg<Stage
             "its light '{name}' has a node matrix that gives it no direction"
         ))
     })?;
-    let kind = match light.kind() {
-        Kind::Directional => LightKind::Directional,
-        Kind::Point => LightKind::Point,
-        Kind::Spot { .. } => LightKind::Spot,
+    // From the JSON, not `Light::kind`, which unwraps a spot's `spot` object unchecked: a spot
+    // without one takes glTF's default cone (outer π/4, inner 0).
+    let json = doc
+        .as_json()
+        .extensions
+        .as_ref()
+        .and_then(|e| e.khr_lights_punctual.as_ref())
+        .and_then(|l| l.lights.get(light.index()));
+    let (kind, cone) = match json.map(|j| (&j.type_, &j.spot)) {
+        Some((Checked::Valid(Type::Spot), spot)) => (
+            LightKind::Spot,
+            Some(
+                spot.as_ref()
+                    .map_or((std::f32::consts::FRAC_PI_4, 0.0), |s| {
+                        (s.outer_cone_angle, s.inner_cone_angle)
+                    }),
+            ),
+        ),
+        Some((Checked::Valid(Type::Point), _)) => (LightKind::Point, None),
+        Some((Checked::Valid(Type::Directional), _)) => (LightKind::Directional, None),
+        _ => {
+            return Err(Fault::Malformed(format!(
+                "its light '{name}' has no type this tool reads: KHR_lights_punctual's are \
+                 directional, point and spot"
+            )));
+        }
     };
     Ok(StagedLight {
         name,
         kind,
         wi,
+        position: p.world.w_axis.xyz(),
+        cone,
         colour: Vec3::from_array(light.color()),
         intensity: light.intensity(),
     })

@@ -465,7 +465,7 @@ fn a_scene_renders_through_its_own_camera_and_light_in_its_colour() {
 }
 
 #[test]
-fn bad_scenes_get_one_line_and_no_file() {
+fn bad_scene_options_get_one_line_exit_2_and_no_file() {
     let dir = tempfile::tempdir().unwrap();
     let out_dir = dir.path().join("out");
     std::fs::create_dir(&out_dir).unwrap();
@@ -501,7 +501,16 @@ fn bad_scenes_get_one_line_and_no_file() {
             (vec!["render", "-t", "none", "-o", o], vec!["--mesh"]),
         ],
     );
-    let glb = std::fs::read(&scene).unwrap();
+}
+
+#[test]
+fn bad_scene_files_get_one_line_exit_1_and_no_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    std::fs::create_dir(&out_dir).unwrap();
+    let out = out_dir.join("m.png");
+    let o = s(&out);
+    let glb = std::fs::read(asset("rivets-scene.glb")).unwrap();
     let write = |name: &str, bytes: Vec<u8>| {
         let p = dir.path().join(name);
         std::fs::write(&p, bytes).unwrap();

@@ -12,13 +12,12 @@
 //!   default lighting mode, "Standard"), its `color` the sun's colour; the importer leaves the
 //!   sun's angular diameter at Blender's default 0.526°, where glTF's light is a direction
 //!   (the parity suite sets it to 0);
-//! - the base colour factor colours a Principled BSDF; the tool draws it as the diffuse
-//!   albedo (see [`Stage::tint`]).
-//!
 //! - a point or spot light's `intensity` in candela becomes a light of `cd · 4π / 683` W
 //!   (`calc_energy_pointlike`), whose radiant intensity in Cycles is that over 4π: `cd / 683`
 //!   W/sr, falling off as 1/d² (`scene/light.cpp`, `eval_fac = 1 / (4π)` for radius 0); a
-//!   spot's cone is [`super::lamp::Cone::from_gltf`]'s.
+//!   spot's cone is [`super::lamp::Cone::from_gltf`]'s;
+//! - the base colour factor colours a Principled BSDF; the tool draws it as the diffuse
+//!   albedo (see [`Stage::tint`]).
 
 use super::camera::Camera;
 use crate::{Error, Result};
@@ -225,7 +224,7 @@ impl Stage {
         let more = self.lights.len().saturating_sub(5);
         (!rest.is_empty()).then(|| {
             format!(
-                "only the first light ('{}') is drawn: the framework reads one ωi per image; \
+                "only the first light ('{}') is drawn: the tool shades under one light; \
                  {}{} left out",
                 self.lights[0].name,
                 rest.join(", "),

@@ -1,6 +1,7 @@
 """Type stubs of shadow_terminator._native (the Rust extension). Checked against the module by
 mypy's stubtest in CI (.ci/run), so every name and parameter here is the module's own."""
 
+from collections.abc import Sequence
 from os import PathLike
 from typing import TypedDict, Union, final
 
@@ -110,7 +111,7 @@ def planar(
 def field(
     technique: _Technique,
     size: int | tuple[int, int] | None = None,
-    window: tuple[float, float, float, float] | None = None,
+    window: Sequence[float] | npt.NDArray[np.floating] | None = None,  # (x0, x1, y0, y1)
     quantity: _Quantity = "g",
     **options: Unpack[_Options],
 ) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
@@ -120,8 +121,8 @@ def render(
     *,
     size: int = 256,
     spp: int = 4,
-    camera: tuple[float, float] | None = None,
-    light: tuple[float, float] | None = None,
+    camera: Sequence[float] | npt.NDArray[np.floating] | None = None,  # (azimuth, elevation)
+    light: Sequence[float] | npt.NDArray[np.floating] | None = None,  # (azimuth, elevation)
     scene: bool = False,
     geometry_offset: bool | float | None = None,
     normal_map: _StrPath | None = None,

@@ -122,11 +122,12 @@ fn ensure_memory(size: u32) -> PyResult<()> {
 pub fn metrics<'py>(
     py: Python<'py>,
     technique: Option<&Bound<'py, PyAny>>,
-    size: u32,
+    size: i64,
     guard: f32,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let options = options::read(options, "metrics")?;
+    let size = crate::args::count(size, "size")?;
     let picked: Vec<TechniqueRef> = match technique {
         Some(t) => {
             let t = options::technique(t)?;
@@ -170,11 +171,12 @@ pub fn metrics<'py>(
 #[pyo3(signature = (*, size=512, guard=measure::DEFAULT_GUARD, **options))]
 pub fn claims<'py>(
     py: Python<'py>,
-    size: u32,
+    size: i64,
     guard: f32,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let options = options::read(options, "claims")?;
+    let size = crate::args::count(size, "size")?;
     let judged: Vec<TechniqueRef> = talk::TECHNIQUES.iter().map(|&t| t.into()).collect();
     if let Some(g) = options
         .given

@@ -2,6 +2,7 @@
 //! A thin layer: every number comes from `terminator-core`, and every check is the core's or
 //! the command line's, said in Python's words (see `python/README.md`).
 
+mod args;
 mod errors;
 mod info;
 mod options;

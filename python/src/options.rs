@@ -45,6 +45,34 @@ pub fn keyword(g: Given) -> &'static str {
     }
 }
 
+/// The keywords of `function`'s own, before its shared options (a test holds this to each
+/// function's signature).
+fn own_keywords(function: &str) -> &'static [&'static str] {
+    match function {
+        "render" => &[
+            "size",
+            "spp",
+            "camera",
+            "light",
+            "scene",
+            "geometry_offset",
+            "normal_map",
+            "bump_map",
+            "normal_y",
+            "map_strength",
+            "map_tiles",
+            "map_decode",
+            "strength",
+            "specular",
+            "exposure",
+        ],
+        "field" => &["size", "window", "quantity"],
+        "snippet" => &["lang"],
+        "metrics" | "claims" => &["size", "guard"],
+        _ => &[],
+    }
+}
+
 /// Reads the shared options from `options` (a function's `**options`); any other keyword is a
 /// `TypeError` naming it and the keywords `function` takes, as Python's own would be.
 pub fn read(options: Option<&Bound<'_, PyDict>>, function: &str) -> PyResult<Options> {
@@ -65,8 +93,15 @@ pub fn read(options: Option<&Bound<'_, PyDict>>, function: &str) -> PyResult<Opt
                 "preset" => given.preset = Some(text(&value, "preset")?.parse().or_raise()?),
                 "renderer" => given.renderer = Some(text(&value, "renderer")?.parse().or_raise()?),
                 other => {
+                    let own = own_keywords(function);
+                    let own = if own.is_empty() {
+                        String::new()
+                    } else {
+                        format!("{}; and ", own.join(", "))
+                    };
                     return Err(PyTypeError::new_err(format!(
-                        "{function}() got an unexpected keyword argument '{}': its options are {}",
+                        "{function}() got an unexpected keyword argument '{}': its keywords are \
+                         {own}the options {}",
                         excerpt(other, 40),
                         SHARED.join(", ")
                     )));

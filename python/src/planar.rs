@@ -123,12 +123,22 @@ fn grid_size(size: &Bound<'_, PyAny>) -> PyResult<GridSize> {
     })
 }
 
-/// The window's corners, (x0, x1, y0, y1) in radians.
-fn window(window: Option<(f64, f64, f64, f64)>) -> PyResult<Window> {
-    match window {
-        None => Ok(Window::FULL),
-        Some((x0, x1, y0, y1)) => Window::new(x0, x1, y0, y1).or_raise(),
-    }
+/// The window's corners, (x0, x1, y0, y1) in radians, from any sequence of four numbers.
+fn window(window: Option<&Bound<'_, PyAny>>) -> PyResult<Window> {
+    let Some(window) = window else {
+        return Ok(Window::FULL);
+    };
+    let [x0, x1, y0, y1] =
+        crate::args::numbers::<4>(window, "window", "(x0, x1, y0, y1) in radians")?;
+    Window::new(x0, x1, y0, y1).map_err(|e| {
+        // The core's reason, without the command line's X0:X1,Y0:Y1 syntax after it.
+        let text = e.to_string();
+        let why = text.split_once(": ").map_or(text.as_str(), |(_, why)| why);
+        let why = why.split(" (expected").next().unwrap_or(why);
+        value_error(format!(
+            "window=({x0}, {x1}, {y0}, {y1}) is not a window of the square: {why}"
+        ))
+    })
 }
 
 /// One technique's heatmap over the framework's square (or a window of it) on a grid: the
@@ -148,7 +158,7 @@ pub fn field<'py>(
     py: Python<'py>,
     technique: &Bound<'py, PyAny>,
     size: Option<&Bound<'py, PyAny>>,
-    window: Option<(f64, f64, f64, f64)>,
+    window: Option<&Bound<'py, PyAny>>,
     quantity: &str,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<(

@@ -1,6 +1,7 @@
 //! `render`: the user's mesh with real shadow rays, one technique, as the channels
 //! `terminator-explorer render … --out FILE.exr` writes ([`terminator_core::mesh::channels`]).
 
+use crate::args;
 use crate::errors::{OrRaise, value_error};
 use crate::options;
 use numpy::IntoPyArray;
@@ -181,10 +182,10 @@ pub fn render<'py>(
     py: Python<'py>,
     mesh: PathBuf,
     technique: &Bound<'py, PyAny>,
-    size: u32,
-    spp: u32,
-    camera: Option<(f32, f32)>,
-    light: Option<(f32, f32)>,
+    size: i64,
+    spp: i64,
+    camera: Option<&Bound<'py, PyAny>>,
+    light: Option<&Bound<'py, PyAny>>,
     scene: bool,
     geometry_offset: Option<&Bound<'py, PyAny>>,
     normal_map: Option<PathBuf>,
@@ -199,6 +200,13 @@ pub fn render<'py>(
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (technique, options) = options::one(technique, options, "render")?;
+    let (size, spp) = (args::count(size, "size")?, args::count(spp, "spp")?);
+    let degrees = |v: Option<&Bound<'py, PyAny>>, name: &str, what: &str| {
+        v.map(|v| args::numbers::<2>(v, name, what).map(|[a, b]| (a as f32, b as f32)))
+            .transpose()
+    };
+    let camera = degrees(camera, "camera", "(azimuth, elevation) in degrees")?;
+    let light = degrees(light, "light", "(azimuth, elevation) in degrees")?;
     let params = options.params;
     let staged = scene;
     let orbit = camera.map_or_else(Orbit::default, |(azimuth, elevation)| Orbit {

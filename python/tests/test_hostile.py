@@ -100,7 +100,7 @@ def test_render_refuses(root, tmp_path):
     check(ValueError, "size", st.render, mesh, "harsh", size=8, spp=1)
     check(ValueError, "size", st.render, mesh, "harsh", size=100_000, spp=1)
     check(ValueError, "samples", st.render, mesh, "harsh", size=16, spp=0)
-    check(OverflowError, "", st.render, mesh, "harsh", size=-5, spp=1)
+    check(ValueError, "size=-5 is out of range", st.render, mesh, "harsh", size=-5, spp=1)
     check(ValueError, "camera", st.render, mesh, "harsh", size=16, spp=1, camera=(0.0, math.nan))
     check(ValueError, "light", st.render, mesh, "harsh", size=16, spp=1, light=(400.0, 0.0))
     check(ValueError, "geometry offset", st.render, mesh, "harsh", size=16, spp=1, geometry_offset=5.0)
@@ -119,7 +119,7 @@ def test_snippet_metrics_claims_refuse():
     check(ValueError, "alpha= is not read by harsh", st.snippet, "harsh", "cpp", alpha=0.1)
     check(ValueError, "guard", st.metrics, "harsh", size=16, guard=math.nan)
     check(ValueError, "size 0 is out of range", st.metrics, "harsh", size=0)
-    check(OverflowError, "", st.metrics, "harsh", size=-1)
+    check(ValueError, "size=-1 is out of range", st.metrics, "harsh", size=-1)
     check(ValueError, "unknown technique", st.metrics, "nope", size=16)
     check(ValueError, "offset= is allowed only where a technique the claims judge reads it",
           st.claims, size=16, offset=0.3)
@@ -153,3 +153,54 @@ def test_a_user_technique_that_misbehaves_is_clamped_with_a_warning():
     assert values.min() >= 0 and values.max() <= 1
     g = st.g(st.expr("sqrt(-1)"), V, V, V)
     assert 0 <= float(g) <= 1
+
+
+def test_a_misspelled_keyword_names_the_function_s_own_keywords():
+    import inspect
+
+    calls = {
+        "render": lambda **k: st.render("m.obj", "harsh", **k),
+        "field": lambda **k: st.field("harsh", **k),
+        "snippet": lambda **k: st.snippet("harsh", **k),
+        "metrics": lambda **k: st.metrics(**k),
+        "claims": lambda **k: st.claims(**k),
+        "g": lambda **k: st.g("harsh", [0, 0, 1], [0, 0, 1], [0, 0, 1], **k),
+        "planar": lambda **k: st.planar("harsh", 0.0, 0.0, **k),
+    }
+    for name, call in calls.items():
+        with pytest.raises(TypeError) as e:
+            call(sampels=4)
+        text = str(e.value)
+        assert f"{name}() got an unexpected keyword argument 'sampels'" in text, text
+        # Every keyword the signature takes after the technique is named, then the options.
+        own = [p.name for p in inspect.signature(getattr(st, name)).parameters.values()
+               if p.kind is not inspect.Parameter.VAR_KEYWORD
+               and p.name not in ("technique", "ng", "ns", "wi", "x", "y", "mesh")]
+        for keyword in own + ["alpha", "renderer"]:
+            assert keyword in text, (name, keyword, text)
+        assert "\n" not in text
+
+
+def test_pairs_and_windows_are_any_sequence_and_counts_are_named(root):
+    mesh = root / "assets" / "icosphere-2.obj"
+    as_tuple = st.render(mesh, "harsh", size=16, spp=1, camera=(10.0, 5.0), light=(70.0, 10.0))
+    as_list = st.render(mesh, "harsh", size=16, spp=1, camera=[10, 5], light=np.array([70.0, 10.0]))
+    np.testing.assert_array_equal(as_tuple["R"], as_list["R"])
+    v, _, _ = st.field("harsh", 8, window=[0.0, 0.5, -0.5, 0.5])
+    w, _, _ = st.field("harsh", 8, window=(0.0, 0.5, -0.5, 0.5))
+    np.testing.assert_array_equal(v, w)
+    check(ValueError, "camera must be 2 numbers, (azimuth, elevation) in degrees, not 3",
+          st.render, mesh, "harsh", size=16, spp=1, camera=(1, 2, 3))
+    check(TypeError, "light must be 2 numbers", st.render, mesh, "harsh", size=16, spp=1,
+          light="80,15")
+    check(ValueError, "window must be 4 numbers, (x0, x1, y0, y1) in radians, not 3",
+          st.field, "harsh", 8, window=(0, 1, 0))
+    check(ValueError, "window=(0.5, 0.1, 0, 1) is not a window of the square: x0 must be below x1",
+          st.field, "harsh", 8, window=(0.5, 0.1, 0.0, 1.0))
+    with pytest.raises(ValueError) as e:
+        st.field("harsh", 8, window=(0.5, 0.1, 0.0, 1.0))
+    assert "X0:X1" not in str(e.value), "no command-line syntax in Python's message"
+    for f in (lambda: st.render(mesh, "harsh", size=-1), lambda: st.metrics(size=-1),
+              lambda: st.claims(size=-5), lambda: st.render(mesh, "harsh", spp=-2)):
+        with pytest.raises(ValueError, match=r"=-\d+ is out of range: it is a count of 0 or more"):
+            f()

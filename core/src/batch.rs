@@ -57,22 +57,6 @@ impl Soa {
         self.z.resize(len, v.z);
     }
 
-    /// Appends packed rows of three components (`xyz xyz …`; a last partial row is left).
-    pub fn extend_packed(&mut self, packed: &[f32]) {
-        let (start, n) = (self.len(), packed.len() / 3);
-        for c in [&mut self.x, &mut self.y, &mut self.z] {
-            c.resize(start + n, 0.0);
-        }
-        let (x, y, z) = (
-            &mut self.x[start..],
-            &mut self.y[start..],
-            &mut self.z[start..],
-        );
-        for (k, c) in packed.chunks_exact(3).enumerate() {
-            (x[k], y[k], z[k]) = (c[0], c[1], c[2]);
-        }
-    }
-
     /// Vector `k`.
     pub fn at(&self, k: usize) -> Vec3 {
         Vec3::new(self.x[k], self.y[k], self.z[k])
@@ -80,8 +64,9 @@ impl Soa {
 }
 
 /// [`crate::eval::normalise`] of packed rows of three components (`xyz xyz …`) into `out`
-/// (replacing what it held), as [`normalise_soa`] of them: one pass that reads the rows where
-/// they lie.
+/// (replacing what it held), in one pass that reads the rows where they lie; `Err(k)` names
+/// the first vector that is zero or has a component that is not finite (`out` then holds no
+/// promise).
 pub fn normalise_packed(packed: &[f32], out: &mut Soa) -> Result<(), usize> {
     let n = packed.len() / 3;
     for c in [&mut out.x, &mut out.y, &mut out.z] {
@@ -119,21 +104,6 @@ fn first_bad(v: &Soa) -> usize {
     (0..v.len())
         .find(|&k| !(v.x[k].is_finite() && v.y[k].is_finite() && v.z[k].is_finite()))
         .expect("a bad vector")
-}
-
-/// [`crate::eval::normalise`] of every vector of `v`, in place; `Err(k)` names the first
-/// vector that is zero or has a component that is not finite (the others are then left as
-/// they were or normalised, no promise which).
-pub fn normalise_soa(v: &mut Soa) -> Result<(), usize> {
-    let n = v.len();
-    let (x, y, z) = (&mut v.x[..n], &mut v.y[..n], &mut v.z[..n]);
-    let mut bad = 0u32;
-    for ((x, y), z) in x.iter_mut().zip(y.iter_mut()).zip(z.iter_mut()) {
-        let (u, ok) = normalised(*x, *y, *z);
-        bad |= u32::from(!ok);
-        (*x, *y, *z) = u;
-    }
-    if bad == 0 { Ok(()) } else { Err(first_bad(v)) }
 }
 
 /// [`Cosines::from_vectors`] of every row of unit vectors (Ng, Ns, ωi) into `out` (cleared
@@ -417,12 +387,18 @@ mod tests {
         s
     }
 
+    /// `normalise_packed` of `raw` into a fresh [`Soa`].
+    fn packed(raw: &[Vec3]) -> Result<Soa, usize> {
+        let flat: Vec<f32> = raw.iter().flat_map(|v| v.to_array()).collect();
+        let mut out = Soa::default();
+        normalise_packed(&flat, &mut out).map(|()| out)
+    }
+
     #[test]
-    fn normalise_soa_is_normalise_to_the_bit() {
+    fn normalise_packed_is_normalise_to_the_bit() {
         for n in [0, 1, 7, 8, 9, 1000, 4099] {
             let raw = vectors(n, n as u64 + 1);
-            let mut s = soa(&raw);
-            normalise_soa(&mut s).unwrap();
+            let s = packed(&raw).unwrap();
             for (k, r) in raw.iter().enumerate() {
                 let want = normalise(*r).unwrap();
                 let got = s.at(k);
@@ -435,32 +411,31 @@ mod tests {
     }
 
     #[test]
-    fn normalise_packed_is_normalise_soa() {
+    fn normalise_packed_replaces_what_it_held() {
         let raw = vectors(1001, 9);
-        let packed: Vec<f32> = raw.iter().flat_map(|v| v.to_array()).collect();
-        let mut want = soa(&raw);
-        normalise_soa(&mut want).unwrap();
+        let want = packed(&raw).unwrap();
+        let flat: Vec<f32> = raw.iter().flat_map(|v| v.to_array()).collect();
         // Into a longer Soa, which it replaces.
         let mut got = soa(&vectors(2000, 1));
-        normalise_packed(&packed, &mut got).unwrap();
+        normalise_packed(&flat, &mut got).unwrap();
         assert_eq!(got, want);
-        let mut bad = packed.clone();
+        let mut bad = flat.clone();
         bad[3 * 500 + 1] = f32::NAN;
         assert_eq!(normalise_packed(&bad, &mut got), Err(500));
     }
 
     #[test]
-    fn normalise_soa_names_the_first_bad_vector() {
+    fn normalise_packed_names_the_first_bad_vector() {
         let mut raw = vectors(100, 3);
         raw[41] = Vec3::new(f32::NAN, 1.0, 0.0);
         raw[70] = Vec3::ZERO;
-        assert_eq!(normalise_soa(&mut soa(&raw)), Err(41));
+        assert_eq!(packed(&raw).err(), Some(41));
         raw[41] = Vec3::X;
-        assert_eq!(normalise_soa(&mut soa(&raw)), Err(70));
+        assert_eq!(packed(&raw).err(), Some(70));
         raw[70] = Vec3::new(0.0, f32::INFINITY, 0.0);
-        assert_eq!(normalise_soa(&mut soa(&raw)), Err(70));
+        assert_eq!(packed(&raw).err(), Some(70));
         raw[70] = Vec3::new(0.0, f32::NEG_INFINITY, f32::INFINITY);
-        assert_eq!(normalise_soa(&mut soa(&raw)), Err(70));
+        assert_eq!(packed(&raw).err(), Some(70));
     }
 
     #[test]

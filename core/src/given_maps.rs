@@ -22,6 +22,22 @@ pub enum MapSetting {
     Strength,
 }
 
+impl MapSetting {
+    /// The command line's option for it, e.g. `--normal-y` (as [`crate::given::Given::flag`]
+    /// names the shared parameters').
+    pub fn flag(self) -> &'static str {
+        match self {
+            MapSetting::NormalMap => "--normal-map",
+            MapSetting::BumpMap => "--bump-map",
+            MapSetting::NormalY => "--normal-y",
+            MapSetting::MapStrength => "--map-strength",
+            MapSetting::MapTiles => "--map-tiles",
+            MapSetting::MapDecode => "--map-decode",
+            MapSetting::Strength => "--strength",
+        }
+    }
+}
+
 /// Which map settings were given.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct MapsGiven {
@@ -139,18 +155,6 @@ impl MapsGiven {
 mod tests {
     use super::*;
 
-    fn flag(s: MapSetting) -> &'static str {
-        match s {
-            MapSetting::NormalMap => "--normal-map",
-            MapSetting::BumpMap => "--bump-map",
-            MapSetting::NormalY => "--normal-y",
-            MapSetting::MapStrength => "--map-strength",
-            MapSetting::MapTiles => "--map-tiles",
-            MapSetting::MapDecode => "--map-decode",
-            MapSetting::Strength => "--strength",
-        }
-    }
-
     #[test]
     fn every_setting_without_what_it_applies_to_is_refused_naming_it() {
         let mesh = MapsOn::Mesh {
@@ -234,7 +238,7 @@ mod tests {
             ),
         ];
         for (given, on, setting, says) in cases {
-            let (s, allowed) = given.refusal(on, flag).expect("refused");
+            let (s, allowed) = given.refusal(on, MapSetting::flag).expect("refused");
             assert_eq!(s, setting);
             assert!(allowed.contains(says), "{allowed}");
         }
@@ -263,9 +267,9 @@ mod tests {
                 own_texture: Some(false),
             },
         ] {
-            assert_eq!(normal.refusal(on, flag), None);
-            assert_eq!(bump.refusal(on, flag), None);
-            assert_eq!(none.refusal(on, flag), None);
+            assert_eq!(normal.refusal(on, MapSetting::flag), None);
+            assert_eq!(bump.refusal(on, MapSetting::flag), None);
+            assert_eq!(none.refusal(on, MapSetting::flag), None);
         }
         // The sphere's bump strength leans its procedural bumps; a mesh's own texture takes a
         // decoding; one not read yet is checked later.
@@ -273,7 +277,7 @@ mod tests {
             strength: true,
             ..none
         };
-        assert_eq!(strength.refusal(MapsOn::Sphere, flag), None);
+        assert_eq!(strength.refusal(MapsOn::Sphere, MapSetting::flag), None);
         let decode = MapsGiven {
             map_decode: true,
             ..none
@@ -283,12 +287,12 @@ mod tests {
                 MapsOn::Mesh {
                     own_texture: Some(true)
                 },
-                flag
+                MapSetting::flag
             ),
             None
         );
         assert_eq!(
-            decode.refusal(MapsOn::Mesh { own_texture: None }, flag),
+            decode.refusal(MapsOn::Mesh { own_texture: None }, MapSetting::flag),
             None
         );
     }

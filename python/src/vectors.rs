@@ -253,7 +253,7 @@ struct Scratch {
 impl Scratch {
     /// Argument `a`'s rows `first..first + n` at unit length into `self.unit[a]`, or its first
     /// bad row: a single vector is normalised once and shared; packed float32 rows go through
-    /// the core's normalisation of many rows at once ([`normalise_soa`], `normalise`'s numbers
+    /// the core's normalisation of many rows at once ([`normalise_packed`], `normalise`'s numbers
     /// to the bit); others row by row.
     fn unit_rows(&mut self, rows: &Rows<'_>, a: usize, first: usize, n: usize) -> Option<BadRow> {
         let unit = &mut self.unit[a];

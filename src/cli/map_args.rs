@@ -56,9 +56,9 @@ impl MapArgs {
     /// map, --strength (`strength_given`) with a normal map, and on a mesh without a bump map,
     /// --map-decode where no normal map is read (`on` says what the maps go on).
     pub fn check(&self, strength_given: bool, on: MapsOn) -> Result<(), Error> {
-        match self.given(strength_given).refusal(on, flag) {
+        match self.given(strength_given).refusal(on, MapSetting::flag) {
             Some((setting, allowed)) => Err(Error::OptionRefused {
-                option: flag(setting),
+                option: setting.flag(),
                 allowed,
             }),
             None => Ok(()),
@@ -93,19 +93,6 @@ impl MapArgs {
             ))
         };
         Ok(Some(map))
-    }
-}
-
-/// The command line's option for a map setting.
-fn flag(s: MapSetting) -> &'static str {
-    match s {
-        MapSetting::NormalMap => "--normal-map",
-        MapSetting::BumpMap => "--bump-map",
-        MapSetting::NormalY => "--normal-y",
-        MapSetting::MapStrength => "--map-strength",
-        MapSetting::MapTiles => "--map-tiles",
-        MapSetting::MapDecode => "--map-decode",
-        MapSetting::Strength => "--strength",
     }
 }
 

@@ -166,7 +166,7 @@ impl Gltf {
 }
 
 /// A GLB container of `json` and `bin` (glTF 2.0 §4).
-fn glb_bytes(json: &[u8], bin: &[u8]) -> Vec<u8> {
+pub(crate) fn glb_bytes(json: &[u8], bin: &[u8]) -> Vec<u8> {
     let mut json = json.to_vec();
     while !json.len().is_multiple_of(4) {
         json.push(b' ');

@@ -74,22 +74,7 @@ fn glb(mesh: &Mesh, extra_nodes: &[String], rest: &str, material: &str) -> Vec<u
         views.join(","),
         bin.len()
     );
-    let mut json = json.into_bytes();
-    while !json.len().is_multiple_of(4) {
-        json.push(b' ');
-    }
-    let total = 12 + 8 + json.len() + 8 + bin.len();
-    let mut out = Vec::new();
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(json.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&json);
-    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(&bin);
-    out
+    crate::mesh_load::glb_bytes(json.as_bytes(), &bin)
 }
 
 /// A node JSON at `camera`'s eye with its basis: glTF's column-major matrix.

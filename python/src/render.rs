@@ -283,8 +283,7 @@ pub fn render<'py>(
         py.detach(|| render_channels(&asset, &technique, &params, &scene, &view, &no_progress));
     let side = size as usize;
     let out = PyDict::new(py);
-    let mut planes = channels.channels.into_tinted_exr_planes(view.tint);
-    planes.push(("visibility", channels.visibility));
+    let planes = channels.into_exr_planes(view.tint);
     for (name, plane) in planes {
         let image =
             Array2::from_shape_vec((side, side), plane).map_err(|e| value_error(e.to_string()))?;

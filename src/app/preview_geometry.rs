@@ -92,8 +92,8 @@ pub struct MeshShot {
 
 impl MeshShot {
     /// Whether the camera hits are those of `key` at `scene`'s size, `spp` and map: the same
-    /// camera (the orbit, or the file's), and the same tint and point light, which the hits'
-    /// view carries into their shading.
+    /// camera (the orbit, or the file's), and the same tint, point light and base colour
+    /// texture, which the hits' view carries into their shading.
     pub fn hits_fit(&self, key: &MeshKey, scene: &Scene, spp: u32) -> bool {
         let g = &self.geometry;
         Arc::ptr_eq(&self.asset, &key.asset)
@@ -102,6 +102,7 @@ impl MeshShot {
             && g.view.file_camera == key.view.file_camera
             && g.view.tint == key.view.tint
             && g.view.lamp == key.view.lamp
+            && g.view.albedo_texture == key.view.albedo_texture
             && g.size == scene.size
             && g.spp == spp
             && self.inputs == hit_inputs(scene)

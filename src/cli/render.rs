@@ -31,8 +31,8 @@ pub struct RenderArgs {
     pub mesh: Option<PathBuf>,
     /// A glTF 2.0 scene (.gltf or .glb): the mesh seen through the file's first camera, lit
     /// by its first KHR_lights_punctual light (directional, point or spot) and drawn in its
-    /// base colour, as Blender's glTF importer sets the file up. --camera or --light replace
-    /// the file's.
+    /// base colour (factor and texture), as Blender's glTF importer sets the file up. --camera
+    /// or --light replace the file's.
     #[arg(long, value_name = "FILE")]
     pub scene: Option<PathBuf>,
     /// Technique id or alias, or `user` (not needed with --row, or with --expr or

@@ -35,14 +35,18 @@ def _matrix(x, y, z, origin):
 
 def _diffuse_material(material, albedo, bump_map_correction):
     """Replaces the importer's Principled BSDF with a Diffuse BSDF (roughness 0: Lambert) of
-    base colour `albedo` (grey), or the file's own where `albedo` is None, and the same Normal
-    Map node."""
+    base colour `albedo` (grey), or the file's own where `albedo` is None (its factor, or the
+    Image Texture and Mix nodes the importer wired to it), and the same Normal Map node."""
     tree = material.node_tree
     principled = next(n for n in tree.nodes if n.type == "BSDF_PRINCIPLED")
     output = next(n for n in tree.nodes if n.type == "OUTPUT_MATERIAL")
     diffuse = tree.nodes.new("ShaderNodeBsdfDiffuse")
     if albedo is None:
+        # The file's base colour: the factor, or what the importer wired to it (its texture,
+        # multiplied by the factor).
         diffuse.inputs["Color"].default_value = tuple(principled.inputs["Base Color"].default_value)
+        for link in [l for l in tree.links if l.to_socket == principled.inputs["Base Color"]]:
+            tree.links.new(link.from_socket, diffuse.inputs["Color"])
     else:
         diffuse.inputs["Color"].default_value = (albedo, albedo, albedo, 1.0)
     diffuse.inputs["Roughness"].default_value = 0.0

@@ -26,6 +26,9 @@ def difference(ours, theirs, full=0.05 * 0.8):
 
 
 def grey(linear):
+    """RGB bytes of a grey (h, w) image, or of an (h, w, 3) colour one as it is."""
+    if linear.ndim == 3:
+        return srgb(linear)
     return np.repeat(srgb(linear)[..., None], 3, axis=2)
 
 
@@ -45,9 +48,15 @@ def write_png(path, rgb):
         f.write(chunk(b"IEND", b""))
 
 
-def side_by_side(path, ours, theirs, scale=3, gap=8):
-    """Writes tool | Cycles | difference, each scaled `scale` times, `gap` pixels apart."""
-    panels = [grey(ours), grey(theirs), difference(ours, theirs)]
+def side_by_side(path, ours, theirs, scale=3, gap=8, full=0.05 * 0.8):
+    """Writes tool | Cycles | difference, each scaled `scale` times, `gap` pixels apart: grey
+    (h, w) images, or (h, w, 3) colour ones whose difference is that of their channels' mean;
+    the difference is full at `full`."""
+    if ours.ndim == 3:
+        d = difference(ours.mean(axis=2), theirs.mean(axis=2), full)
+    else:
+        d = difference(ours, theirs, full)
+    panels = [grey(ours), grey(theirs), d]
     panels = [np.kron(p, np.ones((scale, scale, 1), dtype=np.uint8)) for p in panels]
     h, w, _ = panels[0].shape
     out = np.full((h, 3 * w + 2 * gap, 3), 40, dtype=np.uint8)

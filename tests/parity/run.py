@@ -197,8 +197,16 @@ def main():
         if args.pictures:
             import picture
 
-            picture.side_by_side(f"{out}/{k:02}-side-by-side.png", t["R"], theirs["R"],
-                                 scale=max(1, 384 // args.size))
+            scale = max(1, 384 // args.size)
+            if scene.stage is None:
+                picture.side_by_side(f"{out}/{k:02}-side-by-side.png", t["R"], theirs["R"],
+                                     scale=scale)
+            else:
+                # In colour, full at 5 % of the mean channel's fully lit radiance (a sun's).
+                rgb = [np.stack([c[ch] for ch in "RGB"], axis=-1) for c in (t, theirs)]
+                lit = scene.stage.lit() or tuple(np.percentile(theirs["R"], 99.5) for _ in "RGB")
+                picture.side_by_side(f"{out}/{k:02}-side-by-side.png", *rgb, scale=scale,
+                                     full=0.05 * float(np.mean(lit)))
         row = compare_channels(t, theirs, scene)
         noise = compare_channels(dict(again, **{"framework.ng_wi": t["framework.ng_wi"]}),
                                  theirs, scene)

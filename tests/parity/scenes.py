@@ -129,6 +129,23 @@ def bumps_normal_map(size, cells, lean_deg, seed):
     return _png_rgb8(size, size, rows)
 
 
+def colour_texture(size, cells):
+    """An 8-bit RGB base colour texture (sRGB): a hue that turns along s, a brightness that
+    falls along t, and a checker of `cells` across whose dark squares are half as bright, so
+    that filtering between texels and across the checker's edges both show: PNG bytes."""
+    rows = []
+    for py in range(size):
+        row = bytearray()
+        for px in range(size):
+            s, t = (px + 0.5) / size, (py + 0.5) / size
+            checker = 0.55 if (int(s * cells) + int(t * cells)) % 2 else 1.0
+            shade = (1.0 - 0.6 * t) * checker
+            rgb = (0.5 + 0.5 * math.cos(2 * math.pi * (s + k / 3.0)) for k in range(3))
+            row += bytes(max(0, min(255, round(255 * (0.15 + 0.85 * c) * shade))) for c in rgb)
+        rows.append(bytes(row))
+    return _png_rgb8(size, size, rows)
+
+
 class _Rng:
     """A small linear congruential generator: the same numbers on every machine."""
 
@@ -179,6 +196,9 @@ class Stage:
     """A point or spot light's position (a spot shines toward `target`)."""
     cone: tuple = None
     """A spot's (outer, inner) cone angles, degrees."""
+    texture: str = None
+    """A base colour texture ([`colour_texture`]) read with this sampler: "linear" (repeat)
+    or "nearest" (mirrored repeat), multiplied by `base_colour`; none without."""
 
     def tint(self):
         """What the tool multiplies each channel's grey radiance by: base colour · colour ·
@@ -234,6 +254,22 @@ def _add_stage(doc, stage):
     doc["extensions"] = {"KHR_lights_punctual": {"lights": [light]}}
     doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = (
         list(stage.base_colour) + [1.0])
+    if stage.texture is not None:
+        _add_colour_texture(doc, stage.texture)
+
+
+def _add_colour_texture(doc, sampler):
+    """The base colour texture (in the buffer view `write_glb` left last), with its sampler."""
+    filters, wrap = {"linear": ((9729, 9729), 10497), "nearest": ((9728, 9728), 33648)}[sampler]
+    for key in ("textures", "samplers", "images"):
+        doc.setdefault(key, [])
+    doc["samplers"].append({"magFilter": filters[0], "minFilter": filters[1], "wrapS": wrap,
+                            "wrapT": wrap})
+    doc["images"].append({"bufferView": len(doc["bufferViews"]) - 1, "mimeType": "image/png"})
+    doc["textures"].append({"source": len(doc["images"]) - 1,
+                            "sampler": len(doc["samplers"]) - 1})
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {
+        "index": len(doc["textures"]) - 1}
 
 
 def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8, stage=None):
@@ -251,6 +287,8 @@ def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8, stage=N
     blobs.append(b"".join(struct.pack("<3I", *t) for t in tris))
     if normal_png is not None:
         blobs.append(normal_png)
+    if stage is not None and stage.texture is not None:
+        blobs.append(colour_texture(64, 8))
     bin_chunk, views = b"", []
     for blob in blobs:
         views.append({"buffer": 0, "byteOffset": len(bin_chunk), "byteLength": len(blob)})
@@ -287,7 +325,7 @@ def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8, stage=N
         doc["textures"] = [{"source": 0, "sampler": 0}]
         doc["samplers"] = [{"magFilter": 9729, "minFilter": 9729, "wrapS": 10497,
                             "wrapT": 10497}]
-        doc["images"] = [{"bufferView": len(blobs) - 1, "mimeType": "image/png"}]
+        doc["images"] = [{"bufferView": index_view + 1, "mimeType": "image/png"}]
     if stage is not None:
         _add_stage(doc, stage)
     text = _pad(json.dumps(doc, separators=(",", ":")).encode("utf-8"), b" ")
@@ -414,6 +452,13 @@ SCENES = [
     Scene("file scene: point light, box on plane", "box", "estevez", True,
           stage=Stage(eye=(3.5, 3.0, 4.5), target=(0.0, 0.3, 0.0), yfov_deg=45.0,
                       light="point", position=(1.5, 2.2, 1.2), lux=683.0 * math.pi * 4.0)),
+    Scene("file scene: base colour texture, normal map", "bumpy-sphere", "estevez", True,
+          stage=Stage(eye=(0.5, 2.0, 4.0), yfov_deg=32.0, wi=(1.0, 0.5, 0.9),
+                      base_colour=(1.0, 0.9, 0.8), texture="linear")),
+    Scene("file scene: nearest, mirrored texture, box", "box", "estevez", True,
+          geometry_offset=0.1,
+          stage=Stage(eye=(3.5, 3.0, 4.5), target=(0.0, 0.3, 0.0), yfov_deg=45.0,
+                      wi=(0.9, 0.6, 0.4), base_colour=(1.0, 1.0, 1.0), texture="nearest")),
     # Mitsuba 3: `normalmap` around a `diffuse`, `use_shadowing_function` on for estevez and
     # off for harsh. Mitsuba has no geometry or shading offset and no map strength.
     Scene("icosphere", "icosphere", "harsh", False, renderer="mitsuba"),

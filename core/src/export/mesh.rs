@@ -38,8 +38,7 @@ pub fn export_mesh(
     if let (Format::Exr, [t]) = (format, techniques) {
         let m = render_channels(asset, t, params, scene, view, progress);
         let size = (m.channels.size as usize, m.channels.size as usize);
-        let mut planes = m.channels.into_tinted_exr_planes(view.tint);
-        planes.push(("visibility", m.visibility));
+        let planes = m.into_exr_planes(view.tint);
         super::exr::write_exr_planes(out, size, planes, &meta)?;
         return Ok(t.id().to_owned());
     }

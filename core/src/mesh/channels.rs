@@ -49,6 +49,28 @@ pub struct MeshChannels {
     pub channels: Channels,
     /// The share of the pixel's samples on the mesh whose shadow ray reached the light.
     pub visibility: Vec<f32>,
+    /// Under a base colour texture, each pixel's R, G and B radiance (premultiplied, before
+    /// the tint): the mean over its samples of each one's radiance times its own albedo,
+    /// which is not the grey radiance times a mean albedo.
+    pub colour: Option<Vec<[f32; 3]>>,
+}
+
+impl MeshChannels {
+    /// The EXR's planes: R, G and B (the colour under a texture, else the grey radiance, each
+    /// times `tint`), then the sphere's channels and `visibility`.
+    pub fn into_exr_planes(self, tint: [f32; 3]) -> Vec<(&'static str, Vec<f32>)> {
+        let colour = self.colour;
+        let mut planes = self.channels.into_tinted_exr_planes(tint);
+        if let Some(colour) = colour {
+            for (c, (_, plane)) in planes.iter_mut().take(3).enumerate() {
+                for (v, rgb) in plane.iter_mut().zip(&colour) {
+                    *v = rgb[c] * tint[c];
+                }
+            }
+        }
+        planes.push(("visibility", self.visibility));
+        planes
+    }
 }
 
 /// Renders `technique` on the mesh into [`MeshChannels`]; `progress` hears one step a row.
@@ -65,24 +87,33 @@ pub fn render_channels(
     let (size, spp) = (scene.size as usize, scene.spp.max(1) as usize);
     let mut c = Channels::zeros(scene.size);
     let mut visibility = vec![0.0f32; size * size];
+    let textured = lighting.textured();
+    let mut colour = vec![[0.0f32; 3]; if textured { size * size } else { 0 }];
     let ticker = Ticker::new(scene.size.into(), progress);
+    // Without a texture, no colour rows: each row's slice is empty.
+    let colour_rows = colour.par_chunks_mut(size.max(1)).map(Some).chain(
+        (0..if textured { 0 } else { size })
+            .into_par_iter()
+            .map(|_| None),
+    );
     c.par_rows()
         .zip(visibility.par_chunks_mut(size))
+        .zip(colour_rows)
         .enumerate()
         .for_each_init(
             || (Vec::new(), Vec::new(), Vec::new(), Points::default()),
-            |(samples, visible, sums, points), (py, (mut rows, v))| {
+            |(samples, visible, sums, points), (py, ((mut rows, v), mut rgb_row))| {
                 tracer.samples(py, 0..size, samples);
                 visible.clear();
                 visible.extend(samples.iter().map(|s| lighting.visibility(s)));
                 sums.clear();
-                sums.resize_with(size, || (Sums::default(), 0.0f32));
+                sums.resize_with(size, || (Sums::default(), 0.0f32, [0.0f32; 3]));
                 let mut k = 0;
                 lighting.blocks(samples, visible, |block, lobe, gs, wis| {
                     points.of(block, wis);
                     let mut on = points.out.iter();
                     for (((s, &l), &gv), &wi) in block.iter().zip(lobe).zip(gs).zip(wis) {
-                        let (p, seen): &mut (Sums, f32) = &mut sums[k / spp];
+                        let (p, seen, rgb) = &mut sums[k / spp];
                         let ray = visible[k];
                         k += 1;
                         if !s.hit() {
@@ -99,10 +130,19 @@ pub fn render_channels(
                         };
                         p.add_at(l * gv, frame, point, gv);
                         *seen += ray;
+                        if textured {
+                            let a = lighting.albedo(s);
+                            for (c, a) in rgb.iter_mut().zip(a.to_array()) {
+                                *c += l * gv * a;
+                            }
+                        }
                     }
                 });
-                for (px, (p, seen)) in sums.iter().enumerate() {
+                for (px, (p, seen, rgb)) in sums.iter().enumerate() {
                     p.write(&mut rows, px, spp);
+                    if let Some(out) = rgb_row.as_deref_mut() {
+                        out[px] = rgb.map(|c| c / spp as f32);
+                    }
                     v[px] = if p.hits() > 0 {
                         seen / p.hits() as f32
                     } else {
@@ -115,5 +155,6 @@ pub fn render_channels(
     MeshChannels {
         channels: c,
         visibility,
+        colour: textured.then_some(colour),
     }
 }

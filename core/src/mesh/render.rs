@@ -34,6 +34,7 @@ use super::triangle_mesh::Mesh;
 use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
 use crate::renderer::{Pipeline, ReferenceNormal, Renderer, TangentFrame};
+use crate::shading::colour_texture::ColourTexture;
 use crate::shading::preview::{
     BACKGROUND, Progress, SampleGeom, Scene, Ticker, sample_offsets, sample_shading,
 };
@@ -118,6 +119,11 @@ pub struct MeshView {
     /// shaded point's ωi toward it, its falloff and its cone ([`Lamp`]).
     #[serde(skip)]
     pub lamp: Option<Lamp>,
+    /// Whether the surface's albedo is the file's base colour texture
+    /// ([`Mesh::base_colour_texture`]) at each sample, R, G and B apart (a scene render, whose
+    /// tint carries the factor); the texture's absence leaves the albedo 1.
+    #[serde(skip)]
+    pub albedo_texture: bool,
 }
 
 impl Default for MeshView {
@@ -128,6 +134,7 @@ impl Default for MeshView {
             file_camera: false,
             tint: [1.0; 3],
             lamp: None,
+            albedo_texture: false,
         }
     }
 }
@@ -415,6 +422,8 @@ pub(crate) struct Lighting<'a> {
     tint: [f32; 3],
     /// A point or spot light in place of the directional ωi.
     lamp: Option<Lamp>,
+    /// The base colour texture and the mesh's texture coordinates, where the view reads it.
+    albedo: Option<(&'a ColourTexture, &'a [Vec2])>,
     /// The triangles along ωi by cell of the light's plane ([`LightBins`]), built at the first
     /// shadow ray (a re-shade casts none); `None` inside where the hierarchy is quicker.
     bins: std::sync::OnceLock<Option<LightBins>>,
@@ -440,8 +449,29 @@ impl<'a> Lighting<'a> {
             pipeline: params.renderer.pipeline(),
             tint: view.tint,
             lamp: view.lamp,
+            albedo: asset
+                .mesh
+                .base_colour_texture
+                .as_deref()
+                .filter(|_| view.albedo_texture && !asset.mesh.uvs.is_empty())
+                .map(|t| (t, asset.mesh.uvs.as_slice())),
             bins: std::sync::OnceLock::new(),
         }
+    }
+
+    /// Whether the albedo varies over the surface (a base colour texture).
+    pub(crate) fn textured(&self) -> bool {
+        self.albedo.is_some()
+    }
+
+    /// The albedo of sample `s`, R, G and B: the base colour texture at its texture
+    /// coordinates ([`ColourTexture::sample`]), or 1 without one.
+    pub(crate) fn albedo(&self, s: &MeshSample) -> Vec3 {
+        let Some((texture, uvs)) = self.albedo else {
+            return Vec3::ONE;
+        };
+        let tri = self.asset.mesh.triangles[s.triangle as usize].map(|i| i as usize);
+        texture.sample(blend(uvs, &tri, s.weights))
     }
 
     /// The light from point `p`: the directional light's ωi, infinitely far, falloff 1; or a
@@ -606,8 +636,9 @@ impl<'a> Lighting<'a> {
     }
 
     /// Appends the sRGB bytes of the whole pixels in `samples` to `out`: each channel the
-    /// surface's radiance times the view's tint, the background untinted. With a white tint
-    /// each channel is [`Self::shade`]'s value to the bit (the same sums in the same order).
+    /// surface's radiance times the view's tint and the sample's albedo ([`Self::albedo`]),
+    /// the background untinted. With a white tint and no texture each channel is
+    /// [`Self::shade`]'s value to the bit (the same sums in the same order).
     pub(crate) fn shade_srgb(
         &self,
         samples: &[MeshSample],
@@ -616,11 +647,21 @@ impl<'a> Lighting<'a> {
     ) {
         let spp = self.scene.spp.max(1) as usize;
         let tint = self.tint;
+        let textured = self.textured();
         let (mut sum, mut n) = ([0.0f32; 3], 0usize);
-        self.blocks(samples, visibility, |_, lobe, g, _| {
-            for (&l, &g) in lobe.iter().zip(g) {
-                for (c, t) in sum.iter_mut().zip(tint) {
-                    *c += if l.is_nan() { BACKGROUND } else { l * g * t };
+        self.blocks(samples, visibility, |block, lobe, g, _| {
+            for ((s, &l), &g) in block.iter().zip(lobe).zip(g) {
+                let albedo = if textured && !l.is_nan() {
+                    self.albedo(s).to_array()
+                } else {
+                    [1.0; 3]
+                };
+                for ((c, t), a) in sum.iter_mut().zip(tint).zip(albedo) {
+                    *c += if l.is_nan() {
+                        BACKGROUND
+                    } else {
+                        l * g * t * a
+                    };
                 }
                 n += 1;
                 if n == spp {

@@ -27,6 +27,8 @@ pub struct Staged {
     pub camera: Option<String>,
     /// The file's light in words, if it is the one drawn.
     pub light: Option<String>,
+    /// The base colour texture in words, if it colours the render.
+    pub texture: Option<String>,
     /// What the file stages that the render leaves out, one sentence each.
     pub notes: Vec<String>,
 }
@@ -38,13 +40,17 @@ impl Staged {
     pub fn summary(&self) -> String {
         let camera = self.camera.as_deref().unwrap_or("the orbit camera");
         let light = self.light.as_deref().unwrap_or("the tool's light");
-        format!("{camera}; {light}")
+        match &self.texture {
+            Some(texture) => format!("{camera}; {light}; {texture}"),
+            None => format!("{camera}; {light}"),
+        }
     }
 }
 
 /// Sets `scene` and `view` up to draw `asset` (read from `path`) as its file stages it: its
-/// first camera and first light unless `keep` says otherwise, its base colour as the tint
-/// (the material's albedo 1, so that the tint carries it), and checks that the camera is not
+/// first camera and first light unless `keep` says otherwise, its base colour factor as the
+/// tint (the material's albedo 1, so that the tint carries it) and its base colour texture as
+/// each sample's albedo, and checks that the camera is not
 /// inside the mesh and that the light is one the render can draw.
 pub fn stage_scene(
     asset: &MeshAsset,
@@ -101,6 +107,19 @@ pub fn stage_scene(
     }
     scene.material.albedo = 1.0;
     view.tint = stage.tint(light).to_array();
+    view.albedo_texture = asset.mesh.base_colour_texture.is_some();
+    if let Some(t) = &asset.mesh.base_colour_texture {
+        staged.texture = Some(format!(
+            "base colour texture '{}' ({}×{}, {})",
+            t.name,
+            t.width,
+            t.height,
+            match t.filter {
+                crate::shading::colour_texture::Filter::Linear => "linear",
+                crate::shading::colour_texture::Filter::Closest => "closest",
+            }
+        ));
+    }
     Ok(staged)
 }
 

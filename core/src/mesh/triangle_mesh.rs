@@ -54,6 +54,9 @@ pub struct Mesh {
     pub triangles: Vec<[u32; 3]>,
     /// The mesh's own normal map, if its file names one and it could be read.
     pub normal_texture: Option<MeshTexture>,
+    /// The base colour texture of its file's first material, if it has one that could be
+    /// read: a scene render's albedo, times the stage's base colour factor.
+    pub base_colour_texture: Option<Arc<crate::shading::colour_texture::ColourTexture>>,
     /// What loading found and did, one sentence each, e.g. "no normals: smooth
     /// (area-weighted) normals made".
     pub notes: Vec<String>,

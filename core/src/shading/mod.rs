@@ -5,6 +5,7 @@ pub mod bump_field;
 pub mod changes;
 pub mod channels;
 pub mod close_up;
+pub mod colour_texture;
 pub mod density;
 pub mod light;
 pub mod low_poly;

@@ -174,35 +174,7 @@ impl NormalMap {
 
     /// Decodes a map file's bytes; `path` names it in messages and gives the map its name.
     pub fn from_bytes(bytes: &[u8], kind: MapKind, path: &Path) -> Result<Self> {
-        let bad = |message: String| Error::MapFile {
-            path: path.to_path_buf(),
-            message: message.replace(['\n', '\r'], " "),
-        };
-        let reader = || {
-            ImageReader::new(Cursor::new(bytes))
-                .with_guessed_format()
-                .map_err(|e| bad(e.to_string()))
-        };
-        let r = reader()?;
-        if r.format().is_none() {
-            return Err(bad(
-                "not an image this tool reads (PNG, JPEG, TIFF or OpenEXR)".into(),
-            ));
-        }
-        let (w, h) = r.into_dimensions().map_err(|e| bad(e.to_string()))?;
-        check_size(w, h).map_err(|e| bad(e.to_string()))?;
-        let mut r = reader()?;
-        let mut limits = image::Limits::default();
-        limits.max_image_width = Some(MAX_MAP_SIDE);
-        limits.max_image_height = Some(MAX_MAP_SIDE);
-        // The decoded image at 16 bytes a pixel at most (RGBA float), and a little more.
-        limits.max_alloc = Some(u64::from(w) * u64::from(h) * 16 + (64 << 20));
-        r.limits(limits);
-        let image = r.decode().map_err(|e| bad(e.to_string()))?;
-        let name = path.file_name().map_or_else(
-            || path.display().to_string(),
-            |n| n.to_string_lossy().into(),
-        );
+        let (image, name) = decode_bounded(bytes, path)?;
         Ok(Self::from_image(image, kind, name))
     }
 
@@ -281,6 +253,42 @@ impl NormalMap {
     pub fn bytes(&self) -> usize {
         self.texels.bytes()
     }
+}
+
+/// Decodes an image file's bytes as a map or texture is read, bounded as the module says
+/// (the size from the header first, then the decoder's allocations), with the file's name for
+/// captions; `path` names it in messages.
+pub(crate) fn decode_bounded(bytes: &[u8], path: &Path) -> Result<(DynamicImage, String)> {
+    let bad = |message: String| Error::MapFile {
+        path: path.to_path_buf(),
+        message: message.replace(['\n', '\r'], " "),
+    };
+    let reader = || {
+        ImageReader::new(Cursor::new(bytes))
+            .with_guessed_format()
+            .map_err(|e| bad(e.to_string()))
+    };
+    let r = reader()?;
+    if r.format().is_none() {
+        return Err(bad(
+            "not an image this tool reads (PNG, JPEG, TIFF or OpenEXR)".into(),
+        ));
+    }
+    let (w, h) = r.into_dimensions().map_err(|e| bad(e.to_string()))?;
+    check_size(w, h).map_err(|e| bad(e.to_string()))?;
+    let mut r = reader()?;
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_MAP_SIDE);
+    limits.max_image_height = Some(MAX_MAP_SIDE);
+    // The decoded image at 16 bytes a pixel at most (RGBA float), and a little more.
+    limits.max_alloc = Some(u64::from(w) * u64::from(h) * 16 + (64 << 20));
+    r.limits(limits);
+    let image = r.decode().map_err(|e| bad(e.to_string()))?;
+    let name = path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into(),
+    );
+    Ok((image, name))
 }
 
 /// Why an image's size cannot be a map.

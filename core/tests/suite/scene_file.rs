@@ -22,6 +22,18 @@ use terminator_core::{Light, Params, Scene, Technique, TechniqueRef};
 /// document: extra nodes (from index 1; node 0 is the mesh), "cameras", "extensions", … and
 /// `material` as the primitive's material JSON.
 fn glb(mesh: &Mesh, extra_nodes: &[String], rest: &str, material: &str) -> Vec<u8> {
+    glb_with_image(mesh, extra_nodes, rest, material, None)
+}
+
+/// [`glb`] with the mesh's texture coordinates (`TEXCOORD_0`, where it has them) and `image`'s
+/// bytes in the last buffer view (number 3, or 4 after the coordinates), for `rest` to name.
+fn glb_with_image(
+    mesh: &Mesh,
+    extra_nodes: &[String],
+    rest: &str,
+    material: &str,
+    image: Option<&[u8]>,
+) -> Vec<u8> {
     let mut bin: Vec<u8> = Vec::new();
     let mut view = |bytes: Vec<u8>| {
         let offset = bin.len();
@@ -38,7 +50,7 @@ fn glb(mesh: &Mesh, extra_nodes: &[String], rest: &str, material: &str) -> Vec<u
             .collect()
     }
     let (lo, hi) = mesh.bounds();
-    let views = [
+    let mut views = vec![
         view(floats(&mesh.positions)),
         view(floats(&mesh.normals)),
         view(
@@ -50,17 +62,39 @@ fn glb(mesh: &Mesh, extra_nodes: &[String], rest: &str, material: &str) -> Vec<u
         ),
     ];
     let n = mesh.positions.len();
+    let (mut uv_attribute, mut uv_accessor) = (String::new(), String::new());
+    if !mesh.uvs.is_empty() {
+        let bytes = mesh
+            .uvs
+            .iter()
+            .flat_map(|t| t.to_array())
+            .flat_map(f32::to_le_bytes);
+        views.push(view(bytes.collect()));
+        uv_attribute = r#","TEXCOORD_0":3"#.into();
+        uv_accessor =
+            format!(r#",{{"bufferView":3,"componentType":5126,"count":{n},"type":"VEC2"}}"#);
+    }
+    if let Some(image) = image {
+        // Each view 4-byte aligned, as GLB wants.
+        let mut bytes = image.to_vec();
+        bytes.resize(image.len().div_ceil(4) * 4, 0);
+        let v = view(bytes);
+        views.push(v.replace(
+            &format!(r#""byteLength":{}"#, image.len().div_ceil(4) * 4),
+            &format!(r#""byteLength":{}"#, image.len()),
+        ));
+    }
     let nodes: Vec<String> = std::iter::once(r#"{"mesh":0}"#.to_owned())
         .chain(extra_nodes.iter().cloned())
         .collect();
     let scene_nodes: Vec<String> = (0..nodes.len()).map(|i| i.to_string()).collect();
     let json = format!(
         r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[{}]}}],"nodes":[{}],
-        "meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"NORMAL":1}},"indices":2,"material":0}}]}}],
+        "meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"NORMAL":1{uv_attribute}}},"indices":2,"material":0}}]}}],
         "materials":[{material}],
         "accessors":[{{"bufferView":0,"componentType":5126,"count":{n},"type":"VEC3","min":[{},{},{}],"max":[{},{},{}]}},
           {{"bufferView":1,"componentType":5126,"count":{n},"type":"VEC3"}},
-          {{"bufferView":2,"componentType":5125,"count":{},"type":"SCALAR"}}],
+          {{"bufferView":2,"componentType":5125,"count":{},"type":"SCALAR"}}{uv_accessor}],
         "bufferViews":[{}],"buffers":[{{"byteLength":{}}}]{rest}}}"#,
         scene_nodes.join(","),
         nodes.join(","),
@@ -595,4 +629,168 @@ fn a_point_light_far_away_renders_the_sun_it_tends_to() {
         .filter(|(a, b)| a != b)
         .count();
     assert!(shadowed <= 2, "{shadowed} pixels' shadow rays differ");
+}
+
+/// `mesh` with planar texture coordinates: s from x (left to right), t from y (top down).
+fn planar_uvs(mut mesh: Mesh) -> Mesh {
+    let (lo, hi) = mesh.bounds();
+    mesh.uvs = mesh
+        .positions
+        .iter()
+        .map(|p| glam::Vec2::new((p.x - lo.x) / (hi.x - lo.x), (hi.y - p.y) / (hi.y - lo.y)))
+        .collect();
+    mesh
+}
+
+/// A PNG of `pixels` (RGBA bytes), `width` across.
+fn png(width: u32, pixels: &[[u8; 4]]) -> Vec<u8> {
+    let height = pixels.len() as u32 / width;
+    let image = image::RgbaImage::from_raw(width, height, pixels.concat()).expect("pixels");
+    let mut out = std::io::Cursor::new(Vec::new());
+    image
+        .write_to(&mut out, image::ImageFormat::Png)
+        .expect("encodes");
+    out.into_inner()
+}
+
+/// A base colour texture's material and JSON, with `sampler`'s JSON, the image in buffer view
+/// `image_view` (see [`glb_with_image`]), and a sun for node 1.
+fn textured_rest(sampler: &str, tex_coord: u32, image_view: usize) -> (String, String) {
+    let material = format!(
+        r#"{{"pbrMetallicRoughness":{{"baseColorFactor":[1,0.5,1,1],"baseColorTexture":{{"index":0,"texCoord":{tex_coord}}}}}}}"#
+    );
+    let rest = format!(
+        r#","samplers":[{sampler}],"images":[{{"bufferView":{image_view},"mimeType":"image/png"}}],"textures":[{{"sampler":0,"source":0}}]{}"#,
+        lights(&[r#"{"type":"directional","intensity":2145.7}"#])
+    );
+    (material, rest)
+}
+
+#[test]
+fn a_base_colour_texture_colours_each_sample_as_its_texel_says() {
+    let mesh = planar_uvs(icosphere(3));
+    // The left half of the texture one colour, the right half another, nearest texel.
+    let (left, right) = ([200u8, 100, 50, 255], [20u8, 150, 250, 255]);
+    let (material, rest) = textured_rest(r#"{"magFilter":9728,"minFilter":9728}"#, 0, 4);
+    let sun = light_node(Vec3::new(0.3, 0.4, 1.0), 0);
+    let image = png(2, &[left, right]);
+    let bytes = glb_with_image(&mesh, &[sun], &rest, &material, Some(&image));
+    let asset = load(&bytes, "textured.glb").expect("loads");
+    let texture = asset.mesh.base_colour_texture.as_deref().expect("read");
+    assert_eq!((texture.width, texture.height), (2, 1));
+    let mut scene = Scene {
+        size: 64,
+        spp: 4,
+        ..Scene::default()
+    };
+    let mut view = MeshView::default();
+    let keep = Keep {
+        camera: true,
+        light: false,
+    };
+    let staged =
+        stage_scene(&asset, Path::new("t.glb"), &mut scene, &mut view, keep).expect("stages");
+    assert!(
+        staged
+            .summary()
+            .contains("base colour texture 'textured.glb image 0' (2×1, closest)"),
+        "{}",
+        staged.summary()
+    );
+    assert!(view.albedo_texture);
+    let t = TechniqueRef::from(Technique::Chiang);
+    let params = Params::default();
+    let m = render_channels(&asset, &t, &params, &scene, &view, &no_progress);
+    let grey = m.channels.radiance.clone();
+    let planes = m.into_exr_planes(view.tint);
+    let linear = |c: [u8; 4]| {
+        c.map(|v| f32::from(v) / 255.0)
+            .map(terminator_core::shading::colour_texture::srgb_to_linear)
+    };
+    let (l, r) = (linear(left), linear(right));
+    let (mut on_left, mut on_right) = (0, 0);
+    for (i, &g) in grey.iter().enumerate() {
+        if g <= 1e-3 {
+            continue;
+        }
+        // Each channel over the grey radiance and the tint: the albedo, a mix of the two
+        // texels' (the pixel's samples may straddle the middle).
+        let albedo: Vec<f32> = (0..3)
+            .map(|c| planes[c].1[i] / (g * view.tint[c]))
+            .collect();
+        for c in 0..3 {
+            let (lo, hi) = (l[c].min(r[c]), l[c].max(r[c]));
+            assert!(
+                albedo[c] >= lo * (1.0 - 1e-4) && albedo[c] <= hi * (1.0 + 1e-4),
+                "pixel {i} channel {c}: {albedo:?}"
+            );
+        }
+        let near = |t: [f32; 4]| (0..3).all(|c| (albedo[c] - t[c]).abs() < 1e-4 * t[c].max(1e-2));
+        on_left += usize::from(near(l));
+        on_right += usize::from(near(r));
+    }
+    assert!(on_left > 200 && on_right > 200, "{on_left} {on_right}");
+    // The PNG's bytes are the EXR's colours, encoded.
+    let g = MeshGeometry::build(&asset, &view, &scene, params.renderer);
+    let shadows = g.shadows(&asset, &scene, &view);
+    let image = g.render(&asset, &t, &params, &scene, &shadows);
+    let alpha = &planes[3].1;
+    for (i, px) in image.pixels().enumerate() {
+        // Where the pixel is all surface: the EXR is premultiplied, the PNG on the background.
+        if grey[i] <= 1e-3 || alpha[i] < 1.0 {
+            continue;
+        }
+        for (plane, &got) in planes.iter().zip(&px.0) {
+            let want = srgb::encode_u8(plane.1[i]);
+            assert!(
+                got.abs_diff(want) <= 1,
+                "pixel {i}: {:?} against {want}",
+                px.0
+            );
+        }
+    }
+    // Without the stage, the texture colours nothing.
+    let plain = render_channels(
+        &asset,
+        &t,
+        &params,
+        &scene,
+        &MeshView::default(),
+        &no_progress,
+    );
+    let planes = plain.into_exr_planes([1.0; 3]);
+    assert_eq!(planes[0].1, planes[2].1);
+}
+
+#[test]
+fn what_keeps_a_base_colour_texture_out_of_the_render_is_noted() {
+    let sun = light_node(Vec3::Z, 0);
+    let opaque = png(1, &[[90, 90, 90, 255]]);
+    let notes = |mesh: &Mesh, tex_coord: u32, image: &[u8]| {
+        let view = if mesh.uvs.is_empty() { 3 } else { 4 };
+        let (material, rest) = textured_rest("{}", tex_coord, view);
+        let bytes = glb_with_image(
+            mesh,
+            std::slice::from_ref(&sun),
+            &rest,
+            &material,
+            Some(image),
+        );
+        let asset = load(&bytes, "n.glb").expect("loads: a texture is never an error");
+        (
+            asset.mesh.base_colour_texture.is_some(),
+            asset.mesh.stage.notes.join(" | "),
+        )
+    };
+    let textured = planar_uvs(icosphere(1));
+    let (drawn, said) = notes(&textured, 0, &opaque);
+    assert!(drawn && said.is_empty(), "{said}");
+    let (drawn, said) = notes(&textured, 1, &opaque);
+    assert!(!drawn && said.contains("reads TEXCOORD_1"), "{said}");
+    let (drawn, said) = notes(&textured, 0, &png(1, &[[90, 90, 90, 128]]));
+    assert!(drawn && said.contains("alpha below 1"), "{said}");
+    let (drawn, said) = notes(&textured, 0, b"not a png at all");
+    assert!(!drawn && said.contains("could not be read"), "{said}");
+    let (drawn, said) = notes(&icosphere(1), 0, &opaque);
+    assert!(!drawn && said.contains("no texture coordinates"), "{said}");
 }

@@ -17,28 +17,27 @@
 //!   `POSITION`, `NORMAL`, `TEXCOORD_k` (k the normal texture's `texCoord`, else 0; glTF's t
 //!   already runs down the image, as the mesh's does), `TANGENT` and indices of 8, 16 or 32
 //!   bits, or none;
-//! - the first primitive's material `normalTexture` (§3.9.3) with its `scale`, its image from a
-//!   buffer view or a URI (§3.8.3), read as an OpenGL-convention normal map. A texture that
-//!   cannot be read is a note, not an error: the mesh renders without it.
+//! - the first primitive's material `normalTexture` (§3.9.3) with its `scale`, and its
+//!   `baseColorTexture` (§3.9.2) with its sampler, for a scene render ([`textures`]). A
+//!   texture that cannot be read is a note, not an error: the mesh renders without it.
 //!
 //! Primitives without normals get smooth area-weighted ones; with texture coordinates but no
 //! tangents, MikkTSpace tangents (see [`tangents`]); each is noted.
 
 use super::fault::Fault;
 use super::obj::file_name;
-use super::triangle_mesh::{MAX_MESH_FILE, MAX_TRIANGLES, Mesh, MeshTexture};
+use super::triangle_mesh::{MAX_MESH_FILE, MAX_TRIANGLES, Mesh};
 use super::{smooth_normals, tangents};
 use crate::read::read_bounded;
-use crate::shading::{MapKind, NormalMap, YConvention};
 use crate::{Error, Result};
 use glam::{Mat3, Mat4, Quat, Vec2, Vec3, Vec4};
 use gltf::accessor::{DataType, Dimensions};
 use gltf::mesh::{Mode, Semantic};
 use std::borrow::Cow;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 mod stage;
+mod textures;
 
 /// The most vertices a mesh may gather: three a triangle.
 const MAX_VERTICES: usize = 3 * MAX_TRIANGLES;
@@ -108,7 +107,7 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
             format!("the mesh '{}' of {triangles} triangles", file_name(path))
         })?;
     }
-    let choice = choose_texture(&doc, &instances, &mut notes);
+    let choice = textures::choose_texture(&doc, &instances, &mut notes);
     let uv_set = choice.as_ref().map_or(0, |c| c.tex_coord);
     let parts =
         read_parts(&instances, &buffers, uv_set, &mut notes).map_err(|f| bad(f.to_string()))?;
@@ -117,7 +116,7 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
     derive(&mut built);
     let mut mesh = built.mesh;
     if let Some(choice) = choice {
-        match load_texture(&doc, &choice, &buffers, path, base_dir) {
+        match textures::load_texture(&doc, &choice, &buffers, path, base_dir) {
             Ok(texture) => mesh.normal_texture = Some(texture),
             Err(why) => notes.push(format!(
                 "normal texture '{}' could not be read: {why}; rendered without",
@@ -129,6 +128,21 @@ pub fn from_bytes(bytes: &[u8], path: &Path, base_dir: Option<&Path>) -> Result<
     all.append(&mut mesh.notes);
     mesh.notes = all;
     mesh.name = file_name(path);
+    let mut stage = stage;
+    let files = (path, base_dir);
+    mesh.base_colour_texture =
+        textures::base_colour_texture(&doc, &instances, uv_set, &buffers, files, &mut stage.notes)
+            .filter(|_| {
+                let has_uvs = !mesh.uvs.is_empty();
+                if !has_uvs {
+                    stage.notes.push(
+                        "the base colour texture is not drawn: the mesh has no texture \
+                         coordinates"
+                            .into(),
+                    );
+                }
+                has_uvs
+            });
     mesh.stage = stage;
     Ok(mesh)
 }
@@ -593,118 +607,8 @@ fn local_matrix(node: &gltf::Node) -> Mat4 {
     }
 }
 
-/// The normal texture chosen for the mesh.
-struct TextureChoice {
-    /// The texture's index.
-    texture: usize,
-    /// Its image's index.
-    image: usize,
-    /// `normalTexture.scale`.
-    scale: f32,
-    /// `normalTexture.texCoord`.
-    tex_coord: u32,
-    /// How messages name it: the image's URI, or "image N".
-    label: String,
-}
-
-/// The first triangle primitive's normal texture (§3.9.3), noting primitives that name
-/// another.
-fn choose_texture(
-    doc: &gltf::Document,
-    instances: &[Instance],
-    notes: &mut Notes,
-) -> Option<TextureChoice> {
-    let mut choice: Option<TextureChoice> = None;
-    for inst in instances {
-        for prim in inst.mesh.primitives() {
-            if prim.mode() != Mode::Triangles {
-                continue;
-            }
-            let Some(nt) = prim.material().normal_texture() else {
-                continue;
-            };
-            let texture = nt.texture();
-            match &choice {
-                None => {
-                    let image = texture.source();
-                    // The JSON, not `image.source()`, which panics on an image with neither.
-                    let uri = doc
-                        .as_json()
-                        .images
-                        .get(image.index())
-                        .and_then(|i| i.uri.as_deref());
-                    let label = match uri {
-                        Some(uri) if !is_data_uri(uri) => uri.into(),
-                        _ => format!("image {}", image.index()),
-                    };
-                    choice = Some(TextureChoice {
-                        texture: texture.index(),
-                        image: image.index(),
-                        scale: nt.scale(),
-                        tex_coord: nt.tex_coord(),
-                        label,
-                    });
-                }
-                Some(c) if c.texture != texture.index() => notes.push(format!(
-                    "mesh {} primitive {} names another normal texture (texture {}): only the \
-                     first one named (texture {}) is used",
-                    inst.mesh.index(),
-                    prim.index(),
-                    texture.index(),
-                    c.texture
-                )),
-                Some(_) => {}
-            }
-        }
-    }
-    choice
-}
-
-/// Loads the chosen normal texture's image (§3.8.3) from a buffer view, a `data:` URI or a
-/// file; the error is the note's reason.
-fn load_texture(
-    doc: &gltf::Document,
-    choice: &TextureChoice,
-    buffers: &[Cow<[u8]>],
-    path: &Path,
-    base_dir: Option<&Path>,
-) -> Msg<MeshTexture> {
-    let kind = MapKind::Normal(YConvention::Gl);
-    let image = doc
-        .as_json()
-        .images
-        .get(choice.image)
-        .ok_or("the image is missing")?;
-    // Embedded images are named after the file, for captions.
-    let embedded = path.with_file_name(format!("{} image {}", file_name(path), choice.image));
-    let texture = if let Some(view) = image.buffer_view {
-        let view = doc
-            .views()
-            .nth(view.value())
-            .ok_or("its buffer view is missing")?;
-        let bytes = view_bytes(&view, buffers)?;
-        NormalMap::from_bytes(bytes, kind, &embedded)
-    } else {
-        let uri = image
-            .uri
-            .as_deref()
-            .ok_or("the image has neither a uri nor a bufferView")?;
-        if is_data_uri(uri) {
-            NormalMap::from_bytes(&decode_data_uri(uri)?, kind, &embedded)
-        } else {
-            let dir = base_dir.ok_or("there is no folder to read it from")?;
-            NormalMap::load(&dir.join(relative_file(uri)?), kind)
-        }
-    }
-    .map_err(|e| Fault::Malformed(e.to_string()))?;
-    Ok(MeshTexture {
-        texture: Arc::new(texture),
-        scale: choice.scale,
-    })
-}
-
 /// A buffer view's bytes, bounds-checked against its buffer (§3.6.1).
-fn view_bytes<'b>(view: &gltf::buffer::View, buffers: &'b [Cow<[u8]>]) -> Msg<&'b [u8]> {
+pub(super) fn view_bytes<'b>(view: &gltf::buffer::View, buffers: &'b [Cow<[u8]>]) -> Msg<&'b [u8]> {
     let b = view.buffer().index();
     let buffer = buffers.get(b).ok_or_else(|| {
         Fault::Inconsistent(format!(

@@ -146,8 +146,9 @@ fn read_light(
     })
 }
 
-/// The base colour factor of the first triangle primitive's material, with a note for a base
-/// colour texture (not drawn) and for primitives whose material has another factor.
+/// The base colour factor of the first triangle primitive's material (its texture is read
+/// with the mesh: [`super::textures`]), with a note for primitives whose material has another
+/// factor.
 fn read_base_colour(instances: &[Instance], stage: &mut Stage) {
     let mut first: Option<(usize, Vec3)> = None;
     let mut others = 0usize;
@@ -161,17 +162,7 @@ fn read_base_colour(instances: &[Instance], stage: &mut Stage) {
             let colour = Vec3::from_slice(&pbr.base_color_factor()[..3]);
             let index = material.index().unwrap_or(usize::MAX);
             match first {
-                None => {
-                    first = Some((index, colour));
-                    if pbr.base_color_texture().is_some() {
-                        stage.notes.push(format!(
-                            "the base colour texture of {} is not drawn: its factor {} alone \
-                             colours a scene render",
-                            material_name(&material),
-                            colour_words(colour)
-                        ));
-                    }
-                }
+                None => first = Some((index, colour)),
                 Some((i, c)) if i != index && c != colour => others += 1,
                 Some(_) => {}
             }
@@ -192,13 +183,5 @@ fn read_base_colour(instances: &[Instance], stage: &mut Stage) {
             "{others} primitive(s) have another base colour: only the first one's colours a \
              scene render"
         ));
-    }
-}
-
-fn material_name(m: &gltf::Material) -> String {
-    match (m.name(), m.index()) {
-        (Some(name), _) => format!("material '{name}'"),
-        (None, Some(i)) => format!("material {i}"),
-        (None, None) => "the default material".to_owned(),
     }
 }

@@ -126,13 +126,15 @@ def bumps_normal_map(size, cells, lean_deg, seed):
             n = _normalize((gx, gy, 1.0))
             row += bytes(max(0, min(255, round((c * 0.5 + 0.5) * 255))) for c in n)
         rows.append(bytes(row))
-    return _png_rgb8(size, size, rows)
+    return _png_rgb(size, size, rows)
 
 
-def colour_texture(size, cells):
-    """An 8-bit RGB base colour texture (sRGB): a hue that turns along s, a brightness that
-    falls along t, and a checker of `cells` across whose dark squares are half as bright, so
-    that filtering between texels and across the checker's edges both show: PNG bytes."""
+def colour_texture(size, cells, bits=8):
+    """An RGB base colour texture (sRGB, 8 or 16 bits a channel): a hue that turns along s, a
+    brightness that falls along t, and a checker of `cells` across whose dark squares are half
+    as bright, so that filtering between texels and across the checker's edges both show: PNG
+    bytes."""
+    top = (1 << bits) - 1
     rows = []
     for py in range(size):
         row = bytearray()
@@ -141,9 +143,10 @@ def colour_texture(size, cells):
             checker = 0.55 if (int(s * cells) + int(t * cells)) % 2 else 1.0
             shade = (1.0 - 0.6 * t) * checker
             rgb = (0.5 + 0.5 * math.cos(2 * math.pi * (s + k / 3.0)) for k in range(3))
-            row += bytes(max(0, min(255, round(255 * (0.15 + 0.85 * c) * shade))) for c in rgb)
+            codes = (max(0, min(top, round(top * (0.15 + 0.85 * c) * shade))) for c in rgb)
+            row += b"".join(struct.pack(">H", v) if bits == 16 else bytes([v]) for v in codes)
         rows.append(bytes(row))
-    return _png_rgb8(size, size, rows)
+    return _png_rgb(size, size, rows, bits)
 
 
 class _Rng:
@@ -157,13 +160,13 @@ class _Rng:
         return self.state / 2**32
 
 
-def _png_rgb8(width, height, rows):
+def _png_rgb(width, height, rows, bits=8):
     def chunk(kind, data):
         body = kind + data
         return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body))
 
     raw = b"".join(b"\0" + r for r in rows)
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    header = struct.pack(">IIBBBBB", width, height, bits, 2, 0, 0, 0)
     return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
             + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
 
@@ -198,7 +201,8 @@ class Stage:
     """A spot's (outer, inner) cone angles, degrees."""
     texture: str = None
     """A base colour texture ([`colour_texture`]) read with this sampler: "linear" (repeat)
-    or "nearest" (mirrored repeat), multiplied by `base_colour`; none without."""
+    or "nearest" (mirrored repeat), 8 bits a channel, or "linear-16" at 16 bits, multiplied
+    by `base_colour`; none without."""
 
     def tint(self):
         """What the tool multiplies each channel's grey radiance by: base colour · colour ·
@@ -260,7 +264,8 @@ def _add_stage(doc, stage):
 
 def _add_colour_texture(doc, sampler):
     """The base colour texture (in the buffer view `write_glb` left last), with its sampler."""
-    filters, wrap = {"linear": ((9729, 9729), 10497), "nearest": ((9728, 9728), 33648)}[sampler]
+    filters, wrap = {"linear": ((9729, 9729), 10497), "linear-16": ((9729, 9729), 10497),
+                     "nearest": ((9728, 9728), 33648)}[sampler]
     for key in ("textures", "samplers", "images"):
         doc.setdefault(key, [])
     doc["samplers"].append({"magFilter": filters[0], "minFilter": filters[1], "wrapS": wrap,
@@ -288,7 +293,7 @@ def write_glb(path, mesh, normal_png=None, normal_scale=1.0, albedo=0.8, stage=N
     if normal_png is not None:
         blobs.append(normal_png)
     if stage is not None and stage.texture is not None:
-        blobs.append(colour_texture(64, 8))
+        blobs.append(colour_texture(64, 8, 16 if stage.texture.endswith("-16") else 8))
     bin_chunk, views = b"", []
     for blob in blobs:
         views.append({"buffer": 0, "byteOffset": len(bin_chunk), "byteLength": len(blob)})
@@ -455,6 +460,9 @@ SCENES = [
     Scene("file scene: base colour texture, normal map", "bumpy-sphere", "estevez", True,
           stage=Stage(eye=(0.5, 2.0, 4.0), yfov_deg=32.0, wi=(1.0, 0.5, 0.9),
                       base_colour=(1.0, 0.9, 0.8), texture="linear")),
+    Scene("file scene: 16-bit base colour texture", "bumpy-sphere", "estevez", True,
+          stage=Stage(eye=(0.5, 2.0, 4.0), yfov_deg=32.0, wi=(1.0, 0.5, 0.9),
+                      base_colour=(1.0, 0.9, 0.8), texture="linear-16")),
     Scene("file scene: nearest, mirrored texture, box", "box", "estevez", True,
           geometry_offset=0.1,
           stage=Stage(eye=(3.5, 3.0, 4.5), target=(0.0, 0.3, 0.0), yfov_deg=45.0,

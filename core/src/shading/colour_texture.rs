@@ -18,9 +18,12 @@
 //!   `color_srgb_to_linear` (`util/color.h`): c < 0.04045 → max(c, 0) / 12.92, else
 //!   ((c + 0.055) / 1.055)^2.4, in single precision.
 //!
-//! A 16-bit texture is read as c · (1/65535) and filtered and decoded the same way. Alpha is
-//! not read (the tool draws opaque surfaces); the loader notes a texture whose alpha is below
-//! 1 anywhere.
+//! A 16-bit texture is another path in Blender: its image loader reads anything deeper than 8
+//! bits into a float buffer and converts it to scene linear at load, so Cycles filters linear
+//! values. The tool does the same: each texel c · (1/65535) decoded first (through a table of
+//! all 65 536 codes), then filtered. The parity suite renders both depths against Cycles.
+//! Alpha is not read (the tool draws opaque surfaces); the loader notes a texture whose alpha
+//! is below 1 anywhere.
 
 use super::normal_map::decode_bounded;
 use crate::Result;
@@ -107,8 +110,22 @@ impl Filter {
 /// The texels as decoded, three channels each, rows from the top.
 #[derive(Clone)]
 enum Texels {
+    /// sRGB-encoded, filtered encoded.
     U8(Vec<[u8; 3]>),
+    /// sRGB-encoded, each decoded before filtering ([`linear_u16`]).
     U16(Vec<[u16; 3]>),
+}
+
+/// The linear value of every 16-bit code: [`srgb_to_linear`] of c · (1/65535).
+fn linear_u16(c: u16) -> f32 {
+    static TABLE: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        let f = 1.0 / 65535.0;
+        (0..=u16::MAX)
+            .map(|c| srgb_to_linear(f32::from(c) * f))
+            .collect()
+    });
+    table[usize::from(c)]
 }
 
 /// A loaded base colour texture (see the module).
@@ -189,7 +206,8 @@ impl ColourTexture {
         }
     }
 
-    /// The encoded texel at column `x`, row `y` counted from the bottom, in [0, 1].
+    /// The texel at column `x`, row `y` counted from the bottom, as it is filtered: an 8-bit
+    /// one encoded, in [0, 1]; a 16-bit one linear.
     #[inline]
     fn read(&self, x: usize, y_up: usize) -> Vec3 {
         let i = (self.height as usize - 1 - y_up) * self.width as usize + x;
@@ -198,15 +216,13 @@ impl ColourTexture {
                 let f = 1.0 / 255.0;
                 Vec3::from_array(t[i].map(|c| f32::from(c) * f))
             }
-            Texels::U16(t) => {
-                let f = 1.0 / 65535.0;
-                Vec3::from_array(t[i].map(|c| f32::from(c) * f))
-            }
+            Texels::U16(t) => Vec3::from_array(t[i].map(linear_u16)),
         }
     }
 
-    /// The linear colour at texture point `st` (glTF's: s right, t down the image), filtered
-    /// encoded and then decoded from sRGB, as the module says.
+    /// The linear colour at texture point `st` (glTF's: s right, t down the image): an 8-bit
+    /// texture filtered encoded and then decoded from sRGB, a 16-bit one decoded and then
+    /// filtered, as the module says.
     pub fn sample(&self, st: Vec2) -> Vec3 {
         let (w, h) = (self.width as i32, self.height as i32);
         let (u, v) = (st.x, 1.0 - st.y);
@@ -228,7 +244,10 @@ impl ColourTexture {
                     + ty * tx * self.read(x1, y1)
             }
         };
-        Vec3::from_array(c.to_array().map(srgb_to_linear))
+        match self.texels {
+            Texels::U8(_) => Vec3::from_array(c.to_array().map(srgb_to_linear)),
+            Texels::U16(_) => c,
+        }
     }
 }
 
@@ -366,16 +385,24 @@ mod tests {
     }
 
     #[test]
-    fn sixteen_bit_texels_keep_their_precision_and_alpha_is_noted() {
-        let img = image::ImageBuffer::<image::Rgb<u16>, _>::from_pixel(
-            1,
-            1,
-            image::Rgb([32768, 0, 65535]),
-        );
+    fn sixteen_bit_texels_are_decoded_before_they_are_filtered_and_alpha_is_noted() {
+        // Two texels, codes 0 and 65535 in red: midway, the mean of their linear values.
+        let mut img = image::ImageBuffer::<image::Rgb<u16>, _>::new(2, 1);
+        img.put_pixel(0, 0, image::Rgb([0, 32768, 65535]));
+        img.put_pixel(1, 0, image::Rgb([65535, 32768, 65535]));
         let t = ColourTexture::from_image(&DynamicImage::ImageRgb16(img), "deep".into());
-        let c = t.sample(Vec2::splat(0.5));
-        assert!((c.x - srgb_to_linear(32768.0 / 65535.0)).abs() < 1e-6);
+        let c = t.sample(Vec2::new(0.5, 0.5));
+        assert!((c.x - 0.5).abs() < 1e-6, "{c}");
+        assert!((c.y - srgb_to_linear(32768.0 / 65535.0)).abs() < 1e-6);
+        assert_eq!(c.z, 1.0);
         assert!(!t.translucent);
+        for code in [0u16, 1, 2650, 2651, 32768, 65534, 65535] {
+            assert_eq!(
+                linear_u16(code),
+                srgb_to_linear(f32::from(code) / 65535.0),
+                "{code}"
+            );
+        }
         let see_through = RgbaImage::from_pixel(1, 1, Rgba([10, 20, 30, 128]));
         let t = ColourTexture::from_image(&DynamicImage::ImageRgba8(see_through), "a".into());
         assert!(t.translucent);

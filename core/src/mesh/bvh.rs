@@ -136,7 +136,9 @@ impl MeshBvh {
     /// [`MeshBvh::leaf_vertices`]) along the ray from `origin` in unit direction `dir`, beyond
     /// `t_min`: the same ray, the same intersection test and the same rule for a nearer hit as
     /// [`MeshBvh::closest`], over a subset known to hold every triangle the ray can meet, so
-    /// the two agree wherever the ray's closest hit is one triangle.
+    /// the two agree wherever the ray's closest hit is one triangle. What
+    /// [`Self::closest_among_sorted`] is held to.
+    #[cfg(test)]
     pub(crate) fn closest_among(
         &self,
         origin: Vec3,
@@ -157,6 +159,37 @@ impl MeshBvh {
         nearest.map(|leaf| self.hit(&ray, leaf, ray.tmax))
     }
 
+    /// [`Self::closest_among`] over candidates ordered by `near`, a lower bound of each one's
+    /// distance from `origin` (of any point of it), with their lead: it stops at the first
+    /// candidate that lies beyond the nearest hit so far. The same hit as
+    /// [`Self::closest_among`] over the same triangles in leaf order: the nearest, and of
+    /// hits at the same distance the first in leaf order.
+    pub(crate) fn closest_among_sorted(
+        &self,
+        origin: Vec3,
+        dir: Vec3,
+        t_min: f32,
+        (candidates, near): (&[u32], &[f32]),
+    ) -> Option<Hit> {
+        let mut ray = ray(origin, dir, t_min);
+        let mut nearest: Option<u32> = None;
+        for (&leaf, &bound) in candidates.iter().zip(near) {
+            if bound > ray.tmax {
+                break;
+            }
+            let t = self.triangles[leaf as usize].intersect(&ray);
+            let nearer = match nearest {
+                None => t < ray.tmax,
+                Some(best) => t < ray.tmax || (t == ray.tmax && leaf < best),
+            };
+            if nearer {
+                nearest = Some(leaf);
+                ray.tmax = t;
+            }
+        }
+        nearest.map(|leaf| self.hit(&ray, leaf as usize, ray.tmax))
+    }
+
     /// A hit of `ray` on the triangle at `leaf` in leaf order, `t` along it.
     fn hit(&self, ray: &Ray, leaf: usize, t: f32) -> Hit {
         let uv: Vec2 = self.triangles[leaf].compute_barycentric(ray);
@@ -167,8 +200,7 @@ impl MeshBvh {
         }
     }
 
-    /// Each triangle's three vertices, in leaf order (the order [`MeshBvh::closest_among`]
-    /// numbers them by).
+    /// Each triangle's three vertices, in leaf order (the order the bins number them by).
     pub(crate) fn leaf_vertices(&self) -> impl ExactSizeIterator<Item = [Vec3; 3]> + '_ {
         self.triangles.iter().map(|t| {
             let (v0, e1, e2) = (Vec3::from(t.v0), Vec3::from(t.e1), Vec3::from(t.e2));

@@ -17,6 +17,10 @@ use crate::shading::preview::{Progress, Scene, Ticker};
 use crate::technique_ref::TechniqueRef;
 use rayon::prelude::*;
 
+/// About how many samples are traced, shadowed and summed together: a few pixels' worth,
+/// whose samples (about 110 bytes each) stay in a core's cache between the steps.
+const CHUNK_SAMPLES: usize = 2048;
+
 /// The framework points of a block's hits, worked out together ([`points_soa`]).
 #[derive(Default)]
 struct Points {
@@ -103,41 +107,46 @@ pub fn render_channels(
         .for_each_init(
             || (Vec::new(), Vec::new(), Vec::new(), Points::default()),
             |(samples, visible, sums, points), (py, ((mut rows, v), mut rgb_row))| {
-                tracer.samples(py, 0..size, samples);
-                visible.clear();
-                visible.extend(samples.iter().map(|s| lighting.visibility(s)));
                 sums.clear();
                 sums.resize_with(size, || (Sums::default(), 0.0f32, [0.0f32; 3]));
-                let mut k = 0;
-                lighting.blocks(samples, visible, |block, lobe, gs, wis| {
-                    points.of(block, wis);
-                    let mut on = points.out.iter();
-                    for (((s, &l), &gv), &wi) in block.iter().zip(lobe).zip(gs).zip(wis) {
-                        let (p, seen, rgb) = &mut sums[k / spp];
-                        let ray = visible[k];
-                        k += 1;
-                        if !s.hit() {
-                            continue;
-                        }
-                        let point = *on.next().expect("a point per hit");
-                        if l.is_nan() {
-                            continue;
-                        }
-                        let frame = Frame {
-                            ng: s.geom.ng,
-                            ns: s.geom.ns,
-                            wi,
-                        };
-                        p.add_at(l * gv, frame, point, gv);
-                        *seen += ray;
-                        if textured {
-                            let a = lighting.albedo(s);
-                            for (c, a) in rgb.iter_mut().zip(a.to_array()) {
-                                *c += l * gv * a;
+                // A few pixels at a time, so that their samples stay in the core's cache
+                // from the trace to the sums; the sums are the same, in the same order.
+                let chunk = (CHUNK_SAMPLES / spp).max(1);
+                for x0 in (0..size).step_by(chunk) {
+                    tracer.samples(py, x0..(x0 + chunk).min(size), samples);
+                    visible.clear();
+                    visible.extend(samples.iter().map(|s| lighting.visibility(s)));
+                    let mut k = 0;
+                    lighting.blocks(samples, visible, |block, lobe, gs, wis| {
+                        points.of(block, wis);
+                        let mut on = points.out.iter();
+                        for (((s, &l), &gv), &wi) in block.iter().zip(lobe).zip(gs).zip(wis) {
+                            let (p, seen, rgb) = &mut sums[x0 + k / spp];
+                            let ray = visible[k];
+                            k += 1;
+                            if !s.hit() {
+                                continue;
+                            }
+                            let point = *on.next().expect("a point per hit");
+                            if l.is_nan() {
+                                continue;
+                            }
+                            let frame = Frame {
+                                ng: s.geom.ng,
+                                ns: s.geom.ns,
+                                wi,
+                            };
+                            p.add_at(l * gv, frame, point, gv);
+                            *seen += ray;
+                            if textured {
+                                let a = lighting.albedo(s);
+                                for (c, a) in rgb.iter_mut().zip(a.to_array()) {
+                                    *c += l * gv * a;
+                                }
                             }
                         }
-                    }
-                });
+                    });
+                }
                 for (px, (p, seen, rgb)) in sums.iter().enumerate() {
                     p.write(&mut rows, px, spp);
                     if let Some(out) = rgb_row.as_deref_mut() {

@@ -1,7 +1,8 @@
 //! Shadow rays toward a directional light by light-space binning: every such ray runs along
 //! the one direction ωi, so a triangle a ray from o meets projects, along ωi onto the plane
 //! across it, to a region holding o's projection. Each triangle is listed in the cells of a
-//! grid on that plane that its projection's bounding box touches, and a shadow ray tests only
+//! grid on that plane that its projected triangle overlaps (its bounding box's cells, less
+//! those an edge separates from it), and a shadow ray tests only
 //! its cell's triangles, with the hierarchy's own test (`MeshBvh::occluded_among`): the
 //! same verdicts as walking the hierarchy, found sooner on the small and mid-sized meshes an
 //! artist tunes on, except that a ray starting within a hair of a surface and running into
@@ -9,25 +10,27 @@
 //! traversal can drop it (the tests measure under 2 % of such rays).
 //!
 //! Why the list is complete: the projection along ωi is linear, so a hit point, a convex
-//! combination of the vertices, projects inside the projected triangle and its bounding box.
-//! Boxes are padded by a few millionths of the coordinates' size against the rounding of the
+//! combination of the vertices, projects inside the projected triangle, which a cell lists
+//! wherever it overlaps the cell grown by the pad. Boxes and cells are padded by a few
+//! millionths of the coordinates' size against the rounding of the
 //! dot products that place them. For a large mesh, or where the grid would hold many entries
 //! per triangle (slivers along ωi across the whole mesh), [`LightBins::build`] declines and
 //! the hierarchy answers.
 
 use super::bvh::MeshBvh;
-use super::grid_lists::{GridLists, cells_in};
+use super::grid_lists::{GridLists, cells_in, triangle_meets_box};
 use glam::{Vec2, Vec3};
 
-/// The most entries the grid may hold per triangle before the hierarchy is the better way.
-pub const MAX_ENTRIES_PER_TRIANGLE: usize = 32;
+/// The most entries the grid may hold per triangle (counted over the boxes' cells, before the
+/// edges cut any away) before the hierarchy is the better way.
+pub const MAX_ENTRIES_PER_TRIANGLE: usize = 96;
 /// The most triangles binned: past a few thousand, building the grid at each change of light
 /// costs more than it saves on the window's 256² shadow rays (an 81 920-triangle icosphere's
 /// light change took 13.3 ms with it, 10.7 ms walking the hierarchy; a 100 352-triangle
 /// terrain's 7.7 ms against 3.9 ms; `cargo bench --bench mesh`).
 pub const MAX_TRIANGLES: usize = 4096;
-/// The most cells a side: √4096, a cell per triangle.
-const MAX_SIDE: u32 = 64;
+/// The most cells a side: √(4 · 4096), four cells per triangle.
+const MAX_SIDE: u32 = 128;
 
 /// The triangles each cell of the light's plane holds (see the module).
 pub struct LightBins {
@@ -75,9 +78,10 @@ impl LightBins {
         // f32 dot products of coordinates up to `reach` are good to a few ulps of it.
         let pad = (reach + (hi - lo).max_element()) * 4e-6 + f32::MIN_POSITIVE;
         let (lo, hi) = (lo - pad, hi + pad);
-        // About a cell per triangle: a closed mesh's triangle then spans about three cells
-        // each way (its edge is about 5.4 r / √n across a projection 2r wide).
-        let side = ((n as f64).sqrt().ceil() as u32).clamp(1, MAX_SIDE);
+        // About four cells per triangle: a closed mesh's triangle then spans about five
+        // cells each way (its edge is about 5.4 r / √n across a projection 2r wide), and the
+        // cells its edges cut away leave a shadow ray a few triangles to test.
+        let side = ((4.0 * n as f64).sqrt().ceil() as u32).clamp(1, MAX_SIDE);
         let cell = (hi - lo).max_element() / side as f32;
         if !(cell.is_finite() && cell > 0.0) {
             return None;
@@ -101,7 +105,11 @@ impl LightBins {
             }
             rects.push((leaf as u32, r));
         }
-        let lists = GridLists::build(side, side, &rects)?;
+        let touches = |leaf: u32, x: u32, y: u32| {
+            let corner = lo + Vec2::new(x as f32, y as f32) * cell;
+            triangle_meets_box(&projected[leaf as usize], corner - pad, corner + cell + pad)
+        };
+        let lists = GridLists::build(side, side, &rects, touches)?;
         Some(Self {
             u,
             v,

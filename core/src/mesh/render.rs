@@ -60,6 +60,8 @@ pub struct MeshAsset {
     pub centre: Vec3,
     /// The radius of the sphere about `centre` that holds every vertex a triangle uses.
     pub radius: f32,
+    /// Each triangle's unit facet normal ([`Mesh::facet_normal`]), worked out once.
+    facets: Vec<Vec3>,
 }
 
 impl MeshAsset {
@@ -74,10 +76,14 @@ impl MeshAsset {
             .map(|&i| mesh.positions[i as usize].distance(centre))
             .fold(0.0f32, f32::max);
         let bvh = MeshBvh::build(&mesh);
+        let facets = (0..mesh.triangles.len())
+            .map(|t| mesh.facet_normal(t))
+            .collect();
         Self {
             centre,
             radius: radius.max(1e-6),
             bvh,
+            facets,
             mesh: Arc::new(mesh),
         }
     }
@@ -297,7 +303,7 @@ impl<'a> Tracer<'a> {
         let w = hit.weights;
         let p = blend(&mesh.positions, &tri, w);
         let wo = -dir;
-        let mut ng = mesh.facet_normal(hit.triangle as usize);
+        let mut ng = self.asset.facets[hit.triangle as usize];
         let n = blend(&mesh.normals, &tri, w);
         let Some(mut smooth) = n.try_normalize() else {
             return MeshSample::MISS;

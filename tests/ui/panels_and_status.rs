@@ -100,10 +100,14 @@ fn the_bottom_panel_is_resized_by_dragging_and_keeps_the_size() {
 #[test]
 fn a_double_click_resets_the_view_without_moving_the_pin() {
     let mut h = harness(ExplorerApp::default());
+    // The preview's refinement lands from a worker thread and can move the heatmap between
+    // two clicks on a busy machine: the clicks come after it.
+    settle(&mut h);
     let a = in_heatmap(&h, 0.0, 0.0);
     h.hover_at(a);
     h.run();
     click_at(&mut h, a);
+    settle(&mut h);
     let pinned = h.state().settings.pinned.expect("a click pins the point");
     // A double-click elsewhere on the heatmap (it resets the plot's view) leaves the pin.
     let b = in_heatmap(&h, 80.0, -60.0);

@@ -4,7 +4,7 @@
 use super::commands::Command;
 use super::state::{BottomTab, Settings, View};
 use super::user::TechniqueId;
-use egui::{ComboBox, PointerButton, Response, RichText, Slider, Ui};
+use egui::{ComboBox, DragValue, PointerButton, Response, RichText, Slider, Ui};
 use terminator_core::techniques::Setting;
 use terminator_core::{Colormap, Params, Preset, Quantity, Technique};
 
@@ -44,7 +44,13 @@ fn technique_combo(ui: &mut Ui, label: &str, value: &mut TechniqueId, settings: 
         .on_hover_text(current.tooltip());
 }
 
-/// An angle slider in radians with its value in degrees beside it; double-click resets it.
+/// Degrees a point of drag moves the fine degree box (a tenth of it with Shift), and a press
+/// of ↑ or ↓ while it edits.
+pub const FINE_DEGREES_PER_POINT: f64 = 0.01;
+
+/// An angle slider in radians (double-click resets it), and under it the same angle in
+/// degrees in a box that tunes it finely: 0.01° a point of drag, 0.001° with Shift, 0.01° a
+/// press of ↑ or ↓ while it edits, or typed.
 fn angle_slider(ui: &mut Ui, value: &mut f32, default: f32, label: &str, hint: &str) {
     ui.horizontal(|ui| {
         let r = ui
@@ -62,7 +68,36 @@ fn angle_slider(ui: &mut Ui, value: &mut f32, default: f32, label: &str, hint: &
             *value = default;
         }
     });
-    ui.label(RichText::new(format!("= {:.2}°", value.to_degrees())).weak());
+    ui.horizontal(|ui| {
+        ui.label(RichText::new("=").weak());
+        let max = f64::from(*Settings::ANGLE_RANGE.end()).to_degrees();
+        let mut degrees = f64::from(*value).to_degrees();
+        let name = format!("{label} in degrees");
+        let r = ui
+            .add(
+                DragValue::new(&mut degrees)
+                    .speed(FINE_DEGREES_PER_POINT)
+                    .range(0.0..=max)
+                    .min_decimals(2)
+                    .max_decimals(3)
+                    .suffix("°"),
+            )
+            .on_hover_text(format!(
+                "{label} in degrees, to tune finely: drag {FINE_DEGREES_PER_POINT}° a point \
+                 (Shift: {}°), ↑ or ↓ {FINE_DEGREES_PER_POINT}° a press once clicked, or \
+                 type a value",
+                FINE_DEGREES_PER_POINT / 10.0
+            ));
+        r.widget_info(|| {
+            let mut info = egui::WidgetInfo::drag_value(true, degrees);
+            info.label = Some(name.clone());
+            info
+        });
+        if r.changed() {
+            *value = (degrees.to_radians() as f32)
+                .clamp(*Settings::ANGLE_RANGE.start(), *Settings::ANGLE_RANGE.end());
+        }
+    });
 }
 
 /// Whether a slider was double-clicked, to reset it: on its rail (which senses drags only,

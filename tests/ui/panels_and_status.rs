@@ -284,6 +284,92 @@ fn double_clicking_the_number_box_resets_and_stops_editing() {
     assert!(!nothing_focused(&h), "a click edits the number");
 }
 
+/// Starts a drag at `from` (past egui's click distance), then drags on by `dx` points, a
+/// point a frame, Shift held if `shift`; returns `value` read once the drag was under way and
+/// again at its end.
+fn drag_by(
+    h: &mut Harness<'_, ExplorerApp>,
+    from: Pos2,
+    (dx, shift): (i32, bool),
+    value: impl Fn(&Harness<'_, ExplorerApp>) -> f64,
+) -> (f64, f64) {
+    h.hover_at(from);
+    h.run();
+    h.drag_at(from);
+    h.step();
+    let mut x = from.x;
+    for _ in 0..10 {
+        x += 1.0;
+        h.hover_at(egui::pos2(x, from.y));
+        h.step();
+    }
+    let started = value(h);
+    if shift {
+        h.event(egui::Event::ModifiersChanged(Modifiers::SHIFT));
+    }
+    for _ in 0..dx {
+        x += 1.0;
+        h.hover_at(egui::pos2(x, from.y));
+        h.step();
+    }
+    let ended = value(h);
+    h.drop_at(egui::pos2(x, from.y));
+    h.step();
+    h.event(egui::Event::ModifiersChanged(Modifiers::NONE));
+    h.run();
+    (started, ended)
+}
+
+#[test]
+fn alpha_and_delta_tune_to_a_hundredth_of_a_degree_in_their_degree_boxes() {
+    let mut h = harness(ExplorerApp::default());
+    settle(&mut h);
+    let alpha = |h: &Harness<'_, ExplorerApp>| f64::from(h.state().settings.params.alpha);
+    let start = alpha(&h);
+    let degrees = |h: &Harness<'_, ExplorerApp>, name: &str| {
+        h.get_by_role_and_label(Role::SpinButton, name)
+            .rect()
+            .center()
+    };
+    // Thirty points of drag: 0.3°.
+    let at = degrees(&h, "α in degrees");
+    let (started, ended) = drag_by(&mut h, at, (30, false), alpha);
+    assert!(started > start, "the drag did not start");
+    let moved = (ended - started).to_degrees();
+    assert!((moved - 0.3).abs() < 1e-4, "30 points moved α {moved}°");
+    // Thirty points with Shift: 0.03°.
+    let (started, ended) = drag_by(&mut h, at, (30, true), alpha);
+    let moved = (ended - started).to_degrees();
+    assert!(
+        (moved - 0.03).abs() < 1e-4,
+        "30 points with Shift moved α {moved}°"
+    );
+    // ↑ once the box is clicked: 0.01° a press (← and → move the caret).
+    let before = alpha(&h);
+    h.get_by_role_and_label(Role::SpinButton, "α in degrees")
+        .focus();
+    h.run();
+    for _ in 0..3 {
+        h.key_press(Key::ArrowUp);
+        h.run();
+    }
+    let moved = (alpha(&h) - before).to_degrees();
+    assert!((moved - 0.03).abs() < 1e-4, "3 presses moved α {moved}°");
+    // δ's box, the same way.
+    let delta = |h: &Harness<'_, ExplorerApp>| f64::from(h.state().settings.params.delta);
+    let at = degrees(&h, "δ in degrees");
+    let (started, ended) = drag_by(&mut h, at, (5, false), delta);
+    let moved = (ended - started).to_degrees();
+    assert!((moved - 0.05).abs() < 1e-4, "5 points moved δ {moved}°");
+    // The box shows the value in degrees, to the hundredth.
+    let shown = h
+        .get_by_role_and_label(Role::SpinButton, "α in degrees")
+        .accesskit_node()
+        .numeric_value()
+        .expect("a value");
+    assert!((shown - alpha(&h).to_degrees()).abs() < 1e-9, "{shown}");
+}
+
 // ---- 4. Reset all keeps the user's techniques ----
 
 #[test]

@@ -69,7 +69,7 @@ pub fn export_mesh(
     Ok(format!(
         "Exported the mesh {what} ({}) to {}",
         asset.mesh.name,
-        path.display()
+        shown_path(path)
     ))
 }
 
@@ -87,7 +87,10 @@ pub fn export_sphere(
     let params = &settings.params;
     let what =
         export::sphere::export_sphere_with(out, &techniques, params, &scene, options, progress)?;
-    Ok(format!("Exported the sphere {what} to {}", path.display()))
+    Ok(format!(
+        "Exported the sphere {what} to {}",
+        shown_path(path)
+    ))
 }
 
 /// Writes the current view to `path`. Single: the heatmap as PNG (raw cells, or the annotated
@@ -109,7 +112,7 @@ pub fn export_current(
     let (p, q, c) = (settings.params, settings.quantity, settings.colormap);
     let format = Format::from_path(path)?;
     let selected = settings.selected();
-    let shown = path.display();
+    let shown = shown_path(path);
     let csv = format == Format::Csv;
     match settings.view {
         View::Single
@@ -230,6 +233,86 @@ pub fn completed(path: PathBuf, ext: &str) -> PathBuf {
     }
 }
 
+/// What an export writes, for the name it proposes: the target, the view (for the heatmap
+/// view) and whether the preview shows the mesh (for the sphere targets).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ExportKind {
+    target: ExportTarget,
+    view: Option<View>,
+    mesh: bool,
+}
+
+impl ExportKind {
+    /// The kind the window would export now.
+    fn of(target: ExportTarget, settings: &Settings) -> Self {
+        match target {
+            ExportTarget::View => Self {
+                target,
+                view: Some(settings.view),
+                mesh: false,
+            },
+            _ => Self {
+                target,
+                view: None,
+                mesh: settings.preview.mesh.shown,
+            },
+        }
+    }
+
+    /// A file name for it, without extension: "dreamworks-heatmap", "figure-1",
+    /// "chiang-vs-harsh", "dreamworks-sphere", "sphere-row", "rivets-dreamworks", "rivets-row".
+    fn stem(self, settings: &Settings) -> String {
+        let id = |t: TechniqueRef| file_safe(t.id());
+        let technique = id(settings.selected());
+        let mesh = || {
+            let path = settings.preview.mesh.path.as_deref().map(Path::new);
+            let name = path.and_then(Path::file_stem).map(|s| s.to_string_lossy());
+            file_safe(name.as_deref().unwrap_or("mesh"))
+        };
+        match (self.target, self.view, self.mesh) {
+            (ExportTarget::View, Some(View::Figure1), _) => "figure-1".into(),
+            (ExportTarget::View, Some(View::Compare), _) => {
+                let b = id(settings.resolve(settings.compare_with));
+                format!("{technique}-vs-{b}")
+            }
+            (ExportTarget::View, _, _) => format!("{technique}-heatmap"),
+            (ExportTarget::Sphere, _, false) => format!("{technique}-sphere"),
+            (ExportTarget::SphereRow, _, false) => "sphere-row".into(),
+            (ExportTarget::Sphere, _, true) => format!("{}-{technique}", mesh()),
+            (ExportTarget::SphereRow, _, true) => format!("{}-row", mesh()),
+        }
+    }
+}
+
+/// `name` with anything but letters, digits, '-' and '_' made '-'.
+fn file_safe(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '-'
+            }
+        })
+        .collect()
+}
+
+/// How a message names where the file went: its full path on the desktop; in the browser the
+/// download's name.
+fn shown_path(path: &Path) -> String {
+    if cfg!(target_arch = "wasm32") {
+        path.display().to_string()
+    } else {
+        full_path(path).display().to_string()
+    }
+}
+
+/// `path` as the user will find it: made absolute against the working directory (a relative
+/// path is written there).
+pub fn full_path(path: &Path) -> PathBuf {
+    std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf())
+}
+
 /// The export window.
 #[derive(Default)]
 pub struct ExportDialog {
@@ -247,6 +330,11 @@ pub struct ExportDialog {
     /// browser build downloads instead).
     #[cfg(not(target_arch = "wasm32"))]
     browser: Option<(FileDialog, &'static str)>,
+    /// What the typed path was last for, and each other kind's last path: a kind of export
+    /// never proposes another's file (Figure 1 does not offer the heatmap's name).
+    paths: (Option<ExportKind>, Vec<(ExportKind, String)>),
+    /// A file that exists, which the user was asked about: the next export to it replaces it.
+    replace: Option<PathBuf>,
 }
 
 impl ExportDialog {
@@ -254,6 +342,14 @@ impl ExportDialog {
     /// of the sphere while the preview shows it.
     pub fn export(&mut self, settings: &Settings, mesh: Option<&MeshAsset>) {
         let path = PathBuf::from(settings.export_path.trim());
+        // An existing file is replaced only once the user has said so (the browser
+        // downloads: nothing to replace there).
+        if !cfg!(target_arch = "wasm32") && path.is_file() && self.replace.as_ref() != Some(&path) {
+            self.replace = Some(path);
+            self.status = None;
+            return;
+        }
+        self.replace = None;
         let mut out = super::files::output(&path);
         let o = &mut out;
         let mesh = mesh.filter(|_| settings.preview.mesh.shown);
@@ -333,6 +429,42 @@ impl ExportDialog {
         self.shown = open;
     }
 
+    /// Gives the typed path to the kind the window now exports: the path stays where the
+    /// kind is the one it was for (or the first the window sees); else it is saved as the old
+    /// kind's, and the new kind gets its own last path, or its proposed name
+    /// ([`ExportKind::stem`]) in the same folder with an extension it writes.
+    fn follow_kind(&mut self, settings: &mut Settings) {
+        let kind = ExportKind::of(self.target, settings);
+        let (last, saved) = &mut self.paths;
+        match *last {
+            Some(k) if k == kind => return,
+            None => {
+                *last = Some(kind);
+                return;
+            }
+            Some(k) => {
+                saved.retain(|(other, _)| *other != k);
+                saved.push((k, settings.export_path.clone()));
+            }
+        }
+        *last = Some(kind);
+        settings.export_path = match saved.iter().find(|(k, _)| *k == kind) {
+            Some((_, path)) => path.clone(),
+            None => {
+                let formats = formats(self.target, settings.view);
+                let ext = typed_format(&settings.export_path, &formats)
+                    .or(formats.first().copied())
+                    .map_or("png", extension);
+                let name = format!("{}.{ext}", kind.stem(settings));
+                let folder = Path::new(settings.export_path.trim()).parent();
+                folder
+                    .map_or(PathBuf::from(&name), |f| f.join(&name))
+                    .display()
+                    .to_string()
+            }
+        };
+    }
+
     /// What the window shows, under its title bar.
     fn window_ui(&mut self, ui: &mut egui::Ui, settings: &mut Settings, mesh: Option<&MeshAsset>) {
         let on_mesh = settings.preview.mesh.shown;
@@ -346,6 +478,7 @@ impl ExportDialog {
             ui.selectable_value(&mut self.target, ExportTarget::Sphere, one);
             ui.selectable_value(&mut self.target, ExportTarget::SphereRow, row);
         });
+        self.follow_kind(settings);
         let formats = formats(self.target, settings.view);
         let list = extension_list(&formats, |f| self.note(settings.view, f));
         ui.label(format!("{}: {list}", self.description(settings)));
@@ -372,6 +505,12 @@ impl ExportDialog {
             }
             path
         });
+        // Where the file goes, in full: a relative path is the working directory's.
+        let target = full_path(Path::new(settings.export_path.trim()));
+        if !cfg!(target_arch = "wasm32") {
+            let folder = target.parent().unwrap_or(Path::new(""));
+            ui.label(RichText::new(format!("in {}", folder.display())).weak());
+        }
         ui.horizontal(|ui| {
             let typed = typed_format(&settings.export_path, &formats);
             for &f in &formats {
@@ -396,7 +535,25 @@ impl ExportDialog {
         // Enter exports: in the path box, or with no other field taking the key.
         let enter = ui.input(|i| i.key_pressed(egui::Key::Enter));
         let free = typed.inner.lost_focus() || ui.memory(|m| m.focused().is_none());
-        if button.clicked() || (enter && free && !waiting) {
+        // The question stands for the file it asked about, not for another path typed since.
+        if self.replace.as_deref() != Some(Path::new(settings.export_path.trim())) {
+            self.replace = None;
+        }
+        if let Some(existing) = self.replace.clone() {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                format!("{} exists. Replace it?", full_path(&existing).display()),
+            );
+            ui.horizontal(|ui| {
+                if ui.button("Replace").clicked() {
+                    self.export(settings, mesh);
+                }
+                if ui.button("Keep it").clicked() || ui.input(|i| i.key_pressed(egui::Key::Escape))
+                {
+                    self.replace = None;
+                }
+            });
+        } else if button.clicked() || (enter && free && !waiting) {
             self.export(settings, mesh);
         }
         match &self.status {

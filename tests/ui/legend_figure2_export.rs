@@ -420,3 +420,89 @@ fn the_opened_window_focuses_the_path_and_enter_exports() {
     assert!(!path.exists(), "Enter on a focused button does not export");
     assert!(!dir.path().join("enter.csv").exists());
 }
+
+#[test]
+fn an_existing_file_is_replaced_only_once_the_user_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mine.png");
+    let settings = Settings {
+        resolution: 32,
+        export_path: path.display().to_string(),
+        ..Settings::default()
+    };
+    let mut h = export_harness(settings);
+    h.get_by_role_and_label(Role::Button, "Export").click();
+    h.run();
+    let status = h.state().dialog.status.clone();
+    let full = std::path::absolute(&path).unwrap().display().to_string();
+    assert!(
+        matches!(&status, Some(Ok(m)) if m.ends_with(&full)),
+        "the message names the full path: {status:?}"
+    );
+    // The file now exists: the next export asks, and "Keep it" leaves the file as it is.
+    std::fs::write(&path, b"the user's own").unwrap();
+    h.get_by_role_and_label(Role::Button, "Export").click();
+    h.run();
+    assert!(
+        h.query_by_label_contains("exists. Replace it?").is_some(),
+        "no question"
+    );
+    h.get_by_role_and_label(Role::Button, "Keep it").click();
+    h.run();
+    assert_eq!(std::fs::read(&path).unwrap(), b"the user's own");
+    assert!(h.query_by_label_contains("exists. Replace it?").is_none());
+    // Asked again, "Replace" writes it.
+    h.get_by_role_and_label(Role::Button, "Export").click();
+    h.run();
+    h.get_by_role_and_label(Role::Button, "Replace").click();
+    h.run();
+    assert_eq!(image::open(&path).unwrap().width(), 32);
+    // Enter asks too, and a question goes when the path changes.
+    h.get_by_role_and_label(Role::TextInput, "path").focus();
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert!(h.query_by_label_contains("exists. Replace it?").is_some());
+    h.state_mut().settings.export_path = dir.path().join("other.png").display().to_string();
+    h.run();
+    assert!(h.query_by_label_contains("exists. Replace it?").is_none());
+}
+
+#[test]
+fn each_view_proposes_its_own_name_in_the_folder_last_used() {
+    let dir = tempfile::tempdir().unwrap();
+    let single = dir.path().join("my-heatmap.png");
+    let settings = Settings {
+        export_path: single.display().to_string(),
+        ..Settings::default()
+    };
+    let mut h = export_harness(settings);
+    let path = |h: &Harness<'_, Export>| std::path::PathBuf::from(&h.state().settings.export_path);
+    // The folder it writes to, in full.
+    let folder = std::path::absolute(dir.path())
+        .unwrap()
+        .display()
+        .to_string();
+    assert!(
+        h.query_by_label(&format!("in {folder}")).is_some(),
+        "the folder is shown"
+    );
+    assert_eq!(path(&h), single, "the path typed for this view stays");
+    h.state_mut().settings.view = View::Figure1;
+    h.run();
+    assert_eq!(path(&h), dir.path().join("figure-1.png"));
+    h.state_mut().settings.view = View::Compare;
+    h.run();
+    assert_eq!(path(&h), dir.path().join("dreamworks-vs-chiang.png"));
+    h.state_mut().dialog.target = ExportTarget::Sphere;
+    h.run();
+    assert_eq!(path(&h), dir.path().join("dreamworks-sphere.png"));
+    h.state_mut().dialog.target = ExportTarget::SphereRow;
+    h.run();
+    assert_eq!(path(&h), dir.path().join("sphere-row.png"));
+    // Back to the heatmap in the single view: its own path again.
+    h.state_mut().dialog.target = ExportTarget::View;
+    h.state_mut().settings.view = View::Single;
+    h.run();
+    assert_eq!(path(&h), single);
+}

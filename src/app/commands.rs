@@ -27,6 +27,10 @@ pub enum Command {
     NextTechnique,
     /// Show the whole square again after a zoom or pan.
     ResetView,
+    /// Show or hide the controls panel on the left.
+    ToggleControls,
+    /// Show or hide the preview panel on the right.
+    TogglePreview,
     /// Show the keyboard shortcuts.
     Shortcuts,
     /// Show the About window.
@@ -44,7 +48,7 @@ impl Command {
     /// Every command, in the order the shortcut handler tries them and the help window lists
     /// them. A shortcut with more modifiers comes before one it contains (Ctrl+Shift+T before
     /// Ctrl+T), since egui matches Ctrl+T on Ctrl+Shift+T too.
-    pub const ALL: [Command; 15] = [
+    pub const ALL: [Command; 17] = [
         Command::Export,
         Command::CopyLink,
         Command::PreviousTechnique,
@@ -53,6 +57,8 @@ impl Command {
         Command::ViewFigure1,
         Command::ViewCompare,
         Command::ResetView,
+        Command::ToggleControls,
+        Command::TogglePreview,
         Command::ResetAll,
         Command::Quit,
         Command::Shortcuts,
@@ -75,6 +81,8 @@ impl Command {
             Command::PreviousTechnique => "Previous technique",
             Command::NextTechnique => "Next technique",
             Command::ResetView => "Whole square",
+            Command::ToggleControls => "Controls panel",
+            Command::TogglePreview => "Preview panel",
             Command::Shortcuts => "Keyboard shortcuts",
             Command::About => "About",
             Command::Tour => "Tour the talk",
@@ -103,6 +111,12 @@ impl Command {
             Command::NextTechnique => "Select the next technique",
             Command::ResetView => {
                 "Show the whole square again (a double-click on a heatmap does too)"
+            }
+            Command::ToggleControls => {
+                "Show or hide the controls on the left: hidden, their room goes to the heatmaps"
+            }
+            Command::TogglePreview => {
+                "Show or hide the preview on the right: hidden, its room goes to the heatmaps"
             }
             Command::Shortcuts => "This list",
             Command::About => "The tool and the papers it draws",
@@ -139,6 +153,8 @@ impl Command {
             Command::ResetView => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Home)),
             Command::Shortcuts => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F1)),
             Command::Tour => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F2)),
+            Command::ToggleControls => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F8)),
+            Command::TogglePreview => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F9)),
             Command::CloseWindow => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Escape)),
             Command::ResetAll | Command::About | Command::Guide => None,
         }

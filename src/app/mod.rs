@@ -306,6 +306,12 @@ impl ExplorerApp {
             Command::ViewFigure1 => self.settings.view = View::Figure1,
             Command::ViewCompare => self.settings.view = View::Compare,
             Command::ResetView => self.window = Window::FULL,
+            Command::ToggleControls => {
+                self.settings.panels.controls = !self.settings.panels.controls;
+            }
+            Command::TogglePreview => {
+                self.settings.panels.preview = !self.settings.panels.preview;
+            }
             Command::PreviousTechnique => self.cycle_technique(-1),
             Command::NextTechnique => self.cycle_technique(1),
             Command::Shortcuts => self.help.shortcuts = true,
@@ -416,44 +422,14 @@ impl ExplorerApp {
         self.tour_bar(ui);
         self.status_bar(ui);
         let cursor = self.hovered.or(self.settings.pinned_point());
-        Panel::left("controls")
-            .resizable(true)
-            .default_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    let actions = controls::controls_ui(ui, &mut self.settings);
-                    self.take_actions(ui, actions);
-                    ui.separator();
-                    let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
-                    let span = self.window.width().min(self.window.height());
-                    readout::readout_ui(ui, &self.settings, cursor, pinned, span);
-                });
-            });
+        if self.settings.panels.controls {
+            self.controls_panel(ui, cursor);
+        }
         self.update_previews(&ctx);
         let mut sphere = preview::SphereHover::default();
-        Panel::right("preview")
-            .resizable(true)
-            .default_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    let inputs = preview::PanelInputs {
-                        previews: &self.previews,
-                        analysis: &self.analysis,
-                        maps: &mut self.maps,
-                        meshes: &mut self.meshes,
-                    };
-                    let (hover, export) = preview::preview_panel(ui, &mut self.settings, inputs);
-                    sphere = hover;
-                    if let Some(row) = export {
-                        self.export.target = if row {
-                            export_dialog::ExportTarget::SphereRow
-                        } else {
-                            export_dialog::ExportTarget::Sphere
-                        };
-                        self.export.open = true;
-                    }
-                });
-            });
+        if self.settings.panels.preview {
+            sphere = self.preview_panel(ui);
+        }
         // One height, the user's to drag: the tabs scroll inside it rather than resize it, so the
         // tab bar never moves on its own.
         let max =
@@ -598,6 +574,52 @@ impl ExplorerApp {
         }
     }
 
+    /// The controls on the left, with the readout under them.
+    fn controls_panel(&mut self, ui: &mut Ui, cursor: Option<Point>) {
+        Panel::left("controls")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    let actions = controls::controls_ui(ui, &mut self.settings);
+                    self.take_actions(ui, actions);
+                    ui.separator();
+                    let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
+                    let span = self.window.width().min(self.window.height());
+                    readout::readout_ui(ui, &self.settings, cursor, pinned, span);
+                });
+            });
+    }
+
+    /// The preview on the right; what the pointer is on in its spheres.
+    fn preview_panel(&mut self, ui: &mut Ui) -> preview::SphereHover {
+        let mut sphere = preview::SphereHover::default();
+        Panel::right("preview")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    let inputs = preview::PanelInputs {
+                        previews: &self.previews,
+                        analysis: &self.analysis,
+                        maps: &mut self.maps,
+                        meshes: &mut self.meshes,
+                    };
+                    let (hover, export) = preview::preview_panel(ui, &mut self.settings, inputs);
+                    sphere = hover;
+                    if let Some(row) = export {
+                        self.export.target = if row {
+                            export_dialog::ExportTarget::SphereRow
+                        } else {
+                            export_dialog::ExportTarget::Sphere
+                        };
+                        self.export.open = true;
+                    }
+                });
+            });
+        sphere
+    }
+
     fn menu_bar(&mut self, ui: &mut Ui) {
         let view = self.settings.view;
         let mut clicked = Vec::new();
@@ -626,6 +648,16 @@ impl ExplorerApp {
                     menu_entries(ui, &cycle, &mut clicked);
                     ui.separator();
                     menu_entries(ui, &[Command::ResetView], &mut clicked);
+                    ui.separator();
+                    let panels = self.settings.panels;
+                    for (c, shown) in [
+                        (Command::ToggleControls, panels.controls),
+                        (Command::TogglePreview, panels.preview),
+                    ] {
+                        if c.selectable_entry(ui, shown) {
+                            clicked.push(c);
+                        }
+                    }
                 });
                 ui.menu_button("Help", |ui| {
                     let entries = [

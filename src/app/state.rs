@@ -467,6 +467,8 @@ pub struct Settings {
     /// Heatmaps at true angles (x and y to one scale, so the whole square is twice as tall as
     /// wide) instead of the talk's square panels.
     pub true_angle: bool,
+    /// Which side panels are shown (the View menu's toggles).
+    pub panels: SidePanels,
     /// The user-defined techniques, in the order they were added.
     pub user: Vec<UserEntry>,
 }
@@ -591,7 +593,28 @@ impl Default for Settings {
             compare_with: Technique::Chiang.into(),
             extras: false,
             true_angle: false,
+            panels: SidePanels::default(),
             user: Vec::new(),
+        }
+    }
+}
+
+/// Whether each side panel is shown: hiding one gives its room to the heatmaps (on a small
+/// screen, or once α is picked).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SidePanels {
+    /// The controls on the left.
+    pub controls: bool,
+    /// The preview on the right.
+    pub preview: bool,
+}
+
+impl Default for SidePanels {
+    fn default() -> Self {
+        Self {
+            controls: true,
+            preview: true,
         }
     }
 }

@@ -7,7 +7,7 @@
 //! view.
 
 use super::metrics_table::MetricsCache;
-use super::state::{BottomTab, Settings, View};
+use super::state::{BottomTab, Settings, SidePanels, View};
 use super::user::TechniqueId;
 use egui::text::{LayoutJob, TextFormat};
 use egui::{Color32, RichText, Ui};
@@ -420,6 +420,9 @@ impl Tour {
         }
         *settings = own.clone();
         *window = Window::FULL;
+        // Every step speaks of the controls and the preview: both are shown while it lasts
+        // (the user's own panels come back with the rest of their settings).
+        settings.panels = SidePanels::default();
         (STEPS[k].set)(settings, window);
         // Back on the task, the user's own attempt.
         if k == last

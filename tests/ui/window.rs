@@ -1001,3 +1001,79 @@ fn under_a_renderer_what_it_does_not_ship_is_greyed_and_says_so() {
             .is_disabled()
     );
 }
+
+#[test]
+fn the_side_panels_hide_and_come_back_from_their_keys_the_view_menu_and_the_tour() {
+    let mut h = harness(ExplorerApp::default());
+    let heading = |h: &Harness<'_, ExplorerApp>| {
+        h.get_by_label_contains("(e) dreamworks — DreamWorks")
+            .rect()
+    };
+    // In Figure 1 the panels share the width: they grow as the heatmaps get the preview's
+    // room.
+    let last_panel = |h: &mut Harness<'_, ExplorerApp>| {
+        h.state_mut().settings.view = View::Figure1;
+        h.run();
+        let x = h.state().panel_px[0] as f32;
+        h.state_mut().settings.view = View::Single;
+        h.run();
+        x
+    };
+    let left = heading(&h).left();
+    let centre = last_panel(&mut h);
+    // F8: the controls go, and the heatmap takes their room.
+    h.key_press(Key::F8);
+    h.run();
+    assert!(!h.state().settings.panels.controls);
+    assert!(
+        h.query_by_label("Shadow terminator").is_none(),
+        "the controls are still drawn"
+    );
+    assert!(
+        heading(&h).left() < left - 200.0,
+        "the heatmap did not widen to the left"
+    );
+    h.key_press(Key::F8);
+    h.run();
+    assert!(h.query_by_label("Shadow terminator").is_some());
+    assert_eq!(heading(&h).left(), left);
+    // F9: the preview goes.
+    h.key_press(Key::F9);
+    h.run();
+    assert!(!h.state().settings.panels.preview);
+    assert!(
+        h.query_by_label("Preview").is_none(),
+        "the preview is still drawn"
+    );
+    let moved = last_panel(&mut h);
+    assert!(
+        moved > centre + 20.0,
+        "Figure 1's panels did not grow: {centre} → {moved} px"
+    );
+    // The View menu shows it off and brings it back.
+    h.get_by_role_and_label(Role::Button, "View").click();
+    h.run();
+    h.get_by_label_contains("Preview panel").click();
+    h.run();
+    assert!(h.state().settings.panels.preview);
+    assert!(h.query_by_label("Preview").is_some());
+    // The tour shows both while it lasts and gives the user's back after.
+    h.key_press(Key::F8);
+    h.run();
+    h.key_press(Key::F2);
+    h.run();
+    assert!(
+        h.state().settings.panels.controls,
+        "the tour speaks of the controls"
+    );
+    h.key_press(Key::Escape);
+    h.run();
+    assert!(
+        !h.state().settings.panels.controls,
+        "the user's own panels came back"
+    );
+    // They are saved with the settings.
+    let saved = serde_json::to_string(&h.state().settings).unwrap();
+    let back: terminator_explorer::app::state::Settings = serde_json::from_str(&saved).unwrap();
+    assert!(!back.panels.controls && back.panels.preview);
+}

@@ -474,6 +474,19 @@ impl Tour {
         };
         let parts = (step.number)(&mut numbers);
         let mut action = None;
+        // ← and → step, where no field or slider has the keyboard (those keep their keys).
+        if ui.memory(|m| m.focused().is_none()) {
+            let (back, next) = ui.input_mut(|i| {
+                let back = i.consume_key(egui::Modifiers::NONE, egui::Key::ArrowLeft);
+                let next = i.consume_key(egui::Modifiers::NONE, egui::Key::ArrowRight);
+                (back, next)
+            });
+            if next && k + 1 < STEPS.len() {
+                action = Some(TourAction::Go(k + 1));
+            } else if back && k > 0 {
+                action = Some(TourAction::Go(k - 1));
+            }
+        }
         ui.horizontal(|ui| {
             ui.label(RichText::new(format!("Tour the talk · {} of {}", k + 1, STEPS.len())).weak());
             ui.label(RichText::new(step.title).strong().size(16.0));
@@ -486,18 +499,31 @@ impl Tour {
                     action = Some(TourAction::Leave);
                 }
                 let last = k + 1 == STEPS.len();
-                if ui.add_enabled(!last, egui::Button::new("Next ▶")).clicked() {
+                let next = ui.add_enabled(!last, egui::Button::new("Next ▶"));
+                if next.on_hover_text("The next step (→)").clicked() {
                     action = Some(TourAction::Go(k + 1));
                 }
-                if ui.add_enabled(k > 0, egui::Button::new("◀ Back")).clicked() {
+                let back = ui.add_enabled(k > 0, egui::Button::new("◀ Back"));
+                if back.on_hover_text("The step before (←)").clicked() {
                     action = Some(TourAction::Go(k - 1));
                 }
             });
         });
-        ui.label(step.text);
+        // The text takes the room of the longest step's at this width, so the bar keeps one
+        // height from step to step and nothing under it moves.
+        let font = egui::TextStyle::Body.resolve(ui.style());
+        let width = ui.available_width();
+        let height = |text: &str| {
+            ui.ctx()
+                .fonts_mut(|f| f.layout(text.to_owned(), font.clone(), Color32::WHITE, width))
+                .size()
+                .y
+        };
+        let tallest = STEPS.iter().map(|s| height(s.text)).fold(0.0, f32::max);
+        let shown = ui.label(step.text).rect.height();
+        ui.add_space((tallest - shown).max(0.0));
         // One label, each part in the colour of its verdict.
         let mut job = LayoutJob::default();
-        let font = egui::TextStyle::Body.resolve(ui.style());
         for (text, holds) in parts {
             let color = match holds {
                 Some(true) => MET,

@@ -276,3 +276,29 @@ fn closing_the_window_mid_tour_saves_the_users_own_settings() {
     let saved = store.0.values().next().expect("saved settings");
     assert_eq!(saved, &before);
 }
+
+#[test]
+fn arrow_keys_step_and_the_bar_keeps_one_height_so_nothing_under_it_moves() {
+    let mut h = harness(ExplorerApp::default());
+    h.key_press(Key::F2);
+    h.run();
+    // What sits under the bar: the menu-to-panels edge, read from the controls' heading.
+    let below = |h: &egui_kittest::Harness<'_, ExplorerApp>| {
+        h.get_by_label("Shadow terminator").rect().top()
+    };
+    let top = below(&h);
+    for k in 1..STEPS.len() {
+        h.key_press(Key::ArrowRight);
+        h.run();
+        assert_eq!(h.state().tour.step(), Some(k), "→ steps on");
+        assert_eq!(below(&h), top, "the bar's height changed on step {}", k + 1);
+    }
+    // → on the last step stays; ← steps back.
+    h.key_press(Key::ArrowRight);
+    h.run();
+    assert_eq!(h.state().tour.step(), Some(STEPS.len() - 1));
+    h.key_press(Key::ArrowLeft);
+    h.run();
+    assert_eq!(h.state().tour.step(), Some(STEPS.len() - 2));
+    assert_eq!(below(&h), top);
+}

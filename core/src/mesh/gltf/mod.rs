@@ -18,7 +18,7 @@
 //!   already runs down the image, as the mesh's does), `TANGENT` and indices of 8, 16 or 32
 //!   bits, or none;
 //! - the first primitive's material `normalTexture` (§3.9.3) with its `scale`, and its
-//!   `baseColorTexture` (§3.9.2) with its sampler, for a scene render ([`textures`]). A
+//!   `baseColorTexture` (§3.9.2) with its sampler, for a scene render (`textures.rs`). A
 //!   texture that cannot be read is a note, not an error: the mesh renders without it.
 //!
 //! Primitives without normals get smooth area-weighted ones; with texture coordinates but no

@@ -147,7 +147,7 @@ fn read_light(
 }
 
 /// The base colour factor of the first triangle primitive's material (its texture is read
-/// with the mesh: [`super::textures`]), with a note for primitives whose material has another
+/// with the mesh, in `textures.rs`), with a note for primitives whose material has another
 /// factor.
 fn read_base_colour(instances: &[Instance], stage: &mut Stage) {
     let mut first: Option<(usize, Vec3)> = None;

@@ -379,16 +379,21 @@ fn wrap_degrees(v: f32) -> f32 {
     (v + 180.0).rem_euclid(360.0) - 180.0
 }
 
+/// The panel's one row about the readout: how to get it, or where it is while the pointer is
+/// on the image.
+pub fn pixel_hint(ui: &mut Ui, settings: &Settings, hovering: bool) {
+    let text = match (hovering, settings.preview.mesh.shown) {
+        (true, _) => "◀ The pixel under the pointer, beside the panel.",
+        (false, true) => "Hover the mesh to trace a pixel to the heatmap.",
+        (false, false) => "Hover a sphere to trace a pixel to the heatmap.",
+    };
+    ui.label(RichText::new(text).weak());
+}
+
 /// The readout of a sphere (or mesh) pixel: the dot products, both forms of G, and which one
-/// renders.
+/// renders; nothing off the image.
 pub fn pixel_readout(ui: &mut Ui, settings: &Settings, hover: &SphereHover) {
     let Some(f) = hover.frame else {
-        let text = if settings.preview.mesh.shown {
-            "Hover the mesh to trace a pixel to the heatmap."
-        } else {
-            "Hover a sphere to trace a pixel to the heatmap."
-        };
-        ui.label(RichText::new(text).weak());
         return;
     };
     let t = settings.selected();
@@ -728,7 +733,23 @@ pub fn preview_panel(
         }
     }
     ui.separator();
-    pixel_readout(ui, settings, &hover);
+    // The hovered pixel's numbers open beside the panel, over the heatmaps' edge, level with
+    // the sphere: they never push what is under the sphere (the hint keeps its one row).
+    pixel_hint(ui, settings, hover.frame.is_some());
+    if hover.frame.is_some() {
+        let beside = egui::PopupAnchor::ParentRect(ui.min_rect());
+        egui::Popup::new(
+            egui::Id::new("pixel readout"),
+            ui.ctx().clone(),
+            beside,
+            ui.layer_id(),
+        )
+        .kind(egui::PopupKind::Tooltip)
+        .align(egui::RectAlign::LEFT_START)
+        .gap(8.0)
+        .open(true)
+        .show(|ui| pixel_readout(ui, settings, &hover));
+    }
     ui.separator();
     // While the mesh surface waits for a mesh, the sphere's numbers would mislead.
     if previews.shows_mesh() == mesh {

@@ -215,6 +215,9 @@ fn double_clicking_the_alpha_slider_resets_it() {
     app.settings.params.alpha = 0.4;
     app.settings.params.delta = 0.3;
     let mut h = harness(app);
+    // The preview and the analysis land from worker threads; let them first (as below), so
+    // that no frame of the double-click depends on when they do.
+    settle(&mut h);
     let rail = h.get_by_role_and_label(Role::Slider, "α").rect();
     // Off the rail's centre, so that the click's own jump is not the default by chance.
     double_click_at(
@@ -605,4 +608,36 @@ fn escape_closes_the_help_and_export_windows() {
     h.key_press(Key::Escape);
     h.run();
     assert!(!h.state().export.open, "Escape closes it");
+}
+
+#[test]
+fn hovering_the_sphere_opens_its_pixel_beside_the_panel_and_moves_nothing_in_it() {
+    let mut h = harness(ExplorerApp::default());
+    settle(&mut h);
+    let changed = |h: &Harness<'_, ExplorerApp>| h.get_by_label_contains("Changed pixels").rect();
+    let before = changed(&h);
+    let panel = h.get_by_label("Preview").rect();
+    // The middle of the sphere's image, under the heading and the technique's name.
+    let on_sphere = egui::pos2(panel.left() + 140.0, panel.bottom() + 160.0);
+    h.hover_at(on_sphere);
+    h.run();
+    let readout = h
+        .query_by_label("Ng·Ns")
+        .expect("the pixel's numbers show")
+        .rect();
+    assert!(
+        readout.right() <= panel.left(),
+        "the readout {readout:?} is not beside the panel at {}",
+        panel.left()
+    );
+    assert_eq!(changed(&h), before, "the panel's contents moved on hover");
+    assert!(
+        h.query_by_label_contains("The pixel under the pointer")
+            .is_some()
+    );
+    // Off the sphere, the numbers go and nothing moves either.
+    h.hover_at(AWAY);
+    h.run();
+    assert!(h.query_by_label("Ng·Ns").is_none());
+    assert_eq!(changed(&h), before);
 }

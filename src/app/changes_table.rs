@@ -44,8 +44,15 @@ pub fn summary(name: &str, c: &Changes) -> String {
 /// numbers that are being brought up to date.
 pub fn changes_ui(ui: &mut Ui, settings: &Settings, analysis: &Analyses) {
     let rows = analysis.changes();
+    // While the numbers are worked out again, the title says so: the note under the table
+    // keeps its text, so the panel's height, and what is under it, stay put.
+    let updating = if analysis.current() {
+        ""
+    } else {
+        " · updating…"
+    };
     let title = match rows.first() {
-        Some((_, c)) => format!("Changed pixels (of {} lit)", c.lit),
+        Some((_, c)) => format!("Changed pixels (of {} lit){updating}", c.lit),
         None => "Changed pixels".to_owned(),
     };
     egui::CollapsingHeader::new(title)
@@ -76,14 +83,10 @@ pub fn changes_ui(ui: &mut Ui, settings: &Settings, analysis: &Analyses) {
             if let Some((_, c)) = rows.iter().find(|(id, _)| *id == settings.technique) {
                 ui.label(summary(settings.selected().id(), c));
             }
-            let note = if analysis.current() {
-                "Lit pixels (Ng·ωi > 0) whose shade moves by more than 1/255 against (b) \
-                 harsh, at one sample per pixel; reach: how far above the horizon the highest \
-                 of them lies. (a) none differs from harsh only below the horizon, which is \
-                 not counted."
-            } else {
-                "updating…"
-            };
+            let note = "Lit pixels (Ng·ωi > 0) whose shade moves by more than 1/255 against (b) \
+                        harsh, at one sample per pixel; reach: how far above the horizon the \
+                        highest of them lies. (a) none differs from harsh only below the \
+                        horizon, which is not counted.";
             ui.label(RichText::new(note).weak().small());
         });
 }

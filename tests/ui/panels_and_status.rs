@@ -641,3 +641,37 @@ fn hovering_the_sphere_opens_its_pixel_beside_the_panel_and_moves_nothing_in_it(
     assert!(h.query_by_label("Ng·Ns").is_none());
     assert_eq!(changed(&h), before);
 }
+
+#[test]
+fn grazing_light_leaves_the_button_where_it_was_while_the_numbers_update() {
+    let mut app = ExplorerApp::default();
+    app.settings.preview.scene.light.elevation = 40.0;
+    let mut h = harness(app);
+    settle(&mut h);
+    // The button is below the preview panel's fold: scroll to it.
+    h.get_by_label("Grazing light").scroll_to_me();
+    h.run();
+    // Its top-left corner (a hovered button grows a little).
+    let button = |h: &Harness<'_, ExplorerApp>| h.get_by_label("Grazing light").rect().min;
+    let before = button(&h);
+    h.get_by_label("Grazing light").click();
+    // Every frame from the click until the numbers are in: the button stays put.
+    for _ in 0..6 {
+        h.step();
+        assert_eq!(
+            button(&h),
+            before,
+            "the button moved while the panel updated"
+        );
+    }
+    settle(&mut h);
+    assert_eq!(
+        button(&h),
+        before,
+        "the button moved once the numbers were in"
+    );
+    assert_eq!(
+        h.state().settings.preview.scene.light.elevation,
+        terminator_core::Light::default().elevation
+    );
+}

@@ -109,16 +109,7 @@ pub fn stage_scene(
     view.tint = stage.tint(light).to_array();
     view.albedo_texture = asset.mesh.base_colour_texture.is_some();
     if let Some(t) = &asset.mesh.base_colour_texture {
-        staged.texture = Some(format!(
-            "base colour texture '{}' ({}×{}, {})",
-            t.name,
-            t.width,
-            t.height,
-            match t.filter {
-                crate::shading::colour_texture::Filter::Linear => "linear",
-                crate::shading::colour_texture::Filter::Closest => "closest",
-            }
-        ));
+        staged.texture = Some(t.describe());
     }
     Ok(staged)
 }

@@ -198,6 +198,19 @@ impl ColourTexture {
         self
     }
 
+    /// The texture in words, for a caption or a message: "base colour texture 'wood.png'
+    /// (1024×1024, linear)".
+    pub fn describe(&self) -> String {
+        let filter = match self.filter {
+            Filter::Linear => "linear",
+            Filter::Closest => "closest",
+        };
+        format!(
+            "base colour texture '{}' ({}×{}, {filter})",
+            self.name, self.width, self.height
+        )
+    }
+
     /// Bytes held by the texels.
     pub fn bytes(&self) -> usize {
         match &self.texels {

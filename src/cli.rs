@@ -53,7 +53,7 @@ pub enum Command {
     /// Write one technique's heatmap over the (x, y) square as PNG, CSV or EXR.
     Export(ExportArgs),
     /// Write an annotated figure as PNG (or its panels as CSV columns): the Figure 1 montage,
-    /// panels (a) none to (e) dreamworks; or one technique (--technique); or two and their
+    /// panels (a) None to (e) DreamWorks; or one technique (--technique); or two and their
     /// difference (--compare).
     Figure(FigureArgs),
     /// Render the sphere preview (one technique, or the (a)–(e) row with close-ups) as PNG, or
@@ -496,7 +496,7 @@ pub struct SphereArgs {
     /// Samples per pixel, 1 to 256.
     #[arg(long, value_name = "N", default_value_t = 16, value_parser = parse_spp)]
     pub spp: u32,
-    /// Render the row (a) none to (e) dreamworks (and a user technique) instead of one technique.
+    /// Render the row (a) None to (e) DreamWorks (and a user technique) instead of one technique.
     #[arg(long, conflicts_with = "technique")]
     pub row: bool,
     /// With --row, add the other shipped techniques as (f)–(i) after (e).

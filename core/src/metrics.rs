@@ -142,6 +142,19 @@ impl Metric {
         }
     }
 
+    /// Its column heading for a person, in words with its unit, on two lines (the key
+    /// [`Metric::name`] is for files and code).
+    pub fn heading(self) -> &'static str {
+        match self {
+            Metric::LossAwayFromHorizon => "dimmed away\nfrom the horizon",
+            Metric::LossNgSide => "dimmed with ωi\non Ng's side",
+            Metric::LossSmallDeviation => "dimmed on\nsmall bumps",
+            Metric::BandWidthDeg => "band width\n(°)",
+            Metric::MaxSlopePerRad => "steepest edge\n(per radian)",
+            Metric::EnergyKept => "light kept\n(× harsh's)",
+        }
+    }
+
     /// What it measures, in words and formula.
     pub fn description(self) -> &'static str {
         match self {
@@ -361,6 +374,25 @@ impl Sums {
 mod tests {
     use super::*;
     use crate::technique::Technique;
+
+    /// Headings are words on two lines, one per metric; each unit the key names is in its
+    /// heading.
+    #[test]
+    fn headings_say_each_metric_in_words_with_its_unit() {
+        let mut seen = std::collections::HashSet::new();
+        for m in Metric::ALL {
+            let h = m.heading();
+            assert_eq!(h.lines().count(), 2, "{h:?}");
+            assert!(!h.contains('_'), "{h:?} is a key, not words");
+            assert!(seen.insert(h), "{h:?} twice");
+            if m.name().ends_with("_deg") {
+                assert!(h.contains('°'), "{h:?}");
+            }
+            if m.name().ends_with("_per_rad") {
+                assert!(h.contains("per radian"), "{h:?}");
+            }
+        }
+    }
 
     fn m(t: Technique) -> Metrics {
         compute(

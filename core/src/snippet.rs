@@ -353,6 +353,39 @@ fn print(e: &Expr, lang: Lang) -> String {
     }
 }
 
+/// What a snippet of `technique` bakes in, in one line for a person: "alpha = 0.05 rad,
+/// delta = 0.1 rad (…)", "smoothing on", the renderer's own constants, or `None` where it reads
+/// no parameter. The snippet's header says the same.
+pub fn baked_in(technique: &TechniqueRef, p: &Params) -> Option<String> {
+    let baked = match technique {
+        TechniqueRef::Builtin(t) => {
+            if !p.renderer.snippet_notes(*t, p).is_empty() {
+                return Some(format!(
+                    "{}'s own constants, as it ships {}",
+                    p.renderer.name(),
+                    t.name()
+                ));
+            }
+            t.uses().baked(p)
+        }
+        TechniqueRef::User(u) => user_baked(u, p),
+    };
+    (!baked.is_empty()).then(|| baked.join("; "))
+}
+
+/// The values a user technique's snippet bakes in: α and δ where it reads them, then its own
+/// parameters.
+fn user_baked(u: &UserRef, p: &Params) -> Vec<String> {
+    let mut baked = Vec::new();
+    if u.technique.reads_alpha_delta() {
+        baked.push(format!("alpha = {} rad, delta = {} rad", p.alpha, p.delta));
+    }
+    if !u.technique.params.is_empty() {
+        baked.push(u.values_summary());
+    }
+    baked
+}
+
 /// The comment block naming the technique, its source and the baked parameters.
 fn header(technique: Technique, p: &Params, comment: &str) -> String {
     let mut h = String::new();
@@ -419,13 +452,7 @@ fn user_header(u: &UserRef, p: &Params, comment: &str) -> String {
         line(&format!("{}.", safe(t.description.trim_end_matches('.'))));
     }
     line(&format!("Expression: G = {}", safe(&t.expr)));
-    let mut baked = Vec::new();
-    if t.reads_alpha_delta() {
-        baked.push(format!("alpha = {} rad, delta = {} rad", p.alpha, p.delta));
-    }
-    if !t.params.is_empty() {
-        baked.push(u.values_summary());
-    }
+    let baked = user_baked(u, p);
     if !baked.is_empty() {
         line(&format!("Parameters baked in: {}.", baked.join("; ")));
     }

@@ -107,9 +107,11 @@ impl Technique {
         Technique::FIGURE_1.contains(&self)
     }
 
-    /// The panel label, e.g. "(a) none" or "(g) schussler".
+    /// The panel label, its one name wherever a person reads it: the panel letter and the
+    /// display name, e.g. "(a) None" or "(g) Schüssler" (the id, `schussler`, is for the command
+    /// line, files and code).
     pub fn panel_label(self) -> String {
-        format!("({}) {}", self.figure_letter(), self.id())
+        format!("({}) {}", self.figure_letter(), self.name())
     }
 
     /// The formula in one line of plain text.
@@ -433,15 +435,18 @@ mod tests {
         assert_eq!(
             labels,
             [
-                "(a) none",
-                "(b) harsh",
-                "(c) estevez",
-                "(d) chiang",
-                "(e) dreamworks"
+                "(a) None",
+                "(b) Harsh",
+                "(c) Conty Estevez",
+                "(d) Chiang",
+                "(e) DreamWorks"
             ]
         );
         assert_eq!(Technique::Sine.figure_letter(), 'f');
-        assert_eq!(Technique::EstevezSmooth.panel_label(), "(i) estevez-smooth");
+        assert_eq!(
+            Technique::EstevezSmooth.panel_label(),
+            "(i) Estevez (smooth N)"
+        );
         assert!(!Technique::Sine.in_figure_1());
     }
 

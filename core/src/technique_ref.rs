@@ -158,7 +158,7 @@ impl TechniqueRef {
         }
     }
 
-    /// The label above its heatmap panel: "(d) chiang" for a built-in, "(user) name" for an
+    /// The label above its heatmap panel: "(d) Chiang" for a built-in, "(user) name" for an
     /// expression (letters belong to the talk's figure and the shipped extras).
     pub fn panel_label(&self) -> String {
         match self {

@@ -211,7 +211,8 @@ impl BottomPanel {
     /// Draws the tab bar and the selected tab, which fills the rest of the panel (scrolling
     /// when taller).
     pub fn ui(&mut self, ui: &mut Ui, settings: &mut Settings, mut t: TabInputs) -> TabEvents {
-        ui.horizontal(|ui| {
+        // Wrapped, not cut: in a narrow window every tab stays reachable on a second row.
+        ui.horizontal_wrapped(|ui| {
             for tab in BottomTab::ALL {
                 ui.selectable_value(&mut settings.bottom_tab, tab, tab.label());
             }

@@ -40,12 +40,21 @@ pub fn summary(name: &str, c: &Changes) -> String {
     }
 }
 
-/// Draws the table from the latest analysis; says so while it is first worked out, and marks
-/// numbers that are being brought up to date.
+/// The table's column headings, in words with their units.
+pub const CHANGES_HEADINGS: [&str; 4] = [
+    "technique",
+    "changed (% of lit)",
+    "reach (°)",
+    "outside band (px)",
+];
+
+/// Draws the selected technique's changed pixels in words, the number an artist picks α by,
+/// and every technique's in a table folded under it; says so while they are first worked out,
+/// and marks numbers that are being brought up to date.
 pub fn changes_ui(ui: &mut Ui, settings: &Settings, analysis: &Analyses) {
     let rows = analysis.changes();
-    // While the numbers are worked out again, the title says so: the note under the table
-    // keeps its text, so the panel's height, and what is under it, stay put.
+    // While the numbers are worked out again, the title says so: the sentence under it keeps
+    // its text, so the panel's height, and what is under it, stay put.
     let updating = if analysis.current() {
         ""
     } else {
@@ -55,9 +64,23 @@ pub fn changes_ui(ui: &mut Ui, settings: &Settings, analysis: &Analyses) {
         Some((_, c)) => format!("Changed pixels (of {} lit){updating}", c.lit),
         None => "Changed pixels".to_owned(),
     };
-    egui::CollapsingHeader::new(title)
+    ui.label(RichText::new(title).strong());
+    let sentence = match rows.iter().find(|(id, _)| *id == settings.technique) {
+        Some((_, c)) => RichText::new(summary(settings.selected().name(), c)),
+        None => RichText::new("working out the changed pixels…").weak(),
+    };
+    // Two rows kept for the sentence whatever its length, so choosing another technique
+    // moves nothing under it.
+    let top = ui.cursor().top();
+    ui.label(sentence);
+    let two_rows = 2.0 * ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
+    let used = ui.cursor().top() - top;
+    if used < two_rows {
+        ui.add_space(two_rows - used);
+    }
+    egui::CollapsingHeader::new("Every technique")
         .id_salt("changed-pixels")
-        .default_open(true)
+        .default_open(false)
         .show(ui, |ui| {
             if rows.is_empty() {
                 ui.label(RichText::new("working out the changed pixels…").weak());
@@ -67,25 +90,23 @@ pub fn changes_ui(ui: &mut Ui, settings: &Settings, analysis: &Analyses) {
                 .num_columns(4)
                 .striped(true)
                 .show(ui, |ui| {
-                    for head in ["technique", "changes", "reach", "outside band"] {
+                    for head in CHANGES_HEADINGS {
                         ui.label(RichText::new(head).strong());
                     }
                     ui.end_row();
                     for (id, c) in rows {
                         let t = settings.resolve(*id);
-                        ui.label(t.panel_label()).on_hover_text(summary(t.id(), c));
+                        ui.label(t.panel_label())
+                            .on_hover_text(summary(t.name(), c));
                         ui.label(share_text(c));
                         ui.label(format!("{:.1}°", c.reach_deg));
                         ui.label(outside_text(c));
                         ui.end_row();
                     }
                 });
-            if let Some((_, c)) = rows.iter().find(|(id, _)| *id == settings.technique) {
-                ui.label(summary(settings.selected().id(), c));
-            }
             let note = "Lit pixels (Ng·ωi > 0) whose shade moves by more than 1/255 against (b) \
                         harsh, at one sample per pixel; reach: how far above the horizon the \
-                        highest of them lies. (a) none differs from harsh only below the \
+                        highest of them lies. (a) None differs from harsh only below the \
                         horizon, which is not counted.";
             ui.label(RichText::new(note).weak().small());
         });

@@ -31,6 +31,8 @@ pub enum Command {
     ToggleControls,
     /// Show or hide the preview panel on the right.
     TogglePreview,
+    /// Show or hide the panel of tabs under the heatmaps.
+    ToggleBottom,
     /// Show the keyboard shortcuts.
     Shortcuts,
     /// Show the About window.
@@ -48,7 +50,7 @@ impl Command {
     /// Every command, in the order the shortcut handler tries them and the help window lists
     /// them. A shortcut with more modifiers comes before one it contains (Ctrl+Shift+T before
     /// Ctrl+T), since egui matches Ctrl+T on Ctrl+Shift+T too.
-    pub const ALL: [Command; 17] = [
+    pub const ALL: [Command; 18] = [
         Command::Export,
         Command::CopyLink,
         Command::PreviousTechnique,
@@ -59,6 +61,7 @@ impl Command {
         Command::ResetView,
         Command::ToggleControls,
         Command::TogglePreview,
+        Command::ToggleBottom,
         Command::ResetAll,
         Command::Quit,
         Command::Shortcuts,
@@ -83,6 +86,7 @@ impl Command {
             Command::ResetView => "Whole square",
             Command::ToggleControls => "Controls panel",
             Command::TogglePreview => "Preview panel",
+            Command::ToggleBottom => "Tabs under the heatmaps",
             Command::Shortcuts => "Keyboard shortcuts",
             Command::About => "About",
             Command::Tour => "Tour the talk",
@@ -113,10 +117,16 @@ impl Command {
                 "Show the whole square again (a double-click on a heatmap does too)"
             }
             Command::ToggleControls => {
-                "Show or hide the controls on the left: hidden, their room goes to the heatmaps"
+                "Show or hide the controls on the left (a tab of the one side panel in a window \
+                 under 1100 points wide): hidden, their room goes to the heatmaps"
             }
             Command::TogglePreview => {
-                "Show or hide the preview on the right: hidden, its room goes to the heatmaps"
+                "Show or hide the preview on the right (a tab of the one side panel in a window \
+                 under 1100 points wide): hidden, its room goes to the heatmaps"
+            }
+            Command::ToggleBottom => {
+                "Show or hide the cross-section, sphere row, metrics, claims, Figure 2 and \
+                 Expression tabs under the heatmaps: hidden, their room goes to the heatmaps"
             }
             Command::Shortcuts => "This list",
             Command::About => "The tool and the papers it draws",
@@ -155,6 +165,7 @@ impl Command {
             Command::Tour => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F2)),
             Command::ToggleControls => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F8)),
             Command::TogglePreview => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F9)),
+            Command::ToggleBottom => Some(KeyboardShortcut::new(Modifiers::NONE, Key::F10)),
             Command::CloseWindow => Some(KeyboardShortcut::new(Modifiers::NONE, Key::Escape)),
             Command::ResetAll | Command::About | Command::Guide => None,
         }

@@ -23,7 +23,7 @@ pub struct ControlActions {
 fn technique_combo(ui: &mut Ui, label: &str, value: &mut TechniqueId, settings: &Settings) {
     let current = settings.resolve(*value);
     ComboBox::from_label(label)
-        .selected_text(current.name())
+        .selected_text(current.panel_label())
         .show_ui(ui, |ui| {
             let renderer = settings.params.renderer;
             for id in settings.all_techniques() {
@@ -31,11 +31,12 @@ fn technique_combo(ui: &mut Ui, label: &str, value: &mut TechniqueId, settings: 
                 // Under a renderer, what it does not ship is greyed (it keeps the paper's
                 // formula).
                 if t.builtin().is_some_and(|b| !renderer.ships().contains(&b)) {
-                    let text = RichText::new(format!("{} (not in {})", t.name(), renderer.name()));
+                    let text =
+                        RichText::new(format!("{} (not in {})", t.panel_label(), renderer.name()));
                     ui.selectable_value(value, id, text.weak())
                         .on_hover_text(format!("{}\n\nThe paper's formula.", t.tooltip()));
                 } else {
-                    ui.selectable_value(value, id, t.name())
+                    ui.selectable_value(value, id, t.panel_label())
                         .on_hover_text(t.tooltip());
                 }
             }
@@ -123,7 +124,7 @@ pub fn controls_ui(ui: &mut Ui, settings: &mut Settings) -> ControlActions {
     ui.separator();
     overlays(ui, settings);
     ui.separator();
-    actions(ui)
+    actions(ui, settings)
 }
 
 /// The heading, the view and the technique (and B in the Compare view).
@@ -276,18 +277,18 @@ fn display(ui: &mut Ui, settings: &mut Settings) {
 
     let extras: Vec<Technique> = Technique::extras().collect();
     let last = extras.last().map_or('e', |t| t.figure_letter());
-    let ids: Vec<&str> = extras.iter().map(|t| t.id()).collect();
+    let names: Vec<String> = extras.iter().map(|t| t.panel_label()).collect();
     ui.checkbox(
         &mut settings.extras,
         format!("Other shipped techniques as (f)–({last})"),
     )
     .on_hover_text(format!(
         "In the Figure 1 view and the sphere row: {} after (e).",
-        ids.join(", ")
+        names.join(", ")
     ));
 }
 
-/// The overlays on the heatmaps and the pinned point.
+/// The overlays on the heatmaps.
 fn overlays(ui: &mut Ui, settings: &mut Settings) {
     ui.label("Overlays");
     ui.checkbox(
@@ -299,9 +300,6 @@ fn overlays(ui: &mut Ui, settings: &mut Settings) {
         "DreamWorks: where G reaches 1",
     );
     ui.checkbox(&mut settings.overlays.cursor, "Cursor cross");
-    if settings.pinned.is_some() && ui.button("Unpin point").clicked() {
-        settings.pinned = None;
-    }
 }
 
 /// The name a downloaded snippet gets: `shadow_terminator.glsl`.
@@ -310,7 +308,7 @@ pub fn snippet_file(lang: terminator_core::snippet::Lang) -> String {
 }
 
 /// Export, reset and copy-code buttons.
-fn actions(ui: &mut Ui) -> ControlActions {
+fn actions(ui: &mut Ui, settings: &Settings) -> ControlActions {
     let mut actions = ControlActions::default();
     ui.horizontal(|ui| {
         if Command::Export.button(ui) {
@@ -319,7 +317,15 @@ fn actions(ui: &mut Ui) -> ControlActions {
         if Command::ResetAll.button(ui) {
             actions.commands.push(Command::ResetAll);
         }
+        let t = settings.selected();
+        // What the snippet bakes in, said before it is copied.
+        let baked = match terminator_core::snippet::baked_in(&t, &settings.params) {
+            Some(b) => format!("{}, baked in: {b}", t.panel_label()),
+            None => format!("{}: it reads no parameter", t.panel_label()),
+        };
         ui.menu_button("Copy code", |ui| {
+            ui.label(RichText::new(&baked).weak());
+            ui.separator();
             for lang in terminator_core::snippet::Lang::ALL {
                 if ui
                     .button(lang.label())
@@ -344,7 +350,9 @@ fn actions(ui: &mut Ui) -> ControlActions {
             }
         })
         .response
-        .on_hover_text("A self-contained shadow_terminator(ng, ns, wi) for the selected technique");
+        .on_hover_text(format!(
+            "A self-contained shadow_terminator(ng, ns, wi): {baked}"
+        ));
     });
     actions
 }
@@ -368,7 +376,7 @@ fn renderer_menu(ui: &mut Ui, settings: &mut Settings) {
     });
     let r = settings.params.renderer;
     if r != Renderer::Paper {
-        let ships: Vec<&str> = r.ships().iter().map(|t| t.id()).collect();
+        let ships: Vec<&str> = r.ships().iter().map(|t| t.name()).collect();
         ui.label(
             RichText::new(format!(
                 "As {} ships it ({}): {}, its constants built in (α and δ move user \

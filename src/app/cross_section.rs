@@ -65,15 +65,16 @@ pub struct Entry {
     pub style: LineStyle,
 }
 
-/// The legend's rows: every technique in panel order, (a)–(i) then the user techniques in the
-/// order they were added (the order of [`Settings::all_techniques`]).
+/// The legend's rows: the listed techniques in panel order, (a)–(e), (f)–(i) with them on,
+/// then the user techniques in the order they were added (see
+/// [`Settings::listed_techniques`]).
 pub fn legend_entries(settings: &Settings) -> Vec<Entry> {
     settings
-        .all_techniques()
+        .listed_techniques()
         .into_iter()
         .map(|id| Entry {
             id,
-            name: settings.resolve(id).name().to_owned(),
+            name: settings.resolve(id).panel_label(),
             color: technique_color(id),
             style: technique_style(id),
         })
@@ -156,16 +157,19 @@ fn plot_ui(
         .include_y(1.0)
         .allow_scroll(false)
         .show(ui, |plot_ui| {
-            for id in settings.all_techniques() {
+            for id in settings.listed_techniques() {
                 if hidden.contains(&id) {
                     continue;
                 }
                 let t = settings.resolve(id);
                 plot_ui.line(
-                    Line::new(t.name(), PlotPoints::from(curve(&t, settings, section, at)))
-                        .color(technique_color(id))
-                        .style(technique_style(id))
-                        .width(line_width(id, settings)),
+                    Line::new(
+                        t.panel_label(),
+                        PlotPoints::from(curve(&t, settings, section, at)),
+                    )
+                    .color(technique_color(id))
+                    .style(technique_style(id))
+                    .width(line_width(id, settings)),
                 );
             }
             // Where the horizon crosses the section.
@@ -375,7 +379,8 @@ mod tests {
 
     #[test]
     fn the_legend_lists_the_panels_in_order_then_the_user_techniques() {
-        let s = with_users(2);
+        let mut s = with_users(2);
+        s.extras = true;
         let entries = legend_entries(&s);
         let ids: Vec<TechniqueId> = entries.iter().map(|e| e.id).collect();
         // (a)–(i) as the Figure 1 view lays its panels out with the extras on, then the users.
@@ -389,11 +394,21 @@ mod tests {
             })
             .collect();
         assert_eq!(letters, "abcdefghi");
-        // Not alphabetical: "Harsh" (b) comes before "Conty Estevez" (c).
-        let names: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
-        let mut sorted = names.clone();
-        sorted.sort_unstable();
-        assert_ne!(names, sorted);
+        // Each row under the technique's one name, its panel label.
+        for e in &entries {
+            assert_eq!(e.name, s.resolve(e.id).panel_label());
+        }
+        // With (f)–(i) off, only (a)–(e), the selected technique and the users.
+        s.extras = false;
+        let ids: Vec<TechniqueId> = legend_entries(&s).iter().map(|e| e.id).collect();
+        assert_eq!(ids, terminator_core::panels::<TechniqueId>(false, users));
+        s.technique = Technique::Sine.into();
+        let ids: Vec<TechniqueId> = legend_entries(&s).iter().map(|e| e.id).collect();
+        assert!(
+            ids.contains(&Technique::Sine.into()),
+            "the selected extra is listed"
+        );
+        assert_eq!(ids.len(), 8);
         for e in &entries {
             assert_eq!(e.color, technique_color(e.id));
             assert_eq!(e.style, technique_style(e.id));

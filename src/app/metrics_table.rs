@@ -72,17 +72,6 @@ pub fn sorted(
     rows
 }
 
-fn short(m: Metric) -> &'static str {
-    match m {
-        Metric::LossAwayFromHorizon => "loss away",
-        Metric::LossNgSide => "loss Ng side",
-        Metric::LossSmallDeviation => "loss small x",
-        Metric::BandWidthDeg => "band °",
-        Metric::MaxSlopePerRad => "max slope",
-        Metric::EnergyKept => "energy kept",
-    }
-}
-
 /// Draws the table; returns the region of the metric header under the pointer.
 pub fn metrics_ui(
     ui: &mut Ui,
@@ -104,7 +93,7 @@ pub fn metrics_ui(
         );
     });
     let guard = settings.metrics.guard;
-    let techniques = settings.resolved(settings.all_techniques());
+    let techniques = settings.resolved(settings.listed_techniques());
     let rows = sorted(
         cache.get(&techniques, &settings.params, guard),
         settings.metrics.sort,
@@ -125,7 +114,7 @@ pub fn metrics_ui(
                         _ => "",
                     };
                     let r = ui
-                        .selectable_label(active, format!("{}{arrow}", short(m)))
+                        .selectable_label(active, format!("{}{arrow}", m.heading()))
                         .on_hover_text(format!("{}\n{}", m.name(), m.description()));
                     if r.hovered() {
                         hovered = m.region(guard);
@@ -141,8 +130,8 @@ pub fn metrics_ui(
                 }
                 ui.end_row();
                 for (t, m) in &rows {
-                    let name =
-                        RichText::new(settings.resolve(*t).name()).color(technique_color(*t));
+                    let name = RichText::new(settings.resolve(*t).panel_label())
+                        .color(technique_color(*t));
                     ui.label(if *t == settings.technique {
                         name.strong()
                     } else {

@@ -17,6 +17,7 @@ pub mod guide;
 pub mod heatmap;
 pub mod help;
 pub mod jobs;
+pub mod layout;
 pub mod legend;
 pub mod link;
 pub mod map_panel;
@@ -312,6 +313,9 @@ impl ExplorerApp {
             Command::TogglePreview => {
                 self.settings.panels.preview = !self.settings.panels.preview;
             }
+            Command::ToggleBottom => {
+                self.settings.panels.bottom = !self.settings.panels.bottom;
+            }
             Command::PreviousTechnique => self.cycle_technique(-1),
             Command::NextTechnique => self.cycle_technique(1),
             Command::Shortcuts => self.help.shortcuts = true,
@@ -422,36 +426,14 @@ impl ExplorerApp {
         self.tour_bar(ui);
         self.status_bar(ui);
         let cursor = self.hovered.or(self.settings.pinned_point());
-        if self.settings.panels.controls {
-            self.controls_panel(ui, cursor);
+        let window = ctx.content_rect().size();
+        let layout = layout::Layout::for_window(window.x, window.y, ui.available_height());
+        let mut sphere = self.side_panels(ui, cursor, layout.folded);
+        self.metric_region = None;
+        if self.settings.panels.bottom {
+            let row = self.bottom_panel(ui, cursor, layout.bottom_max);
+            sphere.frame = sphere.frame.or(row.frame);
         }
-        self.update_previews(&ctx);
-        let mut sphere = preview::SphereHover::default();
-        if self.settings.panels.preview {
-            sphere = self.preview_panel(ui);
-        }
-        // One height, the user's to drag: the tabs scroll inside it rather than resize it, so the
-        // tab bar never moves on its own.
-        let max =
-            (ui.available_height() * bottom_panel::MAX_FRACTION).max(bottom_panel::MIN_HEIGHT);
-        Panel::bottom("cross-section")
-            .resizable(true)
-            .default_size(bottom_panel::DEFAULT_HEIGHT)
-            .size_range(bottom_panel::MIN_HEIGHT..=max)
-            .show(ui, |ui| {
-                let inputs = bottom_panel::TabInputs {
-                    previews: &self.previews,
-                    analysis: &self.analysis,
-                    metrics: &mut self.metrics,
-                    editor: &mut self.editor,
-                    heatmaps: &self.heatmaps,
-                    cursor,
-                    pinned: self.hovered.is_none() && self.settings.pinned.is_some(),
-                };
-                let events = self.bottom.ui(ui, &mut self.settings, inputs);
-                sphere.frame = sphere.frame.or(events.sphere.frame);
-                self.metric_region = events.region;
-            });
         self.sphere_marker = preview::marker(&sphere);
         self.refresh(&ctx);
         CentralPanel::default().show(ui, |ui| self.heatmaps_ui(ui, cursor));
@@ -574,49 +556,135 @@ impl ExplorerApp {
         }
     }
 
-    /// The controls on the left, with the readout under them.
-    fn controls_panel(&mut self, ui: &mut Ui, cursor: Option<Point>) {
-        Panel::left("controls")
-            .resizable(true)
-            .default_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    let actions = controls::controls_ui(ui, &mut self.settings);
-                    self.take_actions(ui, actions);
+    /// The side panels the settings show: the controls on the left and the preview on the
+    /// right, or, in a window narrower than [`layout::FOLD_BELOW_WIDTH`], both folded into one
+    /// on the left with a tab each. Brings the previews up to date after the controls are
+    /// drawn and before the preview is; returns what the pointer is on in its spheres.
+    fn side_panels(
+        &mut self,
+        ui: &mut Ui,
+        cursor: Option<Point>,
+        folded: bool,
+    ) -> preview::SphereHover {
+        let panels = self.settings.panels;
+        if folded && panels.controls && panels.preview {
+            let mut sphere = preview::SphereHover::default();
+            let tab = panels.folded;
+            if tab == layout::FoldedTab::Preview {
+                self.update_previews(ui.ctx());
+            }
+            Panel::left("folded")
+                .resizable(true)
+                .default_size(300.0)
+                .show(ui, |ui| {
+                    ui.horizontal(|ui| {
+                        for t in layout::FoldedTab::ALL {
+                            ui.selectable_value(&mut self.settings.panels.folded, t, t.label());
+                        }
+                    });
                     ui.separator();
-                    let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
-                    let span = self.window.width().min(self.window.height());
-                    readout::readout_ui(ui, &self.settings, cursor, pinned, span);
-                });
-            });
-    }
-
-    /// The preview on the right; what the pointer is on in its spheres.
-    fn preview_panel(&mut self, ui: &mut Ui) -> preview::SphereHover {
-        let mut sphere = preview::SphereHover::default();
-        Panel::right("preview")
-            .resizable(true)
-            .default_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    let inputs = preview::PanelInputs {
-                        previews: &self.previews,
-                        analysis: &self.analysis,
-                        maps: &mut self.maps,
-                        meshes: &mut self.meshes,
-                    };
-                    let (hover, export) = preview::preview_panel(ui, &mut self.settings, inputs);
-                    sphere = hover;
-                    if let Some(row) = export {
-                        self.export.target = if row {
-                            export_dialog::ExportTarget::SphereRow
-                        } else {
-                            export_dialog::ExportTarget::Sphere
-                        };
-                        self.export.open = true;
+                    match tab {
+                        layout::FoldedTab::Controls => self.controls_ui(ui, cursor),
+                        layout::FoldedTab::Preview => {
+                            sphere = self.preview_ui(ui, egui::RectAlign::RIGHT_START);
+                        }
                     }
                 });
+            if tab == layout::FoldedTab::Controls {
+                self.update_previews(ui.ctx());
+            }
+            return sphere;
+        }
+        if panels.controls {
+            Panel::left("controls")
+                .resizable(true)
+                .default_size(300.0)
+                .show(ui, |ui| self.controls_ui(ui, cursor));
+        }
+        self.update_previews(ui.ctx());
+        let mut sphere = preview::SphereHover::default();
+        if panels.preview {
+            Panel::right("preview")
+                .resizable(true)
+                .default_size(300.0)
+                .show(ui, |ui| {
+                    sphere = self.preview_ui(ui, egui::RectAlign::LEFT_START);
+                });
+        }
+        sphere
+    }
+
+    /// The tabs under the heatmaps, at most `max` points high; returns what the pointer is on
+    /// in the sphere row.
+    fn bottom_panel(
+        &mut self,
+        ui: &mut Ui,
+        cursor: Option<Point>,
+        max: f32,
+    ) -> preview::SphereHover {
+        let mut sphere = preview::SphereHover::default();
+        // One height, the user's to drag: the tabs scroll inside it rather than resize it, so the
+        // tab bar never moves on its own.
+        Panel::bottom("cross-section")
+            .resizable(true)
+            .default_size(bottom_panel::DEFAULT_HEIGHT)
+            .size_range(bottom_panel::MIN_HEIGHT..=max)
+            .show(ui, |ui| {
+                let inputs = bottom_panel::TabInputs {
+                    previews: &self.previews,
+                    analysis: &self.analysis,
+                    metrics: &mut self.metrics,
+                    editor: &mut self.editor,
+                    heatmaps: &self.heatmaps,
+                    cursor,
+                    pinned: self.hovered.is_none() && self.settings.pinned.is_some(),
+                };
+                let events = self.bottom.ui(ui, &mut self.settings, inputs);
+                sphere = events.sphere;
+                self.metric_region = events.region;
             });
+        sphere
+    }
+
+    /// The controls, with the readout under them, scrolling in their panel.
+    fn controls_ui(&mut self, ui: &mut Ui, cursor: Option<Point>) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            let actions = controls::controls_ui(ui, &mut self.settings);
+            self.take_actions(ui, actions);
+            ui.separator();
+            let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
+            let span = self.window.width().min(self.window.height());
+            if readout::readout_ui(ui, &self.settings, cursor, pinned, span) {
+                self.settings.pinned = None;
+            }
+        });
+    }
+
+    /// The preview, scrolling in its panel; the hovered pixel's numbers open at `readout` of
+    /// the panel. Returns what the pointer is on in its spheres.
+    fn preview_ui(&mut self, ui: &mut Ui, readout: egui::RectAlign) -> preview::SphereHover {
+        let mut sphere = preview::SphereHover::default();
+        let room = ui.available_height();
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            let inputs = preview::PanelInputs {
+                previews: &self.previews,
+                analysis: &self.analysis,
+                maps: &mut self.maps,
+                meshes: &mut self.meshes,
+                readout,
+                room,
+            };
+            let (hover, export) = preview::preview_panel(ui, &mut self.settings, inputs);
+            sphere = hover;
+            if let Some(row) = export {
+                self.export.target = if row {
+                    export_dialog::ExportTarget::SphereRow
+                } else {
+                    export_dialog::ExportTarget::Sphere
+                };
+                self.export.open = true;
+            }
+        });
         sphere
     }
 
@@ -653,6 +721,7 @@ impl ExplorerApp {
                     for (c, shown) in [
                         (Command::ToggleControls, panels.controls),
                         (Command::TogglePreview, panels.preview),
+                        (Command::ToggleBottom, panels.bottom),
                     ] {
                         if c.selectable_entry(ui, shown) {
                             clicked.push(c);

@@ -297,6 +297,11 @@ pub fn close_up_square(scene: &Scene) -> Rect {
     )
 }
 
+/// The accessible name of the preview's sphere image.
+pub const SPHERE_IMAGE: &str = "The sphere, shaded by the selected technique";
+/// The accessible name of the preview's mesh image.
+pub const MESH_IMAGE: &str = "The mesh, shaded by the selected technique";
+
 /// The colour of the close-up's square on the spheres.
 const SQUARE: Color32 = Color32::from_rgb(110, 200, 255);
 
@@ -337,6 +342,9 @@ pub fn sphere_image(
                 .sense(Sense::click_and_drag()),
         )
         .on_hover_text(tip);
+    // Named for screen readers (and the UI tests): the picture the drag acts on.
+    let name = if mesh { MESH_IMAGE } else { SPHERE_IMAGE };
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::Image, true, name));
     if let Some(sq) = square.filter(|_| !mesh) {
         let r = response.rect;
         let at = |p: egui::Pos2| r.min + p.to_vec2() * r.size();
@@ -419,23 +427,23 @@ pub fn pixel_readout(ui: &mut Ui, settings: &Settings, hover: &SphereHover) {
                 ui.label("y");
                 ui.label(rad_deg(pt.y));
                 ui.end_row();
-                ui.label(format!("G(x, y) {}", t.id()));
+                ui.label(format!("G(x, y) {}", t.name()));
                 ui.label(format!("{:.4}", t.g_planar(pt, p)));
                 ui.end_row();
             }
             let lowpoly = settings.preview.scene.surface.kind == SurfaceKind::LowPoly;
             if let (true, Some(n)) = (t.reads_smooth_normal(), hover.smooth) {
-                let label = format!("G(ng, N, ns, wi) {}", t.id());
+                let label = format!("G(ng, N, ns, wi) {}", t.name());
                 ui.label(RichText::new(label).strong());
                 let g = t.g_vector_smooth(f.ng, n, f.ns, f.wi, p);
                 ui.label(RichText::new(format!("{g:.4}")).strong());
             } else if t.reads_smooth_normal() && lowpoly {
-                let label = format!("G(ng, N = ns, ns, wi) {}", t.id());
+                let label = format!("G(ng, N = ns, ns, wi) {}", t.name());
                 ui.label(RichText::new(label).strong());
                 let g = t.g_vector_smooth(f.ng, f.ns, f.ns, f.wi, p);
                 ui.label(RichText::new(format!("{g:.4}")).strong());
             } else {
-                ui.label(RichText::new(format!("G(ng, ns, wi) {}", t.id())).strong());
+                ui.label(RichText::new(format!("G(ng, ns, wi) {}", t.name())).strong());
                 let g = t.g_vector(f.ng, f.ns, f.wi, p);
                 ui.label(RichText::new(format!("{g:.4}")).strong());
             }
@@ -663,6 +671,12 @@ pub struct PanelInputs<'a> {
     pub maps: &'a mut MapPanel,
     /// The mesh controls' state.
     pub meshes: &'a mut MeshPanel,
+    /// Where the hovered pixel's numbers open against the panel: beside it, over the
+    /// heatmaps' edge.
+    pub readout: egui::RectAlign,
+    /// The panel's height, points: the images shrink (to [`MIN_IMAGE_SIDE`]) so that what
+    /// is under them fits it.
+    pub room: f32,
 }
 
 /// The preview side panel: the selected sphere and its close-up, the pixel readout, the
@@ -678,14 +692,31 @@ pub fn preview_panel(
         analysis,
         maps,
         meshes,
+        readout,
+        room,
     } = inputs;
+    // The technique is the heatmap's title and the sentence's subject: not said again here.
     ui.heading("Preview");
     let t = settings.technique;
-    ui.label(RichText::new(settings.resolve(t).panel_label()).strong());
-    let side = ui.available_width().min(280.0);
+    let mesh = settings.preview.mesh.shown;
+    // The close-up beside the sphere, not under it: the images, their controls and the
+    // selected technique's changed pixels then fit one screen at 1360×860.
+    let beside = settings.preview.close_up && !mesh;
+    // What is under the images took `rest` points last frame: the images take what is left.
+    let rest_id = egui::Id::new("preview-below-images");
+    let rest = ui.data(|d| d.get_temp::<f32>(rest_id)).unwrap_or(0.0);
+    let top = ui.min_rect().top();
+    let side = image_side(ui.available_width(), ui.spacing().item_spacing.x, beside)
+        .min((room - rest).max(MIN_IMAGE_SIDE));
     let scene = settings.preview.scene();
     let square = settings.preview.close_up.then(|| close_up_square(&scene));
-    let hover = sphere_image(ui, previews, t, &mut settings.preview, (side, square));
+    let mut hover = SphereHover::default();
+    ui.horizontal_top(|ui| {
+        hover = sphere_image(ui, previews, t, &mut settings.preview, (side, square));
+        if beside {
+            close_up_image(ui, analysis, t, side);
+        }
+    });
     let status = if previews.refining() {
         "1 sample per pixel, refining…".to_owned()
     } else {
@@ -702,7 +733,6 @@ pub fn preview_panel(
             .small(),
         );
     }
-    let mesh = settings.preview.mesh.shown;
     let mut export = None;
     ui.horizontal(|ui| {
         let one = if mesh {
@@ -725,12 +755,8 @@ pub fn preview_panel(
             export = Some(true);
         }
     });
-    if settings.preview.close_up {
-        if mesh {
-            ui.label(RichText::new(NO_MESH_CLOSE_UP).weak().small());
-        } else {
-            close_up_image(ui, analysis, t, side);
-        }
+    if settings.preview.close_up && mesh {
+        ui.label(RichText::new(NO_MESH_CLOSE_UP).weak().small());
     }
     ui.separator();
     // The hovered pixel's numbers open beside the panel, over the heatmaps' edge, level with
@@ -745,7 +771,7 @@ pub fn preview_panel(
             ui.layer_id(),
         )
         .kind(egui::PopupKind::Tooltip)
-        .align(egui::RectAlign::LEFT_START)
+        .align(readout)
         .gap(8.0)
         .open(true)
         .show(|ui| pixel_readout(ui, settings, &hover));
@@ -758,8 +784,24 @@ pub fn preview_panel(
     }
     let renderer = settings.params.renderer;
     preview_controls(ui, &mut settings.preview, renderer, (maps, meshes));
+    let below = ui.min_rect().bottom() - top - side;
+    ui.data_mut(|d| d.insert_temp(rest_id, below));
     (hover, export)
 }
+
+/// The side of the panel's images in points, `width` wide with `gap` between two: each half
+/// the width where the close-up sits beside the sphere, never over 280 (the sphere's 256
+/// pixels and a little).
+pub fn image_side(width: f32, gap: f32, beside: bool) -> f32 {
+    let each = if beside { (width - gap) / 2.0 } else { width };
+    each.clamp(0.0, MAX_IMAGE_SIDE)
+}
+
+/// The largest side of the panel's images, in points.
+pub const MAX_IMAGE_SIDE: f32 = 280.0;
+
+/// The least side the panel's images shrink to so that what is under them fits, in points.
+pub const MIN_IMAGE_SIDE: f32 = 140.0;
 
 /// A technique's close-up, `side` points square, with its caption; room for it while it is
 /// first rendered.

@@ -9,20 +9,32 @@ use terminator_core::renderer::Renderer;
 use terminator_core::{Params, Point};
 
 /// Draws the readout for `at`, or a hint when there is no point; its angles carry the digits
-/// the window in view needs (`span`, radians, its narrower side).
-pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: bool, span: f64) {
+/// the window in view needs (`span`, radians, its narrower side). With a point pinned, its
+/// title row offers to unpin it (on that row, so pinning moves nothing): returns whether that
+/// was clicked.
+pub fn readout_ui(
+    ui: &mut Ui,
+    settings: &Settings,
+    at: Option<Point>,
+    pinned: bool,
+    span: f64,
+) -> bool {
     let rad_deg = |v: f32| rad_deg_within(v, span);
-    ui.label(
-        RichText::new(if pinned {
+    let mut unpin = false;
+    ui.horizontal(|ui| {
+        let title = if pinned {
             "Pinned point"
         } else {
             "Under the cursor"
-        })
-        .strong(),
-    );
+        };
+        ui.label(RichText::new(title).strong());
+        if settings.pinned.is_some() {
+            unpin = ui.small_button("Unpin point").clicked();
+        }
+    });
     let Some(p) = at else {
         ui.label(RichText::new("Hover a heatmap; click to pin a point.").weak());
-        return;
+        return unpin;
     };
     Grid::new("readout")
         .num_columns(2)
@@ -42,10 +54,10 @@ pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: b
                 renderer: Renderer::Paper,
                 ..*params
             };
-            for id in settings.all_techniques() {
+            for id in settings.listed_techniques() {
                 let t = settings.resolve(id);
                 let v = t.value_planar(settings.quantity, p, params);
-                ui.label(RichText::new(t.name()).color(technique_color(id)));
+                ui.label(RichText::new(t.panel_label()).color(technique_color(id)));
                 // Under a renderer, the paper's value beside the renderer's where they differ.
                 let own = t.builtin().is_some_and(|b| params.renderer.ships_own(b));
                 let w = t.value_planar(settings.quantity, p, &paper);
@@ -53,7 +65,7 @@ pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: b
                     ui.label(format!("{v:.4} (paper {w:.4})"))
                         .on_hover_text(format!(
                             "{} as {} ships it; the paper's formula gives {w:.6}",
-                            t.name(),
+                            t.panel_label(),
                             params.renderer.name()
                         ));
                 } else {
@@ -62,4 +74,5 @@ pub fn readout_ui(ui: &mut Ui, settings: &Settings, at: Option<Point>, pinned: b
                 ui.end_row();
             }
         });
+    unpin
 }

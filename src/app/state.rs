@@ -480,6 +480,21 @@ impl Settings {
         terminator_core::panels(self.extras, self.user_ids())
     }
 
+    /// The techniques the readout and the cross-section list: the Figure 1 view's panels, and
+    /// the selected and compared ones where they are not among them, in the order of
+    /// [`Settings::all_techniques`] — (f)–(i) only with them on or one of them chosen.
+    pub fn listed_techniques(&self) -> Vec<TechniqueId> {
+        let panels = self.figure_techniques();
+        self.all_techniques()
+            .into_iter()
+            .filter(|&id| {
+                panels.contains(&id)
+                    || id == self.technique
+                    || (self.view == View::Compare && id == self.compare_with)
+            })
+            .collect()
+    }
+
     /// Every technique: the built-ins in menu order, then the user techniques.
     pub fn all_techniques(&self) -> Vec<TechniqueId> {
         let mut v: Vec<TechniqueId> = Technique::ALL.map(TechniqueId::from).to_vec();
@@ -608,6 +623,10 @@ pub struct SidePanels {
     pub controls: bool,
     /// The preview on the right.
     pub preview: bool,
+    /// The tabs under the heatmaps.
+    pub bottom: bool,
+    /// The tab the folded panel shows in a narrow window (see [`super::layout`]).
+    pub folded: super::layout::FoldedTab,
 }
 
 impl Default for SidePanels {
@@ -615,6 +634,8 @@ impl Default for SidePanels {
         Self {
             controls: true,
             preview: true,
+            bottom: true,
+            folded: super::layout::FoldedTab::default(),
         }
     }
 }

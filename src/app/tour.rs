@@ -7,7 +7,7 @@
 //! view.
 
 use super::metrics_table::MetricsCache;
-use super::state::{BottomTab, Settings, SidePanels, View};
+use super::state::{BottomTab, PreviewSettings, Settings, SidePanels, View};
 use super::user::TechniqueId;
 use egui::text::{LayoutJob, TextFormat};
 use egui::{Color32, RichText, Ui};
@@ -90,6 +90,18 @@ fn paper(s: &mut Settings) {
     s.params.renderer = terminator_core::renderer::Renderer::Paper;
     s.params.smoothing = true;
     s.params.clamp_alpha2 = true;
+}
+
+/// The scene every step speaks of: the talk's bumpy sphere under the default light, with its
+/// close-up, the panels (a)–(e) (and the user's own techniques), no lit pixels over the
+/// heatmaps. The user's map and mesh stay loaded and come back with their settings when the
+/// tour ends; the mesh's own settings are kept, only hidden.
+fn talk_scene(s: &mut Settings) {
+    let mesh = s.preview.mesh.clone();
+    s.preview = PreviewSettings::default();
+    s.preview.mesh = mesh;
+    s.preview.mesh.shown = false;
+    s.extras = false;
 }
 
 /// Every step, in order.
@@ -423,6 +435,7 @@ impl Tour {
         // Every step speaks of the controls and the preview: both are shown while it lasts
         // (the user's own panels come back with the rest of their settings).
         settings.panels = SidePanels::default();
+        talk_scene(settings);
         (STEPS[k].set)(settings, window);
         // Back on the task, the user's own attempt.
         if k == last

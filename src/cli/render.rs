@@ -46,7 +46,7 @@ pub struct RenderArgs {
     /// framework per pixel).
     #[arg(long, short, value_name = "FILE")]
     pub out: PathBuf,
-    /// Render the row (a) none to (e) dreamworks (and a user technique) instead of one.
+    /// Render the row (a) None to (e) DreamWorks (and a user technique) instead of one.
     #[arg(long, conflicts_with = "technique")]
     pub row: bool,
     /// With --row, add the other shipped techniques as (f)–(i) after (e).

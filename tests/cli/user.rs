@@ -206,7 +206,7 @@ fn sphere_takes_it(path: &dyn Fn(&str) -> String, file: &str) {
     ]);
     let (info, _) = decode_png(&row);
     assert_chunk(&info, "Technique", "row (a)–(e), expr");
-    // The harsh cut written as an expression shades exactly like (b) harsh.
+    // The harsh cut written as an expression shades exactly like (b) Harsh.
     let harsh = path("harsh.png");
     let expr = path("expr.png");
     run_ok(&[

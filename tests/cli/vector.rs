@@ -157,8 +157,8 @@ fn figure_1_as_pdf_is_the_png_with_vector_text_in_embedded_fonts() {
 
     let text = tool("pdftotext", &[pdf.to_str().unwrap(), "-"]);
     for want in [
-        "(a) none",
-        "(e) dreamworks",
+        "(a) None",
+        "(e) DreamWorks",
         "α = 0.05 rad",
         "π/2",
         "π/4",
@@ -201,8 +201,8 @@ fn figures_as_svg_hold_text_images_at_grid_resolution_and_settings() {
     }
     let doc = std::fs::read_to_string(&svg).unwrap();
     for want in [
-        "(d) chiang",
-        "(e) dreamworks",
+        "(d) Chiang",
+        "(e) DreamWorks",
         "chiang − dreamworks",
         "A − B",
         "π/4",
@@ -296,7 +296,7 @@ fn a_zoomed_figure_and_the_sphere_row_as_vector_files() {
         &[dir.path().join("row.pdf").to_str().unwrap(), "-"],
     );
     assert!(
-        text.contains("(c) estevez") && text.contains("close-ups"),
+        text.contains("(c) Conty Estevez") && text.contains("close-ups"),
         "{text}"
     );
     let info = tool("pdfinfo", &[dir.path().join("row.pdf").to_str().unwrap()]);
@@ -306,7 +306,7 @@ fn a_zoomed_figure_and_the_sphere_row_as_vector_files() {
     );
     assert!(!info.contains('{'), "{info}");
     let doc = std::fs::read_to_string(dir.path().join("row.svg")).unwrap();
-    assert!(doc.contains("(e) dreamworks") && doc.contains("Light: azimuth="));
+    assert!(doc.contains("(e) DreamWorks") && doc.contains("Light: azimuth="));
 }
 
 #[test]

@@ -12,8 +12,13 @@ pub const MAX_STEPS: u64 = 16;
 
 /// The app in a 1360 × 860 window, run until it settles.
 pub fn harness(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
+    harness_sized(app, [1360.0, 860.0])
+}
+
+/// The app in a window of `size` points, run until it settles.
+pub fn harness_sized(app: ExplorerApp, size: [f32; 2]) -> Harness<'static, ExplorerApp> {
     let mut h = Harness::builder()
-        .with_size([1360.0, 860.0])
+        .with_size(size)
         // The preview's refinement and its analysis finish on worker threads and ask for a
         // repaint when they land: a change can start up to two jobs on each (the one under
         // way, then its successor), each a repaint at a moment `run` cannot predict.
@@ -38,6 +43,25 @@ pub fn settle(h: &mut Harness<'_, ExplorerApp>) {
         std::thread::sleep(Duration::from_millis(20));
         h.step();
     }
+}
+
+/// Where the topmost label reading `label` is: a heatmap's title, over the menus, the readout
+/// and the legends that name its technique too.
+pub fn title_rect(h: &Harness<'_, ExplorerApp>, label: &str) -> egui::Rect {
+    h.query_all_by_label(label)
+        .map(|n| n.rect())
+        .min_by(|a, b| a.top().total_cmp(&b.top()))
+        .unwrap_or_else(|| panic!("no {label:?}"))
+}
+
+/// The middle of the preview's image (the sphere's, or the mesh's).
+pub fn preview_centre(h: &Harness<'_, ExplorerApp>) -> egui::Pos2 {
+    use terminator_explorer::app::preview::{MESH_IMAGE, SPHERE_IMAGE};
+    h.query_by_label(SPHERE_IMAGE)
+        .or_else(|| h.query_by_label(MESH_IMAGE))
+        .expect("the preview's image")
+        .rect()
+        .center()
 }
 
 /// The text a label shows.

@@ -17,9 +17,13 @@ use terminator_explorer::app::user::UserSource;
 
 use crate::harness::{MAX_STEPS, harness};
 
-/// Settings with the three example user techniques added (three distinct names).
+/// Settings with (f)–(i) on and the three example user techniques added (three distinct
+/// names): every row the legend can have.
 fn with_users() -> Settings {
-    let mut s = Settings::default();
+    let mut s = Settings {
+        extras: true,
+        ..Settings::default()
+    };
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("techniques");
     for file in ["cosine-power.toml", "eq3.toml", "schussler.toml"] {
         let t = terminator_core::UserTechnique::load(&dir.join(file)).expect("example loads");
@@ -112,9 +116,11 @@ fn the_first_rows_are_figure_1_then_the_extras_then_the_users() {
         .collect();
     let mut want: Vec<String> = terminator_core::panels::<Technique>(true, [])
         .into_iter()
-        .map(|t| t.name().to_owned())
+        .map(|t| t.panel_label())
         .collect();
-    want.extend(["cosine-power", "eq3-by-hand", "schussler-by-hand"].map(String::from));
+    want.extend(
+        ["cosine-power", "eq3-by-hand", "schussler-by-hand"].map(|u| format!("(user) {u}")),
+    );
     assert_eq!(names, want);
     // The rows on screen run in that order too (top to bottom, column by column).
     let rects = legend_rects(&h);
@@ -132,12 +138,13 @@ fn the_first_rows_are_figure_1_then_the_extras_then_the_users() {
 fn clicking_a_legend_row_hides_and_shows_its_curve() {
     let mut h = section_harness(Settings::default(), [1100.0, 210.0]);
     let toggled = |h: &Harness<'_, Section>| {
-        h.get_by_role_and_label(Role::CheckBox, "Chiang")
+        h.get_by_role_and_label(Role::CheckBox, "(d) Chiang")
             .accesskit_node()
             .toggled()
     };
     assert_eq!(toggled(&h), Some(Toggled::True));
-    h.get_by_role_and_label(Role::CheckBox, "Chiang").click();
+    h.get_by_role_and_label(Role::CheckBox, "(d) Chiang")
+        .click();
     h.run();
     assert_eq!(
         cross_section::hidden(&h.ctx),
@@ -145,7 +152,8 @@ fn clicking_a_legend_row_hides_and_shows_its_curve() {
         "hidden after a click"
     );
     assert_eq!(toggled(&h), Some(Toggled::False));
-    h.get_by_role_and_label(Role::CheckBox, "Chiang").click();
+    h.get_by_role_and_label(Role::CheckBox, "(d) Chiang")
+        .click();
     h.run();
     assert!(cross_section::hidden(&h.ctx).is_empty());
     assert_eq!(toggled(&h), Some(Toggled::True));
@@ -153,10 +161,15 @@ fn clicking_a_legend_row_hides_and_shows_its_curve() {
 
 #[test]
 fn the_app_shows_the_legend_under_the_heatmaps() {
-    let h = harness(ExplorerApp::default());
+    let mut app = ExplorerApp::default();
+    app.settings.extras = true;
+    let h = harness(app);
     let rows: Vec<Rect> = Technique::ALL
         .iter()
-        .map(|t| h.get_by_role_and_label(Role::CheckBox, t.name()).rect())
+        .map(|t| {
+            h.get_by_role_and_label(Role::CheckBox, &t.panel_label())
+                .rect()
+        })
         .collect();
     let screen = Rect::from_min_size(pos2(0.0, 0.0), Vec2::new(1360.0, 860.0));
     for (t, r) in Technique::ALL.iter().zip(&rows) {

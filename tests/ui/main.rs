@@ -7,6 +7,7 @@ mod harness;
 
 mod claims;
 mod guide;
+mod layout;
 mod legend_figure2_export;
 mod mesh;
 mod panels_and_status;

@@ -75,15 +75,9 @@ fn mesh_pixels(h: &Harness<'_, ExplorerApp>) -> Vec<u8> {
         .into_raw()
 }
 
-/// The centre of the preview panel's image.
+/// The middle of the mesh (or sphere) image.
 fn preview_centre(h: &Harness<'_, ExplorerApp>) -> egui::Pos2 {
-    // The panel's heading, above the changed-pixels table's row of the same name.
-    let label = h
-        .query_all_by_label(&h.state().settings.selected().panel_label())
-        .map(|n| n.rect())
-        .min_by(|a, b| a.top().total_cmp(&b.top()))
-        .expect("the preview's heading");
-    egui::pos2(label.left() + 130.0, label.bottom() + 135.0)
+    crate::harness::preview_centre(h)
 }
 
 /// Drags from `from` by `by` in four moves.

@@ -23,9 +23,7 @@ fn tab_bar_y(h: &Harness<'_, ExplorerApp>) -> f32 {
 
 /// A point inside the Single view's heatmap, `dx`, `dy` points from a reference spot.
 fn in_heatmap(h: &Harness<'_, ExplorerApp>, dx: f32, dy: f32) -> Pos2 {
-    let heading = h
-        .get_by_label_contains("(e) dreamworks — DreamWorks")
-        .rect();
+    let heading = crate::harness::title_rect(h, "(e) DreamWorks");
     egui::pos2(heading.left() + 250.0 + dx, heading.bottom() + 200.0 + dy)
 }
 
@@ -617,8 +615,9 @@ fn hovering_the_sphere_opens_its_pixel_beside_the_panel_and_moves_nothing_in_it(
     let changed = |h: &Harness<'_, ExplorerApp>| h.get_by_label_contains("Changed pixels").rect();
     let before = changed(&h);
     let panel = h.get_by_label("Preview").rect();
-    // The middle of the sphere's image, under the heading and the technique's name.
-    let on_sphere = egui::pos2(panel.left() + 140.0, panel.bottom() + 160.0);
+    // The middle of the sphere's image, under the heading and the technique's name, left of
+    // the close-up.
+    let on_sphere = egui::pos2(panel.left() + 80.0, panel.bottom() + 100.0);
     h.hover_at(on_sphere);
     h.run();
     let readout = h

@@ -302,3 +302,42 @@ fn arrow_keys_step_and_the_bar_keeps_one_height_so_nothing_under_it_moves() {
     assert_eq!(h.state().tour.step(), Some(STEPS.len() - 2));
     assert_eq!(below(&h), top);
 }
+
+#[test]
+fn the_tour_shows_the_bumpy_sphere_it_speaks_of_and_gives_the_users_mesh_and_map_back() {
+    use terminator_explorer::app::state::PixelOverlay;
+    let assets = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets");
+    let mut app = ExplorerApp::default();
+    app.load_mesh(&assets.join("rivets-sphere.glb"))
+        .expect("the example mesh loads");
+    app.load_map(
+        &assets.join("scales-height.png"),
+        terminator_core::MapKind::Height,
+    )
+    .expect("the example map loads");
+    app.settings.preview.overlay = PixelOverlay::Density;
+    app.settings.extras = true;
+    let mut h = harness(app);
+    crate::harness::settle(&mut h);
+    let before = h.state().settings.to_json();
+    assert!(h.state().settings.preview.mesh.shown && h.state().settings.preview.map.is_some());
+    h.key_press(Key::F2);
+    h.run();
+    for k in 0..STEPS.len() {
+        let p = &h.state().settings.preview;
+        // The bumpy sphere of the talk, as every step's words have it: no mesh, no map, no
+        // blocks of lit pixels over the zoomed heatmap of step 7.
+        assert!(!p.mesh.shown, "step {}: the mesh shows", k + 1);
+        assert!(p.map.is_none(), "step {}: the map shows", k + 1);
+        assert_eq!(p.overlay, PixelOverlay::Off, "step {}", k + 1);
+        assert!(!h.state().settings.extras, "step {}: (f)–(i) show", k + 1);
+        h.key_press(Key::ArrowRight);
+        h.run();
+    }
+    h.key_press(Key::Escape);
+    crate::harness::settle(&mut h);
+    assert_eq!(h.state().settings.to_json(), before);
+    let p = &h.state().settings.preview;
+    assert!(p.mesh.shown && p.map.as_ref().is_some_and(|m| m.texture.is_some()));
+    assert!(h.state().previews.shows_mesh(), "the mesh is drawn again");
+}

@@ -71,10 +71,10 @@ fn idle_frames_do_no_evaluation() {
 #[test]
 fn switching_technique_and_view() {
     let mut h = harness(ExplorerApp::default());
-    // The cross-section legend also has a "Chiang" entry, so pick the popup's item by role.
+    // The cross-section legend also has a "(d) Chiang" entry, so pick the popup's item by role.
     h.get_by_role_and_label(Role::ComboBox, "Technique").click();
     h.run();
-    h.query_all_by_label("Chiang")
+    h.query_all_by_label("(d) Chiang")
         .find(|n| n.accesskit_node().role() == Role::Button)
         .expect("popup item")
         .click();
@@ -259,15 +259,9 @@ fn window_pixels_match_the_core_at_screen_density_at_any_zoom() {
     }
 }
 
-/// The centre of the preview panel's sphere, found below its label.
+/// The middle of the sphere image.
 fn sphere_centre(h: &Harness<'_, ExplorerApp>) -> egui::Pos2 {
-    // The topmost label of that name: the preview's (the changed-pixels table lists it too).
-    let label = h
-        .query_all_by_label(&h.state().settings.selected().panel_label())
-        .map(|n| n.rect())
-        .min_by(|a, b| a.top().total_cmp(&b.top()))
-        .expect("the preview's label");
-    egui::pos2(label.left() + 130.0, label.bottom() + 135.0)
+    crate::harness::preview_centre(h)
 }
 
 #[test]
@@ -359,15 +353,17 @@ fn metrics_table_sorts_and_shades_its_region() {
     let mut app = ExplorerApp::default();
     app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Metrics;
     let mut h = harness(app);
-    assert!(h.state().metrics.computations >= 6);
-    let header = h.get_by_label("loss away").rect();
+    use terminator_core::metrics::Metric;
+    // A row for each of (a)–(e).
+    assert!(h.state().metrics.computations >= 5);
+    let header = h.get_by_label(Metric::LossAwayFromHorizon.heading()).rect();
     h.hover_at(header.center());
     h.run();
     assert!(matches!(
         h.state().metric_region,
         Some(terminator_core::metrics::Region::AwayFromHorizon { .. })
     ));
-    h.get_by_label("energy kept").click();
+    h.get_by_label(Metric::EnergyKept.heading()).click();
     h.run();
     assert_eq!(
         h.state().settings.metrics.sort,
@@ -390,7 +386,7 @@ fn compare_view_shows_a_and_b_and_their_difference() {
     assert!(d.keys.0.technique.is(Technique::DreamWorks));
     assert!(d.keys.1.technique.is(Technique::Chiang));
     assert!(d.range > 0.1 && d.range <= 1.0, "{}", d.range);
-    h.get_by_label_contains("A − B: dreamworks − chiang");
+    h.get_by_label_contains("A − B: DreamWorks − Chiang");
 }
 
 #[test]
@@ -428,22 +424,40 @@ fn copy_code_puts_the_snippet_on_the_clipboard() {
 }
 
 #[test]
-fn hovering_the_heatmap_reads_out_every_technique_and_clicking_pins() {
+fn hovering_the_heatmap_reads_out_the_shown_techniques_and_clicking_pins() {
     let mut h = harness(ExplorerApp::default());
-    let heading = h
-        .get_by_label_contains("(e) dreamworks — DreamWorks")
-        .rect();
+    let heading = crate::harness::title_rect(&h, "(e) DreamWorks");
     let inside = egui::pos2(heading.left() + 250.0, heading.bottom() + 200.0);
     h.hover_at(inside);
     h.run();
-    // The readout lists x and y in radians and degrees, and a value for every technique.
+    // The readout lists x and y in radians and degrees, and a value for each of Figure 1's
+    // techniques under their one name; with (f)–(i) off, neither it nor the cross-section's
+    // legend names them.
     assert!(h.query_all_by_label_contains(" rad (").count() >= 3);
-    for t in Technique::ALL {
+    for t in Technique::FIGURE_1 {
         assert!(
-            h.query_all_by_label(t.name()).count() >= 1,
+            h.query_all_by_label(&t.panel_label()).count() >= 1,
             "no readout row for {t}"
         );
     }
+    for t in Technique::extras() {
+        assert_eq!(
+            h.query_all_by_label(&t.panel_label()).count(),
+            0,
+            "{t} is listed with (f)–(i) off"
+        );
+    }
+    h.state_mut().settings.extras = true;
+    h.run();
+    for t in Technique::extras() {
+        // Its readout row and its line in the legend.
+        assert!(
+            h.query_all_by_label(&t.panel_label()).count() >= 2,
+            "no readout row for {t}"
+        );
+    }
+    h.state_mut().settings.extras = false;
+    h.run();
     assert!(h.state().settings.pinned.is_none());
     click_at(&mut h, inside);
     let (x, y) = h.state().settings.pinned.expect("a click pins the point");
@@ -821,10 +835,14 @@ fn the_changes_table_has_a_row_per_technique() {
             assert_eq!(c.outside_band, Some(0));
         }
     }
-    h.get_by_label("outside band");
+    // The table folds under the selected technique's sentence: open it.
+    assert!(h.query_by_label("outside band (px)").is_none());
+    h.get_by_label("Every technique").click();
+    h.run();
+    h.get_by_label("outside band (px)");
     let dw = h.state().analysis.changes()[4].1;
     h.get_by_label(&terminator_explorer::app::changes_table::summary(
-        "dreamworks",
+        "DreamWorks",
         &dw,
     ));
     h.get_by_label_contains("Changed pixels (of ");
@@ -975,7 +993,7 @@ fn under_a_renderer_what_it_does_not_ship_is_greyed_and_says_so() {
     let mut h = harness(app);
     h.run();
     // MoonRay ships no harsh cut (its "Off" is G = 1): panel (b) keeps the paper's formula.
-    assert_eq!(h.query_all_by_label("(b) harsh · paper").count(), 1);
+    assert_eq!(h.query_all_by_label("(b) Harsh · paper").count(), 1);
     // The published options are the renderer's own under a profile: greyed.
     for option in ["Chiang smoothing", "Estevez α² clamp"] {
         assert!(
@@ -983,15 +1001,15 @@ fn under_a_renderer_what_it_does_not_ship_is_greyed_and_says_so() {
             "{option}"
         );
     }
-    assert_eq!(h.query_all_by_label_contains("(d) chiang ·").count(), 0);
+    assert_eq!(h.query_all_by_label_contains("(d) Chiang ·").count(), 0);
     h.state_mut().settings.params.renderer = Renderer::Cycles;
     h.run();
     assert_eq!(
         h.query_all_by_label_contains(" · paper").count(),
         2,
-        "(a) none and (e) dreamworks"
+        "(a) None and (e) DreamWorks"
     );
-    assert_eq!(h.query_all_by_label("(e) dreamworks · paper").count(), 1);
+    assert_eq!(h.query_all_by_label("(e) DreamWorks · paper").count(), 1);
     h.state_mut().settings.params.renderer = Renderer::Paper;
     h.run();
     assert_eq!(h.query_all_by_label_contains(" · paper").count(), 0);
@@ -1005,10 +1023,7 @@ fn under_a_renderer_what_it_does_not_ship_is_greyed_and_says_so() {
 #[test]
 fn the_side_panels_hide_and_come_back_from_their_keys_the_view_menu_and_the_tour() {
     let mut h = harness(ExplorerApp::default());
-    let heading = |h: &Harness<'_, ExplorerApp>| {
-        h.get_by_label_contains("(e) dreamworks — DreamWorks")
-            .rect()
-    };
+    let heading = |h: &Harness<'_, ExplorerApp>| crate::harness::title_rect(h, "(e) DreamWorks");
     // In Figure 1 the panels share the width: they grow as the heatmaps get the preview's
     // room.
     let last_panel = |h: &mut Harness<'_, ExplorerApp>| {

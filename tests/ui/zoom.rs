@@ -15,7 +15,7 @@ use crate::harness::{double_click_at, harness};
 
 /// A point inside the Single view's heatmap, below its label.
 fn inside_the_heatmap(h: &Harness<'_, ExplorerApp>) -> Pos2 {
-    let label = h.get_by_label("(e) dreamworks — DreamWorks").rect();
+    let label = crate::harness::title_rect(h, "(e) DreamWorks");
     label.left_bottom() + vec2(260.0, 180.0)
 }
 
@@ -133,11 +133,11 @@ fn the_figure_panels_share_one_view() {
     h.run();
     // The topmost label of that name: the panel's (the changed-pixels table lists it too).
     let label = h
-        .query_all_by_label("(c) estevez")
+        .query_all_by_label("(c) Conty Estevez")
         .map(|n| n.rect())
         .min_by(|a, b| a.top().total_cmp(&b.top()))
         .expect("the panel's label");
-    let pos = label.left_bottom() + vec2(140.0, 50.0);
+    let pos = label.left_bottom() + vec2(70.0, 50.0);
     h.hover_at(pos);
     h.run();
     wheel(&mut h, 5.0);

@@ -1,5 +1,5 @@
 //! Annotated figures: the Figure 1 montage of Deshmukh & Green 2020 (one heatmap per technique,
-//! side by side, each labelled "(a) none" etc.), a single technique's heatmap, and the Compare
+//! side by side, each labelled "(a) None" etc.), a single technique's heatmap, and the Compare
 //! figure (A, B and A − B in a diverging map with its own colour bar). All have axis ticks in
 //! multiples of π, axis titles, a caption naming the parameters and a colour bar.
 

@@ -348,16 +348,16 @@ fn spheres(c: &Ctx<'_>) -> String {
     let scene = &c.h.scene;
     let mut notes = Vec::new();
     if c.shows(Technique::Harsh) {
-        notes.push("(b) harsh shows the black fringe.".to_owned());
+        notes.push("(b) Harsh shows the black fringe.".to_owned());
     }
     if c.shows(Technique::Estevez) || c.shows(Technique::Chiang) {
         notes.push("The published softenings soften it but also dim the bumps' lit sides.".into());
     }
     if c.shows(Technique::DreamWorks) {
         notes.push(if c.targeted() {
-            "(e) dreamworks softens only the fringe.".into()
+            "(e) DreamWorks softens only the fringe.".into()
         } else {
-            "(e) dreamworks softens the fringe and, with a band this wide, dims the bumps' lit \
+            "(e) DreamWorks softens the fringe and, with a band this wide, dims the bumps' lit \
              sides too."
                 .into()
         });

@@ -154,10 +154,10 @@ fn a_renderer_shows_what_it_ships() {
     // The text speaks of the panels shown, and only of them.
     assert!(html.contains("ships no DreamWorks fix"));
     assert!(
-        !html.contains("(a) none") && !html.contains("(e) dreamworks"),
+        !html.contains("(a) None") && !html.contains("(e) DreamWorks"),
         "{html}"
     );
-    assert!(html.contains("(b) harsh culls the light below the horizon"));
+    assert!(html.contains("(b) Harsh culls the light below the horizon"));
     assert!(html.contains("checked with the paper's formula"));
     let moonray = small(Params {
         renderer: Renderer::MoonRay,

@@ -338,16 +338,16 @@ mod tests {
 
     #[test]
     fn fitting_shrinks_only_what_is_too_wide() {
-        assert_eq!(fit("(a) none", 14.0, 1000.0, 6.0), 14.0);
-        let px = fit("(e) dreamworks", 14.0, 40.0, 6.0);
-        assert!(px < 14.0 && (text_width("(e) dreamworks", px) <= 40.0 || px == 6.0));
-        assert_eq!(fit("(e) dreamworks", 14.0, 1.0, 6.0), 6.0);
+        assert_eq!(fit("(a) None", 14.0, 1000.0, 6.0), 14.0);
+        let px = fit("(e) DreamWorks", 14.0, 40.0, 6.0);
+        assert!(px < 14.0 && (text_width("(e) DreamWorks", px) <= 40.0 || px == 6.0));
+        assert_eq!(fit("(e) DreamWorks", 14.0, 1.0, 6.0), 6.0);
     }
 
     #[test]
     fn embedded_fonts_cover_the_figure_labels() {
         for s in [
-            "(a) none",
+            "(a) None",
             "−π/2",
             "3π/8",
             "x = ∠(Ns, Ng)",

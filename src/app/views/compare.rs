@@ -121,7 +121,7 @@ fn difference(
     let events = ui
         .vertical(|ui| {
             ui.set_width(size.x);
-            let label = format!("A − B: {} − {}", ra.id(), rb.id());
+            let label = format!("A − B: {} − {}", ra.name(), rb.name());
             let texture = v
                 .heatmaps
                 .difference()

@@ -27,7 +27,7 @@ impl SingleView {
         let mut events = PlotEvents::default();
         ui.horizontal_top(|ui| {
             ui.vertical(|ui| {
-                let label = format!("{} — {}", t.panel_label(), t.name());
+                let label = t.panel_label();
                 let texture = v.texture(id);
                 events = v.plot(ui, label, ("heatmap-single", t, texture), size, None, axes);
             });

@@ -20,10 +20,31 @@ pub struct Tick {
 /// fits; below that, decimal steps of 1, 2, 2.5 or 5 × 10ᵏ. Where no step gives 3 to `max` (a jump
 /// in a small `max`), the finest with at most `max`. Values within 1e-12 of zero are 0.
 pub fn axis_ticks(lo: f64, hi: f64, max: usize) -> Vec<Tick> {
+    axis_ticks_in(lo, hi, max, true)
+}
+
+/// The finest multiple of π the axes label: π/64.
+const FINEST_PI: f64 = PI / 64.0;
+
+/// Whether [lo, hi] holds three multiples of π/64, the finest π set [`axis_ticks`] labels.
+pub fn pi_fits(lo: f64, hi: f64) -> bool {
+    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    (hi / FINEST_PI + 1e-9).floor() - (lo / FINEST_PI - 1e-9).ceil() >= 2.0
+}
+
+/// Whether both axes of a window, x over `x` and y over `y`, may be labelled in multiples of
+/// π: only where both hold three, so that the two axes of a plot never speak differently (x
+/// in 0.74 (42.4°) beside y in 15π/64).
+pub fn pi_on_both(x: (f64, f64), y: (f64, f64)) -> bool {
+    pi_fits(x.0, x.1) && pi_fits(y.0, y.1)
+}
+
+/// [`axis_ticks`], with multiples of π only where `pi` allows them (see [`pi_on_both`]).
+pub fn axis_ticks_in(lo: f64, hi: f64, max: usize, pi: bool) -> Vec<Tick> {
     let (lo, hi) = (lo.min(hi), lo.max(hi));
     if max <= 2 {
         // The two outermost of a set of three or so: the ends where they are multiples.
-        let mut t = axis_ticks(lo, hi, 3);
+        let mut t = axis_ticks_in(lo, hi, 3, pi);
         if t.len() > 2 {
             t.drain(1..t.len() - 1);
         }
@@ -46,7 +67,12 @@ pub fn axis_ticks(lo: f64, hi: f64, max: usize) -> Vec<Tick> {
             .filter(|&(step, _)| count(step) >= lo_count)
             .last()
     };
-    let chosen = fits(&mut pi_steps.clone(), min)
+    let pi_set = if pi {
+        fits(&mut pi_steps.clone(), min)
+    } else {
+        None
+    };
+    let chosen = pi_set
         .or_else(|| fits(&mut decimal_steps.clone(), min))
         .or_else(|| fits(&mut decimal_steps.clone(), 1));
     match chosen {
@@ -194,9 +220,117 @@ fn gcd(a: u64, b: u64) -> u64 {
     if b == 0 { a } else { gcd(b, a % b) }
 }
 
+/// The range ±m a diverging colour bar spans for differences up to `largest` in magnitude:
+/// the least of 1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 × 10ᵏ at or above it, so that the bar's
+/// five labels (±m, ±m/2, 0) read as round numbers (±1 and ±0.5, not ±0.9984 and ±0.4992) and
+/// the largest difference takes at least three quarters of the bar's strongest colour (the
+/// widest step, 1.5 to 2, is 4/3). At least 1e-6 (a
+/// difference of zero, or NaN, spans ±1e-6).
+pub fn bar_range(largest: f32) -> f32 {
+    const STEPS: [f64; 11] = [1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0];
+    let m = f64::from(largest.abs());
+    if m.is_nan() || m <= 1e-6 {
+        return 1e-6;
+    }
+    if m.is_infinite() {
+        return f32::MAX;
+    }
+    let decade = 10f64.powi(m.log10().floor() as i32);
+    let step = STEPS
+        .iter()
+        .map(|s| s * decade)
+        // A rounding below a step counts as that step (0.3 is 0.30000001 in f32).
+        .find(|&v| v >= m * (1.0 - 1e-6))
+        .unwrap_or(10.0 * decade);
+    step as f32
+}
+
 #[cfg(test)]
 mod tests {
+    /// Whether a tick set is in multiples of π/2ᵏ.
+    fn in_pi(ticks: &[Tick]) -> bool {
+        ticks
+            .first()
+            .is_some_and(|t| (1..=6).any(|k| (t.step - PI / f64::from(1u32 << k)).abs() < 1e-12))
+    }
+
+    #[test]
+    fn both_axes_of_a_window_speak_in_pi_or_neither_does() {
+        // The ×15 window that read 15π/64 up and 0.74 (42.4°) across: its x holds two
+        // multiples of π/64, its y (twice as tall) five.
+        let w = crate::Window::new(0.6876, 0.7923, 0.5953, 0.8047).unwrap();
+        assert!(!pi_fits(w.x0, w.x1) && pi_fits(w.y0, w.y1));
+        assert!(!pi_on_both((w.x0, w.x1), (w.y0, w.y1)));
+        assert!(!in_pi(&axis_ticks_in(
+            w.y0,
+            w.y1,
+            9,
+            pi_on_both((w.x0, w.x1), (w.y0, w.y1))
+        )));
+        assert!(in_pi(&axis_ticks(w.y0, w.y1, 9)), "alone, y would be in π");
+        // Across zooms and places: the two axes agree.
+        for zoom in [1.0, 2.0, 4.0, 7.0, 15.0, 30.0, 60.0, 200.0] {
+            for k in 0..40 {
+                let (x, y) = (
+                    0.05 + 1.4 * f64::from(k) / 40.0,
+                    -1.2 + 2.4 * f64::from(k % 7) / 7.0,
+                );
+                let (hx, hy) = (0.25 * PI / zoom, 0.5 * PI / zoom);
+                let Ok(w) = crate::Window::new(x - hx, x + hx, y - hy, y + hy) else {
+                    continue;
+                };
+                let pi = pi_on_both((w.x0, w.x1), (w.y0, w.y1));
+                let (tx, ty) = (
+                    axis_ticks_in(w.x0, w.x1, 9, pi),
+                    axis_ticks_in(w.y0, w.y1, 9, pi),
+                );
+                assert_eq!(
+                    in_pi(&tx),
+                    in_pi(&ty),
+                    "×{zoom} at ({x:.2}, {y:.2}): {tx:?} / {ty:?}"
+                );
+                assert_eq!(in_pi(&tx), pi, "×{zoom} at ({x:.2}, {y:.2})");
+            }
+        }
+        // The whole square is in π on both.
+        assert!(pi_on_both((0.0, FRAC_PI_2), (-FRAC_PI_2, FRAC_PI_2)));
+    }
+
+    #[test]
+    fn a_colour_bar_spans_the_next_round_range() {
+        for (largest, m) in [
+            (0.9984, 1.0),
+            (0.9812, 1.0),
+            (0.5, 0.5),
+            (0.52, 0.6),
+            (1.3e-5, 1.5e-5),
+            (0.3, 0.3),
+            (0.031, 0.04),
+            (1.0, 1.0),
+            (7.0, 8.0),
+        ] {
+            let got = bar_range(largest);
+            assert!((got - m).abs() <= 1e-6 * m, "{largest} → {got}, not {m}");
+        }
+        // Never below the largest difference, never above it by more than the widest step
+        // (1.5 to 2, 3 to 4, 6 to 8: 4/3), and at least 1e-6.
+        let mut v = 1e-7f32;
+        while v < 1e4 {
+            let m = bar_range(v);
+            assert!(
+                m >= v * (1.0 - 1e-6) && m <= 1.3334 * v.max(1e-6),
+                "{v} → {m}"
+            );
+            assert_eq!(bar_range(-v), m);
+            v *= 1.013;
+        }
+        assert_eq!(bar_range(0.0), 1e-6);
+        assert_eq!(bar_range(f32::NAN), 1e-6);
+        assert!(bar_range(f32::INFINITY).is_finite());
+    }
+
     use super::*;
+    use std::f64::consts::FRAC_PI_2;
 
     fn labels(t: &[Tick]) -> Vec<&str> {
         t.iter().map(|t| t.label.as_str()).collect()

@@ -14,7 +14,9 @@
 use egui::{Color32, Ui, Vec2};
 use egui_plot::{GridInput, GridMark};
 use std::sync::{Arc, Mutex, PoisonError};
-use terminator_core::ticks::{Tick, axis_ticks, label, spread_ticks, spread_ticks_within};
+use terminator_core::ticks::{
+    Tick, axis_ticks_in, label, pi_on_both, spread_ticks, spread_ticks_within,
+};
 
 /// An axis's labelled ticks: each grid mark with its label.
 pub type Marks = Vec<(GridMark, String)>;
@@ -36,6 +38,8 @@ pub const X_SPILL: f64 = 12.0;
 pub const Y_SPILL: f64 = 9.0;
 /// The widest y label that may spill past the top: a π label's.
 const NARROW: f32 = 40.0;
+/// An x label of a deep zoom, on its two lines: the tallest an x label gets.
+const TWO_LINES: &str = "0.5\n(28.6°)";
 /// The least room between two labels, points.
 const PAD: f64 = 6.0;
 /// The margin egui_plot adds each side of a y label, points.
@@ -74,12 +78,13 @@ pub fn label_extent(ui: &Ui) -> impl Fn(&str) -> Vec2 + Clone + 'static {
 /// less any end label that would reach past the axis's end by more than the spill. When that
 /// leaves fewer than three, the ticks of the range less the labels' half-size; then the same
 /// in radians alone; then three spread across the range from a finer set; where none gives
-/// three (a panel narrower than three labels), the set that labels most.
+/// three (a panel narrower than three labels), the set that labels most. Multiples of π only
+/// where `pi` allows them: where both axes of the window hold three
+/// ([`terminator_core::ticks::pi_on_both`]).
 pub fn axis_marks(
-    lo: f64,
-    hi: f64,
+    (lo, hi): (f64, f64),
     length: f64,
-    x: bool,
+    (x, pi): (bool, bool),
     extent: Extent<'_>,
 ) -> Vec<(GridMark, String)> {
     let (lo, hi) = (lo.min(hi), lo.max(hi));
@@ -132,7 +137,7 @@ pub fn axis_marks(
     let mut best: Vec<(GridMark, String)> = Vec::new();
     for short in [false, true] {
         for most in (FEWEST..=MOST).rev() {
-            let ticks = axis_ticks(lo, hi, most);
+            let ticks = axis_ticks_in(lo, hi, most, pi);
             // A set too dense to label is skipped before its labels are laid out.
             if ticks
                 .first()
@@ -145,7 +150,7 @@ pub fn axis_marks(
                 .map(|t| 0.5 * along(&tick_label(mark_of(t, short))))
                 .fold(0.0, f64::max);
             let inset = ((half - spill).max(0.0) / px).min(0.25 * (hi - lo));
-            let inside = (inset > 0.0).then(|| axis_ticks(lo + inset, hi - inset, most));
+            let inside = (inset > 0.0).then(|| axis_ticks_in(lo + inset, hi - inset, most, pi));
             for ticks in [Some(ticks), inside].iter().flatten() {
                 if let Some(marks) = labelled(ticks, short) {
                     if marks.len() >= FEWEST {
@@ -175,7 +180,7 @@ pub fn axis_marks(
     // A panel too narrow for two: the tick nearest the middle, alone, marked as spaced the
     // whole window apart so that the plot has room to draw its label.
     if best.is_empty()
-        && let Some(t) = axis_ticks(lo, hi, FEWEST)
+        && let Some(t) = axis_ticks_in(lo, hi, FEWEST, pi)
             .into_iter()
             .min_by(|a, b| (a.value - mid).abs().total_cmp(&(b.value - mid).abs()))
     {
@@ -345,13 +350,18 @@ impl Labels {
     }
 }
 
-/// The plot's grid marks for an axis (see [`axis_marks`]), their labels kept in `labels` for
-/// the axis's formatter.
-pub fn marks(input: GridInput, x: bool, extent: Extent<'_>, labels: &Labels) -> Vec<GridMark> {
+/// The plot's grid marks for an axis (see [`axis_marks`]; `axis` is whether it is x and
+/// whether π is allowed), their labels kept in `labels` for the axis's formatter.
+pub fn marks(
+    input: GridInput,
+    axis: (bool, bool),
+    extent: Extent<'_>,
+    labels: &Labels,
+) -> Vec<GridMark> {
     let (lo, hi) = input.bounds;
     // egui_plot's base step is the value spanned by its least grid spacing, 8 points.
     let length = (hi - lo).abs() / input.base_step_size.max(1e-300) * 8.0;
-    let marks = axis_marks(lo, hi, length, x, extent);
+    let marks = axis_marks((lo, hi), length, axis, extent);
     labels.keep(&marks);
     marks.into_iter().map(|(m, _)| m).collect()
 }
@@ -368,22 +378,29 @@ pub struct AxesRoom {
     pub y_labels: Option<f32>,
     /// The height of the x axis's tick labels.
     pub x_labels: f32,
+    /// Whether the axes may be labelled in multiples of π: both or neither
+    /// ([`terminator_core::ticks::pi_on_both`]).
+    pub pi: bool,
 }
 
 impl AxesRoom {
     /// The room the labels of `window` take on a plot area at most `area` points: the
-    /// widest y label and tallest x label the axes can show there. A smaller area takes
-    /// coarser ticks, whose labels are no larger.
+    /// widest y label and tallest x label the axes can show there, and at least the two lines
+    /// of a deep zoom's x label (radians over degrees), so that the panels keep their size
+    /// from the whole square to the deepest zoom. A smaller area takes coarser ticks, whose
+    /// labels are no larger.
     pub fn for_window(window: terminator_core::Window, area: Vec2, extent: Extent<'_>) -> Self {
         let (w, h) = (f64::from(area.x.max(1.0)), f64::from(area.y.max(1.0)));
-        let x_labels = axis_marks(window.x0, window.x1, w, true, extent)
+        let pi = pi_on_both((window.x0, window.x1), (window.y0, window.y1));
+        let x_labels = axis_marks((window.x0, window.x1), w, (true, pi), extent)
             .iter()
             .map(|(_, l)| extent(l).y)
-            .fold(0.0, f32::max)
+            .fold(extent(TWO_LINES).y, f32::max)
             .ceil();
         Self {
-            y_labels: Some(y_labels_width(window.y0, window.y1, h, extent)),
+            y_labels: Some(y_labels_width((window.y0, window.y1), h, pi, extent)),
             x_labels,
+            pi,
         }
     }
 
@@ -411,6 +428,7 @@ impl AxesRoom {
                     (a, b) => a.or(b),
                 },
                 x_labels: room.x_labels.max(need.x_labels),
+                pi: room.pi,
             };
         }
         room
@@ -434,8 +452,8 @@ impl AxesRoom {
 /// The width the y axis's tick labels take over [lo, hi] on an axis at most `length` points
 /// long, points, with egui_plot's margins: the widest label it can show there, and at least
 /// [`Y_LABELS_MIN_WIDTH`]. A shorter axis takes coarser ticks, whose labels are no wider.
-pub fn y_labels_width(lo: f64, hi: f64, length: f64, extent: Extent<'_>) -> f32 {
-    let widest = axis_marks(lo, hi, length, false, extent)
+pub fn y_labels_width((lo, hi): (f64, f64), length: f64, pi: bool, extent: Extent<'_>) -> f32 {
+    let widest = axis_marks((lo, hi), length, (false, pi), extent)
         .iter()
         .map(|(_, l)| extent(l).x)
         .fold(0.0, f32::max);
@@ -473,12 +491,29 @@ mod tests {
     /// Ticks at every zoom, from the whole square to the narrowest window: at least three on
     /// each axis, even across a narrow panel at the deepest zooms, inside the range, in order,
     /// each label its own.
+    /// At ×15, where x holds two multiples of π/64 and y five, both axes read in radians
+    /// with degrees (y read 15π/64 beside x's 0.74 (42.4°)); at the whole square both in π.
+    #[test]
+    fn the_two_axes_label_in_one_way() {
+        let zoomed = terminator_core::Window::new(0.6876, 0.7923, 0.5953, 0.8047).unwrap();
+        for (w, pi) in [(zoomed, false), (terminator_core::Window::FULL, true)] {
+            let room = AxesRoom::for_window(w, Vec2::splat(480.0), &extent);
+            assert_eq!(room.pi, pi, "{w:?}");
+            let x = axis_marks((w.x0, w.x1), 480.0, (true, room.pi), &extent);
+            let y = axis_marks((w.y0, w.y1), 480.0, (false, room.pi), &extent);
+            assert!(x.len() >= 3 && y.len() >= 3, "{x:?} {y:?}");
+            for (_, l) in x.iter().chain(&y) {
+                assert_eq!(l.contains('π') || l == "0", pi, "{w:?}: {l:?}");
+            }
+        }
+    }
+
     #[test]
     fn every_zoom_has_three_labelled_ticks_an_axis() {
         for w in levels() {
             for (lo, hi, x) in [(w.x0, w.x1, true), (w.y0, w.y1, false)] {
                 for length in [200.0, 400.0, 900.0] {
-                    let marks = axis_marks(lo, hi, length, x, &extent);
+                    let marks = axis_marks((lo, hi), length, (x, true), &extent);
                     assert!(marks.len() >= 3, "{lo}..{hi} over {length}: {marks:?}");
                     let labels: Vec<&String> = marks.iter().map(|(_, l)| l).collect();
                     for (i, (m, l)) in marks.iter().enumerate() {
@@ -507,7 +542,7 @@ mod tests {
                 for length in [90.0, 140.0, 200.0, 400.0, 900.0] {
                     let px = length / (hi - lo);
                     let spill = if x { X_SPILL } else { Y_SPILL };
-                    let spans: Vec<(f64, f64)> = axis_marks(lo, hi, length, x, &extent)
+                    let spans: Vec<(f64, f64)> = axis_marks((lo, hi), length, (x, true), &extent)
                         .iter()
                         .map(|(m, l)| {
                             let e = extent(l);
@@ -541,7 +576,7 @@ mod tests {
         for span in [1e-3, 1e-4, 5e-5, 2e-5, 1e-5] {
             for lo in [0.0, 0.123_456_7, 0.702_625, 1.2, 1.570_786 - span] {
                 let hi = lo + span;
-                let marks = axis_marks(lo, hi, 150.0, true, &extent);
+                let marks = axis_marks((lo, hi), 150.0, (true, true), &extent);
                 assert!(marks.len() >= 3, "{lo} + {span}: {marks:?}");
                 if !marks[0].1.starts_with('−') {
                     continue;
@@ -573,7 +608,7 @@ mod tests {
     fn the_formatter_writes_the_labels_laid_out() {
         let labels = Labels::default();
         let (lo, hi) = (0.702_625, 0.702_635);
-        let laid_out = axis_marks(lo, hi, 150.0, true, &extent);
+        let laid_out = axis_marks((lo, hi), 150.0, (true, true), &extent);
         labels.keep(&laid_out);
         for (m, l) in &laid_out {
             assert_eq!(&labels.label(*m), l);
@@ -595,7 +630,7 @@ mod tests {
     #[test]
     fn a_narrow_panel_labels_its_middle() {
         let (lo, hi) = (0.497, 0.503);
-        let marks = axis_marks(lo, hi, 60.0, true, &extent);
+        let marks = axis_marks((lo, hi), 60.0, (true, true), &extent);
         assert_eq!(marks.len(), 1, "{marks:?}");
         let (m, l) = &marks[0];
         assert!((m.value - 0.5).abs() < 1e-12, "{l}");
@@ -609,7 +644,7 @@ mod tests {
         for w in levels().into_iter().filter(|w| !w.is_full()) {
             for length in [90.0, 200.0, 600.0] {
                 let px = length / (w.y1 - w.y0);
-                for (m, l) in axis_marks(w.y0, w.y1, length, false, &extent) {
+                for (m, l) in axis_marks((w.y0, w.y1), length, (false, true), &extent) {
                     let to_top = (w.y1 - m.value) * px;
                     if extent(&l).x > NARROW {
                         assert!(to_top >= 0.5 * f64::from(extent(&l).y) - 1e-9, "{l}");
@@ -629,7 +664,7 @@ mod tests {
             (w.y0, w.y1, false, ["−π/2", "π/2"]),
         ] {
             for length in [140.0, 400.0] {
-                let marks = axis_marks(lo, hi, length, x, &extent);
+                let marks = axis_marks((lo, hi), length, (x, true), &extent);
                 let labels: Vec<&str> = marks.iter().map(|(_, l)| l.as_str()).collect();
                 assert_eq!(labels.first(), Some(&ends[0]), "{labels:?}");
                 assert_eq!(labels.last(), Some(&ends[1]), "{labels:?}");
@@ -642,13 +677,13 @@ mod tests {
     #[test]
     fn the_y_labels_room_fits_the_widest_label() {
         for w in levels() {
-            let room = y_labels_width(w.y0, w.y1, 600.0, &extent);
+            let room = y_labels_width((w.y0, w.y1), 600.0, true, &extent);
             assert!(room >= Y_LABELS_MIN_WIDTH);
-            for (_, l) in axis_marks(w.y0, w.y1, 600.0, false, &extent) {
+            for (_, l) in axis_marks((w.y0, w.y1), 600.0, (false, true), &extent) {
                 assert!(extent(&l).x + 2.0 * Y_LABEL_MARGIN <= room, "{l} in {room}");
             }
         }
         let deep = levels().pop().expect("a level");
-        assert!(y_labels_width(deep.y0, deep.y1, 600.0, &extent) > Y_LABELS_MIN_WIDTH);
+        assert!(y_labels_width((deep.y0, deep.y1), 600.0, true, &extent) > Y_LABELS_MIN_WIDTH);
     }
 }

@@ -263,6 +263,7 @@ fn axes<'a>(
     let (x_written, y_written) = (x_labels.clone(), y_labels.clone());
     // The axes' least thickness holds their labels and titles: exactly the room the view
     // laid out, so that the plot area has the size it planned.
+    let pi = room.pi;
     let room = room.size();
     // egui_plot hides and fades labels closer than its label spacing; `axis_marks` has already
     // kept only labels that are their own size apart.
@@ -286,8 +287,8 @@ fn axes<'a>(
                 .min_thickness(room.x)
                 .label_spacing(spacing),
         ])
-        .x_grid_spacer(move |input| marks(input, true, &x_extent, &x_labels))
-        .y_grid_spacer(move |input| marks(input, false, &extent, &y_labels))
+        .x_grid_spacer(move |input| marks(input, (true, pi), &x_extent, &x_labels))
+        .y_grid_spacer(move |input| marks(input, (false, pi), &extent, &y_labels))
         .default_x_bounds(0.0, FRAC_PI_2 as f64)
         .default_y_bounds(-FRAC_PI_2 as f64, FRAC_PI_2 as f64)
         .allow_zoom(false)

@@ -1,7 +1,8 @@
 //! How the window shares its room between the heatmaps and the panels around them. Wide
 //! windows keep the controls on the left and the preview on the right; below
 //! [`FOLD_BELOW_WIDTH`] the two fold into one panel with a tab for each, so the heatmap keeps
-//! its room; below [`SHORT_BELOW_HEIGHT`] the bottom panel can take less of the height.
+//! its room; below [`SHORT_BELOW_HEIGHT`] the bottom panel can take less of the height (at
+//! 1024 × 700, 196 points of its default 240).
 
 use super::bottom_panel;
 use serde::{Deserialize, Serialize};
@@ -11,7 +12,7 @@ use serde::{Deserialize, Serialize};
 pub const FOLD_BELOW_WIDTH: f32 = 1100.0;
 /// The window height, in points, below which the bottom panel is held to
 /// [`SHORT_BOTTOM_FRACTION`] of the room.
-pub const SHORT_BELOW_HEIGHT: f32 = 700.0;
+pub const SHORT_BELOW_HEIGHT: f32 = 760.0;
 /// The most of a short window's room under the menu the bottom panel can take.
 pub const SHORT_BOTTOM_FRACTION: f32 = 0.3;
 
@@ -74,7 +75,7 @@ mod tests {
         assert_eq!(wide.bottom_max, 812.0 * bottom_panel::MAX_FRACTION);
         let laptop = Layout::for_window(1024.0, 700.0, 652.0);
         assert!(laptop.folded);
-        assert_eq!(laptop.bottom_max, 652.0 * bottom_panel::MAX_FRACTION);
+        assert_eq!(laptop.bottom_max, 652.0 * SHORT_BOTTOM_FRACTION);
         let small = Layout::for_window(800.0, 560.0, 512.0);
         assert!(small.folded);
         assert_eq!(small.bottom_max, bottom_panel::MIN_HEIGHT);

@@ -278,7 +278,9 @@ impl Heatmaps {
         let (a, b) = (a.clone(), b.clone());
         let ga = a.field().evaluate(a.size());
         let gb = b.field().evaluate(b.size());
-        let (diff, range) = ga.difference(&gb);
+        let (diff, largest) = ga.difference(&gb);
+        // Over a round range, as the exported figures: ±1 and ±0.5, not ±0.9984.
+        let range = terminator_core::ticks::bar_range(largest);
         let lut = terminator_core::colormap::diverging_lut();
         let pixels = diff
             .values

@@ -123,7 +123,7 @@ fn a_small_window_keeps_the_heatmap_clear_and_every_tab_reachable() {
     let mut h = harness_sized(ExplorerApp::default(), [800.0, 560.0]);
     settle(&mut h);
     let [side, _] = h.state().panel_px;
-    assert!(side >= 250, "the heatmap is {side} px");
+    assert!(side >= 240, "the heatmap is {side} px");
     let heading = title_rect(&h, "(e) DreamWorks");
     // Nothing over the heatmap: the folded panel ends left of it.
     let controls = h.get_by_label("Shadow terminator").rect();

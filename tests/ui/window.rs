@@ -385,7 +385,8 @@ fn compare_view_shows_a_and_b_and_their_difference() {
     let d = h.state().heatmaps.difference().expect("difference texture");
     assert!(d.keys.0.technique.is(Technique::DreamWorks));
     assert!(d.keys.1.technique.is(Technique::Chiang));
-    assert!(d.range > 0.1 && d.range <= 1.0, "{}", d.range);
+    // Over a round range: DreamWorks − Chiang differ by up to 0.98, and the bar reads ±1.
+    assert_eq!(d.range, 1.0);
     h.get_by_label_contains("A − B: DreamWorks − Chiang");
 }
 

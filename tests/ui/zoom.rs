@@ -233,3 +233,39 @@ fn a_deep_zoom_draws_no_more_than_the_whole_square() {
         "{zoomed} shapes at 1e-5 rad, {whole} at the whole square"
     );
 }
+
+/// The panels keep their place and size from the whole square to a deep zoom: the x labels'
+/// room is the two lines of a deep zoom's labels from the start, so neither the Single plot
+/// nor Figure 1's second row moves when the labels turn into radians over degrees (they
+/// moved 15 points).
+#[test]
+fn the_panels_keep_their_place_from_the_whole_square_to_a_deep_zoom() {
+    let zoomed = |zoom: f64| {
+        let (x, y) = (0.74, 0.7);
+        let (hx, hy) = (
+            0.5 * std::f64::consts::FRAC_PI_2 / zoom,
+            0.5 * std::f64::consts::PI / zoom,
+        );
+        Window::new(x - hx, x + hx, y - hy, y + hy).expect("a window inside the square")
+    };
+    for view in [View::Single, View::Figure1] {
+        let areas = |window: Window| {
+            let mut app = ExplorerApp::default();
+            app.settings.view = view;
+            app.window = window;
+            let h = harness(app);
+            plot_areas(&h)
+        };
+        let whole = areas(Window::FULL);
+        for zoom in [15.0, 300.0, 3000.0] {
+            let at = areas(zoomed(zoom));
+            assert_eq!(at.len(), whole.len(), "{view:?} ×{zoom}");
+            for (a, b) in whole.iter().zip(&at) {
+                assert!(
+                    (a.min - b.min).length() < 0.5 && (a.size() - b.size()).length() < 0.5,
+                    "{view:?} ×{zoom}: a panel moved from {a:?} to {b:?}"
+                );
+            }
+        }
+    }
+}

@@ -12,7 +12,7 @@ use crate::params::{Params, Quantity};
 use crate::raster::text::{HAlign, VAlign, fit, line_height, text_width, wrap};
 use crate::technique::Technique;
 use crate::technique_ref::TechniqueRef;
-use crate::ticks::{Tick, axis_ticks, spread_ticks_within};
+use crate::ticks::{Tick, axis_ticks_in, pi_on_both, spread_ticks_within};
 use crate::window::Window;
 use crate::{Error, Result};
 use image::{Rgb, RgbImage};
@@ -33,8 +33,10 @@ pub const CAPTION_SEPARATOR: &str = "   ·   ";
 
 /// The ticks of the window's axes, x then y, for panels of `n` pixels: up to five from 160 px,
 /// three from 64 px, the two ends below (as the colour bar, see [`labelled`]), and fewer while
-/// the x labels (long, in a deep zoom) would not fit side by side under the panel.
+/// the x labels (long, in a deep zoom) would not fit side by side under the panel; in
+/// multiples of π on both axes or on neither ([`pi_on_both`]), as the window labels them.
 fn axes_ticks(window: Window, n: u32, f: f32) -> (Vec<Tick>, Vec<Tick>) {
+    let pi = pi_on_both((window.x0, window.x1), (window.y0, window.y1));
     let most = if n >= 160 {
         5
     } else if n >= 64 {
@@ -42,7 +44,7 @@ fn axes_ticks(window: Window, n: u32, f: f32) -> (Vec<Tick>, Vec<Tick>) {
     } else {
         2
     };
-    let mut x = axis_ticks(window.x0, window.x1, most);
+    let mut x = axis_ticks_in(window.x0, window.x1, most, pi);
     // Each label's extent, as `label_centre` places it; neighbours keep half a letter apart.
     let span = |t: &Tick| {
         let at = ((t.value - window.x0) / window.width()) as f32 * n as f32;
@@ -57,7 +59,7 @@ fn axes_ticks(window: Window, n: u32, f: f32) -> (Vec<Tick>, Vec<Tick>) {
     let mut max = most;
     while !fits(&x) && max > 2 {
         max -= 1;
-        x = axis_ticks(window.x0, window.x1, max);
+        x = axis_ticks_in(window.x0, window.x1, max, pi);
     }
     // No set fits three (a deep zoom's long labels): three spread across the window from a
     // finer set, inset so that the end labels stay off the gap, with degrees and then in
@@ -105,7 +107,7 @@ fn axes_ticks(window: Window, n: u32, f: f32) -> (Vec<Tick>, Vec<Tick>) {
     }
     let wide = |t: &Tick| text_width(&t.label, f) > n as f32 + 2.0 * 0.3 * (1.6 * f).round();
     x.retain(|t| !wide(t));
-    let mut y = axis_ticks(window.y0, window.y1, most);
+    let mut y = axis_ticks_in(window.y0, window.y1, most, pi);
     // Top to bottom, as the rows run.
     y.reverse();
     (x, y)
@@ -317,7 +319,9 @@ impl Montage {
                 Some(k) => panels[k].clone(),
                 None => Field::new(t, self.params, self.quantity).evaluate(size),
             };
-            grid_of(a).difference(&grid_of(b))
+            // Over a round range, as the window's bar: ±1 and ±0.5, not ±0.9984.
+            let (d, largest) = grid_of(a).difference(&grid_of(b));
+            (d, crate::ticks::bar_range(largest))
         });
         MontageGrids {
             panels,
@@ -766,7 +770,7 @@ mod tests {
             "the title must not fit here"
         );
         // Two tick labels at the ends of a 32-pixel panel do not touch.
-        let ends = axis_ticks(0.0, std::f64::consts::FRAC_PI_2, 5);
+        let ends = crate::ticks::axis_ticks(0.0, std::f64::consts::FRAC_PI_2, 5);
         let (a, b) = (
             text_width(&ends[0].label, l.f),
             text_width(&ends[4].label, l.f),

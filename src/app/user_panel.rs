@@ -423,20 +423,26 @@ pub fn caret_excerpt(expr: &str, pos: usize, width: usize) -> (String, String) {
     (excerpt, format!("{}^", " ".repeat(caret_at)))
 }
 
-/// The variables and functions, for reference.
+/// The variables and functions, for reference: a row a variable, its name as typed beside
+/// what it is, at the size of the text around it (folded away once read; egui keeps it so).
 fn reference(ui: &mut Ui) {
-    let vars: Vec<String> = VARIABLES
-        .iter()
-        .map(|(n, what)| format!("{n} ({what})"))
-        .collect();
-    ui.label(
-        RichText::new(format!(
-            "Variables: {}, pi. Functions: {FUNCTIONS}. Results outside [0, 1] are clamped.",
-            vars.join(", ")
-        ))
-        .weak()
-        .small(),
-    );
+    egui::CollapsingHeader::new("Variables and functions")
+        .id_salt("expression-reference")
+        .default_open(true)
+        .show(ui, |ui| {
+            egui::Grid::new("expression-variables")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for (name, what) in VARIABLES.iter().chain(&[("pi", "π")]) {
+                        ui.label(RichText::new(*name).monospace());
+                        ui.label(*what);
+                        ui.end_row();
+                    }
+                });
+            ui.label(RichText::new(FUNCTIONS).monospace());
+            ui.label(RichText::new("Results outside [0, 1] are clamped (NaN to 0).").weak());
+        });
 }
 
 #[cfg(test)]

@@ -203,7 +203,7 @@ fn figures_as_svg_hold_text_images_at_grid_resolution_and_settings() {
     for want in [
         "(d) Chiang",
         "(e) DreamWorks",
-        "chiang − dreamworks",
+        "Chiang − DreamWorks",
         "A − B",
         "π/4",
     ] {

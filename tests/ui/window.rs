@@ -488,6 +488,20 @@ fn writing_a_technique_in_the_editor() {
         .expect("a heatmap of the new technique")
         .generation;
 
+    // The reference beside the editor: a row a variable, at the size of the text around it
+    // (it was one line of small text).
+    let variable = h.get_by_label("ng_wi").rect();
+    let name = h.get_by_label("Name").rect();
+    assert!(
+        variable.height() >= name.height() - 1.0,
+        "the reference is {variable:?} against {name:?}"
+    );
+    assert_eq!(
+        h.query_all_by_label("ns_wi").count(),
+        1,
+        "the variables each have their own row"
+    );
+
     // A bad expression: the error names the position, the last good version stays on screen.
     let good = h.state().settings.resolve(id);
     type_expression(&mut h, "max(ng_wi, 0) ^");

@@ -428,7 +428,7 @@ impl Montage {
                 .flat_map(|&v| dl.color(to_unit(v)))
                 .collect();
             let heat = RgbImage::from_raw(n, n, pixels).expect("n² pixels");
-            let label = format!("{} − {}", a.id(), b.id());
+            let label = format!("{} − {}", a.name(), b.name());
             let panel = Panel {
                 label: &label,
                 x_title: false,

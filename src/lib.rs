@@ -3,6 +3,7 @@
 pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+mod house;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 

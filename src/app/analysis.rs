@@ -11,8 +11,7 @@
 //! the window keeps showing the last results; results for a key that has gone stale are shown
 //! until the fresh ones land, and the next job starts at once.
 
-use super::preview::PreviewKey;
-use super::preview_geometry::PreviewGeometry;
+use super::preview_geometry::{PreviewGeometry, PreviewKey};
 use super::user::TechniqueId;
 use egui::{Color32, ColorImage, Context, TextureHandle, TextureId, TextureOptions};
 use std::collections::HashMap;

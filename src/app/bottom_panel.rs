@@ -2,13 +2,14 @@
 //! (cross-section, sphere row, metrics, claims, Figure 2, Expression); this struct picks one and says
 //! what it reported back to the frame (a sphere pixel under the pointer, a metric's region).
 //!
-//! The panel is one height whatever the tab shows: [`DEFAULT_HEIGHT`] until the user drags its
-//! edge, within [`MIN_HEIGHT`] and [`MAX_FRACTION`] of the room. A tab taller than that
+//! The panel is one height whatever the tab shows: [`BOTTOM_DEFAULT_HEIGHT`] until the user
+//! drags its edge, within [`BOTTOM_MIN_HEIGHT`] and [`BOTTOM_MAX_FRACTION`] of the room (see
+//! [`super::layout`]). A tab taller than that
 //! scrolls inside it, so the tab bar (and the heatmaps above it) never move on their own.
 
 use super::metrics_table::{self, MetricsCache};
+pub use super::point_source::PointSource;
 use super::preview::{self, Previews};
-use super::state::Section;
 use super::state::{BottomTab, Settings};
 use super::textures::Heatmaps;
 use super::user_panel::Editor;
@@ -18,55 +19,8 @@ use std::f32::consts::FRAC_PI_4;
 use terminator_core::Point;
 use terminator_core::metrics::Region;
 
-/// The panel's height until the user drags it, points.
-pub const DEFAULT_HEIGHT: f32 = 240.0;
-/// The least height the panel can be dragged to: the tab bar and a usable plot.
-pub const MIN_HEIGHT: f32 = 160.0;
-/// The most of the room under the menu the panel can be dragged to take.
-pub const MAX_FRACTION: f32 = 0.7;
-
-/// Where the point the tabs show comes from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PointSource {
-    /// The point under the cursor on a heatmap.
-    Hovered,
-    /// The pinned point (nothing hovered).
-    Pinned,
-    /// Neither: the tab's default point.
-    Default,
-}
-
-impl PointSource {
-    /// Where `cursor` (the hovered point, else the pinned one) comes from; `pinned` says it is
-    /// the pinned one.
-    pub fn of(cursor: Option<Point>, pinned: bool) -> Self {
-        match (cursor, pinned) {
-            (None, _) => PointSource::Default,
-            (Some(_), true) => PointSource::Pinned,
-            (Some(_), false) => PointSource::Hovered,
-        }
-    }
-
-    /// The Figure 2 panel's caption for it: "pinned", "under the cursor" or "default point".
-    pub fn point_caption(self) -> &'static str {
-        match self {
-            PointSource::Pinned => "pinned",
-            PointSource::Hovered => "under the cursor",
-            PointSource::Default => "default point",
-        }
-    }
-
-    /// The cross-section's caption for it, the words in its parentheses: the default cuts at a
-    /// default x (along y) or y (along x).
-    pub fn caption(self, section: Section) -> &'static str {
-        match (self, section) {
-            (PointSource::Pinned, _) => "pinned",
-            (PointSource::Hovered, _) => "under the cursor",
-            (PointSource::Default, Section::AlongY) => "default x",
-            (PointSource::Default, Section::AlongX) => "default y",
-        }
-    }
-}
+#[cfg(doc)]
+use super::layout::{BOTTOM_DEFAULT_HEIGHT, BOTTOM_MAX_FRACTION, BOTTOM_MIN_HEIGHT};
 
 /// What the tabs read and keep besides the settings.
 pub struct TabInputs<'a> {

@@ -105,7 +105,7 @@ pub fn cross_section_ui(
     ui: &mut Ui,
     settings: &mut Settings,
     at: Point,
-    source: super::bottom_panel::PointSource,
+    source: super::point_source::PointSource,
 ) -> SectionLayout {
     ui.horizontal(|ui| {
         ui.selectable_value(&mut settings.section, Section::AlongY, "Against y");

@@ -4,33 +4,8 @@
 //! handed over by the browser's own file picker or by a drop on the page (see
 //! `crate::web::files`), as no file system is there to read.
 
-use std::path::{Path, PathBuf};
-use std::sync::Arc;
-
-/// A file the user opened.
-#[derive(Clone, Debug)]
-pub enum Opened {
-    /// A file on disk (desktop).
-    Path(PathBuf),
-    /// A file the browser handed over: its name and contents.
-    Bytes {
-        /// The file's name, which says its format by the extension.
-        name: PathBuf,
-        /// Its contents, already bounded by the picker's limit.
-        bytes: Arc<[u8]>,
-    },
-}
-
-impl Opened {
-    /// The path, or the bare name of a file from the browser: what messages show and what the
-    /// extension is read from.
-    pub fn path(&self) -> &Path {
-        match self {
-            Self::Path(p) => p,
-            Self::Bytes { name, .. } => name,
-        }
-    }
-}
+pub use super::opened::Opened;
+use std::path::Path;
 
 /// Whether `path` ends in one of `extensions` (compared without case).
 pub fn has_extension(path: &Path, extensions: &[&str]) -> bool {
@@ -127,7 +102,7 @@ impl Picker {
                 dialog.update(ctx);
                 dialog.take_picked()
             });
-            let arrived = |path: PathBuf, picked| Arrived {
+            let arrived = |path: std::path::PathBuf, picked| Arrived {
                 file: Ok(Opened::Path(path)),
                 picked,
             };

@@ -168,7 +168,7 @@ pub fn framework_ui(
     ui: &mut Ui,
     point: Point,
     settings: &Settings,
-    source: super::bottom_panel::PointSource,
+    source: super::point_source::PointSource,
 ) -> Rect {
     let params = &settings.params;
     let p = point.clamped();

@@ -4,7 +4,6 @@
 //! its room; below [`SHORT_BELOW_HEIGHT`] the bottom panel can take less of the height (at
 //! 1024 × 700, 196 points of its default 240).
 
-use super::bottom_panel;
 use serde::{Deserialize, Serialize};
 
 /// The window width, in points, below which both side panels fold into one with tabs: two
@@ -15,6 +14,12 @@ pub const FOLD_BELOW_WIDTH: f32 = 1100.0;
 pub const SHORT_BELOW_HEIGHT: f32 = 760.0;
 /// The most of a short window's room under the menu the bottom panel can take.
 pub const SHORT_BOTTOM_FRACTION: f32 = 0.3;
+/// The bottom panel's height until the user drags it, points.
+pub const BOTTOM_DEFAULT_HEIGHT: f32 = 240.0;
+/// The least height the bottom panel can be dragged to: the tab bar and a usable plot.
+pub const BOTTOM_MIN_HEIGHT: f32 = 160.0;
+/// The most of the room under the menu the bottom panel can be dragged to take.
+pub const BOTTOM_MAX_FRACTION: f32 = 0.7;
 
 /// Which of the folded panel's tabs shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -55,11 +60,11 @@ impl Layout {
         let fraction = if height < SHORT_BELOW_HEIGHT {
             SHORT_BOTTOM_FRACTION
         } else {
-            bottom_panel::MAX_FRACTION
+            BOTTOM_MAX_FRACTION
         };
         Self {
             folded: width < FOLD_BELOW_WIDTH,
-            bottom_max: (room * fraction).max(bottom_panel::MIN_HEIGHT),
+            bottom_max: (room * fraction).max(BOTTOM_MIN_HEIGHT),
         }
     }
 }
@@ -72,18 +77,18 @@ mod tests {
     fn panels_fold_below_the_width_and_the_bottom_shrinks_below_the_height() {
         let wide = Layout::for_window(1360.0, 860.0, 812.0);
         assert!(!wide.folded);
-        assert_eq!(wide.bottom_max, 812.0 * bottom_panel::MAX_FRACTION);
+        assert_eq!(wide.bottom_max, 812.0 * BOTTOM_MAX_FRACTION);
         let laptop = Layout::for_window(1024.0, 700.0, 652.0);
         assert!(laptop.folded);
         assert_eq!(laptop.bottom_max, 652.0 * SHORT_BOTTOM_FRACTION);
         let small = Layout::for_window(800.0, 560.0, 512.0);
         assert!(small.folded);
-        assert_eq!(small.bottom_max, bottom_panel::MIN_HEIGHT);
+        assert_eq!(small.bottom_max, BOTTOM_MIN_HEIGHT);
         assert!(!Layout::for_window(FOLD_BELOW_WIDTH, 900.0, 850.0).folded);
         // Never less than the bottom panel's least height, however short the window.
         assert_eq!(
             Layout::for_window(600.0, 100.0, 50.0).bottom_max,
-            bottom_panel::MIN_HEIGHT
+            BOTTOM_MIN_HEIGHT
         );
     }
 }

@@ -4,7 +4,8 @@
 //! cannot be read leaves the mesh that was loaded, with the one-line reason under the buttons
 //! and in the status bar. The path is saved with the settings and read again at the next start.
 
-use super::files::{Opened, Picker, has_extension};
+use super::files::{Picker, has_extension};
+use super::opened::Opened;
 use super::state::{MeshSettings, PreviewSettings};
 use egui::{Context, RichText, Slider, Ui};
 use std::path::{Path, PathBuf};

@@ -24,7 +24,9 @@ pub mod map_panel;
 pub mod mesh_panel;
 pub mod metrics_table;
 pub mod navigation;
+pub mod opened;
 pub mod palette;
+pub mod point_source;
 pub mod preview;
 pub mod preview_geometry;
 pub mod readout;
@@ -627,8 +629,8 @@ impl ExplorerApp {
         // tab bar never moves on its own.
         Panel::bottom("cross-section")
             .resizable(true)
-            .default_size(bottom_panel::DEFAULT_HEIGHT)
-            .size_range(bottom_panel::MIN_HEIGHT..=max)
+            .default_size(layout::BOTTOM_DEFAULT_HEIGHT)
+            .size_range(layout::BOTTOM_MIN_HEIGHT..=max)
             .show(ui, |ui| {
                 let inputs = bottom_panel::TabInputs {
                     previews: &self.previews,

@@ -13,7 +13,7 @@
 use super::analysis::Analyses;
 use super::map_panel::MapPanel;
 use super::mesh_panel::{MeshPanel, ORBIT_DEGREES_PER_POINT};
-use super::preview_geometry::{MeshKey, MeshShot, PreviewGeometry, mesh_refined_spp};
+use super::preview_geometry::{MeshShot, PreviewGeometry};
 use super::state::{PixelOverlay, PreviewSettings, Settings};
 use super::ticks::rad_deg;
 use super::user::TechniqueId;
@@ -26,37 +26,10 @@ use std::sync::Arc;
 use std::sync::mpsc::{Receiver, channel};
 use terminator_core::renderer::Renderer;
 use terminator_core::shading::close_up;
-use terminator_core::{
-    Frame, Geometry, Light, Params, Point, Scene, SurfaceKind, TechniqueRef, Vec3,
-};
+use terminator_core::{Frame, Geometry, Light, Point, Scene, SurfaceKind, Vec3};
 use web_time::{Duration, Instant};
 
-/// Samples per pixel of the refined images.
-pub const REFINED_SPP: u32 = 16;
-
-/// Everything the spheres' pixels depend on.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PreviewKey {
-    /// Surface, material, light, exposure, size.
-    pub scene: Scene,
-    /// α, δ and the options.
-    pub params: Params,
-    /// The spheres shown: where each goes, and the technique it shades with.
-    pub techniques: Vec<(TechniqueId, TechniqueRef)>,
-    /// The user's mesh and its view, when the preview shows it instead of the sphere.
-    pub mesh: Option<MeshKey>,
-}
-
-impl PreviewKey {
-    /// The samples per pixel the refinement reaches: [`REFINED_SPP`], or fewer for a mesh
-    /// (see [`mesh_refined_spp`]).
-    pub fn refined_spp(&self) -> u32 {
-        match self.mesh {
-            Some(_) => mesh_refined_spp(self.scene.size, REFINED_SPP),
-            None => REFINED_SPP,
-        }
-    }
-}
+pub use super::preview_geometry::{PreviewKey, REFINED_SPP};
 
 /// The samples per pixel of the next refinement from `shown` toward `target`: the target at
 /// once `on_threads` (the desktop renders it on a worker thread); in the browser, where it

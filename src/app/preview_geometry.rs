@@ -9,6 +9,7 @@
 //! rest. [`MeshShot::for_key`] re-traces, re-casts or reuses accordingly, so a light drag costs
 //! shadow rays and shading, a technique's α only shading.
 
+use super::user::TechniqueId;
 use std::sync::Arc;
 use terminator_core::mesh::linked;
 use terminator_core::mesh::render::{MeshAsset, MeshGeometry, MeshView, Shadows};
@@ -16,6 +17,33 @@ use terminator_core::renderer::Renderer;
 use terminator_core::shading::changes::{self, Changes};
 use terminator_core::{Frame, Geometry, Light, Params, Point, Scene, SurfaceMap, TechniqueRef};
 use terminator_core::{Technique, Vec3};
+
+/// Samples per pixel of the refined images.
+pub const REFINED_SPP: u32 = 16;
+
+/// Everything the spheres' pixels depend on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PreviewKey {
+    /// Surface, material, light, exposure, size.
+    pub scene: Scene,
+    /// α, δ and the options.
+    pub params: Params,
+    /// The spheres shown: where each goes, and the technique it shades with.
+    pub techniques: Vec<(TechniqueId, TechniqueRef)>,
+    /// The user's mesh and its view, when the preview shows it instead of the sphere.
+    pub mesh: Option<MeshKey>,
+}
+
+impl PreviewKey {
+    /// The samples per pixel the refinement reaches: [`REFINED_SPP`], or fewer for a mesh
+    /// (see [`mesh_refined_spp`]).
+    pub fn refined_spp(&self) -> u32 {
+        match self.mesh {
+            Some(_) => mesh_refined_spp(self.scene.size, REFINED_SPP),
+            None => REFINED_SPP,
+        }
+    }
+}
 
 /// Bytes a refined mesh holds per sample: its camera hit and its shadow ray's verdict.
 pub const MESH_SAMPLE_BYTES: u64 = 100;

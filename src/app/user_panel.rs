@@ -7,7 +7,8 @@
 //! δ in the controls. Technique files (TOML) load by typed path or by dropping them on the
 //! window, and save back the same way.
 
-use super::files::{Opened, Picker};
+use super::files::Picker;
+use super::opened::Opened;
 use super::state::Settings;
 use super::textures::{Heatmaps, Key};
 use super::user::{TechniqueId, UserSource};

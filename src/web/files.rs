@@ -2,7 +2,7 @@
 //! of what the window exports. What is read is bounded before a byte of it is: a file larger
 //! than the picker allows is refused from its size.
 
-use crate::app::files::Opened;
+use crate::app::opened::Opened;
 use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, channel};
 use wasm_bindgen::JsCast;

@@ -12,6 +12,7 @@ pub(crate) mod grid_lists;
 pub mod lamp;
 pub mod light_bins;
 pub mod linked;
+mod load;
 pub mod obj;
 pub mod offset;
 pub mod render;

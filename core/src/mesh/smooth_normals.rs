@@ -2,7 +2,6 @@
 //! the un-normalised cross products of the triangles around it, so each face counts by its
 //! area (the common "area-weighted" vertex normal).
 
-use super::triangle_mesh::Mesh;
 use glam::Vec3;
 
 /// The area-weighted normal of every vertex; a vertex no triangle uses gets +Z.
@@ -24,10 +23,11 @@ pub fn area_weighted(positions: &[Vec3], triangles: &[[u32; 3]]) -> Vec<Vec3> {
         .collect()
 }
 
-/// Replaces every zero normal of `mesh` by its area-weighted normal.
-pub(crate) fn fill_zero_normals(mesh: &mut Mesh) {
-    let made = area_weighted(&mesh.positions, &mesh.triangles);
-    for (n, m) in mesh.normals.iter_mut().zip(made) {
+/// Replaces every zero normal of a mesh (its `positions`, `triangles` and `normals`) by its
+/// area-weighted normal.
+pub(crate) fn fill_zero_normals(positions: &[Vec3], triangles: &[[u32; 3]], normals: &mut [Vec3]) {
+    let made = area_weighted(positions, triangles);
+    for (n, m) in normals.iter_mut().zip(made) {
         if *n == Vec3::ZERO {
             *n = m;
         }

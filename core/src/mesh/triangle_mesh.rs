@@ -172,7 +172,11 @@ impl Mesh {
             }
         }
         if mended > 0 {
-            super::smooth_normals::fill_zero_normals(self);
+            super::smooth_normals::fill_zero_normals(
+                &self.positions,
+                &self.triangles,
+                &mut self.normals,
+            );
             self.notes.push(format!(
                 "{mended} vertex normal{} that could not be normalised made from the faces",
                 if mended == 1 { "" } else { "s" }
@@ -229,50 +233,5 @@ impl Mesh {
             ));
         }
         s
-    }
-
-    /// Loads an OBJ (`.obj`) or glTF 2.0 (`.gltf`, `.glb`) file, chosen by its extension.
-    pub fn load(path: &Path) -> Result<Self> {
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
-            Some("obj") => super::obj::load(path),
-            Some("gltf" | "glb") => super::gltf::load(path),
-            _ => Err(unknown_type(path)),
-        }
-    }
-
-    /// Reads a mesh from a file's contents, the type from `name`'s extension as
-    /// [`Mesh::load`] does: what a browser hands over, with no folder beside it, so a `.gltf`
-    /// whose buffers are separate files is refused (a `.glb` carries its own).
-    pub fn from_bytes(bytes: &[u8], name: &Path) -> Result<Self> {
-        if bytes.len() as u64 > MAX_MESH_FILE {
-            return Err(Error::FileTooLarge {
-                path: name.to_path_buf(),
-                what: "mesh",
-                size: bytes.len() as u64,
-                max: MAX_MESH_FILE,
-            });
-        }
-        let ext = name
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
-            Some("obj") => super::obj::from_bytes(bytes, name),
-            Some("gltf" | "glb") => super::gltf::from_bytes(bytes, name, None),
-            _ => Err(unknown_type(name)),
-        }
-    }
-}
-
-/// The error for a file whose extension names no mesh type.
-fn unknown_type(path: &Path) -> Error {
-    Error::UnknownChoice {
-        name: "mesh file type",
-        value: path.display().to_string(),
-        allowed: ".obj, .gltf or .glb",
     }
 }

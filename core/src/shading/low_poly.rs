@@ -1,7 +1,7 @@
 //! The low-poly surface: a UV sphere of facets, ray-cast facet by facet, giving the facet
 //! normal as Ng and the interpolated vertex normal as Ns, as a renderer's tessellated mesh does.
 
-use super::surface::Raw;
+use super::raw::Raw;
 use glam::{Vec2, Vec3};
 use std::f32::consts::PI;
 

@@ -12,6 +12,7 @@ pub mod low_poly;
 pub mod material;
 pub mod normal_map;
 pub mod preview;
+mod raw;
 pub mod srgb;
 pub mod surface;
 pub mod tangent_frame;

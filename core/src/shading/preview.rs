@@ -16,8 +16,9 @@
 
 use super::light::Light;
 use super::material::Material;
+use super::raw::Raw;
 use super::srgb;
-use super::surface::{Raw, Sampler, Surface, SurfaceKind, tilt, tilt_with};
+use super::surface::{Sampler, Surface, SurfaceKind, tilt, tilt_with};
 use crate::framework::{Cosines, Frame, Point};
 use crate::params::Params;
 use crate::technique_ref::TechniqueRef;

@@ -18,6 +18,7 @@
 use super::bump_field::BumpField;
 use super::low_poly::Mesh;
 use super::normal_map::{MapKind, NormalMap};
+use super::raw::Raw;
 use super::tangent_frame::{Base, Plane, sphere_point};
 use crate::{Error, Result};
 use glam::{Vec2, Vec3};
@@ -274,14 +275,6 @@ impl Surface {
         }
         Ok(())
     }
-}
-
-/// What a surface gives at a point before the bump scale is known: Ng and either the
-/// tangential height gradient (bumps) or the final Ns (tilt, low-poly).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Raw {
-    Gradient { ng: Vec3, grad_t: Vec3 },
-    Normals { ng: Vec3, ns: Vec3 },
 }
 
 /// A surface ready to be sampled: the bump field, the map or the mesh.

@@ -152,6 +152,29 @@ fn every_module_imports_only_from_the_layers_above_it() {
     );
 }
 
+/// Inside its folders too the core's files run one way: no circle of imports, however
+/// long (`mesh/triangle_mesh` read its own readers, `shading/surface` and `low_poly` each
+/// other).
+#[test]
+fn no_files_import_each_other_in_a_circle() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let circles = super::module_graph::circles_in(&src);
+    assert!(
+        circles.is_empty(),
+        "circles of imports:\n{}",
+        circles.join("\n")
+    );
+    assert!(
+        super::module_graph::modules(&src).len() > 80,
+        "the reader found the files"
+    );
+}
+
+#[test]
+fn the_module_graph_reads_circles() {
+    super::module_graph::check_the_reader();
+}
+
 #[test]
 fn the_reader_sees_imports() {
     let names = crate_names(&code(

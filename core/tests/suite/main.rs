@@ -10,6 +10,7 @@ mod layers;
 mod maps;
 mod mesh_load;
 mod mesh_render;
+mod module_graph;
 mod preview;
 mod properties;
 mod renderers;

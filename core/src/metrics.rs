@@ -142,13 +142,14 @@ impl Metric {
         }
     }
 
-    /// Its column heading for a person, in words with its unit, on two lines (the key
-    /// [`Metric::name`] is for files and code).
+    /// Its column heading for a person, in words with its unit, on two lines: the losses are
+    /// means of 1 − G (0 to 1), the band in degrees, the slope per radian, the light kept a
+    /// multiple of harsh's (the key [`Metric::name`] is for files and code).
     pub fn heading(self) -> &'static str {
         match self {
-            Metric::LossAwayFromHorizon => "dimmed away\nfrom the horizon",
-            Metric::LossNgSide => "dimmed with ωi\non Ng's side",
-            Metric::LossSmallDeviation => "dimmed on\nsmall bumps",
+            Metric::LossAwayFromHorizon => "mean 1 − G away\nfrom the horizon",
+            Metric::LossNgSide => "mean 1 − G, ωi\non Ng's side",
+            Metric::LossSmallDeviation => "mean 1 − G\non small bumps",
             Metric::BandWidthDeg => "band width\n(°)",
             Metric::MaxSlopePerRad => "steepest edge\n(per radian)",
             Metric::EnergyKept => "light kept\n(× harsh's)",
@@ -390,6 +391,9 @@ mod tests {
             }
             if m.name().ends_with("_per_rad") {
                 assert!(h.contains("per radian"), "{h:?}");
+            }
+            if m.name().starts_with("loss_") {
+                assert!(h.contains("1 − G"), "{h:?}");
             }
         }
     }

@@ -241,7 +241,8 @@ impl Technique {
     }
 
     /// What the technique does at a point, in one line, e.g.
-    /// "Harsh: G = 0.000 — below the geometric horizon: culled" (the Figure 2 panel).
+    /// "(b) Harsh: G = 0.000 — below the geometric horizon: culled" (the Figure 2 panel), under
+    /// the technique's one name, its panel label.
     pub fn explain(self, point: Point, p: &Params) -> String {
         self.explain_value(point, p, self.g(Cosines::planar(point), p))
     }
@@ -249,7 +250,11 @@ impl Technique {
     /// [`Technique::explain`] with G given (a renderer profile's value).
     pub(crate) fn explain_value(self, point: Point, p: &Params, g: f32) -> String {
         let why = self.spec().why(point, Cosines::planar(point), p);
-        format!("{}: G = {} — {why}", self.name(), crate::text::g_text(g))
+        format!(
+            "{}: G = {} — {why}",
+            self.panel_label(),
+            crate::text::g_text(g)
+        )
     }
 }
 
@@ -507,7 +512,7 @@ mod tests {
                 .contains("α²")
         );
         for t in Technique::ALL {
-            assert!(t.explain(band, &p).starts_with(t.name()));
+            assert!(t.explain(band, &p).starts_with(&t.panel_label()));
         }
     }
 }

@@ -227,7 +227,7 @@ impl TechniqueRef {
         match self {
             TechniqueRef::Builtin(t) => t.explain_value(point, p, self.g_planar(point, p)),
             TechniqueRef::User(u) => format!(
-                "{}: G = {:.3} — your expression {}",
+                "(user) {}: G = {:.3} — your expression {}",
                 u.technique.name,
                 self.g_planar(point, p),
                 u.technique.expr

@@ -43,9 +43,9 @@ pub fn summary(name: &str, c: &Changes) -> String {
 /// The table's column headings, in words with their units.
 pub const CHANGES_HEADINGS: [&str; 4] = [
     "technique",
-    "changed (% of lit)",
-    "reach (°)",
-    "outside band (px)",
+    "changed\n(% of lit)",
+    "reach\n(°)",
+    "outside\nband (px)",
 ];
 
 /// Draws the selected technique's changed pixels in words, the number an artist picks α by,
@@ -86,29 +86,39 @@ pub fn changes_ui(ui: &mut Ui, settings: &Settings, analysis: &Analyses) {
                 ui.label(RichText::new("working out the changed pixels…").weak());
                 return;
             }
-            Grid::new("changes")
-                .num_columns(4)
-                .striped(true)
-                .show(ui, |ui| {
-                    for head in CHANGES_HEADINGS {
-                        ui.label(RichText::new(head).strong());
-                    }
-                    ui.end_row();
-                    for (id, c) in rows {
-                        let t = settings.resolve(*id);
-                        ui.label(t.panel_label())
-                            .on_hover_text(summary(t.name(), c));
-                        ui.label(share_text(c));
-                        ui.label(format!("{:.1}°", c.reach_deg));
-                        ui.label(outside_text(c));
-                        ui.end_row();
-                    }
-                });
-            let note = "Lit pixels (Ng·ωi > 0) whose shade moves by more than 1/255 against (b) \
-                        harsh, at one sample per pixel; reach: how far above the horizon the \
-                        highest of them lies. (a) None differs from harsh only below the \
-                        horizon, which is not counted.";
-            ui.label(RichText::new(note).weak().small());
+            // Scrolled sideways rather than widening the panel (and so moving the heatmaps).
+            egui::ScrollArea::horizontal()
+                .id_salt("changes-scroll")
+                .show(ui, |ui| changes_grid(ui, settings, rows));
+            ui.label(RichText::new(NOTE).weak().small());
+        });
+}
+
+/// What the table counts, under it.
+const NOTE: &str = "Lit pixels (Ng·ωi > 0) whose shade moves by more than 1/255 against (b) \
+                    Harsh, at one sample per pixel; reach: how far above the horizon the \
+                    highest of them lies. (a) None differs from Harsh only below the horizon, \
+                    which is not counted.";
+
+/// The table's rows, a technique each.
+fn changes_grid(ui: &mut Ui, settings: &Settings, rows: &[(super::user::TechniqueId, Changes)]) {
+    Grid::new("changes")
+        .num_columns(4)
+        .striped(true)
+        .show(ui, |ui| {
+            for head in CHANGES_HEADINGS {
+                ui.label(RichText::new(head).strong());
+            }
+            ui.end_row();
+            for (id, c) in rows {
+                let t = settings.resolve(*id);
+                ui.label(t.panel_label())
+                    .on_hover_text(summary(t.name(), c));
+                ui.label(share_text(c));
+                ui.label(format!("{:.1}°", c.reach_deg));
+                ui.label(outside_text(c));
+                ui.end_row();
+            }
         });
 }
 

@@ -19,10 +19,17 @@ pub struct ControlActions {
     pub download_code: Option<terminator_core::snippet::Lang>,
 }
 
+/// The technique menus' width, points: "(c) Conty Estevez" and its arrow.
+const COMBO_WIDTH: f32 = 128.0;
+
 /// A combo box choosing one of every technique (built-ins, then user techniques).
 fn technique_combo(ui: &mut Ui, label: &str, value: &mut TechniqueId, settings: &Settings) {
     let current = settings.resolve(*value);
+    // One width whatever the name, so that choosing "(c) Conty Estevez" does not widen the
+    // panel (and move the heatmaps).
     ComboBox::from_label(label)
+        .width(COMBO_WIDTH)
+        .truncate()
         .selected_text(current.panel_label())
         .show_ui(ui, |ui| {
             let renderer = settings.params.renderer;
@@ -79,8 +86,9 @@ fn angle_slider(ui: &mut Ui, value: &mut f32, default: f32, label: &str, hint: &
                 DragValue::new(&mut degrees)
                     .speed(FINE_DEGREES_PER_POINT)
                     .range(0.0..=max)
-                    .min_decimals(2)
-                    .max_decimals(3)
+                    // Three decimals shown and kept: egui rounds a step to the decimals it
+                    // shows, and with two a press of ↑ from 3.355° went to 3.37°.
+                    .fixed_decimals(3)
                     .suffix("°"),
             )
             .on_hover_text(format!(
@@ -175,8 +183,10 @@ fn option(setting: Setting) -> (String, String) {
     )
 }
 
-/// α, δ, the user technique's own values, presets and the published options.
-fn parameters(ui: &mut Ui, settings: &mut Settings) {
+/// What an artist tunes by eye: α and δ (with their degree boxes) and the user technique's own
+/// values. The folded panel's Preview tab shows them too, over the sphere and its changed
+/// pixels, so that a narrow window still has the slider and the number on one screen.
+pub fn tuning_ui(ui: &mut Ui, settings: &mut Settings) {
     let uses = settings.selected().uses();
     let d = Params::default();
     ui.add_enabled_ui(uses.alpha_delta || settings.view == View::Figure1, |ui| {
@@ -186,6 +196,12 @@ fn parameters(ui: &mut Ui, settings: &mut Settings) {
     });
     let selected = settings.technique;
     super::user_panel::value_sliders(ui, settings, selected);
+}
+
+/// α, δ, the user technique's own values, presets and the published options.
+fn parameters(ui: &mut Ui, settings: &mut Settings) {
+    tuning_ui(ui, settings);
+    let uses = settings.selected().uses();
     ui.horizontal_wrapped(|ui| {
         ui.label("Preset");
         for preset in Preset::ALL {

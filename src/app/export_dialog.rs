@@ -2,7 +2,8 @@
 //! (egui-file-dialog, drawn inside the window so it works wherever the window does). Writes go
 //! through the core's atomic writer, so a failed export never leaves a partial file.
 
-use super::state::{Settings, View};
+use super::state::{DEFAULT_EXPORT_PATH, Settings, View};
+use super::user::TechniqueId;
 use egui::{Context, RichText};
 #[cfg(not(target_arch = "wasm32"))]
 use egui_file_dialog::FileDialog;
@@ -234,27 +235,43 @@ pub fn completed(path: PathBuf, ext: &str) -> PathBuf {
 }
 
 /// What an export writes, for the name it proposes: the target, the view (for the heatmap
-/// view) and whether the preview shows the mesh (for the sphere targets).
+/// view), whether the preview shows the mesh (for the sphere targets), and the techniques its
+/// name says (the selected one, and Compare's B), so that choosing another technique proposes
+/// its own name rather than keeping the last one's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ExportKind {
     target: ExportTarget,
     view: Option<View>,
     mesh: bool,
+    techniques: (Option<TechniqueId>, Option<TechniqueId>),
 }
 
 impl ExportKind {
     /// The kind the window would export now.
     fn of(target: ExportTarget, settings: &Settings) -> Self {
+        let (a, b) = (Some(settings.technique), Some(settings.compare_with));
         match target {
             ExportTarget::View => Self {
                 target,
                 view: Some(settings.view),
                 mesh: false,
+                techniques: match settings.view {
+                    View::Figure1 => (None, None),
+                    View::Single => (a, None),
+                    View::Compare => (a, b),
+                },
             },
-            _ => Self {
+            ExportTarget::Sphere => Self {
                 target,
                 view: None,
                 mesh: settings.preview.mesh.shown,
+                techniques: (a, None),
+            },
+            ExportTarget::SphereRow => Self {
+                target,
+                view: None,
+                mesh: settings.preview.mesh.shown,
+                techniques: (None, None),
             },
         }
     }
@@ -438,10 +455,13 @@ impl ExportDialog {
         let (last, saved) = &mut self.paths;
         match *last {
             Some(k) if k == kind => return,
-            None => {
+            // The first the window sees keeps a path the user chose (saved from an earlier
+            // run); the default gets the kind's own name.
+            None if settings.export_path != DEFAULT_EXPORT_PATH => {
                 *last = Some(kind);
                 return;
             }
+            None => {}
             Some(k) => {
                 saved.retain(|(other, _)| *other != k);
                 saved.push((k, settings.export_path.clone()));

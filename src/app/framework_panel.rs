@@ -191,7 +191,7 @@ pub fn framework_ui(
                         ))
                         .strong(),
                     );
-                    for id in settings.all_techniques() {
+                    for id in settings.listed_techniques() {
                         let line = settings.resolve(id).explain(p, params);
                         ui.label(RichText::new(line).color(technique_color(id)));
                     }

@@ -115,7 +115,11 @@ pub fn metrics_ui(
                     };
                     let r = ui
                         .selectable_label(active, format!("{}{arrow}", m.heading()))
-                        .on_hover_text(format!("{}\n{}", m.name(), m.description()));
+                        .on_hover_text(format!(
+                            "{}\n(its key in files and code: {})",
+                            m.description(),
+                            m.name()
+                        ));
                     if r.hovered() {
                         hovered = m.region(guard);
                     }

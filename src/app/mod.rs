@@ -588,7 +588,7 @@ impl ExplorerApp {
                     match tab {
                         layout::FoldedTab::Controls => self.controls_ui(ui, cursor),
                         layout::FoldedTab::Preview => {
-                            sphere = self.preview_ui(ui, egui::RectAlign::RIGHT_START);
+                            sphere = self.preview_ui(ui, egui::RectAlign::RIGHT_START, true);
                         }
                     }
                 });
@@ -610,7 +610,7 @@ impl ExplorerApp {
                 .resizable(true)
                 .default_size(300.0)
                 .show(ui, |ui| {
-                    sphere = self.preview_ui(ui, egui::RectAlign::LEFT_START);
+                    sphere = self.preview_ui(ui, egui::RectAlign::LEFT_START, false);
                 });
         }
         sphere
@@ -650,43 +650,58 @@ impl ExplorerApp {
 
     /// The controls, with the readout under them, scrolling in their panel.
     fn controls_ui(&mut self, ui: &mut Ui, cursor: Option<Point>) {
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            let actions = controls::controls_ui(ui, &mut self.settings);
-            self.take_actions(ui, actions);
-            ui.separator();
-            let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
-            let span = self.window.width().min(self.window.height());
-            if readout::readout_ui(ui, &self.settings, cursor, pinned, span) {
-                self.settings.pinned = None;
-            }
-        });
+        // Its own scroll position, apart from the preview's when they share the folded panel.
+        egui::ScrollArea::vertical()
+            .id_salt("controls-scroll")
+            .show(ui, |ui| {
+                let actions = controls::controls_ui(ui, &mut self.settings);
+                self.take_actions(ui, actions);
+                ui.separator();
+                let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
+                let span = self.window.width().min(self.window.height());
+                if readout::readout_ui(ui, &self.settings, cursor, pinned, span) {
+                    self.settings.pinned = None;
+                }
+            });
     }
 
-    /// The preview, scrolling in its panel; the hovered pixel's numbers open at `readout` of
-    /// the panel. Returns what the pointer is on in its spheres.
-    fn preview_ui(&mut self, ui: &mut Ui, readout: egui::RectAlign) -> preview::SphereHover {
+    /// The preview, scrolling in its panel (with α and δ over it where `tuning`: the folded
+    /// panel's tab); the hovered pixel's numbers open at `readout` of the panel. Returns what
+    /// the pointer is on in its spheres.
+    fn preview_ui(
+        &mut self,
+        ui: &mut Ui,
+        readout: egui::RectAlign,
+        tuning: bool,
+    ) -> preview::SphereHover {
         let mut sphere = preview::SphereHover::default();
+        if tuning {
+            controls::tuning_ui(ui, &mut self.settings);
+            ui.separator();
+        }
         let room = ui.available_height();
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            let inputs = preview::PanelInputs {
-                previews: &self.previews,
-                analysis: &self.analysis,
-                maps: &mut self.maps,
-                meshes: &mut self.meshes,
-                readout,
-                room,
-            };
-            let (hover, export) = preview::preview_panel(ui, &mut self.settings, inputs);
-            sphere = hover;
-            if let Some(row) = export {
-                self.export.target = if row {
-                    export_dialog::ExportTarget::SphereRow
-                } else {
-                    export_dialog::ExportTarget::Sphere
+        egui::ScrollArea::vertical()
+            .id_salt("preview-scroll")
+            .show(ui, |ui| {
+                let inputs = preview::PanelInputs {
+                    previews: &self.previews,
+                    analysis: &self.analysis,
+                    maps: &mut self.maps,
+                    meshes: &mut self.meshes,
+                    readout,
+                    room,
                 };
-                self.export.open = true;
-            }
-        });
+                let (hover, export) = preview::preview_panel(ui, &mut self.settings, inputs);
+                sphere = hover;
+                if let Some(row) = export {
+                    self.export.target = if row {
+                        export_dialog::ExportTarget::SphereRow
+                    } else {
+                        export_dialog::ExportTarget::Sphere
+                    };
+                    self.export.open = true;
+                }
+            });
         sphere
     }
 

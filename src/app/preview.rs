@@ -608,7 +608,8 @@ pub fn preview_controls(
             .text("exposure")
             .suffix(" EV"),
     );
-    ui.horizontal(|ui| {
+    // Wrapped, so that the panel keeps its width (a narrow one would grow to hold the row).
+    ui.horizontal_wrapped(|ui| {
         ui.label("Lit pixels on the heatmaps");
         for o in PixelOverlay::ALL {
             ui.radio_value(&mut preview.overlay, o, o.label());

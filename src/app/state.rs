@@ -473,6 +473,10 @@ pub struct Settings {
     pub user: Vec<UserEntry>,
 }
 
+/// The export path of fresh settings, before the export dialog proposes a name for what it
+/// exports.
+pub const DEFAULT_EXPORT_PATH: &str = "terminator.png";
+
 impl Settings {
     /// The panels of the Figure 1 view and the sphere row: (a)–(e), (f)–(i) with extras, then
     /// every user technique.
@@ -601,7 +605,7 @@ impl Default for Settings {
             overlays: Overlays::default(),
             section: Section::AlongY,
             pinned: None,
-            export_path: "terminator.png".to_owned(),
+            export_path: DEFAULT_EXPORT_PATH.to_owned(),
             preview: PreviewSettings::default(),
             bottom_tab: BottomTab::CrossSection,
             metrics: MetricsSettings::default(),

@@ -93,8 +93,12 @@ fn a_laptop_window_folds_the_side_panels_into_tabs_and_keeps_the_heatmap_large()
             tab.label()
         );
     }
+    let title = title_rect(&h, "(e) DreamWorks");
     h.get_by_role_and_label(Role::Button, "Preview").click();
     settle(&mut h);
+    // α and δ over the sphere, so the slider and the number share the tab; the heatmap stays.
+    h.get_by_role_and_label(Role::SpinButton, "α in degrees");
+    assert_eq!(title_rect(&h, "(e) DreamWorks"), title, "the heatmap moved");
     assert!(
         h.state().settings.panels.folded == terminator_explorer::app::layout::FoldedTab::Preview
     );

@@ -340,10 +340,10 @@ fn the_quick_buttons_offer_every_format_the_view_writes() {
     assert_eq!(buttons(&h), [".png", ".csv", ".exr"]);
     h.get_by_role_and_label(Role::Button, ".exr").click();
     h.run();
-    assert_eq!(h.state().settings.export_path, "terminator.exr");
+    assert_eq!(h.state().settings.export_path, "dreamworks-heatmap.exr");
     h.get_by_role_and_label(Role::Button, ".csv").click();
     h.run();
-    assert_eq!(h.state().settings.export_path, "terminator.csv");
+    assert_eq!(h.state().settings.export_path, "dreamworks-heatmap.csv");
     h.state_mut().settings.view = View::Figure1;
     h.run();
     assert_eq!(buttons(&h), [".png", ".csv"]);
@@ -518,4 +518,22 @@ fn each_view_proposes_its_own_name_in_the_folder_last_used() {
     h.state_mut().settings.view = View::Single;
     h.run();
     assert_eq!(path(&h), single);
+    // Another technique's heatmap gets its own name (it kept dreamworks' path), and the
+    // sphere's follows it too; back on DreamWorks, the path typed for it.
+    h.state_mut().settings.technique = Technique::Chiang.into();
+    h.run();
+    assert_eq!(path(&h), dir.path().join("chiang-heatmap.png"));
+    h.state_mut().dialog.target = ExportTarget::Sphere;
+    h.run();
+    assert_eq!(path(&h), dir.path().join("chiang-sphere.png"));
+    h.state_mut().dialog.target = ExportTarget::View;
+    h.state_mut().settings.technique = Technique::DreamWorks.into();
+    h.run();
+    assert_eq!(path(&h), single);
+}
+
+#[test]
+fn fresh_settings_propose_the_views_own_name_at_once() {
+    let h = export_harness(Settings::default());
+    assert_eq!(h.state().settings.export_path, "dreamworks-heatmap.png");
 }

@@ -356,6 +356,20 @@ fn alpha_and_delta_tune_to_a_hundredth_of_a_degree_in_their_degree_boxes() {
     }
     let moved = (alpha(&h) - before).to_degrees();
     assert!((moved - 0.03).abs() < 1e-4, "3 presses moved α {moved}°");
+    // From a value off the hundredths (3.355°, typed), a press is still 0.01°: the box keeps
+    // the thousandths it shows (with two it went to 3.37°).
+    h.state_mut().settings.params.alpha = 3.355f64.to_radians() as f32;
+    h.run();
+    h.get_by_role_and_label(Role::SpinButton, "α in degrees")
+        .focus();
+    h.run();
+    h.key_press(Key::ArrowUp);
+    h.run();
+    let now = alpha(&h).to_degrees();
+    assert!(
+        (now - 3.365).abs() < 1e-4,
+        "one press from 3.355° gave {now}°"
+    );
     // δ's box, the same way.
     let delta = |h: &Harness<'_, ExplorerApp>| f64::from(h.state().settings.params.delta);
     let at = degrees(&h, "δ in degrees");

@@ -391,24 +391,32 @@ fn compare_view_shows_a_and_b_and_their_difference() {
 }
 
 #[test]
-fn framework_panel_explains_every_technique() {
+fn framework_panel_explains_every_shown_technique() {
     let mut app = ExplorerApp::default();
     app.settings.bottom_tab = terminator_explorer::app::state::BottomTab::Framework;
     app.settings.pinned = Some((1.0, 0.8));
-    let h = harness(app);
-    for t in Technique::ALL {
-        assert!(
-            h.query_all_by_label_contains(&format!("{}: G =", t.name()))
-                .count()
-                >= 1,
-            "{t}"
-        );
+    let mut h = harness(app);
+    let explained = |h: &egui_kittest::Harness<'_, ExplorerApp>, t: Technique| {
+        h.query_all_by_label_contains(&format!("{}: G =", t.panel_label()))
+            .count()
+    };
+    // (a)–(e) under their one name; (f)–(i) only with them on.
+    for t in Technique::FIGURE_1 {
+        assert_eq!(explained(&h, t), 1, "{t}");
+    }
+    for t in Technique::extras() {
+        assert_eq!(explained(&h, t), 0, "{t} with (f)–(i) off");
     }
     assert!(
         h.query_all_by_label_contains("below the geometric horizon: culled")
             .count()
-            >= 4
+            >= 3
     );
+    h.state_mut().settings.extras = true;
+    h.run();
+    for t in Technique::ALL {
+        assert_eq!(explained(&h, t), 1, "{t}");
+    }
 }
 
 #[test]
@@ -851,10 +859,14 @@ fn the_changes_table_has_a_row_per_technique() {
         }
     }
     // The table folds under the selected technique's sentence: open it.
-    assert!(h.query_by_label("outside band (px)").is_none());
+    let outside = terminator_explorer::app::changes_table::CHANGES_HEADINGS[3];
+    assert!(h.query_by_label(outside).is_none());
+    let panel = h.get_by_label("Surface").rect().left();
     h.get_by_label("Every technique").click();
     h.run();
-    h.get_by_label("outside band (px)");
+    h.get_by_label(outside);
+    // The open table scrolls sideways in the panel rather than widening it.
+    assert_eq!(h.get_by_label("Surface").rect().left(), panel);
     let dw = h.state().analysis.changes()[4].1;
     h.get_by_label(&terminator_explorer::app::changes_table::summary(
         "DreamWorks",

@@ -99,8 +99,9 @@ fn a_laptop_window_folds_the_side_panels_into_tabs_and_keeps_the_heatmap_large()
     // α and δ over the sphere, so the slider and the number share the tab; the heatmap stays.
     h.get_by_role_and_label(Role::SpinButton, "α in degrees");
     assert_eq!(title_rect(&h, "(e) DreamWorks"), title, "the heatmap moved");
-    assert!(
-        h.state().settings.panels.folded == terminator_explorer::app::layout::FoldedTab::Preview
+    assert_eq!(
+        h.state().settings.panels.folded,
+        terminator_explorer::app::layout::FoldedTab::Preview
     );
     assert!(h.query_by_label("Shadow terminator").is_none());
     let fold = fold(&h);
@@ -112,8 +113,7 @@ fn a_laptop_window_folds_the_side_panels_into_tabs_and_keeps_the_heatmap_large()
     // The heatmap keeps its size whichever tab shows.
     assert_eq!(h.state().panel_px[0], side);
     // The hovered pixel's numbers open to the right of the panel, over the heatmap's edge.
-    let on_sphere = h.get_by_label("Export sphere…").rect().left_top() + egui::vec2(70.0, -80.0);
-    h.hover_at(on_sphere);
+    h.hover_at(crate::harness::preview_centre(&h));
     h.run();
     let readout = h.get_by_label("Ng·Ns").rect();
     assert!(
@@ -198,7 +198,7 @@ fn nothing_moves_under_hovers_clicks_and_new_numbers() {
     let before = positions(&h);
     let heatmap = title_rect(&h, "(e) DreamWorks");
     let inside = heatmap.left_bottom() + egui::vec2(150.0, 200.0);
-    let sphere = h.get_by_label("Export sphere…").rect().left_top() + egui::vec2(80.0, -80.0);
+    let sphere = crate::harness::preview_centre(&h);
     let steps: [(&str, &Step); 5] = [
         ("hovering the heatmap", &move |h| {
             h.hover_at(inside);

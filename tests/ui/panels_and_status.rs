@@ -629,9 +629,7 @@ fn hovering_the_sphere_opens_its_pixel_beside_the_panel_and_moves_nothing_in_it(
     let changed = |h: &Harness<'_, ExplorerApp>| h.get_by_label_contains("Changed pixels").rect();
     let before = changed(&h);
     let panel = h.get_by_label("Preview").rect();
-    // The middle of the sphere's image, under the heading and the technique's name, left of
-    // the close-up.
-    let on_sphere = egui::pos2(panel.left() + 80.0, panel.bottom() + 100.0);
+    let on_sphere = crate::harness::preview_centre(&h);
     h.hover_at(on_sphere);
     h.run();
     let readout = h

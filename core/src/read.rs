@@ -6,6 +6,14 @@ use crate::{Error, Result};
 use std::io::Read;
 use std::path::Path;
 
+/// The extension of `path`, lowercased, which names a file's type wherever the tool reads or
+/// writes one (`.GLB` is a `.glb`); `None` without one, or where it is not Unicode.
+pub fn extension_lowercase(path: &Path) -> Option<String> {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+}
+
 /// The largest technique file accepted.
 pub const MAX_TECHNIQUE_FILE: u64 = 1 << 20;
 

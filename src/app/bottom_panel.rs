@@ -2,9 +2,11 @@
 //! (cross-section, sphere row, metrics, claims, Figure 2, Expression); this struct picks one and says
 //! what it reported back to the frame (a sphere pixel under the pointer, a metric's region).
 //!
-//! The panel is one height whatever the tab shows: [`BOTTOM_DEFAULT_HEIGHT`] until the user
-//! drags its edge, within [`BOTTOM_MIN_HEIGHT`] and [`BOTTOM_MAX_FRACTION`] of the room (see
-//! [`super::layout`]). A tab taller than that
+//! The panel is one height whatever the tab shows:
+//! [`BOTTOM_DEFAULT_HEIGHT`](super::layout::BOTTOM_DEFAULT_HEIGHT) until the user drags its
+//! edge, within [`BOTTOM_MIN_HEIGHT`](super::layout::BOTTOM_MIN_HEIGHT) and
+//! [`BOTTOM_MAX_FRACTION`](super::layout::BOTTOM_MAX_FRACTION) of the room. A tab taller than
+//! that
 //! scrolls inside it, so the tab bar (and the heatmaps above it) never move on their own.
 
 use super::metrics_table::{self, MetricsCache};
@@ -18,9 +20,6 @@ use egui::{ScrollArea, Ui};
 use std::f32::consts::FRAC_PI_4;
 use terminator_core::Point;
 use terminator_core::metrics::Region;
-
-#[cfg(doc)]
-use super::layout::{BOTTOM_DEFAULT_HEIGHT, BOTTOM_MAX_FRACTION, BOTTOM_MIN_HEIGHT};
 
 /// What the tabs read and keep besides the settings.
 pub struct TabInputs<'a> {

@@ -625,6 +625,7 @@ impl ExplorerApp {
         max: f32,
     ) -> preview::SphereHover {
         let mut sphere = preview::SphereHover::default();
+        let pinned = self.shows_pinned();
         // One height, the user's to drag: the tabs scroll inside it rather than resize it, so the
         // tab bar never moves on its own.
         Panel::bottom("cross-section")
@@ -639,13 +640,19 @@ impl ExplorerApp {
                     editor: &mut self.editor,
                     heatmaps: &self.heatmaps,
                     cursor,
-                    pinned: self.hovered.is_none() && self.settings.pinned.is_some(),
+                    pinned,
                 };
                 let events = self.bottom.ui(ui, &mut self.settings, inputs);
                 sphere = events.sphere;
                 self.metric_region = events.region;
             });
         sphere
+    }
+
+    /// Whether the point the readout and the tabs show is the pinned one: one is pinned and
+    /// no heatmap is hovered.
+    fn shows_pinned(&self) -> bool {
+        self.hovered.is_none() && self.settings.pinned.is_some()
     }
 
     /// The controls, with the readout under them, scrolling in their panel.
@@ -657,7 +664,7 @@ impl ExplorerApp {
                 let actions = controls::controls_ui(ui, &mut self.settings);
                 self.take_actions(ui, actions);
                 ui.separator();
-                let pinned = self.hovered.is_none() && self.settings.pinned.is_some();
+                let pinned = self.shows_pinned();
                 let span = self.window.width().min(self.window.height());
                 if readout::readout_ui(ui, &self.settings, cursor, pinned, span) {
                     self.settings.pinned = None;

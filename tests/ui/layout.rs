@@ -16,6 +16,19 @@ fn fold(h: &Harness<'_, ExplorerApp>) -> f32 {
     h.ctx.content_rect().bottom() - 24.0
 }
 
+/// Every tab under the heatmaps ends inside the window: none is cut off at its right edge.
+fn every_tab_is_whole(h: &Harness<'_, ExplorerApp>) {
+    let width = h.ctx.content_rect().right();
+    for tab in BottomTab::ALL {
+        let r = h.get_by_label(tab.label()).rect();
+        assert!(
+            r.right() <= width,
+            "the {:?} tab is cut at {width}",
+            tab.label()
+        );
+    }
+}
+
 /// The selected technique's changed pixels in words, as the preview shows them.
 fn sentence(h: &Harness<'_, ExplorerApp>) -> String {
     let app = h.state();
@@ -84,15 +97,7 @@ fn a_laptop_window_folds_the_side_panels_into_tabs_and_keeps_the_heatmap_large()
     // One side panel, its tabs at the top: the controls first.
     assert!(h.query_by_label("Shadow terminator").is_some());
     assert!(h.query_by_label("Grazing light").is_none());
-    let width = h.ctx.content_rect().right();
-    for tab in BottomTab::ALL {
-        let r = h.get_by_label(tab.label()).rect();
-        assert!(
-            r.right() <= width,
-            "the {:?} tab is cut at {width}",
-            tab.label()
-        );
-    }
+    every_tab_is_whole(&h);
     let title = title_rect(&h, "(e) DreamWorks");
     h.get_by_role_and_label(Role::Button, "Preview").click();
     settle(&mut h);
@@ -132,11 +137,7 @@ fn a_small_window_keeps_the_heatmap_clear_and_every_tab_reachable() {
     // Nothing over the heatmap: the folded panel ends left of it.
     let controls = h.get_by_label("Shadow terminator").rect();
     assert!(controls.right() < heading.left());
-    let width = h.ctx.content_rect().right();
-    for tab in BottomTab::ALL {
-        let r = h.get_by_label(tab.label()).rect();
-        assert!(r.right() <= width, "the {:?} tab is cut", tab.label());
-    }
+    every_tab_is_whole(&h);
     h.get_by_label("Expression").click();
     h.run();
     assert_eq!(h.state().settings.bottom_tab, BottomTab::Expression);

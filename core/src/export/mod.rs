@@ -60,11 +60,7 @@ impl Format {
 
     /// The format a path's extension names (case-insensitive), or an error naming the path.
     pub fn from_path(path: &Path) -> Result<Self> {
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
+        match crate::read::extension_lowercase(path).as_deref() {
             Some("png") => Ok(Format::Png),
             Some("csv") => Ok(Format::Csv),
             Some("exr") => Ok(Format::Exr),

@@ -3,17 +3,14 @@
 //! reads the readers that build it.
 
 use super::triangle_mesh::{MAX_MESH_FILE, Mesh};
+use crate::read::extension_lowercase;
 use crate::{Error, Result};
 use std::path::Path;
 
 impl Mesh {
     /// Loads an OBJ (`.obj`) or glTF 2.0 (`.gltf`, `.glb`) file, chosen by its extension.
     pub fn load(path: &Path) -> Result<Self> {
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
+        match extension_lowercase(path).as_deref() {
             Some("obj") => super::obj::load(path),
             Some("gltf" | "glb") => super::gltf::load(path),
             _ => Err(unknown_type(path)),
@@ -32,11 +29,7 @@ impl Mesh {
                 max: MAX_MESH_FILE,
             });
         }
-        let ext = name
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
+        match extension_lowercase(name).as_deref() {
             Some("obj") => super::obj::from_bytes(bytes, name),
             Some("gltf" | "glb") => super::gltf::from_bytes(bytes, name, None),
             _ => Err(unknown_type(name)),

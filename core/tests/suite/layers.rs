@@ -54,14 +54,7 @@ fn reexports(lib: &str) -> BTreeMap<String, String> {
     out
 }
 
-/// The source of a module without its comments and test code.
-fn code(text: &str) -> String {
-    let text = text.split("#[cfg(test)]").next().unwrap_or(text);
-    text.lines()
-        .filter(|l| !l.trim_start().starts_with("//"))
-        .collect::<Vec<_>>()
-        .join("\n")
-}
+use super::module_graph::code;
 
 /// The crate paths a module's code names: `crate::x`, and each name of `use crate::{a, b}`.
 fn crate_names(code: &str) -> BTreeSet<String> {

@@ -46,7 +46,7 @@ pub fn modules(src: &Path) -> BTreeMap<String, String> {
 }
 
 /// The code of a file without its comments and test code.
-fn code(text: &str) -> String {
+pub fn code(text: &str) -> String {
     let text = text.split("#[cfg(test)]").next().unwrap_or(text);
     text.lines()
         .filter(|l| !l.trim_start().starts_with("//"))
